@@ -1,0 +1,44 @@
+# teamd: an AgentSpeak (Jason dialect) BDI runtime with teamwork primitives and
+# a LEGO NXT bridge. One library target per top-level folder, plus the binaries.
+cmake_minimum_required(VERSION 3.25)
+project(teamd VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TEAMD_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TEAMD_TSAN "Build with ThreadSanitizer" OFF)
+option(TEAMD_TESTS "Build the test suite" ON)
+option(TEAMD_BENCH "Build the micro-benchmarks" ON)
+
+include(cmake/warnings.cmake)
+include(cmake/sanitizers.cmake)
+
+find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+
+add_subdirectory(interpreter)
+add_subdirectory(nxt_bridge)
+add_subdirectory(teamwork)
+add_subdirectory(cli)
+
+if(TEAMD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(TEAMD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,11 @@
+# The `teamd` command.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(teamd ${cli_sources})
+target_link_libraries(teamd PRIVATE teamd_interpreter)
+if(TARGET teamd_nxt_bridge)
+  target_link_libraries(teamd PRIVATE teamd_nxt_bridge)
+endif()
+if(TARGET teamd_teamwork)
+  target_link_libraries(teamd PRIVATE teamd_teamwork)
+endif()
+teamd_warnings(teamd)

@@ -1,0 +1,34 @@
+// An agent's program after parsing and lowering: initial beliefs and rules, initial
+// goals, plans, in source order (includes expanded in place). Plain data.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "program/plan.h"
+
+namespace teamd {
+
+// A fact (body is atom `true`) or a rule `head :- body`, variables numbered per clause.
+struct Clause {
+  Term head;
+  Term body;
+  std::uint32_t var_count = 0;
+  SourcePos pos;
+  bool is_rule() const { return !(body.is_atom() && body.atom_id() == atoms::true_); }
+};
+
+struct InitialGoal {
+  Term literal;
+  std::uint32_t var_count = 0;
+  SourcePos pos;
+};
+
+struct AgentProgram {
+  std::vector<Clause> beliefs;  // facts and rules
+  std::vector<InitialGoal> goals;
+  std::vector<PlanPtr> plans;
+  std::vector<std::string> files;  // the agent file and every file it included
+};
+
+}  // namespace teamd

@@ -1,0 +1,43 @@
+// Atoms and functor names interned once, process-wide, and compared by id.
+// Thread-safe: intern() takes a lock; name() and flags() are lock-free reads.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace teamd {
+
+using AtomId = std::uint32_t;
+
+// Ids fixed at start-up, so hot paths compare against constants.
+namespace atoms {
+inline constexpr AtomId nil = 0;  // "[]"
+inline constexpr AtomId true_ = 1;
+inline constexpr AtomId false_ = 2;
+inline constexpr AtomId source = 3;
+inline constexpr AtomId self = 4;
+inline constexpr AtomId percept = 5;
+inline constexpr AtomId anonymous = 6;  // "_"
+inline constexpr AtomId url = 7;
+inline constexpr AtomId atomic = 8;
+inline constexpr AtomId error = 9;
+inline constexpr AtomId error_msg = 10;
+inline constexpr AtomId code = 11;
+inline constexpr AtomId code_src = 12;
+inline constexpr AtomId code_line = 13;
+inline constexpr AtomId kqml = 14;
+inline constexpr AtomId count = 15;
+}  // namespace atoms
+
+// Interns `name` and returns its id; the same text always yields the same id.
+AtomId intern(std::string_view name);
+
+// The text of an interned atom. The view stays valid for the life of the process.
+std::string_view atom_name(AtomId id);
+
+// True when the atom names an internal action or a library function:
+// it starts with '.' or holds a '.' (as `.print`, `math.abs`, `lib.act`).
+bool is_internal_action_name(AtomId id);
+
+}  // namespace teamd

@@ -1,0 +1,177 @@
+// Jason-compatible term printing, including Java's Double.toString for numbers.
+#include "terms/term_print.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace teamd {
+namespace {
+
+// Java's Double.toString from the shortest round-trip digits: plain notation for
+// 1e-3 <= |d| < 1e7, otherwise computerized scientific notation (1.0E-4, 1.2E7).
+std::string java_double(double d) {
+  if (std::isnan(d)) return "NaN";
+  if (std::isinf(d)) return d > 0 ? "Infinity" : "-Infinity";
+  if (d == 0) return std::signbit(d) ? "-0.0" : "0.0";
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, d, std::chars_format::scientific);
+  std::string sci(buf, res.ptr);
+  std::string out;
+  if (sci[0] == '-') {
+    out = "-";
+    sci.erase(0, 1);
+  }
+  const auto e_pos = sci.find('e');
+  std::string digits;
+  for (std::size_t i = 0; i < e_pos; ++i)
+    if (sci[i] != '.') digits += sci[i];
+  const int exponent = std::atoi(sci.c_str() + e_pos + 1);
+  const double magnitude = std::fabs(d);
+  if (magnitude >= 1e-3 && magnitude < 1e7) {
+    if (exponent >= 0) {
+      std::string int_part = digits.substr(0, std::min<std::size_t>(digits.size(), exponent + 1));
+      while (static_cast<int>(int_part.size()) < exponent + 1) int_part += '0';
+      std::string frac = digits.size() > static_cast<std::size_t>(exponent + 1)
+                             ? digits.substr(exponent + 1)
+                             : "0";
+      out += int_part + "." + frac;
+    } else {
+      out += "0." + std::string(-exponent - 1, '0') + digits;
+    }
+  } else {
+    out += digits.substr(0, 1) + "." + (digits.size() > 1 ? digits.substr(1) : "0") + "E" +
+           std::to_string(exponent);
+  }
+  return out;
+}
+
+void print_list(std::string& out, const Term& list);
+
+void print_annots(std::string& out, const Term& annots) {
+  if (annots.is_nil()) return;
+  print_list(out, annots);
+}
+
+void print_list(std::string& out, const Term& list) {
+  out += '[';
+  const Term* cursor = &list;
+  bool first = true;
+  while (cursor->is_cons()) {
+    if (!first) out += ',';
+    first = false;
+    print_term(out, cursor->head());
+    cursor = &cursor->tail();
+  }
+  if (!cursor->is_nil()) {
+    out += '|';
+    print_term(out, *cursor);
+  }
+  out += ']';
+}
+
+void print_expr(std::string& out, const Term& t) {
+  const auto ops = t.operands();
+  const Op op = t.op();
+  if (op == Op::call) {
+    out += atom_name(t.function());
+    out += '(';
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (i) out += ',';
+      print_term(out, ops[i]);
+    }
+    out += ')';
+    return;
+  }
+  if (op == Op::not_) {
+    out += "not (";
+    print_term(out, ops[0]);
+    out += ')';
+    return;
+  }
+  if (op == Op::neg) {
+    out += "(-";
+    print_term(out, ops[0]);
+    out += ')';
+    return;
+  }
+  out += '(';
+  print_term(out, ops[0]);
+  if (is_relational(op) || is_logical(op)) {
+    out += ' ';
+    out += op_text(op);
+    out += ' ';
+  } else {
+    out += op_text(op);
+  }
+  print_term(out, ops[1]);
+  out += ')';
+}
+
+}  // namespace
+
+std::string format_number(double value) {
+  if (std::fabs(value) < 9.2e18 && value == std::trunc(value)) {
+    return std::to_string(static_cast<long long>(value));
+  }
+  return java_double(value);
+}
+
+void print_term(std::string& out, const Term& t) {
+  switch (t.kind()) {
+    case TermKind::atom:
+      out += atom_name(t.atom_id());
+      return;
+    case TermKind::var:
+      if (t.var_name() == atoms::anonymous || t.var_name() == atoms::nil) {
+        out += '_';
+        out += std::to_string(t.var_index());
+      } else {
+        out += atom_name(t.var_name());
+      }
+      return;
+    case TermKind::number:
+      out += format_number(t.number_value());
+      return;
+    case TermKind::string:
+      out += '"';
+      out += t.string_value();
+      out += '"';
+      return;
+    case TermKind::cons:
+      print_list(out, t);
+      return;
+    case TermKind::expr:
+      print_expr(out, t);
+      return;
+    case TermKind::structure: {
+      if (t.negated()) out += '~';
+      out += atom_name(t.functor());
+      if (t.arity() > 0) {
+        out += '(';
+        bool first = true;
+        for (const Term& a : t.args()) {
+          if (!first) out += ',';
+          first = false;
+          print_term(out, a);
+        }
+        out += ')';
+      }
+      print_annots(out, t.annots());
+      return;
+    }
+  }
+}
+
+std::string to_string(const Term& t) {
+  std::string out;
+  print_term(out, t);
+  return out;
+}
+
+std::string to_display_string(const Term& t) {
+  if (t.is_string()) return std::string(t.string_value());
+  return to_string(t);
+}
+
+}  // namespace teamd

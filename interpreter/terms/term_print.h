@@ -1,0 +1,21 @@
+// Printing terms exactly as Jason prints them, since agents' output is compared with
+// Jason's line by line: `f(a,"s",2.5,[1,2])[source(self)]`, integral numbers as longs.
+#pragma once
+
+#include <string>
+
+#include "terms/term.h"
+
+namespace teamd {
+
+// Appends the Jason text of `t` to `out`.
+void print_term(std::string& out, const Term& t);
+std::string to_string(const Term& t);
+
+// As `.print` shows an argument: strings without quotes, everything else as to_string.
+std::string to_display_string(const Term& t);
+
+// Java's Double.toString, except that integral values print as longs (Jason's rule).
+std::string format_number(double value);
+
+}  // namespace teamd
