@@ -71,6 +71,12 @@ const Term& nil_term() {
   return nil;
 }
 
+bool any_expr(std::span<const Term> terms) {
+  for (const Term& t : terms)
+    if (t.has_expr()) return true;
+  return false;
+}
+
 bool all_ground(std::span<const Term> terms) {
   for (const Term& t : terms)
     if (!t.is_ground()) return false;
@@ -147,6 +153,7 @@ Term Term::structure(AtomId functor, std::vector<Term> args, Term annots, bool n
   node->functor = functor;
   node->negated = negated;
   node->ground = all_ground(args) && annots.is_ground();
+  node->has_expr = any_expr(args) || annots.has_expr();
   node->args = std::move(args);
   node->annots = std::move(annots);
   return Term(TermKind::structure, node.release());
@@ -155,6 +162,7 @@ Term Term::structure(AtomId functor, std::vector<Term> args, Term annots, bool n
 Term Term::cons(Term head, Term tail) {
   auto node = new_node<ConsNode>();
   node->ground = head.is_ground() && tail.is_ground();
+  node->has_expr = head.has_expr() || tail.has_expr();
   node->head = std::move(head);
   node->tail = std::move(tail);
   return Term(TermKind::cons, node.release());
@@ -171,6 +179,7 @@ Term Term::expr(Op op, std::vector<Term> operands, AtomId function) {
   node->op = op;
   node->function = function;
   node->ground = all_ground(operands);
+  node->has_expr = true;
   node->operands = std::move(operands);
   return Term(TermKind::expr, node.release());
 }
@@ -179,6 +188,8 @@ bool Term::is_ground() const noexcept {
   if (kind_ == TermKind::var) return false;
   return !has_node() || node()->ground;
 }
+
+bool Term::has_expr() const noexcept { return has_node() && node()->has_expr; }
 
 std::string_view Term::string_value() const noexcept {
   return static_cast<const StringNode*>(node())->text;

@@ -84,6 +84,10 @@ class Term {
   // Atoms and structures: the things that can be beliefs, goals and triggers.
   bool is_literal() const noexcept { return is_atom() || is_structure(); }
   bool is_ground() const noexcept;
+  // True when an expression is inside (so resolving may evaluate something).
+  bool has_expr() const noexcept;
+  // Ground and free of expressions: resolving returns the term itself.
+  bool is_plain() const noexcept { return is_ground() && !has_expr(); }
 
   AtomId atom_id() const noexcept { return static_cast<AtomId>(bits_); }
   double number_value() const noexcept;
@@ -135,6 +139,7 @@ static_assert(sizeof(Term) == 16);
 struct Node {
   mutable std::atomic<std::uint32_t> refs{1};
   bool ground = true;
+  bool has_expr = false;
 };
 struct StringNode : Node {
   std::string text;

@@ -1,0 +1,156 @@
+// A BDI agent: belief base, plan library and circumstance (events, intentions, mailbox),
+// run by Jason's reasoning cycle (reasoning_cycle.cpp). All methods run on the agent's
+// own thread except post_message() and post_task(), which are thread-safe.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "agent/agent_host.h"
+#include "agent/event.h"
+#include "agent/intention.h"
+#include "agent/internal_action.h"
+#include "agent/message.h"
+#include "agent/plan_library.h"
+#include "logic/belief_base.h"
+#include "program/program.h"
+
+namespace teamd {
+
+struct AgentSettings {
+  bool tail_recursion = true;       // Jason's TRO (on by default)
+  QueryLimits query_limits;
+  std::size_t max_intention_depth = 100'000;  // intended means per intention
+  std::size_t max_events = 1'000'000;         // queued events before new ones fail
+  std::size_t max_mailbox = 1'000'000;        // queued messages before senders fail
+  std::size_t max_loop_iterations = 100'000'000;
+  bool trust_plans_from_others = true;        // tellHow / askHow plans accepted
+};
+
+class Agent final : public QueryHost, public ArithContext {
+ public:
+  Agent(std::string name, AgentHost& host, const IaRegistry& actions, AgentSettings settings = {});
+  ~Agent() override;
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  // Installs initial beliefs, rules, plans and goals. `url` names the source for plan
+  // labels (Jason's url("file:main.asl")).
+  Expected<bool> load(const AgentProgram& program, const std::string& url);
+
+  const std::string& name() const { return name_; }
+  AtomId name_atom() const { return name_atom_; }
+  AgentHost& host() const { return host_; }
+  const AgentSettings& settings() const { return settings_; }
+  BeliefBase& beliefs() { return beliefs_; }
+  PlanLibrary& plans() { return plans_; }
+  const IaRegistry& actions() const { return actions_; }
+
+  // ---- running ----
+  // One reasoning cycle: sense, deliberate, act.
+  void reasoning_cycle();
+  // Runs cycles while there is work, at most `budget`; returns how many ran.
+  std::size_t run(std::size_t budget);
+  bool has_work();
+  bool stopped() const { return stopped_; }
+  void stop() { stopped_ = true; }
+
+  // ---- from other threads ----
+  // Thread-safe. Returns false when the mailbox is full (the sender's step fails).
+  bool post_message(Message message);
+  // Thread-safe: runs `task` on the agent's thread at the start of its next cycle.
+  void post_task(std::function<void(Agent&)> task);
+  // The runtime's wake-up flag: true while the agent is queued to run.
+  std::atomic<bool>& scheduled() { return scheduled_; }
+
+  // ---- services for internal actions and the environment ----
+  void print(std::string_view line);
+  Intention* current_intention() { return current_.get(); }
+  IntentionPtr find_intention(std::uint64_t id);
+  const std::map<std::uint64_t, IntentionPtr>& intentions() const { return intentions_; }
+  std::deque<Event>& events() { return events_; }
+  std::mt19937_64& rng() { return rng_; }
+
+  // Adds an external event (a new intention when handled).
+  void add_external_event(Trigger trigger);
+  // Adds a belief with its event (external when `intention` is null). Returns whether
+  // anything changed.
+  bool add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention);
+  bool remove_belief(const Term& literal, const IntentionPtr& intention);
+
+  // Suspends the current intention (the caller's step stays current) and returns a
+  // token for resume()/fail_suspended().
+  std::uint64_t suspend(Intention& intention, IntentionState why);
+  // Resumes a suspended intention: `on_resume` (may be null) runs first on its top intended
+  // means; then its step is done and the intention runs again. Stale tokens are ignored.
+  void resume(std::uint64_t intention_id, std::uint64_t token,
+              std::function<bool(IntendedMeans&)> on_resume = nullptr);
+  // Fails the current step of a suspended intention.
+  void fail_suspended(std::uint64_t intention_id, std::uint64_t token, Failure failure);
+  // Puts a running-but-not-queued intention (e.g. after its event is handled) back in the queue.
+  void requeue(const IntentionPtr& intention);
+
+  // Goal management (.succeed_goal, .fail_goal, .drop_desire ...). Returns how many
+  // goals matched.
+  enum class DropMode { succeed, fail, drop };
+  int drop_goal(const Term& goal, DropMode mode);
+  void drop_intention(const IntentionPtr& intention);
+  void fail_intention(const IntentionPtr& intention, Failure failure);
+
+  // Generates the failure event of the intention's current step (Jason's goal deletion).
+  void fail_step(const IntentionPtr& intention, Failure failure);
+
+  // ---- QueryHost / ArithContext ----
+  const BeliefBase& belief_base() const override { return beliefs_; }
+  Expected<std::unique_ptr<SolutionSource>> formula_action(const Term& literal, std::uint32_t offset,
+                                                           Bindings& env) override;
+  ArithContext* arith_context() override { return this; }
+  Expected<double> count_solutions(const Term& query) override;
+  double random_unit() override;
+
+  // The unique intention id source (per agent; Jason's are global but never printed).
+  std::uint64_t next_intention_id() { return ++last_intention_id_; }
+  IntentionPtr new_intention();
+
+  // Runs the internal action named by `literal` (public for the cycle's step functions).
+  IaResult call_action(const Term& literal, std::uint32_t offset, Bindings& env,
+                       Intention* intention, SourcePos pos);
+
+ private:
+  friend class ReasoningCycle;
+
+  std::string name_;
+  AtomId name_atom_;
+  AgentHost& host_;
+  const IaRegistry& actions_;
+  AgentSettings settings_;
+  BeliefBase beliefs_;
+  PlanLibrary plans_;
+
+  std::deque<Event> events_;
+  std::deque<IntentionPtr> running_;   // round-robin queue
+  std::map<std::uint64_t, IntentionPtr> intentions_;  // every live intention
+  std::deque<Message> mailbox_;
+  IntentionPtr current_;               // the intention whose step is executing
+  IntentionPtr atomic_;                // an intention running an atomic plan
+  std::uint64_t last_intention_id_ = 0;
+  std::mt19937_64 rng_;
+  bool stopped_ = false;
+  bool kqml_overridden_ = false;       // the agent has its own +!kqml_received plans
+
+  std::mutex inbox_mutex_;
+  std::vector<Message> inbox_messages_;
+  std::vector<std::function<void(Agent&)>> inbox_tasks_;
+  std::atomic<std::size_t> inbox_size_{0};
+  std::atomic<bool> scheduled_{false};
+};
+
+}  // namespace teamd

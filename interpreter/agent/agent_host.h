@@ -1,0 +1,49 @@
+// What an agent needs from the MAS it runs in: output, message routing, the clock and
+// timers, environment actions, and control of the MAS. Implemented by the runtime
+// (mas/) and by test fixtures. Methods may be called from any agent's thread.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agent/message.h"
+#include "mas/clock.h"
+#include "program/mas_project.h"
+#include "util/expected.h"
+
+namespace teamd {
+
+class Agent;
+
+struct ActionOutcome {
+  bool succeeded = true;
+  std::string reason;  // error_msg on failure
+  Term failure_term;   // extra annotation on failure, nil when none
+};
+using ActionCallback = std::function<void(ActionOutcome)>;
+
+class AgentHost {
+ public:
+  virtual ~AgentHost() = default;
+  // One line of agent output, already without the "[name] " prefix.
+  virtual void output(const Agent& agent, std::string_view line) = 0;
+  // Routes a message; an error when the receiver does not exist.
+  virtual Expected<bool> send(const Message& message) = 0;
+  virtual std::vector<std::string> agent_names() const = 0;
+  virtual const Clock& clock() const = 0;
+  // Runs `task` on the agent's own thread once mission time `delay_ms` has passed.
+  virtual void after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) = 0;
+  // Starts an environment action; `done` is called (from any thread) when it ends.
+  virtual void execute_action(Agent& agent, const Term& action, ActionCallback done) = 0;
+  virtual void stop_mas(int exit_code) = 0;
+  // Creates an agent from source; returns its name (made unique when taken).
+  virtual Expected<std::string> create_agent(const std::string& name, const std::string& source,
+                                             const Agent& creator) = 0;
+  virtual bool kill_agent(const std::string& name) = 0;
+  // A monotonically increasing message id ("mid" + n), unique across the MAS.
+  virtual std::uint64_t next_message_number() = 0;
+};
+
+}  // namespace teamd

@@ -1,0 +1,79 @@
+// Intentions as stacks of intended means. An intended means is a plan being executed: its
+// bindings (plan variables in slots 0..var_count-1, the event's after them) and a stack of
+// cursors into its body (if/while/for/fork blocks push a cursor). Owned by one agent.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "logic/bindings.h"
+#include "logic/solver.h"
+#include "program/plan.h"
+
+namespace teamd {
+
+struct ForkJoin;
+
+struct Cursor {
+  enum class Kind { plan, branch, while_loop, for_loop, fork_branch };
+  Kind kind = Kind::plan;
+  BodyPtr body;
+  std::size_t index = 0;
+  const Step* control = nullptr;    // the while/for step that opened this cursor
+  Bindings::Mark mark;              // bindings before the loop, restored after it
+  std::unique_ptr<Query> for_query;  // the lazy solutions of a for
+};
+
+struct IntendedMeans {
+  PlanPtr plan;
+  Trigger trigger;        // the event's trigger as the plan unified it (Jason's IM trigger)
+  Bindings env;
+  std::vector<Cursor> cursors;
+  bool returns_bindings = false;   // an achieve/test subgoal: unify back into the caller
+  std::optional<Term> return_literal;  // set by tail-call optimisation (ground)
+
+  const Step* current_step() const;
+  bool finished() const { return current_step() == nullptr; }
+  // Moves past the current step, closing finished blocks (not loops: see the cycle).
+  void advance();
+};
+
+enum class IntentionState : std::uint8_t {
+  running,          // in the run queue
+  waiting_event,    // its subgoal or belief event is queued
+  waiting_timer,    // .wait(ms)
+  waiting_action,   // an environment action is executing
+  waiting_message,  // a synchronous ask
+  waiting_condition,  // .wait(Formula) / .wait(+Event)
+  waiting_join,     // fork: waiting for its branches
+  suspended,        // .suspend
+  done,
+};
+
+struct Intention {
+  std::uint64_t id = 0;
+  std::vector<std::unique_ptr<IntendedMeans>> stack;
+  IntentionState state = IntentionState::running;
+  std::uint64_t wait_token = 0;  // changes on every suspension; stale resumptions are ignored
+  std::shared_ptr<ForkJoin> fork;  // set on the intentions of fork branches
+  std::size_t fork_depth = 0;      // stack size at the fork point (branches share the IMs below)
+  bool suspended_by_user = false;
+
+  IntendedMeans* top() { return stack.empty() ? nullptr : stack.back().get(); }
+  bool atomic() const;
+};
+
+using IntentionPtr = std::shared_ptr<Intention>;
+
+// A fork point: the parent intention waits until all (|&|) or the first (|||) branch ends.
+struct ForkJoin {
+  bool wait_all = true;
+  std::size_t pending = 0;
+  IntentionPtr parent;
+  std::vector<std::weak_ptr<Intention>> branches;
+  bool done = false;
+};
+
+}  // namespace teamd

@@ -1,0 +1,57 @@
+// The plan library: plans in source order, indexed by trigger (operator, type, functor,
+// arity), with labels for .relevant_plans, .add_plan and .remove_plan. Owned by one agent;
+// plans themselves are immutable and shared.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "program/plan.h"
+#include "util/expected.h"
+
+namespace teamd {
+
+class PlanLibrary {
+ public:
+  // Adds a plan at the end (or the beginning); unlabelled plans get Jason's p__N labels.
+  // A plan whose label exists is an error, unless it is the same plan (then the source
+  // is merged).
+  Expected<PlanPtr> add(PlanPtr plan, bool at_beginning = false);
+  // Removes the plan with this label (its functor and args); true if one was removed.
+  bool remove(const Term& label, const Term& source);
+
+  // Plans whose trigger has the same operator, type, functor and arity, in order.
+  const std::vector<PlanPtr>& candidates(const Trigger& trigger) const;
+  bool has_candidates(TriggerOp op, TriggerType type, const Term& literal) const;
+  const std::vector<PlanPtr>& all() const { return plans_; }
+
+ private:
+  struct Key {
+    TriggerOp op;
+    TriggerType type;
+    AtomId functor;
+    std::uint32_t arity;
+    bool negated;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return (std::size_t{k.functor} << 20) ^ (std::size_t{k.arity} << 4) ^
+             (static_cast<std::size_t>(k.op) << 2) ^ (static_cast<std::size_t>(k.type) << 1) ^
+             k.negated;
+    }
+  };
+  static Key key_of(TriggerOp op, TriggerType type, const Term& literal) {
+    return {op, type, literal.functor(), static_cast<std::uint32_t>(literal.arity()),
+            literal.negated()};
+  }
+  void rebuild_index();
+
+  std::vector<PlanPtr> plans_;
+  std::unordered_map<Key, std::vector<PlanPtr>, KeyHash> index_;
+  std::size_t next_label_ = 1;
+};
+
+}  // namespace teamd

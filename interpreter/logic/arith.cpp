@@ -1,0 +1,167 @@
+// Evaluation of arithmetic expressions and of Jason's math.* and list functions.
+#include "logic/arith.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+double fallback_random() {
+  thread_local std::mt19937_64 rng{std::random_device{}()};
+  return std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+}
+
+Error not_a_number(const Term& t) {
+  return Error{"arithmetic on a non-number: " + to_string(t)};
+}
+
+Expected<std::vector<double>> number_list(const Term& t, std::uint32_t offset, const Bindings& env) {
+  std::vector<double> out;
+  auto c = env.deref(t, offset);
+  for (; c.term->is_cons(); c = env.deref(c.term->tail(), c.offset)) {
+    auto d = env.deref(c.term->head(), c.offset);
+    if (!d.term->is_number()) return not_a_number(*d.term);
+    out.push_back(d.term->number_value());
+  }
+  if (!c.term->is_nil()) return Error{"expected a list, got " + to_string(*c.term)};
+  return out;
+}
+
+class Evaluator {
+ public:
+  Evaluator(const Bindings& env, ArithContext* context) : env_(env), context_(context) {}
+
+  Expected<double> eval(const Term& t_in, std::uint32_t offset_in, int depth = 0) {
+    if (depth > 10000) return Error{"arithmetic expression nested too deeply"};
+    auto [t, offset] = env_.deref(t_in, offset_in);
+    if (t->is_number()) return t->number_value();
+    if (t->is_var()) return Error{"unbound variable " + to_string(*t) + " in arithmetic"};
+    if (!t->is_expr() || !is_arithmetic(t->op())) return not_a_number(*t);
+    const Term expr = *t;
+    const auto ops = expr.operands();
+    if (expr.op() == Op::call) return call(expr, offset, depth);
+    auto x = eval(ops[0], offset, depth + 1);
+    if (!x) return x;
+    if (expr.op() == Op::neg) return -*x;
+    auto y = eval(ops[1], offset, depth + 1);
+    if (!y) return y;
+    const double a = *x, b = *y;
+    switch (expr.op()) {
+      case Op::add: return a + b;
+      case Op::sub: return a - b;
+      case Op::mul: return a * b;
+      case Op::div: return a / b;
+      case Op::pow: return std::pow(a, b);
+      case Op::int_div: {
+        const auto la = static_cast<long long>(a), lb = static_cast<long long>(b);
+        if (lb == 0) return Error{"division by zero in div"};
+        return static_cast<double>(la / lb);
+      }
+      case Op::mod: {
+        const auto la = static_cast<long long>(a), lb = static_cast<long long>(b);
+        if (lb == 0) return Error{"division by zero in mod"};
+        return static_cast<double>(la % lb);
+      }
+      default: return not_a_number(expr);
+    }
+  }
+
+ private:
+  Expected<double> call(const Term& expr, std::uint32_t offset, int depth) {
+    const std::string_view name = atom_name(expr.function());
+    const auto ops = expr.operands();
+    auto arg = [&](std::size_t i) { return eval(ops[i], offset, depth + 1); };
+    auto unary = [&](double (*f)(double)) -> Expected<double> {
+      auto x = arg(0);
+      if (!x) return x;
+      return f(*x);
+    };
+    if (name == "math.abs") return unary([](double v) { return std::fabs(v); });
+    if (name == "math.sqrt") return unary([](double v) { return std::sqrt(v); });
+    if (name == "math.floor") return unary([](double v) { return std::floor(v); });
+    if (name == "math.ceil") return unary([](double v) { return std::ceil(v); });
+    if (name == "math.round") return unary([](double v) { return std::floor(v + 0.5); });
+    if (name == "math.log") return unary([](double v) { return std::log(v); });
+    if (name == "math.exp") return unary([](double v) { return std::exp(v); });
+    if (name == "math.sin") return unary([](double v) { return std::sin(v); });
+    if (name == "math.cos") return unary([](double v) { return std::cos(v); });
+    if (name == "math.tan") return unary([](double v) { return std::tan(v); });
+    if (name == "math.asin") return unary([](double v) { return std::asin(v); });
+    if (name == "math.acos") return unary([](double v) { return std::acos(v); });
+    if (name == "math.atan") return unary([](double v) { return std::atan(v); });
+    if (name == "math.e") return std::exp(1.0);
+    if (name == "math.pi") return M_PI;
+    if (name == "math.max" || name == "math.min" || name == "math.pow") {
+      auto x = arg(0);
+      if (!x) return x;
+      auto y = arg(1);
+      if (!y) return y;
+      if (name == "math.pow") return std::pow(*x, *y);
+      return name == "math.max" ? std::max(*x, *y) : std::min(*x, *y);
+    }
+    if (name == "math.random") {
+      const double r = context_ ? context_->random_unit() : fallback_random();
+      if (ops.empty()) return r;
+      auto x = arg(0);
+      if (!x) return x;
+      return r * *x;
+    }
+    if (name == "math.sum" || name == "math.average" || name == "math.median" ||
+        name == "math.std_dev") {
+      auto list = number_list(ops[0], offset, env_);
+      if (!list) return list.error();
+      return statistic(name, *list);
+    }
+    if (name == ".length") return length(ops[0], offset);
+    if (name == ".count") {
+      if (!context_) return Error{".count needs an agent"};
+      return context_->count_solutions(resolve(ops[0], offset, env_));
+    }
+    return Error{"unknown arithmetic function " + std::string(name)};
+  }
+
+  static Expected<double> statistic(std::string_view name, std::vector<double>& xs) {
+    const double sum = std::accumulate(xs.begin(), xs.end(), 0.0);
+    if (name == "math.sum") return sum;
+    if (xs.empty()) return Error{std::string(name) + " of an empty list"};
+    const double mean = sum / static_cast<double>(xs.size());
+    if (name == "math.average") return mean;
+    if (name == "math.median") {
+      std::sort(xs.begin(), xs.end());
+      const std::size_t n = xs.size();
+      return n % 2 ? xs[n / 2] : (xs[n / 2 - 1] + xs[n / 2]) / 2;
+    }
+    double sq = 0;
+    for (double x : xs) sq += (x - mean) * (x - mean);
+    return xs.size() > 1 ? std::sqrt(sq / static_cast<double>(xs.size() - 1)) : 0.0;
+  }
+
+  Expected<double> length(const Term& t, std::uint32_t offset) {
+    auto d = env_.deref(t, offset);
+    if (d.term->is_string()) return static_cast<double>(d.term->string_value().size());
+    double n = 0;
+    auto c = d;
+    for (; c.term->is_cons(); c = env_.deref(c.term->tail(), c.offset)) ++n;
+    if (!c.term->is_nil()) return Error{".length of a non-list: " + to_string(*d.term)};
+    return n;
+  }
+
+  const Bindings& env_;
+  ArithContext* context_;
+};
+
+}  // namespace
+
+Expected<double> evaluate(const Term& t, std::uint32_t offset, const Bindings& env,
+                          ArithContext* context) {
+  return Evaluator(env, context).eval(t, offset);
+}
+
+}  // namespace teamd

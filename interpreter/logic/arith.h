@@ -1,0 +1,29 @@
+// Arithmetic with Jason's results: numbers are doubles, `/` divides exactly (5/2 = 2.5),
+// `div` and `mod` truncate as Java's long / and % (-7 mod 3 = -1), and the math.* functions.
+#pragma once
+
+#include <cstdint>
+
+#include "logic/bindings.h"
+#include "util/expected.h"
+
+namespace teamd {
+
+// What functions that look at the agent need (.count) and the agent's random source.
+class ArithContext {
+ public:
+  virtual ~ArithContext() = default;
+  // The number of solutions of a resolved (standalone) query, for .count(Query).
+  virtual Expected<double> count_solutions(const Term& query) = 0;
+  virtual double random_unit() = 0;  // uniform in [0, 1)
+};
+
+// Evaluates the arithmetic term `t` (a number, a bound variable or an expression).
+// Errors: unbound variable, non-number operand, unknown function, division by zero in div/mod.
+Expected<double> evaluate(const Term& t, std::uint32_t offset, const Bindings& env,
+                          ArithContext* context = nullptr);
+
+// True when `t` is an arithmetic expression (so resolve() evaluates it when ground).
+inline bool is_arithmetic_expr(const Term& t) { return t.is_expr() && is_arithmetic(t.op()); }
+
+}  // namespace teamd

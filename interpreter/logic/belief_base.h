@@ -1,0 +1,77 @@
+// The belief base: facts and rules indexed by functor, arity and strong negation, in
+// Jason's order (initial beliefs in source order, `+b` at the front, `+>b` at the back).
+// Adding a belief that exists merges annotations; removing annotations removes a belief
+// left without a source. Not thread-safe: owned by one agent.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "program/program.h"
+#include "terms/term.h"
+
+namespace teamd {
+
+struct Belief {
+  Term literal;  // with annotations; a rule's head
+  Term body;     // atom `true` for facts
+  std::uint32_t var_count = 0;
+  bool is_rule() const { return !(body.is_atom() && body.atom_id() == atoms::true_); }
+};
+
+using BeliefPtr = std::shared_ptr<const Belief>;
+// A stable view of one key's beliefs: queries iterate it while the base may change.
+using BeliefSnapshot = std::shared_ptr<const std::vector<BeliefPtr>>;
+
+class BeliefBase {
+ public:
+  enum class Where { front, back };
+
+  // Beliefs and rules whose head has the literal's functor, arity and negation.
+  BeliefSnapshot candidates(const Term& literal) const;
+
+  // Adds a ground literal (merging annotations into an existing equal belief). Returns
+  // the literal with the annotations that were new, or nothing when nothing changed.
+  std::optional<Term> add(const Term& literal, Where where = Where::front);
+  void add_rule(const Clause& rule);
+
+  // Removes `literal`'s annotations from the first belief it matches (by unification;
+  // its annotations must be a subset). A belief left without a source is deleted.
+  // Returns the belief as removed (with the removed annotations), or nothing.
+  std::optional<Term> remove(const Term& literal);
+  // Deletes every belief (not rule) that unifies with `pattern`; returns them.
+  std::vector<Term> abolish(const Term& pattern);
+
+  // Every belief and rule, key by key, for listing and .findall over everything.
+  std::vector<BeliefPtr> all() const;
+  std::size_t size() const { return size_; }
+
+ private:
+  struct Key {
+    AtomId functor;
+    std::uint32_t arity;
+    bool negated;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return (std::size_t{k.functor} << 17) ^ (std::size_t{k.arity} << 1) ^ k.negated;
+    }
+  };
+  static Key key_of(const Term& literal) {
+    return {literal.functor(), static_cast<std::uint32_t>(literal.arity()), literal.negated()};
+  }
+  // The key's vector, copied first when a query still holds a snapshot of it.
+  std::vector<BeliefPtr>& writable(const Key& key);
+
+  std::unordered_map<Key, std::shared_ptr<std::vector<BeliefPtr>>, KeyHash> index_;
+  std::size_t size_ = 0;
+};
+
+// True when a literal's annotations hold a source(...) term.
+bool has_source(const Term& literal);
+
+}  // namespace teamd

@@ -1,0 +1,72 @@
+// Variable bindings of one intended means or query: numbered slots plus a trail, so that
+// a clause is "renamed" by allocating fresh slots at an offset (structure sharing: a
+// term's variable i lives in slot offset+i) and undone by popping the trail to a mark.
+// Not thread-safe: owned by one agent.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "terms/term.h"
+
+namespace teamd {
+
+class Bindings {
+ public:
+  struct Mark {
+    std::uint32_t trail = 0;
+    std::uint32_t slots = 0;
+  };
+
+  // Adds `count` unbound slots and returns the offset of the first.
+  std::uint32_t allocate(std::uint32_t count);
+  std::uint32_t size() const { return static_cast<std::uint32_t>(slots_.size()); }
+
+  Mark mark() const {
+    return {static_cast<std::uint32_t>(trail_.size()), static_cast<std::uint32_t>(slots_.size())};
+  }
+  // Unbinds everything bound since `m` and drops the slots allocated since.
+  void undo(Mark m);
+  // Forgets the trail (bindings stay): call when no mark is outstanding.
+  void clear_trail() { trail_.clear(); }
+
+  bool is_bound(std::uint32_t slot) const { return slots_[slot].bound; }
+  void bind(std::uint32_t slot, const Term& value, std::uint32_t offset);
+
+  // Follows bound variables. The returned pointer is valid until the next allocate().
+  struct Deref {
+    const Term* term;
+    std::uint32_t offset;
+  };
+  Deref deref(const Term& t, std::uint32_t offset) const;
+
+ private:
+  struct Slot {
+    Term value;
+    std::uint32_t offset = 0;
+    bool bound = false;
+  };
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> trail_;
+};
+
+// Resolves `t` (in slots at `offset`) into a standalone term: bound variables replaced by
+// their values, ground arithmetic evaluated (as Jason's capply), and the remaining free
+// variables renumbered 0..n-1 in order of appearance. `free_count` receives n.
+Term resolve(const Term& t, std::uint32_t offset, const Bindings& env,
+             std::uint32_t* free_count = nullptr);
+
+// Like resolve, but keeps expressions unevaluated (used for plans and formulas as data).
+Term resolve_keep_exprs(const Term& t, std::uint32_t offset, const Bindings& env,
+                        std::uint32_t* free_count = nullptr);
+
+// Number of variable slots a standalone term needs (highest var index + 1).
+std::uint32_t var_span(const Term& t);
+
+}  // namespace teamd
+
+namespace teamd {
+// Like resolve, but a free variable in slot s becomes Var(s): the result is a term to be
+// used at offset 0 in the same Bindings, still linked to the original variables.
+Term instantiate(const Term& t, std::uint32_t offset, const Bindings& env);
+}  // namespace teamd

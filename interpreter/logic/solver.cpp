@@ -1,0 +1,375 @@
+// The query machine: goals are a shared linked list (the continuation), choice points
+// hold a trail mark, the continuation to restore, and a generator of alternatives.
+#include "logic/solver.h"
+
+#include "logic/unify.h"
+#include "terms/term_order.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+
+struct Query::Goal {
+  Term formula;
+  std::uint32_t offset;
+  GoalPtr next;
+};
+
+class Query::Alternatives {
+ public:
+  virtual ~Alternatives() = default;
+  // Called with the continuation restored; undoes bindings to `base` (or to a later mark
+  // of its own, when it is part-way through an alternative) before binding the next.
+  virtual bool next(Query& q) = 0;
+  Bindings::Mark base;
+  // True when no further alternative can come (the choice point can be dropped early).
+  virtual bool exhausted() const { return false; }
+};
+
+namespace {
+
+// Enumerates, in order, every way of matching each annotation of the pattern with a
+// distinct annotation of the target (Jason backtracks over annotations in queries).
+class AnnotationMatcher {
+ public:
+  AnnotationMatcher(const Term& pattern_annots, std::uint32_t po, const Term& target_annots,
+                    std::uint32_t to, const Bindings& env) {
+    for (auto c = env.deref(pattern_annots, po); c.term->is_cons();
+         c = env.deref(c.term->tail(), c.offset))
+      pattern_.push_back({c.term->head(), c.offset});
+    for (auto c = env.deref(target_annots, to); c.term->is_cons();
+         c = env.deref(c.term->tail(), c.offset))
+      target_.push_back({c.term->head(), c.offset});
+    choice_.assign(pattern_.size(), -1);
+    marks_.resize(pattern_.size());
+  }
+
+  bool next(Bindings& env) {
+    const int n = static_cast<int>(pattern_.size());
+    if (n == 0) {
+      const bool first = !started_;
+      started_ = true;
+      return first;
+    }
+    int level;
+    if (!started_) {
+      started_ = true;
+      level = 0;
+      marks_[0] = env.mark();
+    } else {
+      level = n - 1;
+    }
+    while (level >= 0) {
+      env.undo(marks_[level]);
+      bool advanced = false;
+      for (int j = choice_[level] + 1; j < static_cast<int>(target_.size()); ++j) {
+        if (used_by_lower(level, j)) continue;
+        if (unify(pattern_[level].term, pattern_[level].offset, target_[j].term,
+                  target_[j].offset, env)) {
+          choice_[level] = j;
+          advanced = true;
+          break;
+        }
+      }
+      if (!advanced) {
+        choice_[level] = -1;
+        --level;
+        continue;
+      }
+      if (level == n - 1) return true;
+      ++level;
+      marks_[level] = env.mark();
+      choice_[level] = -1;
+    }
+    return false;
+  }
+
+ private:
+  struct Molecule {
+    Term term;
+    std::uint32_t offset;
+  };
+  bool used_by_lower(int level, int j) const {
+    for (int k = 0; k < level; ++k)
+      if (choice_[k] == j) return true;
+    return false;
+  }
+  std::vector<Molecule> pattern_;
+  std::vector<Molecule> target_;
+  std::vector<int> choice_;
+  std::vector<Bindings::Mark> marks_;
+  bool started_ = false;
+};
+
+bool annots_have_var_tail(const Term& annots) {
+  const Term* c = &annots;
+  while (c->is_cons()) c = &c->tail();
+  return c->is_var();
+}
+
+}  // namespace
+
+// Beliefs and rules for a literal, one candidate after another.
+class ClauseAlternatives final : public Query::Alternatives {
+ public:
+  ClauseAlternatives(Term literal, std::uint32_t offset, BeliefSnapshot candidates)
+      : literal_(std::move(literal)), offset_(offset), candidates_(std::move(candidates)) {
+    enumerate_annots_ = literal_.has_annots() && !annots_have_var_tail(literal_.annots());
+  }
+
+  bool next(Query& q) override {
+    Bindings& env = q.env_;
+    if (matcher_) {
+      env.undo(matcher_mark_);
+      if (matcher_->next(env)) return true;
+      matcher_.reset();
+    }
+    while (index_ < candidates_->size()) {
+      const Belief& b = *(*candidates_)[index_++];
+      env.undo(base);
+      const std::uint32_t clause_offset = env.allocate(b.var_count);
+      if (enumerate_annots_ && !b.is_rule()) {
+        if (!unify_no_annots(literal_, offset_, b.literal, clause_offset, env)) continue;
+        matcher_mark_ = env.mark();
+        matcher_.emplace(literal_.annots(), offset_, b.literal.annots(), clause_offset, env);
+        if (matcher_->next(env)) return true;
+        matcher_.reset();
+        continue;
+      }
+      if (!unify(literal_, offset_, b.literal, clause_offset, env)) continue;
+      if (b.is_rule()) q.push_goal(b.body, clause_offset);
+      return true;
+    }
+    return false;
+  }
+
+  bool exhausted() const override { return !matcher_ && index_ >= candidates_->size(); }
+
+ private:
+  Term literal_;
+  std::uint32_t offset_;
+  BeliefSnapshot candidates_;
+  std::size_t index_ = 0;
+  bool enumerate_annots_ = false;
+  std::optional<AnnotationMatcher> matcher_;
+  Bindings::Mark matcher_mark_;
+};
+
+class DisjunctionAlternatives final : public Query::Alternatives {
+ public:
+  DisjunctionAlternatives(Term left, Term right, std::uint32_t offset)
+      : left_(std::move(left)), right_(std::move(right)), offset_(offset) {}
+  bool next(Query& q) override {
+    q.env_.undo(base);
+    if (taken_ >= 2) return false;
+    q.push_goal(taken_++ == 0 ? left_ : right_, offset_);
+    return true;
+  }
+  bool exhausted() const override { return taken_ >= 2; }
+
+ private:
+  Term left_, right_;
+  std::uint32_t offset_;
+  int taken_ = 0;
+};
+
+class ActionAlternatives final : public Query::Alternatives {
+ public:
+  explicit ActionAlternatives(std::unique_ptr<SolutionSource> source) : source_(std::move(source)) {}
+  bool next(Query& q) override {
+    q.env_.undo(base);
+    if (source_->next(q.env_)) return true;
+    if (auto e = source_->error()) q.error_ = *e;
+    return false;
+  }
+
+ private:
+  std::unique_ptr<SolutionSource> source_;
+};
+
+Query::Query(QueryHost& host, Bindings& env, const Term& formula, std::uint32_t offset,
+             QueryLimits limits)
+    : host_(host), env_(env), formula_(formula), offset_(offset), limits_(limits) {}
+
+Query::~Query() = default;
+
+void Query::push_goal(const Term& formula, std::uint32_t offset) {
+  continuation_ = std::make_shared<const Goal>(Goal{formula, offset, continuation_});
+}
+
+bool Query::fail_with(std::string message) {
+  if (!error_) error_ = Error{std::move(message)};
+  return false;
+}
+
+bool Query::next() {
+  if (exhausted_ || error_) return false;
+  if (!started_) {
+    started_ = true;
+    push_goal(formula_, offset_);
+  } else if (!backtrack()) {
+    exhausted_ = true;
+    return false;
+  }
+  if (run()) return true;
+  exhausted_ = true;
+  return false;
+}
+
+bool Query::run() {
+  for (;;) {
+    if (error_) return false;
+    if (!continuation_) return true;
+    GoalPtr goal = continuation_;
+    continuation_ = goal->next;
+    if (++steps_ > limits_.max_steps)
+      return fail_with("query exceeded " + std::to_string(limits_.max_steps) +
+                       " resolution steps (runaway recursion?)");
+    if (!step(goal->formula, goal->offset) && !backtrack()) return false;
+  }
+}
+
+bool Query::backtrack() {
+  while (!choices_.empty()) {
+    if (error_) return false;
+    ChoicePoint& cp = choices_.back();
+    continuation_ = cp.continuation;
+    if (cp.alternatives->next(*this)) {
+      if (choices_.back().alternatives->exhausted()) choices_.pop_back();
+      return true;
+    }
+    env_.undo(cp.mark);
+    choices_.pop_back();
+  }
+  return false;
+}
+
+bool Query::push_choice(std::unique_ptr<Alternatives> alternatives) {
+  const Bindings::Mark mark = env_.mark();
+  alternatives->base = mark;
+  choices_.push_back({mark, continuation_, std::move(alternatives)});
+  if (choices_.back().alternatives->next(*this)) {
+    if (choices_.back().alternatives->exhausted()) choices_.pop_back();
+    return true;
+  }
+  choices_.pop_back();
+  env_.undo(mark);
+  return false;
+}
+
+bool Query::step(const Term& formula_in, std::uint32_t offset_in) {
+  auto d = env_.deref(formula_in, offset_in);
+  const Term formula = *d.term;
+  const std::uint32_t offset = d.offset;
+  switch (formula.kind()) {
+    case TermKind::var:
+      return fail_with("unbound variable " + to_string(formula) + " used as a formula");
+    case TermKind::atom:
+      if (formula.atom_id() == atoms::true_) return true;
+      if (formula.atom_id() == atoms::false_) return false;
+      return solve_literal(formula, offset);
+    case TermKind::structure:
+      return solve_literal(formula, offset);
+    case TermKind::expr:
+      return solve_expr(formula, offset);
+    default:
+      return fail_with("not a formula: " + to_string(formula));
+  }
+}
+
+bool Query::solve_expr(const Term& expr, std::uint32_t offset) {
+  const auto ops = expr.operands();
+  switch (expr.op()) {
+    case Op::and_:
+      push_goal(ops[1], offset);
+      push_goal(ops[0], offset);
+      return true;
+    case Op::or_:
+      return push_choice(std::make_unique<DisjunctionAlternatives>(ops[0], ops[1], offset));
+    case Op::not_: {
+      const Bindings::Mark mark = env_.mark();
+      Query inner(host_, env_, ops[0], offset, limits_);
+      const bool found = inner.next();
+      if (inner.error()) error_ = inner.error();
+      env_.undo(mark);
+      return !found && !error_;
+    }
+    default:
+      if (is_relational(expr.op())) return solve_relation(expr, offset);
+      return fail_with("an arithmetic expression is not a formula: " + to_string(expr));
+  }
+}
+
+namespace {
+
+Term univ_list(const Term& literal) {
+  std::vector<Term> args(literal.args().begin(), literal.args().end());
+  return Term::list({Term::atom(literal.functor()), Term::list(args), literal.annots()});
+}
+
+}  // namespace
+
+bool Query::solve_relation(const Term& expr, std::uint32_t offset) {
+  const Term& lhs = expr.operands()[0];
+  const Term& rhs = expr.operands()[1];
+  const bool eval = lhs.has_expr() || rhs.has_expr();
+  switch (expr.op()) {
+    case Op::unify:
+      if (!eval) return unify(lhs, offset, rhs, offset, env_);
+      return unify(instantiate(lhs, offset, env_), 0, instantiate(rhs, offset, env_), 0, env_);
+    case Op::eq:
+    case Op::ne: {
+      const bool same = eval ? equal_under(instantiate(lhs, offset, env_), 0,
+                                           instantiate(rhs, offset, env_), 0, env_)
+                             : equal_under(lhs, offset, rhs, offset, env_);
+      return expr.op() == Op::eq ? same : !same;
+    }
+    case Op::univ: {
+      const Term left = instantiate(lhs, offset, env_);
+      if (left.is_literal()) return unify(univ_list(left), 0, rhs, offset, env_);
+      if (!left.is_var()) return false;
+      const Term right = instantiate(rhs, offset, env_);
+      std::vector<Term> parts = list_items(right);
+      if (parts.size() < 2 || !parts[0].is_atom()) return false;
+      Term annots = parts.size() > 2 ? parts[2] : Term();
+      Term built = Term::structure(parts[0].atom_id(), list_items(parts[1]), annots);
+      return unify(left, 0, built, 0, env_);
+    }
+    default: {
+      auto x = evaluate(lhs, offset, env_, host_.arith_context());
+      auto y = evaluate(rhs, offset, env_, host_.arith_context());
+      int c;
+      if (x.ok() && y.ok()) {
+        c = *x < *y ? -1 : (*x > *y ? 1 : 0);
+      } else {
+        c = compare_terms(resolve(lhs, offset, env_), resolve(rhs, offset, env_));
+      }
+      switch (expr.op()) {
+        case Op::lt: return c < 0;
+        case Op::le: return c <= 0;
+        case Op::gt: return c > 0;
+        case Op::ge: return c >= 0;
+        default: return false;
+      }
+    }
+  }
+}
+
+bool Query::solve_literal(const Term& literal, std::uint32_t offset) {
+  if (is_internal_action_name(literal.functor())) {
+    auto source = host_.formula_action(literal, offset, env_);
+    if (!source) return fail_with(source.error().message);
+    return push_choice(std::make_unique<ActionAlternatives>(std::move(*source)));
+  }
+  BeliefSnapshot candidates = host_.belief_base().candidates(literal);
+  if (candidates->empty()) return false;
+  return push_choice(std::make_unique<ClauseAlternatives>(literal, offset, std::move(candidates)));
+}
+
+Expected<bool> holds(QueryHost& host, Bindings& env, const Term& formula, std::uint32_t offset) {
+  Query q(host, env, formula, offset);
+  const bool found = q.next();
+  if (q.error()) return *q.error();
+  return found;
+}
+
+}  // namespace teamd

@@ -1,0 +1,184 @@
+// Unification over structure-shared terms: an explicit work stack (deep and long terms
+// cost no C++ stack), bindings trailed so that a failed attempt is undone to its mark.
+#include "logic/unify.h"
+
+#include <vector>
+
+namespace teamd {
+namespace {
+
+struct Pair {
+  const Term* a;
+  std::uint32_t ao;
+  const Term* b;
+  std::uint32_t bo;
+};
+
+bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& target_annots,
+                  std::uint32_t to, Bindings& env);
+
+bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to, Bindings& env,
+                bool with_annots) {
+  std::vector<Pair> work;
+  work.push_back({&p, po, &t, to});
+  while (!work.empty()) {
+    Pair w = work.back();
+    work.pop_back();
+    auto da = env.deref(*w.a, w.ao);
+    auto db = env.deref(*w.b, w.bo);
+    const Term& a = *da.term;
+    const Term& b = *db.term;
+    if (a.is_var()) {
+      const std::uint32_t sa = da.offset + a.var_index();
+      if (b.is_var() && db.offset + b.var_index() == sa) continue;
+      env.bind(sa, b, db.offset);
+      continue;
+    }
+    if (b.is_var()) {
+      env.bind(db.offset + b.var_index(), a, da.offset);
+      continue;
+    }
+    if (a.is_literal() && b.is_literal()) {
+      if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated())
+        return false;
+      if (with_annots && a.has_annots() &&
+          !unify_annots(a.annots(), da.offset, b.annots(), db.offset, env))
+        return false;
+      auto xs = a.args();
+      auto ys = b.args();
+      for (std::size_t i = xs.size(); i-- > 0;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
+      continue;
+    }
+    if (a.kind() != b.kind()) return false;
+    switch (a.kind()) {
+      case TermKind::number:
+        if (a.number_value() != b.number_value()) return false;
+        break;
+      case TermKind::string:
+        if (a.string_value() != b.string_value()) return false;
+        break;
+      case TermKind::cons:
+        work.push_back({&a.tail(), da.offset, &b.tail(), db.offset});
+        work.push_back({&a.head(), da.offset, &b.head(), db.offset});
+        break;
+      case TermKind::expr: {
+        if (a.op() != b.op() || a.function() != b.function()) return false;
+        auto xs = a.operands();
+        auto ys = b.operands();
+        if (xs.size() != ys.size()) return false;
+        for (std::size_t i = xs.size(); i-- > 0;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
+        break;
+      }
+      default:
+        return false;
+    }
+  }
+  return true;
+}
+
+// Each annotation of the pattern must unify with some annotation of the target (the
+// first that does: Jason's greedy rule). A variable tail of the pattern's annotation
+// list takes the target's annotations that were not matched.
+bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& target_annots,
+                  std::uint32_t to, Bindings& env) {
+  auto target = env.deref(target_annots, to);
+  std::vector<std::pair<const Term*, std::uint32_t>> candidates;
+  for (auto c = target; c.term->is_cons(); c = env.deref(c.term->tail(), c.offset))
+    candidates.emplace_back(&c.term->head(), c.offset);
+  std::vector<bool> used(candidates.size(), false);
+  auto cursor = env.deref(pattern_annots, po);
+  for (; cursor.term->is_cons(); cursor = env.deref(cursor.term->tail(), cursor.offset)) {
+    bool matched = false;
+    for (std::size_t i = 0; i < candidates.size() && !matched; ++i) {
+      if (used[i]) continue;
+      if (unify(cursor.term->head(), cursor.offset, *candidates[i].first, candidates[i].second,
+                env)) {
+        used[i] = matched = true;
+      }
+    }
+    if (!matched) return false;
+  }
+  if (cursor.term->is_var()) {
+    std::vector<Term> rest;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (!used[i]) rest.push_back(resolve(*candidates[i].first, candidates[i].second, env));
+    env.bind(cursor.offset + cursor.term->var_index(), Term::list(rest), 0);
+  }
+  return true;
+}
+
+bool unify_with_undo(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to,
+                     Bindings& env, bool with_annots) {
+  const Bindings::Mark mark = env.mark();
+  if (unify_loop(p, po, t, to, env, with_annots)) return true;
+  env.undo(mark);
+  return false;
+}
+
+}  // namespace
+
+bool unify(const Term& pattern, std::uint32_t pattern_offset, const Term& target,
+           std::uint32_t target_offset, Bindings& env) {
+  return unify_with_undo(pattern, pattern_offset, target, target_offset, env, true);
+}
+
+bool unify_no_annots(const Term& pattern, std::uint32_t pattern_offset, const Term& target,
+                     std::uint32_t target_offset, Bindings& env) {
+  return unify_with_undo(pattern, pattern_offset, target, target_offset, env, false);
+}
+
+bool equal_under(const Term& a_in, std::uint32_t ao_in, const Term& b_in, std::uint32_t bo_in,
+                 const Bindings& env) {
+  auto da = env.deref(a_in, ao_in);
+  auto db = env.deref(b_in, bo_in);
+  for (;;) {
+    const Term& a = *da.term;
+    const Term& b = *db.term;
+    if (a.is_var() || b.is_var()) {
+      return a.is_var() && b.is_var() && da.offset + a.var_index() == db.offset + b.var_index();
+    }
+    if (a.is_literal() && b.is_literal()) {
+      if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated())
+        return false;
+      for (std::size_t i = 0; i < a.arity(); ++i)
+        if (!equal_under(a.args()[i], da.offset, b.args()[i], db.offset, env)) return false;
+      if (!a.has_annots() && !b.has_annots()) return true;
+      // Annotations compare as sets.
+      auto subset = [&](const Term& xs, std::uint32_t xo, const Term& ys, std::uint32_t yo) {
+        for (auto x = env.deref(xs, xo); x.term->is_cons(); x = env.deref(x.term->tail(), x.offset)) {
+          bool found = false;
+          for (auto y = env.deref(ys, yo); !found && y.term->is_cons();
+               y = env.deref(y.term->tail(), y.offset))
+            found = equal_under(x.term->head(), x.offset, y.term->head(), y.offset, env);
+          if (!found) return false;
+        }
+        return true;
+      };
+      return subset(a.annots(), da.offset, b.annots(), db.offset) &&
+             subset(b.annots(), db.offset, a.annots(), da.offset);
+    }
+    if (a.kind() != b.kind()) return false;
+    switch (a.kind()) {
+      case TermKind::number:
+        return a.number_value() == b.number_value();
+      case TermKind::string:
+        return a.string_value() == b.string_value();
+      case TermKind::cons:
+        if (!equal_under(a.head(), da.offset, b.head(), db.offset, env)) return false;
+        da = env.deref(a.tail(), da.offset);
+        db = env.deref(b.tail(), db.offset);
+        continue;
+      case TermKind::expr: {
+        if (a.op() != b.op() || a.function() != b.function()) return false;
+        for (std::size_t i = 0; i < a.operands().size(); ++i)
+          if (!equal_under(a.operands()[i], da.offset, b.operands()[i], db.offset, env))
+            return false;
+        return true;
+      }
+      default:
+        return false;
+    }
+  }
+}
+
+}  // namespace teamd

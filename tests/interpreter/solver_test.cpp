@@ -1,0 +1,153 @@
+// Unification, the belief base and the query machine on hand-built terms.
+#include <gtest/gtest.h>
+
+#include "logic/solver.h"
+#include "logic/unify.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+Term a(std::string_view n) { return Term::atom(n); }
+Term v(std::uint32_t i, std::string_view n) { return Term::var(i, intern(n)); }
+Term s(std::string_view f, std::vector<Term> args, Term annots = Term()) {
+  return Term::structure(intern(f), std::move(args), std::move(annots));
+}
+Term num(double d) { return Term::number(d); }
+Term op(Op o, Term x, Term y) { return Term::expr(o, {std::move(x), std::move(y)}); }
+
+class Host : public QueryHost {
+ public:
+  BeliefBase bb;
+  const BeliefBase& belief_base() const override { return bb; }
+  Expected<std::unique_ptr<SolutionSource>> formula_action(const Term&, std::uint32_t,
+                                                           Bindings&) override {
+    return Error{"no internal actions here"};
+  }
+  ArithContext* arith_context() override { return nullptr; }
+};
+
+std::vector<std::string> solutions(Host& host, const Term& formula, std::uint32_t vars,
+                                   const Term& report) {
+  Bindings env;
+  env.allocate(vars);
+  Query q(host, env, formula, 0);
+  std::vector<std::string> out;
+  while (q.next()) out.push_back(to_string(resolve(report, 0, env)));
+  EXPECT_FALSE(q.error()) << q.error()->message;
+  return out;
+}
+
+TEST(Unify, BindsVariablesBothWaysAndUndoesOnFailure) {
+  Bindings env;
+  env.allocate(2);
+  EXPECT_TRUE(unify(s("f", {v(0, "X"), s("g", {a("b")})}), 0, s("f", {num(1), s("g", {v(1, "Y")})}), 0, env));
+  EXPECT_EQ(to_string(resolve(v(0, "X"), 0, env)), "1");
+  EXPECT_EQ(to_string(resolve(v(1, "Y"), 0, env)), "b");
+  Bindings env2;
+  env2.allocate(1);
+  EXPECT_FALSE(unify(s("f", {v(0, "X"), a("a")}), 0, s("f", {num(1), a("b")}), 0, env2));
+  EXPECT_FALSE(env2.is_bound(0));
+}
+
+TEST(Unify, PatternAnnotationsMustBeASubsetOfTheTarget) {
+  Bindings env;
+  Term ann_ab = Term::list({a("a"), a("b")});
+  EXPECT_TRUE(unify(s("p", {}, Term::list({a("a")})), 0, s("p", {}, ann_ab), 0, env));
+  EXPECT_FALSE(unify(s("p", {}, ann_ab), 0, s("p", {}, Term::list({a("a")})), 0, env));
+  EXPECT_TRUE(unify(a("p"), 0, s("p", {}, ann_ab), 0, env));
+}
+
+TEST(Unify, ListsWithTails) {
+  Bindings env;
+  env.allocate(2);
+  Term pattern = Term::list({v(0, "H")}, v(1, "T"));
+  EXPECT_TRUE(unify(pattern, 0, Term::list({num(1), num(2), num(3)}), 0, env));
+  EXPECT_EQ(to_string(resolve(v(1, "T"), 0, env)), "[2,3]");
+}
+
+TEST(Unify, StrongNegationMustMatch) {
+  Bindings env;
+  EXPECT_FALSE(unify(Term::structure(intern("rain"), {}, Term(), true), 0, a("rain"), 0, env));
+}
+
+TEST(Solver, RulesBacktrackOverAllSolutionsInOrder) {
+  Host host;
+  host.bb.add(s("parent", {a("tom"), a("bob")}), BeliefBase::Where::back);
+  host.bb.add(s("parent", {a("bob"), a("ann")}), BeliefBase::Where::back);
+  host.bb.add(s("parent", {a("bob"), a("pat")}), BeliefBase::Where::back);
+  // ancestor(X,Y) :- parent(X,Y).  ancestor(X,Y) :- parent(X,Z) & ancestor(Z,Y).
+  host.bb.add_rule({s("ancestor", {v(0, "X"), v(1, "Y")}), s("parent", {v(0, "X"), v(1, "Y")}), 2, {}});
+  host.bb.add_rule({s("ancestor", {v(0, "X"), v(1, "Y")}),
+                    op(Op::and_, s("parent", {v(0, "X"), v(2, "Z")}), s("ancestor", {v(2, "Z"), v(1, "Y")})),
+                    3, {}});
+  auto got = solutions(host, s("ancestor", {a("tom"), v(0, "A")}), 1, v(0, "A"));
+  EXPECT_EQ(got, (std::vector<std::string>{"bob", "ann", "pat"}));
+}
+
+TEST(Solver, NegationAsFailureAndArithmetic) {
+  Host host;
+  host.bb.add(s("item", {a("a"), num(3)}), BeliefBase::Where::back);
+  host.bb.add(s("item", {a("b"), num(1)}), BeliefBase::Where::back);
+  // item(X,N) & not (item(_,M) & M > N)
+  Term f = op(Op::and_, s("item", {v(0, "X"), v(1, "N")}),
+              Term::expr(Op::not_, {op(Op::and_, s("item", {v(2, "_"), v(3, "M")}), op(Op::gt, v(3, "M"), v(1, "N")))}));
+  EXPECT_EQ(solutions(host, f, 4, v(0, "X")), std::vector<std::string>{"a"});
+  Term g = op(Op::and_, op(Op::unify, v(0, "X"), num(5)), op(Op::unify, v(1, "Y"), op(Op::add, op(Op::mul, v(0, "X"), v(0, "X")), num(1))));
+  EXPECT_EQ(solutions(host, g, 2, v(1, "Y")), std::vector<std::string>{"26"});
+}
+
+TEST(Solver, QueriesBacktrackOverAnnotations) {
+  Host host;
+  host.bb.add(s("b", {num(1)}, Term::list({a("a1"), a("a2"), s("source", {a("self")})})));
+  auto got = solutions(host, s("b", {num(1)}, Term::list({v(0, "A")})), 1, v(0, "A"));
+  EXPECT_EQ(got, (std::vector<std::string>{"a1", "a2", "source(self)"}));
+}
+
+TEST(Solver, DeepRecursionUsesNoCStack) {
+  Host host;
+  // count(N) :- N > 0 & count(N-1).  count(0).
+  host.bb.add(s("count", {num(0)}), BeliefBase::Where::back);
+  host.bb.add_rule({s("count", {v(0, "N")}),
+                    op(Op::and_, op(Op::gt, v(0, "N"), num(0)), s("count", {op(Op::sub, v(0, "N"), num(1))})),
+                    1, {}});
+  Bindings env;
+  EXPECT_TRUE(*holds(host, env, s("count", {num(200000)}), 0));
+}
+
+TEST(Solver, RunawayRecursionIsAnError) {
+  Host host;
+  host.bb.add_rule({a("p"), a("p"), 0, {}});
+  Bindings env;
+  Query q(host, env, a("p"), 0, QueryLimits{100000});
+  EXPECT_FALSE(q.next());
+  ASSERT_TRUE(q.error());
+  EXPECT_NE(q.error()->message.find("resolution steps"), std::string::npos);
+}
+
+TEST(BeliefBase, MergesAnnotationsAndDropsBeliefsWithoutSource) {
+  BeliefBase bb;
+  Term self = s("source", {a("self")});
+  auto first = bb.add(s("b", {num(1)}, Term::list({a("a1"), self})));
+  ASSERT_TRUE(first);
+  auto delta = bb.add(s("b", {num(1)}, Term::list({a("a2"), self})));
+  ASSERT_TRUE(delta);
+  EXPECT_EQ(to_string(*delta), "b(1)[a2]");
+  EXPECT_FALSE(bb.add(s("b", {num(1)}, Term::list({a("a2")}))));
+  EXPECT_EQ(bb.size(), 1u);
+  auto removed = bb.remove(s("b", {num(1)}, Term::list({a("a1"), self})));
+  ASSERT_TRUE(removed);
+  EXPECT_EQ(bb.size(), 0u);
+}
+
+TEST(BeliefBase, NewBeliefsGoFirstUnlessAskedOtherwise) {
+  Host host;
+  host.bb.add(s("seen", {a("a")}));
+  host.bb.add(s("seen", {a("b")}));
+  host.bb.add(s("seen", {a("z")}), BeliefBase::Where::back);
+  EXPECT_EQ(solutions(host, s("seen", {v(0, "X")}), 1, v(0, "X")),
+            (std::vector<std::string>{"b", "a", "z"}));
+}
+
+}  // namespace
+}  // namespace teamd
