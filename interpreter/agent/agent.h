@@ -12,6 +12,7 @@
 #include <mutex>
 #include <random>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "agent/agent_host.h"
@@ -98,6 +99,16 @@ class Agent final : public QueryHost, public ArithContext {
   // Puts a running-but-not-queued intention (e.g. after its event is handled) back in the queue.
   void requeue(const IntentionPtr& intention);
 
+  // Synchronous asks waiting for their answer, by message id.
+  struct PendingAsk {
+    std::uint64_t intention_id = 0;
+    std::uint64_t token = 0;
+    AtomId performative = atoms::nil;
+  };
+  void register_ask(const std::string& message_id, PendingAsk ask) { pending_asks_[message_id] = ask; }
+  // Ends a pending ask with `answer` (e.g. on timeout); false when it was not pending.
+  bool answer_ask(const std::string& message_id, const Term& answer);
+
   // Goal management (.succeed_goal, .fail_goal, .drop_desire ...). Returns how many
   // goals matched.
   enum class DropMode { succeed, fail, drop };
@@ -139,6 +150,7 @@ class Agent final : public QueryHost, public ArithContext {
   std::deque<IntentionPtr> running_;   // round-robin queue
   std::map<std::uint64_t, IntentionPtr> intentions_;  // every live intention
   std::deque<Message> mailbox_;
+  std::unordered_map<std::string, PendingAsk> pending_asks_;
   IntentionPtr current_;               // the intention whose step is executing
   IntentionPtr atomic_;                // an intention running an atomic plan
   std::uint64_t last_intention_id_ = 0;

@@ -33,11 +33,23 @@ struct IntendedMeans {
   std::vector<Cursor> cursors;
   bool returns_bindings = false;   // an achieve/test subgoal: unify back into the caller
   std::optional<Term> return_literal;  // set by tail-call optimisation (ground)
+  // A -!g plan: the stack depth of the +!g intended means whose failure it handles
+  // (everything from there up is dropped when it ends).
+  std::optional<std::size_t> handles_failure_at;
 
-  const Step* current_step() const;
-  bool finished() const { return current_step() == nullptr; }
-  // Moves past the current step, closing finished blocks (not loops: see the cycle).
+  // The step to run next: in the innermost open block; a loop whose body is done answers
+  // with its own step (to test its condition again); nullptr when the plan is done.
+  const Step* current_step();
+  bool finished() { return current_step() == nullptr; }
+  // Moves past the current step.
   void advance();
+  // True when the current step is the plan's last (nothing follows it in any block).
+  bool at_last_step();
+
+ private:
+  void close_finished_blocks();
+
+ public:
 };
 
 enum class IntentionState : std::uint8_t {

@@ -18,7 +18,9 @@ class PlanLibrary {
   // Adds a plan at the end (or the beginning); unlabelled plans get Jason's p__N labels.
   // A plan whose label exists is an error, unless it is the same plan (then the source
   // is merged).
-  Expected<PlanPtr> add(PlanPtr plan, bool at_beginning = false);
+  // `label_annots` are added to the label (Jason's source(self), url("file:...")).
+  Expected<PlanPtr> add(PlanPtr plan, bool at_beginning = false,
+                        const std::vector<Term>& label_annots = {});
   // Removes the plan with this label (its functor and args); true if one was removed.
   bool remove(const Term& label, const Term& source);
 

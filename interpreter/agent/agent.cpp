@@ -1,0 +1,247 @@
+// Agent construction, loading, the inbox, and the services internal actions use.
+#include "agent/agent.h"
+
+#include "agent/reasoning_cycle.h"
+#include "logic/unify.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+Term source_self() { return Term::structure(atoms::source, {Term::atom(atoms::self)}); }
+
+Term with_source_self(const Term& literal) {
+  if (has_source(literal)) return literal;
+  return with_annots(literal, add_annot(literal.annots(), source_self()));
+}
+
+}  // namespace
+
+Agent::Agent(std::string name, AgentHost& host, const IaRegistry& actions, AgentSettings settings)
+    : name_(std::move(name)),
+      name_atom_(intern(name_)),
+      host_(host),
+      actions_(actions),
+      settings_(settings),
+      rng_(std::hash<std::string>{}(name_)) {}
+
+Agent::~Agent() = default;
+
+Expected<bool> Agent::load(const AgentProgram& program, const std::string& url) {
+  std::vector<Term> initial_events;
+  for (const Clause& clause : program.beliefs) {
+    if (clause.is_rule() || clause.var_count > 0) {
+      Clause rule = clause;
+      rule.head = with_source_self(clause.head);
+      beliefs_.add_rule(rule);
+      continue;
+    }
+    Term fact = with_source_self(resolve(clause.head, 0, Bindings()));
+    if (beliefs_.add(fact, BeliefBase::Where::back)) initial_events.push_back(fact);
+  }
+  // Jason queues the events of initial beliefs in reverse source order.
+  for (auto it = initial_events.rbegin(); it != initial_events.rend(); ++it)
+    events_.push_back(Event{Trigger{TriggerOp::add, TriggerType::belief, *it}, nullptr, false});
+  const std::vector<Term> label_annots = {
+      source_self(), Term::structure(atoms::url, {Term::string(url)})};
+  for (const PlanPtr& plan : program.plans) {
+    auto added = plans_.add(plan, false, url.empty() ? std::vector<Term>{source_self()} : label_annots);
+    if (!added) return added.error();
+    if (plan->trigger.type == TriggerType::achieve &&
+        atom_name(plan->trigger.literal.functor()) == "kqml_received")
+      kqml_overridden_ = true;
+  }
+  for (const InitialGoal& goal : program.goals) {
+    Term literal = with_source_self(resolve(goal.literal, 0, Bindings()));
+    add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, literal});
+  }
+  return true;
+}
+
+void Agent::reasoning_cycle() { ReasoningCycle(*this).run_once(); }
+
+std::size_t Agent::run(std::size_t budget) {
+  std::size_t cycles = 0;
+  while (cycles < budget && !stopped_ && has_work()) {
+    reasoning_cycle();
+    ++cycles;
+  }
+  return cycles;
+}
+
+bool Agent::has_work() {
+  return inbox_size_.load(std::memory_order_acquire) > 0 || !mailbox_.empty() || !events_.empty() ||
+         !running_.empty();
+}
+
+bool Agent::post_message(Message message) {
+  std::lock_guard lock(inbox_mutex_);
+  if (inbox_messages_.size() + mailbox_.size() >= settings_.max_mailbox) return false;
+  inbox_messages_.push_back(std::move(message));
+  inbox_size_.fetch_add(1, std::memory_order_release);
+  return true;
+}
+
+void Agent::post_task(std::function<void(Agent&)> task) {
+  std::lock_guard lock(inbox_mutex_);
+  inbox_tasks_.push_back(std::move(task));
+  inbox_size_.fetch_add(1, std::memory_order_release);
+}
+
+void Agent::print(std::string_view line) { host_.output(*this, line); }
+
+IntentionPtr Agent::find_intention(std::uint64_t id) {
+  auto it = intentions_.find(id);
+  return it == intentions_.end() ? nullptr : it->second;
+}
+
+IntentionPtr Agent::new_intention() {
+  auto intention = std::make_shared<Intention>();
+  intention->id = next_intention_id();
+  intentions_.emplace(intention->id, intention);
+  return intention;
+}
+
+void Agent::add_external_event(Trigger trigger) {
+  events_.push_back(Event{std::move(trigger), nullptr, false});
+}
+
+bool Agent::add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention) {
+  auto delta = beliefs_.add(literal, where);
+  if (!delta) return false;
+  events_.push_back(Event{Trigger{TriggerOp::add, TriggerType::belief, *delta}, intention, false});
+  if (intention) intention->state = IntentionState::waiting_event;
+  return true;
+}
+
+bool Agent::remove_belief(const Term& literal, const IntentionPtr& intention) {
+  auto removed = beliefs_.remove(literal);
+  if (!removed) return false;
+  events_.push_back(Event{Trigger{TriggerOp::remove, TriggerType::belief, *removed}, intention, false});
+  if (intention) intention->state = IntentionState::waiting_event;
+  return true;
+}
+
+std::uint64_t Agent::suspend(Intention& intention, IntentionState why) {
+  intention.state = why;
+  return ++intention.wait_token;
+}
+
+void Agent::resume(std::uint64_t intention_id, std::uint64_t token,
+                   std::function<bool(IntendedMeans&)> on_resume) {
+  IntentionPtr intention = find_intention(intention_id);
+  if (!intention || intention->wait_token != token || intention->state == IntentionState::done ||
+      intention->state == IntentionState::running)
+    return;
+  ++intention->wait_token;
+  IntendedMeans* top = intention->top();
+  if (!top) return;
+  if (on_resume && !on_resume(*top)) {
+    intention->state = IntentionState::running;
+    fail_step(intention, Failure{intern("ask_failed"), "the answer does not unify", {}});
+    return;
+  }
+  top->advance();
+  if (intention->suspended_by_user) {
+    intention->state = IntentionState::suspended;
+    return;
+  }
+  requeue(intention);
+}
+
+void Agent::fail_suspended(std::uint64_t intention_id, std::uint64_t token, Failure failure) {
+  IntentionPtr intention = find_intention(intention_id);
+  if (!intention || intention->wait_token != token || intention->state == IntentionState::done ||
+      intention->state == IntentionState::running)
+    return;
+  ++intention->wait_token;
+  intention->state = IntentionState::running;
+  fail_step(intention, std::move(failure));
+}
+
+void Agent::requeue(const IntentionPtr& intention) {
+  intention->state = IntentionState::running;
+  running_.push_back(intention);
+}
+
+void Agent::fail_step(const IntentionPtr& intention, Failure failure) {
+  ReasoningCycle(*this).generate_goal_deletion(intention, std::move(failure));
+}
+
+IaResult Agent::call_action(const Term& literal, std::uint32_t offset, Bindings& env,
+                            Intention* intention, SourcePos pos) {
+  const InternalAction* action = actions_.find(literal.functor());
+  if (!action) {
+    return IaResult::error("The internal action '" + std::string(atom_name(literal.functor())) +
+                           "' was not found!");
+  }
+  IaCall call(*this, intention, env, offset, literal, pos);
+  return (*action)(call);
+}
+
+namespace {
+
+// An internal action used as a formula: it runs when the solver asks for its first
+// solution (so the bindings it makes are the solver's to undo).
+class FormulaAction final : public SolutionSource {
+ public:
+  FormulaAction(Agent& agent, Term literal, std::uint32_t offset)
+      : agent_(agent), literal_(std::move(literal)), offset_(offset) {}
+
+  bool next(Bindings& env) override {
+    if (!started_) {
+      started_ = true;
+      IaResult result = agent_.call_action(literal_, offset_, env, agent_.current_intention(), {});
+      switch (result.kind()) {
+        case IaResult::Kind::succeeded:
+          return true;
+        case IaResult::Kind::failed:
+          return false;
+        case IaResult::Kind::solutions:
+          inner_ = std::move(result.source());
+          break;
+        case IaResult::Kind::suspended:
+          error_ = Error{to_string(literal_) + " cannot be used in a formula"};
+          return false;
+      }
+    }
+    return inner_ && inner_->next(env);
+  }
+  std::optional<Error> error() const override {
+    if (error_) return error_;
+    return inner_ ? inner_->error() : std::nullopt;
+  }
+
+ private:
+  Agent& agent_;
+  Term literal_;
+  std::uint32_t offset_;
+  bool started_ = false;
+  std::unique_ptr<SolutionSource> inner_;
+  std::optional<Error> error_;
+};
+
+}  // namespace
+
+Expected<std::unique_ptr<SolutionSource>> Agent::formula_action(const Term& literal,
+                                                                std::uint32_t offset,
+                                                                Bindings& env) {
+  (void)env;
+  if (!actions_.find(literal.functor()))
+    return Error{"unknown internal action " + std::string(atom_name(literal.functor()))};
+  return std::unique_ptr<SolutionSource>(std::make_unique<FormulaAction>(*this, literal, offset));
+}
+
+Expected<double> Agent::count_solutions(const Term& query) {
+  Bindings env;
+  env.allocate(var_span(query));
+  Query q(*this, env, query, 0, settings_.query_limits);
+  double n = 0;
+  while (q.next()) ++n;
+  if (q.error()) return *q.error();
+  return n;
+}
+
+double Agent::random_unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_); }
+
+}  // namespace teamd

@@ -1,0 +1,123 @@
+// ProcMsg: what each performative does at the receiver (Jason's default kqml plans, run
+// natively), and the answers to synchronous asks.
+#include "agent/communication.h"
+
+#include "agent/reasoning_cycle.h"
+#include "logic/unify.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+Term source_of(AtomId agent) { return Term::structure(atoms::source, {Term::atom(agent)}); }
+
+Term remove_source_self(const Term& literal) {
+  Term kept;
+  for (const Term* c = &literal.annots(); c->is_cons(); c = &c->tail()) {
+    const Term& a = c->head();
+    if (a.is_structure() && a.functor() == atoms::source && a.arity() == 1 && a.arg(0).is_atom() &&
+        a.arg(0).atom_id() == atoms::self)
+      continue;
+    kept = add_annot(kept, a);
+  }
+  return with_annots(literal, kept);
+}
+
+// The belief (or rule solution) answering `content`, with all its annotations.
+std::vector<Term> answers(Agent& agent, const Term& content, bool all) {
+  std::vector<Term> out;
+  if (!content.is_literal()) return out;
+  const std::uint32_t tail_index = var_span(content);
+  Term annots = content.annots();
+  std::vector<Term> items = list_items(annots);
+  const Term pattern =
+      with_annots(content, Term::list(items, Term::var(tail_index, intern("LA"))));
+  Bindings env;
+  env.allocate(tail_index + 1);
+  Query q(agent, env, pattern, 0, agent.settings().query_limits);
+  while (q.next()) {
+    Term found = resolve(pattern, 0, env);
+    // Rebuild a proper sorted annotation list from the matched ones.
+    Term sorted;
+    Term tail;
+    for (const Term& a : list_items(found.annots(), &tail)) sorted = add_annot(sorted, a);
+    out.push_back(remove_source_self(with_annots(found, sorted)));
+    if (!all) break;
+  }
+  return out;
+}
+
+}  // namespace
+
+Term add_nested_source(const Term& literal, AtomId sender) {
+  if (literal.is_list()) {
+    std::vector<Term> items;
+    for (const Term& t : list_items(literal)) items.push_back(add_nested_source(t, sender));
+    return Term::list(items);
+  }
+  if (!literal.is_literal()) return literal;
+  Term nested;
+  Term kept;
+  for (const Term* c = &literal.annots(); c->is_cons(); c = &c->tail()) {
+    const Term& a = c->head();
+    if (a.is_structure() && a.functor() == atoms::source) {
+      nested = add_annot(nested, a);
+    } else {
+      kept = add_annot(kept, a);
+    }
+  }
+  Term source = Term::structure(atoms::source, {Term::atom(sender)}, nested);
+  return with_annots(literal, add_annot(kept, source));
+}
+
+Message make_reply(const Agent& agent, const Message& to, std::string_view performative,
+                   Term content) {
+  Message reply;
+  reply.id = "mid" + std::to_string(agent.host().next_message_number());
+  reply.in_reply_to = to.id;
+  reply.performative = intern(performative);
+  reply.sender = agent.name_atom();
+  reply.receiver = to.sender;
+  reply.content = std::move(content);
+  return reply;
+}
+
+bool Agent::answer_ask(const std::string& message_id, const Term& answer) {
+  auto it = pending_asks_.find(message_id);
+  if (it == pending_asks_.end()) return false;
+  PendingAsk ask = it->second;
+  pending_asks_.erase(it);
+  resume(ask.intention_id, ask.token, [answer](IntendedMeans& means) {
+    const Step* step = means.current_step();
+    if (!step || step->term.arity() < 4) return true;
+    const std::uint32_t span = var_span(answer);
+    const std::uint32_t offset = span ? means.env.allocate(span) : 0;
+    return unify(step->term.arg(3), 0, answer, offset, means.env);
+  });
+  return true;
+}
+
+void ReasoningCycle::process_message() {
+  if (agent_.mailbox_.empty()) return;
+  Message m = std::move(agent_.mailbox_.front());
+  agent_.mailbox_.pop_front();
+  const std::string_view performative = atom_name(m.performative);
+  if (!m.in_reply_to.empty()) {
+    auto it = agent_.pending_asks_.find(m.in_reply_to);
+    if (it != agent_.pending_asks_.end()) {
+      const std::string_view asked = atom_name(it->second.performative);
+      Term answer = m.content;
+      if (performative == "untell" && asked == "askOne") {
+        answer = Term::atom(atoms::false_);
+      } else {
+        answer = add_nested_source(answer, m.sender);
+      }
+      agent_.answer_ask(m.in_reply_to, answer);
+      return;
+    }
+    if (m.in_reply_to.rfind("samid", 0) == 0) return;  // a late answer to a timed-out ask
+  }
+  handle_performative(agent_, m);
+}
+
+}  // namespace teamd

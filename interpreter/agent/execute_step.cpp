@@ -1,0 +1,276 @@
+// ExecInt: one step of an intention, one small function per kind of body formula.
+#include <algorithm>
+
+#include "agent/reasoning_cycle.h"
+#include "logic/unify.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+Term source_self() { return Term::structure(atoms::source, {Term::atom(atoms::self)}); }
+
+// The step's literal as an event or belief: resolved, with source(self) unless it names
+// a source.
+Term prepare_literal(const Term& term, const Bindings& env) {
+  Term literal = resolve(term, 0, env);
+  if (!literal.is_literal() || has_source(literal)) return literal;
+  return with_annots(literal, add_annot(literal.annots(), source_self()));
+}
+
+Failure failure(std::string_view error, std::string message) {
+  return Failure{intern(error), std::move(message), {}};
+}
+
+}  // namespace
+
+bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
+  IntendedMeans* means = intention->top();
+  if (!means) return true;
+  const Step* step = means->current_step();
+  if (!step) return true;  // finished plan: ClrInt pops it
+  switch (step->kind) {
+    case StepKind::action: return run_action(intention, *means, *step);
+    case StepKind::internal_action: return run_internal_action(intention, *means, *step);
+    case StepKind::achieve: return run_achieve(intention, *means, *step);
+    case StepKind::achieve_new_focus: return run_achieve_new_focus(*means, *step);
+    case StepKind::test: return run_test(intention, *means, *step);
+    case StepKind::add_belief:
+    case StepKind::add_belief_front:
+    case StepKind::add_belief_end:
+    case StepKind::add_belief_new_focus: return run_add_belief(intention, *means, *step);
+    case StepKind::remove_belief:
+    case StepKind::remove_belief_new_focus: return run_remove_belief(intention, *means, *step);
+    case StepKind::replace_belief: return run_replace_belief(intention, *means, *step);
+    case StepKind::constraint: return run_constraint(intention, *means, *step);
+    case StepKind::if_: return run_if(*means, *step);
+    case StepKind::while_: return run_while(intention, *means, *step);
+    case StepKind::for_: return run_for(intention, *means, *step);
+    case StepKind::fork_and:
+    case StepKind::fork_or: return run_fork(intention, *means, *step);
+  }
+  return true;
+}
+
+bool ReasoningCycle::run_action(const IntentionPtr& intention, IntendedMeans& means,
+                                const Step& step) {
+  const Term action = resolve(step.term, 0, means.env);
+  const std::uint64_t token = agent_.suspend(*intention, IntentionState::waiting_action);
+  const std::uint64_t id = intention->id;
+  Agent& agent = agent_;
+  agent_.host().execute_action(agent_, action, [&agent, id, token](ActionOutcome outcome) {
+    agent.post_task([id, token, outcome = std::move(outcome)](Agent& a) {
+      if (outcome.succeeded) {
+        a.resume(id, token);
+      } else {
+        Failure f{intern("action_failed"), outcome.reason, {}};
+        if (!outcome.failure_term.is_nil()) f.annots.push_back(outcome.failure_term);
+        a.fail_suspended(id, token, std::move(f));
+      }
+    });
+  });
+  return false;
+}
+
+bool ReasoningCycle::run_internal_action(const IntentionPtr& intention, IntendedMeans& means,
+                                         const Step& step) {
+  IaResult result = agent_.call_action(step.term, 0, means.env, intention.get(), step.pos);
+  switch (result.kind()) {
+    case IaResult::Kind::succeeded:
+      break;
+    case IaResult::Kind::solutions:
+      if (!result.source()->next(means.env)) {
+        auto e = result.source()->error();
+        generate_goal_deletion(intention, e ? failure("internal_action", e->message)
+                                            : failure("ia_failed", ""));
+        return false;
+      }
+      break;
+    case IaResult::Kind::failed:
+      generate_goal_deletion(intention, result.failure());
+      return false;
+    case IaResult::Kind::suspended:
+      return false;
+  }
+  // The action may have changed the intention (.succeed_goal, .drop_intention ...): the
+  // step that is done is the current top's.
+  if (intention->state != IntentionState::running) return false;
+  if (IntendedMeans* top = intention->top()) top->advance();
+  return true;
+}
+
+bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& means,
+                                 const Step& step) {
+  Term goal = prepare_literal(step.term, means.env);
+  if (!goal.is_literal()) {
+    generate_goal_deletion(intention, failure("body_var_without_value",
+                                              to_string(step.pos) + ": the goal " +
+                                                  to_string(goal) + " is not a literal"));
+    return false;
+  }
+  if (agent_.events_.size() >= agent_.settings_.max_events) {
+    generate_goal_deletion(intention, failure("event_queue_full", "too many pending events"));
+    return false;
+  }
+  agent_.events_.push_back(
+      Event{Trigger{TriggerOp::add, TriggerType::achieve, std::move(goal)}, intention, true});
+  intention->state = IntentionState::waiting_event;
+  return false;
+}
+
+bool ReasoningCycle::run_achieve_new_focus(IntendedMeans& means, const Step& step) {
+  agent_.add_external_event(
+      Trigger{TriggerOp::add, TriggerType::achieve, prepare_literal(step.term, means.env)});
+  means.advance();
+  return true;
+}
+
+bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& means,
+                              const Step& step) {
+  Query query(agent_, means.env, step.term, 0, agent_.settings_.query_limits);
+  if (query.next()) {
+    means.advance();
+    return true;
+  }
+  if (query.error()) {
+    generate_goal_deletion(intention, failure("internal_action", query.error()->message));
+    return false;
+  }
+  const Term literal = prepare_literal(step.term, means.env);
+  if (literal.is_literal() &&
+      agent_.plans_.has_candidates(TriggerOp::add, TriggerType::test, literal)) {
+    agent_.events_.push_back(
+        Event{Trigger{TriggerOp::add, TriggerType::test, literal}, intention, true});
+    intention->state = IntentionState::waiting_event;
+    return false;
+  }
+  generate_goal_deletion(intention, failure("test_goal_failed",
+                                            "Failed to test '" + to_string(resolve(step.term, 0, means.env)) + "'"));
+  return false;
+}
+
+bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans& means,
+                                    const Step& step) {
+  const Term literal = prepare_literal(step.term, means.env);
+  if (!literal.is_literal() || !literal.is_ground()) {
+    generate_goal_deletion(intention, failure("body_var_without_value",
+                                              "the belief " + to_string(literal) + " is not ground"));
+    return false;
+  }
+  const auto where = step.kind == StepKind::add_belief_end ? BeliefBase::Where::back
+                                                           : BeliefBase::Where::front;
+  means.advance();
+  const bool new_focus = step.kind == StepKind::add_belief_new_focus;
+  // Same focus: the intention waits until the +b event is handled.
+  return !agent_.add_belief(literal, where, new_focus ? nullptr : intention);
+}
+
+bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMeans& means,
+                                       const Step& step) {
+  const Term literal = prepare_literal(step.term, means.env);
+  means.advance();
+  const bool new_focus = step.kind == StepKind::remove_belief_new_focus;
+  return !agent_.remove_belief(literal, new_focus ? nullptr : intention);
+}
+
+bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedMeans& means,
+                                        const Step& step) {
+  const Term literal = prepare_literal(step.term, means.env);
+  if (!literal.is_literal() || !literal.is_ground()) {
+    generate_goal_deletion(intention, failure("body_var_without_value",
+                                              "the belief " + to_string(literal) + " is not ground"));
+    return false;
+  }
+  // -+b(1): remove b(_)[source(self)] (an external event), then add b(1) as +b does.
+  std::vector<Term> anonymous;
+  for (std::size_t i = 0; i < literal.arity(); ++i)
+    anonymous.push_back(Term::var(static_cast<std::uint32_t>(i), atoms::anonymous));
+  const Term pattern = Term::structure(literal.functor(), std::move(anonymous),
+                                       Term::list({source_self()}), literal.negated());
+  agent_.remove_belief(pattern, nullptr);
+  means.advance();
+  return !agent_.add_belief(literal, BeliefBase::Where::front, intention);
+}
+
+bool ReasoningCycle::run_constraint(const IntentionPtr& intention, IntendedMeans& means,
+                                    const Step& step) {
+  Query query(agent_, means.env, step.term, 0, agent_.settings_.query_limits);
+  if (query.next()) {
+    means.advance();
+    return true;
+  }
+  if (query.error()) {
+    generate_goal_deletion(intention, failure("internal_action", query.error()->message));
+    return false;
+  }
+  generate_goal_deletion(intention, failure("constraint_failed",
+                                            "Constraint " + to_string(step.term) +
+                                                " was not satisfied (" + to_string(step.pos) + ")"));
+  return false;
+}
+
+bool ReasoningCycle::run_if(IntendedMeans& means, const Step& step) {
+  means.advance();
+  for (const Branch& branch : step.branches) {
+    Query query(agent_, means.env, branch.condition, 0, agent_.settings_.query_limits);
+    if (query.next()) {
+      if (branch.body && !branch.body->empty())
+        means.cursors.push_back(Cursor{Cursor::Kind::branch, branch.body, 0, nullptr, {}, nullptr});
+      return true;
+    }
+  }
+  if (step.else_body && !step.else_body->empty())
+    means.cursors.push_back(Cursor{Cursor::Kind::branch, step.else_body, 0, nullptr, {}, nullptr});
+  return true;
+}
+
+bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& means,
+                               const Step& step) {
+  (void)intention;
+  const bool reentry = !means.cursors.empty() && means.cursors.back().control == &step &&
+                       means.cursors.back().index >= means.cursors.back().body->size();
+  if (!reentry) {
+    means.advance();
+    means.cursors.push_back(Cursor{Cursor::Kind::while_loop, step.branches[0].body, 0, &step,
+                                   means.env.mark(), nullptr});
+  }
+  Cursor& loop = means.cursors.back();
+  means.env.undo(loop.mark);
+  Query query(agent_, means.env, step.branches[0].condition, 0, agent_.settings_.query_limits);
+  if (query.next()) {
+    loop.index = 0;
+    if (loop.body->empty()) {
+      // An empty body would spin without ever yielding: end the loop.
+      means.env.undo(loop.mark);
+      means.cursors.pop_back();
+    }
+    return true;
+  }
+  means.env.undo(loop.mark);
+  means.cursors.pop_back();
+  return true;
+}
+
+bool ReasoningCycle::run_for(const IntentionPtr& intention, IntendedMeans& means,
+                             const Step& step) {
+  (void)intention;
+  const bool reentry = !means.cursors.empty() && means.cursors.back().control == &step &&
+                       means.cursors.back().index >= means.cursors.back().body->size();
+  if (!reentry) {
+    means.advance();
+    Cursor loop{Cursor::Kind::for_loop, step.branches[0].body, 0, &step, means.env.mark(), nullptr};
+    loop.for_query = std::make_unique<Query>(agent_, means.env, step.branches[0].condition, 0,
+                                             agent_.settings_.query_limits);
+    means.cursors.push_back(std::move(loop));
+  }
+  Cursor& loop = means.cursors.back();
+  if (loop.for_query && loop.for_query->next() && !loop.body->empty()) {
+    loop.index = 0;
+    return true;
+  }
+  means.env.undo(loop.mark);
+  means.cursors.pop_back();
+  return true;
+}
+
+}  // namespace teamd

@@ -1,0 +1,158 @@
+// Goal failure as Jason handles it: the -!g event of the nearest goal that has a failure
+// plan, with error annotations; otherwise the intention is dropped with Jason's warning.
+#include <algorithm>
+
+#include "agent/reasoning_cycle.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+Term annot(std::string_view functor, Term value) {
+  return Term::structure(intern(functor), {std::move(value)});
+}
+
+bool has_annot_functor(const Term& annots, AtomId functor) {
+  for (const Term* c = &annots; c->is_cons(); c = &c->tail())
+    if (c->head().functor() == functor) return true;
+  return false;
+}
+
+std::string describe(Intention& intention) {
+  std::string out = "intention " + std::to_string(intention.id) + ": ";
+  for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
+    out += "\n    " + to_string((*it)->trigger);
+  return out;
+}
+
+}  // namespace
+
+Term add_failure_annots(const Term& literal, const Failure& failure, const Term& code,
+                        const SourcePos& pos) {
+  Term annots = literal.annots();
+  const AtomId error = failure.error == atoms::nil ? intern("unknown") : failure.error;
+  annots = add_annot(annots, annot("error", Term::atom(error)));
+  annots = add_annot(annots, annot("error_msg", Term::string(failure.message)));
+  for (const Term& extra : failure.annots) annots = add_annot(annots, extra);
+  if (!has_annot_functor(annots, atoms::code_src) && pos.file != atoms::nil)
+    annots = add_annot(annots, annot("code_src", Term::string(atom_name(pos.file))));
+  if (!has_annot_functor(annots, atoms::code_line) && pos.line > 0)
+    annots = add_annot(annots, annot("code_line", Term::number(pos.line)));
+  if (!has_annot_functor(annots, atoms::code) && !code.is_nil())
+    annots = add_annot(annots, annot("code", code));
+  return with_annots(literal, annots);
+}
+
+void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failure failure) {
+  auto& stack = intention->stack;
+  if (stack.empty()) {
+    agent_.drop_intention(intention);
+    return;
+  }
+  IntendedMeans& top = *stack.back();
+  Term code;
+  SourcePos pos;
+  if (const Step* step = top.current_step()) {
+    code = resolve(step->term, 0, top.env);
+    pos = step->pos;
+  }
+  // A failure inside a -!g plan is handled below the +!g it was handling.
+  std::ptrdiff_t start = static_cast<std::ptrdiff_t>(stack.size()) - 1;
+  if (top.handles_failure_at) start = static_cast<std::ptrdiff_t>(*top.handles_failure_at) - 1;
+  const std::ptrdiff_t lowest = intention->fork ? static_cast<std::ptrdiff_t>(intention->fork_depth) : 0;
+  for (std::ptrdiff_t d = start; d >= lowest; --d) {
+    IntendedMeans& means = *stack[static_cast<std::size_t>(d)];
+    const Trigger& t = means.trigger;
+    if (t.op != TriggerOp::add || t.type != TriggerType::achieve) continue;
+    if (!agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal)) continue;
+    Event event{Trigger{TriggerOp::remove, TriggerType::achieve,
+                        add_failure_annots(t.literal, failure, code, pos)},
+                intention, false, static_cast<std::size_t>(d)};
+    agent_.events_.push_back(std::move(event));
+    intention->state = IntentionState::waiting_event;
+    return;
+  }
+  if (intention->fork) {
+    fail_fork_branch(intention, std::move(failure));
+    return;
+  }
+  Trigger reported = top.trigger;
+  reported.literal = add_failure_annots(reported.literal, failure, code, pos);
+  agent_.print("No failure event was generated for " + to_string(reported) + "\n" +
+               describe(*intention));
+  if (!failure.message.empty() && failure.error != intern("test_goal_failed") &&
+      failure.error != intern("constraint_failed"))
+    agent_.print("Error in " + to_string(code) + " (" + to_string(pos) + "): " + failure.message);
+  agent_.drop_intention(intention);
+}
+
+void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
+  const Trigger& trigger = event.trigger;
+  if (trigger.type == TriggerType::achieve && trigger.op == TriggerOp::add) {
+    const std::string kind = relevant ? "applicable" : "relevant";
+    const std::string message =
+        "Found a goal for which there is no " + kind + " plan: " + to_string(trigger);
+    Failure failure{intern(relevant ? "no_applicable" : "no_relevant"), message, {}};
+    // The goal's own failure plan handles it first, then those of the goals below.
+    if (agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, trigger.literal)) {
+      const std::size_t depth = event.intention ? event.intention->stack.size() : 0;
+      Event failure_event{
+          Trigger{TriggerOp::remove, TriggerType::achieve,
+                  add_failure_annots(trigger.literal, failure, trigger.literal, {})},
+          event.intention, false, depth};
+      if (event.intention) event.intention->state = IntentionState::waiting_event;
+      agent_.events_.push_back(std::move(failure_event));
+      return;
+    }
+    if (event.intention) {
+      agent_.current_ = event.intention;
+      event.intention->state = IntentionState::running;
+      const std::size_t before = agent_.events_.size();
+      // Search the intention below the goal; report as Jason does when none handles it.
+      IntentionPtr intention = event.intention;
+      bool handled = false;
+      for (std::ptrdiff_t d = static_cast<std::ptrdiff_t>(intention->stack.size()) - 1; d >= 0; --d) {
+        IntendedMeans& means = *intention->stack[static_cast<std::size_t>(d)];
+        if (means.trigger.op != TriggerOp::add || means.trigger.type != TriggerType::achieve) continue;
+        if (!agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, means.trigger.literal))
+          continue;
+        agent_.events_.push_back(Event{
+            Trigger{TriggerOp::remove, TriggerType::achieve,
+                    add_failure_annots(means.trigger.literal, failure, trigger.literal, {})},
+            intention, false, static_cast<std::size_t>(d)});
+        intention->state = IntentionState::waiting_event;
+        handled = true;
+        break;
+      }
+      (void)before;
+      if (handled) return;
+      agent_.print("No fail event was generated for " + to_string(trigger) + "\n" +
+                   describe(*intention));
+      agent_.print(message);
+      agent_.drop_intention(intention);
+      return;
+    }
+    agent_.print("No fail event was generated for " + to_string(trigger));
+    agent_.print(message);
+    return;
+  }
+  if (trigger.type == TriggerType::test && event.intention) {
+    event.intention->state = IntentionState::running;
+    generate_goal_deletion(event.intention,
+                           Failure{intern("test_goal_failed"),
+                                   "Failed to test '" + to_string(trigger.literal) + "'", {}});
+    return;
+  }
+  if (event.intention) {
+    // A belief change from a plan with no plan for it: the intention just goes on.
+    if (trigger.op == TriggerOp::remove && trigger.type == TriggerType::achieve) {
+      agent_.print("Could not finish intention: " + describe(*event.intention));
+      agent_.drop_intention(event.intention);
+      return;
+    }
+    agent_.requeue(event.intention);
+  }
+  // An external event nobody handles is discarded.
+}
+
+}  // namespace teamd

@@ -1,0 +1,41 @@
+// tellHow / untellHow / askHow: plans sent as text between agents, parsed by the receiver.
+#include "agent/communication.h"
+#include "agent/plan_text.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+
+void handle_plan_performative(Agent& agent, const Message& m) {
+  const std::string_view performative = atom_name(m.performative);
+  const Term source = Term::structure(atoms::source, {Term::atom(m.sender)});
+  if (performative == "tellHow") {
+    if (!agent.settings().trust_plans_from_others) {
+      agent.host().output(agent, "refused plans from " + std::string(atom_name(m.sender)) +
+                                     " (plans from other agents are not trusted)");
+      return;
+    }
+    std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
+    for (const Term& item : items) {
+      auto plan = plan_from_term(item);
+      if (!plan) {
+        agent.print("Communication error -- tellHow: " + plan.error().message);
+        continue;
+      }
+      if (auto added = agent.plans().add(*plan, false, {source}); !added)
+        agent.print("Communication error -- tellHow: " + added.error().message);
+    }
+  } else if (performative == "untellHow") {
+    agent.plans().remove(m.content, source);
+  }
+  // askHow: answered with the text of the relevant plans.
+  else if (performative == "askHow") {
+    std::vector<Term> texts;
+    auto trigger = trigger_from_term(m.content);
+    if (trigger) {
+      for (const PlanPtr& p : agent.plans().candidates(*trigger)) texts.push_back(Term::string(plan_to_string(*p)));
+    }
+    agent.host().send(make_reply(agent, m, "tellHow", Term::list(texts)));
+  }
+}
+
+}  // namespace teamd

@@ -1,0 +1,211 @@
+// The reasoning cycle's rules: sense, deliberate (SelEv, RelPl/ApplPl/SelAppl, AddIM),
+// act (SelInt, ExecInt in execute_step.cpp, ClrInt).
+#include "agent/reasoning_cycle.h"
+
+#include <algorithm>
+
+#include "logic/unify.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+
+void ReasoningCycle::run_once() {
+  // sense
+  check_mail();
+  process_message();
+  // deliberate
+  for (;;) {
+    std::optional<Event> event = select_event();
+    if (!event) break;
+    bool relevant = false;
+    agent_.current_ = event->intention;
+    std::optional<Option> option = select_option(*event, relevant);
+    if (option) {
+      add_intended_means(*event, std::move(*option));
+      break;
+    }
+    const bool discarded = !event->intention && event->trigger.type == TriggerType::belief;
+    handle_no_option(*event, relevant);
+    if (!discarded) break;  // an irrelevant external event costs no cycle: select another
+  }
+  agent_.current_ = nullptr;
+  // act
+  IntentionPtr intention = select_intention();
+  if (!intention) return;
+  agent_.current_ = intention;
+  const bool requeue = execute_step(intention);
+  if (requeue && intention->state == IntentionState::running) {
+    clear_intention(intention);
+    if (intention->state != IntentionState::done) agent_.running_.push_back(intention);
+  }
+  agent_.current_ = nullptr;
+  if (agent_.atomic_ && !agent_.atomic_->atomic()) agent_.atomic_ = nullptr;
+}
+
+void ReasoningCycle::check_mail() {
+  if (agent_.inbox_size_.load(std::memory_order_acquire) == 0) return;
+  std::vector<Message> messages;
+  std::vector<std::function<void(Agent&)>> tasks;
+  {
+    std::lock_guard lock(agent_.inbox_mutex_);
+    messages.swap(agent_.inbox_messages_);
+    tasks.swap(agent_.inbox_tasks_);
+    agent_.inbox_size_.store(0, std::memory_order_release);
+  }
+  for (auto& task : tasks) task(agent_);
+  for (auto& m : messages) agent_.mailbox_.push_back(std::move(m));
+}
+
+std::optional<Event> ReasoningCycle::select_event() {
+  auto& events = agent_.events_;
+  if (agent_.atomic_ && agent_.atomic_->state != IntentionState::done) {
+    auto it = std::find_if(events.begin(), events.end(),
+                           [&](const Event& e) { return e.intention == agent_.atomic_; });
+    if (it == events.end()) return std::nullopt;
+    Event e = std::move(*it);
+    events.erase(it);
+    return e;
+  }
+  if (events.empty()) return std::nullopt;
+  Event e = std::move(events.front());
+  events.pop_front();
+  return e;
+}
+
+std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event& event,
+                                                                    bool& relevant) {
+  const Term& literal = event.trigger.literal;
+  const std::uint32_t event_vars = var_span(literal);
+  for (const PlanPtr& plan : agent_.plans_.candidates(event.trigger)) {
+    auto means = std::make_unique<IntendedMeans>();
+    means->env.allocate(plan->var_count);
+    const std::uint32_t event_offset = means->env.allocate(event_vars);
+    if (!unify(plan->trigger.literal, 0, literal, event_offset, means->env)) continue;
+    relevant = true;
+    Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
+    if (!context.next()) {
+      if (context.error())
+        agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
+                                         " (" + to_string(plan->pos) +
+                                         "): " + context.error()->message);
+      continue;
+    }
+    means->env.clear_trail();
+    means->plan = plan;
+    means->trigger = event.trigger;
+    means->cursors.push_back(Cursor{Cursor::Kind::plan, plan->body, 0, nullptr, {}, nullptr});
+    return Option{plan, std::move(means)};
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// Jason's tail-recursion optimisation: `+!g <- ...; !g.` replaces the finished caller
+// instead of growing the stack, when the caller's result can no longer change.
+bool try_tail_call(Intention& intention, IntendedMeans& callee, const Event& event) {
+  IntendedMeans* top = intention.top();
+  if (!top || !top->plan || top->plan->atomic) return false;
+  if (intention.fork && intention.stack.size() <= intention.fork_depth) return false;
+  const Trigger& caller = top->plan->trigger;
+  if (caller.op != TriggerOp::add || caller.type != TriggerType::achieve) return false;
+  if (event.trigger.op != TriggerOp::add || event.trigger.type != TriggerType::achieve) return false;
+  if (top->handles_failure_at) return false;
+  const Term& a = top->trigger.literal;
+  const Term& b = event.trigger.literal;
+  if (a.functor() != b.functor() || a.arity() != b.arity()) return false;
+  if (!top->at_last_step()) return false;
+  Term result = top->return_literal ? *top->return_literal
+                                    : resolve(top->plan->trigger.literal, 0, top->env);
+  if (!result.is_ground()) return false;
+  callee.return_literal = std::move(result);
+  callee.returns_bindings = top->returns_bindings;
+  intention.stack.pop_back();
+  return true;
+}
+
+}  // namespace
+
+void ReasoningCycle::add_intended_means(Event& event, Option option) {
+  std::unique_ptr<IntendedMeans> means = std::move(option.means);
+  means->returns_bindings = event.returns_bindings;
+  means->handles_failure_at = event.failure_depth;
+  const bool atomic = option.plan->atomic;
+  IntentionPtr intention = event.intention;
+  if (!intention) {
+    intention = agent_.new_intention();
+    intention->stack.push_back(std::move(means));
+    agent_.requeue(intention);
+  } else {
+    if (agent_.settings_.tail_recursion) try_tail_call(*intention, *means, event);
+    if (intention->stack.size() >= agent_.settings_.max_intention_depth) {
+      intention->state = IntentionState::running;
+      agent_.current_ = intention;
+      generate_goal_deletion(intention,
+                             Failure{intern("intention_too_deep"),
+                                     "more than " +
+                                         std::to_string(agent_.settings_.max_intention_depth) +
+                                         " nested goals in one intention",
+                                     {}});
+      return;
+    }
+    intention->stack.push_back(std::move(means));
+    agent_.requeue(intention);
+  }
+  if (atomic) agent_.atomic_ = intention;
+}
+
+IntentionPtr ReasoningCycle::select_intention() {
+  auto& running = agent_.running_;
+  if (agent_.atomic_) {
+    auto it = std::find(running.begin(), running.end(), agent_.atomic_);
+    if (it != running.end()) {
+      IntentionPtr intention = *it;
+      running.erase(it);
+      return intention;
+    }
+    if (agent_.atomic_->state != IntentionState::done) return nullptr;
+    agent_.atomic_ = nullptr;
+  }
+  while (!running.empty()) {
+    IntentionPtr intention = std::move(running.front());
+    running.pop_front();
+    if (intention->state == IntentionState::running) return intention;
+  }
+  return nullptr;
+}
+
+void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
+  auto& stack = intention->stack;
+  for (;;) {
+    if (stack.empty()) {
+      intention->state = IntentionState::done;
+      agent_.intentions_.erase(intention->id);
+      return;
+    }
+    if (!stack.back()->finished()) return;
+    std::unique_ptr<IntendedMeans> done = std::move(stack.back());
+    stack.pop_back();
+    if (intention->fork && stack.size() < intention->fork_depth) {
+      finish_fork_branch(intention);
+      return;
+    }
+    if (done->handles_failure_at) {
+      while (stack.size() > *done->handles_failure_at) stack.pop_back();
+    }
+    if (stack.empty()) continue;
+    IntendedMeans& caller = *stack.back();
+    if (done->returns_bindings || done->handles_failure_at) {
+      Term result = done->return_literal ? *done->return_literal
+                                         : resolve(done->plan->trigger.literal, 0, done->env);
+      if (const Step* step = caller.current_step(); step && step->term.is_literal()) {
+        const std::uint32_t span = var_span(result);
+        const std::uint32_t offset = span ? caller.env.allocate(span) : 0;
+        unify(step->term, 0, result, offset, caller.env);
+      }
+      caller.advance();
+    }
+  }
+}
+
+}  // namespace teamd

@@ -1,0 +1,86 @@
+// Jason's reasoning cycle as one function per rule of its operational semantics:
+// sense (ProcMsg), deliberate (SelEv, RelPl, ApplPl, SelAppl, AddIM) and act (SelInt,
+// ExecInt, ClrInt). A short-lived view over one agent; only the agent's thread uses it.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "agent/agent.h"
+
+namespace teamd {
+
+class ReasoningCycle {
+ public:
+  explicit ReasoningCycle(Agent& agent) : agent_(agent) {}
+
+  // sense(); deliberate(); act();
+  void run_once();
+
+  // ---- sense ----
+  // Runs tasks posted from other threads (timers, action feedback) and moves arrived
+  // messages into the mailbox.
+  void check_mail();
+  // ProcMsg: handles at most one message per cycle.
+  void process_message();
+
+  // ---- deliberate ----
+  // SelEv: the first event in the queue (none while an atomic intention runs).
+  std::optional<Event> select_event();
+  // An option: a plan whose trigger unifies with the event and whose context holds, with
+  // the bindings of its first solution.
+  struct Option {
+    PlanPtr plan;
+    std::unique_ptr<IntendedMeans> means;
+  };
+  // RelPl + ApplPl + SelAppl: the first applicable plan in library order; `relevant`
+  // tells whether any plan had a unifying trigger.
+  std::optional<Option> select_option(const Event& event, bool& relevant);
+  // AddIM: pushes the option on the event's intention (or a new one).
+  void add_intended_means(Event& event, Option option);
+  // No plan for the event: goal failure, or discard.
+  void handle_no_option(Event& event, bool relevant);
+
+  // ---- act ----
+  // SelInt: an atomic intention first, else the head of the round-robin queue.
+  IntentionPtr select_intention();
+  // ExecInt: runs one step of the intention's top intended means. Returns whether the
+  // intention should go back in the queue.
+  bool execute_step(const IntentionPtr& intention);
+  // ClrInt: pops finished intended means, unifying results back into the callers.
+  void clear_intention(const IntentionPtr& intention);
+
+  // Failure of the intention's current step: posts the -!g event of the nearest goal
+  // with a failure plan, or drops the intention with Jason's message.
+  void generate_goal_deletion(const IntentionPtr& intention, Failure failure);
+
+  // Fork/join: a branch ended (or failed with no handler inside the branch).
+  void finish_fork_branch(const IntentionPtr& branch);
+  void fail_fork_branch(const IntentionPtr& branch, Failure failure);
+
+ private:
+  // One function per kind of body step; each returns whether the intention goes on
+  // (back in the queue) now.
+  bool run_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_internal_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_achieve(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_achieve_new_focus(IntendedMeans& means, const Step& step);
+  bool run_test(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_add_belief(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_remove_belief(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_replace_belief(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_constraint(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_if(IntendedMeans& means, const Step& step);
+  bool run_while(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_for(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_fork(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+
+  Agent& agent_;
+};
+
+// Jason's failure annotations for the failed step `code` (error, error_msg, code,
+// code_src, code_line) added to `literal`.
+Term add_failure_annots(const Term& literal, const Failure& failure, const Term& code,
+                        const SourcePos& pos);
+
+}  // namespace teamd
