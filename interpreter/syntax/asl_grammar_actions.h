@@ -1,0 +1,233 @@
+// Semantic actions of the AgentSpeak grammar: they build ast::Node trees without the
+// nested wrapper types that X3's automatic attributes would give one per precedence level.
+// Included by asl_grammar_def.h only.
+#pragma once
+
+#include <charconv>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/fusion/include/at_c.hpp>
+#include <boost/spirit/home/x3.hpp>
+
+#include "syntax/ast.h"
+
+namespace teamd::syntax::parser::actions {
+
+namespace x3 = boost::spirit::x3;
+using boost::fusion::at_c;
+using x3::_attr;
+using x3::_val;
+
+// Operator chains (1+1+...+1) nest without brackets, so the pre-scan cannot bound them:
+// every node-building action checks the tree height against the tracker's limit.
+template <class Context>
+void check_depth(const Context& ctx, const ast::Node& node) {
+  const auto& tracker = x3::get<x3::error_handler_tag>(ctx).get();
+  if (node.depth <= tracker.max_depth) return;
+  boost::throw_exception(x3::expectation_failure<const char*>(
+      x3::_where(ctx).begin(),
+      "\x01term nested more than " + std::to_string(tracker.max_depth) + " levels deep"));
+}
+
+inline void raise_depth(ast::Node& parent, const ast::Node& child) {
+  if (child.depth + 1 > parent.depth) parent.depth = child.depth + 1;
+}
+
+inline ast::Node make_binary_node(Op op, ast::Node left, ast::Node right) {
+  ast::Node node;
+  raise_depth(node, left);
+  raise_depth(node, right);
+  node.kind = ast::NodeKind::binary;
+  node.op = op;
+  node.id_first = left.id_first;
+  node.id_last = right.id_last;
+  node.args.reserve(2);
+  node.args.push_back(std::move(left));
+  node.args.push_back(std::move(right));
+  return node;
+}
+
+inline auto const assign = [](auto& ctx) { _val(ctx) = std::move(_attr(ctx)); };
+
+// a OP (b OP c): folds the operand list from the right, iteratively (no recursion).
+inline auto fold_right(Op op) {
+  return [op](auto& ctx) {
+    std::vector<ast::Node>& items = _attr(ctx);
+    ast::Node result = std::move(items.back());
+    for (std::size_t i = items.size() - 1; i-- > 0;)
+      result = make_binary_node(op, std::move(items[i]), std::move(result));
+    check_depth(ctx, result);
+    _val(ctx) = std::move(result);
+  };
+}
+
+// (a OP b) OP c: combines the value so far with the next (operator, operand) pair.
+inline auto const fold_left = [](auto& ctx) {
+  auto& pair = _attr(ctx);
+  _val(ctx) = make_binary_node(at_c<0>(pair), std::move(_val(ctx)), std::move(at_c<1>(pair)));
+  check_depth(ctx, _val(ctx));
+};
+
+inline auto const make_not = [](auto& ctx) {
+  ast::Node node;
+  node.kind = ast::NodeKind::unary;
+  node.op = Op::not_;
+  raise_depth(node, _attr(ctx));
+  check_depth(ctx, node);
+  node.args.push_back(std::move(_attr(ctx)));
+  _val(ctx) = std::move(node);
+};
+
+// -3 is the number -3; -X is the expression neg(X).
+inline auto const make_neg = [](auto& ctx) {
+  ast::Node& operand = _attr(ctx);
+  if (operand.kind == ast::NodeKind::number) {
+    operand.number = -operand.number;
+    _val(ctx) = std::move(operand);
+    return;
+  }
+  ast::Node node;
+  node.kind = ast::NodeKind::unary;
+  node.op = Op::neg;
+  raise_depth(node, operand);
+  check_depth(ctx, node);
+  node.args.push_back(std::move(operand));
+  _val(ctx) = std::move(node);
+};
+
+inline auto const make_number = [](auto& ctx) {
+  const auto& range = _attr(ctx);
+  double value = 0;
+  std::from_chars(&*range.begin(), &*range.begin() + range.size(), value);
+  _val(ctx).kind = ast::NodeKind::number;
+  _val(ctx).number = value;
+};
+
+inline auto const make_string = [](auto& ctx) {
+  _val(ctx).kind = ast::NodeKind::string;
+  _val(ctx).text = std::move(_attr(ctx));
+};
+
+inline auto const set_negated = [](auto& ctx) { _val(ctx).negated = true; };
+inline auto const set_functor = [](auto& ctx) {
+  _val(ctx).kind = ast::NodeKind::literal;
+  _val(ctx).text = std::move(_attr(ctx));
+};
+inline auto const set_var = [](auto& ctx) {
+  _val(ctx).kind = ast::NodeKind::var;
+  _val(ctx).text = std::move(_attr(ctx));
+};
+inline auto const set_args = [](auto& ctx) {
+  for (const ast::Node& arg : _attr(ctx)) raise_depth(_val(ctx), arg);
+  check_depth(ctx, _val(ctx));
+  _val(ctx).args = std::move(_attr(ctx));
+};
+
+// Moves a parsed list node's items (and tail) into the annotations of the literal.
+inline void take_annots(ast::Node& target, ast::Node& list) {
+  target.has_annots = true;
+  for (const ast::Node& item : list.args) raise_depth(target, item);
+  if (list.has_tail) {
+    target.annot_tail.push_back(std::move(list.args.back()));
+    list.args.pop_back();
+  }
+  target.annots = std::move(list.args);
+}
+inline auto const set_annots = [](auto& ctx) { take_annots(_val(ctx), _attr(ctx)); };
+inline auto const make_unnamed_label = [](auto& ctx) {
+  _val(ctx).kind = ast::NodeKind::literal;
+  take_annots(_val(ctx), _attr(ctx));
+};
+
+inline auto const set_list = [](auto& ctx) { _val(ctx).kind = ast::NodeKind::list; };
+inline auto const push_arg = [](auto& ctx) {
+  raise_depth(_val(ctx), _attr(ctx));
+  check_depth(ctx, _val(ctx));
+  _val(ctx).args.push_back(std::move(_attr(ctx)));
+};
+inline auto const set_tail = [](auto& ctx) {
+  raise_depth(_val(ctx), _attr(ctx));
+  check_depth(ctx, _val(ctx));
+  _val(ctx).has_tail = true;
+  _val(ctx).args.push_back(std::move(_attr(ctx)));
+};
+
+// The text between the braces, without surrounding blanks.
+inline std::string inner_text(const char* first, const char* last) {
+  ++first;
+  --last;
+  while (first < last && std::isspace(static_cast<unsigned char>(*first))) ++first;
+  while (last > first && std::isspace(static_cast<unsigned char>(last[-1]))) --last;
+  return std::string(first, last);
+}
+inline auto const make_plan_term = [](auto& ctx) {
+  const auto& range = _attr(ctx);
+  _val(ctx).kind = ast::NodeKind::plan_term;
+  _val(ctx).text = inner_text(&*range.begin(), &*range.begin() + range.size());
+};
+inline auto const make_body_term = [](auto& ctx) {
+  const auto& range = _attr(ctx);
+  _val(ctx).kind = ast::NodeKind::body_term;
+  _val(ctx).text = inner_text(&*range.begin(), &*range.begin() + range.size());
+};
+
+// ---- Bodies ----
+inline auto make_step(StepKind kind) {
+  return [kind](auto& ctx) {
+    _val(ctx).kind = kind;
+    _val(ctx).term = std::move(_attr(ctx));
+  };
+}
+inline auto set_kind(StepKind kind) {
+  return [kind](auto& ctx) { _val(ctx).kind = kind; };
+}
+inline auto const make_group = [](auto& ctx) {
+  _val(ctx).group = true;
+  _val(ctx).branches.push_back(ast::Branch{ast::Node{}, std::move(_attr(ctx))});
+};
+// A |&| B |&| C (or |||): one fork step whose branches are the operands; a group
+// operand `( ... )` contributes its steps as the branch body.
+inline auto make_fork(StepKind kind) {
+  return [kind](auto& ctx) {
+    std::vector<ast::Step>& items = _attr(ctx);
+    if (items.size() == 1) {
+      _val(ctx) = std::move(items.front());
+      return;
+    }
+    _val(ctx).kind = kind;
+    for (ast::Step& item : items) {
+      ast::Branch branch;
+      if (item.group) {
+        branch.body = std::move(item.branches.front().body);
+      } else {
+        branch.body.push_back(std::move(item));
+      }
+      _val(ctx).branches.push_back(std::move(branch));
+    }
+  };
+}
+inline auto const set_condition = [](auto& ctx) { _val(ctx).condition = std::move(_attr(ctx)); };
+inline auto const set_branch_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ctx)); };
+inline auto const push_branch = [](auto& ctx) { _val(ctx).branches.push_back(std::move(_attr(ctx))); };
+inline auto const set_else = [](auto& ctx) {
+  _val(ctx).has_else = true;
+  _val(ctx).else_body = std::move(_attr(ctx));
+};
+
+// ---- Plans and agent components ----
+inline auto const set_trigger_op = [](auto& ctx) { _val(ctx).op = _attr(ctx); };
+inline auto const set_trigger_type = [](auto& ctx) { _val(ctx).type = _attr(ctx); };
+inline auto const set_trigger_literal = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
+inline auto const set_label = [](auto& ctx) { _val(ctx).label = std::move(_attr(ctx)); };
+inline auto const set_trigger = [](auto& ctx) { _val(ctx).trigger = std::move(_attr(ctx)); };
+inline auto const set_context = [](auto& ctx) { _val(ctx).context = std::move(_attr(ctx)); };
+inline auto const set_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ctx)); };
+inline auto const set_goal = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
+inline auto const set_directive = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
+inline auto const push_component = [](auto& ctx) {
+  _val(ctx).components.emplace_back(std::move(_attr(ctx)));
+};
+
+}  // namespace teamd::syntax::parser::actions

@@ -1,0 +1,254 @@
+// Definitions of the AgentSpeak (Jason 3) grammar in Spirit X3: lexemes, terms and
+// expressions, plan bodies, plans and agent files. Follows Jason's AS2JavaParser.jj:
+// `|` and `&` and `**` right-associative; `not` applies to a relational expression;
+// relational operators do not chain; `+ -` and `* / div mod` left-associative.
+// Commit points use `>` so that errors are reported where they happen.
+#pragma once
+
+#include <charconv>
+
+#include <boost/fusion/include/at_c.hpp>
+#include <boost/spirit/home/x3.hpp>
+#include <boost/spirit/home/x3/support/utility/annotate_on_success.hpp>
+
+#include "syntax/asl_grammar.h"
+#include "syntax/asl_grammar_actions.h"
+#include "syntax/ast.h"
+#include "syntax/ast_adapted.h"
+#include "syntax/grammar_support.h"
+
+namespace teamd::syntax::parser {
+
+using x3::lexeme;
+using x3::lit;
+using x3::raw;
+
+// ---- Rule ids: every node-building rule records its source range. -----------------
+struct term_class : x3::annotate_on_success {};
+struct log_and_class : x3::annotate_on_success {};
+struct log_not_class : x3::annotate_on_success {};
+struct rel_class : x3::annotate_on_success {};
+struct arith_class : x3::annotate_on_success {};
+struct mul_class : x3::annotate_on_success {};
+struct pow_class : x3::annotate_on_success {};
+struct unary_class : x3::annotate_on_success {};
+struct primary_class : x3::annotate_on_success {};
+struct number_class : x3::annotate_on_success {};
+struct string_class : x3::annotate_on_success {};
+struct literal_class : x3::annotate_on_success {};
+struct var_class : x3::annotate_on_success {};
+struct list_class : x3::annotate_on_success {};
+struct plan_term_class : x3::annotate_on_success {};
+struct step_class : x3::annotate_on_success {};
+struct group_class : x3::annotate_on_success {};
+struct fork_and_class : x3::annotate_on_success {};
+struct fork_or_class : x3::annotate_on_success {};
+struct statement_class : x3::annotate_on_success {};
+struct trigger_class : x3::annotate_on_success {};
+struct label_class : x3::annotate_on_success {};
+struct plan_class : x3::annotate_on_success {};
+struct clause_class : x3::annotate_on_success {};
+struct goal_class : x3::annotate_on_success {};
+struct directive_class : x3::annotate_on_success {};
+struct agent_class {};
+struct term_entry_class {};
+struct plan_entry_class : x3::annotate_on_success {};
+
+// ---- Rules, with the names that appear in "expected ..." messages. -----------------
+x3::rule<class atom_name_class, std::string> const atom_name = "an atom";
+x3::rule<class quoted_class, std::string> const quoted_atom = "a quoted atom";
+x3::rule<class functor_class, std::string> const functor_name = "an atom";
+x3::rule<class var_name_class, std::string> const var_name = "a variable";
+x3::rule<class escape_class, char> const escape = "an escape sequence (\\n \\t \\\" \\\\ ...)";
+x3::rule<class string_body_class, std::string> const string_body = "a string";
+x3::rule<number_class, ast::Node> const number = "a number";
+x3::rule<string_class, ast::Node> const string_lit = "a string";
+x3::rule<term_class, ast::Node> const term = "a term";
+x3::rule<class or_list_class, std::vector<ast::Node>> const or_list = "a term";
+x3::rule<log_and_class, ast::Node> const log_and = "a term";
+x3::rule<class and_list_class, std::vector<ast::Node>> const and_list = "a term";
+x3::rule<log_not_class, ast::Node> const log_not = "a term";
+x3::rule<rel_class, ast::Node> const rel_expr = "a term";
+x3::rule<arith_class, ast::Node> const arith = "a term";
+x3::rule<mul_class, ast::Node> const mul_expr = "a term";
+x3::rule<pow_class, ast::Node> const pow_expr = "a term";
+x3::rule<class pow_list_class, std::vector<ast::Node>> const pow_list = "a term";
+x3::rule<unary_class, ast::Node> const unary = "a term";
+x3::rule<primary_class, ast::Node> const primary = "a term";
+x3::rule<class add_op_class, Op> const add_op = "'+' or '-'";
+x3::rule<class mul_op_class, Op> const mul_op = "an operator";
+x3::rule<class rel_op_class, Op> const rel_op = "a relational operator";
+x3::rule<class args_class, std::vector<ast::Node>> const args = "a term";
+x3::rule<literal_class, ast::Node> const literal = "a literal";
+x3::rule<var_class, ast::Node> const variable = "a variable";
+x3::rule<class goal_literal_class, ast::Node> const goal_literal = "a literal";
+x3::rule<list_class, ast::Node> const list = "a list";
+x3::rule<class list_tail_class, ast::Node> const list_tail = "a list tail (a variable or a list)";
+x3::rule<plan_term_class, ast::Node> const plan_term = "a plan term";
+x3::rule<class clause_end_class> const clause_end = "'.'";
+x3::rule<class plan_end_class> const plan_end = "'<-' or '.'";
+x3::rule<class step_end_class> const step_end = "';'";
+x3::rule<class body_end_class> const body_end = "the end of the body";
+x3::rule<class body_class, ast::Body> const body = "a plan body";
+x3::rule<class block_class, ast::Body> const block = "'{'";
+x3::rule<class cond_block_class, ast::Branch> const cond_block = "'('";
+x3::rule<step_class, ast::Step> const body_formula = "a body formula";
+x3::rule<group_class, ast::Step> const group = "a body formula";
+x3::rule<fork_and_class, ast::Step> const fork_and = "a body formula";
+x3::rule<class fork_and_list_class, std::vector<ast::Step>> const fork_and_list = "a body formula";
+x3::rule<fork_or_class, ast::Step> const fork_or = "a body formula";
+x3::rule<class fork_or_list_class, std::vector<ast::Step>> const fork_or_list = "a body formula";
+x3::rule<statement_class, ast::Step> const statement = "a statement";
+x3::rule<class body_element_class, ast::Step> const body_element = "a body formula";
+x3::rule<label_class, ast::Node> const plan_label = "a plan label";
+x3::rule<trigger_class, ast::Trigger> const trigger = "a triggering event";
+x3::rule<plan_class, ast::Plan> const plan = "a plan";
+x3::rule<clause_class, ast::Clause> const clause = "a belief or rule";
+x3::rule<goal_class, ast::Goal> const initial_goal = "an initial goal";
+x3::rule<directive_class, ast::Directive> const directive = "a directive";
+x3::rule<class end_of_agent_class> const end_of_agent =
+    "a belief, rule, initial goal, plan or directive";
+x3::rule<class end_of_text_class> const end_of_text = "the end of the text";
+agent_type const agent_rule = "an agent";
+term_entry_type const term_rule = "a term";
+plan_entry_type const plan_rule = "a plan";
+
+// ---- Lexemes ------------------------------------------------------------------------
+auto const keyword = lexeme[(lit("not") | "div" | "mod" | "if" | "elif" | "else" | "for" |
+                             "while") >> !idchar];
+auto const atom_name_def =
+    raw[lexeme[(x3::char_("a-z") | ('.' >> idchar)) >> *(idchar | ('.' >> idchar))]] - keyword;
+auto const quoted_atom_def = raw[lexeme['\'' >> *(x3::char_ - '\'') >> '\'']];
+auto const functor_name_def = atom_name | quoted_atom;
+auto const var_name_def = raw[lexeme[x3::char_("A-Z_") >> *idchar]];
+auto const number_def = mark >> (raw[lexeme[+x3::digit >> -('.' >> +x3::digit) >>
+                                   -(x3::char_("eE") >> -x3::char_("+-") >> +x3::digit)]]
+    [actions::make_number]);
+
+struct escapes_table : x3::symbols<char> {
+  escapes_table() {
+    add("n", '\n')("t", '\t')("r", '\r')("b", '\b')("f", '\f')("\\", '\\')("\"", '"')("'", '\'');
+  }
+};
+inline const escapes_table escapes;
+auto const escape_def = escapes;
+auto const string_body_def = lexeme['"' >> *(('\\' > escape) | ~x3::char_("\"\\\n\r")) > '"'];
+auto const string_lit_def = mark >> (string_body[actions::make_string]);
+
+auto const ns_guard = -(lit("::") >> reject("namespaces (ns::name) are not supported"));
+auto const clause_end_def = lexeme['.' >> !idchar];
+auto const plan_end_def = clause_end;
+
+// ---- Terms and expressions ------------------------------------------------------------
+auto const term_def = or_list[actions::fold_right(Op::or_)];
+auto const or_op = lexeme['|' >> !x3::char_("|&")];
+auto const or_list_def = log_and >> *(or_op > log_and);
+auto const log_and_def = and_list[actions::fold_right(Op::and_)];
+auto const and_list_def = log_not >> *('&' > log_not);
+auto const log_not_def = (kw("not") > rel_expr)[actions::make_not] | rel_expr[actions::assign];
+auto const rel_op_def = lexeme[lit("=..") >> x3::attr(Op::univ) | lit("==") >> x3::attr(Op::eq) |
+                               lit('=') >> x3::attr(Op::unify) | lit("\\==") >> x3::attr(Op::ne) |
+                               lit("<=") >> x3::attr(Op::le) |
+                               lit('<') >> !x3::char_("-:") >> x3::attr(Op::lt) |
+                               lit(">=") >> x3::attr(Op::ge) | lit('>') >> x3::attr(Op::gt)];
+auto const rel_expr_def = arith[actions::assign] >> -((rel_op > arith)[actions::fold_left]);
+auto const add_op_def = lit('+') >> x3::attr(Op::add) | lit('-') >> x3::attr(Op::sub);
+auto const arith_def = mul_expr[actions::assign] >> *((add_op > mul_expr)[actions::fold_left]);
+auto const mul_op_def = lexeme['*' >> !lit('*')] >> x3::attr(Op::mul) |
+                        lit('/') >> x3::attr(Op::div) | kw("div") >> x3::attr(Op::int_div) |
+                        kw("mod") >> x3::attr(Op::mod);
+auto const mul_expr_def = pow_expr[actions::assign] >> *((mul_op > pow_expr)[actions::fold_left]);
+auto const pow_expr_def = pow_list[actions::fold_right(Op::pow)];
+auto const pow_list_def = unary >> *(lit("**") > unary);
+auto const unary_def = (lit('-') > primary)[actions::make_neg] | (lit('+') > primary)[actions::assign] |
+                       primary[actions::assign];
+auto const primary_def = number[actions::assign] | string_lit[actions::assign] |
+                         list[actions::assign] | plan_term[actions::assign] |
+                         (lit('(') >> term[actions::assign] > ')') | literal[actions::assign] |
+                         variable[actions::assign];
+
+auto const args_def = term >> *(',' > term);
+auto const literal_def =
+mark >> (    (lit("::") >> reject("namespaces (ns::name) are not supported")) |
+    (lit('~') >> &var_name >> reject("strong negation of a variable (~X) is not supported")) |
+    (-lit('~')[actions::set_negated] >> functor_name[actions::set_functor] >>
+     ns_guard >> -(lit('(') > args[actions::set_args] > ')') >> -list[actions::set_annots]));
+auto const variable_def =
+mark >> (    var_name[actions::set_var] >> ns_guard >> -list[actions::set_annots]);
+auto const goal_literal_def = literal | variable;
+auto const list_def = mark >> (lit('[')[actions::set_list] >> -(arith[actions::push_arg] % ',') >>
+                      -(lit('|') > list_tail[actions::set_tail]) > ']');
+auto const list_tail_def = variable | list;
+
+// {+!g <- ...} and {+!g}: a plan or trigger, kept as source text; { !a; !b }: a body.
+auto const plan_in_term = -plan_label >> trigger >> -(lit(':') > term) >> -(lit("<-") > body);
+auto const plan_term_def = mark >> (raw[lit('{') >> plan_in_term >> '}'][actions::make_plan_term] |
+                           raw[lit('{') > -body > '}'][actions::make_body_term]);
+
+// ---- Plan bodies ------------------------------------------------------------------------
+auto const body_end_def = lit('}') | lit(')') | clause_end | x3::eoi;
+auto const step_end_def = lit(';') | &body_end;
+auto const body_def = +body_element;
+auto const body_element_def = (statement >> -lit(';')) | (fork_or > step_end);
+auto const fork_or_def = mark >> (fork_or_list[actions::make_fork(StepKind::fork_or)]);
+auto const fork_or_list_def = fork_and >> *(lit("|||") > fork_and);
+auto const fork_and_def = mark >> (fork_and_list[actions::make_fork(StepKind::fork_and)]);
+auto const fork_and_list_def = body_formula >> *(lit("|&|") > body_formula);
+auto const group_follow = lit(';') | lit("|&|") | lit("|||") | body_end;
+auto const group_def = mark >> ((lit('(') >> body >> ')' >> &group_follow)[actions::make_group]);
+auto const body_formula_def =
+mark >> (    (lit("!!") > goal_literal)[actions::make_step(StepKind::achieve_new_focus)] |
+    (lit('!') > goal_literal)[actions::make_step(StepKind::achieve)] |
+    (lit('?') > term)[actions::make_step(StepKind::test)] |
+    (lit("++") > term)[actions::make_step(StepKind::add_belief_new_focus)] |
+    (lit("+<") > term)[actions::make_step(StepKind::add_belief_front)] |
+    (lit("+>") > term)[actions::make_step(StepKind::add_belief_end)] |
+    (lit('+') > term)[actions::make_step(StepKind::add_belief)] |
+    (lit("-+") > term)[actions::make_step(StepKind::replace_belief)] |
+    (lit("--") > term)[actions::make_step(StepKind::remove_belief_new_focus)] |
+    (lit('-') > term)[actions::make_step(StepKind::remove_belief)] | group[actions::assign] |
+    term[actions::make_step(StepKind::action)]);
+auto const block_def = lit('{') > -body[actions::assign] > '}';
+auto const cond_block_def = lit('(') > term[actions::set_condition] > ')' > block[actions::set_branch_body];
+auto const statement_def =
+mark >> (    (kw("if")[actions::set_kind(StepKind::if_)] > cond_block[actions::push_branch] >>
+     *(kw("elif") > cond_block[actions::push_branch]) >>
+     -(kw("else") > block[actions::set_else])) |
+    (kw("while")[actions::set_kind(StepKind::while_)] > cond_block[actions::push_branch]) |
+    (kw("for")[actions::set_kind(StepKind::for_)] > cond_block[actions::push_branch]));
+
+// ---- Plans, clauses, directives, agents ---------------------------------------------------
+auto const plan_label_def = mark >> (lit('@') > ((variable >> reject("a variable plan label is not supported")) |
+                                        literal[actions::assign] | list[actions::make_unnamed_label]));
+auto const trigger_def =
+mark >> (    (lit('^') >> reject("goal-state triggers (^!g) are not supported")) |
+    (x3::char_("+-")[actions::set_trigger_op] >> -x3::char_("!?")[actions::set_trigger_type] >
+     goal_literal[actions::set_trigger_literal]));
+auto const plan_parts = mark >> -plan_label[actions::set_label] >> trigger[actions::set_trigger] >>
+                        -(lit(':') > term[actions::set_context]) >>
+                        -(lit("<:") >> reject("goal conditions (<:) are not supported")) >>
+                        -(lit("<-") > body[actions::set_body]);
+auto const plan_def = plan_parts > plan_end;
+auto const clause_def = goal_literal >> -(lit(":-") > term) > clause_end;
+auto const initial_goal_def = mark >> (lit('!') > goal_literal[actions::set_goal] > clause_end);
+auto const directive_def =
+mark >> (    lit('{') > ((kw("begin") >> reject("block directives ({ begin ... } ... { end }) are not supported")) |
+                (kw("end") >> reject("block directives ({ begin ... } ... { end }) are not supported")) |
+                literal[actions::set_directive]) > '}');
+auto const end_of_agent_def = x3::eoi;
+auto const end_of_text_def = x3::eoi;
+auto const agent_rule_def = *(directive[actions::push_component] | initial_goal[actions::push_component] |
+                              plan[actions::push_component] | clause[actions::push_component]) >
+                            end_of_agent;
+auto const term_rule_def = term > end_of_text;
+auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
+
+BOOST_SPIRIT_DEFINE(atom_name, quoted_atom, functor_name, var_name, escape, string_body, number, string_lit, term,
+                    or_list, log_and, and_list, log_not, rel_expr, arith, mul_expr, pow_expr, pow_list,
+                    unary, primary, add_op, mul_op, rel_op, args, literal, variable, goal_literal, list,
+                    list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
+                    cond_block, body_formula, group, fork_and, fork_and_list, fork_or, fork_or_list,
+                    statement, body_element, plan_label, trigger, plan, clause, initial_goal, directive,
+                    end_of_agent, end_of_text, agent_rule, term_rule, plan_rule)
+
+}  // namespace teamd::syntax::parser

@@ -1,0 +1,133 @@
+// The syntax tree of `.asl` and `.mas2j` text as the X3 grammars build it, before
+// lowering to runtime terms and plans. Every node is position-tagged with byte offsets.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <boost/optional.hpp>
+#include <boost/spirit/home/x3/support/ast/position_tagged.hpp>
+
+#include "program/plan.h"
+#include "terms/term.h"
+
+namespace teamd::syntax::ast {
+
+namespace x3 = boost::spirit::x3;
+
+// position_tagged's id_first/id_last hold the node's byte offsets [first, last) in the
+// parsed text (our SourceTracker stores offsets directly instead of an iterator table).
+inline std::uint32_t offset_of(const x3::position_tagged& node) {
+  return node.id_first < 0 ? 0 : static_cast<std::uint32_t>(node.id_first);
+}
+
+enum class NodeKind : std::uint8_t {
+  number,     // number
+  string,     // text: the unescaped value
+  var,        // text: name; annots when written X[...] (rejected by lowering)
+  literal,    // text: functor (dotted, or quoted with its quotes); args; annots
+  list,       // args: items; tail when has_tail
+  plan_term,  // text: source between the braces of {+!g <- ...} (a plan or trigger)
+  body_term,  // text: source between the braces of { !a; !b } (a plan body)
+  unary,      // op: neg, not_ (unary plus is dropped); args[0]
+  binary,     // op; args[0], args[1]
+};
+
+// One term or expression. A single node type keeps X3's attribute handling simple and
+// moves cheap: the grammar builds the tree in semantic actions.
+struct Node : x3::position_tagged {
+  NodeKind kind = NodeKind::number;
+  Op op = Op::add;
+  bool negated = false;     // literal: strong negation ~
+  bool has_annots = false;  // literal/var: an annotation list was written
+  bool has_tail = false;    // list: the last element of args is the tail after '|'
+  std::uint32_t depth = 1;  // height of the tree below, bounded while parsing
+  double number = 0;
+  std::string text;
+  std::vector<Node> args;
+  std::vector<Node> annots;  // annotation items; annot_tail holds a '|' tail if any
+  std::vector<Node> annot_tail;
+};
+
+struct Step;
+using Body = std::vector<Step>;
+
+// A guarded body: if/elif/while/for condition, or a fork branch (no condition).
+struct Branch {
+  Node condition;
+  Body body;
+};
+
+// One body formula. `group` marks a parenthesised body `( !a; !b )` (as a fork branch);
+// plain formulas get their final kind (action, internal action, constraint) in lowering.
+struct Step : x3::position_tagged {
+  StepKind kind = StepKind::action;
+  bool group = false;
+  bool has_else = false;
+  Node term;
+  std::vector<Branch> branches;
+  Body else_body;
+};
+
+struct Trigger : x3::position_tagged {
+  char op = '+';    // '+' or '-'
+  char type = ' ';  // ' ' belief, '!' achieve, '?' test
+  Node literal;
+};
+
+struct Plan : x3::position_tagged {
+  boost::optional<Node> label;
+  Trigger trigger;
+  boost::optional<Node> context;
+  Body body;
+};
+
+struct Clause : x3::position_tagged {
+  Node head;
+  boost::optional<Node> body;
+};
+
+struct Goal : x3::position_tagged {
+  Node literal;
+};
+
+struct Directive : x3::position_tagged {
+  Node literal;
+};
+
+using Component = std::variant<Clause, Goal, Plan, Directive>;
+
+struct Agent {
+  std::vector<Component> components;
+};
+
+// .mas2j ---------------------------------------------------------------------------
+
+struct MasOption {
+  std::string key;
+  Node value;
+};
+
+struct MasAgent : x3::position_tagged {
+  std::string name;
+  boost::optional<std::string> file;
+  std::vector<MasOption> options;   // [key=value, ...]
+  std::vector<MasOption> settings;  // agentArchClass, agentClass, beliefBaseClass, at
+  int instances = 1;
+  bool numbered = false;
+};
+
+struct MasSection : x3::position_tagged {
+  std::string key;  // infrastructure, environment, executionControl, classpath, aslSourcePath
+  Node value;       // the class term, or a list of strings for the path sections
+};
+
+struct Mas : x3::position_tagged {
+  std::string name;
+  std::vector<MasSection> sections;
+  std::vector<MasAgent> agents;
+};
+
+}  // namespace teamd::syntax::ast

@@ -1,0 +1,71 @@
+// The one X3 configuration shared by the grammar definitions and their instantiation:
+// iterator, skipper and context types. A mismatch here shows up as link errors.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include <boost/spirit/home/x3.hpp>
+#include <boost/spirit/home/x3/support/utility/error_reporting.hpp>
+
+namespace teamd::syntax {
+
+namespace x3 = boost::spirit::x3;
+
+using iterator_type = const char*;
+
+// Stands in for X3's error_handler under error_handler_tag: annotate_on_success calls
+// tag(), which stores byte offsets in the node instead of growing an iterator table.
+struct SourceTracker {
+  const char* base = nullptr;
+  std::uint32_t max_depth = 2000;  // deepest term tree accepted (ParseOptions::max_nesting)
+  template <class Node>
+  void tag(Node& node, iterator_type first, iterator_type last) const {
+    node.id_first = static_cast<int>(first - base);
+    node.id_last = static_cast<int>(last - base);
+  }
+  // Rules built by semantic actions hand X3's on_success no attribute; `mark` (in
+  // grammar_support.h) records their start instead.
+  void tag(const x3::unused_type&, iterator_type, iterator_type) const {}
+};
+
+// Skips blanks, `// ...` line comments and `/* ... */` block comments. Hand-written:
+// it runs before every token, so it is the hottest parser. Unterminated comments are
+// caught by the pre-scan before X3 runs; here they just end at the end of input.
+struct skipper_parser : x3::parser<skipper_parser> {
+  using attribute_type = x3::unused_type;
+  static bool const has_attribute = false;
+
+  template <class Context, class RContext, class Attribute>
+  bool parse(iterator_type& first, iterator_type const& last, Context const&, RContext&,
+             Attribute&) const {
+    const char* p = first;
+    for (;;) {
+      while (p != last && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' ||
+                           *p == '\f' || *p == '\v'))
+        ++p;
+      if (last - p >= 2 && p[0] == '/' && p[1] == '/') {
+        while (p != last && *p != '\n') ++p;
+        continue;
+      }
+      if (last - p >= 2 && p[0] == '/' && p[1] == '*') {
+        p += 2;
+        while (p != last && !(p[0] == '*' && last - p >= 2 && p[1] == '/')) ++p;
+        p = (p == last) ? last : p + 2;
+        continue;
+      }
+      break;
+    }
+    const bool skipped = p != first;
+    first = p;
+    return skipped;
+  }
+};
+
+inline constexpr skipper_parser skipper{};
+
+using phrase_context_type = x3::phrase_parse_context<skipper_parser>::type;
+using context_type = x3::context<x3::error_handler_tag, std::reference_wrapper<SourceTracker>,
+                                 phrase_context_type>;
+
+}  // namespace teamd::syntax

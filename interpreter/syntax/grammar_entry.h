@@ -1,0 +1,30 @@
+// Plain entry points into the X3 grammars (implemented in asl_grammar.cpp and
+// mas2j_grammar.cpp) so that lowering and the public API never include Spirit.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "syntax/ast.h"
+
+namespace teamd::syntax {
+
+// The first syntax error of a text: byte offset and a message for humans.
+struct SyntaxError {
+  std::uint32_t offset = 0;
+  std::string message;
+};
+
+// `max_depth` bounds the height of term trees (operator chains nest without brackets).
+bool parse_agent_syntax(std::string_view text, ast::Agent& out, SyntaxError& error,
+                        std::uint32_t max_depth);
+// A term or logical formula (Jason's log_expr), then the end of the text.
+bool parse_term_syntax(std::string_view text, ast::Node& out, SyntaxError& error,
+                       std::uint32_t max_depth);
+// A plan or a trigger alone, with an optional final '.'.
+bool parse_plan_syntax(std::string_view text, ast::Plan& out, SyntaxError& error,
+                       std::uint32_t max_depth);
+bool parse_mas_syntax(std::string_view text, ast::Mas& out, SyntaxError& error);
+
+}  // namespace teamd::syntax

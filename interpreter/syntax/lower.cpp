@@ -1,0 +1,301 @@
+// Lowering of terms, clauses, goals and plans (see lower.h).
+#include "syntax/lower.h"
+
+#include <memory>
+
+#include "logic/arith_functions.h"
+#include "terms/term_print.h"
+
+namespace teamd::syntax {
+namespace {
+
+bool is_internal_action_text(const std::string& functor) {
+  return !functor.empty() && functor[0] != '\'' && functor.find('.') != std::string::npos;
+}
+
+bool is_formula_op(Op op) { return is_relational(op) || is_logical(op); }
+
+const char* describe(const ast::Node& node) {
+  switch (node.kind) {
+    case ast::NodeKind::number: return "a number";
+    case ast::NodeKind::string: return "a string";
+    case ast::NodeKind::list: return "a list";
+    case ast::NodeKind::plan_term: return "a plan term";
+    case ast::NodeKind::body_term: return "a plan body term";
+    case ast::NodeKind::var: return "a variable";
+    case ast::NodeKind::literal: return "a literal";
+    case ast::NodeKind::unary:
+    case ast::NodeKind::binary: return is_formula_op(node.op) ? "a formula" : "an arithmetic expression";
+  }
+  return "a term";
+}
+
+}  // namespace
+
+// ---- Variables ----------------------------------------------------------------------
+
+Term VarScope::variable(const std::string& name, std::uint32_t offset) {
+  const auto index = static_cast<std::uint32_t>(names_.size());
+  if (name[0] == '_') {  // `_` and `_Name`: a fresh variable at each occurrence (Jason)
+    names_.push_back(name.size() == 1 ? atoms::anonymous : intern(name));
+    return Term::var(index, names_.back());
+  }
+  for (Named& named : named_) {
+    if (named.name == name) {
+      ++named.occurrences;
+      return Term::var(named.index, names_[named.index]);
+    }
+  }
+  names_.push_back(intern(name));
+  named_.push_back(Named{name, index, 1, offset});
+  return Term::var(index, names_.back());
+}
+
+std::vector<std::pair<std::string, std::uint32_t>> VarScope::singletons() const {
+  std::vector<std::pair<std::string, std::uint32_t>> out;
+  for (const Named& named : named_)
+    if (named.occurrences == 1) out.emplace_back(named.name, named.offset);
+  return out;
+}
+
+// ---- Terms ------------------------------------------------------------------------------
+
+Lowering::Lowering(const SourceText& source, std::vector<Diagnostic>& diagnostics)
+    : source_(source),
+      diagnostics_(diagnostics),
+      file_(source.file().empty() ? atoms::nil : intern(source.file())) {}
+
+SourcePos Lowering::pos(std::uint32_t offset) const {
+  return SourcePos{file_, source_.line_of(offset), source_.column_of(offset)};
+}
+
+void Lowering::error(std::uint32_t offset, std::string message) {
+  diagnostics_.push_back(source_.error(offset, std::move(message)));
+}
+
+void Lowering::warning(std::uint32_t offset, std::string message) {
+  diagnostics_.push_back(source_.warning(offset, std::move(message)));
+}
+
+Term Lowering::term(const ast::Node& node, VarScope& scope) {
+  switch (node.kind) {
+    case ast::NodeKind::number:
+      return Term::number(node.number);
+    case ast::NodeKind::string:
+      return Term::string(node.text);
+    case ast::NodeKind::var:
+      if (node.has_annots) error(ast::offset_of(node), "annotations on a variable (X[...]) are not supported");
+      return scope.variable(node.text, ast::offset_of(node));
+    case ast::NodeKind::literal:
+      return literal(node, scope);
+    case ast::NodeKind::list: {
+      const std::size_t count = node.args.size() - (node.has_tail ? 1 : 0);
+      std::vector<Term> items;
+      items.reserve(count);
+      for (std::size_t i = 0; i < count; ++i) items.push_back(term(node.args[i], scope));
+      Term tail = node.has_tail ? term(node.args.back(), scope) : Term();
+      return Term::list(items, std::move(tail));
+    }
+    case ast::NodeKind::plan_term: {
+      static const AtomId plan_functor = intern("$plan");
+      return Term::structure(plan_functor, {Term::string(node.text)});
+    }
+    case ast::NodeKind::body_term: {
+      static const AtomId body_functor = intern("$body");
+      return Term::structure(body_functor, {Term::string(node.text)});
+    }
+    case ast::NodeKind::unary:
+      return Term::expr(node.op, {term(node.args[0], scope)});
+    case ast::NodeKind::binary: {
+      Term left = term(node.args[0], scope);
+      return Term::expr(node.op, {std::move(left), term(node.args[1], scope)});
+    }
+  }
+  return Term();
+}
+
+Term Lowering::literal(const ast::Node& node, VarScope& scope) {
+  std::vector<Term> args;
+  args.reserve(node.args.size());
+  for (const ast::Node& arg : node.args) args.push_back(term(arg, scope));
+  Term annots;
+  for (const ast::Node& annot : node.annots) annots = add_annot(annots, term(annot, scope));
+  if (!node.annot_tail.empty())
+    annots = Term::list(list_items(annots), term(node.annot_tail.front(), scope));
+  const AtomId functor = intern(node.text);
+  if (!node.negated && !node.has_annots && is_arithmetic_function(node.text, args.size()))
+    return Term::expr(Op::call, std::move(args), functor);
+  if (is_internal_action_text(node.text)) {
+    if (node.has_annots) error(ast::offset_of(node), "internal actions cannot have annotations");
+    if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");
+  }
+  return Term::structure(functor, std::move(args), std::move(annots), node.negated);
+}
+
+Term Lowering::required_literal(const ast::Node& node, VarScope& scope, const char* what) {
+  Term t = term(node, scope);
+  if (node.kind == ast::NodeKind::var) return t;
+  if (node.kind != ast::NodeKind::literal || t.is_expr()) {
+    error(ast::offset_of(node), std::string("expected a literal for ") + what + ", found " + describe(node));
+  } else if (is_internal_action_text(node.text)) {
+    error(ast::offset_of(node), std::string("an internal action cannot be ") + what);
+  }
+  return t;
+}
+
+// ---- Clauses, goals, plans -----------------------------------------------------------------
+
+Clause Lowering::clause(const ast::Clause& clause) {
+  VarScope scope;
+  Clause out;
+  out.pos = pos(ast::offset_of(clause));
+  if (clause.head.kind == ast::NodeKind::var)
+    error(ast::offset_of(clause.head), "a variable cannot be a belief");
+  out.head = required_literal(clause.head, scope, "a belief");
+  out.body = clause.body ? term(*clause.body, scope) : Term::atom(atoms::true_);
+  out.var_count = scope.count();
+  if (clause.body) warn_singletons(scope, "the rule for '" + to_string(out.head) + "'");
+  return out;
+}
+
+InitialGoal Lowering::goal(const ast::Goal& goal) {
+  VarScope scope;
+  InitialGoal out;
+  out.pos = pos(ast::offset_of(goal));
+  if (goal.literal.kind == ast::NodeKind::var)
+    error(ast::offset_of(goal.literal), "a variable cannot be an initial goal");
+  out.literal = required_literal(goal.literal, scope, "an initial goal");
+  out.var_count = scope.count();
+  return out;
+}
+
+PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
+  VarScope scope;
+  auto out = std::make_shared<Plan>();
+  out->pos = pos(ast::offset_of(plan));
+  if (plan.label) {
+    Term label = term(*plan.label, scope);
+    for (const Term& annot : list_items(label.annots()))
+      if (annot.is_atom() && annot.atom_id() == atoms::atomic) out->atomic = true;
+    // `@[atomic]` has annotations but no name: a label is generated on load.
+    if (!plan.label->text.empty()) out->label = std::move(label);
+  }
+  const ast::Trigger& trigger = plan.trigger;
+  out->trigger.op = trigger.op == '-' ? TriggerOp::remove : TriggerOp::add;
+  out->trigger.type = trigger.type == '!'   ? TriggerType::achieve
+                      : trigger.type == '?' ? TriggerType::test
+                                            : TriggerType::belief;
+  if (trigger.literal.kind == ast::NodeKind::var)
+    error(ast::offset_of(trigger.literal), "a variable cannot be a triggering event's literal");
+  out->trigger.literal = required_literal(trigger.literal, scope, "a triggering event");
+  out->context = plan.context ? term(*plan.context, scope) : Term::atom(atoms::true_);
+  out->body = body(plan.body, scope);
+  out->var_count = scope.count();
+  out->var_names = scope.names();
+  if (warn) warn_singletons(scope, "the plan for '" + to_string(out->trigger) + "'");
+  return out;
+}
+
+void Lowering::warn_singletons(const VarScope& scope, const std::string& where) {
+  for (const auto& [name, offset] : scope.singletons())
+    warning(offset, "singleton variable '" + name + "' in " + where +
+                        " (use _" + name + " or _ if this is intended)");
+}
+
+// ---- Bodies -------------------------------------------------------------------------------
+
+BodyPtr Lowering::body(const ast::Body& steps, VarScope& scope) {
+  auto out = std::make_shared<Body>();
+  out->reserve(steps.size());
+  for (const ast::Step& step : steps) append_step(*out, step, scope);
+  return out;
+}
+
+void Lowering::append_step(Body& out, const ast::Step& step, VarScope& scope) {
+  if (step.group) {  // ( a; b ) outside a fork: just its steps, in order
+    for (const ast::Step& inner : step.branches.front().body) append_step(out, inner, scope);
+    return;
+  }
+  switch (step.kind) {
+    case StepKind::if_:
+    case StepKind::while_:
+    case StepKind::for_:
+    case StepKind::fork_and:
+    case StepKind::fork_or: {
+      Step s;
+      s.kind = step.kind;
+      s.pos = pos(ast::offset_of(step));
+      const bool forks = step.kind == StepKind::fork_and || step.kind == StepKind::fork_or;
+      for (const ast::Branch& branch : step.branches) {
+        Term condition = forks ? Term() : term(branch.condition, scope);
+        s.branches.push_back(Branch{std::move(condition), body(branch.body, scope)});
+      }
+      if (step.has_else) s.else_body = body(step.else_body, scope);
+      out.push_back(std::move(s));
+      return;
+    }
+    default:
+      append_formula(out, step, scope);
+  }
+}
+
+// Simple steps: classifies a plain formula (action, internal action or constraint) and
+// checks that goals and belief updates have a literal.
+void Lowering::append_formula(Body& out, const ast::Step& step, VarScope& scope) {
+  const ast::Node& node = step.term;
+  const std::uint32_t at = ast::offset_of(node);
+  Step s;
+  s.kind = step.kind;
+  s.pos = pos(ast::offset_of(step));
+  switch (step.kind) {
+    case StepKind::action:
+      if (node.kind == ast::NodeKind::literal) {
+        s.term = term(node, scope);
+        if (s.term.is_expr()) {
+          error(at, "'" + node.text + "' is an arithmetic function, not a body formula");
+        } else if (s.term.is_atom() && s.term.atom_id() == atoms::true_) {
+          return;  // `<- true` and `; true;` do nothing
+        } else if (is_internal_action_text(node.text)) {
+          s.kind = StepKind::internal_action;
+        } else if (node.negated) {
+          error(at, "an action cannot be strongly negated");
+        }
+      } else if (node.kind == ast::NodeKind::var) {
+        s.term = term(node, scope);
+      } else if ((node.kind == ast::NodeKind::binary || node.kind == ast::NodeKind::unary) &&
+                 is_formula_op(node.op)) {
+        s.kind = StepKind::constraint;
+        s.term = term(node, scope);
+      } else {
+        error(at, std::string("expected a body formula, found ") + describe(node));
+      }
+      break;
+    case StepKind::test:
+      s.term = term(node, scope);
+      break;
+    case StepKind::achieve:
+    case StepKind::achieve_new_focus:
+      s.term = required_literal(node, scope, "a goal");
+      break;
+    default:  // belief updates; `+{ plan }` and `-{ plan }` add and remove plans, as in Jason
+      if (node.kind == ast::NodeKind::plan_term &&
+          (s.kind == StepKind::add_belief || s.kind == StepKind::add_belief_end ||
+           s.kind == StepKind::remove_belief)) {
+        static const AtomId add_plan = intern(".add_plan");
+        static const AtomId remove_plan = intern(".remove_plan");
+        Term plan = term(node, scope);
+        if (s.kind == StepKind::remove_belief) {
+          s.term = Term::structure(remove_plan, {std::move(plan)});
+        } else {
+          Term where = Term::atom(s.kind == StepKind::add_belief ? "begin" : "end");
+          s.term = Term::structure(add_plan, {std::move(plan), Term::atom(atoms::self), where});
+        }
+        s.kind = StepKind::internal_action;
+        break;
+      }
+      s.term = required_literal(node, scope, "a belief update");
+  }
+  out.push_back(std::move(s));
+}
+
+}  // namespace teamd::syntax

@@ -1,0 +1,65 @@
+// Lowering: from the syntax tree to runtime terms, plans and clauses. Numbers the
+// variables of each clause or plan 0..n-1 (each `_` and `_Name` a fresh one, as in Jason),
+// tags steps and plans with source positions, and reports what the grammar accepts but
+// the runtime cannot run (annotated internal actions, variable triggers, ...).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "program/program.h"
+#include "syntax/ast.h"
+#include "syntax/diagnostics.h"
+
+namespace teamd::syntax {
+
+// The variables of one clause, plan or standalone term, in order of first appearance.
+class VarScope {
+ public:
+  Term variable(const std::string& name, std::uint32_t offset);
+  std::uint32_t count() const { return static_cast<std::uint32_t>(names_.size()); }
+  const std::vector<AtomId>& names() const { return names_; }
+  // Named variables (not `_...`) that occur once, with the offset of that occurrence.
+  std::vector<std::pair<std::string, std::uint32_t>> singletons() const;
+
+ private:
+  struct Named {
+    std::string name;
+    std::uint32_t index;
+    std::uint32_t occurrences;
+    std::uint32_t offset;
+  };
+  std::vector<Named> named_;
+  std::vector<AtomId> names_;
+};
+
+class Lowering {
+ public:
+  Lowering(const SourceText& source, std::vector<Diagnostic>& diagnostics);
+
+  Term term(const ast::Node& node, VarScope& scope);
+  Clause clause(const ast::Clause& clause);
+  InitialGoal goal(const ast::Goal& goal);
+  PlanPtr plan(const ast::Plan& plan, bool warn_singletons);
+
+  SourcePos pos(std::uint32_t offset) const;
+  void error(std::uint32_t offset, std::string message);
+  void warning(std::uint32_t offset, std::string message);
+
+ private:
+  Term literal(const ast::Node& node, VarScope& scope);
+  // A literal (or variable) where a belief, goal or trigger is required.
+  Term required_literal(const ast::Node& node, VarScope& scope, const char* what);
+  BodyPtr body(const ast::Body& steps, VarScope& scope);
+  void append_step(Body& out, const ast::Step& step, VarScope& scope);
+  void append_formula(Body& out, const ast::Step& step, VarScope& scope);
+  void warn_singletons(const VarScope& scope, const std::string& where);
+
+  const SourceText& source_;
+  std::vector<Diagnostic>& diagnostics_;
+  AtomId file_;
+};
+
+}  // namespace teamd::syntax

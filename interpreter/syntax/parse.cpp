@@ -1,0 +1,239 @@
+// The public parsing API for agents, terms and plans: reading files, the pre-scan, the
+// grammar, lowering, and the include directive (relative to the including file, then the
+// library paths; cycles and missing files are errors).
+#include "syntax/parse.h"
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "syntax/grammar_entry.h"
+#include "syntax/large_stack.h"
+#include "syntax/lower.h"
+#include "syntax/prescan.h"
+#include "syntax/source_file.h"
+
+namespace teamd {
+namespace syntax {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs `work` (which must not throw) on a large stack when the text is deep or long
+// enough for X3's recursion, or the lowering and destruction of long chains, to matter.
+void run_parse(std::string_view text, std::size_t depth, const std::function<void()>& work) {
+  constexpr std::size_t large_stack = std::size_t{512} << 20;  // reserved; used lazily
+  if (depth > 48 || text.size() > (std::size_t{32} << 10)) {
+    run_with_large_stack(work, large_stack);
+  } else {
+    work();
+  }
+}
+
+// Catches what the grammar or lowering might throw (std::bad_alloc) into a diagnostic.
+void guarded(const SourceText& source, std::vector<Diagnostic>& diagnostics,
+             const std::function<void()>& work) {
+  try {
+    work();
+  } catch (const std::exception& e) {
+    diagnostics.push_back(source.error(0, std::string("internal error while parsing: ") + e.what()));
+  }
+}
+
+class AgentLoader {
+ public:
+  AgentLoader(const ParseOptions& options, AgentProgram& program, std::vector<Diagnostic>& diagnostics)
+      : options_(options), program_(program), diagnostics_(diagnostics) {}
+
+  void load_file(const std::string& path, const SourceText* from, std::uint32_t at);
+  void load_text(std::string_view text, const std::string& file);
+
+ private:
+  void lower_components(const ast::Agent& agent, const SourceText& source);
+  void directive(const ast::Directive& directive, Lowering& lower, const SourceText& source);
+
+  const ParseOptions& options_;
+  AgentProgram& program_;
+  std::vector<Diagnostic>& diagnostics_;
+  std::vector<std::string> chain_;        // canonical paths of the files being loaded
+  std::vector<std::string> chain_names_;  // the same, as written
+};
+
+void AgentLoader::load_file(const std::string& path, const SourceText* from, std::uint32_t at) {
+  const std::string canonical = canonical_path(path);
+  for (std::size_t i = 0; i < chain_.size(); ++i) {
+    if (chain_[i] != canonical) continue;
+    std::string cycle;
+    for (std::size_t k = i; k < chain_names_.size(); ++k) cycle += chain_names_[k] + " -> ";
+    cycle += path;
+    diagnostics_.push_back(from->error(at, "include cycle: " + cycle));
+    return;
+  }
+  std::string text;
+  std::string problem;
+  if (!read_source_file(path, text, problem)) {
+    diagnostics_.push_back(from ? from->error(at, "cannot read included file '" + path + "': " + problem)
+                                : file_error(path, "cannot read file: " + problem));
+    return;
+  }
+  program_.files.push_back(path);
+  chain_.push_back(canonical);
+  chain_names_.push_back(path);
+  load_text(text, path);
+  chain_.pop_back();
+  chain_names_.pop_back();
+}
+
+void AgentLoader::load_text(std::string_view text, const std::string& file) {
+  SourceText source(text, file);
+  const ScanResult scan = prescan(text, options_.max_nesting);
+  if (scan.problem) {
+    diagnostics_.push_back(source.error(scan.problem->offset, scan.problem->message));
+    return;
+  }
+  run_parse(text, scan.max_depth, [&] {
+    guarded(source, diagnostics_, [&] {
+      ast::Agent agent;
+      SyntaxError error;
+      if (!parse_agent_syntax(text, agent, error, static_cast<std::uint32_t>(options_.max_nesting))) {
+        diagnostics_.push_back(source.error(error.offset, error.message));
+        return;
+      }
+      lower_components(agent, source);
+    });
+  });
+}
+
+void AgentLoader::lower_components(const ast::Agent& agent, const SourceText& source) {
+  Lowering lower(source, diagnostics_);
+  for (const ast::Component& component : agent.components) {
+    if (const auto* clause = std::get_if<ast::Clause>(&component)) {
+      program_.beliefs.push_back(lower.clause(*clause));
+    } else if (const auto* goal = std::get_if<ast::Goal>(&component)) {
+      program_.goals.push_back(lower.goal(*goal));
+    } else if (const auto* plan = std::get_if<ast::Plan>(&component)) {
+      program_.plans.push_back(lower.plan(*plan, options_.warn_singletons));
+    } else {
+      directive(std::get<ast::Directive>(component), lower, source);
+    }
+  }
+}
+
+// { include("file.asl") }: the only directive teamd runs.
+void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, const SourceText& source) {
+  const ast::Node& literal = directive.literal;
+  const std::uint32_t at = ast::offset_of(literal);
+  if (literal.text != "include") {
+    lower.error(at, "unsupported directive '" + literal.text + "' (only include is supported)");
+    return;
+  }
+  if (literal.args.size() == 2) {
+    lower.error(at, "include with a namespace (include(file, ns)) is not supported");
+    return;
+  }
+  if (literal.args.size() != 1 || literal.args[0].kind != ast::NodeKind::string) {
+    lower.error(at, "include expects one string argument: { include(\"file.asl\") }");
+    return;
+  }
+  const std::string& name = literal.args[0].text;
+  std::vector<fs::path> candidates;
+  const fs::path written(name);
+  if (written.is_absolute()) {
+    candidates.push_back(written);
+  } else {
+    candidates.push_back(fs::path(source.file()).parent_path() / written);
+    for (const std::string& dir : options_.library_paths) candidates.push_back(fs::path(dir) / written);
+  }
+  for (const fs::path& candidate : candidates) {
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec)) {
+      load_file(candidate.lexically_normal().string(), &source, at);
+      return;
+    }
+  }
+  std::string searched;
+  for (const fs::path& candidate : candidates)
+    searched += (searched.empty() ? "" : ", ") + candidate.lexically_normal().string();
+  lower.error(ast::offset_of(literal.args[0]), "included file '" + name + "' not found (searched " + searched + ")");
+}
+
+template <class T, class Parse>
+ParseResult<T> parse_string(std::string_view text, const std::string& file, Parse parse) {
+  ParseResult<T> result;
+  SourceText source(text, file);
+  const ScanResult scan = prescan(text, ParseOptions{}.max_nesting);
+  if (scan.problem) {
+    result.diagnostics.push_back(source.error(scan.problem->offset, scan.problem->message));
+    return result;
+  }
+  run_parse(text, scan.max_depth, [&] {
+    guarded(source, result.diagnostics, [&] { parse(source, result); });
+  });
+  return result;
+}
+
+}  // namespace
+}  // namespace syntax
+
+ParseResult<AgentProgram> parse_agent_file(const std::string& path, const ParseOptions& options) {
+  ParseResult<AgentProgram> result;
+  AgentProgram program;
+  syntax::AgentLoader loader(options, program, result.diagnostics);
+  loader.load_file(path, nullptr, 0);
+  if (!program.files.empty()) result.value = std::move(program);
+  return result;
+}
+
+ParseResult<AgentProgram> parse_agent_text(std::string_view text, const std::string& file_name,
+                                           const ParseOptions& options) {
+  ParseResult<AgentProgram> result;
+  AgentProgram program;
+  if (!file_name.empty()) program.files.push_back(file_name);
+  syntax::AgentLoader loader(options, program, result.diagnostics);
+  loader.load_text(text, file_name);
+  result.value = std::move(program);
+  return result;
+}
+
+ParseResult<Term> parse_term(std::string_view text) {
+  return syntax::parse_string<Term>(text, "", [&](const syntax::SourceText& source, ParseResult<Term>& result) {
+    syntax::ast::Node node;
+    syntax::SyntaxError error;
+    if (!syntax::parse_term_syntax(text, node, error, ParseOptions{}.max_nesting)) {
+      result.diagnostics.push_back(source.error(error.offset, error.message));
+      return;
+    }
+    syntax::Lowering lower(source, result.diagnostics);
+    syntax::VarScope scope;
+    result.value = lower.term(node, scope);
+  });
+}
+
+ParseResult<Term> parse_formula(std::string_view text) {
+  ParseResult<Term> result = parse_term(text);
+  if (!result.value) return result;
+  const Term& t = *result.value;
+  const bool formula = t.is_literal() || t.is_var() || (t.is_expr() && (is_relational(t.op()) || is_logical(t.op())));
+  if (!formula) {
+    syntax::SourceText source(text, "");
+    result.diagnostics.push_back(source.error(0, "expected a logical formula (a literal, a relation, or not/&/| of them)"));
+    result.value.reset();
+  }
+  return result;
+}
+
+ParseResult<PlanPtr> parse_plan(std::string_view text, const std::string& file_name) {
+  return syntax::parse_string<PlanPtr>(text, file_name, [&](const syntax::SourceText& source, ParseResult<PlanPtr>& result) {
+    syntax::ast::Plan plan;
+    syntax::SyntaxError error;
+    if (!syntax::parse_plan_syntax(text, plan, error, ParseOptions{}.max_nesting)) {
+      result.diagnostics.push_back(source.error(error.offset, error.message));
+      return;
+    }
+    syntax::Lowering lower(source, result.diagnostics);
+    result.value = lower.plan(plan, false);
+  });
+}
+
+}  // namespace teamd

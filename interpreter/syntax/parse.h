@@ -1,0 +1,61 @@
+// The public parsing API: .asl agent files, .mas2j projects, and terms, formulas and
+// plans given as strings at run time. Results are values; nothing throws.
+//
+// Errors and warnings come back as Diagnostics (`file:line:column: error: message`, the
+// source line, a caret). A result is ok() when it has a value and no error.
+//
+// Braced plan terms in a program, `.add_plan({ @l +!g : c <- b })` and `{+!g}`, lower to
+// the structure `"$plan"("<source text between the braces>")`; the runtime re-parses that
+// text with parse_plan (a trigger alone gives a plan with an empty body). A braced body
+// `{ !a; !b }` lowers to `"$body"("<text>")`. The text keeps the variable names of the
+// source but not their bindings.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "program/mas_project.h"
+#include "program/program.h"
+#include "syntax/diagnostics.h"
+
+namespace teamd {
+
+template <class T>
+struct ParseResult {
+  std::optional<T> value;
+  std::vector<Diagnostic> diagnostics;
+  bool ok() const { return value.has_value() && !has_errors(diagnostics); }
+};
+
+struct ParseOptions {
+  // Searched for include("file") after the including file's directory.
+  std::vector<std::string> library_paths;
+  // Deepest bracket nesting, and deepest term tree, accepted (keeps recursion bounded).
+  std::size_t max_nesting = 2000;
+  // Warn about named variables that occur once in a plan or rule.
+  bool warn_singletons = true;
+};
+
+// An agent file with its includes expanded in place. A missing include is an error.
+ParseResult<AgentProgram> parse_agent_file(const std::string& path, const ParseOptions& options = {});
+ParseResult<AgentProgram> parse_agent_text(std::string_view text, const std::string& file_name,
+                                           const ParseOptions& options = {});
+
+// A project file; each agent's source is resolved against the project's directory, then
+// its aslSourcePath entries (an agent file that cannot be found is an error).
+ParseResult<MasProject> parse_mas2j_file(const std::string& path);
+ParseResult<MasProject> parse_mas2j_text(std::string_view text, const std::string& file_name);
+
+// One term (as for .term2string, message contents, beliefs= options); variables are
+// numbered 0..n-1 in order of appearance.
+ParseResult<Term> parse_term(std::string_view text);
+// A logical formula (a context or condition): a literal, relation or not/&/| of them.
+ParseResult<Term> parse_formula(std::string_view text);
+// A plan (optional label, trigger, context, body, optional final '.'), as in tellHow
+// and .add_plan strings; or a trigger alone.
+ParseResult<PlanPtr> parse_plan(std::string_view text, const std::string& file_name = "");
+
+}  // namespace teamd
