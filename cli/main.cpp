@@ -1,17 +1,13 @@
-// The teamd command: `teamd FILE.mas2j|FILE.asl [options]` runs a MAS; `teamd check` validates.
-#include <cstdio>
+// The teamd command: `teamd FILE.mas2j|FILE.asl [options]` runs a MAS; `teamd check`
+// validates sources.
 #include <string>
 #include <vector>
 
 #include "check.h"
+#include "run.h"
 
 int main(int argc, char** argv) {
-  (void)argv;
-  if (argc < 2) {
-    std::fputs("usage: teamd FILE.mas2j [--threads N] [--speed X]\n", stderr);
-    return 2;
-  }
-  if (std::string(argv[1]) == "check")
-    return teamd::run_check(std::vector<std::string>(argv + 2, argv + argc));
-  return 2;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0] == "check") return teamd::run_check({args.begin() + 1, args.end()});
+  return teamd::run_mas(args);
 }

@@ -41,7 +41,7 @@ Expected<bool> Agent::load(const AgentProgram& program, const std::string& url) 
   }
   // Jason queues the events of initial beliefs in reverse source order.
   for (auto it = initial_events.rbegin(); it != initial_events.rend(); ++it)
-    events_.push_back(Event{Trigger{TriggerOp::add, TriggerType::belief, *it}, nullptr, false});
+    push_event(Event{Trigger{TriggerOp::add, TriggerType::belief, *it}, nullptr, false});
   const std::vector<Term> label_annots = {
       source_self(), Term::structure(atoms::url, {Term::string(url)})};
   for (const PlanPtr& plan : program.plans) {
@@ -103,13 +103,13 @@ IntentionPtr Agent::new_intention() {
 }
 
 void Agent::add_external_event(Trigger trigger) {
-  events_.push_back(Event{std::move(trigger), nullptr, false});
+  push_event(Event{std::move(trigger), nullptr, false});
 }
 
 bool Agent::add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention) {
   auto delta = beliefs_.add(literal, where);
   if (!delta) return false;
-  events_.push_back(Event{Trigger{TriggerOp::add, TriggerType::belief, *delta}, intention, false});
+  push_event(Event{Trigger{TriggerOp::add, TriggerType::belief, *delta}, intention, false});
   if (intention) intention->state = IntentionState::waiting_event;
   return true;
 }
@@ -117,7 +117,7 @@ bool Agent::add_belief(const Term& literal, BeliefBase::Where where, const Inten
 bool Agent::remove_belief(const Term& literal, const IntentionPtr& intention) {
   auto removed = beliefs_.remove(literal);
   if (!removed) return false;
-  events_.push_back(Event{Trigger{TriggerOp::remove, TriggerType::belief, *removed}, intention, false});
+  push_event(Event{Trigger{TriggerOp::remove, TriggerType::belief, *removed}, intention, false});
   if (intention) intention->state = IntentionState::waiting_event;
   return true;
 }

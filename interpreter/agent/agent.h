@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -80,6 +81,24 @@ class Agent final : public QueryHost, public ArithContext {
   std::deque<Event>& events() { return events_; }
   std::mt19937_64& rng() { return rng_; }
 
+  // Queues an event (every event goes through here).
+  void push_event(Event event);
+  std::uint64_t event_sequence() const { return event_sequence_; }
+
+  // .wait(+Event) and .wait(Formula): re-checked after every cycle until met or timed out.
+  struct ConditionalWait {
+    std::uint64_t intention_id = 0;
+    std::uint64_t token = 0;
+    std::optional<Trigger> trigger;  // wait for an event like this...
+    Term formula;                    // ...or for this formula (in the top means' bindings)
+    std::uint64_t after_sequence = 0;
+    double started_ms = 0;
+    bool elapsed_arg = false;
+  };
+  void add_conditional_wait(ConditionalWait wait) { conditional_waits_.push_back(std::move(wait)); }
+  // Ends a conditional wait on timeout: fails it (or resumes, with an Elapsed argument).
+  void time_out_wait(std::uint64_t intention_id, std::uint64_t token);
+
   // Adds an external event (a new intention when handled).
   void add_external_event(Trigger trigger);
   // Adds a belief with its event (external when `intention` is null). Returns whether
@@ -137,6 +156,7 @@ class Agent final : public QueryHost, public ArithContext {
 
  private:
   friend class ReasoningCycle;
+  void check_conditional_waits();
 
   std::string name_;
   AtomId name_atom_;
@@ -151,6 +171,8 @@ class Agent final : public QueryHost, public ArithContext {
   std::map<std::uint64_t, IntentionPtr> intentions_;  // every live intention
   std::deque<Message> mailbox_;
   std::unordered_map<std::string, PendingAsk> pending_asks_;
+  std::vector<ConditionalWait> conditional_waits_;
+  std::uint64_t event_sequence_ = 0;
   IntentionPtr current_;               // the intention whose step is executing
   IntentionPtr atomic_;                // an intention running an atomic plan
   std::uint64_t last_intention_id_ = 0;

@@ -9,44 +9,6 @@
 namespace teamd {
 namespace {
 
-Term source_of(AtomId agent) { return Term::structure(atoms::source, {Term::atom(agent)}); }
-
-Term remove_source_self(const Term& literal) {
-  Term kept;
-  for (const Term* c = &literal.annots(); c->is_cons(); c = &c->tail()) {
-    const Term& a = c->head();
-    if (a.is_structure() && a.functor() == atoms::source && a.arity() == 1 && a.arg(0).is_atom() &&
-        a.arg(0).atom_id() == atoms::self)
-      continue;
-    kept = add_annot(kept, a);
-  }
-  return with_annots(literal, kept);
-}
-
-// The belief (or rule solution) answering `content`, with all its annotations.
-std::vector<Term> answers(Agent& agent, const Term& content, bool all) {
-  std::vector<Term> out;
-  if (!content.is_literal()) return out;
-  const std::uint32_t tail_index = var_span(content);
-  Term annots = content.annots();
-  std::vector<Term> items = list_items(annots);
-  const Term pattern =
-      with_annots(content, Term::list(items, Term::var(tail_index, intern("LA"))));
-  Bindings env;
-  env.allocate(tail_index + 1);
-  Query q(agent, env, pattern, 0, agent.settings().query_limits);
-  while (q.next()) {
-    Term found = resolve(pattern, 0, env);
-    // Rebuild a proper sorted annotation list from the matched ones.
-    Term sorted;
-    Term tail;
-    for (const Term& a : list_items(found.annots(), &tail)) sorted = add_annot(sorted, a);
-    out.push_back(remove_source_self(with_annots(found, sorted)));
-    if (!all) break;
-  }
-  return out;
-}
-
 }  // namespace
 
 Term add_nested_source(const Term& literal, AtomId sender) {

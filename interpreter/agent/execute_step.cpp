@@ -112,7 +112,7 @@ bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& m
     generate_goal_deletion(intention, failure("event_queue_full", "too many pending events"));
     return false;
   }
-  agent_.events_.push_back(
+  agent_.push_event(
       Event{Trigger{TriggerOp::add, TriggerType::achieve, std::move(goal)}, intention, true});
   intention->state = IntentionState::waiting_event;
   return false;
@@ -139,7 +139,7 @@ bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& mean
   const Term literal = prepare_literal(step.term, means.env);
   if (literal.is_literal() &&
       agent_.plans_.has_candidates(TriggerOp::add, TriggerType::test, literal)) {
-    agent_.events_.push_back(
+    agent_.push_event(
         Event{Trigger{TriggerOp::add, TriggerType::test, literal}, intention, true});
     intention->state = IntentionState::waiting_event;
     return false;

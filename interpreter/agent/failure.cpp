@@ -68,7 +68,7 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     Event event{Trigger{TriggerOp::remove, TriggerType::achieve,
                         add_failure_annots(t.literal, failure, code, pos)},
                 intention, false, static_cast<std::size_t>(d)};
-    agent_.events_.push_back(std::move(event));
+    agent_.push_event(std::move(event));
     intention->state = IntentionState::waiting_event;
     return;
   }
@@ -101,7 +101,7 @@ void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
                   add_failure_annots(trigger.literal, failure, trigger.literal, {})},
           event.intention, false, depth};
       if (event.intention) event.intention->state = IntentionState::waiting_event;
-      agent_.events_.push_back(std::move(failure_event));
+      agent_.push_event(std::move(failure_event));
       return;
     }
     if (event.intention) {
@@ -116,7 +116,7 @@ void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
         if (means.trigger.op != TriggerOp::add || means.trigger.type != TriggerType::achieve) continue;
         if (!agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, means.trigger.literal))
           continue;
-        agent_.events_.push_back(Event{
+        agent_.push_event(Event{
             Trigger{TriggerOp::remove, TriggerType::achieve,
                     add_failure_annots(means.trigger.literal, failure, trigger.literal, {})},
             intention, false, static_cast<std::size_t>(d)});

@@ -103,7 +103,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode) {
     // fail: the -!g event of the goal itself, or of a goal below it.
     bool handled = false;
     if (plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal)) {
-      events_.push_back(Event{Trigger{TriggerOp::remove, TriggerType::achieve, goal}, intention,
+      push_event(Event{Trigger{TriggerOp::remove, TriggerType::achieve, goal}, intention,
                               false, stack.size()});
       handled = true;
     } else {
@@ -111,7 +111,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode) {
         const Trigger& t = stack[d]->trigger;
         if (t.type == TriggerType::achieve && t.op == TriggerOp::add &&
             plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal)) {
-          events_.push_back(Event{Trigger{TriggerOp::remove, TriggerType::achieve, t.literal},
+          push_event(Event{Trigger{TriggerOp::remove, TriggerType::achieve, t.literal},
                                   intention, false, d});
           handled = true;
           break;

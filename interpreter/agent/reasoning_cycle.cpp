@@ -31,7 +31,10 @@ void ReasoningCycle::run_once() {
   agent_.current_ = nullptr;
   // act
   IntentionPtr intention = select_intention();
-  if (!intention) return;
+  if (!intention) {
+    agent_.check_conditional_waits();
+    return;
+  }
   agent_.current_ = intention;
   const bool requeue = execute_step(intention);
   if (requeue && intention->state == IntentionState::running) {
@@ -40,6 +43,7 @@ void ReasoningCycle::run_once() {
   }
   agent_.current_ = nullptr;
   if (agent_.atomic_ && !agent_.atomic_->atomic()) agent_.atomic_ = nullptr;
+  agent_.check_conditional_waits();
 }
 
 void ReasoningCycle::check_mail() {

@@ -47,7 +47,7 @@ std::unique_ptr<NodeT> new_node() {
   return std::make_unique<NodeT>();
 }
 
-void destroy(const Node* node, TermKind kind) {
+void delete_node(const Node* node, TermKind kind) {
   switch (kind) {
     case TermKind::string:
       std::unique_ptr<const StringNode>(static_cast<const StringNode*>(node)).reset();
@@ -64,6 +64,26 @@ void destroy(const Node* node, TermKind kind) {
     default:
       break;
   }
+}
+
+// Freeing a node frees its children, whose destructors would recurse: a million-element
+// list would overflow the stack. Nodes freed while one is being freed are queued instead
+// and freed by the outermost call, one after the other.
+void destroy(const Node* node, TermKind kind) {
+  thread_local bool draining = false;
+  thread_local std::vector<std::pair<const Node*, TermKind>> queue;
+  if (draining) {
+    queue.emplace_back(node, kind);
+    return;
+  }
+  draining = true;
+  delete_node(node, kind);
+  while (!queue.empty()) {
+    auto [next, next_kind] = queue.back();
+    queue.pop_back();
+    delete_node(next, next_kind);
+  }
+  draining = false;
 }
 
 const Term& nil_term() {

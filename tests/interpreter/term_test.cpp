@@ -89,3 +89,17 @@ TEST(Term, LongListsAreComparedWithoutDeepRecursion) {
 
 }  // namespace
 }  // namespace teamd
+
+namespace teamd {
+namespace {
+
+TEST(Term, AMillionElementListIsFreedWithoutDeepRecursion) {
+  Term list;
+  for (int i = 0; i < 1000000; ++i) list = Term::cons(Term::number(i), list);
+  EXPECT_TRUE(list.is_cons());
+  list = Term();  // must not overflow the stack
+  EXPECT_TRUE(list.is_nil());
+}
+
+}  // namespace
+}  // namespace teamd

@@ -1,8 +1,9 @@
 // Registration of the communication family.
+#include "stdlib/communication/communication.h"
 #include "stdlib/families.h"
 
 namespace teamd {
 
-void register_communication(IaRegistry& registry) { (void)registry; }
+void register_communication(IaRegistry& registry) { register_send(registry); }
 
 }  // namespace teamd

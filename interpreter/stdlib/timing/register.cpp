@@ -1,8 +1,9 @@
 // Registration of the timing family.
 #include "stdlib/families.h"
+#include "stdlib/timing/timing.h"
 
 namespace teamd {
 
-void register_timing(IaRegistry& registry) { (void)registry; }
+void register_timing(IaRegistry& registry) { register_wait(registry); }
 
 }  // namespace teamd

@@ -1,0 +1,125 @@
+// Option parsing and start-up for running a MAS from the command line.
+#include "run.h"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "cli/library_path.h"
+#include "mas/runtime.h"
+#include "syntax/parse.h"
+
+namespace teamd {
+namespace {
+
+struct Options {
+  std::string file;
+  RuntimeOptions runtime;
+  bool fake_nxt = false;
+};
+
+constexpr const char* kUsage =
+    "usage: teamd FILE.mas2j|FILE.asl [--threads N] [--speed X] [--log-level LEVEL]\n"
+    "             [--max-time SECONDS] [--fake-nxt]\n"
+    "       teamd check FILE.asl|FILE.mas2j ...\n";
+
+std::optional<double> number(const std::string& text) {
+  double value = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<Options> parse_options(const std::vector<std::string>& args) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "teamd: %s needs a value\n", a.c_str());
+        return std::nullopt;
+      }
+      return args[++i];
+    };
+    if (a == "--threads" || a == "--speed" || a == "--max-time") {
+      auto v = value();
+      if (!v) return std::nullopt;
+      auto n = number(*v);
+      if (!n || *n < 0) {
+        std::fprintf(stderr, "teamd: %s needs a non-negative number, got '%s'\n", a.c_str(), v->c_str());
+        return std::nullopt;
+      }
+      if (a == "--threads") o.runtime.threads = static_cast<unsigned>(*n);
+      if (a == "--speed") o.runtime.speed = *n > 0 ? *n : 1;
+      if (a == "--max-time") o.runtime.max_time_s = *n;
+    } else if (a == "--log-level") {
+      auto v = value();
+      if (!v) return std::nullopt;
+      spdlog::set_level(spdlog::level::from_str(*v));
+    } else if (a == "--fake-nxt") {
+      o.fake_nxt = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "teamd: unknown option %s\n%s", a.c_str(), kUsage);
+      return std::nullopt;
+    } else if (o.file.empty()) {
+      o.file = a;
+    } else {
+      std::fprintf(stderr, "teamd: only one project file may be given (%s)\n", a.c_str());
+      return std::nullopt;
+    }
+  }
+  if (o.file.empty()) {
+    std::fputs(kUsage, stderr);
+    return std::nullopt;
+  }
+  return o;
+}
+
+void print_errors(const std::vector<Diagnostic>& diagnostics) {
+  for (const Diagnostic& d : diagnostics)
+    if (d.severity == Diagnostic::Severity::error) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+}
+
+}  // namespace
+
+int run_mas(const std::vector<std::string>& args) {
+  auto options = parse_options(args);
+  if (!options) return 2;
+  spdlog::set_default_logger(spdlog::stderr_color_mt("teamd"));
+  options->runtime.library_paths = library_paths();
+  Runtime runtime(options->runtime);
+  const std::filesystem::path path(options->file);
+  if (path.extension() == ".asl") {
+    ParseOptions parse_options;
+    parse_options.library_paths = options->runtime.library_paths;
+    parse_options.warn_singletons = false;
+    auto program = parse_agent_file(options->file, parse_options);
+    if (!program.ok()) {
+      print_errors(program.diagnostics);
+      return 2;
+    }
+    auto added = runtime.add_agent(path.stem().string(), *program.value, "file:" + path.filename().string());
+    if (!added) {
+      std::fprintf(stderr, "teamd: %s\n", added.error().message.c_str());
+      return 2;
+    }
+  } else {
+    auto project = parse_mas2j_file(options->file);
+    if (!project.ok()) {
+      print_errors(project.diagnostics);
+      return 2;
+    }
+    install_environments(runtime, options->fake_nxt);
+    if (auto loaded = runtime.load(*project.value); !loaded) {
+      std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
+      return 2;
+    }
+  }
+  return runtime.run();
+}
+
+}  // namespace teamd

@@ -1,0 +1,101 @@
+// Conversions between plans and their text.
+#include "agent/plan_text.h"
+
+#include "syntax/parse.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+std::string first_error(const std::vector<Diagnostic>& diagnostics) {
+  for (const Diagnostic& d : diagnostics)
+    if (d.severity == Diagnostic::Severity::error) return d.message;
+  return "cannot parse the plan";
+}
+
+std::string step_to_string(const Step& step) {
+  auto t = [](const Term& term) { return to_string(term); };
+  switch (step.kind) {
+    case StepKind::action:
+    case StepKind::internal_action:
+    case StepKind::constraint: return t(step.term);
+    case StepKind::achieve: return "!" + t(step.term);
+    case StepKind::achieve_new_focus: return "!!" + t(step.term);
+    case StepKind::test: return "?" + t(step.term);
+    case StepKind::add_belief: return "+" + t(step.term);
+    case StepKind::add_belief_new_focus: return "++" + t(step.term);
+    case StepKind::add_belief_front: return "+<" + t(step.term);
+    case StepKind::add_belief_end: return "+>" + t(step.term);
+    case StepKind::remove_belief: return "-" + t(step.term);
+    case StepKind::remove_belief_new_focus: return "--" + t(step.term);
+    case StepKind::replace_belief: return "-+" + t(step.term);
+    case StepKind::if_: {
+      std::string out;
+      for (std::size_t i = 0; i < step.branches.size(); ++i) {
+        out += (i == 0 ? "if (" : " elif (") + t(step.branches[i].condition) + ") { " +
+               body_to_string(*step.branches[i].body) + " }";
+      }
+      if (step.else_body) out += " else { " + body_to_string(*step.else_body) + " }";
+      return out;
+    }
+    case StepKind::while_:
+      return "while (" + t(step.branches[0].condition) + ") { " + body_to_string(*step.branches[0].body) + " }";
+    case StepKind::for_:
+      return "for (" + t(step.branches[0].condition) + ") { " + body_to_string(*step.branches[0].body) + " }";
+    case StepKind::fork_and:
+    case StepKind::fork_or: {
+      std::string out;
+      for (std::size_t i = 0; i < step.branches.size(); ++i) {
+        if (i) out += step.kind == StepKind::fork_and ? " |&| " : " ||| ";
+        out += "{ " + body_to_string(*step.branches[i].body) + " }";
+      }
+      return out;
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+Expected<PlanPtr> plan_from_term(const Term& term) {
+  std::string text;
+  if (term.is_string()) {
+    text = std::string(term.string_value());
+  } else if (term.is_structure() && atom_name(term.functor()) == "$plan" && term.arity() == 1 &&
+             term.arg(0).is_string()) {
+    text = std::string(term.arg(0).string_value());
+  } else {
+    return Error{"not a plan: " + to_string(term)};
+  }
+  auto parsed = parse_plan(text);
+  if (!parsed.ok()) return Error{first_error(parsed.diagnostics)};
+  return *parsed.value;
+}
+
+Expected<Trigger> trigger_from_term(const Term& term) {
+  auto plan = plan_from_term(term);
+  if (!plan) return plan.error();
+  return (*plan)->trigger;
+}
+
+std::string body_to_string(const Body& body) {
+  std::string out;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    if (i) out += "; ";
+    out += step_to_string(body[i]);
+  }
+  return out;
+}
+
+std::string plan_to_string(const Plan& plan) {
+  std::string out;
+  if (!plan.label.is_nil()) out += "@" + to_string(plan.label) + " ";
+  out += to_string(plan.trigger);
+  if (!(plan.context.is_atom() && plan.context.atom_id() == atoms::true_))
+    out += " : " + to_string(plan.context);
+  if (plan.body && !plan.body->empty()) out += " <- " + body_to_string(*plan.body);
+  out += ".";
+  return out;
+}
+
+}  // namespace teamd

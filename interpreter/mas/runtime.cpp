@@ -1,0 +1,320 @@
+// The runtime on Boost.Asio: scheduling (an agent runs a bounded turn of cycles, then
+// yields), timers on the scaled clock, routing, idleness, signals and --max-time.
+#include "mas/runtime.h"
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "stdlib/stdlib.h"
+#include "syntax/parse.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+
+namespace asio = boost::asio;
+
+struct Runtime::Impl {
+  asio::io_context io;
+  asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
+};
+
+Runtime::Runtime(RuntimeOptions options)
+    : options_(std::move(options)), clock_(options_.speed), impl_(std::make_unique<Impl>()) {
+  register_standard_library(actions_);
+  if (!options_.output) {
+    options_.output = [](std::string_view line) {
+      std::fwrite(line.data(), 1, line.size(), stdout);
+      std::fputc('\n', stdout);
+    };
+  }
+}
+
+Runtime::~Runtime() {
+  if (environment_) environment_->stop();
+  std::fflush(stdout);
+}
+
+void Runtime::register_environment(const std::string& name, EnvironmentFactory factory) {
+  environment_factories_[name] = std::move(factory);
+}
+
+void Runtime::set_environment(std::unique_ptr<Environment> environment) {
+  environment_ = std::move(environment);
+}
+
+void* Runtime::executor_context() { return &impl_->io; }
+
+Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram& program,
+                                    const std::string& url) {
+  auto agent = std::make_unique<Agent>(name, *this, actions_, options_.agent_settings);
+  if (auto loaded = agent->load(program, url); !loaded)
+    return Error{"agent " + name + ": " + loaded.error().message};
+  Agent* raw = agent.get();
+  std::unique_lock lock(agents_mutex_);
+  if (by_name_.count(raw->name_atom())) return Error{"there already is an agent named " + name};
+  by_name_[raw->name_atom()] = raw;
+  agents_.push_back(std::move(agent));
+  return raw;
+}
+
+namespace {
+
+std::string diagnostics_text(const std::vector<Diagnostic>& diagnostics) {
+  std::string out;
+  for (const Diagnostic& d : diagnostics) {
+    if (d.severity != Diagnostic::Severity::error) continue;
+    if (!out.empty()) out += '\n';
+    out += format_diagnostic(d);
+  }
+  return out;
+}
+
+// Jason's beliefs= and goals= options: a string of comma-separated literals.
+std::vector<Term> option_literals(const AgentDecl& decl, const std::string& key) {
+  auto it = decl.options.find(key);
+  if (it == decl.options.end()) return {};
+  const Term& value = it->second;
+  if (!value.is_string()) return {value};
+  auto parsed = parse_term("[" + std::string(value.string_value()) + "]");
+  if (!parsed.ok()) return {};
+  return list_items(*parsed.value);
+}
+
+}  // namespace
+
+Expected<bool> Runtime::load(const MasProject& project) {
+  project_ = project;
+  const std::filesystem::path project_dir = std::filesystem::path(project.file).parent_path();
+  ParseOptions parse_options;
+  parse_options.library_paths = options_.library_paths;
+  parse_options.warn_singletons = false;
+  std::map<std::string, AgentProgram> programs;
+  for (const AgentDecl& decl : project.agents) {
+    if (!programs.count(decl.source_file)) {
+      auto parsed = parse_agent_file(decl.source_file, parse_options);
+      if (!parsed.ok()) return Error{diagnostics_text(parsed.diagnostics)};
+      programs.emplace(decl.source_file, std::move(*parsed.value));
+    }
+    AgentProgram program = programs.at(decl.source_file);
+    for (const Term& b : option_literals(decl, "beliefs"))
+      program.beliefs.push_back(Clause{b, Term::atom(atoms::true_), 0, decl.pos});
+    for (const Term& g : option_literals(decl, "goals"))
+      program.goals.push_back(InitialGoal{g, 0, decl.pos});
+    std::error_code ec;
+    std::string relative = std::filesystem::relative(decl.source_file, project_dir, ec).string();
+    if (ec || relative.empty()) relative = decl.source_file;
+    const std::string url = "file:" + relative;
+    const int count = decl.numbered ? decl.instances : 1;
+    for (int i = 1; i <= count; ++i) {
+      const std::string name = decl.numbered ? decl.name + std::to_string(i) : decl.name;
+      auto added = add_agent(name, program, url);
+      if (!added) return added.error();
+    }
+  }
+  if (!project.environment.is_nil() && !environment_) {
+    const std::string env_name(atom_name(project.environment.functor()));
+    auto it = environment_factories_.find(env_name);
+    if (it == environment_factories_.end()) {
+      // Jason's own environment classes are Java: without a C++ one the agents have none.
+      std::fprintf(stderr, "teamd: no C++ environment named %s; agents act without one\n", env_name.c_str());
+    } else {
+      environment_ = it->second(project.environment, *this);
+    }
+  }
+  return true;
+}
+
+void Runtime::activity_started() { activity_.fetch_add(1, std::memory_order_acq_rel); }
+
+void Runtime::activity_ended() {
+  if (activity_.fetch_sub(1, std::memory_order_acq_rel) != 1) return;
+  if (!options_.exit_when_idle) return;
+  // Re-check from the executor: something may start between here and there.
+  asio::post(impl_->io, [this] {
+    if (activity_.load() == 0 && !(environment_ && environment_->busy())) stop(0);
+  });
+}
+
+void Runtime::schedule(Agent& agent) {
+  if (agent.scheduled().exchange(true)) return;
+  activity_started();
+  asio::post(impl_->io, [this, &agent] { run_agent(agent); });
+}
+
+void Runtime::run_agent(Agent& agent) {
+  if (!stopping_ && !agent.stopped()) agent.run(options_.cycles_per_turn);
+  agent.scheduled().store(false);
+  if (!stopping_ && !agent.stopped() && agent.has_work() && !agent.scheduled().exchange(true)) {
+    asio::post(impl_->io, [this, &agent] { run_agent(agent); });
+    return;
+  }
+  activity_ended();
+}
+
+int Runtime::run() {
+  asio::signal_set signals(impl_->io, SIGINT, SIGTERM);
+  signals.async_wait([this](const boost::system::error_code& ec, int signal) {
+    if (!ec) stop(signal == SIGINT ? 130 : 143);
+  });
+  asio::steady_timer deadline(impl_->io);
+  if (options_.max_time_s > 0) {
+    deadline.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(options_.max_time_s)));
+    deadline.async_wait([this](const boost::system::error_code& ec) {
+      if (ec) return;
+      std::fprintf(stderr, "teamd: --max-time of %g s reached, stopping\n", options_.max_time_s);
+      stop(124);
+    });
+  }
+  if (environment_) environment_->start(*this);
+  {
+    std::shared_lock lock(agents_mutex_);
+    if (agents_.empty() && options_.exit_when_idle) {
+      lock.unlock();
+      stop(0);
+    }
+    for (auto& agent : agents_) schedule(*agent);
+  }
+  unsigned threads = options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned i = 1; i < threads; ++i) pool.emplace_back([this] { impl_->io.run(); });
+  impl_->io.run();
+  for (auto& t : pool) t.join();
+  signals.cancel();
+  if (environment_) environment_->stop();
+  std::fflush(stdout);
+  return exit_code_.load();
+}
+
+void Runtime::stop(int exit_code) {
+  if (stopping_.exchange(true)) return;
+  exit_code_ = exit_code;
+  impl_->work.reset();
+  impl_->io.stop();
+}
+
+Agent* Runtime::find_agent(const std::string& name) {
+  std::shared_lock lock(agents_mutex_);
+  auto it = by_name_.find(intern(name));
+  return it == by_name_.end() ? nullptr : it->second;
+}
+
+bool Runtime::post_to_agent(const std::string& name, std::function<void(Agent&)> task) {
+  Agent* agent = find_agent(name);
+  if (!agent) return false;
+  agent->post_task(std::move(task));
+  schedule(*agent);
+  return true;
+}
+
+void Runtime::add_percept(const std::string& agent, const Term& literal) {
+  Term percept = with_annots(literal, add_annot(literal.annots(),
+                                                Term::structure(atoms::source, {Term::atom(atoms::percept)})));
+  post_to_agent(agent, [percept](Agent& a) { a.add_belief(percept, BeliefBase::Where::back, nullptr); });
+}
+
+void Runtime::remove_percept(const std::string& agent, const Term& literal) {
+  Term percept = with_annots(literal, add_annot(literal.annots(),
+                                                Term::structure(atoms::source, {Term::atom(atoms::percept)})));
+  post_to_agent(agent, [percept](Agent& a) { a.remove_belief(percept, nullptr); });
+}
+
+void Runtime::schedule_at(double mission_ms, std::function<void()> task) {
+  activity_started();
+  auto timer = std::make_shared<asio::steady_timer>(impl_->io, clock_.real_deadline(mission_ms));
+  timer->async_wait([this, timer, task = std::move(task)](const boost::system::error_code& ec) {
+    if (!ec && !stopping_) task();
+    activity_ended();
+  });
+}
+
+void Runtime::output(const Agent& agent, std::string_view line) {
+  std::string text = "[" + agent.name() + "] ";
+  text += line;
+  std::lock_guard lock(output_mutex_);
+  options_.output(text);
+}
+
+Expected<bool> Runtime::send(const Message& message) {
+  Agent* receiver = nullptr;
+  {
+    std::shared_lock lock(agents_mutex_);
+    auto it = by_name_.find(message.receiver);
+    if (it != by_name_.end()) receiver = it->second;
+  }
+  if (!receiver || receiver->stopped()) return Error{"no agent " + std::string(atom_name(message.receiver))};
+  if (!receiver->post_message(message)) return false;
+  schedule(*receiver);
+  return true;
+}
+
+std::vector<std::string> Runtime::agent_names() const {
+  std::shared_lock lock(agents_mutex_);
+  std::vector<std::string> names;
+  for (const auto& agent : agents_)
+    if (!agent->stopped()) names.push_back(agent->name());
+  return names;
+}
+
+void Runtime::after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) {
+  activity_started();
+  auto timer = std::make_shared<asio::steady_timer>(impl_->io, clock_.real_duration(delay_ms));
+  timer->async_wait([this, timer, &agent, task = std::move(task)](const boost::system::error_code& ec) {
+    if (!ec && !stopping_) {
+      agent.post_task(task);
+      schedule(agent);
+    }
+    activity_ended();
+  });
+}
+
+void Runtime::execute_action(Agent& agent, const Term& action, ActionCallback done) {
+  if (!environment_) {
+    done(ActionOutcome{false, "no environment to execute " + to_string(action), Term()});
+    schedule(agent);
+    return;
+  }
+  activity_started();
+  environment_->execute(agent.name(), action, [this, &agent, done = std::move(done)](ActionOutcome outcome) {
+    done(std::move(outcome));
+    schedule(agent);
+    activity_ended();
+  });
+}
+
+Expected<std::string> Runtime::create_agent(const std::string& name, const std::string& source,
+                                            const Agent& creator) {
+  (void)creator;
+  std::filesystem::path path(source);
+  if (path.is_relative() && !project_.file.empty())
+    path = std::filesystem::path(project_.file).parent_path() / path;
+  ParseOptions parse_options;
+  parse_options.library_paths = options_.library_paths;
+  parse_options.warn_singletons = false;
+  auto parsed = parse_agent_file(path.string(), parse_options);
+  if (!parsed.ok()) return Error{diagnostics_text(parsed.diagnostics)};
+  std::string unique = name;
+  for (int i = 2; find_agent(unique); ++i) unique = name + std::to_string(i);
+  auto added = add_agent(unique, *parsed.value, "file:" + source);
+  if (!added) return added.error();
+  if (!stopping_) schedule(**added);
+  return unique;
+}
+
+bool Runtime::kill_agent(const std::string& name) {
+  Agent* agent = find_agent(name);
+  if (!agent) return false;
+  agent->post_task([](Agent& a) { a.stop(); });
+  schedule(*agent);
+  std::unique_lock lock(agents_mutex_);
+  by_name_.erase(agent->name_atom());
+  return true;
+}
+
+}  // namespace teamd

@@ -1,0 +1,107 @@
+// The multi-agent runtime: agents scheduled on Boost.Asio (an io_context and a pool of
+// threads; an agent runs on one thread at a time), one clock, message routing, timers,
+// environments. Thread-safe unless a method says otherwise.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <shared_mutex>
+#include <string>
+#include <vector>
+
+#include "agent/agent.h"
+#include "agent/agent_host.h"
+#include "mas/environment.h"
+#include "program/mas_project.h"
+
+namespace teamd {
+
+struct RuntimeOptions {
+  unsigned threads = 0;        // 0: one per core
+  double speed = 1.0;          // mission time runs this many times faster than real time
+  double max_time_s = 0;       // 0: no limit; else stop with status 124 after this real time
+  bool exit_when_idle = true;  // end (status 0) when nothing can happen any more
+  std::size_t cycles_per_turn = 32;
+  AgentSettings agent_settings;
+  std::vector<std::string> library_paths;   // for include()
+  // Where agent output lines go ("[agent] text"); default: stdout.
+  std::function<void(std::string_view)> output;
+};
+
+class Runtime final : public AgentHost {
+ public:
+  explicit Runtime(RuntimeOptions options = {});
+  ~Runtime() override;
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  // Registration, before load()/run().
+  IaRegistry& internal_actions() { return actions_; }
+  void register_environment(const std::string& name, EnvironmentFactory factory);
+  void set_environment(std::unique_ptr<Environment> environment);
+
+  // Creates the project's agents (parsing their sources). Errors name file:line:column.
+  Expected<bool> load(const MasProject& project);
+  // Adds one agent from a program (for embedding and `teamd FILE.asl`).
+  Expected<Agent*> add_agent(const std::string& name, const AgentProgram& program,
+                             const std::string& url = "");
+  const MasProject& project() const { return project_; }
+
+  // Runs until .stopMAS, stop(), idleness, --max-time or a signal; returns the exit status.
+  int run();
+  void stop(int exit_code);
+  bool stopping() const { return stopping_.load(); }
+
+  // Percepts for an agent (from an environment, any thread): a belief with
+  // source(percept) added or removed, with its event.
+  void add_percept(const std::string& agent, const Term& literal);
+  void remove_percept(const std::string& agent, const Term& literal);
+  // Runs `task` on the agent's thread (any thread may call).
+  bool post_to_agent(const std::string& agent, std::function<void(Agent&)> task);
+  Agent* find_agent(const std::string& name);
+  // Mission milliseconds, and a timer on the runtime's executor (any thread).
+  void schedule_at(double mission_ms, std::function<void()> task);
+  void* executor_context();  // the boost::asio::io_context, for components that need it
+
+  // ---- AgentHost ----
+  void output(const Agent& agent, std::string_view line) override;
+  Expected<bool> send(const Message& message) override;
+  std::vector<std::string> agent_names() const override;
+  const Clock& clock() const override { return clock_; }
+  void after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) override;
+  void execute_action(Agent& agent, const Term& action, ActionCallback done) override;
+  void stop_mas(int exit_code) override { stop(exit_code); }
+  Expected<std::string> create_agent(const std::string& name, const std::string& source,
+                                     const Agent& creator) override;
+  bool kill_agent(const std::string& name) override;
+  std::uint64_t next_message_number() override { return ++message_number_; }
+
+ private:
+  struct Impl;
+  void schedule(Agent& agent);
+  void run_agent(Agent& agent);
+  void activity_started();
+  void activity_ended();
+
+  RuntimeOptions options_;
+  Clock clock_;
+  IaRegistry actions_;
+  MasProject project_;
+  std::map<std::string, EnvironmentFactory> environment_factories_;
+  std::unique_ptr<Environment> environment_;
+  mutable std::shared_mutex agents_mutex_;
+  std::vector<std::unique_ptr<Agent>> agents_;   // in creation order
+  std::map<AtomId, Agent*> by_name_;
+  std::atomic<std::uint64_t> message_number_{0};
+  std::atomic<bool> stopping_{false};
+  std::atomic<int> exit_code_{0};
+  std::atomic<std::int64_t> activity_{0};   // scheduled agents + timers + actions in flight
+  std::mutex output_mutex_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace teamd

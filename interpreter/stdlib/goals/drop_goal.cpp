@@ -1,0 +1,72 @@
+// .succeed_goal(G), .fail_goal(G), .drop_desire(G), .drop_intention(G),
+// .drop_all_desires, .drop_all_intentions, .drop_event(E), .drop_all_events.
+#include <algorithm>
+
+#include "agent/agent.h"
+#include "stdlib/goals/goals.h"
+
+namespace teamd {
+namespace {
+
+IaResult drop_with(IaCall& call, Agent::DropMode mode) {
+  if (call.arity() < 1) return IaResult::error("a goal is needed", "wrong_arguments");
+  call.agent().drop_goal(call.arg(0), mode);
+  return IaResult::success();
+}
+
+IaResult drop_all_intentions(IaCall& call) {
+  Agent& agent = call.agent();
+  std::vector<IntentionPtr> all;
+  for (const auto& [id, i] : agent.intentions()) all.push_back(i);
+  for (const IntentionPtr& i : all)
+    if (i.get() != call.intention()) agent.drop_intention(i);
+  if (call.intention()) {
+    if (IntentionPtr self = agent.find_intention(call.intention()->id)) agent.drop_intention(self);
+  }
+  return IaResult::success();
+}
+
+IaResult drop_all_events(IaCall& call) {
+  auto& events = call.agent().events();
+  events.erase(std::remove_if(events.begin(), events.end(), [](const Event& e) { return !e.intention; }),
+               events.end());
+  return IaResult::success();
+}
+
+IaResult drop_event(IaCall& call) {
+  if (call.arity() < 1) return IaResult::error(".drop_event needs a goal", "wrong_arguments");
+  const Term goal = call.arg(0);
+  auto& events = call.agent().events();
+  events.erase(std::remove_if(events.begin(), events.end(),
+                              [&](const Event& e) {
+                                return !e.intention && e.trigger.literal.functor() == goal.functor() &&
+                                       e.trigger.literal.arity() == goal.arity();
+                              }),
+               events.end());
+  return IaResult::success();
+}
+
+}  // namespace
+
+void register_drop_goal(IaRegistry& registry) {
+  registry.add(".succeed_goal", [](IaCall& c) { return drop_with(c, Agent::DropMode::succeed); });
+  registry.add(".fail_goal", [](IaCall& c) { return drop_with(c, Agent::DropMode::fail); });
+  registry.add(".drop_desire", [](IaCall& c) { return drop_with(c, Agent::DropMode::drop); });
+  registry.add(".drop_intention", [](IaCall& c) {
+    if (c.arity() == 0) {
+      if (c.intention())
+        if (IntentionPtr self = c.agent().find_intention(c.intention()->id)) c.agent().drop_intention(self);
+      return IaResult::success();
+    }
+    return drop_with(c, Agent::DropMode::drop);
+  });
+  registry.add(".drop_all_desires", [](IaCall& c) {
+    drop_all_events(c);
+    return drop_all_intentions(c);
+  });
+  registry.add(".drop_all_intentions", drop_all_intentions);
+  registry.add(".drop_event", drop_event);
+  registry.add(".drop_all_events", drop_all_events);
+}
+
+}  // namespace teamd

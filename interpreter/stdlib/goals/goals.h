@@ -1,0 +1,10 @@
+// The goals family: inspecting and managing desires and intentions.
+#pragma once
+
+#include "agent/internal_action.h"
+
+namespace teamd {
+void register_intend(IaRegistry& registry);      // .intend .desire .intention .current_intention
+void register_drop_goal(IaRegistry& registry);   // .succeed_goal .fail_goal .drop_desire ...
+void register_suspend(IaRegistry& registry);     // .suspend .resume .suspended
+}  // namespace teamd
