@@ -1,0 +1,15 @@
+// Java's String.replaceAll(regex, replacement) on std::regex (ECMAScript syntax, close to
+// java.util.regex for the patterns agents use). Used by .delete and .replace.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace teamd::stdlib {
+
+// Nothing when the pattern or the replacement is invalid (Java would throw).
+std::optional<std::string> java_replace_all(std::string_view text, std::string_view regex,
+                                            std::string_view replacement);
+
+}  // namespace teamd::stdlib
