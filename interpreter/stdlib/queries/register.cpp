@@ -1,8 +1,14 @@
-// Registration of the queries family (to be filled action by action).
+// Registration of the queries family.
 #include "stdlib/families.h"
+#include "stdlib/queries/queries.h"
 
 namespace teamd {
 
-void register_queries(IaRegistry& registry) { (void)registry; }
+void register_queries(IaRegistry& registry) {
+  stdlib::register_findall(registry);
+  stdlib::register_setof(registry);
+  stdlib::register_count(registry);
+  stdlib::register_eval(registry);
+}
 
 }  // namespace teamd

@@ -1,8 +1,13 @@
-// Registration of the types family (to be filled action by action).
+// Registration of the types family.
 #include "stdlib/families.h"
+#include "stdlib/types/types.h"
 
 namespace teamd {
 
-void register_types(IaRegistry& registry) { (void)registry; }
+void register_types(IaRegistry& registry) {
+  stdlib::register_type_tests(registry);
+  stdlib::register_type(registry);
+  stdlib::register_copy_term(registry);
+}
 
 }  // namespace teamd
