@@ -202,7 +202,7 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
     if (done->returns_bindings || done->handles_failure_at) {
       Term result = done->return_literal ? *done->return_literal
                                          : resolve(done->plan->trigger.literal, 0, done->env);
-      if (const Step* step = caller.current_step(); step && step->term.is_literal()) {
+      if (const Step* step = caller.current_step()) {
         const std::uint32_t span = var_span(result);
         const std::uint32_t offset = span ? caller.env.allocate(span) : 0;
         unify(step->term, 0, result, offset, caller.env);

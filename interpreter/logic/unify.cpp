@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "logic/arith.h"
+
 namespace teamd {
 namespace {
 
@@ -26,6 +28,20 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
     work.pop_back();
     auto da = env.deref(*w.a, w.ao);
     auto db = env.deref(*w.b, w.bo);
+    // Arithmetic is evaluated before it is unified (as Jason's unifier does).
+    Term evaluated_a, evaluated_b;
+    if (is_arithmetic_expr(*da.term)) {
+      if (auto v = evaluate(*da.term, da.offset, env); v.ok()) {
+        evaluated_a = Term::number(*v);
+        da = {&evaluated_a, 0};
+      }
+    }
+    if (is_arithmetic_expr(*db.term)) {
+      if (auto v = evaluate(*db.term, db.offset, env); v.ok()) {
+        evaluated_b = Term::number(*v);
+        db = {&evaluated_b, 0};
+      }
+    }
     const Term& a = *da.term;
     const Term& b = *db.term;
     if (a.is_var()) {
