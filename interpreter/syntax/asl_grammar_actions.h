@@ -3,6 +3,7 @@
 // Included by asl_grammar_def.h only.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <string>
 #include <utility>
@@ -51,38 +52,116 @@ inline ast::Node make_binary_node(Op op, ast::Node left, ast::Node right) {
 
 inline auto const assign = [](auto& ctx) { _val(ctx) = std::move(_attr(ctx)); };
 
-// a OP (b OP c): folds the operand list from the right, iteratively (no recursion).
-inline auto fold_right(Op op) {
-  return [op](auto& ctx) {
-    std::vector<ast::Node>& items = _attr(ctx);
-    ast::Node result = std::move(items.back());
-    for (std::size_t i = items.size() - 1; i-- > 0;)
-      result = make_binary_node(op, std::move(items[i]), std::move(result));
-    check_depth(ctx, result);
-    _val(ctx) = std::move(result);
+// Operator precedence, loosest first: | & not relational (+ -) (* / div mod) **.
+inline int precedence(Op op) {
+  switch (op) {
+    case Op::or_: return 1;
+    case Op::and_: return 2;
+    case Op::not_: return 3;
+    case Op::add:
+    case Op::sub: return 5;
+    case Op::mul:
+    case Op::div:
+    case Op::int_div:
+    case Op::mod: return 6;
+    case Op::pow: return 7;
+    default: return 4;  // relational
+  }
+}
+// Jason's grammar makes | & ** right-recursive; the others are left-associative.
+inline bool right_associative(Op op) { return op == Op::or_ || op == Op::and_ || op == Op::pow; }
+
+// Builds an expression from `[not]* operand (operator [not]* operand)*` by operator
+// precedence in one rule, instead of one X3 rule (and temporary node) per level.
+struct ExprBuilder {
+  struct Pending {
+    Op op;
+    int precedence;
+    std::uint32_t offset;  // where a prefix `not` was written
   };
+  ast::Node first;  // the only operand, until an operator arrives (no allocation)
+  bool has_first = false;
+  std::vector<ast::Node> operands;
+  std::vector<Pending> ops;
+
+  void spill_first() {
+    if (!has_first) return;
+    operands.push_back(std::move(first));
+    has_first = false;
+  }
+  void add_operand(ast::Node node) {
+    if (!has_first && operands.empty() && ops.empty()) {
+      first = std::move(node);
+      has_first = true;
+      return;
+    }
+    spill_first();
+    operands.push_back(std::move(node));
+  }
+  // Pops one operator and combines its operands; returns the new node's depth.
+  std::uint32_t reduce() {
+    const Pending top = ops.back();
+    ops.pop_back();
+    ast::Node node;
+    if (top.op == Op::not_) {
+      node.kind = ast::NodeKind::unary;
+      node.op = Op::not_;
+      node.id_first = static_cast<int>(top.offset);
+      node.depth = operands.back().depth + 1;
+      node.args.push_back(std::move(operands.back()));
+    } else {
+      ast::Node right = std::move(operands.back());
+      operands.pop_back();
+      node = make_binary_node(top.op, std::move(operands.back()), std::move(right));
+    }
+    operands.back() = std::move(node);
+    return operands.back().depth;
+  }
+  std::uint32_t add_operator(Op op) {
+    spill_first();
+    const int p = precedence(op);
+    std::uint32_t depth = 0;
+    while (!ops.empty() && (ops.back().precedence > p || (ops.back().precedence == p && !right_associative(op))))
+      depth = std::max(depth, reduce());
+    ops.push_back(Pending{op, p, 0});
+    return depth;
+  }
+  ast::Node finish() {
+    if (has_first) return std::move(first);
+    while (!ops.empty()) reduce();
+    return std::move(operands.back());
+  }
+};
+
+template <class Context>
+void check_depth_value(const Context& ctx, std::uint32_t depth) {
+  ast::Node probe;
+  probe.depth = depth;
+  check_depth(ctx, probe);
 }
 
-// (a OP b) OP c: combines the value so far with the next (operator, operand) pair.
-inline auto const fold_left = [](auto& ctx) {
-  auto& pair = _attr(ctx);
-  _val(ctx) = make_binary_node(at_c<0>(pair), std::move(_val(ctx)), std::move(at_c<1>(pair)));
+inline auto const on_operand = [](auto& ctx) { _val(ctx).add_operand(std::move(_attr(ctx))); };
+inline auto const on_operator = [](auto& ctx) { check_depth_value(ctx, _val(ctx).add_operator(_attr(ctx))); };
+inline auto const on_not = [](auto& ctx) {
+  auto& builder = _val(ctx);
+  builder.spill_first();
+  const auto& tracker = x3::get<x3::error_handler_tag>(ctx).get();
+  builder.ops.push_back(ExprBuilder::Pending{
+      Op::not_, precedence(Op::not_), static_cast<std::uint32_t>(&*x3::_where(ctx).begin() - tracker.base)});
+};
+inline auto const finish_expr = [](auto& ctx) {
+  _val(ctx) = _attr(ctx).finish();
   check_depth(ctx, _val(ctx));
 };
 
-inline auto const make_not = [](auto& ctx) {
-  ast::Node node;
-  node.kind = ast::NodeKind::unary;
-  node.op = Op::not_;
-  raise_depth(node, _attr(ctx));
-  check_depth(ctx, node);
-  node.args.push_back(std::move(_attr(ctx)));
-  _val(ctx) = std::move(node);
-};
-
-// -3 is the number -3; -X is the expression neg(X).
-inline auto const make_neg = [](auto& ctx) {
+// -3 is the number -3; -X is the expression neg(X). The sign was noted in _val.negated.
+inline auto const set_sign = [](auto& ctx) { _val(ctx).negated = _attr(ctx) == '-'; };
+inline auto const apply_sign = [](auto& ctx) {
   ast::Node& operand = _attr(ctx);
+  if (!_val(ctx).negated) {
+    _val(ctx) = std::move(operand);
+    return;
+  }
   if (operand.kind == ast::NodeKind::number) {
     operand.number = -operand.number;
     _val(ctx) = std::move(operand);
@@ -174,6 +253,8 @@ inline auto const make_body_term = [](auto& ctx) {
 };
 
 // ---- Bodies ----
+inline auto const set_step_kind = [](auto& ctx) { _val(ctx).kind = _attr(ctx); };
+inline auto const set_step_term = [](auto& ctx) { _val(ctx).term = std::move(_attr(ctx)); };
 inline auto make_step(StepKind kind) {
   return [kind](auto& ctx) {
     _val(ctx).kind = kind;
@@ -227,6 +308,11 @@ inline auto const set_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ct
 inline auto const set_goal = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
 inline auto const set_directive = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
 inline auto const push_component = [](auto& ctx) {
+  const auto& tracker = x3::get<x3::error_handler_tag>(ctx).get();
+  if (tracker.sink) {
+    (*tracker.sink)(ast::Component(std::move(_attr(ctx))));
+    return;
+  }
   _val(ctx).components.emplace_back(std::move(_attr(ctx)));
 };
 

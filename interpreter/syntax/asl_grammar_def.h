@@ -25,12 +25,7 @@ using x3::raw;
 
 // ---- Rule ids: every node-building rule records its source range. -----------------
 struct term_class : x3::annotate_on_success {};
-struct log_and_class : x3::annotate_on_success {};
-struct log_not_class : x3::annotate_on_success {};
-struct rel_class : x3::annotate_on_success {};
 struct arith_class : x3::annotate_on_success {};
-struct mul_class : x3::annotate_on_success {};
-struct pow_class : x3::annotate_on_success {};
 struct unary_class : x3::annotate_on_success {};
 struct primary_class : x3::annotate_on_success {};
 struct number_class : x3::annotate_on_success {};
@@ -64,19 +59,13 @@ x3::rule<class string_body_class, std::string> const string_body = "a string";
 x3::rule<number_class, ast::Node> const number = "a number";
 x3::rule<string_class, ast::Node> const string_lit = "a string";
 x3::rule<term_class, ast::Node> const term = "a term";
-x3::rule<class or_list_class, std::vector<ast::Node>> const or_list = "a term";
-x3::rule<log_and_class, ast::Node> const log_and = "a term";
-x3::rule<class and_list_class, std::vector<ast::Node>> const and_list = "a term";
-x3::rule<log_not_class, ast::Node> const log_not = "a term";
-x3::rule<rel_class, ast::Node> const rel_expr = "a term";
+x3::rule<class term_items_class, actions::ExprBuilder> const term_items = "a term";
 x3::rule<arith_class, ast::Node> const arith = "a term";
-x3::rule<mul_class, ast::Node> const mul_expr = "a term";
-x3::rule<pow_class, ast::Node> const pow_expr = "a term";
-x3::rule<class pow_list_class, std::vector<ast::Node>> const pow_list = "a term";
+x3::rule<class arith_items_class, actions::ExprBuilder> const arith_items = "a term";
 x3::rule<unary_class, ast::Node> const unary = "a term";
 x3::rule<primary_class, ast::Node> const primary = "a term";
-x3::rule<class add_op_class, Op> const add_op = "'+' or '-'";
-x3::rule<class mul_op_class, Op> const mul_op = "an operator";
+x3::rule<class binop_class, Op> const binop = "an operator";
+x3::rule<class arith_op_class, Op> const arith_op = "an operator";
 x3::rule<class rel_op_class, Op> const rel_op = "a relational operator";
 x3::rule<class args_class, std::vector<ast::Node>> const args = "a term";
 x3::rule<literal_class, ast::Node> const literal = "a literal";
@@ -86,7 +75,7 @@ x3::rule<list_class, ast::Node> const list = "a list";
 x3::rule<class list_tail_class, ast::Node> const list_tail = "a list tail (a variable or a list)";
 x3::rule<plan_term_class, ast::Node> const plan_term = "a plan term";
 x3::rule<class clause_end_class> const clause_end = "'.'";
-x3::rule<class plan_end_class> const plan_end = "'<-' or '.'";
+x3::rule<class plan_end_class> const plan_end = "'.'";
 x3::rule<class step_end_class> const step_end = "';'";
 x3::rule<class body_end_class> const body_end = "the end of the body";
 x3::rule<class body_class, ast::Body> const body = "a plan body";
@@ -135,46 +124,48 @@ auto const escape_def = escapes;
 auto const string_body_def = lexeme['"' >> *(('\\' > escape) | ~x3::char_("\"\\\n\r")) > '"'];
 auto const string_lit_def = mark >> (string_body[actions::make_string]);
 
-auto const ns_guard = -(lit("::") >> reject("namespaces (ns::name) are not supported"));
+auto const ns_guard = -(&lit("::") >> reject("namespaces (ns::name) are not supported"));
 auto const clause_end_def = lexeme['.' >> !idchar];
 auto const plan_end_def = clause_end;
 
 // ---- Terms and expressions ------------------------------------------------------------
-auto const term_def = or_list[actions::fold_right(Op::or_)];
-auto const or_op = lexeme['|' >> !x3::char_("|&")];
-auto const or_list_def = log_and >> *(or_op > log_and);
-auto const log_and_def = and_list[actions::fold_right(Op::and_)];
-auto const and_list_def = log_not >> *('&' > log_not);
-auto const log_not_def = (kw("not") > rel_expr)[actions::make_not] | rel_expr[actions::assign];
+// A term is `[not]* unary (operator [not]* unary)*`, built by precedence in one action
+// (see ExprBuilder); list elements are arithmetic only, since '|' there starts the tail.
 auto const rel_op_def = lexeme[lit("=..") >> x3::attr(Op::univ) | lit("==") >> x3::attr(Op::eq) |
                                lit('=') >> x3::attr(Op::unify) | lit("\\==") >> x3::attr(Op::ne) |
                                lit("<=") >> x3::attr(Op::le) |
                                lit('<') >> !x3::char_("-:") >> x3::attr(Op::lt) |
                                lit(">=") >> x3::attr(Op::ge) | lit('>') >> x3::attr(Op::gt)];
-auto const rel_expr_def = arith[actions::assign] >> -((rel_op > arith)[actions::fold_left]);
-auto const add_op_def = lit('+') >> x3::attr(Op::add) | lit('-') >> x3::attr(Op::sub);
-auto const arith_def = mul_expr[actions::assign] >> *((add_op > mul_expr)[actions::fold_left]);
-auto const mul_op_def = lexeme['*' >> !lit('*')] >> x3::attr(Op::mul) |
-                        lit('/') >> x3::attr(Op::div) | kw("div") >> x3::attr(Op::int_div) |
-                        kw("mod") >> x3::attr(Op::mod);
-auto const mul_expr_def = pow_expr[actions::assign] >> *((mul_op > pow_expr)[actions::fold_left]);
-auto const pow_expr_def = pow_list[actions::fold_right(Op::pow)];
-auto const pow_list_def = unary >> *(lit("**") > unary);
-auto const unary_def = (lit('-') > primary)[actions::make_neg] | (lit('+') > primary)[actions::assign] |
-                       primary[actions::assign];
-auto const primary_def = number[actions::assign] | string_lit[actions::assign] |
-                         list[actions::assign] | plan_term[actions::assign] |
-                         (lit('(') >> term[actions::assign] > ')') | literal[actions::assign] |
-                         variable[actions::assign];
+auto const arith_op_def = lit("**") >> x3::attr(Op::pow) | lit('*') >> x3::attr(Op::mul) |
+                          lit('/') >> x3::attr(Op::div) | kw("div") >> x3::attr(Op::int_div) |
+                          kw("mod") >> x3::attr(Op::mod) | lit('+') >> x3::attr(Op::add) |
+                          lit('-') >> x3::attr(Op::sub);
+auto const binop_def = lexeme['|' >> !x3::char_("|&")] >> x3::attr(Op::or_) |
+                       lit('&') >> x3::attr(Op::and_) | rel_op | arith_op;
+// Not a rule: its actions must reach term_items' builder as _val.
+auto const operand = *kw("not")[actions::on_not] >> unary[actions::on_operand];
+auto const term_items_def = operand >> *(binop[actions::on_operator] >> (operand | expected("a term")));
+auto const term_def = term_items[actions::finish_expr];
+auto const arith_items_def = unary[actions::on_operand] >> *(arith_op[actions::on_operator] > unary[actions::on_operand]);
+auto const arith_def = arith_items[actions::finish_expr];
+auto const unary_def = mark >> ((x3::char_("+-")[actions::set_sign] > primary[actions::apply_sign]) |
+                                primary[actions::assign]);
+// Each alternative is guarded by its first character: an action's attribute is built
+// before its parser runs, so unguarded alternatives would build and drop a node each.
+auto const primary_def = (&x3::char_("a-z.':~") >> literal[actions::assign]) |
+                         (&x3::char_("A-Z_") >> variable[actions::assign]) |
+                         (&x3::digit >> number[actions::assign]) |
+                         (&lit('"') >> string_lit[actions::assign]) | (&lit('[') >> list[actions::assign]) |
+                         (&lit('{') >> plan_term[actions::assign]) | (lit('(') >> term[actions::assign] > ')');
 
 auto const args_def = term >> *(',' > term);
 auto const literal_def =
-mark >> (    (lit("::") >> reject("namespaces (ns::name) are not supported")) |
+mark >> (    (&lit("::") >> reject("namespaces (ns::name) are not supported")) |
     (lit('~') >> &var_name >> reject("strong negation of a variable (~X) is not supported")) |
     (-lit('~')[actions::set_negated] >> functor_name[actions::set_functor] >>
-     ns_guard >> -(lit('(') > args[actions::set_args] > ')') >> -list[actions::set_annots]));
+     ns_guard >> -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots])));
 auto const variable_def =
-mark >> (    var_name[actions::set_var] >> ns_guard >> -list[actions::set_annots]);
+mark >> (    var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots]));
 auto const goal_literal_def = literal | variable;
 auto const list_def = mark >> (lit('[')[actions::set_list] >> -(arith[actions::push_arg] % ',') >>
                       -(lit('|') > list_tail[actions::set_tail]) > ']');
@@ -189,29 +180,29 @@ auto const plan_term_def = mark >> (raw[lit('{') >> plan_in_term >> '}'][actions
 auto const body_end_def = lit('}') | lit(')') | clause_end | x3::eoi;
 auto const step_end_def = lit(';') | &body_end;
 auto const body_def = +body_element;
-auto const body_element_def = (statement >> -lit(';')) | (fork_or > step_end);
+auto const statement_start = kw("if") | kw("while") | kw("for");
+auto const body_element_def = (&statement_start >> statement >> -lit(';')) | (fork_or > step_end);
 auto const fork_or_def = mark >> (fork_or_list[actions::make_fork(StepKind::fork_or)]);
 auto const fork_or_list_def = fork_and >> *(lit("|||") > fork_and);
 auto const fork_and_def = mark >> (fork_and_list[actions::make_fork(StepKind::fork_and)]);
 auto const fork_and_list_def = body_formula >> *(lit("|&|") > body_formula);
 auto const group_follow = lit(';') | lit("|&|") | lit("|||") | body_end;
 auto const group_def = mark >> ((lit('(') >> body >> ')' >> &group_follow)[actions::make_group]);
-auto const body_formula_def =
-mark >> (    (lit("!!") > goal_literal)[actions::make_step(StepKind::achieve_new_focus)] |
-    (lit('!') > goal_literal)[actions::make_step(StepKind::achieve)] |
-    (lit('?') > term)[actions::make_step(StepKind::test)] |
-    (lit("++") > term)[actions::make_step(StepKind::add_belief_new_focus)] |
-    (lit("+<") > term)[actions::make_step(StepKind::add_belief_front)] |
-    (lit("+>") > term)[actions::make_step(StepKind::add_belief_end)] |
-    (lit('+') > term)[actions::make_step(StepKind::add_belief)] |
-    (lit("-+") > term)[actions::make_step(StepKind::replace_belief)] |
-    (lit("--") > term)[actions::make_step(StepKind::remove_belief_new_focus)] |
-    (lit('-') > term)[actions::make_step(StepKind::remove_belief)] | group[actions::assign] |
-    term[actions::make_step(StepKind::action)]);
+struct body_prefix_table : x3::symbols<StepKind> {
+  body_prefix_table() {
+    add("!!", StepKind::achieve_new_focus)("!", StepKind::achieve)("?", StepKind::test)(
+        "++", StepKind::add_belief_new_focus)("+<", StepKind::add_belief_front)(
+        "+>", StepKind::add_belief_end)("+", StepKind::add_belief)("-+", StepKind::replace_belief)(
+        "--", StepKind::remove_belief_new_focus)("-", StepKind::remove_belief);
+  }
+};
+inline const body_prefix_table body_prefix;
+auto const body_formula_def = mark >> ((body_prefix[actions::set_step_kind] > term[actions::set_step_term]) |
+                                       (&lit('(') >> group[actions::assign]) | term[actions::make_step(StepKind::action)]);
 auto const block_def = lit('{') > -body[actions::assign] > '}';
 auto const cond_block_def = lit('(') > term[actions::set_condition] > ')' > block[actions::set_branch_body];
 auto const statement_def =
-mark >> (    (kw("if")[actions::set_kind(StepKind::if_)] > cond_block[actions::push_branch] >>
+mark >> (    ((kw("if")[actions::set_kind(StepKind::if_)] > cond_block[actions::push_branch]) >>
      *(kw("elif") > cond_block[actions::push_branch]) >>
      -(kw("else") > block[actions::set_else])) |
     (kw("while")[actions::set_kind(StepKind::while_)] > cond_block[actions::push_branch]) |
@@ -219,14 +210,15 @@ mark >> (    (kw("if")[actions::set_kind(StepKind::if_)] > cond_block[actions::p
 
 // ---- Plans, clauses, directives, agents ---------------------------------------------------
 auto const plan_label_def = mark >> (lit('@') > ((variable >> reject("a variable plan label is not supported")) |
-                                        literal[actions::assign] | list[actions::make_unnamed_label]));
+                                        literal[actions::assign] | list[actions::make_unnamed_label] |
+                                        expected("a plan label")));
 auto const trigger_def =
-mark >> (    (lit('^') >> reject("goal-state triggers (^!g) are not supported")) |
+mark >> (    (&lit('^') >> reject("goal-state triggers (^!g) are not supported")) |
     (x3::char_("+-")[actions::set_trigger_op] >> -x3::char_("!?")[actions::set_trigger_type] >
      goal_literal[actions::set_trigger_literal]));
-auto const plan_parts = mark >> -plan_label[actions::set_label] >> trigger[actions::set_trigger] >>
+auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >>
                         -(lit(':') > term[actions::set_context]) >>
-                        -(lit("<:") >> reject("goal conditions (<:) are not supported")) >>
+                        -(&lit("<:") >> reject("goal conditions (<:) are not supported")) >>
                         -(lit("<-") > body[actions::set_body]);
 auto const plan_def = plan_parts > plan_end;
 auto const clause_def = goal_literal >> -(lit(":-") > term) > clause_end;
@@ -234,18 +226,19 @@ auto const initial_goal_def = mark >> (lit('!') > goal_literal[actions::set_goal
 auto const directive_def =
 mark >> (    lit('{') > ((kw("begin") >> reject("block directives ({ begin ... } ... { end }) are not supported")) |
                 (kw("end") >> reject("block directives ({ begin ... } ... { end }) are not supported")) |
-                literal[actions::set_directive]) > '}');
+                literal[actions::set_directive] | expected("a directive")) > '}');
 auto const end_of_agent_def = x3::eoi;
 auto const end_of_text_def = x3::eoi;
-auto const agent_rule_def = *(directive[actions::push_component] | initial_goal[actions::push_component] |
-                              plan[actions::push_component] | clause[actions::push_component]) >
+auto const agent_rule_def = *((&lit('{') >> directive[actions::push_component]) |
+                              (&lit('!') >> initial_goal[actions::push_component]) |
+                              (&x3::char_("@+^-") >> plan[actions::push_component]) |
+                              clause[actions::push_component]) >
                             end_of_agent;
 auto const term_rule_def = term > end_of_text;
 auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
 
 BOOST_SPIRIT_DEFINE(atom_name, quoted_atom, functor_name, var_name, escape, string_body, number, string_lit, term,
-                    or_list, log_and, and_list, log_not, rel_expr, arith, mul_expr, pow_expr, pow_list,
-                    unary, primary, add_op, mul_op, rel_op, args, literal, variable, goal_literal, list,
+                    term_items, arith, arith_items, unary, primary, binop, arith_op, rel_op, args, literal, variable, goal_literal, list,
                     list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
                     cond_block, body_formula, group, fork_and, fork_and_list, fork_or, fork_or_list,
                     statement, body_element, plan_label, trigger, plan, clause, initial_goal, directive,

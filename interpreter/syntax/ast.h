@@ -43,7 +43,7 @@ struct Node : x3::position_tagged {
   bool negated = false;     // literal: strong negation ~
   bool has_annots = false;  // literal/var: an annotation list was written
   bool has_tail = false;    // list: the last element of args is the tail after '|'
-  std::uint32_t depth = 1;  // height of the tree below, bounded while parsing
+  std::uint32_t depth = 0;  // height of the tree below (0 for a leaf), bounded while parsing
   double number = 0;
   std::string text;
   std::vector<Node> args;

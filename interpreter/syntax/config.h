@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <functional>
 
+#include "syntax/ast.h"
+
 #include <boost/spirit/home/x3.hpp>
 #include <boost/spirit/home/x3/support/utility/error_reporting.hpp>
 
@@ -19,6 +21,9 @@ using iterator_type = const char*;
 struct SourceTracker {
   const char* base = nullptr;
   std::uint32_t max_depth = 2000;  // deepest term tree accepted (ParseOptions::max_nesting)
+  // When set, each top-level component goes here as soon as it is parsed (and is not
+  // kept in the Agent), so that a large file never has its whole tree in memory.
+  const std::function<void(ast::Component&&)>* sink = nullptr;
   template <class Node>
   void tag(Node& node, iterator_type first, iterator_type last) const {
     node.id_first = static_cast<int>(first - base);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -17,8 +18,10 @@ struct SyntaxError {
 };
 
 // `max_depth` bounds the height of term trees (operator chains nest without brackets).
+// With a `sink`, components are handed to it as they are parsed instead of stored.
 bool parse_agent_syntax(std::string_view text, ast::Agent& out, SyntaxError& error,
-                        std::uint32_t max_depth);
+                        std::uint32_t max_depth,
+                        const std::function<void(ast::Component&&)>* sink = nullptr);
 // A term or logical formula (Jason's log_expr), then the end of the text.
 bool parse_term_syntax(std::string_view text, ast::Node& out, SyntaxError& error,
                        std::uint32_t max_depth);

@@ -35,6 +35,19 @@ struct reject_parser : x3::parser<reject_parser> {
 };
 constexpr reject_parser reject(const char* message) { return reject_parser(message); }
 
+// Fails with "expected <what> but found ..." at the current position: the end of an
+// alternative whose branches are not named rules (X3 would name them by C++ type).
+struct expected_parser : reject_parser {
+  constexpr explicit expected_parser(const char* what) : reject_parser(what) {}
+  template <class Iterator, class Context, class RContext, class Attribute>
+  bool parse(Iterator& first, Iterator const& last, Context const& context, RContext&,
+             Attribute&) const {
+    x3::skip_over(first, last, context);
+    boost::throw_exception(x3::expectation_failure<Iterator>(first, message));
+  }
+};
+constexpr expected_parser expected(const char* what) { return expected_parser(what); }
+
 // Records the start offset (after blanks) in the enclosing rule's attribute. X3 gives
 // annotate_on_success nothing to tag for rules whose value is built in semantic actions,
 // so those rules begin with `mark`.
@@ -85,10 +98,11 @@ inline SyntaxError make_syntax_error(const char* base, const char* last, const c
   if (at == last) {
     found = "the end of the input";
   } else {
+    // The word at the error ("b", ".print"), or else its one character.
+    const auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
     const char* end = at;
-    while (end != last && end - at < 24 &&
-           (std::isalnum(static_cast<unsigned char>(*end)) || *end == '_' || *end == '.'))
-      ++end;
+    if (*end == '.' && end + 1 != last && word_char(end[1])) ++end;
+    while (end != last && end - at < 24 && word_char(*end)) ++end;
     if (end == at) ++end;
     found = "'" + std::string(at, end) + "'";
   }
@@ -97,3 +111,13 @@ inline SyntaxError make_syntax_error(const char* base, const char* last, const c
 }
 
 }  // namespace teamd::syntax::parser
+
+namespace boost::spirit::x3 {
+// X3 names a parser with a semantic action by its C++ type; name it by its subject
+// instead, so that `> rule[action]` reports "expected <rule name>".
+template <class Subject, class Action>
+struct get_info<action<Subject, Action>> {
+  using result_type = std::string;
+  std::string operator()(const action<Subject, Action>& parser) const { return what(parser.subject); }
+};
+}  // namespace boost::spirit::x3

@@ -131,10 +131,10 @@ auto const agent_def =
                (kw("beliefBaseClass") > class_term[push_setting("beliefBaseClass")]) |
                (lit('#') > x3::uint_[set_instances]) | (kw("at") > string_body[push_host])) > semicolon);
 auto const class_section = [](const char* key) {
-  return kw(key)[set_key(key)] > colon > class_term[set_section_value] >> -(kw("at") > string_body[set_at]);
+  return (kw(key)[set_key(key)] > colon > class_term[set_section_value]) >> -(kw("at") > string_body[set_at]);
 };
 auto const path_section = [](const char* key) {
-  return kw(key)[set_key(key)] > colon > +(string_body[push_section_string] > semicolon);
+  return kw(key)[set_key(key)] > colon >> (+(string_body[push_section_string] > semicolon) | expected("a string"));
 };
 auto const section_def =
     mark >> (class_section("infrastructure") | class_section("environment") |

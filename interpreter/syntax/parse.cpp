@@ -50,7 +50,7 @@ class AgentLoader {
   void load_text(std::string_view text, const std::string& file);
 
  private:
-  void lower_components(const ast::Agent& agent, const SourceText& source);
+  void lower_component(const ast::Component& component, Lowering& lower, const SourceText& source);
   void directive(const ast::Directive& directive, Lowering& lower, const SourceText& source);
 
   const ParseOptions& options_;
@@ -94,29 +94,30 @@ void AgentLoader::load_text(std::string_view text, const std::string& file) {
   }
   run_parse(text, scan.max_depth, [&] {
     guarded(source, diagnostics_, [&] {
-      ast::Agent agent;
+      Lowering lower(source, diagnostics_);
+      const std::function<void(ast::Component&&)> sink = [&](ast::Component&& component) {
+        lower_component(component, lower, source);
+      };
+      ast::Agent unused;
       SyntaxError error;
-      if (!parse_agent_syntax(text, agent, error, static_cast<std::uint32_t>(options_.max_nesting))) {
+      if (!parse_agent_syntax(text, unused, error, static_cast<std::uint32_t>(options_.max_nesting), &sink))
         diagnostics_.push_back(source.error(error.offset, error.message));
-        return;
-      }
-      lower_components(agent, source);
     });
   });
 }
 
-void AgentLoader::lower_components(const ast::Agent& agent, const SourceText& source) {
-  Lowering lower(source, diagnostics_);
-  for (const ast::Component& component : agent.components) {
-    if (const auto* clause = std::get_if<ast::Clause>(&component)) {
-      program_.beliefs.push_back(lower.clause(*clause));
-    } else if (const auto* goal = std::get_if<ast::Goal>(&component)) {
-      program_.goals.push_back(lower.goal(*goal));
-    } else if (const auto* plan = std::get_if<ast::Plan>(&component)) {
-      program_.plans.push_back(lower.plan(*plan, options_.warn_singletons));
-    } else {
-      directive(std::get<ast::Directive>(component), lower, source);
-    }
+// Called by the grammar for each component as soon as it is parsed (includes are
+// therefore loaded in place, in source order).
+void AgentLoader::lower_component(const ast::Component& component, Lowering& lower,
+                                  const SourceText& source) {
+  if (const auto* clause = std::get_if<ast::Clause>(&component)) {
+    program_.beliefs.push_back(lower.clause(*clause));
+  } else if (const auto* goal = std::get_if<ast::Goal>(&component)) {
+    program_.goals.push_back(lower.goal(*goal));
+  } else if (const auto* plan = std::get_if<ast::Plan>(&component)) {
+    program_.plans.push_back(lower.plan(*plan, options_.warn_singletons));
+  } else {
+    directive(std::get<ast::Directive>(component), lower, source);
   }
 }
 
