@@ -125,7 +125,7 @@ auto const file_name_def = string_body | (raw[lexeme[+x3::char_("a-zA-Z0-9_./\\\
 auto const semicolon_def = lit(';');
 auto const colon_def = lit(':');
 auto const agent_def =
-    mark >> ((ident - section_keyword)[set_name] >> -file_name[set_file] >> -options[set_options] >>
+    mark >> ((ident - section_keyword)[set_name] >> !lit(':') >> -file_name[set_file] >> -options[set_options] >>
              *((kw("agentArchClass") > class_term[push_setting("agentArchClass")]) |
                (kw("agentClass") > class_term[push_setting("agentClass")]) |
                (kw("beliefBaseClass") > class_term[push_setting("beliefBaseClass")]) |
@@ -139,8 +139,8 @@ auto const path_section = [](const char* key) {
 auto const section_def =
     mark >> (class_section("infrastructure") | class_section("environment") |
              class_section("executionControl") | path_section("classpath") | path_section("aslSourcePath") |
-             (kw("directives") >> reject("the directives: section is not supported")));
-auto const section_start_def = x3::eps >> (ident >> reject("unknown section: expected infrastructure, "
+             (&kw("directives") >> reject("the directives: section is not supported")));
+auto const section_start_def = x3::eps >> (&ident >> reject("unknown section: expected infrastructure, "
                                                            "environment, executionControl, agents, "
                                                            "classpath or aslSourcePath") |
                                            &lit('}'));
@@ -154,7 +154,7 @@ namespace teamd::syntax::parser {
 
 mas_type const mas_rule = "a MAS project";
 auto const mas_rule_def =
-    mark >> (kw("MAS") > mas::ident[mas::set_name] > '{' >
+    mark >> ((kw("MAS") | expected("'MAS'")) > mas::ident[mas::set_name] > '{' >
              *((kw("agents") > mas::colon > *mas::agent[mas::push_agent]) | mas::section[mas::push_section]) > mas::section_start >
              '}' > mas::end_of_project);
 
