@@ -35,7 +35,9 @@ void BM_ParseAgentText(benchmark::State& state) {
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
 }
-BENCHMARK(BM_ParseAgentText)->Arg(1 << 16)->Arg(4 << 20)->Unit(benchmark::kMillisecond);
+// Real time: large inputs are parsed on a worker thread with a big stack, whose CPU
+// time the default (main-thread CPU) measurement would miss.
+BENCHMARK(BM_ParseAgentText)->Arg(1 << 16)->Arg(4 << 20)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ParseTerm(benchmark::State& state) {
   const std::string text = "msg(value(10), [a, b, c | T], \"text\", f(X, Y + 1 * 2))[source(w1)]";
