@@ -79,20 +79,28 @@ std::optional<Event> ReasoningCycle::select_event() {
 std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event& event,
                                                                     bool& relevant) {
   const Term& literal = event.trigger.literal;
-  const std::uint32_t event_vars = var_span(literal);
+  const std::uint32_t event_vars = literal.is_ground() ? 0 : var_span(literal);
+  std::unique_ptr<IntendedMeans> means;
   for (const PlanPtr& plan : agent_.plans_.candidates(event.trigger)) {
-    auto means = std::make_unique<IntendedMeans>();
+    if (!means) {
+      means = std::make_unique<IntendedMeans>();
+    } else {
+      means->env.undo({});
+    }
     means->env.allocate(plan->var_count);
     const std::uint32_t event_offset = means->env.allocate(event_vars);
     if (!unify(plan->trigger.literal, 0, literal, event_offset, means->env)) continue;
     relevant = true;
-    Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
-    if (!context.next()) {
-      if (context.error())
-        agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
-                                         " (" + to_string(plan->pos) +
-                                         "): " + context.error()->message);
-      continue;
+    const bool no_context = plan->context.is_atom() && plan->context.atom_id() == atoms::true_;
+    if (!no_context) {
+      Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
+      if (!context.next()) {
+        if (context.error())
+          agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
+                                           " (" + to_string(plan->pos) +
+                                           "): " + context.error()->message);
+        continue;
+      }
     }
     means->env.clear_trail();
     means->plan = plan;

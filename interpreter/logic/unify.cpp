@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "logic/arith.h"
 
 namespace teamd {
@@ -21,7 +23,7 @@ bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& targ
 
 bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to, Bindings& env,
                 bool with_annots) {
-  std::vector<Pair> work;
+  boost::container::small_vector<Pair, 32> work;
   work.push_back({&p, po, &t, to});
   while (!work.empty()) {
     Pair w = work.back();
