@@ -1,0 +1,62 @@
+// SVG output: 1 cm = 3 px, y flipped so the arena's origin is bottom-left as in the thesis.
+#include "fake/svg.h"
+
+#include <cstdio>
+
+namespace teamd::nxt {
+namespace {
+
+constexpr double scale = 3.0;
+
+std::string fill_for(const std::string& colour) {
+  if (colour == "Navy") return "#8b1c8b";  // LeJOS "Navy" is really magenta
+  if (colour == "Light gray") return "#cccccc";
+  if (colour == "Dark Gray") return "#555555";
+  std::string lower;
+  for (char c : colour) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return lower;
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string render_svg(const World& world, const std::string& title) {
+  const Arena& a = world.arena();
+  const double w = a.width * scale, h = a.height * scale;
+  const auto X = [&](double x) { return num(x * scale); };
+  const auto Y = [&](double y) { return num(h - y * scale); };
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w + 20) +
+                    "\" height=\"" + num(h + 40) + "\" viewBox=\"-10 -30 " + num(w + 20) + " " +
+                    num(h + 40) + "\">\n";
+  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + title + "</text>\n";
+  out += "<rect x=\"0\" y=\"0\" width=\"" + num(w) + "\" height=\"" + num(h) +
+         "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
+  for (const auto& b : a.obstacles) {
+    out += "<rect x=\"" + X(b.x0) + "\" y=\"" + Y(b.y1) + "\" width=\"" + num((b.x1 - b.x0) * scale) +
+           "\" height=\"" + num((b.y1 - b.y0) * scale) + "\" fill=\"#777\"/>\n";
+  }
+  for (std::size_t i = 0; i < a.sheets.size(); ++i) {
+    const auto& s = a.sheets[i];
+    out += "<rect x=\"" + X(s.x - s.w / 2) + "\" y=\"" + Y(s.y + s.h / 2) + "\" width=\"" +
+           num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
+           "\" opacity=\"" + (world.removed(i) ? "0.25" : "0.9") + "\"><title>" + s.colour +
+           (world.removed(i) ? " (removed)" : "") + "</title></rect>\n";
+  }
+  std::string points;
+  for (const auto& p : world.track()) points += X(p.x) + "," + Y(p.y) + " ";
+  out += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"/>\n";
+  const auto& t = world.truth();
+  const auto& o = world.odometry();
+  out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + num(World::body_radius * scale) +
+         "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true pose</title></circle>\n";
+  out += "<circle cx=\"" + X(o.x) + "\" cy=\"" + Y(o.y) + "\" r=\"4\" fill=\"#e07b00\"><title>odometry</title></circle>\n";
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace teamd::nxt
