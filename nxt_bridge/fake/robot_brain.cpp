@@ -59,6 +59,7 @@ void RobotBrain::connected() {
   } else if (o_.role == RobotRole::rescuer && !legacy_tour_started_) {
     legacy_tour_started_ = true;  // the 2012 rescuer tours once its link is up
     jobs_.push_back({next_internal_id_--, Command::simple(CommandKind::start_search)});
+    start_job();
   }
 }
 
@@ -257,7 +258,7 @@ void RobotBrain::step_job(double dt) {
         const auto r = nav_step(dt);
         if (r == NavResult::gave_up) { finished = true; ok = false; reason = "unreachable"; }
         if (r == NavResult::arrived) {
-          send(format_robot_message(Pose{world_.odometry().x, world_.odometry().y, world_.odometry().heading}), false);
+          send(RobotMessage{Pose{world_.odometry().x, world_.odometry().y, world_.odometry().heading}}, false);
           if (!current_->legacy_visit) { finished = true; break; }
           job_phase_ = 1;  // the 2012 doctor: beep, wait 8 s over the sheet, then `done`
           ++beeps_;
