@@ -95,7 +95,10 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
   // --- connections (mutex_ held) -----------------------------------------------------------
   void accept_next() {
     if (stopped_ || !listener_) return;
-    listener_->async_accept([self = shared_from_this()](Result<std::unique_ptr<RobotLink>> r) {
+    // Weak: the listener (owned by us) keeps this handler, which must not keep us alive.
+    listener_->async_accept([weak = weak_from_this()](Result<std::unique_ptr<RobotLink>> r) {
+      auto self = weak.lock();
+      if (!self) return;
       std::lock_guard lock(self->mutex_);
       if (self->stopped_) return;
       if (!r) {
@@ -146,7 +149,11 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
   }
 
   void read_loop() {
-    link_->async_read_some(buffer_, [self = shared_from_this(), gen = gen_](Result<std::size_t> r) {
+    if (!link_) return;
+    // Weak for the same reason: an in-process link stores the pending read handler.
+    link_->async_read_some(buffer_, [weak = weak_from_this(), gen = gen_](Result<std::size_t> r) {
+      auto self = weak.lock();
+      if (!self) return;
       std::lock_guard lock(self->mutex_);
       if (gen != self->gen_) return;
       if (!r) return self->drop(r.error().message);
@@ -167,7 +174,7 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
         return self->drop("end of stream from the PC");
       }
       self->flush();
-      self->read_loop();
+      if (gen == self->gen_) self->read_loop();  // flush may have dropped the link (faults)
     });
   }
 
@@ -197,8 +204,9 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
 
   // --- sending (mutex_ held) ---------------------------------------------------------------
   void write(Bytes bytes) {
-    link_->async_write(std::move(bytes), [self = shared_from_this(), gen = gen_](Status st) {
-      if (st) return;
+    link_->async_write(std::move(bytes), [weak = weak_from_this(), gen = gen_](Status st) {
+      auto self = weak.lock();
+      if (st || !self) return;
       std::lock_guard lock(self->mutex_);
       if (gen == self->gen_) self->drop(st.error().message);
     });

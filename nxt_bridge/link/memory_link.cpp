@@ -166,11 +166,9 @@ class MemoryListener final : public LinkListener {
     std::lock_guard lock(state_->mutex);
     state_->closed = true;
     state_->backlog.clear();
-    if (state_->acceptor) {
-      asio::post(state_->executor, [h = std::exchange(state_->acceptor, nullptr)]() {
-        h(make_error(ErrorKind::closed, "listener closed"));
-      });
-    }
+    // A pending accept is abandoned, not completed: the listener may be closing because its
+    // io_context is going away, and nothing may be posted there any more.
+    state_->acceptor = nullptr;
   }
 
  private:

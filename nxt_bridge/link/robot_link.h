@@ -44,6 +44,7 @@ class LinkListener {
  public:
   using AcceptHandler = std::function<void(Result<std::unique_ptr<RobotLink>>)>;
   virtual ~LinkListener() = default;
+  // One accept at a time. close() may abandon a pending accept without calling it.
   virtual void async_accept(AcceptHandler handler) = 0;
   // The URL clients connect to (with the port actually bound).
   virtual std::string url() const = 0;
