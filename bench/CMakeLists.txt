@@ -5,3 +5,7 @@ if(micro_sources)
   target_link_libraries(teamd_micro_bench PRIVATE teamd_interpreter benchmark::benchmark)
   teamd_warnings(teamd_micro_bench)
 endif()
+if(TARGET teamd_nxt_bridge AND TARGET teamd_micro_bench)
+  # benchmark_main supplies main() unless a bench file defines BENCHMARK_MAIN itself.
+  target_link_libraries(teamd_micro_bench PRIVATE teamd_nxt_bridge benchmark::benchmark_main)
+endif()

@@ -150,16 +150,17 @@ Result<std::u16string> decode_mutf8_utf16(std::span<const std::uint8_t> body) {
   for (std::size_t i = 0; i < n;) {
     const std::uint8_t lead = p[i];
     const auto here = [&](std::size_t len) { return slice(p + i, std::min(len, n - i)); };
-    const std::string at = " at byte " + std::to_string(i);
-    if (lead == 0x00) return make_error(ErrorKind::invalid_byte, "raw 00" + at, here(1));
+    // Built only on the error paths: this loop is the bridge's hot path.
+    const auto at = [i] { return " at byte " + std::to_string(i); };
+    if (lead == 0x00) return make_error(ErrorKind::invalid_byte, "raw 00" + at(), here(1));
     if (lead < 0x80) { out.push_back(lead); ++i; continue; }
-    if (lead < 0xC0) return make_error(ErrorKind::lone_continuation, "continuation byte" + at, here(1));
-    if (lead >= 0xF0) return make_error(ErrorKind::invalid_byte, "no modified UTF-8 byte starts 1111" + at, here(1));
+    if (lead < 0xC0) return make_error(ErrorKind::lone_continuation, "continuation byte" + at(), here(1));
+    if (lead >= 0xF0) return make_error(ErrorKind::invalid_byte, "no modified UTF-8 byte starts 1111" + at(), here(1));
     const std::size_t len = lead < 0xE0 ? 2 : 3;
-    if (i + len > n) return make_error(ErrorKind::truncated, "character cut off" + at, here(len));
+    if (i + len > n) return make_error(ErrorKind::truncated, "character cut off" + at(), here(len));
     for (std::size_t k = 1; k < len; ++k) {
       if ((p[i + k] & 0xC0) != 0x80) {
-        return make_error(ErrorKind::invalid_byte, "bad continuation byte" + at, here(len));
+        return make_error(ErrorKind::invalid_byte, "bad continuation byte" + at(), here(len));
       }
     }
     char16_t c;
@@ -167,11 +168,11 @@ Result<std::u16string> decode_mutf8_utf16(std::span<const std::uint8_t> body) {
       c = static_cast<char16_t>(((lead & 0x1F) << 6) | (p[i + 1] & 0x3F));
       // C0 80 is the one legal non-shortest form: it is how U+0000 travels.
       if (c < 0x80 && !(lead == 0xC0 && p[i + 1] == 0x80)) {
-        return make_error(ErrorKind::overlong, "overlong 2-byte form" + at, here(2));
+        return make_error(ErrorKind::overlong, "overlong 2-byte form" + at(), here(2));
       }
     } else {
       c = static_cast<char16_t>(((lead & 0x0F) << 12) | ((p[i + 1] & 0x3F) << 6) | (p[i + 2] & 0x3F));
-      if (c < 0x800) return make_error(ErrorKind::overlong, "overlong 3-byte form" + at, here(3));
+      if (c < 0x800) return make_error(ErrorKind::overlong, "overlong 3-byte form" + at(), here(3));
     }
     out.push_back(c);
     i += len;
@@ -180,6 +181,12 @@ Result<std::u16string> decode_mutf8_utf16(std::span<const std::uint8_t> body) {
 }
 
 Result<std::string> decode_mutf8(std::span<const std::uint8_t> body) {
+  // Fast path: bytes 01..7F are themselves (every teamd and legacy message).
+  bool ascii = true;
+  for (std::uint8_t b : body) {
+    if (b == 0 || b >= 0x80) { ascii = false; break; }
+  }
+  if (ascii) return std::string(body.begin(), body.end());
   auto units = decode_mutf8_utf16(body);
   if (!units) return units.error();
   auto text = utf16_to_utf8(*units);
