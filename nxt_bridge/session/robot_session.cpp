@@ -378,6 +378,11 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
       if (ec || gen != self->gen_) return;
       const double silent = self->clock_.now_ms() - self->last_rx_ms_;
       if (silent > self->o_.heartbeat_timeout_ms) {
+        if (self->phase_ == Phase::handshaking) {
+          return self->link_lost("no HELLO from the robot within " +
+                                 std::to_string(static_cast<long>(silent)) +
+                                 " ms (a 2012 robot? use the legacy profile)", true);
+        }
         return self->link_lost("heartbeat timeout: nothing from the robot for " +
                                std::to_string(static_cast<long>(silent)) + " ms", true);
       }

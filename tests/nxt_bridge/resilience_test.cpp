@@ -157,7 +157,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInputCase{"eos_at=2", "ended the stream (00 00)"},
                       BadInputCase{"stall_after_msgs=2:6000", "heartbeat timeout"},
                       BadInputCase{"drop_after_msgs=2", "link lost"},
-                      BadInputCase{"refuse_s=0.5", "connection attempt 1 failed", 1}),
+                      BadInputCase{"refuse_s=3", "connection attempt 1 failed", 1}),
     [](const auto& info) {
       std::string name = info.param.fault;
       return name.substr(0, name.find('='));
