@@ -2,13 +2,18 @@
 // over loopback TCP with LeJOS PACKET framing and java.io's DataStreams, driven by the C++
 // bridge. Skipped when javac is absent.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <boost/asio/io_context.hpp>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "link/faulty_link.h"
 #include "link/link_factory.h"
@@ -33,7 +38,7 @@ class JavaRobot {
     if (pid_ == 0) {
       dup2(fds[1], 1);
       close(fds[0]);
-      execlp("java", "java", "-cp", classes.c_str(), "teamd.nxt.harness.TcpRobot", "--name", name,
+      execlp("java", "java", "-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC", "-cp", classes.c_str(), "teamd.nxt.harness.TcpRobot", "--name", name,
              "--role", role, "--connections", connections, static_cast<char*>(nullptr));
       _exit(127);
     }
@@ -66,20 +71,40 @@ class JavaRobot {
 
 class JavaRobotTest : public ::testing::Test {
  protected:
+  // Compiles once per source version: ctest runs each test in its own process, so the
+  // classes are cached under /tmp by a hash of the sources, behind a lock file.
   static void SetUpTestSuite() {
     if (std::system("command -v javac >/dev/null 2>&1 && command -v java >/dev/null 2>&1") != 0) return;
-    char tmpl[] = "/tmp/teamd-java-XXXXXX";
-    if (!mkdtemp(tmpl)) return;
-    classes_ = tmpl;
     const std::string robot = std::string(TEAMD_SOURCE_DIR) + "/nxt_bridge/robot";
-    // --release 8: the robot classes must stay within what LeJOS NXJ's Java can run.
-    const std::string cmd = "javac --release 8 -nowarn -d " + classes_ + " " + robot +
-                            "/src/teamd/nxt/robot/*.java " + robot +
-                            "/harness/teamd/nxt/harness/TcpRobot.java";
-    compiled_ = std::system(cmd.c_str()) == 0;
+    std::vector<std::string> sources;
+    for (const auto& e : std::filesystem::directory_iterator(robot + "/src/teamd/nxt/robot")) {
+      sources.push_back(e.path().string());
+    }
+    sources.push_back(robot + "/harness/teamd/nxt/harness/TcpRobot.java");
+    std::sort(sources.begin(), sources.end());
+    std::string all;
+    for (const auto& f : sources) {
+      std::ifstream in(f);
+      all += f + std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    classes_ = "/tmp/teamd-java-" + std::to_string(getuid()) + "-" +
+               std::to_string(std::hash<std::string>{}(all));
+    const int lock = open((classes_ + ".lock").c_str(), O_CREAT | O_RDWR, 0600);
+    if (lock >= 0) flock(lock, LOCK_EX);
+    if (std::filesystem::exists(classes_ + "/ok")) {
+      compiled_ = true;
+    } else {
+      // --release 8: the robot classes must stay within what LeJOS NXJ's Java can run.
+      std::string cmd = "javac -J-XX:TieredStopAtLevel=1 -J-XX:+UseSerialGC --release 8 -nowarn -d " +
+                        classes_;
+      for (const auto& f : sources) cmd += " " + f;
+      compiled_ = std::system(cmd.c_str()) == 0;
+      if (compiled_) std::ofstream(classes_ + "/ok") << "ok\n";
+    }
+    if (lock >= 0) close(lock);  // releases the flock
   }
   void SetUp() override {
-    if (classes_.empty()) GTEST_SKIP() << "javac not found";
+    if (classes_.empty()) GTEST_SKIP() << "javac or java not found";
     ASSERT_TRUE(compiled_) << "javac failed on nxt_bridge/robot";
   }
   static inline std::string classes_;
