@@ -4,27 +4,18 @@
 //   T free: T = the term parsed from S (S's content, or its printed text when it is not a
 //       string); text that does not parse becomes an atom with that name.
 // Both bound with S not a string: error "invalid case of term2string".
-#include <cctype>
-#include <cstdlib>
-
 #include "stdlib/strings/strings.h"
 #include "stdlib/support/ia_support.h"
+#include "syntax/parse.h"
 #include "terms/term_print.h"
 
 namespace teamd::stdlib {
 namespace {
 
-// TODO(parser): use syntax/parse.h's parse_term once the parser is merged; until then only
-// numbers and strings are recognised and everything else becomes an atom.
+// Jason's ASSyntax.parseTerm, and new Atom(text) when the text does not parse.
 Term parse_or_atom(const std::string& text) {
-  if (!text.empty()) {
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() + text.size() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-'))
-      return Term::number(value);
-    if (text.size() >= 2 && text.front() == '"' && text.back() == '"')
-      return Term::string(text.substr(1, text.size() - 2));
-  }
+  ParseResult<Term> parsed = parse_term(text);
+  if (parsed.ok()) return *parsed.value;
   return Term::atom(text);
 }
 
