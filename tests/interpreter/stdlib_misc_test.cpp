@@ -37,7 +37,7 @@ TEST(StdlibMisc, random_numbers_and_seeds) {
 TEST(StdlibMisc, clock_actions_bind_numbers) {
   run_cases({
       {R"(.date(Y, M, D); .time(H, Min, S, Ms); .nano_time(T);
-          if (Y > 2000 & M >= 1 & M =< 12 & D >= 1 & H >= 0 & H < 24 & Ms < 1000 & T >= 0) { .print(ok) })",
+          if (Y > 2000 & M >= 1 & M <= 12 & D >= 1 & H >= 0 & H < 24 & Ms < 1000 & T >= 0) { .print(ok) })",
        {"ok"}},
   });
 }
