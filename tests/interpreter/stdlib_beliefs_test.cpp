@@ -30,6 +30,7 @@ TEST(StdlibBeliefs, assert_generates_external_events) {
 TEST(StdlibBeliefs, annotation_rewrites) {
   run_cases({
       {R"(.add_annot(p(1), x, R); .print(R))", {"p(1)[x]"}},
+      {R"(.add_annot(p[z], source(self), R); .add_annot(R, a, S); .print(S))", {"p[a,source(self),z]"}},
       {R"(.add_annot([a, b[y], 3], x, R); .print(R))", {"[a[x],b[x,y],3]"}},
       {R"(.remove_source_annot(p[source(a), x], R); .print(R))", {"p[x]"}},
       {R"(.remove_source_annot([p[source(a)], q], R); .print(R))", {"[p,q]"}},

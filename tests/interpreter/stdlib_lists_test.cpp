@@ -11,6 +11,8 @@ TEST(StdlibLists, member_and_nth_backtrack_over_matching_elements) {
       {R"(.findall(X, .member(X, [a,b,c]), L); .print(L))", {"[a,b,c]"}},
       {R"(.findall(X, .member(f(X), [f(1),g(2),f(3)]), L); .print(L))", {"[1,3]"}},
       {R"(.member(d, [a,b]))", {"error ia_failed: "}},
+      {R"(.member(b[x], [b[x,y]]); .print(subset))", {"subset"}},
+      {R"(.member(b[x,y], [b[x]]))", {"error ia_failed: "}},
       {R"(.member(a, b))",
        {"error wrong_arguments: Wrong argument for internal action 'member': second argument must be a list or a set"}},
       {R"(.nth(1, [a,b,c], X); .print(X))", {"b"}},

@@ -8,6 +8,7 @@ void register_types(IaRegistry& registry) {
   stdlib::register_type_tests(registry);
   stdlib::register_type(registry);
   stdlib::register_copy_term(registry);
+  stdlib::register_internal_action(registry);
 }
 
 }  // namespace teamd
