@@ -48,6 +48,8 @@ TEST(StdlibTypes, type_names_and_copy_term) {
       {R"(.type(b(10), string))", {"error ia_failed: "}},
       {R"(.copy_term(f(X,Y,X), C); C = f(1,2,Z); .print(Z, " ", X))", {"1 X<no-value>"}},
       {R"(.copy_term(1, C))", {"error unknown: "}},
+      {R"(X = 1; .rename_apart(f(X,X), f(A,B)); A = 2; .print(B))", {"2"}},
+      {R"(X = g(Y); .rename_apart(X, g(Z)); Y = 1; .ground(Z))", {"error ia_failed: "}},
       {R"(.internal_action(.print(a)); .internal_action(lib.act); .print(yes))", {"yes"}},
       {R"(.internal_action(print(a)))", {"error ia_failed: "}},
   });

@@ -1,5 +1,5 @@
 // The types family: .ground .atom .number .structure .literal .list .type .copy_term
-// .internal_action.
+// .rename_apart .internal_action.
 // Jason's class tests on terms, mapped onto teamd's term kinds by jason_types().
 #pragma once
 
@@ -16,7 +16,7 @@ std::vector<AtomId> jason_types(const Term& t);
 
 void register_type_tests(IaRegistry& registry);  // .ground .atom .number .structure .literal .list
 void register_type(IaRegistry& registry);
-void register_copy_term(IaRegistry& registry);
+void register_copy_term(IaRegistry& registry);  // .copy_term .rename_apart
 void register_internal_action(IaRegistry& registry);
 
 }  // namespace teamd::stdlib
