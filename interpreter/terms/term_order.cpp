@@ -3,39 +3,13 @@
 #include "terms/term_order.h"
 
 #include <functional>
+#include <span>
+#include <string>
+
+#include "terms/term_print.h"
 
 namespace teamd {
 namespace {
-
-int rank(const Term& t) {
-  switch (t.kind()) {
-    case TermKind::var: return 0;
-    case TermKind::number: return 1;
-    case TermKind::string: return 2;
-    default: return 3;
-  }
-}
-
-// Arity and functor text of a term seen as a structure (lists are '.'/2 as in Jason).
-std::size_t struct_arity(const Term& t) {
-  if (t.is_cons()) return 2;
-  if (t.is_expr()) return t.operands().size();
-  return t.arity();
-}
-
-std::string_view struct_name(const Term& t) {
-  if (t.is_cons()) return ".";
-  if (t.is_expr()) return t.op() == Op::call ? atom_name(t.function()) : op_text(t.op());
-  return atom_name(t.functor());
-}
-
-const Term& struct_arg(const Term& t, std::size_t i) {
-  if (t.is_cons()) return i == 0 ? t.head() : t.tail();
-  if (t.is_expr()) return t.operands()[i];
-  return t.args()[i];
-}
-
-int three_way(double a, double b) { return a < b ? -1 : (a > b ? 1 : 0); }
 
 bool annots_subset(const Term& a, const Term& b) {
   for (const Term* x = &a; x->is_cons(); x = &x->tail()) {
@@ -47,38 +21,86 @@ bool annots_subset(const Term& a, const Term& b) {
   return true;
 }
 
+// Jason 3's compareTo, class by class (NumberTermImpl, StringTermImpl, ListTermImpl,
+// Atom, VarTerm, UnnamedVar), flattened over teamd's term kinds: numbers < strings <
+// lists < literals < named variables < unnamed variables.
+enum Rank { number = 0, string = 1, list = 2, literal = 3, named_var = 4, unnamed_var = 5 };
+
+bool is_unnamed(const Term& v) {
+  return v.var_name() == atoms::anonymous || v.var_name() == atoms::nil;
+}
+
+Rank rank(const Term& t) {
+  switch (t.kind()) {
+    case TermKind::number: return number;
+    case TermKind::string: return string;
+    case TermKind::cons: return list;
+    case TermKind::var: return is_unnamed(t) ? unnamed_var : named_var;
+    case TermKind::atom: return t.is_nil() ? list : literal;
+    default: return literal;  // structures and unevaluated expressions
+  }
+}
+
+int sign(int c) { return c < 0 ? -1 : (c > 0 ? 1 : 0); }
+int three_way(double a, double b) { return a < b ? -1 : (a > b ? 1 : 0); }
+
+// Functor text, arguments of a literal or an expression printed as a structure.
+std::string_view functor_text(const Term& t) {
+  if (t.is_expr()) return t.op() == Op::call ? atom_name(t.function()) : op_text(t.op());
+  return atom_name(t.functor());
+}
+std::span<const Term> arguments(const Term& t) {
+  return t.is_expr() ? t.operands() : t.args();
+}
+
+int compare_literals(const Term& a, const Term& b) {
+  if (const int c = functor_text(a).compare(functor_text(b)); c != 0) return sign(c);
+  if (a.negated() != b.negated()) return a.negated() ? 1 : -1;
+  const auto xs = arguments(a);
+  const auto ys = arguments(b);
+  for (std::size_t i = 0; i < xs.size() && i < ys.size(); ++i)
+    if (const int c = compare_terms(xs[i], ys[i]); c != 0) return c;
+  if (xs.size() != ys.size()) return xs.size() < ys.size() ? -1 : 1;
+  const bool a_has = a.has_annots(), b_has = b.has_annots();
+  if (!a_has || !b_has) return a_has == b_has ? 0 : (a_has ? 1 : -1);
+  const Term* x = &a.annots();
+  const Term* y = &b.annots();
+  for (; x->is_cons() && y->is_cons(); x = &x->tail(), y = &y->tail())
+    if (const int c = compare_terms(x->head(), y->head()); c != 0) return c;
+  if (x->is_cons() != y->is_cons()) return x->is_cons() ? 1 : -1;
+  return 0;
+}
+
 }  // namespace
 
 int compare_terms(const Term& a_in, const Term& b_in) {
   const Term* a = &a_in;
   const Term* b = &b_in;
   for (;;) {
-    const int ra = rank(*a), rb = rank(*b);
+    const Rank ra = rank(*a), rb = rank(*b);
     if (ra != rb) return ra < rb ? -1 : 1;
-    switch (a->kind()) {
-      case TermKind::var:
-        return three_way(a->var_index(), b->var_index());
-      case TermKind::number:
+    switch (ra) {
+      case number:
         return three_way(a->number_value(), b->number_value());
-      case TermKind::string: {
-        const int c = a->string_value().compare(b->string_value());
-        return c < 0 ? -1 : (c > 0 ? 1 : 0);
-      }
-      default:
-        break;
+      case string:  // Java compares the printed forms, quotes included
+        return sign(to_string(*a).compare(to_string(*b)));
+      case named_var:
+        return sign(atom_name(a->var_name()).compare(atom_name(b->var_name())));
+      case unnamed_var:
+        return three_way(a->var_index(), b->var_index());
+      case literal:
+        return compare_literals(*a, *b);
+      case list:
+        // '.'/2 cells and '[]'/0: arguments pairwise, then arity.
+        if (a->is_nil() || b->is_nil()) return a->is_nil() == b->is_nil() ? 0 : (a->is_nil() ? -1 : 1);
+        if (const int c = compare_terms(a->head(), b->head()); c != 0) return c;
+        a = &a->tail();
+        b = &b->tail();
+        continue;
     }
-    const std::size_t na = struct_arity(*a), nb = struct_arity(*b);
-    if (na != nb) return na < nb ? -1 : 1;
-    if (const int c = struct_name(*a).compare(struct_name(*b)); c != 0) return c < 0 ? -1 : 1;
-    if (a->negated() != b->negated()) return a->negated() ? 1 : -1;
-    if (na == 0) return 0;
-    for (std::size_t i = 0; i + 1 < na; ++i)
-      if (const int c = compare_terms(struct_arg(*a, i), struct_arg(*b, i)); c != 0) return c;
-    // The last argument (a list's tail) loops instead of recursing.
-    a = &struct_arg(*a, na - 1);
-    b = &struct_arg(*b, na - 1);
   }
 }
+
 
 bool equal_terms(const Term& a_in, const Term& b_in) {
   const Term* a = &a_in;
