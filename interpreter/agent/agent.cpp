@@ -88,6 +88,27 @@ void Agent::post_task(std::function<void(Agent&)> task) {
   inbox_size_.fetch_add(1, std::memory_order_release);
 }
 
+std::unique_ptr<IntendedMeans> Agent::take_means() {
+  if (means_pool_.empty()) return std::make_unique<IntendedMeans>();
+  std::unique_ptr<IntendedMeans> means = std::move(means_pool_.back());
+  means_pool_.pop_back();
+  return means;
+}
+
+void Agent::recycle(std::unique_ptr<IntendedMeans> means) {
+  constexpr std::size_t kPoolSize = 64;
+  if (!means || means_pool_.size() >= kPoolSize) return;
+  means->plan.reset();
+  means->trigger = Trigger{};
+  means->env.undo({});
+  means->env.clear_trail();
+  means->cursors.clear();
+  means->returns_bindings = false;
+  means->return_literal.reset();
+  means->handles_failure_at.reset();
+  means_pool_.push_back(std::move(means));
+}
+
 void Agent::print(std::string_view line) { host_.output(*this, line); }
 
 IntentionPtr Agent::find_intention(std::uint64_t id) {

@@ -150,6 +150,11 @@ class Agent final : public QueryHost, public ArithContext {
   std::uint64_t next_intention_id() { return ++last_intention_id_; }
   IntentionPtr new_intention();
 
+  // Intended means are recycled: a finished one keeps its buffers for the next plan, so
+  // the reasoning cycle allocates nothing for them in the steady state.
+  std::unique_ptr<IntendedMeans> take_means();
+  void recycle(std::unique_ptr<IntendedMeans> means);
+
   // Runs the internal action named by `literal` (public for the cycle's step functions).
   IaResult call_action(const Term& literal, std::uint32_t offset, Bindings& env,
                        Intention* intention, SourcePos pos);
@@ -172,6 +177,7 @@ class Agent final : public QueryHost, public ArithContext {
   std::deque<Message> mailbox_;
   std::unordered_map<std::string, PendingAsk> pending_asks_;
   std::vector<ConditionalWait> conditional_waits_;
+  std::vector<std::unique_ptr<IntendedMeans>> means_pool_;
   std::uint64_t event_sequence_ = 0;
   IntentionPtr current_;               // the intention whose step is executing
   IntentionPtr atomic_;                // an intention running an atomic plan

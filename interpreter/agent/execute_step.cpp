@@ -16,14 +16,8 @@ Term prepare_literal(const Term& term, const Bindings& env) {
   static const Term self_only = Term::list({source_self()});
   auto d = env.deref(term, 0);
   // The common case: a literal written without annotations gets [source(self)] directly.
-  if (d.term->is_structure() && !d.term->has_annots() && !d.term->negated()) {
-    const Term literal = *d.term;
-    std::vector<Term> args;
-    args.reserve(literal.arity());
-    for (const Term& a : literal.args()) args.push_back(resolve(a, d.offset, env));
-    return Term::structure(literal.functor(), std::move(args), self_only);
-  }
-  if (d.term->is_atom() && !d.term->is_nil()) return Term::structure(d.term->atom_id(), {}, self_only);
+  if ((d.term->is_structure() && !d.term->has_annots()) || (d.term->is_atom() && !d.term->is_nil()))
+    return resolve_with_annots(*d.term, d.offset, env, self_only);
   Term literal = resolve(term, 0, env);
   if (!literal.is_literal() || has_source(literal)) return literal;
   return with_annots(literal, add_annot(literal.annots(), source_self()));

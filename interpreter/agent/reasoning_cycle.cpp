@@ -83,7 +83,7 @@ std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event&
   std::unique_ptr<IntendedMeans> means;
   for (const PlanPtr& plan : agent_.plans_.candidates(event.trigger)) {
     if (!means) {
-      means = std::make_unique<IntendedMeans>();
+      means = agent_.take_means();
     } else {
       means->env.undo({});
     }
@@ -108,6 +108,7 @@ std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event&
     means->cursors.push_back(Cursor{Cursor::Kind::plan, plan->body, 0, nullptr, {}, nullptr});
     return Option{plan, std::move(means)};
   }
+  agent_.recycle(std::move(means));
   return std::nullopt;
 }
 
@@ -115,7 +116,7 @@ namespace {
 
 // Jason's tail-recursion optimisation: `+!g <- ...; !g.` replaces the finished caller
 // instead of growing the stack, when the caller's result can no longer change.
-bool try_tail_call(Intention& intention, IntendedMeans& callee, const Event& event) {
+bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, const Event& event) {
   IntendedMeans* top = intention.top();
   if (!top || !top->plan || top->plan->atomic) return false;
   if (intention.fork && intention.stack.size() <= intention.fork_depth) return false;
@@ -127,11 +128,15 @@ bool try_tail_call(Intention& intention, IntendedMeans& callee, const Event& eve
   const Term& b = event.trigger.literal;
   if (a.functor() != b.functor() || a.arity() != b.arity()) return false;
   if (!top->at_last_step()) return false;
-  Term result = top->return_literal ? *top->return_literal
-                                    : resolve(top->plan->trigger.literal, 0, top->env);
-  if (!result.is_ground()) return false;
-  callee.return_literal = std::move(result);
+  if (top->returns_bindings) {
+    // The caller below waits for this goal's result: keep it, if it can no longer change.
+    Term result = top->return_literal ? *top->return_literal
+                                      : resolve(top->plan->trigger.literal, 0, top->env);
+    if (!result.is_ground()) return false;
+    callee.return_literal = std::move(result);
+  }
   callee.returns_bindings = top->returns_bindings;
+  agent.recycle(std::move(intention.stack.back()));
   intention.stack.pop_back();
   return true;
 }
@@ -149,7 +154,7 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     intention->stack.push_back(std::move(means));
     agent_.requeue(intention);
   } else {
-    if (agent_.settings_.tail_recursion) try_tail_call(*intention, *means, event);
+    if (agent_.settings_.tail_recursion) try_tail_call(agent_, *intention, *means, event);
     if (intention->stack.size() >= agent_.settings_.max_intention_depth) {
       intention->state = IntentionState::running;
       agent_.current_ = intention;
@@ -217,6 +222,7 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
       }
       caller.advance();
     }
+    agent_.recycle(std::move(done));
   }
 }
 

@@ -176,6 +176,17 @@ Term resolve_keep_exprs(const Term& t, std::uint32_t offset, const Bindings& env
   return out;
 }
 
+Term resolve_with_annots(const Term& literal_in, std::uint32_t offset_in, const Bindings& env,
+                         const Term& annots) {
+  auto [literal, offset] = env.deref(literal_in, offset_in);
+  if (!literal->is_literal()) return resolve(*literal, offset, env);
+  Resolver r(env, true);
+  std::vector<Term> args;
+  args.reserve(literal->arity());
+  for (const Term& a : literal->args()) args.push_back(r.run(a, offset));
+  return Term::structure(literal->functor(), std::move(args), annots, literal->negated());
+}
+
 Term instantiate(const Term& t, std::uint32_t offset, const Bindings& env) {
   Resolver r(env, true, true);
   return r.run(t, offset);

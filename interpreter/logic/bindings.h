@@ -56,6 +56,11 @@ class Bindings {
 Term resolve(const Term& t, std::uint32_t offset, const Bindings& env,
              std::uint32_t* free_count = nullptr);
 
+// Resolves a literal as `resolve` does but gives the result the annotations `annots`
+// (one renaming for all arguments, so distinct free variables stay distinct).
+Term resolve_with_annots(const Term& literal, std::uint32_t offset, const Bindings& env,
+                         const Term& annots);
+
 // Like resolve, but keeps expressions unevaluated (used for plans and formulas as data).
 Term resolve_keep_exprs(const Term& t, std::uint32_t offset, const Bindings& env,
                         std::uint32_t* free_count = nullptr);
