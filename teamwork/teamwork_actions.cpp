@@ -1,0 +1,194 @@
+// teamwork.missing and teamwork.cover (see teamwork_actions.h).
+#include "teamwork_actions.h"
+
+#include <algorithm>
+#include <string>
+
+#include "stdlib/support/ia_support.h"
+#include "stdlib/support/jason_order.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace teamwork {
+namespace {
+
+using stdlib::jason_compare;
+using stdlib::jason_set;
+
+bool contains(const std::vector<Term>& set, const Term& t) {
+  return std::any_of(set.begin(), set.end(), [&](const Term& x) { return jason_compare(x, t) == 0; });
+}
+
+std::vector<Term> intersection(const std::vector<Term>& a, const std::vector<Term>& b) {
+  std::vector<Term> out;
+  for (const Term& t : jason_set(a))
+    if (contains(b, t)) out.push_back(t);
+  return out;
+}
+
+// Offers merged per agent, restricted to the missing requirements, empty ones dropped,
+// sorted by agent.
+std::vector<Offer> normalise(const std::vector<Term>& missing, std::vector<Offer> offers) {
+  std::stable_sort(offers.begin(), offers.end(),
+                   [](const Offer& a, const Offer& b) { return jason_compare(a.agent, b.agent) < 0; });
+  std::vector<Offer> merged;
+  for (Offer& o : offers) {
+    if (!merged.empty() && jason_compare(merged.back().agent, o.agent) == 0) {
+      auto& p = merged.back().provides;
+      p.insert(p.end(), o.provides.begin(), o.provides.end());
+    } else {
+      merged.push_back(std::move(o));
+    }
+  }
+  std::vector<Offer> out;
+  for (Offer& o : merged) {
+    o.provides = intersection(o.provides, missing);
+    if (!o.provides.empty()) out.push_back(std::move(o));
+  }
+  return out;
+}
+
+bool covers(const std::vector<Term>& missing, const std::vector<const Offer*>& chosen) {
+  for (const Term& r : missing) {
+    bool found = false;
+    for (const Offer* o : chosen)
+      if (contains(o->provides, r)) {
+        found = true;
+        break;
+      }
+    if (!found) return false;
+  }
+  return true;
+}
+
+// Combinations of k of n indices in lexicographic order; the first covering one.
+std::optional<std::vector<std::size_t>> first_cover_of_size(const std::vector<Term>& missing,
+                                                            const std::vector<Offer>& offers,
+                                                            std::size_t k) {
+  const std::size_t n = offers.size();
+  std::vector<std::size_t> idx(k);
+  for (std::size_t i = 0; i < k; ++i) idx[i] = i;
+  std::vector<const Offer*> chosen(k);
+  while (true) {
+    for (std::size_t i = 0; i < k; ++i) chosen[i] = &offers[idx[i]];
+    if (covers(missing, chosen)) return idx;
+    // Next combination.
+    std::size_t i = k;
+    while (i > 0 && idx[i - 1] == n - k + (i - 1)) --i;
+    if (i == 0) return std::nullopt;
+    ++idx[i - 1];
+    for (std::size_t j = i; j < k; ++j) idx[j] = idx[j - 1] + 1;
+  }
+}
+
+std::optional<std::vector<Offer>> greedy(const std::vector<Term>& missing, const std::vector<Offer>& offers) {
+  std::vector<Term> left = jason_set(missing);
+  std::vector<bool> used(offers.size(), false);
+  std::vector<std::size_t> picked;
+  while (!left.empty()) {
+    std::size_t best = offers.size(), best_gain = 0;
+    for (std::size_t i = 0; i < offers.size(); ++i) {
+      if (used[i]) continue;
+      std::size_t gain = intersection(offers[i].provides, left).size();
+      if (gain > best_gain) best = i, best_gain = gain;
+    }
+    if (best == offers.size()) return std::nullopt;
+    used[best] = true;
+    picked.push_back(best);
+    std::vector<Term> rest;
+    for (const Term& r : left)
+      if (!contains(offers[best].provides, r)) rest.push_back(r);
+    left = std::move(rest);
+  }
+  std::sort(picked.begin(), picked.end());
+  std::vector<Offer> team;
+  for (std::size_t i : picked) team.push_back(offers[i]);
+  return team;
+}
+
+}  // namespace
+
+std::vector<Term> missing(const std::vector<Term>& required, const std::vector<Term>& available) {
+  std::vector<Term> out;
+  for (const Term& t : jason_set(required))
+    if (!contains(available, t)) out.push_back(t);
+  return out;
+}
+
+std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs, std::vector<Offer> offers,
+                                        CoverPolicy policy) {
+  const std::vector<Term> need = jason_set(missing_reqs);
+  if (need.empty()) return std::vector<Offer>{};
+  std::vector<Offer> usable = normalise(need, std::move(offers));
+  if (policy == CoverPolicy::all) {
+    std::vector<const Offer*> all;
+    for (const Offer& o : usable) all.push_back(&o);
+    if (!covers(need, all)) return std::nullopt;
+    return usable;
+  }
+  if (usable.size() > kExhaustiveCoverLimit) return greedy(need, usable);
+  for (std::size_t k = 1; k <= usable.size(); ++k) {
+    if (auto idx = first_cover_of_size(need, usable, k)) {
+      std::vector<Offer> team;
+      for (std::size_t i : *idx) team.push_back(usable[i]);
+      return team;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace teamwork
+
+namespace {
+
+using stdlib::arg_value;
+using stdlib::unify_arg;
+using stdlib::wrong_argument;
+
+IaResult missing_action(IaCall& call) {
+  if (auto error = stdlib::check_arity(call, "teamwork.missing", 3, 3)) return std::move(*error);
+  const Term required = arg_value(call, 0);
+  const Term available = arg_value(call, 1);
+  if (!required.is_list()) return wrong_argument("teamwork.missing", "the required requirements must be a list");
+  if (!available.is_list()) return wrong_argument("teamwork.missing", "the available requirements must be a list");
+  return stdlib::truth(
+      unify_arg(call, 2, Term::list(teamwork::missing(list_items(required), list_items(available)))));
+}
+
+IaResult cover_action(IaCall& call) {
+  if (auto error = stdlib::check_arity(call, "teamwork.cover", 3, 4)) return std::move(*error);
+  const Term missing = arg_value(call, 0);
+  const Term offers = arg_value(call, 1);
+  if (!missing.is_list()) return wrong_argument("teamwork.cover", "the missing requirements must be a list");
+  if (!offers.is_list()) return wrong_argument("teamwork.cover", "the offers must be a list of [Agent, Provides]");
+  teamwork::CoverPolicy policy = teamwork::CoverPolicy::minimal;
+  if (call.arity() == 4) {
+    const Term p = arg_value(call, 3);
+    if (p.is_atom() && atom_name(p.atom_id()) == "all") {
+      policy = teamwork::CoverPolicy::all;
+    } else if (!(p.is_atom() && atom_name(p.atom_id()) == "minimal")) {
+      return wrong_argument("teamwork.cover", "the policy must be minimal or all, got " + to_string(p));
+    }
+  }
+  std::vector<teamwork::Offer> list;
+  for (const Term& o : list_items(offers)) {
+    std::vector<Term> pair = o.is_list() ? list_items(o) : std::vector<Term>{};
+    if (pair.size() != 2 || !pair[1].is_list())
+      return wrong_argument("teamwork.cover", "an offer must be [Agent, Provides], got " + to_string(o));
+    list.push_back({pair[0], list_items(pair[1])});
+  }
+  auto team = teamwork::cover(list_items(missing), std::move(list), policy);
+  if (!team) return IaResult::fail();
+  std::vector<Term> members;
+  for (const teamwork::Offer& m : *team) members.push_back(Term::list({m.agent, Term::list(m.provides)}));
+  return stdlib::truth(unify_arg(call, 2, Term::list(members)));
+}
+
+}  // namespace
+
+void register_teamwork_actions(IaRegistry& registry) {
+  registry.add("teamwork.missing", missing_action);
+  registry.add("teamwork.cover", cover_action);
+}
+
+}  // namespace teamd

@@ -1,0 +1,52 @@
+// C++ internal actions of the teamwork library (teamwork/teamwork.asl):
+//
+//   teamwork.missing(Required, Available, Missing)
+//       Missing = the requirements of Required not in Available, as a set (sorted in
+//       Jason's standard order, no duplicates): the same result as .difference.
+//   teamwork.cover(Missing, Offers, Team [, Policy])
+//       Offers = [[Agent, Provides], ...] (the volunteers' proposals). Team = the members
+//       chosen to cover every requirement of Missing, as [[Agent, Assigned], ...] sorted by
+//       agent name, where Assigned = Provides ∩ Missing. Policy `minimal` (the default):
+//       the fewest members; among covers of that size the first in name order (agents
+//       compared in Jason's order, then combinations in index order). Policy `all`: every
+//       volunteer that provides something missing, when together they cover it. Fails
+//       when no cover exists. Missing = [] gives Team = [].
+//
+// teamwork.asl has AgentSpeak fallbacks with the same results, used when these actions
+// are not registered. Thread-safe: the actions are pure functions of their arguments.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "agent/internal_action.h"
+#include "terms/term.h"
+
+namespace teamd {
+
+// Registers teamwork.missing and teamwork.cover. Call once, before agents run, e.g.
+// `register_teamwork_actions(runtime.internal_actions());`.
+void register_teamwork_actions(IaRegistry& registry);
+
+namespace teamwork {
+
+struct Offer {
+  Term agent;
+  std::vector<Term> provides;
+};
+
+enum class CoverPolicy { minimal, all };
+
+// Required minus available, as a sorted set.
+std::vector<Term> missing(const std::vector<Term>& required, const std::vector<Term>& available);
+
+// The cover described above; nullopt when the offers cannot cover `missing`.
+std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing, std::vector<Offer> offers,
+                                        CoverPolicy policy = CoverPolicy::minimal);
+
+// Offers with more volunteers than this are covered greedily (most new requirements
+// first, ties by name) instead of by exhaustive search.
+inline constexpr std::size_t kExhaustiveCoverLimit = 20;
+
+}  // namespace teamwork
+}  // namespace teamd
