@@ -23,6 +23,10 @@ tw_idle(Ms) :- idle_timeout(Ms).
 tw_idle(2000) :- not idle_timeout(_).
 tw_max_attempts(N) :- max_attempts(N).
 tw_max_attempts(3) :- not max_attempts(_).
+tw_heartbeat(Period, Timeout) :- heartbeat(Period, Timeout).
+tw_heartbeat(1000, 1000) :- not heartbeat(_, _) & not heartbeat(off).
+// Robot link down (the NXT bridge's percept): no volunteering, no requirements to offer.
+tw_offline :- nxt_disconnected(_, _).
 
 // ---------------------------------------------------------------- requirements
 
@@ -134,14 +138,22 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     for (.member(M, Ms)) { !tw_send(T, M, Perf, C) }.
 +!tw_send(_T, M, Perf, C) <- .send(M, Perf, C).
 -!tw_send(T, M, _Perf, _C) <- !tw_lost(T, M, unreachable).
++!tw_send_quietly(M, Perf, C) <- .send(M, Perf, C).
+-!tw_send_quietly(_, _, _).
 
-// Optional hooks, called only when the application has a plan for them.
-+!tw_hook(task_ended(T, S)) : .relevant_plans({+!task_ended(_, _)}, L) & L \== [] <- !!task_ended(T, S).
+// Optional hooks, called (as new intentions) only when the application has a plan for
+// them; a hook with no applicable plan for these arguments is skipped quietly.
++!tw_hook(task_ended(T, S)) : .relevant_plans({+!task_ended(_, _)}, L) & L \== [] <-
+    !!tw_run_hook(task_ended(T, S)).
 +!tw_hook(outcome_received(T, A, I, V)) : .relevant_plans({+!outcome_received(_, _, _, _)}, L) & L \== [] <-
-    !!outcome_received(T, A, I, V).
+    !!tw_run_hook(outcome_received(T, A, I, V)).
 +!tw_hook(team_changed(T, P, Team)) : .relevant_plans({+!team_changed(_, _, _)}, L) & L \== [] <-
-    !!team_changed(T, P, Team).
+    !!tw_run_hook(team_changed(T, P, Team)).
 +!tw_hook(_).
++!tw_run_hook(G) <- !G.
+-!tw_run_hook(_)[error(no_applicable)].
+-!tw_run_hook(_)[error(no_relevant)].
+-!tw_run_hook(G)[error(E)] <- !tw_say(["hook ", G, " failed: ", E]).
 
 +!tw_note_requirements(T, P, Rs, M) <-
     .abolish(requirements(T, _, _)); +requirements(T, P, Rs);
@@ -176,15 +188,16 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 // ================================================================ 2. cooperative solution
 
 // The task's plans in turn: no cover by the deadline, or the plan failed -> the next one.
-+!cooperate_to_solve(T) : tw_task_plans(T, Ps) & Ps \== [] <- !tw_try_plans(T, Ps).
++!cooperate_to_solve(T) : tw_task_plans(T, Ps) & Ps \== [] <- !tw_try_plans(T, Ps, []).
 +!cooperate_to_solve(T) <- !tw_say(["no plan for ", T]); .fail(error(no_plan), task(T)).
 
-+!tw_try_plans(T, []) <-
+// Tried = [Plan-Result, ...] of the plans already tried, latest first.
++!tw_try_plans(T, [], Tried) <-
     !tw_say(["no plan left for ", T, ": the task is impossible"]);
-    .abolish(impossible_reason(T, _)); +impossible_reason(T, no_plan_left);
+    .abolish(impossible_reason(T, _)); +impossible_reason(T, no_plan_left(Tried));
     +task_status(T, impossible);
-    .fail(error(task_impossible), task(T), reason(no_plan_left)).
-+!tw_try_plans(T, [P | Ps]) <-
+    .fail(error(task_impossible), task(T), reason(no_plan_left(Tried))).
++!tw_try_plans(T, [P | Ps], Tried) <-
     .abolish(tw_result(T, P, _));
     !tw_attempt(T, P);
     ?tw_result(T, P, R);
@@ -195,7 +208,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
         .fail(error(task_impossible), task(T), reason(Why))
     } else {
         if (Ps \== []) { !tw_say(["plan ", P, " for ", T, " did not work (", R, "): trying the next plan"]) };
-        !tw_try_plans(T, Ps)
+        !tw_try_plans(T, Ps, [P-R | Tried])
     }.
 
 +!tw_attempt(T, P) <-
@@ -203,7 +216,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     !form_team(T, P);
     !execute_team_plan(T);
     +tw_result(T, P, done).
--!tw_attempt(T, P)[error(no_team_cover)] <- +tw_result(T, P, no_team_cover).
+-!tw_attempt(T, P)[error(no_team_cover), missing(M)] <- +tw_result(T, P, no_team_cover(M)).
 -!tw_attempt(T, P)[error(plan_failed)] <- +tw_result(T, P, plan_failed).
 -!tw_attempt(T, P)[error(task_impossible)] <- +tw_result(T, P, impossible).
 -!tw_attempt(T, P)[error(E)] <- !tw_say(["plan ", P, " for ", T, " failed: ", E]); +tw_result(T, P, error(E)).
@@ -270,7 +283,8 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 // Volunteering: I know the plan and have some of what is missing.
 +cfp(T, P, Missing, Round)[source(L)] :
         plan(P, _) & tw_available(Av) & .intersection(Missing, Av, O) & O \== [] &
-        .my_name(Me) & L \== Me & not (initiator(T, L) & tw_member(T, Me) & not tw_ended(T)) <-
+        .my_name(Me) & L \== Me & not tw_offline & not tw_left(T) &
+        not (initiator(T, L) & tw_member(T, Me) & not tw_ended(T)) <-
     .abolish(cfp(T, P, Missing, Round));
     !tw_say(["volunteering for ", T, " (plan ", P, ", asked by ", L, ") with ", O]);
     .send(L, tell, propose(T, P, Me, O, Round)).
@@ -301,7 +315,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .findall(M, .member([M, _], Team) & M \== Me, Ms);
     for (.member(M, Ms)) { !tw_send(T, M, achieve, execute_team_plan(T)) };
     !!tw_cycle(T);
-    if (heartbeat(_, _)) { !!tw_heartbeat(T) };
+    if (tw_heartbeat(_, _)) { !!tw_heartbeat(T) };
     .wait(task_status(T, _) | plan_failed(T, _));
     if (task_status(T, impossible)) {
         if (not impossible_reason(T, _)) { +impossible_reason(T, unknown) };
@@ -327,7 +341,9 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 // A source action (no prerequisites) produces a new item, or Item = none: no more.
 +!tw_do(T, A, new) <-
     !tw_perform(T, A, I, V, S);
-    if (S == ok & .ground(I) & I \== none) {
+    if (S == ok & .ground(I) & I \== none & outcome(T, A, I, _)) {
+        !tw_say(["item ", I, " of ", A, " is already known: not reported again"])
+    } elif (S == ok & .ground(I) & I \== none) {
         !tw_inform(T, A, I, V)
     } elif (S == ok & I == none) {
         !tw_exhausted(T, A)
@@ -441,6 +457,8 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     if (S == impossible & not impossible_reason(T, _)) { +impossible_reason(T, told) };
     if (S == impossible) { ?impossible_reason(T, Why); !tw_tell_team(T, impossible_reason(T, Why)) };
     !tw_tell_team(T, task_status(T, S));
+    .findall(X, lost(T, X, _) & not tw_member(T, X), Gone);
+    for (.member(X, Gone)) { !tw_send_quietly(X, tell, task_status(T, S)) };
     +task_status(T, S).
 
 // Any member may declare the plan failed; the initiator then tries the task's next plan.
@@ -494,6 +512,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
     for (.member(T, Ts)) { !leave_team(T, nxt_disconnected(Why)) }.
 +nxt_connected(_) <-
+    .abolish(nxt_disconnected(_, _));
     .findall(T, tw_left(T) & initiator(T, _) & not task_status(T, _), Ts);
     for (.member(T, Ts)) { !rejoin_team(T) }.
 
@@ -507,6 +526,13 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 +!leave_team(_, _).
 -!leave_team(_, _).
 +!tw_drop_cycle(T) <- .drop_desire(tw_cycle(T)).
+
+// The initiator counts me lost (say a bridge reported my robot gone): I stop working.
++!tw_dismissed(T, Why)[source(L)] : initiator(T, L) & not tw_left(T) <-
+    +tw_left(T);
+    !tw_say(["dismissed from the team for ", T, " (", Why, ")"]);
+    !!tw_drop_cycle(T).
++!tw_dismissed(_, _).
 
 // A member that left offers itself again to its initiator.
 +!rejoin_team(T) : initiator(T, L) & team(T, P, _) <-
@@ -547,6 +573,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     ?team(T, P, Team);
     !tw_say(["member ", X, " lost (", Why, ")"]);
     .abolish(lost(T, X, _)); +lost(T, X, Why);
+    if (X \== Me) { !tw_send_quietly(X, achieve, tw_dismissed(T, Why)) };
     .findall([A, R], .member([A, R], Team) & A \== X, Rest);
     if (X == Me) { Kept = [[Me, []] | Rest] } else { Kept = Rest };
     !tw_set_team(T, P, Kept);
@@ -587,10 +614,11 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .concat(Os, Cs, L1); .concat(L1, Es, All);
     for (.member(M, Ms)) { !tw_send(T, M, tell, All) }.
 
-// ---- heartbeat (enabled by a heartbeat(PeriodMs, TimeoutMs) belief at the initiator)
+// ---- heartbeat: heartbeat(PeriodMs, TimeoutMs) at the initiator, default (1000, 1000);
+// heartbeat(off) disables it
 
 +!tw_heartbeat(T) : task_status(T, _) | plan_failed(T, _) <- true.
-+!tw_heartbeat(T) : heartbeat(Period, Timeout) <-
++!tw_heartbeat(T) : tw_heartbeat(Period, Timeout) <-
     .wait(Period);
     .my_name(Me);
     .findall(M, tw_member(T, M) & M \== Me, Ms);

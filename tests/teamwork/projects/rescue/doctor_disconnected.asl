@@ -1,0 +1,2 @@
+crash_on(injured(1), disconnected).
+{ include("doctor_base.asl") }

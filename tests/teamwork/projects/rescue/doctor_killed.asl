@@ -1,0 +1,2 @@
+crash_on(injured(2), killed).
+{ include("doctor_base.asl") }

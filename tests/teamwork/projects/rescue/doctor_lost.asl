@@ -1,0 +1,2 @@
+crash_on(injured(1), lost).
+{ include("doctor_base.asl") }

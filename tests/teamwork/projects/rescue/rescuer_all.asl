@@ -1,0 +1,3 @@
+available_requirements([r1]).
+team_policy(p, all).
+{ include("rescuer_base.asl") }

@@ -1,0 +1,4 @@
+// The world of the simulated rescue: makes robots fail when a doctor asks it to.
++!crash(D, killed) <- .print("killing ", D); .kill_agent(D).
++!crash(D, disconnected) <- .print("robot of ", D, " disconnected"); .send(D, tell, nxt_disconnected(D, link_lost)).
++!crash(D, lost) <- .print("telling rescuer that ", D, " is lost"); .send(rescuer, tell, member_lost(D)).
