@@ -164,7 +164,8 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .abolish(plan_failed(T, _)); .abolish(task_status(T, _)); .abolish(tw_stopped(T));
     .abolish(tw_grant(T, _, _, _)); .abolish(tw_failures(T, _, _, _)); .abolish(team(T, _, _));
     .abolish(initiator(T, _)); .abolish(lost(T, _, _)); .abolish(tw_left(T));
-    .abolish(impossible_reason(T, _)); .abolish(tw_joined(T, _)); .abolish(tw_repairing(T)).
+    .abolish(impossible_reason(T, _)); .abolish(tw_joined(T, _)); .abolish(tw_repairing(T));
+    .abolish(tw_end_ack(T)).
 
 // ================================================================ 1. recognition
 
@@ -317,6 +318,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     !!tw_cycle(T);
     if (tw_heartbeat(_, _)) { !!tw_heartbeat(T) };
     .wait(task_status(T, _) | plan_failed(T, _));
+    if (task_status(T, _)) { ?tw_deadline(D); .wait(tw_all_acked_end(T), D, _) };
     if (task_status(T, impossible)) {
         if (not impossible_reason(T, _)) { +impossible_reason(T, unknown) };
         ?impossible_reason(T, Why);
@@ -483,8 +485,11 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
         if (not tw_is_initiator(T)) { !tw_cleanup(T) }
     } else {
         if (not tw_is_initiator(T)) { !tw_say(["task ", T, " ended: ", S]) };
-        !tw_hook(task_ended(T, S))
+        if (.relevant_plans({+!task_ended(_, _)}, L) & L \== []) { !tw_run_hook(task_ended(T, S)) };
+        // The initiator waits for these before its goal ends (so it may stop the MAS).
+        if (initiator(T, Init) & not tw_is_initiator(T)) { !tw_send_quietly(Init, tell, tw_end_ack(T)) }
     }.
+tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_end_ack(T)[source(M)]).
 
 // ================================================================ repair
 
