@@ -203,3 +203,31 @@ TEST(Repair, InitiatorLosesItsRobotTheTeamIsToldImpossible) {
 }
 
 }  // namespace
+
+namespace {
+
+// ---------------------------------------------------------------- the minesweepers example
+
+TEST(Minesweepers, TheTeamClearsTheField) {
+  Outcome r = teamd("examples/minesweepers/minesweepers.mas2j");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(r.has("plan detonate for clear_field did not work (no_team_cover([explosive_charge]))")) << r.out;
+  EXPECT_TRUE(r.has("[sweeper] teamwork: team for clear_field with plan sweep: "
+                    "[[sweeper,[metal_detector]],[defuser1,[voltage_sensor]],[defuser2,[voltage_sensor]],"
+                    "[lifter,[robotic_arm]]]"))
+      << r.out;
+  for (int k = 1; k <= 5; ++k) {
+    const std::string m = "m" + std::to_string(k);
+    const int detected = r.line("[sweeper] detected " + m + " ");
+    const int disarmed = r.line("[arena] defuser");
+    ASSERT_GE(detected, 0) << r.out;
+    EXPECT_GE(disarmed, 0) << r.out;
+    EXPECT_LT(detected, r.line(" disarmed " + m)) << m << "\n" << r.out;
+    EXPECT_LT(r.line(" disarmed " + m), r.line("[lifter] removed " + m)) << m << "\n" << r.out;
+    EXPECT_EQ(r.count("[lifter] removed " + m), 1) << m << "\n" << r.out;
+  }
+  EXPECT_FALSE(r.has("BOOM")) << r.out;
+  EXPECT_TRUE(r.has("[sweeper] field cleared: 5 mines removed, 0 armed, 0 disarmed left")) << r.out;
+}
+
+}  // namespace
