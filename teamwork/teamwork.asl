@@ -327,7 +327,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
         .fail(error(plan_failed), task(T), plan(P))
     }.
 +!execute_team_plan(T)[source(L)] : initiator(T, L) & not tw_is_initiator(T) <-
-    .abolish(tw_stopped(T));
+    .abolish(tw_stopped(T)); .abolish(tw_left(T));
     !tw_cycle(T).
 +!execute_team_plan(T) <-
     !tw_say(["no team for ", T]);

@@ -181,6 +181,18 @@ TEST(Repair, MemberLostBeliefDismissesTheMember) {
   EXPECT_TRUE(r.has("[doctor1] teamwork: task rescue ended: achieved")) << r.out;  // ex-members told too
 }
 
+TEST(Repair, AMemberWhoseRobotComesBackRejoins) {
+  Outcome r = rescue("repair_rejoin");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue still covers [r1,r2]: going on with "
+                    "[[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;
+  EXPECT_LT(r.line("[doctor1] teamwork: offering to rejoin"), r.line("[rescuer] teamwork: doctor1 rejoins")) << r.out;
+  EXPECT_TRUE(r.has("[doctor1] teamwork: task rescue ended: achieved")) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
+  for (int k = 1; k <= 3; ++k)
+    EXPECT_EQ(r.count("] attended injured(" + std::to_string(k) + ")"), 1) << r.out;
+}
+
 TEST(Repair, NobodyCanReplaceTheTaskIsImpossible) {
   Outcome r = rescue("repair_impossible");
   EXPECT_EQ(r.status, 3) << r.out;

@@ -2,3 +2,9 @@
 +!crash(D, killed) <- .print("killing ", D); .kill_agent(D).
 +!crash(D, disconnected) <- .print("robot of ", D, " disconnected"); .send(D, tell, nxt_disconnected(D, link_lost)).
 +!crash(D, lost) <- .print("telling rescuer that ", D, " is lost"); .send(rescuer, tell, member_lost(D)).
++!crash(D, blink) <-
+    .print("robot of ", D, " disconnected");
+    .send(D, tell, nxt_disconnected(D, link_lost));
+    .wait(300);
+    .print("robot of ", D, " connected again");
+    .send(D, tell, nxt_connected(D)).
