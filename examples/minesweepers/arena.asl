@@ -5,21 +5,21 @@ state(m1, armed). state(m2, armed). state(m3, armed). state(m4, armed). state(m5
 
 field(A, D, R) :- .count(state(_, armed), A) & .count(state(_, disarmed), D) & .count(state(_, removed), R).
 
-+?detect(Robot, M, X, Y) : mine(M, X, Y) & state(M, armed) & not detected(M) <-
++?detect(_Robot, M, X, Y) : mine(M, X, Y) & state(M, armed) & not detected(M) <-
     .wait(150);
     +detected(M).
-+?detect(Robot, none, -1, -1) <- .wait(150).
++?detect(_Robot, none, -1, -1) <- .wait(150).
 
 +?disarm(Robot, M, ok) : state(M, armed) & detected(M) <-
     .wait(300);
     -state(M, armed); +state(M, disarmed);
     .print(Robot, " disarmed ", M).
-+?disarm(Robot, M, not_armed(M)).
++?disarm(_Robot, M, not_armed(M)).
 
-+?remove(Robot, M, ok) : state(M, disarmed) <-
++?remove(_Robot, M, ok) : state(M, disarmed) <-
     .wait(200);
     -state(M, disarmed); +state(M, removed).
 +?remove(Robot, M, exploded(M)) : state(M, armed) <-
     -state(M, armed); +state(M, exploded);
     .print("BOOM: ", Robot, " pulled out armed mine ", M).
-+?remove(Robot, M, no_mine(M)).
++?remove(_Robot, M, no_mine(M)).

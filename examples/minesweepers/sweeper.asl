@@ -21,6 +21,6 @@ team_policy(sweep, all).
 // detect: the next mine the detector finds, or none when the field has no more.
 +!perform(clear_field, detect, Mine, at(X, Y)) <-
     .my_name(Me);
-    .send(arena, askOne, detect(Me, M, X, Y), detect(_, Mine, X, Y));
+    .send(arena, askOne, detect(Me, _M, X, Y), detect(_, Mine, X, Y));
     if (Mine \== none) { .print("detected ", Mine, " at (", X, ",", Y, ")") }
     else { .print("no more mines") }.
