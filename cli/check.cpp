@@ -1,6 +1,8 @@
 // The check command: one pass of the real parser over each file and what it reaches.
 #include "check.h"
 
+#include "cli/library_path.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -36,6 +38,7 @@ void check_project(const std::string& path, Tally& tally) {
   if (!project.value) return;
   ParseOptions options;
   options.library_paths = project.value->asl_source_paths;
+  for (const std::string& dir : library_paths()) options.library_paths.push_back(dir);
   std::set<std::string> done;  // agents sharing a source file are checked once
   for (const AgentDecl& agent : project.value->agents) {
     if (!done.insert(agent.source_file).second) continue;
@@ -57,7 +60,9 @@ int run_check(const std::vector<std::string>& args) {
     if (ends_with(file, ".mas2j")) {
       check_project(file, tally);
     } else {
-      check_agent(file, ParseOptions{}, tally);
+      ParseOptions agent_options;
+      agent_options.library_paths = library_paths();
+      check_agent(file, agent_options, tally);
     }
   }
   if (tally.errors > 0 || tally.warnings > 0)

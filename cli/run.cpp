@@ -12,6 +12,7 @@
 #include "cli/library_path.h"
 #include "mas/runtime.h"
 #include "syntax/parse.h"
+#include "teamwork_actions.h"
 
 namespace teamd {
 namespace {
@@ -92,6 +93,7 @@ int run_mas(const std::vector<std::string>& args) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("teamd"));
   options->runtime.library_paths = library_paths();
   Runtime runtime(options->runtime);
+  register_teamwork_actions(runtime.internal_actions());
   const std::filesystem::path path(options->file);
   if (path.extension() == ".asl") {
     ParseOptions parse_options;
