@@ -1,10 +1,8 @@
-// Library search path and environment registration for the command.
+// Library search path for the command.
 #include "cli/library_path.h"
 
 #include <cstdlib>
 #include <sstream>
-
-#include "mas/runtime.h"
 
 #ifndef TEAMD_LIBRARY_DIR
 #define TEAMD_LIBRARY_DIR ""
@@ -22,11 +20,6 @@ std::vector<std::string> library_paths() {
   }
   if (std::string(TEAMD_LIBRARY_DIR).size()) paths.push_back(TEAMD_LIBRARY_DIR);
   return paths;
-}
-
-void install_environments(Runtime& runtime, bool fake_nxt) {
-  (void)runtime;
-  (void)fake_nxt;
 }
 
 }  // namespace teamd

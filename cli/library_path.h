@@ -1,5 +1,5 @@
-// Where teamd finds its AgentSpeak libraries (teamwork.asl) and which C++ environments
-// the command installs (the NXT bridge's, when built).
+// Where teamd finds its AgentSpeak libraries (teamwork.asl). The environments the command
+// installs are in cli/environments.h.
 #pragma once
 
 #include <string>
@@ -7,12 +7,7 @@
 
 namespace teamd {
 
-class Runtime;
-
 // $TEAMD_PATH entries (colon-separated), then the installed/source library folder.
 std::vector<std::string> library_paths();
-
-// Registers the environments the command knows (e.g. the NXT bridge's).
-void install_environments(Runtime& runtime, bool fake_nxt);
 
 }  // namespace teamd

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "cli/environments.h"
 #include "cli/library_path.h"
 #include "mas/runtime.h"
 #include "syntax/parse.h"
@@ -19,12 +20,12 @@ namespace {
 struct Options {
   std::string file;
   RuntimeOptions runtime;
-  bool fake_nxt = false;
+  EnvironmentOptions environments;
 };
 
 constexpr const char* kUsage =
     "usage: teamd FILE.mas2j|FILE.asl [--threads N] [--speed X] [--log-level LEVEL]\n"
-    "             [--max-time SECONDS] [--fake-nxt]\n"
+    "             [--max-time SECONDS] [--fake-nxt] [--seed N] [--svg FILE] [--arena FILE]\n"
     "       teamd check FILE.asl|FILE.mas2j ...\n";
 
 std::optional<double> number(const std::string& text) {
@@ -61,7 +62,21 @@ std::optional<Options> parse_options(const std::vector<std::string>& args) {
       if (!v) return std::nullopt;
       spdlog::set_level(spdlog::level::from_str(*v));
     } else if (a == "--fake-nxt") {
-      o.fake_nxt = true;
+      o.environments.fake_nxt = true;
+    } else if (a == "--seed") {
+      auto v = value();
+      if (!v) return std::nullopt;
+      std::uint64_t seed = 0;
+      auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), seed);
+      if (ec != std::errc() || ptr != v->data() + v->size()) {
+        std::fprintf(stderr, "teamd: --seed needs a non-negative integer, got '%s'\n", v->c_str());
+        return std::nullopt;
+      }
+      o.environments.seed = seed;
+    } else if (a == "--svg" || a == "--arena") {
+      auto v = value();
+      if (!v) return std::nullopt;
+      (a == "--svg" ? o.environments.svg_path : o.environments.arena_path) = *v;
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "teamd: unknown option %s\n%s", a.c_str(), kUsage);
       return std::nullopt;
@@ -113,7 +128,7 @@ int run_mas(const std::vector<std::string>& args) {
       print_errors(project.diagnostics);
       return 2;
     }
-    install_environments(runtime, options->fake_nxt);
+    if (!install_environments(runtime, *project.value, options->environments)) return 2;
     if (auto loaded = runtime.load(*project.value); !loaded) {
       std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
       return 2;

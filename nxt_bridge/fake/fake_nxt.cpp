@@ -89,6 +89,11 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
                                           std::string(profile_name(o_.profile)) + ")");
   }
 
+  World world() const {
+    std::lock_guard lock(mutex_);
+    return brain_.world();
+  }
+
   const std::string& name() const { return o_.name; }
 
  private:
@@ -283,6 +288,7 @@ void FakeNxt::stop() { impl_->stop(); }
 bool FakeNxt::remove_sheet(int key) { return impl_->remove_sheet(key); }
 FakeSnapshot FakeNxt::snapshot() const { return impl_->snapshot(); }
 std::string FakeNxt::svg() const { return impl_->svg(); }
+World FakeNxt::world() const { return impl_->world(); }
 const std::string& FakeNxt::name() const { return impl_->name(); }
 
 }  // namespace teamd::nxt

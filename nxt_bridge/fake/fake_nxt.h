@@ -66,6 +66,8 @@ class FakeNxt {
 
   FakeSnapshot snapshot() const;
   std::string svg() const;
+  // A copy of the simulated world (arena, removed sheets, track), e.g. for a team picture.
+  World world() const;
   const std::string& name() const;
 
   class Impl;

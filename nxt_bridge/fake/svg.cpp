@@ -25,6 +25,55 @@ std::string num(double v) {
 
 }  // namespace
 
+std::string render_team_svg(const std::vector<std::pair<std::string, World>>& robots,
+                            const std::string& title) {
+  if (robots.empty()) return render_svg(World(default_arena(), RobotPose{}, 1), title);
+  static const char* colours[] = {"#1f5fbf", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085"};
+  const World& first = robots.front().second;
+  const Arena& a = first.arena();
+  const double w = a.width * scale, h = a.height * scale;
+  const auto X = [&](double x) { return num(x * scale); };
+  const auto Y = [&](double y) { return num(h - y * scale); };
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w + 20) +
+                    "\" height=\"" + num(h + 40) + "\" viewBox=\"-10 -30 " + num(w + 20) + " " +
+                    num(h + 40) + "\">\n";
+  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + title + "</text>\n";
+  out += "<rect x=\"0\" y=\"0\" width=\"" + num(w) + "\" height=\"" + num(h) +
+         "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
+  for (const auto& b : a.obstacles) {
+    out += "<rect x=\"" + X(b.x0) + "\" y=\"" + Y(b.y1) + "\" width=\"" + num((b.x1 - b.x0) * scale) +
+           "\" height=\"" + num((b.y1 - b.y0) * scale) + "\" fill=\"#777\"/>\n";
+  }
+  for (std::size_t i = 0; i < a.sheets.size(); ++i) {
+    const auto& s = a.sheets[i];
+    bool removed = false;
+    for (const auto& robot : robots) {
+      const World& world = robot.second;
+      if (i < world.arena().sheets.size() && world.removed(i)) removed = true;
+    }
+    out += "<rect x=\"" + X(s.x - s.w / 2) + "\" y=\"" + Y(s.y + s.h / 2) + "\" width=\"" +
+           num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
+           "\" opacity=\"" + (removed ? "0.25" : "0.9") + "\"><title>" + s.colour +
+           (removed ? " (removed)" : "") + "</title></rect>\n";
+  }
+  std::size_t k = 0;
+  for (const auto& [name, world] : robots) {
+    const char* colour = colours[k++ % (sizeof colours / sizeof *colours)];
+    std::string points;
+    for (const auto& p : world.track()) points += X(p.x) + "," + Y(p.y) + " ";
+    out += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + colour +
+           "\" stroke-width=\"2\"><title>" + name + "</title></polyline>\n";
+    const auto& t = world.truth();
+    out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + num(World::body_radius * scale) +
+           "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\"><title>" + name +
+           "</title></circle>\n";
+    out += "<text x=\"" + X(t.x + World::body_radius + 2) + "\" y=\"" + Y(t.y) +
+           "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"" + colour + "\">" + name + "</text>\n";
+  }
+  out += "</svg>\n";
+  return out;
+}
+
 std::string render_svg(const World& world, const std::string& title) {
   const Arena& a = world.arena();
   const double w = a.width * scale, h = a.height * scale;

@@ -1,0 +1,78 @@
+// NxtEnvironment: the agent runtime's environment over the NXT bridge. Every agent whose
+// .mas2j options carry `nxt="bt://..|tcp://..|mem://.."` owns one RobotSession (on the
+// runtime's io_context and clock): its robot commands are the agent's environment actions,
+// completing when the robot reports done or failed (the intention waits, the agent goes on
+// handling messages), and the robot's events and link state become the agent's percepts.
+// With `fake_nxt` every bound robot is an in-process FakeNxt on mem://NAME instead.
+// Agents without a robot use the project's other C++ environment when one is given, else
+// their actions fail with "no environment". Options, actions and percepts: docs/robots.md.
+//
+// Thread safety: execute() may be called from any thread; start()/stop() by the runtime.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mas/environment.h"
+#include "program/mas_project.h"
+#include "protocol/profile.h"
+#include "wire/result.h"
+
+namespace teamd::nxt {
+
+// One agent's binding, from its .mas2j options.
+struct RobotBinding {
+  std::string agent;
+  std::string url;                     // nxt="..."
+  std::string name;                    // nxt_name, default: the agent's name
+  ProfileKind profile = ProfileKind::teamd;  // nxt_profile
+  std::optional<RobotRole> role;       // nxt_role, else inferred from nxt_name/agent name
+  std::size_t retry = 0;               // nxt_retry: 0 = "forever", else attempts before giving up
+  bool exit_on_give_up = true;         // nxt_give_up="exit" (default) | "continue"
+};
+
+// The bindings of a project (agents without `nxt` are skipped). Errors name the agent and
+// the option ("agent doctor: nxt_profile must be \"teamd\" or \"legacy\", got ...").
+Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& project);
+// Role from nxt_role, else "rescuer"/"doctor" in the robot's or agent's name.
+std::optional<RobotRole> binding_role(const RobotBinding& binding);
+
+// Colours: LeJOS names ("Red", "Light gray") <-> Jason atoms (red, light_gray).
+std::string colour_atom_name(const std::string& lejos_colour);
+std::string lejos_colour_name(const std::string& atom_name);
+
+struct NxtEnvironmentOptions {
+  bool fake_nxt = false;       // replace every bound robot by an in-process FakeNxt
+  std::uint64_t seed = 1;      // fake NXTs (seed + index) and session jitter
+  std::string svg_path;        // fake NXTs: the arena with every robot's track, written at stop
+  std::string arena_path;      // fake NXTs: arena file (default: the thesis table)
+  // The project's `environment:` by name, for the agents without a robot.
+  std::map<std::string, EnvironmentFactory> other_environments;
+  int give_up_exit_code = 3;   // teamd's status when a robot with nxt_give_up="exit" is given up
+  double close_budget_ms = 1500;  // real ms that stop() waits for polite closes
+};
+
+class NxtEnvironment final : public Environment {
+ public:
+  explicit NxtEnvironment(NxtEnvironmentOptions options = {});
+  ~NxtEnvironment() override;
+
+  void start(Runtime& runtime) override;
+  void execute(const std::string& agent, const Term& action, ActionCallback done) override;
+  void stop() override;
+  bool busy() const override;
+
+  // The actions and percepts, for docs and error messages.
+  static const std::vector<std::string>& action_names();
+
+  struct Impl;
+
+ private:
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace teamd::nxt
