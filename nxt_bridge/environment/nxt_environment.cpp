@@ -429,7 +429,11 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
       w(ActionOutcome{false, "robot " + r.b.name + " disconnected: " + e.reason, Term()});
     }
     if (give_up_exit) {
-      runtime_->stop(o_.give_up_exit_code);
+      // A moment (200 ms real) for the agents to see their failed actions, then exit.
+      const int code = o_.give_up_exit_code;
+      Runtime* runtime = runtime_;
+      runtime_->schedule_at(runtime_->clock().now_ms() + 200 * runtime_->clock().speed(),
+                            [runtime, code] { runtime->stop(code); });
     } else if (poke) {
       // busy() may have become false: let the runtime look at idleness again.
       runtime_->schedule_at(runtime_->clock().now_ms(), [] {});
@@ -574,6 +578,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
     if (!started_ || stopped_.exchange(true)) return;
     stopping_ = true;
     auto& io = *static_cast<asio::io_context*>(runtime_->executor_context());
+    const bool run_here = io.stopped();
     auto closed = std::make_shared<std::atomic<std::size_t>>(0);
     std::size_t expected = 0;
     std::vector<ActionCallback> waiters;
@@ -594,7 +599,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
     // run it here until every link is closed, within the budget.
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::milliseconds(static_cast<long>(o_.close_budget_ms));
-    if (io.stopped()) {
+    if (run_here) {
       io.restart();
       while (closed->load() < expected && std::chrono::steady_clock::now() < deadline) {
         if (io.run_one_for(std::chrono::milliseconds(20)) == 0 && io.stopped()) break;
@@ -612,11 +617,11 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
     for (auto& r : robots_) {
       if (r->fake) r->fake->stop();
     }
-    if (io.stopped()) {
-      io.restart();
+    if (run_here) {
+      if (io.stopped()) io.restart();
       io.run_for(std::chrono::milliseconds(20));  // let the fakes' closes leave
+      io.stop();
     }
-    io.stop();
     // Destroyed while the io_context still exists (their destructors post to it).
     for (auto& r : robots_) {
       r->session.reset();

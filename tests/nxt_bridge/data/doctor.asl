@@ -1,5 +1,5 @@
 // Drives a doctor robot (goto, attend, beep) and answers the pinger while the robot drives.
-target(100, 26).
+// The target comes from the .mas2j: beliefs="target(X, Y)".
 
 !visit.
 
