@@ -1,0 +1,10 @@
+# The rescue mission (agents/rescue.mas2j) end to end with the real teamd binary against
+# in-process fake NXTs. Plain CTest tests, nothing to compile: include(rescue.cmake) from
+# tests/CMakeLists.txt (the teamd target must exist).
+add_test(NAME rescue_fake_nxt
+         COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
+                 ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
+set_tests_properties(rescue_fake_nxt PROPERTIES
+    PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 4 found, 4 attended, 4 discharged"
+    FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED"
+    TIMEOUT 120)
