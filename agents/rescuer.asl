@@ -53,9 +53,17 @@ unreported(K) :- found(K, _, _, _) & not reported(K).
     .wait(unreported(_) | search_ended, 5000, _);
     !perform(rescue, a1, I, O).
 
-+!search <- start_search.
--!search[error(E), error_msg(M)] <- .print("search tour failed: ", E, " ", M).
--!search[error(E)] <- .print("search tour failed: ", E).
+// The robot may still be connecting: wait for its link; a failed tour is tried again
+// (at most 3 times); a tour that cannot run at all ends the search (search_ended by hand).
++!search <- !search(1).
++!search(N) <-
+    if (not nxt_connected(_)) { .wait(nxt_connected(_), 10000, _) };
+    start_search.
+-!search(N)[error(E)] : N < 3 <-
+    .print("search tour failed (", E, "); trying again");
+    .wait(1000);
+    !search(N + 1).
+-!search(_)[error(E)] <- .print("search tour failed (", E, "); giving up the search"); +search_ended.
 
 // ---------------------------------------------------------------- a3: discharge
 +!perform(rescue, a3, injured(K), discharged(S)) <-

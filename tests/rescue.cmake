@@ -8,3 +8,13 @@ set_tests_properties(rescue_fake_nxt PROPERTIES
     PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 4 found, 4 attended, 4 discharged"
     FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED"
     TIMEOUT 120)
+
+# The same agents over the 2012 wire and strings (nxt_profile="legacy"): the fake legacy
+# rescuer, like the 2012 one, does not report Green sheets, so 3 of the 4 are rescued.
+add_test(NAME rescue_fake_nxt_legacy
+         COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
+                 ${PROJECT_SOURCE_DIR}/agents/rescue_legacy.mas2j)
+set_tests_properties(rescue_fake_nxt_legacy PROPERTIES
+    PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 3 found, 3 attended, 3 discharged"
+    FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED"
+    TIMEOUT 120)
