@@ -56,7 +56,7 @@ unreported(K) :- found(K, _, _, _) & not reported(K).
 // The robot may still be connecting: wait for its link; a failed tour is tried again
 // (at most 3 times); a tour that cannot run at all ends the search (search_ended by hand).
 +!search <- !search(1).
-+!search(N) <-
++!search(_N) <-
     if (not nxt_connected(_)) { .wait(nxt_connected(_), 10000, _) };
     start_search.
 -!search(N)[error(E)] : N < 3 <-
