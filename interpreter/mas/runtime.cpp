@@ -36,7 +36,11 @@ Runtime::Runtime(RuntimeOptions options)
 }
 
 Runtime::~Runtime() {
+  // The environment's robot sessions and timers live on the io_context: they go first,
+  // while it still exists; then the io_context (and the handlers it still holds).
   if (environment_) environment_->stop();
+  environment_.reset();
+  impl_.reset();
   std::fflush(stdout);
 }
 

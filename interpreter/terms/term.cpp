@@ -70,20 +70,22 @@ void delete_node(const Node* node, TermKind kind) {
 // list would overflow the stack. Nodes freed while one is being freed are queued instead
 // and freed by the outermost call, one after the other.
 void destroy(const Node* node, TermKind kind) {
-  thread_local bool draining = false;
-  thread_local std::vector<std::pair<const Node*, TermKind>> queue;
-  if (draining) {
-    queue.emplace_back(node, kind);
+  // A pointer, not a thread_local vector: terms held in statics are freed at exit, after
+  // thread_local objects are gone; a trivially destructible pointer is always usable.
+  thread_local std::vector<std::pair<const Node*, TermKind>>* active_queue = nullptr;
+  if (active_queue) {
+    active_queue->emplace_back(node, kind);
     return;
   }
-  draining = true;
+  std::vector<std::pair<const Node*, TermKind>> queue;
+  active_queue = &queue;
   delete_node(node, kind);
   while (!queue.empty()) {
     auto [next, next_kind] = queue.back();
     queue.pop_back();
     delete_node(next, next_kind);
   }
-  draining = false;
+  active_queue = nullptr;
 }
 
 const Term& nil_term() {
