@@ -69,18 +69,32 @@ void delete_node(const Node* node, TermKind kind) {
 // Freeing a node frees its children, whose destructors would recurse: a million-element
 // list would overflow the stack. Nodes freed while one is being freed are queued instead
 // and freed by the outermost call, one after the other.
+// Static Terms (function-local statics) die at exit, after the main thread's thread_local
+// queue: once it is gone (`queue_gone`, trivially destructible, so still readable), nodes
+// are freed by plain recursion.
+struct DestroyQueue {
+  std::vector<std::pair<const Node*, TermKind>> items;
+  bool* gone;
+  ~DestroyQueue() { *gone = true; }
+};
+
 void destroy(const Node* node, TermKind kind) {
   thread_local bool draining = false;
-  thread_local std::vector<std::pair<const Node*, TermKind>> queue;
+  thread_local bool queue_gone = false;
+  if (queue_gone) {
+    delete_node(node, kind);
+    return;
+  }
+  thread_local DestroyQueue queue{{}, &queue_gone};
   if (draining) {
-    queue.emplace_back(node, kind);
+    queue.items.emplace_back(node, kind);
     return;
   }
   draining = true;
   delete_node(node, kind);
-  while (!queue.empty()) {
-    auto [next, next_kind] = queue.back();
-    queue.pop_back();
+  while (!queue.items.empty()) {
+    auto [next, next_kind] = queue.items.back();
+    queue.items.pop_back();
     delete_node(next, next_kind);
   }
   draining = false;
