@@ -104,6 +104,7 @@ void print_errors(const std::vector<Diagnostic>& diagnostics) {
 int run_mas(const std::vector<std::string>& args) {
   auto options = parse_options(args);
   if (!options) return 2;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // agents' lines show as they happen, also in pipes
   spdlog::set_default_logger(spdlog::stderr_color_mt("teamd"));
   options->runtime.library_paths = library_paths();
   Runtime runtime(options->runtime);

@@ -249,11 +249,11 @@ INSTANTIATE_TEST_SUITE_P(Profiles, BindingE2E, ::testing::Values("teamd", "legac
 
 TEST(BindingFaults, RobotKilledMidActionFailsTheActionAndTheMasGoesOn) {
   if (std::string(FAKE_NXT_BINARY).empty()) GTEST_SKIP() << "no fake-nxt binary";
-  auto doctor = std::make_unique<FakeProcess>("doctor", "Doctor1", "teamd", "5");
+  auto doctor = std::make_unique<FakeProcess>("doctor", "Doctor1", "teamd", "4");
   ASSERT_FALSE(doctor->url.empty());
   Scratch s;
   const std::string mas = s.mas2j("kill.mas2j", {{"tcp://127.0.0.1:7002", doctor->url}});
-  ChildProcess p(teamd({mas, "--speed", "5", "--max-time", "60"}));
+  ChildProcess p(teamd({mas, "--speed", "4", "--max-time", "60"}));
   ASSERT_TRUE(p.wait_for("[doctor] connected Doctor1", 20000)) << describe(p);
   ASSERT_TRUE(p.wait_for("[doctor] goto start", 20000)) << describe(p);
   ASSERT_TRUE(p.wait_for("[doctor] pong ", 20000)) << describe(p);

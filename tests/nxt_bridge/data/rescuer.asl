@@ -5,7 +5,9 @@
 +!search
   <- .print("search start");
      start_search;
-     .print("search action done").
+     .print("search action done");
+     +searched;
+     !maybe_stop.
 
 -!search[error_msg(M)] <- .print("search failed: ", M).
 
@@ -14,12 +16,10 @@
      remove_sheet(K);
      .print("removed ", K).
 
--found(K, X, Y, C) <- true.
-
 +search_ended <- .print("search ended"); !maybe_stop.
 +doctor_done[source(doctor)] <- .print("doctor done"); !maybe_stop.
 
-+!maybe_stop : search_ended & doctor_done[source(doctor)] <- .print("all done"); .stopMAS.
++!maybe_stop : searched & search_ended & doctor_done[source(doctor)] <- .print("all done"); .stopMAS.
 +!maybe_stop.
 
 +nxt_connected(R) <- .print("connected ", R).
