@@ -417,7 +417,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
           fail_waiters.swap(r.legacy_search_waiters);
           give_up_exit = r.b.exit_on_give_up;
           poke = true;
-          std::fprintf(stderr, "teamd: agent %s: robot %s (%s) %s%s\n", r.b.agent.c_str(),
+          std::fprintf(stderr, "teamd: agent %s: robot %s (%s) unreachable, %s%s\n", r.b.agent.c_str(),
                        r.b.name.c_str(), r.b.url.c_str(), why.c_str(),
                        give_up_exit ? "; stopping the MAS (nxt_give_up=\"exit\")"
                                     : "; its actions fail from now on (nxt_give_up=\"continue\")");
