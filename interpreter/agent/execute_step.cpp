@@ -161,8 +161,9 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
                                                            : BeliefBase::Where::front;
   means.advance();
   const bool new_focus = step.kind == StepKind::add_belief_new_focus;
-  // Same focus: the intention waits until the +b event is handled.
-  return !agent_.add_belief(literal, where, new_focus ? nullptr : intention);
+  // Same focus: the intention waits until the +b event is handled; ++b never waits.
+  const bool changed = agent_.add_belief(literal, where, new_focus ? nullptr : intention);
+  return new_focus || !changed;
 }
 
 bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMeans& means,
@@ -170,7 +171,8 @@ bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMe
   const Term literal = prepare_literal(step.term, means.env);
   means.advance();
   const bool new_focus = step.kind == StepKind::remove_belief_new_focus;
-  return !agent_.remove_belief(literal, new_focus ? nullptr : intention);
+  const bool changed = agent_.remove_belief(literal, new_focus ? nullptr : intention);
+  return new_focus || !changed;
 }
 
 bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedMeans& means,
