@@ -205,13 +205,18 @@ bool Query::next() {
   if (exhausted_ || error_) return false;
   if (!started_) {
     started_ = true;
+    start_ = env_.mark();
     push_goal(formula_, offset_);
   } else if (!backtrack()) {
     exhausted_ = true;
+    env_.undo(start_);
     return false;
   }
   if (run()) return true;
+  // A choice point whose last alternative was taken is gone, so backtracking alone may
+  // leave that alternative's bindings: a failed query undoes everything it bound.
   exhausted_ = true;
+  env_.undo(start_);
   return false;
 }
 

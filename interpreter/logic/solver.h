@@ -88,6 +88,7 @@ class Query {
   std::uint64_t steps_ = 0;
   bool started_ = false;
   bool exhausted_ = false;
+  Bindings::Mark start_;  // the bindings before the first solution
   GoalPtr continuation_;
   std::vector<ChoicePoint> choices_;
   std::optional<Error> error_;
