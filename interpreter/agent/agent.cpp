@@ -1,6 +1,8 @@
 // Agent construction, loading, the inbox, and the services internal actions use.
 #include "agent/agent.h"
 
+#include <exception>
+
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
 #include "terms/term_print.h"
@@ -176,7 +178,14 @@ IaResult Agent::call_action(const Term& literal, std::uint32_t offset, Bindings&
                            "' was not found!");
   }
   IaCall call(*this, intention, env, offset, literal, pos);
-  return (*action)(call);
+  try {
+    return (*action)(call);
+  } catch (const std::exception& e) {
+    // As Jason does for an exception that is not a JasonException: report it, and the
+    // step fails with error(unknown) (the agent and its other intentions go on).
+    print("Error in internal action '" + to_string(literal) + "' (" + to_string(pos) + "): " + e.what());
+    return IaResult::fail(Failure{intern("unknown"), "", {}});
+  }
 }
 
 namespace {
