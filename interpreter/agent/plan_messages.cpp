@@ -25,7 +25,8 @@ void handle_plan_performative(Agent& agent, const Message& m) {
         agent.print("Communication error -- tellHow: " + added.error().message);
     }
   } else if (performative == "untellHow") {
-    agent.plans().remove(m.content, source);
+    std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
+    for (const Term& item : items) agent.plans().remove(label_from_term(item), source);
   }
   // askHow: answered with the text of the relevant plans.
   else if (performative == "askHow") {

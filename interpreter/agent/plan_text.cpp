@@ -72,6 +72,20 @@ Expected<PlanPtr> plan_from_term(const Term& term) {
   return *parsed.value;
 }
 
+Term label_from_term(const Term& term) {
+  if (term.is_string()) {
+    std::string_view text = term.string_value();
+    if (!text.empty() && text.front() == '@') text.remove_prefix(1);
+    if (auto parsed = parse_term(text); parsed.ok() && parsed.value->is_literal()) return *parsed.value;
+    if (auto plan = plan_from_term(term)) return (*plan)->label;
+    return term;
+  }
+  if (term.is_structure() && atom_name(term.functor()) == "$plan") {
+    if (auto plan = plan_from_term(term)) return (*plan)->label;
+  }
+  return term;
+}
+
 Expected<Trigger> trigger_from_term(const Term& term) {
   auto plan = plan_from_term(term);
   if (!plan) return plan.error();

@@ -11,6 +11,9 @@ namespace teamd {
 
 // A plan from a string or a "$plan"(Text) term (what `{ @l +!g <- b }` lowers to).
 Expected<PlanPtr> plan_from_term(const Term& term);
+// A plan's label as .remove_plan and untellHow take it: a label term, a string "@lbl"
+// (or "lbl"), or a plan (its label).
+Term label_from_term(const Term& term);
 // A trigger from a plan term `{+!g(_)}`, a string "+!g(_)", or a plan.
 Expected<Trigger> trigger_from_term(const Term& term);
 // Jason's text of a plan: "@label +!g(X) : ctx <- a; b."

@@ -33,7 +33,7 @@ IaResult remove_plan(IaCall& call) {
   const Term what = call.arg(0);
   const Term source = call.arity() >= 2 ? call.arg(1) : Term::atom(atoms::self);
   std::vector<Term> items = what.is_list() ? list_items(what) : std::vector<Term>{what};
-  for (const Term& item : items) call.agent().plans().remove(item, source_term(source));
+  for (const Term& item : items) call.agent().plans().remove(label_from_term(item), source_term(source));
   return IaResult::success();
 }
 
