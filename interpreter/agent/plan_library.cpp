@@ -2,6 +2,7 @@
 #include "agent/plan_library.h"
 
 #include <algorithm>
+#include <atomic>
 
 #include "terms/term_order.h"
 #include "terms/term_print.h"
@@ -16,6 +17,10 @@ bool same_label(const Term& a, const Term& b) {
   return true;
 }
 
+// Jason's p__N labels come from one counter for the whole process (a static in Jason's
+// PlanLibrary), so plans passed between agents (tellHow, askHow) keep distinct labels.
+std::atomic<std::size_t> next_label{1};
+
 }  // namespace
 
 Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
@@ -24,7 +29,7 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
     Term label = plan->label;
     if (label.is_nil()) {
       do {
-        label = Term::atom("p__" + std::to_string(next_label_++));
+        label = Term::atom("p__" + std::to_string(next_label.fetch_add(1)));
       } while (std::any_of(plans_.begin(), plans_.end(),
                            [&](const PlanPtr& p) { return same_label(p->label, label); }));
     }

@@ -53,7 +53,6 @@ class PlanLibrary {
 
   std::vector<PlanPtr> plans_;
   std::unordered_map<Key, std::vector<PlanPtr>, KeyHash> index_;
-  std::size_t next_label_ = 1;
 };
 
 }  // namespace teamd
