@@ -124,11 +124,17 @@ void tell(Agent& agent, const Message& m) {
 
 void handle_performative(Agent& agent, const Message& m) {
   const std::string_view performative = atom_name(m.performative);
-  const Trigger kqml{TriggerOp::add, TriggerType::achieve, kqml_event_literal(m)};
-  if (has_applicable_user_plan(agent, kqml) && agent.plans().candidates(kqml).size() > 0 &&
-      !(agent.plans().candidates(kqml).front()->label.functor() == intern("kqml_ask_one"))) {
-    agent.add_external_event(kqml);
-    return;
+  // Only an agent with +!kqml_received plans needs the event (its literal interns the
+  // message id as an atom: building it for every message grew the atom table forever).
+  static const Term any_kqml_received =
+      Term::structure(intern("kqml_received"), {Term(), Term(), Term(), Term()});
+  if (agent.plans().has_candidates(TriggerOp::add, TriggerType::achieve, any_kqml_received)) {
+    const Trigger kqml{TriggerOp::add, TriggerType::achieve, kqml_event_literal(m)};
+    if (has_applicable_user_plan(agent, kqml) &&
+        !(agent.plans().candidates(kqml).front()->label.functor() == intern("kqml_ask_one"))) {
+      agent.add_external_event(kqml);
+      return;
+    }
   }
   if (performative == "tell") {
     tell(agent, m);
