@@ -1,0 +1,196 @@
+// The runtime and the teamd command: exit statuses (.stopMAS, idleness, --max-time,
+// SIGTERM), isolation of agents, `teamd FILE.asl`, and --threads.
+#include "mas/runtime.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "agent_fixture.h"
+
+namespace teamd {
+namespace {
+
+using testing::AgentSource;
+using testing::run_agents;
+using testing::run_program;
+using testing::run_teamd;
+using testing::RunOptions;
+using testing::TempDir;
+using Lines = std::vector<std::string>;
+
+TEST(Runtime, StopMasEndsTheRunWithStatusZero) {
+  RunOptions options;
+  options.runtime.exit_when_idle = false;
+  auto run = run_program("!s.\n+!s <- .print(bye); .stopMAS.\n", options);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.lines_of("ag"), (Lines{"bye"}));
+}
+
+TEST(Runtime, StopMasWithAnExitValueEndsWithThatStatus) {
+  RunOptions options;
+  options.runtime.exit_when_idle = false;
+  auto run = run_program("!s.\n+!s <- .stopMAS(0, 3).\n", options);
+  EXPECT_EQ(run.exit_code, 3);
+}
+
+TEST(Runtime, AnIdleMasEndsWithStatusZero) {
+  auto run = run_program("!s.\n+!s <- .print(done).\n");
+  EXPECT_EQ(run.exit_code, 0);
+}
+
+TEST(Runtime, MaxTimeStopsARunningMasWithStatus124) {
+  RunOptions options;
+  options.runtime.max_time_s = 0.2;
+  auto run = run_program("!loop.\n+!loop <- .wait(5); !loop.\n", options);
+  EXPECT_EQ(run.exit_code, 124);
+}
+
+TEST(Runtime, StopFromAnotherThreadEndsTheRun) {
+  RunOptions options;
+  options.runtime.exit_when_idle = false;
+  options.setup = [](Runtime& runtime) {
+    runtime.schedule_at(30, [&runtime] { runtime.stop(7); });
+  };
+  auto run = run_program("", options);
+  EXPECT_EQ(run.exit_code, 7);
+}
+
+TEST(Runtime, AnErrorInOneAgentDoesNotStopTheOthers) {
+  RunOptions options;
+  options.setup = [](Runtime& runtime) {
+    runtime.internal_actions().add("test.explode", [](IaCall&) -> IaResult {
+      throw std::runtime_error("boom");
+    });
+  };
+  auto run = run_agents({AgentSource{"bad", R"(
+      !g.
+      +!g <- test.explode; .print(never).
+      !h.
+      +!h <- .no_such_action(1).
+    )"},
+                         AgentSource{"good", "!g.\n+!g <- .wait(20); .print(one); .print(two).\n"}},
+                        options);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.lines_of("good"), (Lines{"one", "two"}));
+  EXPECT_FALSE(run.printed("[bad] never"));
+  EXPECT_TRUE(run.printed_containing("[bad] No failure event was generated for +!h")) << run.output();
+}
+
+TEST(Runtime, AKilledAgentNoLongerReceivesMessages) {
+  auto run = run_agents({AgentSource{"boss", R"(
+      !s.
+      +!s <- .kill_agent(worker); .wait(20); .send(worker, tell, x).
+      -!s[error(E)] <- .print(E).
+    )"},
+                         AgentSource{"worker", "+x <- .print(never).\n"}});
+  EXPECT_EQ(run.lines_of("boss"), (Lines{"receiver_not_found"})) << run.output();
+}
+
+// A ring of agents passing a token; each prints when it first sees it. The set of lines
+// does not depend on scheduling.
+std::vector<AgentSource> ring(int size, int hops) {
+  std::vector<AgentSource> agents;
+  for (int i = 1; i <= size; ++i) {
+    const std::string next = "r" + std::to_string(i % size + 1);
+    std::string text = "next(" + next + ").\n"
+                       "+!token(0) <- .print(last).\n"
+                       "+!token(K) : next(N) <- +seen(K); .send(N, achieve, token(K - 1)).\n"
+                       "+seen(_) : .count(seen(_), 1) <- .print(first_visit).\n";
+    if (i == 1) text += "!start.\n+!start <- .wait(10); .send(r1, achieve, token(" + std::to_string(hops) + ")).\n";
+    agents.push_back(AgentSource{"r" + std::to_string(i), text});
+  }
+  return agents;
+}
+
+TEST(Runtime, TwoThreadsGiveTheSameResultAsOneOnAnOrderIndependentProgram) {
+  RunOptions one;
+  auto single = run_agents(ring(8, 400), one);
+  RunOptions two;
+  two.runtime.threads = 2;
+  auto pooled = run_agents(ring(8, 400), two);
+  Lines a = single.lines(), b = pooled.lines();
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  EXPECT_EQ(single.exit_code, 0);
+  EXPECT_EQ(pooled.exit_code, 0);
+  EXPECT_EQ(a.size(), 9u);
+  EXPECT_EQ(a, b);
+  for (int i = 1; i <= 8; ++i) {
+    EXPECT_EQ(single.beliefs("r" + std::to_string(i)).size(), pooled.beliefs("r" + std::to_string(i)).size());
+    EXPECT_EQ(pooled.beliefs("r" + std::to_string(i)).size(), 51u);  // next + 50 seen
+  }
+}
+
+// ---- the teamd command ----
+
+const char* kLoopingAgent = "!loop.\n+!loop <- .wait(10); !loop.\n";
+
+TEST(Command, ASingleAslFileRunsAsOneAgentNamedAfterIt) {
+  TempDir dir;
+  const std::string file = dir.write("hello.asl", "!s.\n+!s <- .my_name(N); .print(hi, N); .stopMAS.\n");
+  auto result = run_teamd({file, "--threads", "1"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, "[hello] hihello\n");
+}
+
+TEST(Command, AProjectRunsItsAgentsAndStopMasExitsZero) {
+  TempDir dir;
+  dir.write("a.asl", "!s.\n+!s <- .send(b, tell, hi).\n");
+  dir.write("b.asl", "+hi[source(S)] <- .print(hi_from(S)); .stopMAS.\n");
+  const std::string project = dir.write("p.mas2j", "MAS p {\n  agents: a; b;\n}\n");
+  auto result = run_teamd({project, "--threads", "1"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, "[b] hi_from(a)\n");
+}
+
+TEST(Command, MaxTimeEndsWithStatus124AndSaysSo) {
+  TempDir dir;
+  dir.write("looper.asl", kLoopingAgent);
+  const std::string project = dir.write("p.mas2j", "MAS p {\n  agents: looper;\n}\n");
+  auto result = run_teamd({project, "--threads", "1", "--max-time", "0.3"});
+  EXPECT_EQ(result.exit_code, 124);
+  EXPECT_NE(result.err.find("max-time"), std::string::npos) << result.err;
+  EXPECT_LT(result.seconds, 3);
+}
+
+TEST(Command, SigtermStopsTheMasWithStatus143WithinTwoSeconds) {
+  TempDir dir;
+  dir.write("looper.asl", "!s.\n+!s <- .print(started); !loop.\n+!loop <- .wait(10); !loop.\n");
+  const std::string project = dir.write("p.mas2j", "MAS p {\n  agents: looper;\n}\n");
+  auto result = run_teamd({project, "--threads", "2"}, 400, SIGTERM);
+  EXPECT_EQ(result.exit_code, 143);
+  EXPECT_LT(result.seconds, 2.4);
+  EXPECT_EQ(result.out, "[looper] started\n");  // output flushed before exiting
+}
+
+TEST(Command, SigintStopsTheMasWithStatus130) {
+  TempDir dir;
+  const std::string file = dir.write("looper.asl", kLoopingAgent);
+  auto result = run_teamd({file}, 300, SIGINT);
+  EXPECT_EQ(result.exit_code, 130);
+}
+
+TEST(Command, SpeedScalesTheClockOfTheWholeMas) {
+  TempDir dir;
+  const std::string file = dir.write("waiter.asl", "!s.\n+!s <- .wait(3000); .print(done); .stopMAS.\n");
+  auto result = run_teamd({file, "--speed", "10"});
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_EQ(result.out, "[waiter] done\n");
+  EXPECT_LT(result.seconds, 1.5);
+}
+
+TEST(Command, BadOptionsAndMissingFilesExitWithStatusTwo) {
+  EXPECT_EQ(run_teamd({}).exit_code, 2);
+  EXPECT_EQ(run_teamd({"--threads"}).exit_code, 2);
+  EXPECT_EQ(run_teamd({"/nonexistent/x.mas2j"}).exit_code, 2);
+  TempDir dir;
+  const std::string file = dir.write("broken.asl", "+!g <- .print(.\n");
+  auto result = run_teamd({file});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("broken.asl:1:"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace teamd
