@@ -36,6 +36,8 @@ if(TEAMD_TESTS)
   add_subdirectory(tests)
 endif()
 
+add_subdirectory(examples/embedding)
+
 if(TEAMD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

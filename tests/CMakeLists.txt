@@ -22,3 +22,16 @@ endif()
 if(TARGET teamd_teamwork)
   teamd_test_suite(teamwork_tests teamwork teamd_teamwork)
 endif()
+
+# The whole programs bench/ times, run to completion with the real binary (the ring with
+# 50,000 hops instead of 500,000 to keep CI short): exit status 0 and the final line.
+function(teamd_program_test name regex)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${ARGN}" "-DEXPECTED_REGEX=${regex}"
+           -P ${PROJECT_SOURCE_DIR}/cmake/run_and_match.cmake)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120)
+endfunction()
+teamd_program_test(bench_counter_runs_to_completion "\\[counter\\] counted to 1000000\n$"
+  $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/counter/counter.mas2j --threads 1 --max-time 60)
+teamd_program_test(bench_ring_500_agents_runs_to_completion
+  "^\\[ring1\\] all 500 agents ready, sending token\\(50000\\) to ring2\n\\[ring[0-9]+\\] token reached 0\n$"
+  $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/ring/ring.mas2j --threads 2 --max-time 60)
