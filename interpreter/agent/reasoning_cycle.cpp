@@ -79,20 +79,28 @@ std::optional<Event> ReasoningCycle::select_event() {
 std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event& event,
                                                                     bool& relevant) {
   const Term& literal = event.trigger.literal;
-  const std::uint32_t event_vars = var_span(literal);
+  const std::uint32_t event_vars = literal.is_ground() ? 0 : var_span(literal);
+  std::unique_ptr<IntendedMeans> means;
   for (const PlanPtr& plan : agent_.plans_.candidates(event.trigger)) {
-    auto means = std::make_unique<IntendedMeans>();
+    if (!means) {
+      means = agent_.take_means();
+    } else {
+      means->env.undo({});
+    }
     means->env.allocate(plan->var_count);
     const std::uint32_t event_offset = means->env.allocate(event_vars);
     if (!unify(plan->trigger.literal, 0, literal, event_offset, means->env)) continue;
     relevant = true;
-    Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
-    if (!context.next()) {
-      if (context.error())
-        agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
-                                         " (" + to_string(plan->pos) +
-                                         "): " + context.error()->message);
-      continue;
+    const bool no_context = plan->context.is_atom() && plan->context.atom_id() == atoms::true_;
+    if (!no_context) {
+      Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
+      if (!context.next()) {
+        if (context.error())
+          agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
+                                           " (" + to_string(plan->pos) +
+                                           "): " + context.error()->message);
+        continue;
+      }
     }
     means->env.clear_trail();
     means->plan = plan;
@@ -100,6 +108,7 @@ std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event&
     means->cursors.push_back(Cursor{Cursor::Kind::plan, plan->body, 0, nullptr, {}, nullptr});
     return Option{plan, std::move(means)};
   }
+  agent_.recycle(std::move(means));
   return std::nullopt;
 }
 
@@ -107,7 +116,7 @@ namespace {
 
 // Jason's tail-recursion optimisation: `+!g <- ...; !g.` replaces the finished caller
 // instead of growing the stack, when the caller's result can no longer change.
-bool try_tail_call(Intention& intention, IntendedMeans& callee, const Event& event) {
+bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, const Event& event) {
   IntendedMeans* top = intention.top();
   if (!top || !top->plan || top->plan->atomic) return false;
   if (intention.fork && intention.stack.size() <= intention.fork_depth) return false;
@@ -119,11 +128,15 @@ bool try_tail_call(Intention& intention, IntendedMeans& callee, const Event& eve
   const Term& b = event.trigger.literal;
   if (a.functor() != b.functor() || a.arity() != b.arity()) return false;
   if (!top->at_last_step()) return false;
-  Term result = top->return_literal ? *top->return_literal
-                                    : resolve(top->plan->trigger.literal, 0, top->env);
-  if (!result.is_ground()) return false;
-  callee.return_literal = std::move(result);
+  if (top->returns_bindings) {
+    // The caller below waits for this goal's result: keep it, if it can no longer change.
+    Term result = top->return_literal ? *top->return_literal
+                                      : resolve(top->plan->trigger.literal, 0, top->env);
+    if (!result.is_ground()) return false;
+    callee.return_literal = std::move(result);
+  }
   callee.returns_bindings = top->returns_bindings;
+  agent.recycle(std::move(intention.stack.back()));
   intention.stack.pop_back();
   return true;
 }
@@ -141,7 +154,7 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     intention->stack.push_back(std::move(means));
     agent_.requeue(intention);
   } else {
-    if (agent_.settings_.tail_recursion) try_tail_call(*intention, *means, event);
+    if (agent_.settings_.tail_recursion) try_tail_call(agent_, *intention, *means, event);
     if (intention->stack.size() >= agent_.settings_.max_intention_depth) {
       intention->state = IntentionState::running;
       agent_.current_ = intention;
@@ -209,6 +222,7 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
       }
       caller.advance();
     }
+    agent_.recycle(std::move(done));
   }
 }
 

@@ -1,0 +1,1 @@
+{ include("doctor_base.asl") }

@@ -1,0 +1,2 @@
+available_requirements([r1]).
+{ include("rescuer_base.asl") }
