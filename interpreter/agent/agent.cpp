@@ -78,7 +78,9 @@ bool Agent::has_work() {
 
 bool Agent::post_message(Message message) {
   std::lock_guard lock(inbox_mutex_);
-  if (inbox_messages_.size() + mailbox_.size() >= settings_.max_mailbox) return false;
+  // mailbox_ belongs to the agent's thread: the sender counts with queued_messages_.
+  if (queued_messages_.load(std::memory_order_relaxed) >= settings_.max_mailbox) return false;
+  queued_messages_.fetch_add(1, std::memory_order_relaxed);
   inbox_messages_.push_back(std::move(message));
   inbox_size_.fetch_add(1, std::memory_order_release);
   return true;

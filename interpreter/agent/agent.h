@@ -190,6 +190,7 @@ class Agent final : public QueryHost, public ArithContext {
   std::vector<Message> inbox_messages_;
   std::vector<std::function<void(Agent&)>> inbox_tasks_;
   std::atomic<std::size_t> inbox_size_{0};
+  std::atomic<std::size_t> queued_messages_{0};  // in the inbox or the mailbox
   std::atomic<bool> scheduled_{false};
 };
 

@@ -63,6 +63,7 @@ void ReasoningCycle::process_message() {
   if (agent_.mailbox_.empty()) return;
   Message m = std::move(agent_.mailbox_.front());
   agent_.mailbox_.pop_front();
+  agent_.queued_messages_.fetch_sub(1, std::memory_order_relaxed);
   const std::string_view performative = atom_name(m.performative);
   if (!m.in_reply_to.empty()) {
     auto it = agent_.pending_asks_.find(m.in_reply_to);
