@@ -1,6 +1,8 @@
 // Agent construction, loading, the inbox, and the services internal actions use.
 #include "agent/agent.h"
 
+#include <exception>
+
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
 #include "terms/term_print.h"
@@ -76,7 +78,9 @@ bool Agent::has_work() {
 
 bool Agent::post_message(Message message) {
   std::lock_guard lock(inbox_mutex_);
-  if (inbox_messages_.size() + mailbox_.size() >= settings_.max_mailbox) return false;
+  // mailbox_ belongs to the agent's thread: the sender counts with queued_messages_.
+  if (queued_messages_.load(std::memory_order_relaxed) >= settings_.max_mailbox) return false;
+  queued_messages_.fetch_add(1, std::memory_order_relaxed);
   inbox_messages_.push_back(std::move(message));
   inbox_size_.fetch_add(1, std::memory_order_release);
   return true;
@@ -197,7 +201,14 @@ IaResult Agent::call_action(const Term& literal, std::uint32_t offset, Bindings&
                            "' was not found!");
   }
   IaCall call(*this, intention, env, offset, literal, pos);
-  return (*action)(call);
+  try {
+    return (*action)(call);
+  } catch (const std::exception& e) {
+    // As Jason does for an exception that is not a JasonException: report it, and the
+    // step fails with error(unknown) (the agent and its other intentions go on).
+    print("Error in internal action '" + to_string(literal) + "' (" + to_string(pos) + "): " + e.what());
+    return IaResult::fail(Failure{intern("unknown"), "", {}});
+  }
 }
 
 namespace {
