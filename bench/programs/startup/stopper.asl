@@ -1,0 +1,2 @@
+!stop.
++!stop <- .stopMAS.
