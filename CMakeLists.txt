@@ -15,9 +15,18 @@ option(TEAMD_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" O
 option(TEAMD_TSAN "Build with ThreadSanitizer" OFF)
 option(TEAMD_TESTS "Build the test suite" ON)
 option(TEAMD_BENCH "Build the micro-benchmarks" ON)
+option(TEAMD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies address + undefined sanitizers)" OFF)
 
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
+if(TEAMD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TEAMD_FUZZ needs clang (CC=clang CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -28,6 +37,10 @@ add_subdirectory(interpreter)
 add_subdirectory(nxt_bridge)
 add_subdirectory(teamwork)
 add_subdirectory(cli)
+
+if(TEAMD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(TEAMD_TESTS)
   enable_testing()

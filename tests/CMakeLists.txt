@@ -22,3 +22,12 @@ endif()
 if(TARGET teamd_teamwork)
   teamd_test_suite(teamwork_tests teamwork teamd_teamwork)
 endif()
+if(TARGET teamd_nxt_bridge)
+  # Reliability: fuzz regressions (fuzz/entries.cpp, the fuzzers' entry functions), resource
+  # bounds and security checks through the real runtime and the teamd binary.
+  teamd_test_suite(reliability_tests reliability teamd_interpreter teamd_nxt_bridge)
+  if(TARGET reliability_tests)
+    target_sources(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/entries.cpp)
+    target_include_directories(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+  endif()
+endif()
