@@ -33,6 +33,14 @@ Failure failure(std::string_view error, std::string message) {
   return Failure{intern(error), std::move(message), {}};
 }
 
+// A while/for about to start one more iteration: true (and the intention failed) when that
+// would pass AgentSettings::max_loop_iterations.
+Failure loop_limit_failure(const Step& step, std::size_t limit) {
+  return failure("loop_limit", std::string(step.kind == StepKind::while_ ? "while" : "for") +
+                                   " loop at " + to_string(step.pos) + " exceeded " +
+                                   std::to_string(limit) + " iterations (max_loop_iterations)");
+}
+
 }  // namespace
 
 bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
@@ -237,7 +245,6 @@ bool ReasoningCycle::run_if(IntendedMeans& means, const Step& step) {
 
 bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& means,
                                const Step& step) {
-  (void)intention;
   const bool reentry = !means.cursors.empty() && means.cursors.back().control == &step &&
                        means.cursors.back().index >= means.cursors.back().body->size();
   if (!reentry) {
@@ -249,6 +256,11 @@ bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& mea
   means.env.undo(loop.mark);
   Query query(agent_, means.env, step.branches[0].condition, 0, agent_.settings_.query_limits);
   if (query.next()) {
+    if (++loop.iterations > agent_.settings_.max_loop_iterations) {
+      means.env.undo(loop.mark);
+      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings_.max_loop_iterations));
+      return false;
+    }
     loop.index = 0;
     if (loop.body->empty()) {
       // An empty body would spin without ever yielding: end the loop.
@@ -264,7 +276,6 @@ bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& mea
 
 bool ReasoningCycle::run_for(const IntentionPtr& intention, IntendedMeans& means,
                              const Step& step) {
-  (void)intention;
   const bool reentry = !means.cursors.empty() && means.cursors.back().control == &step &&
                        means.cursors.back().index >= means.cursors.back().body->size();
   if (!reentry) {
@@ -276,6 +287,10 @@ bool ReasoningCycle::run_for(const IntentionPtr& intention, IntendedMeans& means
   }
   Cursor& loop = means.cursors.back();
   if (loop.for_query && loop.for_query->next() && !loop.body->empty()) {
+    if (++loop.iterations > agent_.settings_.max_loop_iterations) {
+      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings_.max_loop_iterations));
+      return false;
+    }
     loop.index = 0;
     return true;
   }

@@ -24,6 +24,7 @@ struct Cursor {
   const Step* control = nullptr;    // the while/for step that opened this cursor
   Bindings::Mark mark;              // bindings before the loop, restored after it
   std::unique_ptr<Query> for_query;  // the lazy solutions of a for
+  std::uint64_t iterations = 0;     // loop bodies started (AgentSettings::max_loop_iterations)
 };
 
 struct IntendedMeans {
