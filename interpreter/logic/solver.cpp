@@ -12,6 +12,7 @@ struct Query::Goal {
   Term formula;
   std::uint32_t offset;
   GoalPtr next;
+  std::uint64_t depth = 1;  // goals in the continuation from this one on
 };
 
 class Query::Alternatives {
@@ -193,7 +194,8 @@ Query::Query(QueryHost& host, Bindings& env, const Term& formula, std::uint32_t 
 Query::~Query() = default;
 
 void Query::push_goal(const Term& formula, std::uint32_t offset) {
-  continuation_ = std::make_shared<const Goal>(Goal{formula, offset, continuation_});
+  const std::uint64_t depth = continuation_ ? continuation_->depth + 1 : 1;
+  continuation_ = std::make_shared<const Goal>(Goal{formula, offset, continuation_, depth});
 }
 
 bool Query::fail_with(std::string message) {
@@ -224,6 +226,10 @@ bool Query::run() {
     if (++steps_ > limits_.max_steps)
       return fail_with("query exceeded " + std::to_string(limits_.max_steps) +
                        " resolution steps (runaway recursion?)");
+    if (env_.size() > limits_.max_size || choices_.size() > limits_.max_size ||
+        goal->depth > limits_.max_size)
+      return fail_with("query exceeded " + std::to_string(limits_.max_size) +
+                       " bindings, choice points or pending goals (runaway recursion?)");
     if (!step(goal->formula, goal->offset) && !backtrack()) return false;
   }
 }

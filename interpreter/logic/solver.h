@@ -39,6 +39,9 @@ class QueryHost {
 
 struct QueryLimits {
   std::uint64_t max_steps = 50'000'000;  // resolution steps per query before an error
+  // Binding slots, open choice points, or pending goals of one query before an error: what
+  // bounds the memory of recursive rules (q(N) :- q(N+1), p :- p & p, p :- p. p.).
+  std::uint64_t max_size = 10'000'000;
 };
 
 class Query {
