@@ -26,6 +26,11 @@ if(TEAMD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # gcc's -Werror build is the one that enforces warnings; clang warns about more (X3's
+  # operator mixes), which must not stop a fuzz build.
+  function(teamd_warnings target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endfunction()
 endif()
 
 find_package(Threads REQUIRED)
