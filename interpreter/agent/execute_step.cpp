@@ -52,7 +52,7 @@ bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
     case StepKind::action: return run_action(intention, *means, *step);
     case StepKind::internal_action: return run_internal_action(intention, *means, *step);
     case StepKind::achieve: return run_achieve(intention, *means, *step);
-    case StepKind::achieve_new_focus: return run_achieve_new_focus(*means, *step);
+    case StepKind::achieve_new_focus: return run_achieve_new_focus(intention, *means, *step);
     case StepKind::test: return run_test(intention, *means, *step);
     case StepKind::add_belief:
     case StepKind::add_belief_front:
@@ -127,17 +127,24 @@ bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& m
                                                   to_string(goal) + " is not a literal"));
     return false;
   }
-  if (agent_.events_.size() >= agent_.settings_.max_events) {
-    generate_goal_deletion(intention, failure("event_queue_full", "too many pending events"));
-    return false;
-  }
+  if (event_queue_full(intention)) return false;
   agent_.push_event(
       Event{Trigger{TriggerOp::add, TriggerType::achieve, std::move(goal)}, intention, true});
   intention->state = IntentionState::waiting_event;
   return false;
 }
 
-bool ReasoningCycle::run_achieve_new_focus(IntendedMeans& means, const Step& step) {
+bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
+  if (agent_.events_.size() < agent_.settings_.max_events) return false;
+  generate_goal_deletion(intention, failure("event_queue_full",
+                                            "more than " + std::to_string(agent_.settings_.max_events) +
+                                                " pending events (max_events)"));
+  return true;
+}
+
+bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means,
+                                           const Step& step) {
+  if (event_queue_full(intention)) return false;
   agent_.add_external_event(
       Trigger{TriggerOp::add, TriggerType::achieve, prepare_literal(step.term, means.env)});
   means.advance();
@@ -170,6 +177,7 @@ bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& mean
 
 bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans& means,
                                     const Step& step) {
+  if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
   if (!literal.is_literal() || !literal.is_ground()) {
     generate_goal_deletion(intention, failure("body_var_without_value",
@@ -186,6 +194,7 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
 
 bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMeans& means,
                                        const Step& step) {
+  if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
   means.advance();
   const bool new_focus = step.kind == StepKind::remove_belief_new_focus;
@@ -194,6 +203,7 @@ bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMe
 
 bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedMeans& means,
                                         const Step& step) {
+  if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
   if (!literal.is_literal() || !literal.is_ground()) {
     generate_goal_deletion(intention, failure("body_var_without_value",

@@ -64,7 +64,9 @@ class ReasoningCycle {
   bool run_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool run_internal_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool run_achieve(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
-  bool run_achieve_new_focus(IntendedMeans& means, const Step& step);
+  bool run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  // Fails the intention's step when the event queue holds max_events already.
+  bool event_queue_full(const IntentionPtr& intention);
   bool run_test(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool run_add_belief(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool run_remove_belief(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
