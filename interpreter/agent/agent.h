@@ -13,6 +13,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -33,8 +34,21 @@ struct AgentSettings {
   std::size_t max_intention_depth = 100'000;  // intended means per intention
   std::size_t max_events = 1'000'000;         // queued events before new ones fail
   std::size_t max_mailbox = 1'000'000;        // queued messages before senders fail
-  std::size_t max_loop_iterations = 100'000'000;
-  bool trust_plans_from_others = true;        // tellHow / askHow plans accepted
+  std::size_t max_loop_iterations = 100'000'000;  // per while/for run, then the step fails
+  // Largest message content a .send or .broadcast may carry, in approximate bytes (16 per
+  // term node plus the bytes of strings and atom names); the sender's step fails beyond it.
+  std::size_t max_message_bytes = std::size_t{16} << 20;
+  // Plans from other agents (tellHow, .add_plan(P, Agent)): accepted from everyone when true,
+  // else only from the agents named in trusted_plan_sources; a refusal is logged.
+  bool trust_plans_from_others = true;
+  std::vector<std::string> trusted_plan_sources;
+
+  bool trusts_plans_from(std::string_view agent) const {
+    if (trust_plans_from_others) return true;
+    for (const std::string& name : trusted_plan_sources)
+      if (name == agent) return true;
+    return false;
+  }
 };
 
 class Agent final : public QueryHost, public ArithContext {

@@ -44,6 +44,15 @@ Message make_reply(const Agent& agent, const Message& to, std::string_view perfo
   return reply;
 }
 
+void send_reply(Agent& agent, const Message& reply) {
+  auto sent = agent.host().send(reply);
+  if (sent && *sent) return;
+  agent.print("Communication error -- the " + std::string(atom_name(reply.performative)) +
+              " answering " + reply.in_reply_to + " was not delivered to " +
+              std::string(atom_name(reply.receiver)) + ": " +
+              (sent ? std::string("its mailbox is full") : sent.error().message));
+}
+
 bool Agent::answer_ask(const std::string& message_id, const Term& answer) {
   auto it = pending_asks_.find(message_id);
   if (it == pending_asks_.end()) return false;

@@ -15,6 +15,10 @@ Term add_nested_source(const Term& literal, AtomId sender);
 Message make_reply(const Agent& agent, const Message& to, std::string_view performative,
                    Term content);
 
+// Sends a reply (an ask's answer); one that cannot be delivered (the asker's mailbox is
+// full, the asker is gone) is reported on the agent's output, not dropped silently.
+void send_reply(Agent& agent, const Message& reply);
+
 // Carries out a received message that is not an answer to a pending ask.
 void handle_performative(Agent& agent, const Message& message);
 

@@ -72,7 +72,7 @@ void ask_one(Agent& agent, const Message& m) {
     }
   }
   if (!found.empty()) {
-    agent.host().send(make_reply(agent, m, "tell", found.front()));
+    send_reply(agent, make_reply(agent, m, "tell", found.front()));
     return;
   }
   if (m.content.is_literal() &&
@@ -86,7 +86,7 @@ void ask_one(Agent& agent, const Message& m) {
     agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(m)});
     return;
   }
-  agent.host().send(make_reply(agent, m, "untell", m.content));
+  send_reply(agent, make_reply(agent, m, "untell", m.content));
 }
 
 void ask_all(Agent& agent, const Message& m) {
@@ -109,7 +109,7 @@ void ask_all(Agent& agent, const Message& m) {
       found.push_back(with_annots(answer, annots));
     }
   }
-  agent.host().send(make_reply(agent, m, "tell", Term::list(found)));
+  send_reply(agent, make_reply(agent, m, "tell", Term::list(found)));
 }
 
 void tell(Agent& agent, const Message& m) {

@@ -1,5 +1,8 @@
 // .send(Receiver, Performative, Content [, Answer | InReplyTo [, Timeout]]) and
 // .broadcast(Performative, Content): Jason's message sending, synchronous asks included.
+#include <optional>
+#include <vector>
+
 #include "agent/agent.h"
 #include "stdlib/communication/communication.h"
 #include "terms/term_print.h"
@@ -21,6 +24,50 @@ IaResult receiver_not_found(const Message& m) {
                 describe(m),
             {Term::structure(intern("agent_not_found"), {Term::atom(m.receiver)})}};
   return IaResult::fail(std::move(f));
+}
+
+// Approximate bytes of a message content (16 per node, plus string and atom-name bytes),
+// counted without recursion and only up to `limit` + 1.
+std::size_t content_size(const Term& content, std::size_t limit) {
+  std::size_t size = 0;
+  std::vector<const Term*> todo{&content};
+  while (!todo.empty() && size <= limit) {
+    const Term& t = *todo.back();
+    todo.pop_back();
+    size += 16;
+    switch (t.kind()) {
+      case TermKind::atom: size += atom_name(t.atom_id()).size(); break;
+      case TermKind::string: size += t.string_value().size(); break;
+      case TermKind::structure:
+        size += atom_name(t.functor()).size();
+        for (const Term& a : t.args()) todo.push_back(&a);
+        todo.push_back(&t.annots());
+        break;
+      case TermKind::cons:
+        todo.push_back(&t.head());
+        todo.push_back(&t.tail());
+        break;
+      case TermKind::expr:
+        for (const Term& o : t.operands()) todo.push_back(&o);
+        break;
+      default: break;
+    }
+  }
+  return size;
+}
+
+std::optional<IaResult> too_big(const Agent& agent, const Term& content) {
+  const std::size_t limit = agent.settings().max_message_bytes;
+  if (content_size(content, limit) <= limit) return std::nullopt;
+  return IaResult::fail(Failure{intern("message_too_big"),
+                                "the message content is larger than " + std::to_string(limit) +
+                                    " bytes (max_message_bytes)",
+                                {}});
+}
+
+IaResult mailbox_full(const std::string& receivers) {
+  return IaResult::fail(
+      Failure{intern("mailbox_full"), "the mailbox of " + receivers + " is full", {}});
 }
 
 Expected<AtomId> receiver_name(const Term& t, const Agent& agent) {
@@ -45,6 +92,7 @@ IaResult send(IaCall& call) {
   m.performative = performative.atom_id();
   m.sender = agent.name_atom();
   m.content = call.arg(2);
+  if (auto failed = too_big(agent, m.content)) return std::move(*failed);
   if (!synchronous && call.arity() >= 4) {
     const Term reply_to = call.arg(3);
     if (reply_to.is_atom()) m.in_reply_to = std::string(atom_name(reply_to.atom_id()));
@@ -56,10 +104,7 @@ IaResult send(IaCall& call) {
     m.receiver = *name;
     auto sent = agent.host().send(m);
     if (!sent) return receiver_not_found(m);
-    if (!*sent)
-      return IaResult::fail(Failure{intern("mailbox_full"),
-                                    "the mailbox of " + std::string(atom_name(m.receiver)) + " is full",
-                                    {}});
+    if (!*sent) return mailbox_full(std::string(atom_name(m.receiver)));
   }
   if (!synchronous) return IaResult::success();
   Intention* intention = call.intention();
@@ -89,11 +134,16 @@ IaResult broadcast(IaCall& call) {
   m.performative = performative.atom_id();
   m.sender = agent.name_atom();
   m.content = call.arg(1);
+  if (auto failed = too_big(agent, m.content)) return std::move(*failed);
+  // Every agent whose mailbox has room gets it; the step fails if any did not.
+  std::string full;
   for (const std::string& name : agent.host().agent_names()) {
     if (name == agent.name()) continue;
     m.receiver = intern(name);
-    agent.host().send(m);
+    auto sent = agent.host().send(m);
+    if (sent && !*sent) full += (full.empty() ? "" : ", ") + name;
   }
+  if (!full.empty()) return mailbox_full(full);
   return IaResult::success();
 }
 
