@@ -34,7 +34,7 @@ void handle_plan_performative(Agent& agent, const Message& m) {
     if (trigger) {
       for (const PlanPtr& p : agent.plans().candidates(*trigger)) texts.push_back(Term::string(plan_to_string(*p)));
     }
-    agent.host().send(make_reply(agent, m, "tellHow", Term::list(texts)));
+    send_reply(agent, make_reply(agent, m, "tellHow", Term::list(texts)));
   }
 }
 
