@@ -9,9 +9,9 @@ void handle_plan_performative(Agent& agent, const Message& m) {
   const std::string_view performative = atom_name(m.performative);
   const Term source = Term::structure(atoms::source, {Term::atom(m.sender)});
   if (performative == "tellHow") {
-    if (!agent.settings().trust_plans_from_others) {
+    if (!agent.settings().trusts_plans_from(atom_name(m.sender))) {
       agent.host().output(agent, "refused plans from " + std::string(atom_name(m.sender)) +
-                                     " (plans from other agents are not trusted)");
+                                     " (tellHow): not a trusted plan source");
       return;
     }
     std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};

@@ -18,6 +18,16 @@ IaResult add_plan(IaCall& call) {
   const Term source = call.arity() >= 2 ? call.arg(1) : Term::atom(atoms::self);
   const bool at_beginning = call.arity() >= 3 && call.arg(2).is_atom() &&
                             atom_name(call.arg(2).atom_id()) == "begin";
+  // .add_plan(P, Agent) stores plans as coming from another agent: only from trusted ones.
+  if (source.is_atom() && source.atom_id() != atoms::self && source.atom_id() != agent.name_atom() &&
+      !agent.settings().trusts_plans_from(atom_name(source.atom_id()))) {
+    agent.host().output(agent, "refused plans from " + std::string(atom_name(source.atom_id())) +
+                                   " (.add_plan): not a trusted plan source");
+    return IaResult::fail(Failure{intern("plan_refused"),
+                                  "plans from " + std::string(atom_name(source.atom_id())) +
+                                      " are not trusted",
+                                  {}});
+  }
   std::vector<Term> items = what.is_list() ? list_items(what) : std::vector<Term>{what};
   for (const Term& item : items) {
     auto plan = plan_from_term(item);
