@@ -51,8 +51,8 @@ void Runtime::set_environment(std::unique_ptr<Environment> environment) {
 void* Runtime::executor_context() { return &impl_->io; }
 
 Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram& program,
-                                    const std::string& url) {
-  auto agent = std::make_unique<Agent>(name, *this, actions_, options_.agent_settings);
+                                    const std::string& url, const AgentSettings* settings) {
+  auto agent = std::make_unique<Agent>(name, *this, actions_, settings ? *settings : options_.agent_settings);
   if (auto loaded = agent->load(program, url); !loaded)
     return Error{"agent " + name + ": " + loaded.error().message};
   Agent* raw = agent.get();
@@ -86,6 +86,55 @@ std::vector<Term> option_literals(const AgentDecl& decl, const std::string& key)
   return list_items(*parsed.value);
 }
 
+// An agent's limits and plan trust from its .mas2j options, e.g.
+//   bob [plans_from="none"];  w [trusted_plan_sources="boss,w1", max_loop_iterations=1000];
+// plans_from is "all" (the default), "none", or the names of the agents whose plans are
+// accepted; trusted_plan_sources is the same as a list of names.
+Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings settings) {
+  auto text = [](const Term& v) {
+    return v.is_string() ? std::string(v.string_value()) : v.is_atom() ? std::string(atom_name(v.atom_id())) : to_string(v);
+  };
+  auto names = [](const std::string& list) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+      std::size_t comma = list.find(',', start);
+      if (comma == std::string::npos) comma = list.size();
+      std::string name = list.substr(start, comma - start);
+      name.erase(0, name.find_first_not_of(" \t"));
+      name.erase(name.find_last_not_of(" \t") + 1);
+      if (!name.empty()) out.push_back(name);
+      start = comma + 1;
+    }
+    return out;
+  };
+  for (const auto& [key, value] : decl.options) {
+    if (key == "plans_from" || key == "trusted_plan_sources") {
+      const std::string v = text(value);
+      settings.trust_plans_from_others = key == "plans_from" && v == "all";
+      settings.trusted_plan_sources = (v == "all" || v == "none") ? std::vector<std::string>{} : names(v);
+      continue;
+    }
+    std::size_t* limit = key == "max_loop_iterations" ? &settings.max_loop_iterations
+                         : key == "max_mailbox"       ? &settings.max_mailbox
+                         : key == "max_events"        ? &settings.max_events
+                         : key == "max_message_bytes" ? &settings.max_message_bytes
+                         : key == "max_intention_depth" ? &settings.max_intention_depth
+                                                        : nullptr;
+    const bool query = key == "max_query_steps" || key == "max_query_size";
+    if (!limit && !query) continue;  // Jason's own options, and free ones
+    if (!value.is_number() || value.number_value() < 1 || value.number_value() > 1e15 ||
+        value.number_value() != static_cast<double>(static_cast<std::uint64_t>(value.number_value())))
+      return Error{to_string(decl.pos) + ": agent " + decl.name + ": option " + key +
+                   " needs a positive integer, got " + to_string(value)};
+    const auto n = static_cast<std::uint64_t>(value.number_value());
+    if (limit) *limit = static_cast<std::size_t>(n);
+    if (key == "max_query_steps") settings.query_limits.max_steps = n;
+    if (key == "max_query_size") settings.query_limits.max_size = n;
+  }
+  return settings;
+}
+
 }  // namespace
 
 Expected<bool> Runtime::load(const MasProject& project) {
@@ -110,10 +159,12 @@ Expected<bool> Runtime::load(const MasProject& project) {
     std::string relative = std::filesystem::relative(decl.source_file, project_dir, ec).string();
     if (ec || relative.empty()) relative = decl.source_file;
     const std::string url = "file:" + relative;
+    auto settings = agent_settings(decl, options_.agent_settings);
+    if (!settings) return settings.error();
     const int count = decl.numbered ? decl.instances : 1;
     for (int i = 1; i <= count; ++i) {
       const std::string name = decl.numbered ? decl.name + std::to_string(i) : decl.name;
-      auto added = add_agent(name, program, url);
+      auto added = add_agent(name, program, url, &*settings);
       if (!added) return added.error();
     }
   }

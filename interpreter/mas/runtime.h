@@ -47,8 +47,9 @@ class Runtime final : public AgentHost {
   // Creates the project's agents (parsing their sources). Errors name file:line:column.
   Expected<bool> load(const MasProject& project);
   // Adds one agent from a program (for embedding and `teamd FILE.asl`).
+  // `settings` overrides RuntimeOptions::agent_settings for this agent.
   Expected<Agent*> add_agent(const std::string& name, const AgentProgram& program,
-                             const std::string& url = "");
+                             const std::string& url = "", const AgentSettings* settings = nullptr);
   const MasProject& project() const { return project_; }
 
   // Runs until .stopMAS, stop(), idleness, --max-time or a signal; returns the exit status.
