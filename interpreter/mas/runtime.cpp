@@ -342,9 +342,29 @@ void Runtime::execute_action(Agent& agent, const Term& action, ActionCallback do
 Expected<std::string> Runtime::create_agent(const std::string& name, const std::string& source,
                                             const Agent& creator) {
   (void)creator;
-  std::filesystem::path path(source);
-  if (path.is_relative() && !project_.file.empty())
-    path = std::filesystem::path(project_.file).parent_path() / path;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path project_dir = project_.file.empty() ? fs::current_path(ec)
+                                                     : fs::absolute(fs::path(project_.file).parent_path(), ec);
+  fs::path path(source);
+  if (path.is_relative()) path = project_dir / path;
+  // The source a message may have chosen is read only from the project's folder (the
+  // current directory when there is no project file) or a library path.
+  const fs::path wanted = fs::weakly_canonical(path, ec);
+  auto inside = [&](const fs::path& root_in) {
+    std::error_code root_ec;
+    const fs::path root = fs::weakly_canonical(root_in, root_ec);
+    if (root_ec || root.empty()) return false;
+    auto r = root.begin(), w = wanted.begin();
+    for (; r != root.end() && !r->empty(); ++r, ++w)
+      if (w == wanted.end() || *r != *w) return false;
+    return true;
+  };
+  bool allowed = !ec && inside(project_dir);
+  for (const std::string& library : options_.library_paths) allowed = allowed || (!ec && inside(library));
+  if (!allowed)
+    return Error{"cannot create agent " + name + " from " + source +
+                 ": the source is outside the project folder and the library paths"};
   ParseOptions parse_options;
   parse_options.library_paths = options_.library_paths;
   parse_options.warn_singletons = false;
