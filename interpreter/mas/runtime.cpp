@@ -111,7 +111,7 @@ Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings sett
   for (const auto& [key, value] : decl.options) {
     if (key == "plans_from" || key == "trusted_plan_sources") {
       const std::string v = text(value);
-      settings.trust_plans_from_others = key == "plans_from" && v == "all";
+      settings.trust_plans_from_others = v == "all";
       settings.trusted_plan_sources = (v == "all" || v == "none") ? std::vector<std::string>{} : names(v);
       continue;
     }
