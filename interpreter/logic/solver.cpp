@@ -237,6 +237,10 @@ bool Query::run() {
 bool Query::backtrack() {
   while (!choices_.empty()) {
     if (error_) return false;
+    // Each alternative tried is a step too: .findall over .range(X, 1, 1000000000) ends.
+    if (++steps_ > limits_.max_steps)
+      return fail_with("query exceeded " + std::to_string(limits_.max_steps) +
+                       " resolution steps (runaway recursion?)");
     ChoicePoint& cp = choices_.back();
     continuation_ = cp.continuation;
     if (cp.alternatives->next(*this)) {
