@@ -45,9 +45,13 @@ std::string step_to_string(const Step& step) {
     case StepKind::fork_and:
     case StepKind::fork_or: {
       std::string out;
+      // As the grammar reads them: a branch of one simple formula bare, others as a
+      // group `( a; b )` (a braced body is a term, not a branch).
       for (std::size_t i = 0; i < step.branches.size(); ++i) {
         if (i) out += step.kind == StepKind::fork_and ? " |&| " : " ||| ";
-        out += "{ " + body_to_string(*step.branches[i].body) + " }";
+        const Body& branch = *step.branches[i].body;
+        const bool bare = branch.size() == 1 && branch[0].branches.empty();
+        out += bare ? body_to_string(branch) : "(" + body_to_string(branch) + ")";
       }
       return out;
     }
