@@ -40,3 +40,12 @@ teamd_program_test(bench_counter_runs_to_completion "\\[counter\\] counted to 10
 teamd_program_test(bench_ring_500_agents_runs_to_completion
   "^\\[ring1\\] all 500 agents ready, sending token\\(50000\\) to ring2\n\\[ring[0-9]+\\] token reached 0\n$"
   $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/ring/ring.mas2j --threads 2 --max-time 60)
+if(TARGET teamd_nxt_bridge)
+  # Reliability: fuzz regressions (fuzz/entries.cpp, the fuzzers' entry functions), resource
+  # bounds and security checks through the real runtime and the teamd binary.
+  teamd_test_suite(reliability_tests reliability teamd_interpreter teamd_nxt_bridge)
+  if(TARGET reliability_tests)
+    target_sources(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/entries.cpp)
+    target_include_directories(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+  endif()
+endif()

@@ -27,6 +27,14 @@ Failure failure(std::string_view error, std::string message) {
   return Failure{intern(error), std::move(message), {}};
 }
 
+// A while/for about to start one more iteration: true (and the intention failed) when that
+// would pass AgentSettings::max_loop_iterations.
+Failure loop_limit_failure(const Step& step, std::size_t limit) {
+  return failure("loop_limit", std::string(step.kind == StepKind::while_ ? "while" : "for") +
+                                   " loop at " + to_string(step.pos) + " exceeded " +
+                                   std::to_string(limit) + " iterations (max_loop_iterations)");
+}
+
 }  // namespace
 
 bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
@@ -38,7 +46,7 @@ bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
     case StepKind::action: return run_action(intention, *means, *step);
     case StepKind::internal_action: return run_internal_action(intention, *means, *step);
     case StepKind::achieve: return run_achieve(intention, *means, *step);
-    case StepKind::achieve_new_focus: return run_achieve_new_focus(*means, *step);
+    case StepKind::achieve_new_focus: return run_achieve_new_focus(intention, *means, *step);
     case StepKind::test: return run_test(intention, *means, *step);
     case StepKind::add_belief:
     case StepKind::add_belief_front:
@@ -113,17 +121,24 @@ bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& m
                                                   to_string(goal) + " is not a literal"));
     return false;
   }
-  if (agent_.events_.size() >= agent_.settings_.max_events) {
-    generate_goal_deletion(intention, failure("event_queue_full", "too many pending events"));
-    return false;
-  }
+  if (event_queue_full(intention)) return false;
   agent_.push_event(
       Event{Trigger{TriggerOp::add, TriggerType::achieve, std::move(goal)}, intention, true});
   intention->state = IntentionState::waiting_event;
   return false;
 }
 
-bool ReasoningCycle::run_achieve_new_focus(IntendedMeans& means, const Step& step) {
+bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
+  if (agent_.events_.size() < agent_.settings_.max_events) return false;
+  generate_goal_deletion(intention, failure("event_queue_full",
+                                            "more than " + std::to_string(agent_.settings_.max_events) +
+                                                " pending events (max_events)"));
+  return true;
+}
+
+bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means,
+                                           const Step& step) {
+  if (event_queue_full(intention)) return false;
   agent_.add_external_event(
       Trigger{TriggerOp::add, TriggerType::achieve, prepare_literal(step.term, means.env)});
   means.advance();
@@ -156,6 +171,7 @@ bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& mean
 
 bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans& means,
                                     const Step& step) {
+  if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
   if (!literal.is_literal() || !literal.is_ground()) {
     generate_goal_deletion(intention, failure("body_var_without_value",
@@ -173,6 +189,7 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
 
 bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMeans& means,
                                        const Step& step) {
+  if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
   means.advance();
   const bool new_focus = step.kind == StepKind::remove_belief_new_focus;
@@ -182,6 +199,7 @@ bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMe
 
 bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedMeans& means,
                                         const Step& step) {
+  if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
   if (!literal.is_literal() || !literal.is_ground()) {
     generate_goal_deletion(intention, failure("body_var_without_value",
@@ -233,7 +251,6 @@ bool ReasoningCycle::run_if(IntendedMeans& means, const Step& step) {
 
 bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& means,
                                const Step& step) {
-  (void)intention;
   const bool reentry = !means.cursors.empty() && means.cursors.back().control == &step &&
                        means.cursors.back().index >= means.cursors.back().body->size();
   if (!reentry) {
@@ -245,6 +262,11 @@ bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& mea
   means.env.undo(loop.mark);
   Query query(agent_, means.env, step.branches[0].condition, 0, agent_.settings_.query_limits);
   if (query.next()) {
+    if (++loop.iterations > agent_.settings_.max_loop_iterations) {
+      means.env.undo(loop.mark);
+      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings_.max_loop_iterations));
+      return false;
+    }
     loop.index = 0;
     if (loop.body->empty()) {
       // An empty body would spin without ever yielding: end the loop.
@@ -260,7 +282,6 @@ bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& mea
 
 bool ReasoningCycle::run_for(const IntentionPtr& intention, IntendedMeans& means,
                              const Step& step) {
-  (void)intention;
   const bool reentry = !means.cursors.empty() && means.cursors.back().control == &step &&
                        means.cursors.back().index >= means.cursors.back().body->size();
   if (!reentry) {
@@ -272,6 +293,10 @@ bool ReasoningCycle::run_for(const IntentionPtr& intention, IntendedMeans& means
   }
   Cursor& loop = means.cursors.back();
   if (loop.for_query && loop.for_query->next() && !loop.body->empty()) {
+    if (++loop.iterations > agent_.settings_.max_loop_iterations) {
+      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings_.max_loop_iterations));
+      return false;
+    }
     loop.index = 0;
     return true;
   }
