@@ -186,7 +186,7 @@ class NullHost final : public AgentHost {
   void output(const Agent&, std::string_view line) override { lines.emplace_back(line); }
   Expected<bool> send(const Message&) override { return true; }
   std::vector<std::string> agent_names() const override { return {"bob"}; }
-  const Clock& clock() const override { return clock_; }
+  const teamd::Clock& clock() const override { return clock_; }
   void after(Agent&, double, std::function<void(Agent&)>) override {}
   void execute_action(Agent&, const Term&, ActionCallback done) override { done({}); }
   void stop_mas(int) override {}
