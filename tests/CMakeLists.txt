@@ -52,3 +52,17 @@ if(TARGET teamd_nxt_bridge AND TEAMD_RELIABILITY_TESTS)
     target_include_directories(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   endif()
 endif()
+
+# The Jason conformance corpus (../shared/conformance beside the checkout), one CTest test
+# per program: same stdout and exit status as Jason 3.3.
+set(conformance_dir ${PROJECT_SOURCE_DIR}/../shared/conformance)
+if(EXISTS ${conformance_dir}/check)
+  file(GLOB conformance_programs LIST_DIRECTORIES true ${conformance_dir}/f_*)
+  foreach(program_dir ${conformance_programs})
+    get_filename_component(program ${program_dir} NAME)
+    add_test(NAME conformance_${program}
+             COMMAND bash ${conformance_dir}/check -r "$<TARGET_FILE:teamd> --threads 1" ${program})
+    set_tests_properties(conformance_${program} PROPERTIES
+      PASS_REGULAR_EXPRESSION "^PASS ${program}\n1 passed, 0 failed" TIMEOUT 90)
+  endforeach()
+endif()
