@@ -123,6 +123,32 @@ TEST(Runtime, TwoThreadsGiveTheSameResultAsOneOnAnOrderIndependentProgram) {
   }
 }
 
+TEST(Runtime, ManyTokensOnARingWithTwoThreadsAllArrive) {
+  // Several senders at once per receiver, on two threads (busy_ring in small).
+  std::vector<AgentSource> agents;
+  const int size = 40, tokens = 8, hops = 20000;
+  for (int i = 1; i <= size; ++i) {
+    std::string text = "next(r" + std::to_string(i % size + 1) + ").\n"
+                       "+!token(0) <- .send(r1, achieve, done).\n"
+                       "+!token(K) : next(N) <- .send(N, achieve, token(K - 1)).\n";
+    if (i == 1) {
+      text += "remaining(" + std::to_string(tokens) + ").\n!start.\n"
+              "+!start <- for (.range(T, 1, " + std::to_string(tokens) + ")) {"
+              " .concat(\"r\", T * 5, S); .term2string(A, S); .send(A, achieve, token(" +
+              std::to_string(hops) + ")) }.\n"
+              "@d1[atomic] +!done : remaining(1) <- .print(all_arrived).\n"
+              "@d2[atomic] +!done : remaining(R) <- -+remaining(R - 1).\n";
+    }
+    agents.push_back(AgentSource{"r" + std::to_string(i), text});
+  }
+  RunOptions options;
+  options.runtime.threads = 2;
+  options.runtime.max_time_s = 30;
+  auto run = run_agents(agents, options);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.lines(), (Lines{"[r1] all_arrived"})) << run.output().substr(0, 2000);
+}
+
 // ---- the teamd command ----
 
 const char* kLoopingAgent = "!loop.\n+!loop <- .wait(10); !loop.\n";
