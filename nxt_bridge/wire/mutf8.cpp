@@ -177,6 +177,17 @@ Result<std::u16string> decode_mutf8_utf16(std::span<const std::uint8_t> body) {
     out.push_back(c);
     i += len;
   }
+  // Strict, as the header promises: surrogates must come in high-low pairs.
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const char16_t u = out[k];
+    if (u < 0xD800 || u > 0xDFFF) continue;
+    if (u <= 0xDBFF && k + 1 < out.size() && out[k + 1] >= 0xDC00 && out[k + 1] <= 0xDFFF) {
+      ++k;
+      continue;
+    }
+    return make_error(ErrorKind::invalid_byte, "unpaired surrogate at UTF-16 unit " + std::to_string(k),
+                      std::vector<std::uint8_t>(body.begin(), body.end()));
+  }
   return out;
 }
 
