@@ -2,6 +2,8 @@
 // hold a trail mark, the continuation to restore, and a generator of alternatives.
 #include "logic/solver.h"
 
+#include <utility>
+
 #include "logic/unify.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
@@ -191,7 +193,30 @@ Query::Query(QueryHost& host, Bindings& env, const Term& formula, std::uint32_t 
              QueryLimits limits)
     : host_(host), env_(env), formula_(formula), offset_(offset), limits_(limits) {}
 
-Query::~Query() = default;
+namespace {
+
+// Releases a goal list without recursion (a long continuation's destructor would recurse
+// once per goal and overflow the stack): nodes that only this list holds are freed one by one.
+void release_goals(Query::GoalPtr chain) {
+  while (chain && chain.use_count() == 1) {
+    Query::GoalPtr next = chain->next;
+    chain = std::move(next);
+  }
+}
+
+// Drops the last choice point, its continuation as release_goals does.
+template <class ChoicePoints>
+void pop_choice(ChoicePoints& choices) {
+  release_goals(std::move(choices.back().continuation));
+  choices.pop_back();
+}
+
+}  // namespace
+
+Query::~Query() {
+  release_goals(std::move(continuation_));
+  while (!choices_.empty()) pop_choice(choices_);
+}
 
 void Query::push_goal(const Term& formula, std::uint32_t offset) {
   const std::uint64_t depth = continuation_ ? continuation_->depth + 1 : 1;
@@ -242,13 +267,13 @@ bool Query::backtrack() {
       return fail_with("query exceeded " + std::to_string(limits_.max_steps) +
                        " resolution steps (runaway recursion?)");
     ChoicePoint& cp = choices_.back();
-    continuation_ = cp.continuation;
+    release_goals(std::exchange(continuation_, cp.continuation));
     if (cp.alternatives->next(*this)) {
-      if (choices_.back().alternatives->exhausted()) choices_.pop_back();
+      if (choices_.back().alternatives->exhausted()) pop_choice(choices_);
       return true;
     }
     env_.undo(cp.mark);
-    choices_.pop_back();
+    pop_choice(choices_);
   }
   return false;
 }
@@ -258,10 +283,10 @@ bool Query::push_choice(std::unique_ptr<Alternatives> alternatives) {
   alternatives->base = mark;
   choices_.push_back({mark, continuation_, std::move(alternatives)});
   if (choices_.back().alternatives->next(*this)) {
-    if (choices_.back().alternatives->exhausted()) choices_.pop_back();
+    if (choices_.back().alternatives->exhausted()) pop_choice(choices_);
     return true;
   }
-  choices_.pop_back();
+  pop_choice(choices_);
   env_.undo(mark);
   return false;
 }
