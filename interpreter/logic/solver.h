@@ -41,7 +41,7 @@ struct QueryLimits {
   std::uint64_t max_steps = 50'000'000;  // resolution steps per query before an error
   // Binding slots, open choice points, or pending goals of one query before an error: what
   // bounds the memory of recursive rules (q(N) :- q(N+1), p :- p & p, p :- p. p.).
-  std::uint64_t max_size = 10'000'000;
+  std::uint64_t max_size = 1'000'000;
 };
 
 class Query {
