@@ -13,10 +13,10 @@
 namespace teamd::reliability {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using WallClock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+double seconds_since(WallClock::time_point start) {
+  return std::chrono::duration<double>(WallClock::now() - start).count();
 }
 
 // A second intention that must keep running (and finish) while the first runs away.
@@ -28,7 +28,7 @@ constexpr const char* ticker =
 TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
   AgentSettings settings;
   settings.query_limits.max_steps = 200'000;  // the default (50M) takes seconds, not forever
-  const auto start = Clock::now();
+  const auto start = WallClock::now();
   const MasRun run = run_agents({{"bob", std::string("p :- p.\n!t.\n+!t <- ?p.\n") + ticker}},
                                 test_options(settings));
   EXPECT_EQ(run.status, 0) << run.text();
@@ -36,7 +36,7 @@ TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
   // The agent (the output's [bob] prefix), the plan (+!t) and the line (3) are named.
   EXPECT_TRUE(run.has("No failure event was generated for +!t")) << run.text();
   EXPECT_TRUE(run.has("code_line(3)")) << run.text();
-  EXPECT_TRUE(run.has("Error in ?p (bob.asl:3)")) << run.text();
+  EXPECT_TRUE(run.has("Error in p (bob.asl:3:")) << run.text();
   EXPECT_TRUE(run.has("resolution steps")) << run.text();
   EXPECT_TRUE(run.has("ticks_done")) << run.text();
 }
@@ -44,7 +44,7 @@ TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
 TEST(RuleRecursion, growing_recursion_is_bounded_by_query_size_with_default_limits) {
   // q(N) :- q(N+1): each step binds a new variable and builds a bigger term. Before
   // QueryLimits::max_size this ran 50M steps and took gigabytes.
-  const auto start = Clock::now();
+  const auto start = WallClock::now();
   const MasRun run = run_agents(
       {{"bob", "q(N) :- q(N + 1).\n!t.\n+!t <- ?q(0).\n"
                "-!t[error_msg(M), code_line(L)] <- .print(\"t failed at line \", L, \": \", M).\n"},
@@ -186,7 +186,7 @@ class NullHost final : public AgentHost {
   void output(const Agent&, std::string_view line) override { lines.emplace_back(line); }
   Expected<bool> send(const Message&) override { return true; }
   std::vector<std::string> agent_names() const override { return {"bob"}; }
-  const Clock& clock() const override { return clock_; }
+  const teamd::Clock& clock() const override { return clock_; }
   void after(Agent&, double, std::function<void(Agent&)>) override {}
   void execute_action(Agent&, const Term&, ActionCallback done) override { done({}); }
   void stop_mas(int) override {}
