@@ -83,6 +83,7 @@ Expected<Trigger> trigger_from_term(const Term& term) {
 }
 
 std::string body_to_string(const Body& body) {
+  const SourceForm source_form;
   std::string out;
   for (std::size_t i = 0; i < body.size(); ++i) {
     if (i) out += "; ";
@@ -92,6 +93,7 @@ std::string body_to_string(const Body& body) {
 }
 
 std::string plan_to_string(const Plan& plan) {
+  const SourceForm source_form;  // text that parse_plan reads back
   std::string out;
   if (!plan.label.is_nil()) out += "@" + to_string(plan.label) + " ";
   out += to_string(plan.trigger);

@@ -8,6 +8,29 @@
 namespace teamd {
 namespace {
 
+thread_local bool source_form = false;
+
+void print_string(std::string& out, std::string_view text) {
+  out += '"';
+  if (!source_form) {
+    out += text;
+  } else {
+    for (const char c : text) {
+      switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        case '\r': out += "\\r"; break;
+        case '\b': out += "\\b"; break;
+        case '\f': out += "\\f"; break;
+        default: out += c;
+      }
+    }
+  }
+  out += '"';
+}
+
 // Java's Double.toString from the shortest round-trip digits: plain notation for
 // 1e-3 <= |d| < 1e7, otherwise computerized scientific notation (1.0E-4, 1.2E7).
 std::string java_double(double d) {
@@ -134,9 +157,7 @@ void print_term(std::string& out, const Term& t) {
       out += format_number(t.number_value());
       return;
     case TermKind::string:
-      out += '"';
-      out += t.string_value();
-      out += '"';
+      print_string(out, t.string_value());
       return;
     case TermKind::cons:
       print_list(out, t);
@@ -145,6 +166,13 @@ void print_term(std::string& out, const Term& t) {
       print_expr(out, t);
       return;
     case TermKind::structure: {
+      if (source_form && t.arity() == 1 && t.arg(0).is_string() && !t.negated() &&
+          (atom_name(t.functor()) == "$plan" || atom_name(t.functor()) == "$body")) {
+        out += "{ ";
+        out += t.arg(0).string_value();
+        out += " }";
+        return;
+      }
       if (t.negated()) out += '~';
       out += atom_name(t.functor());
       if (t.arity() > 0) {
@@ -162,6 +190,9 @@ void print_term(std::string& out, const Term& t) {
     }
   }
 }
+
+SourceForm::SourceForm() : previous_(source_form) { source_form = true; }
+SourceForm::~SourceForm() { source_form = previous_; }
 
 std::string to_string(const Term& t) {
   std::string out;

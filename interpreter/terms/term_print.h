@@ -15,6 +15,20 @@ std::string to_string(const Term& t);
 // As `.print` shows an argument: strings without quotes, everything else as to_string.
 std::string to_display_string(const Term& t);
 
+// While one of these lives (on this thread), printing writes text the parser reads back:
+// strings escaped (\" \\ \n \t \r \b \f) and plan/body terms ("$plan"(Text), "$body"(Text))
+// as `{ Text }`. Plans sent as text (askHow answers, .relevant_plans) are printed so.
+class SourceForm {
+ public:
+  SourceForm();
+  ~SourceForm();
+  SourceForm(const SourceForm&) = delete;
+  SourceForm& operator=(const SourceForm&) = delete;
+
+ private:
+  bool previous_;
+};
+
 // Java's Double.toString, except that integral values print as longs (Jason's rule).
 std::string format_number(double value);
 
