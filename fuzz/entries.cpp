@@ -221,8 +221,13 @@ void message(const std::uint8_t* data, std::size_t size) {
       auto parsed = parse_term(text);
       if (!parsed.ok()) continue;
       content = *parsed.value;
-      // What prints, parses again (.term2string, askHow answers).
-      const std::string printed = to_string(content);
+      // What prints in source form, parses again (plan text of askHow answers). The plain
+      // form is Jason's display form (strings unescaped), not meant to be read back.
+      std::string printed;
+      {
+        const SourceForm source_form;
+        printed = to_string(content);
+      }
       FUZZ_CHECK(parse_term(printed).ok(), printed);
     } else if (kind % 4 == 1) {
       content = Term::string(std::string(text));
