@@ -69,21 +69,23 @@ void delete_node(const Node* node, TermKind kind) {
 // Freeing a node frees its children, whose destructors would recurse: a million-element
 // list would overflow the stack. Nodes freed while one is being freed are queued instead
 // and freed by the outermost call, one after the other.
+// The queue lives on the outermost call's stack: a thread_local vector is destroyed before
+// static objects are, and freeing a static term at exit then wrote into freed memory.
 void destroy(const Node* node, TermKind kind) {
-  thread_local bool draining = false;
-  thread_local std::vector<std::pair<const Node*, TermKind>> queue;
+  thread_local std::vector<std::pair<const Node*, TermKind>>* draining = nullptr;
   if (draining) {
-    queue.emplace_back(node, kind);
+    draining->emplace_back(node, kind);
     return;
   }
-  draining = true;
+  std::vector<std::pair<const Node*, TermKind>> queue;
+  draining = &queue;
   delete_node(node, kind);
   while (!queue.empty()) {
     auto [next, next_kind] = queue.back();
     queue.pop_back();
     delete_node(next, next_kind);
   }
-  draining = false;
+  draining = nullptr;
 }
 
 const Term& nil_term() {
