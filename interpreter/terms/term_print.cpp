@@ -10,6 +10,9 @@ namespace {
 
 thread_local bool source_form = false;
 
+// Deepest nesting of structures, lists and expressions printed; deeper parts print as "...".
+constexpr std::size_t max_print_depth = 10'000;
+
 void print_string(std::string& out, std::string_view text) {
   out += '"';
   if (!source_form) {
@@ -141,6 +144,17 @@ std::string format_number(double value) {
 }
 
 void print_term(std::string& out, const Term& t) {
+  // Structures nest one C++ frame per level: past max_print_depth the rest prints as "...",
+  // so a term built a million levels deep at run time prints instead of overflowing the stack.
+  thread_local std::size_t depth = 0;
+  if (depth >= max_print_depth && (t.is_structure() || t.is_expr() || t.is_cons())) {
+    out += "...";
+    return;
+  }
+  struct Nest {
+    Nest() { ++depth; }
+    ~Nest() { --depth; }
+  } nest;
   switch (t.kind()) {
     case TermKind::atom:
       out += atom_name(t.atom_id());
