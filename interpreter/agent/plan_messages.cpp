@@ -32,7 +32,18 @@ void handle_plan_performative(Agent& agent, const Message& m) {
     std::vector<Term> texts;
     auto trigger = trigger_from_term(m.content);
     if (trigger) {
-      for (const PlanPtr& p : agent.plans().candidates(*trigger)) texts.push_back(Term::string(plan_to_string(*p)));
+      for (const PlanPtr& p : agent.plans().candidates(*trigger)) {
+        // A generated label (p__N) names the plan only here: the asker generates its own
+        // (else it clashes with the asker's p__N and the plan is refused).
+        const bool generated = p->label.is_literal() && atom_name(p->label.functor()).starts_with("p__");
+        if (!generated) {
+          texts.push_back(Term::string(plan_to_string(*p)));
+          continue;
+        }
+        Plan unlabelled = *p;
+        unlabelled.label = Term();
+        texts.push_back(Term::string((p->atomic ? "@[atomic] " : "") + plan_to_string(unlabelled)));
+      }
     }
     send_reply(agent, make_reply(agent, m, "tellHow", Term::list(texts)));
   }
