@@ -91,6 +91,8 @@ TEST(HugeData, a_term_nested_a_million_deep) {
       test_options({}, 300));
   EXPECT_EQ(run.status, 0) << run.text();
   EXPECT_TRUE(run.has("built")) << run.text();
+  EXPECT_TRUE(run.has("stored")) << run.text();
+  EXPECT_TRUE(run.has("chars")) << "printing stops at its depth limit: " << run.text();
 }
 
 TEST(RunawayLoop, while_true_fails_after_max_loop_iterations_and_others_keep_running) {
@@ -100,7 +102,7 @@ TEST(RunawayLoop, while_true_fails_after_max_loop_iterations_and_others_keep_run
       {{"bob", std::string("!spin.\n+!spin <- while (true) { X = 1 }.\n") + ticker}},
       test_options(settings));
   EXPECT_EQ(run.status, 0) << run.text();
-  const long error = run.find("while loop at bob.asl:2 exceeded 10000 iterations");
+  const long error = run.find("while loop at bob.asl:2:11 exceeded 10000 iterations");
   EXPECT_GE(error, 0) << run.text();
   EXPECT_TRUE(run.has("No failure event was generated for +!spin")) << run.text();
   EXPECT_TRUE(run.has("ticks_done")) << run.text();
@@ -113,7 +115,7 @@ TEST(RunawayLoop, for_over_a_huge_range_fails_after_max_loop_iterations) {
       {{"bob", "!go.\n+!go <- for (.range(I, 1, 1000000000)) { Y = I }; .print(never).\n"
                "-!go[error(E), error_msg(M)] <- .print(E, \": \", M).\n"}},
       test_options(settings));
-  EXPECT_TRUE(run.has("loop_limit: for loop at bob.asl:2 exceeded 1000 iterations")) << run.text();
+  EXPECT_TRUE(run.has("loop_limit: for loop at bob.asl:2:9 exceeded 1000 iterations")) << run.text();
   EXPECT_FALSE(run.has("never"));
 }
 

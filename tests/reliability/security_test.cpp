@@ -151,7 +151,7 @@ TEST(FileAccess, create_agent_reads_only_inside_the_project_and_library_paths) {
   // `factory` creates whatever agent source a message names.
   dir.write("factory.asl",
             "+!make(F)[source(A)] <- .create_agent(made, F).\n"
-            "-!make(F)[error_msg(M)] <- .print(\"refused \", F).\n");
+            "-!make(F)[error_msg(M)] <- .print(\"refused \", F); .print(M).\n");
   dir.write("evil.asl", std::string("!go.\n+!go <- .send(factory, achieve, make(\"/etc/passwd\"));\n") +
                             "  .send(factory, achieve, make(\"../" + outside.path().filename().string() +
                             "/stranger.asl\"));\n  .send(factory, achieve, make(\"" + stranger + "\"));\n" +
