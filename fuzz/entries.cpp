@@ -95,8 +95,8 @@ void asl(const std::uint8_t* data, std::size_t size) {
   ParseOptions options;
   options.warn_singletons = true;
   auto parsed = parse_agent_text(as_text(data, size), "/nonexistent/fuzz.asl", options);
-  if (parsed.value) {
-    // Every plan prints as text that parses again (askHow and listings rely on it).
+  if (parsed.ok()) {
+    // Every plan of a program without errors prints as text that parses again (askHow and listings rely on it).
     for (const PlanPtr& plan : parsed.value->plans) {
       const std::string text = plan_to_string(*plan);
       FUZZ_CHECK(parse_plan(text).ok(), text);
