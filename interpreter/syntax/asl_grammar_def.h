@@ -110,8 +110,11 @@ auto const atom_name_def =
 auto const quoted_atom_def = raw[lexeme['\'' >> *(x3::char_ - '\'') >> '\'']];
 auto const functor_name_def = atom_name | quoted_atom;
 auto const var_name_def = raw[lexeme[x3::char_("A-Z_") >> *idchar]];
-auto const number_def = mark >> (raw[lexeme[+x3::digit >> -('.' >> +x3::digit) >>
-                                   -(x3::char_("eE") >> -x3::char_("+-") >> +x3::digit)]]
+// '0'..'9' by value: x3::digit calls isdigit(), which asserts on (and is undefined for)
+// the negative chars of UTF-8 bytes (found by fuzz_message).
+auto const ascii_digit = x3::char_('0', '9');
+auto const number_def = mark >> (raw[lexeme[+ascii_digit >> -('.' >> +ascii_digit) >>
+                                   -(x3::char_("eE") >> -x3::char_("+-") >> +ascii_digit)]]
     [actions::make_number]);
 
 struct escapes_table : x3::symbols<char> {
@@ -154,7 +157,7 @@ auto const unary_def = mark >> ((x3::char_("+-")[actions::set_sign] > primary[ac
 // before its parser runs, so unguarded alternatives would build and drop a node each.
 auto const primary_def = (&x3::char_("a-z.':~") >> literal[actions::assign]) |
                          (&x3::char_("A-Z_") >> variable[actions::assign]) |
-                         (&x3::digit >> number[actions::assign]) |
+                         (&ascii_digit >> number[actions::assign]) |
                          (&lit('"') >> string_lit[actions::assign]) | (&lit('[') >> list[actions::assign]) |
                          (&lit('{') >> plan_term[actions::assign]) | (lit('(') >> term[actions::assign] > ')');
 

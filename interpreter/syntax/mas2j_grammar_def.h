@@ -113,7 +113,10 @@ struct escapes_table : x3::symbols<char> {
 inline const escapes_table escapes;
 auto const escape_def = escapes;
 auto const string_body_def = lexeme['"' >> *(('\\' > escape) | ~x3::char_("\"\\\n\r")) > '"'];
-auto const value_def = mark >> ((&x3::digit >> x3::double_[set_number]) | (lit('-') > x3::double_[set_negative]) |
+// '0'..'9' by value: x3::digit calls isdigit(), which asserts on (and is undefined for)
+// the negative chars of UTF-8 bytes (found by fuzz_message).
+auto const ascii_digit = x3::char_('0', '9');
+auto const value_def = mark >> ((&ascii_digit >> x3::double_[set_number]) | (lit('-') > x3::double_[set_negative]) |
                                 string_body[set_string] |
                                 (lit('[')[set_list] > -(value[push_value] % ',') > ']') |
                                 class_term[assign]);
