@@ -101,6 +101,7 @@ void print_expr(std::string& out, const Term& t) {
   const Op op = t.op();
   if (op == Op::call) {
     out += atom_name(t.function());
+    if (ops.empty()) return;  // math.pi, math.e: no parentheses (`math.e()` does not parse)
     out += '(';
     for (std::size_t i = 0; i < ops.size(); ++i) {
       if (i) out += ',';
