@@ -5,13 +5,20 @@ endif()
 if(TEAMD_ASAN)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # gcc 12's -Wmaybe-uninitialized misfires inside <regex> under the sanitizers (and -Werror
-  # then stops the build): that warning is left to the ordinary build.
+  # gcc 12's flow warnings misfire on sanitizer-instrumented code (<regex>: maybe-uninitialized,
+  # std::string copies: restrict ...) and -Werror then stops the build: in this build they stay
+  # warnings; the ordinary build keeps them errors.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    add_compile_options(-Wno-maybe-uninitialized)
+    add_compile_options(-Wno-error=maybe-uninitialized -Wno-error=restrict -Wno-error=array-bounds
+                        -Wno-error=stringop-overflow -Wno-error=stringop-overread)
   endif()
 endif()
 if(TEAMD_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  # gcc 12 warns that TSan does not model the atomic_thread_fence Boost.Asio uses
+  # (-Wtsan); -Werror must not stop the build for it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-error=tsan)
+  endif()
 endif()
