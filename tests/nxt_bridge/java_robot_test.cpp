@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <boost/asio/io_context.hpp>
+#include <atomic>
 #include <cstdio>
 #include <algorithm>
 #include <cstdlib>
@@ -151,7 +152,7 @@ TEST_F(JavaRobotTest, TheJavaDoctorAnswersEveryCommandOnceEvenAcrossADroppedLink
   EXPECT_GE(rec.count<Hello>(), 2u) << "HELLO on each connection";
   EXPECT_GE(session.stats().connects, 2u);
   EXPECT_EQ(session.stats().bad_inputs, 0u);
-  bool stopped = false;
+  std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
   ASSERT_TRUE(wait_until([&] { return stopped; }));
 }
@@ -175,7 +176,7 @@ TEST_F(JavaRobotTest, TheJavaRescuerReportsAndAMalformedMessageGetsErrNotADeadRe
     EXPECT_TRUE(rec.outcome_of(search)->ok);
     EXPECT_EQ(rec.count<Found>(), 1u);
     EXPECT_EQ(rec.count<SearchEnd>(), 1u);
-    bool stopped = false;
+    std::atomic<bool> stopped = false;
     session.stop([&] { stopped = true; });  // polite close: the robot sees 00 00 and waits again
     ASSERT_TRUE(wait_until([&] { return stopped; }));
   }

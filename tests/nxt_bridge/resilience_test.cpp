@@ -6,6 +6,7 @@
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <sstream>
 
 #include "fake/fake_nxt.h"
@@ -102,7 +103,7 @@ TEST(Resilience, AThousandCommandsThroughRandomLinkDropsRunExactlyOnceEach) {
   EXPECT_GE(stats.disconnects, 3u) << "the faults should have dropped the link several times";
   EXPECT_GT(stats.resends, 0u);
   EXPECT_EQ(stats.outstanding, 0u);
-  bool stopped = false;
+  std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
   wait_until([&] { return stopped; }, 2000);
   fake.stop();
@@ -141,7 +142,7 @@ TEST_P(BadRobotInput, IsLoggedWithHexTheLinkIsResetAndTheSessionGoesOn) {
   EXPECT_NE(text.find("nxt Doctor2"), std::string::npos) << text;
   EXPECT_NE(text.find(GetParam().expect_in_log), std::string::npos) << text;
   EXPECT_GE(rec.link_count(LinkState::disconnected) + rec.link_count(LinkState::connect_failed), 1u);
-  bool stopped = false;
+  std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
   wait_until([&] { return stopped; }, 2000);
   fake.stop();
@@ -203,7 +204,7 @@ TEST(Resilience, ABluetoothRobotOnAMachineWithoutBluetoothFailsClearlyAndOthersC
     EXPECT_NE(reason.find("Bluetooth is not available on this machine"), std::string::npos);
   }
   EXPECT_NE(log.text().find("giving up"), std::string::npos);
-  bool stopped = false;
+  std::atomic<bool> stopped = false;
   tcp_session.stop([&] { stopped = true; });
   wait_until([&] { return stopped; }, 2000);
   fake.stop();

@@ -36,7 +36,7 @@ struct Rig {
   }
   ~Rig() {
     if (session) {
-      bool stopped = false;
+      std::atomic<bool> stopped = false;
       session->stop([&] { stopped = true; });
       wait_until([&] { return stopped; }, 2000);
     }
@@ -170,7 +170,7 @@ TEST(Session, CommandsWaitForARobotThatIsNotThereYet) {
   ASSERT_TRUE(fake.listen("mem://late-doctor"));
   ASSERT_TRUE(wait_until([&] { return rec.outcome_of(beep).has_value(); }));
   EXPECT_TRUE(rec.outcome_of(beep)->ok);
-  bool stopped = false;
+  std::atomic<bool> stopped = false;
   session->stop([&] { stopped = true; });
   ASSERT_TRUE(wait_until([&] { return stopped; }));
   fake.stop();
@@ -186,7 +186,7 @@ TEST(Session, StoppingFailsWhatIsOutstandingAndRefusesNewCommands) {
   RobotSession session(loop.io, clock, o);
   session.start();
   const auto a = session.command(Command::simple(CommandKind::beep), rec.outcome());
-  bool stopped = false;
+  std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
   ASSERT_TRUE(wait_until([&] { return stopped; }));
   const auto b = session.command(Command::simple(CommandKind::beep), rec.outcome());
