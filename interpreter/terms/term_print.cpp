@@ -8,6 +8,32 @@
 namespace teamd {
 namespace {
 
+thread_local bool source_form = false;
+
+// Deepest nesting of structures, lists and expressions printed; deeper parts print as "...".
+constexpr std::size_t max_print_depth = 10'000;
+
+void print_string(std::string& out, std::string_view text) {
+  out += '"';
+  if (!source_form) {
+    out += text;
+  } else {
+    for (const char c : text) {
+      switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        case '\r': out += "\\r"; break;
+        case '\b': out += "\\b"; break;
+        case '\f': out += "\\f"; break;
+        default: out += c;
+      }
+    }
+  }
+  out += '"';
+}
+
 // Java's Double.toString from the shortest round-trip digits: plain notation for
 // 1e-3 <= |d| < 1e7, otherwise computerized scientific notation (1.0E-4, 1.2E7).
 std::string java_double(double d) {
@@ -75,6 +101,7 @@ void print_expr(std::string& out, const Term& t) {
   const Op op = t.op();
   if (op == Op::call) {
     out += atom_name(t.function());
+    if (ops.empty()) return;  // math.pi, math.e: no parentheses (`math.e()` does not parse)
     out += '(';
     for (std::size_t i = 0; i < ops.size(); ++i) {
       if (i) out += ',';
@@ -118,6 +145,17 @@ std::string format_number(double value) {
 }
 
 void print_term(std::string& out, const Term& t) {
+  // Structures nest one C++ frame per level: past max_print_depth the rest prints as "...",
+  // so a term built a million levels deep at run time prints instead of overflowing the stack.
+  thread_local std::size_t depth = 0;
+  if (depth >= max_print_depth && (t.is_structure() || t.is_expr() || t.is_cons())) {
+    out += "...";
+    return;
+  }
+  struct Nest {
+    Nest() { ++depth; }
+    ~Nest() { --depth; }
+  } nest;
   switch (t.kind()) {
     case TermKind::atom:
       out += atom_name(t.atom_id());
@@ -134,9 +172,7 @@ void print_term(std::string& out, const Term& t) {
       out += format_number(t.number_value());
       return;
     case TermKind::string:
-      out += '"';
-      out += t.string_value();
-      out += '"';
+      print_string(out, t.string_value());
       return;
     case TermKind::cons:
       print_list(out, t);
@@ -145,6 +181,13 @@ void print_term(std::string& out, const Term& t) {
       print_expr(out, t);
       return;
     case TermKind::structure: {
+      if (source_form && t.arity() == 1 && t.arg(0).is_string() && !t.negated() &&
+          (atom_name(t.functor()) == "$plan" || atom_name(t.functor()) == "$body")) {
+        out += "{ ";
+        out += t.arg(0).string_value();
+        out += " }";
+        return;
+      }
       if (t.negated()) out += '~';
       out += atom_name(t.functor());
       if (t.arity() > 0) {
@@ -162,6 +205,9 @@ void print_term(std::string& out, const Term& t) {
     }
   }
 }
+
+SourceForm::SourceForm() : previous_(source_form) { source_form = true; }
+SourceForm::~SourceForm() { source_form = previous_; }
 
 std::string to_string(const Term& t) {
   std::string out;

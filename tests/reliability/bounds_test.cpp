@@ -13,10 +13,10 @@
 namespace teamd::reliability {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using WallClock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+double seconds_since(WallClock::time_point start) {
+  return std::chrono::duration<double>(WallClock::now() - start).count();
 }
 
 // A second intention that must keep running (and finish) while the first runs away.
@@ -28,7 +28,7 @@ constexpr const char* ticker =
 TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
   AgentSettings settings;
   settings.query_limits.max_steps = 200'000;  // the default (50M) takes seconds, not forever
-  const auto start = Clock::now();
+  const auto start = WallClock::now();
   const MasRun run = run_agents({{"bob", std::string("p :- p.\n!t.\n+!t <- ?p.\n") + ticker}},
                                 test_options(settings));
   EXPECT_EQ(run.status, 0) << run.text();
@@ -36,7 +36,7 @@ TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
   // The agent (the output's [bob] prefix), the plan (+!t) and the line (3) are named.
   EXPECT_TRUE(run.has("No failure event was generated for +!t")) << run.text();
   EXPECT_TRUE(run.has("code_line(3)")) << run.text();
-  EXPECT_TRUE(run.has("Error in ?p (bob.asl:3)")) << run.text();
+  EXPECT_TRUE(run.has("Error in p (bob.asl:3:")) << run.text();
   EXPECT_TRUE(run.has("resolution steps")) << run.text();
   EXPECT_TRUE(run.has("ticks_done")) << run.text();
 }
@@ -44,7 +44,7 @@ TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
 TEST(RuleRecursion, growing_recursion_is_bounded_by_query_size_with_default_limits) {
   // q(N) :- q(N+1): each step binds a new variable and builds a bigger term. Before
   // QueryLimits::max_size this ran 50M steps and took gigabytes.
-  const auto start = Clock::now();
+  const auto start = WallClock::now();
   const MasRun run = run_agents(
       {{"bob", "q(N) :- q(N + 1).\n!t.\n+!t <- ?q(0).\n"
                "-!t[error_msg(M), code_line(L)] <- .print(\"t failed at line \", L, \": \", M).\n"},
@@ -91,6 +91,8 @@ TEST(HugeData, a_term_nested_a_million_deep) {
       test_options({}, 300));
   EXPECT_EQ(run.status, 0) << run.text();
   EXPECT_TRUE(run.has("built")) << run.text();
+  EXPECT_TRUE(run.has("stored")) << run.text();
+  EXPECT_TRUE(run.has("chars")) << "printing stops at its depth limit: " << run.text();
 }
 
 TEST(RunawayLoop, while_true_fails_after_max_loop_iterations_and_others_keep_running) {
@@ -100,7 +102,7 @@ TEST(RunawayLoop, while_true_fails_after_max_loop_iterations_and_others_keep_run
       {{"bob", std::string("!spin.\n+!spin <- while (true) { X = 1 }.\n") + ticker}},
       test_options(settings));
   EXPECT_EQ(run.status, 0) << run.text();
-  const long error = run.find("while loop at bob.asl:2 exceeded 10000 iterations");
+  const long error = run.find("while loop at bob.asl:2:11 exceeded 10000 iterations");
   EXPECT_GE(error, 0) << run.text();
   EXPECT_TRUE(run.has("No failure event was generated for +!spin")) << run.text();
   EXPECT_TRUE(run.has("ticks_done")) << run.text();
@@ -113,7 +115,7 @@ TEST(RunawayLoop, for_over_a_huge_range_fails_after_max_loop_iterations) {
       {{"bob", "!go.\n+!go <- for (.range(I, 1, 1000000000)) { Y = I }; .print(never).\n"
                "-!go[error(E), error_msg(M)] <- .print(E, \": \", M).\n"}},
       test_options(settings));
-  EXPECT_TRUE(run.has("loop_limit: for loop at bob.asl:2 exceeded 1000 iterations")) << run.text();
+  EXPECT_TRUE(run.has("loop_limit: for loop at bob.asl:2:9 exceeded 1000 iterations")) << run.text();
   EXPECT_FALSE(run.has("never"));
 }
 
