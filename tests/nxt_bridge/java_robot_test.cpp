@@ -154,7 +154,7 @@ TEST_F(JavaRobotTest, TheJavaDoctorAnswersEveryCommandOnceEvenAcrossADroppedLink
   EXPECT_EQ(session.stats().bad_inputs, 0u);
   std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
-  ASSERT_TRUE(wait_until([&] { return stopped; }));
+  ASSERT_TRUE(wait_until([&] { return stopped.load(); }));
 }
 
 TEST_F(JavaRobotTest, TheJavaRescuerReportsAndAMalformedMessageGetsErrNotADeadReceiver) {
@@ -178,7 +178,7 @@ TEST_F(JavaRobotTest, TheJavaRescuerReportsAndAMalformedMessageGetsErrNotADeadRe
     EXPECT_EQ(rec.count<SearchEnd>(), 1u);
     std::atomic<bool> stopped = false;
     session.stop([&] { stopped = true; });  // polite close: the robot sees 00 00 and waits again
-    ASSERT_TRUE(wait_until([&] { return stopped; }));
+    ASSERT_TRUE(wait_until([&] { return stopped.load(); }));
   }
   // A raw link: malformed input, then a PING the receiver must still answer.
   auto link = make_link(loop.io.get_executor(), clock, url, "Rescuer");

@@ -105,7 +105,7 @@ TEST(Resilience, AThousandCommandsThroughRandomLinkDropsRunExactlyOnceEach) {
   EXPECT_EQ(stats.outstanding, 0u);
   std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
-  wait_until([&] { return stopped; }, 2000);
+  wait_until([&] { return stopped.load(); }, 2000);
   fake.stop();
 }
 
@@ -144,7 +144,7 @@ TEST_P(BadRobotInput, IsLoggedWithHexTheLinkIsResetAndTheSessionGoesOn) {
   EXPECT_GE(rec.link_count(LinkState::disconnected) + rec.link_count(LinkState::connect_failed), 1u);
   std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
-  wait_until([&] { return stopped; }, 2000);
+  wait_until([&] { return stopped.load(); }, 2000);
   fake.stop();
 }
 
@@ -206,7 +206,7 @@ TEST(Resilience, ABluetoothRobotOnAMachineWithoutBluetoothFailsClearlyAndOthersC
   EXPECT_NE(log.text().find("giving up"), std::string::npos);
   std::atomic<bool> stopped = false;
   tcp_session.stop([&] { stopped = true; });
-  wait_until([&] { return stopped; }, 2000);
+  wait_until([&] { return stopped.load(); }, 2000);
   fake.stop();
 }
 

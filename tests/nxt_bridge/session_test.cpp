@@ -38,7 +38,7 @@ struct Rig {
     if (session) {
       std::atomic<bool> stopped = false;
       session->stop([&] { stopped = true; });
-      wait_until([&] { return stopped; }, 2000);
+      wait_until([&] { return stopped.load(); }, 2000);
     }
     if (fake) fake->stop();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -172,7 +172,7 @@ TEST(Session, CommandsWaitForARobotThatIsNotThereYet) {
   EXPECT_TRUE(rec.outcome_of(beep)->ok);
   std::atomic<bool> stopped = false;
   session->stop([&] { stopped = true; });
-  ASSERT_TRUE(wait_until([&] { return stopped; }));
+  ASSERT_TRUE(wait_until([&] { return stopped.load(); }));
   fake.stop();
 }
 
@@ -188,7 +188,7 @@ TEST(Session, StoppingFailsWhatIsOutstandingAndRefusesNewCommands) {
   const auto a = session.command(Command::simple(CommandKind::beep), rec.outcome());
   std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
-  ASSERT_TRUE(wait_until([&] { return stopped; }));
+  ASSERT_TRUE(wait_until([&] { return stopped.load(); }));
   const auto b = session.command(Command::simple(CommandKind::beep), rec.outcome());
   ASSERT_TRUE(wait_until([&] { return rec.outcome_count() == 2; }));
   EXPECT_EQ(rec.outcome_of(a)->reason, "session stopped");
