@@ -40,9 +40,7 @@ teamd_program_test(bench_counter_runs_to_completion "\\[counter\\] counted to 10
 teamd_program_test(bench_ring_500_agents_runs_to_completion
   "^\\[ring1\\] all 500 agents ready, sending token\\(50000\\) to ring2\n\\[ring[0-9]+\\] token reached 0\n$"
   $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/ring/ring.mas2j --threads 2 --max-time 60)
-# The reliability suite still has failing cases (deep terms and branching rule recursion
-# overflow the C++ stack; loop limits are not enforced yet): off by default until fixed.
-option(TEAMD_RELIABILITY_TESTS "Build and run tests/reliability (known failures, see docs/reliability.md)" OFF)
+option(TEAMD_RELIABILITY_TESTS "Build and run tests/reliability (bounds, faults, security, fuzz regressions)" ON)
 if(TARGET teamd_nxt_bridge AND TEAMD_RELIABILITY_TESTS)
   # Reliability: fuzz regressions (fuzz/entries.cpp, the fuzzers' entry functions), resource
   # bounds and security checks through the real runtime and the teamd binary.
