@@ -16,3 +16,7 @@ severity(C, 1) :- not .member(C, [red, navy, green]).
 
 // Mission clock: seconds (one decimal) of mission time since t0 (scaled by --speed).
 mission_seconds(S) :- t0(T0) & .nano_time(N) & S = math.round((N - T0) / 100000000) / 10.
+
+// A robot link that drops comes back by itself (the bridge reconnects and resends the
+// robot's commands): a member leaves the team only when its link stays down this long.
+link_grace(8000).

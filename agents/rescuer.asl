@@ -32,6 +32,8 @@ teamwork_quiet.                 // the library's own lines off: one line per eve
 // reports becomes one work item injured(K). A sheet already reported is never reported
 // again (the robot keeps the percept; reported/1 guards it too).
 unreported(K) :- found(K, _, _, _) & not reported(K).
+// The robot's SEARCH_END, or the tour's command completing (its report may be lost with a link).
+tour_over :- search_ended | tour_done.
 
 +!perform(rescue, a1, I, O) : not searching & not search_ended <-
     +searching;
@@ -46,11 +48,11 @@ unreported(K) :- found(K, _, _, _) & not reported(K).
     ?mission_seconds(S);
     +found_at(K, S);
     .print("[", S, "s] FOUND injured ", K, " at (", X, ",", Y, "), ", C, " sheet: severity ", Sev).
-+!perform(rescue, a1, none, _) : search_ended <-
++!perform(rescue, a1, none, _) : tour_over & not unreported(_) <-
     ?mission_seconds(S);
     .print("[", S, "s] search over: nobody else on the table").
 +!perform(rescue, a1, I, O) <-
-    .wait(unreported(_) | search_ended, 5000, _);
+    .wait(unreported(_) | tour_over, 5000, _);
     !perform(rescue, a1, I, O).
 
 // The robot may still be connecting: wait for its link; a failed tour is tried again
@@ -58,12 +60,13 @@ unreported(K) :- found(K, _, _, _) & not reported(K).
 +!search <- !search(1).
 +!search(_N) <-
     if (not nxt_connected(_)) { .wait(nxt_connected(_), 10000, _) };
-    start_search.
+    start_search;
+    +tour_done.
 -!search(N)[error(E)] : N < 3 <-
     .print("search tour failed (", E, "); trying again");
     .wait(1000);
     !search(N + 1).
--!search(_)[error(E)] <- .print("search tour failed (", E, "); giving up the search"); +search_ended.
+-!search(_)[error(E)] <- .print("search tour failed (", E, "); giving up the search"); +tour_done.
 
 // ---------------------------------------------------------------- a3: discharge
 +!perform(rescue, a3, injured(K), discharged(S)) <-
@@ -82,6 +85,7 @@ unreported(K) :- found(K, _, _, _) & not reported(K).
 
 +preempted(D, injured(Old), injured(New))[source(D)] <-
     ?mission_seconds(S);
+    +left_at(Old, D, New, S);
     .print("[", S, "s] PREEMPTED: ", D, " leaves injured ", Old, " for the more severe injured ", New,
            "; injured ", Old, " goes to the next free doctor").
 
@@ -89,22 +93,28 @@ unreported(K) :- found(K, _, _, _) & not reported(K).
 +!task_ended(rescue, St) <- .print("task rescue ended: ", St, " (told to every member)").
 
 // ---------------------------------------------------------------- the summary
+// One line per patient (who found, who attended, who left them for whom, when), then totals.
 +!summary <-
     ?mission_seconds(End);
-    .print("================ rescue summary ================");
+    .print("================ rescue summary (times: mission seconds since the start) ================");
     .findall(K, reported(K), Ks0); .sort(Ks0, Ks);
     for (.member(K, Ks)) {
         ?found(K, X, Y, C);
         ?found_at(K, F);
+        ?severity(C, Sev);
         if (outcome(rescue, a2, injured(K), attended(D, _))) { Who = D } else { Who = nobody };
         if (attended_at(K, A)) { At = A } else { At = "-" };
         if (discharged_at(K, Dc)) { DAt = Dc } else { DAt = "-" };
-        .print("injured ", K, " ", C, " at (", X, ",", Y, "): found ", F, "s, attended by ", Who,
-               " (done ", At, "s), discharged ", DAt, "s")
+        .findall(Txt, left_at(K, LD, LN, LS) & .concat(LD, " left them at ", LS, "s for injured ", LN, "; ", Txt), Ls);
+        !joined(Ls, Left);
+        .print("injured ", K, " (", C, ", severity ", Sev, ") at (", X, ",", Y, "): found ", F, "s; ", Left,
+               "attended by ", Who, " until ", At, "s; discharged ", DAt, "s")
     };
-    .count(preempted(_, _, _), NP);
+    .count(left_at(_, _, _, _), NP);
     .length(Ks, NF);
     .count(attended_at(_, _), NA);
     .count(discharged_at(_, _), ND);
     .print("preemptions: ", NP);
     .print("RESCUE SUMMARY: ", NF, " found, ", NA, " attended, ", ND, " discharged in ", End, " s of mission time").
++!joined([], "").
++!joined([S | Ss], R) <- !joined(Ss, R0); .concat(S, R0, R).

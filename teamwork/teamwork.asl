@@ -25,6 +25,8 @@ tw_max_attempts(N) :- max_attempts(N).
 tw_max_attempts(3) :- not max_attempts(_).
 tw_heartbeat(Period, Timeout) :- heartbeat(Period, Timeout).
 tw_heartbeat(1000, 1000) :- not heartbeat(_, _) & not heartbeat(off).
+tw_link_grace(Ms) :- link_grace(Ms).
+tw_link_grace(0) :- not link_grace(_).
 // Robot link down (the NXT bridge's percept): no volunteering, no requirements to offer.
 tw_offline :- nxt_disconnected(_, _).
 
@@ -64,15 +66,22 @@ tw_prio(T, A, I, P) :- priority(T, A, I, P).
 tw_prio(T, A, I, 0) :- not priority(T, A, I, _).
 // c(-Priority, Kind, -PlanPosition, Item, Action): work on known items (Kind 0) before
 // producing new ones (Kind 1), later actions of the plan first, items in term order.
+// A member performs several actions at once (one lane per action: the rescuer discharges
+// while its search goes on), but never two performs of one action, nor two actions that
+// share a requirement declared exclusive(R) (one robot's wheels, say).
+tw_free(T, A) :- not tw_running(T, A, _) & not tw_conflict(T, A).
+tw_conflict(T, A) :-
+    tw_running(T, B, _) & exclusive(R) &
+    tw_action_reqs(A, Ra) & .member(R, Ra) & tw_action_reqs(B, Rb) & .member(R, Rb).
 tw_candidate(T, c(NP, 0, NIdx, I, A)) :-
     .my_name(Me) & team(T, P, _) & plan(P, As) & .nth(Idx, As, A) &
-    prerequisite(A, Pre1) & tw_can(T, Me, A) &
+    prerequisite(A, Pre1) & tw_can(T, Me, A) & tw_free(T, A) &
     outcome(T, Pre1, I, _) & not outcome(T, A, I, _) & not claimed(T, A, I, _) &
     not (prerequisite(A, Pre) & not outcome(T, Pre, I, _)) &
     tw_prio(T, A, I, Pr) & NP = -Pr & NIdx = -Idx.
 tw_candidate(T, c(NP, 1, NIdx, new, A)) :-
     .my_name(Me) & team(T, P, _) & plan(P, As) & .nth(Idx, As, A) &
-    tw_source(A) & tw_can(T, Me, A) & not exhausted(T, A, Me) &
+    tw_source(A) & tw_can(T, Me, A) & not exhausted(T, A, Me) & tw_free(T, A) &
     tw_prio(T, A, new, Pr) & NP = -Pr & NIdx = -Idx.
 tw_choice(T, A, I) :- .findall(C, tw_candidate(T, C), L) & L \== [] & .sort(L, [c(_, _, _, I, A) | _]).
 
@@ -165,7 +174,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .abolish(tw_grant(T, _, _, _)); .abolish(tw_failures(T, _, _, _)); .abolish(team(T, _, _));
     .abolish(initiator(T, _)); .abolish(lost(T, _, _)); .abolish(tw_left(T));
     .abolish(impossible_reason(T, _)); .abolish(tw_joined(T, _)); .abolish(tw_repairing(T));
-    .abolish(tw_end_ack(T)).
+    .abolish(tw_end_ack(T)); .abolish(tw_running(T, _, _)).
 
 // ================================================================ 1. recognition
 
@@ -327,18 +336,30 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
         .fail(error(plan_failed), task(T), plan(P))
     }.
 +!execute_team_plan(T)[source(L)] : initiator(T, L) & not tw_is_initiator(T) <-
-    .abolish(tw_stopped(T)); .abolish(tw_left(T));
+    .abolish(tw_stopped(T)); .abolish(tw_left(T)); .abolish(tw_running(T, _, _));
     !tw_cycle(T).
 +!execute_team_plan(T) <-
     !tw_say(["no team for ", T]);
     .fail(error(no_team), task(T)).
 
-// Choose an action, execute it, inform the team; until the task ends for me.
+// Choose an action, execute it (in a lane of its own, so other ready actions start too),
+// inform the team; until the task ends for me.
 +!tw_cycle(T) : tw_ended(T) <- true.
-+!tw_cycle(T) : tw_choice(T, A, I) <- !tw_do(T, A, I); !tw_cycle(T).
++!tw_cycle(T) : tw_choice(T, A, I) <- +tw_running(T, A, I); !!tw_lane(T, A, I); !tw_cycle(T).
 +!tw_cycle(T) <- ?tw_idle(Ms); .wait(tw_ended(T) | tw_choice(T, _, _), Ms, _); !tw_cycle(T).
 -!tw_cycle(T)[error(E)] : not tw_ended(T) <-
     !tw_say(["execution cycle error ", E, "; going on"]); .wait(100); !tw_cycle(T).
+
++!tw_lane(T, A, I) <- !tw_do(T, A, I); .abolish(tw_running(T, A, I)).
+-!tw_lane(T, A, I)[error(E)] <-
+    .abolish(tw_running(T, A, I));
+    if (not tw_ended(T)) { !tw_say(["performing ", A, " on ", I, " failed: ", E]) }.
+
+// The cycle and every lane of T end (the task ended, the plan failed, the member left).
++!tw_drop_cycle(T) <-
+    .drop_desire(tw_cycle(T));
+    .drop_desire(tw_lane(T, _, _));
+    .abolish(tw_running(T, _, _)).
 
 // A source action (no prerequisites) produces a new item, or Item = none: no more.
 +!tw_do(T, A, new) <-
@@ -480,7 +501,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 +plan_failed(_, _).
 
 +!tw_stop(T, S) <-
-    .drop_desire(tw_cycle(T));
+    !tw_drop_cycle(T);
     if (S == plan_failed) {
         if (not tw_is_initiator(T)) { !tw_cleanup(T) }
     } else {
@@ -513,9 +534,15 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
 +!tw_report_lost(T, M, Why) <- !tw_lost(T, M, Why).
 +!tw_leave(T, Why)[source(M)] <- !tw_lost(T, M, left(Why)).
 
+// A link that comes back within link_grace(Ms) is no loss: the bridge resends the robot's
+// commands after a reconnect, so the member goes on; still down after it, the member leaves.
 +nxt_disconnected(_, Why) <-
-    .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
-    for (.member(T, Ts)) { !leave_team(T, nxt_disconnected(Why)) }.
+    ?tw_link_grace(G);
+    if (G > 0) { .wait(nxt_connected(_), G, _) };
+    if (not nxt_connected(_) & nxt_disconnected(_, _)) {
+        .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
+        for (.member(T, Ts)) { !leave_team(T, nxt_disconnected(Why)) }
+    }.
 +nxt_connected(_) <-
     .abolish(nxt_disconnected(_, _));
     .findall(T, tw_left(T) & initiator(T, _) & not task_status(T, _), Ts);
@@ -530,7 +557,6 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
     .send(L, achieve, tw_leave(T, Why)).
 +!leave_team(_, _).
 -!leave_team(_, _).
-+!tw_drop_cycle(T) <- .drop_desire(tw_cycle(T)).
 
 // The initiator counts me lost (say a bridge reported my robot gone): I stop working.
 +!tw_dismissed(T, Why)[source(L)] : initiator(T, L) & not tw_left(T) <-

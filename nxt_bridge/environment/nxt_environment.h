@@ -17,33 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "environment/robot_binding.h"
 #include "mas/environment.h"
-#include "program/mas_project.h"
-#include "protocol/profile.h"
-#include "wire/result.h"
 
 namespace teamd::nxt {
-
-// One agent's binding, from its .mas2j options.
-struct RobotBinding {
-  std::string agent;
-  std::string url;                     // nxt="..."
-  std::string name;                    // nxt_name, default: the agent's name
-  ProfileKind profile = ProfileKind::teamd;  // nxt_profile
-  std::optional<RobotRole> role;       // nxt_role, else inferred from nxt_name/agent name
-  std::size_t retry = 0;               // nxt_retry: 0 = "forever", else attempts before giving up
-  bool exit_on_give_up = true;         // nxt_give_up="exit" (default) | "continue"
-};
-
-// The bindings of a project (agents without `nxt` are skipped). Errors name the agent and
-// the option ("agent doctor: nxt_profile must be \"teamd\" or \"legacy\", got ...").
-Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& project);
-// Role from nxt_role, else "rescuer"/"doctor" in the robot's or agent's name.
-std::optional<RobotRole> binding_role(const RobotBinding& binding);
-
-// Colours: LeJOS names ("Red", "Light gray") <-> Jason atoms (red, light_gray).
-std::string colour_atom_name(const std::string& lejos_colour);
-std::string lejos_colour_name(const std::string& atom_name);
 
 struct NxtEnvironmentOptions {
   bool fake_nxt = false;       // replace every bound robot by an in-process FakeNxt

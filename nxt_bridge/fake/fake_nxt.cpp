@@ -12,6 +12,7 @@
 #include <boost/asio/strand.hpp>
 #include <deque>
 #include <mutex>
+#include <random>
 
 #include "fake/robot_brain.h"
 #include "fake/svg.h"
@@ -28,9 +29,11 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
  public:
   Impl(asio::io_context& io, const Clock& clock, FakeOptions o)
       : strand_(asio::make_strand(io)), clock_(clock), o_(std::move(o)),
-        brain_(BrainOptions{o_.role, o_.profile, o_.name, o_.seed, o_.speed_cm_s},
+        brain_(BrainOptions{o_.role, o_.profile, o_.name, o_.seed, o_.boot, o_.speed_cm_s},
                o_.arena, o_.start.value_or(start_pose_for(o_.name, o_.role))),
-        tick_(strand_), sim_next_(clock.now_ms()) {}
+        tick_(strand_), sim_next_(clock.now_ms()), fault_rng_(o_.seed * 104729 + 17) {
+    next_random_drop_ms_ = clock.now_ms() + random_drop_gap_ms();
+  }
 
   Result<std::string> listen(const std::string& url) {
     std::lock_guard lock(mutex_);
@@ -74,6 +77,11 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
     s.sim_ms = brain_.sim_ms();
     s.connections = connections_;
     s.messages_sent = sent_msgs_;
+    s.messages_received = received_msgs_;
+    s.links_dropped_by_faults = fault_drops_;
+    s.frames_corrupted = frames_corrupted_;
+    s.reports_repeated = brain_.reports_repeated();
+    s.removed_keys = brain_.removed_keys();
     s.beeps = brain_.beeps();
     s.legacy_done_sent = brain_.legacy_done_sent();
     s.connected = link_ != nullptr;
@@ -165,6 +173,7 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
       std::vector<std::string> messages;
       auto st = self->decoder_.feed(std::span(self->buffer_.data(), *r), messages);
       for (const auto& m : messages) {
+        ++self->received_msgs_;
         self->brain_.receive(m);
         if (gen != self->gen_) return;
       }
@@ -200,7 +209,15 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
       const FaultPlan& f = self->o_.faults;
       if (f.drop_after_s > 0 && !self->dropped_after_s_ && now >= f.drop_after_s * 1000 && self->link_) {
         self->dropped_after_s_ = true;
+        ++self->fault_drops_;
         self->drop("fault drop_after_s");
+      }
+      if (f.drop_every_s > 0 && now >= self->next_random_drop_ms_) {
+        self->next_random_drop_ms_ = now + self->random_drop_gap_ms();
+        if (self->link_) {
+          ++self->fault_drops_;
+          self->drop("fault drop_every_s");
+        }
       }
       self->flush();
       self->tick();
@@ -215,6 +232,13 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
       std::lock_guard lock(self->mutex_);
       if (gen == self->gen_) self->drop(st.error().message);
     });
+  }
+
+  // drop_every_s: gaps drawn from an exponential distribution (random moments, mean T).
+  double random_drop_gap_ms() {
+    const double mean = o_.faults.drop_every_s * 1000;
+    if (mean <= 0) return 0;
+    return std::exponential_distribution<double>(1 / mean)(fault_rng_);
   }
 
   Bytes frame(const std::string& text) {
@@ -250,14 +274,23 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
       }
       if (n == f.unknown_at) write(frame("FLY 1"));
       Bytes bytes = frame(text);
-      if (n == f.corrupt_at && bytes.size() > 4) bytes[4] = 0xFF;  // first body byte
+      const bool corrupt = n == f.corrupt_at ||
+                           (f.corrupt_prob > 0 && std::uniform_real_distribution<double>(0, 1)(fault_rng_) < f.corrupt_prob);
+      if (corrupt && bytes.size() > 4) {
+        bytes[4] = 0xFF;  // the first body byte: never valid modified UTF-8
+        ++frames_corrupted_;
+      }
       if (n == f.truncate_at) {
         bytes.resize(bytes.size() / 2);
         write(std::move(bytes));
+        ++fault_drops_;
         return drop("fault truncate_at");
       }
       write(std::move(bytes));
-      if (n == f.drop_after_msgs) return drop("fault drop_after_msgs");
+      if (n == f.drop_after_msgs) {
+        ++fault_drops_;
+        return drop("fault drop_after_msgs");
+      }
       if (n == f.stall_after_msgs) stall_until_ = clock_.now_ms() + f.stall_ms;
     }
   }
@@ -275,7 +308,9 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
   MessageDecoder decoder_;
   std::array<std::uint8_t, 512> buffer_{};
   std::deque<std::string> pending_;
-  std::size_t sent_msgs_ = 0, connections_ = 0;
+  std::size_t sent_msgs_ = 0, received_msgs_ = 0, connections_ = 0, fault_drops_ = 0, frames_corrupted_ = 0;
+  std::mt19937_64 fault_rng_;
+  double next_random_drop_ms_ = 0;
   double stall_until_ = 0;
   bool stopped_ = false, dropped_after_s_ = false;
 };

@@ -35,6 +35,7 @@ struct FakeOptions {
   Arena arena = default_arena();
   std::optional<RobotPose> start;  // default: the 2012 start pose for the name/role
   std::uint64_t seed = 1;
+  std::optional<std::uint32_t> boot;  // HELLO's boot number (a restarted program: a new one)
   FaultPlan faults;
   double step_ms = 20;        // simulation step (mission ms)
   double speed_cm_s = 18;
@@ -43,10 +44,12 @@ struct FakeOptions {
 struct FakeSnapshot {
   RobotPose truth, odometry;
   double sim_ms = 0;
-  std::size_t connections = 0, messages_sent = 0, beeps = 0, legacy_done_sent = 0;
+  std::size_t connections = 0, messages_sent = 0, messages_received = 0, beeps = 0, legacy_done_sent = 0;
+  std::size_t links_dropped_by_faults = 0, frames_corrupted = 0, reports_repeated = 0;
   bool connected = false, searching = false;
   std::map<CommandId, int> executions;  // how often each command id was carried out
-  std::vector<int> reported_keys;       // FOUND keys in report order
+  std::vector<int> reported_keys;       // FOUND keys in report order (first reports of a pass)
+  std::vector<int> removed_keys;        // sheets the operator took away
 };
 
 class FakeNxt {

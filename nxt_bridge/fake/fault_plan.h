@@ -5,6 +5,8 @@
 //   drop_after_msgs=N   drop the link after sending N messages (once)
 //   drop_after_s=T      drop the link T mission seconds after start (once)
 //   drop_prob=P         each message sent or received drops the link with probability P (repeating)
+//   drop_every_s=T      drop the link at random moments, on average every T mission seconds (repeating)
+//   corrupt_prob=P      each message goes out with an invalid modified UTF-8 byte with probability P
 //   refuse_s=T          refuse connections during the first T mission seconds
 //   delay_ms=D          every outgoing write waits D mission ms (repeating)
 //   stall_after_msgs=N:MS  after N messages go silent for MS mission ms (once)
@@ -29,6 +31,8 @@ struct FaultPlan {
   std::size_t drop_after_msgs = 0;
   double drop_after_s = 0;
   double drop_prob = 0;
+  double drop_every_s = 0;
+  double corrupt_prob = 0;
   double refuse_s = 0;
   double delay_ms = 0;
   std::size_t stall_after_msgs = 0;

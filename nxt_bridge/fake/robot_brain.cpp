@@ -2,6 +2,7 @@
 // colour poll.
 #include "fake/robot_brain.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -46,7 +47,7 @@ RobotPose start_pose_for(std::string_view name, RobotRole role) {
 
 RobotBrain::RobotBrain(BrainOptions options, Arena arena, RobotPose start)
     : o_(std::move(options)), world_(std::move(arena), start, o_.seed),
-      rng_(o_.seed * 7919 + 1), boot_(static_cast<std::uint32_t>(1 + o_.seed % 100000)),
+      rng_(o_.seed * 7919 + 1), boot_(o_.boot.value_or(static_cast<std::uint32_t>(1 + o_.seed % 100000))),
       reported_this_pass_(world_.arena().sheets.size(), false) {}
 
 // --- link -----------------------------------------------------------------------------------
@@ -131,6 +132,14 @@ void RobotBrain::handle_command(CommandId id, const Command& c) {
   if (auto it = ledger_.find(id); it != ledger_.end()) {
     // A resend after a reconnect: acknowledge again, report the outcome again, never redo.
     send(format_robot_message(Ack{id}), false);
+    if (it->second.first == Ledger::pending && current_ && current_->id == static_cast<std::int64_t>(id) &&
+        c.kind == CommandKind::start_search) {
+      for (const auto& [sheet, found] : pass_reports_) {
+        if (world_.removed(sheet)) continue;
+        ++reports_repeated_;
+        send(RobotMessage{found}, true);
+      }
+    }
     if (it->second.first == Ledger::done) send(format_robot_message(Done{id}), true);
     if (it->second.first == Ledger::failed) send(format_robot_message(Fail{id, it->second.second}), true);
     return;
@@ -211,6 +220,15 @@ bool RobotBrain::remove_sheet(int key) {
   return false;
 }
 
+std::vector<int> RobotBrain::removed_keys() const {
+  std::vector<int> out;
+  for (const auto& [sheet, key] : keys_) {
+    if (world_.removed(sheet)) out.push_back(key);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 int RobotBrain::executions(CommandId id) const {
   auto it = executions_.find(id);
   return it == executions_.end() ? 0 : it->second;
@@ -236,6 +254,7 @@ void RobotBrain::start_job() {
     case CommandKind::start_search:
       waypoint_ = 0;
       reported_this_pass_.assign(reported_this_pass_.size(), false);
+      pass_reports_.clear();
       nav_to(rescuer_tour()[0].x, rescuer_tour()[0].y);
       break;
     default: break;
@@ -428,7 +447,9 @@ void RobotBrain::report_found(std::size_t sheet) {
   if (fresh) ++next_key_;
   reported_.push_back(it->second);
   const auto& p = world_.odometry();
-  send(RobotMessage{Found{it->second, std::round(p.x), std::round(p.y), colour}}, true);
+  const Found found{it->second, std::round(p.x), std::round(p.y), colour};
+  pass_reports_[sheet] = found;
+  send(RobotMessage{found}, true);
 }
 
 }  // namespace teamd::nxt

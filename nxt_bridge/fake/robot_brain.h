@@ -2,7 +2,9 @@
 // time. The rescuer's waypoint search tour (which resumes after an obstacle: 2012 defect 1
 // fixed), each sheet reported once per pass with a stable key; the doctor's drive, beep and
 // attend with exactly one DONE per command id (defect 2 fixed); command ids remembered so a
-// resent command never runs twice; malformed input answered with ERR, never fatal.
+// resent command never runs twice (a resent search, the PC's sign that it reconnected, gets
+// this pass's FOUND reports again: a report lost with the link is not a patient lost);
+// malformed input answered with ERR, never fatal.
 // Speaks the teamd or the legacy profile. Not thread-safe: the fake NXT owns it.
 #pragma once
 
@@ -26,6 +28,7 @@ struct BrainOptions {
   ProfileKind profile = ProfileKind::teamd;
   std::string name = "Doctor1";
   std::uint64_t seed = 1;
+  std::optional<std::uint32_t> boot;  // HELLO's boot number; default: from the seed
   double speed_cm_s = 18;     // the 2012 robots' travel speed, about
   double turn_deg_s = 90;
   double beep_ms = 200;
@@ -62,8 +65,10 @@ class RobotBrain {
   int executions(CommandId id) const;
   const std::map<CommandId, int>& all_executions() const { return executions_; }
   const std::vector<int>& reported_keys() const { return reported_; }
+  std::vector<int> removed_keys() const;
   std::size_t legacy_done_sent() const { return legacy_done_; }
   std::size_t beeps() const { return beeps_; }
+  std::size_t reports_repeated() const { return reports_repeated_; }
   bool searching() const;
   double sim_ms() const { return sim_ms_; }
   std::uint32_t boot() const { return boot_; }
@@ -119,6 +124,8 @@ class RobotBrain {
 
   std::map<std::size_t, int> keys_;      // sheet index -> key
   std::vector<bool> reported_this_pass_;
+  std::map<std::size_t, Found> pass_reports_;  // sheet -> its FOUND in this pass
+  std::size_t reports_repeated_ = 0;
   std::vector<int> reported_;
   int next_key_ = 1;
   double colour_timer_ = 0, pose_timer_ = 0, battery_timer_ = 0, track_timer_ = 0;

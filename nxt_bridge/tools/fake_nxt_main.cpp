@@ -1,15 +1,19 @@
 // fake-nxt: a simulated LeJOS NXT on a TCP port, for the bridge, the tests and people.
 //   fake-nxt --listen tcp://127.0.0.1:PORT --robot rescuer|doctor --name NAME
 //            [--profile teamd|legacy] [--arena FILE] [--seed N] [--speed X]
-//            [--faults SPEC] [--svg FILE] [--start X,Y,H]
+//            [--faults SPEC] [--svg FILE] [--start X,Y,H] [--boot N]
 // Prints "listening on tcp://127.0.0.1:PORT" first (port 0 picks one); runs until SIGINT or
-// SIGTERM, then writes the SVG.
+// SIGTERM, then writes the SVG and prints one report line (what the robot did and what the
+// faults did: "fake-nxt NAME report: ..."), which the soak test checks.
 #include <spdlog/spdlog.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+#include <unistd.h>
 #include <iostream>
 #include <string>
 
@@ -22,8 +26,29 @@ int usage(const std::string& why) {
   std::cerr << "fake-nxt: " << why << "\n"
             << "usage: fake-nxt --listen tcp://127.0.0.1:PORT --robot rescuer|doctor --name NAME\n"
                "                [--profile teamd|legacy] [--arena FILE] [--seed N] [--speed X]\n"
-               "                [--faults SPEC] [--svg FILE] [--start X,Y,H] [--verbose]\n";
+               "                [--faults SPEC] [--svg FILE] [--start X,Y,H] [--boot N] [--verbose]\n";
   return 2;
+}
+
+std::string keys(const std::vector<int>& ks) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < ks.size(); ++i) out += (i ? "," : "") + std::to_string(ks[i]);
+  return out + "]";
+}
+
+// One line, key=value, for people and for the soak test: commands carried out (each id once,
+// or how many twice), messages, connections, what the faults did, sheets reported/removed.
+std::string report_line(const teamd::nxt::FakeNxt& fake) {
+  const auto s = fake.snapshot();
+  std::size_t twice = 0;
+  for (const auto& [id, n] : s.executions) twice += n > 1 ? 1 : 0;
+  std::ostringstream out;
+  out << "fake-nxt " << fake.name() << " report: commands=" << s.executions.size() << " executed_twice=" << twice
+      << " messages_sent=" << s.messages_sent << " messages_received=" << s.messages_received
+      << " connections=" << s.connections << " fault_drops=" << s.links_dropped_by_faults
+      << " corrupted_frames=" << s.frames_corrupted << " reports_repeated=" << s.reports_repeated
+      << " reported=" << keys(s.reported_keys) << " removed=" << keys(s.removed_keys);
+  return out.str();
 }
 
 }  // namespace
@@ -74,6 +99,10 @@ int main(int argc, char** argv) {
       options.faults = *f;
     } else if (arg == "--svg") {
       svg_path = value;
+    } else if (arg == "--boot") {
+      auto boot = parse_unsigned(value, 0xFFFFFFFFull);
+      if (!boot) return usage("--boot must be a number");
+      options.boot = static_cast<std::uint32_t>(*boot);
     } else if (arg == "--start") {
       double x, y, h;
       if (std::sscanf(value.c_str(), "%lf,%lf,%lf", &x, &y, &h) != 3) return usage("--start X,Y,H");
@@ -84,6 +113,13 @@ int main(int argc, char** argv) {
   }
   if (listen.empty() || !have_robot || !have_name) return usage("--listen, --robot and --name are required");
   if (!listen.starts_with("tcp://")) return usage("--listen takes tcp://IP:PORT");
+
+  if (!options.boot) {
+    // A restarted program is a new boot (the bridge then fails what the old one had
+    // acknowledged), so the default is not from the seed: same seed, same run, new boot.
+    const auto now = std::chrono::system_clock::now().time_since_epoch().count();
+    options.boot = static_cast<std::uint32_t>((static_cast<std::uint64_t>(now) ^ (getpid() * 2654435761u)) % 1000000000u + 1);
+  }
 
   boost::asio::io_context io;
   teamd::Clock clock(speed);
@@ -100,6 +136,7 @@ int main(int argc, char** argv) {
     io.stop();
   });
   io.run();
+  std::cout << report_line(fake) << std::endl;
   if (!svg_path.empty()) {
     std::ofstream out(svg_path);
     out << fake.svg();

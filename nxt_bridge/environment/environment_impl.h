@@ -1,0 +1,82 @@
+// Inside NxtEnvironment: one Robot per bound agent and the Impl that the environment's
+// files share (nxt_environment.cpp: start, busy, stop; robot_percepts.cpp: robot events and
+// link changes -> percepts; robot_actions.cpp: agent actions -> robot commands).
+// Session callbacks run on each session's strand; `mutex_` guards the per-robot state that
+// execute() (agents' threads) shares with them. Not a public header.
+#pragma once
+
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "environment/nxt_environment.h"
+#include "fake/fake_nxt.h"
+#include "session/robot_session.h"
+
+namespace teamd::nxt {
+
+enum class RobotState { connecting, connected, retrying, gave_up, stopped };
+
+struct Robot {
+  RobotBinding b;
+  std::optional<RobotRole> role;
+  std::unique_ptr<FakeNxt> fake;
+  std::unique_ptr<RobotSession> session;
+  // Guarded by Impl::mutex_.
+  RobotState state = RobotState::connecting;
+  bool connected_percept = false;
+  bool failure_reported = false;  // nxt_disconnected told since the last connect
+  bool first_failure_logged = false;
+  bool search_ended = false;
+  bool bump = false;
+  std::optional<Term> pose, obstacle, battery, disconnected, error;
+  std::set<std::string> notes;  // "does without" notes, said once each
+  std::vector<ActionCallback> legacy_search_waiters;
+  // Robot commands the agent's actions sent, and how they ended (the exit report).
+  std::size_t commands = 0, commands_done = 0, commands_failed = 0;
+};
+
+namespace percept {
+inline Term str(const std::string& s) { return Term::string(s); }
+inline Term num(double v) { return Term::number(std::round(v * 10) / 10); }
+inline Term lit(const char* f, std::vector<Term> args) { return Term::structure(intern(f), std::move(args)); }
+}  // namespace percept
+
+struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
+  explicit Impl(NxtEnvironmentOptions o) : o_(std::move(o)) {}
+
+  NxtEnvironmentOptions o_;
+  Runtime* runtime_ = nullptr;
+  std::unique_ptr<Environment> other_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  std::map<std::string, Robot*> by_agent_;
+  mutable std::mutex mutex_;
+  std::atomic<bool> stopping_{false}, stopped_{false}, started_{false};
+
+  // nxt_environment.cpp
+  void start(Runtime& runtime);
+  bool busy() const;
+  void stop();
+  void write_svg();
+  void report();
+
+  // robot_percepts.cpp
+  void add(Robot& r, const Term& t);
+  void remove(Robot& r, const Term& t);
+  void replace(Robot& r, std::optional<Term>& slot, const Term& t);
+  void note(Robot& r, const std::string& key, const std::string& text);
+  void on_event(Robot& r, const RobotEvent& e);
+  void on_link(Robot& r, const LinkEvent& e);
+
+  // robot_actions.cpp
+  void execute(const std::string& agent, const Term& action, ActionCallback done);
+  void send(Robot& r, Command c, ActionCallback done);
+};
+
+}  // namespace teamd::nxt

@@ -1,0 +1,156 @@
+// Robot events and link changes -> the agent's percepts (docs/robots.md, "Percepts"), and the
+// MAS's exit when a robot bound with nxt_give_up="exit" is given up.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <type_traits>
+#include <variant>
+
+#include "environment/environment_impl.h"
+#include "mas/runtime.h"
+
+namespace teamd::nxt {
+
+using percept::lit;
+using percept::num;
+using percept::str;
+
+void NxtEnvironment::Impl::add(Robot& r, const Term& t) {
+  if (!stopping_) runtime_->add_percept(r.b.agent, t);
+}
+void NxtEnvironment::Impl::remove(Robot& r, const Term& t) {
+  if (!stopping_) runtime_->remove_percept(r.b.agent, t);
+}
+void NxtEnvironment::Impl::replace(Robot& r, std::optional<Term>& slot, const Term& t) {
+  if (slot) remove(r, *slot);
+  slot = t;
+  add(r, t);
+}
+// Says once per robot what a legacy robot cannot do.
+void NxtEnvironment::Impl::note(Robot& r, const std::string& key, const std::string& text) {
+  std::lock_guard lock(mutex_);
+  if (!r.notes.insert(key).second) return;
+  std::fprintf(stderr, "teamd: nxt %s (legacy robot): %s\n", r.b.name.c_str(), text.c_str());
+}
+
+void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
+  if (stopping_) return;
+  std::visit(
+      [&](const auto& ev) {
+        using T = std::decay_t<decltype(ev)>;
+        if constexpr (std::is_same_v<T, Hello>) {
+          spdlog::info("nxt {}: hello from {} ({}, protocol {}, boot {})", r.b.name, ev.name, ev.role,
+                       ev.version, ev.boot);
+          auto role = parse_role(ev.role);
+          if (r.role && role && *role != *r.role) {
+            spdlog::warn("nxt {}: bound as a {} but the robot says it is a {}", r.b.name,
+                         role_name(*r.role), ev.role);
+          }
+        } else if constexpr (std::is_same_v<T, Found>) {
+          add(r, lit("found", {Term::number(ev.key), num(ev.x), num(ev.y),
+                               Term::atom(colour_atom_name(ev.colour))}));
+        } else if constexpr (std::is_same_v<T, Pose>) {
+          std::lock_guard lock(mutex_);
+          replace(r, r.pose, lit("pose", {num(ev.x), num(ev.y), num(ev.heading)}));
+        } else if constexpr (std::is_same_v<T, Obstacle>) {
+          std::lock_guard lock(mutex_);
+          replace(r, r.obstacle, lit("obstacle", {num(ev.distance_cm)}));
+        } else if constexpr (std::is_same_v<T, Bump>) {
+          std::lock_guard lock(mutex_);
+          if (r.bump) remove(r, Term::atom("bump"));
+          r.bump = true;
+          add(r, Term::atom("bump"));
+        } else if constexpr (std::is_same_v<T, Battery>) {
+          std::lock_guard lock(mutex_);
+          replace(r, r.battery, lit("battery", {Term::number(ev.millivolts)}));
+        } else if constexpr (std::is_same_v<T, SearchEnd>) {
+          std::vector<ActionCallback> waiters;
+          {
+            std::lock_guard lock(mutex_);
+            if (!r.search_ended) add(r, Term::atom("search_ended"));
+            r.search_ended = true;
+            waiters.swap(r.legacy_search_waiters);
+          }
+          for (auto& w : waiters) w(ActionOutcome{true, "", Term()});
+        } else if constexpr (std::is_same_v<T, RobotError>) {
+          std::lock_guard lock(mutex_);
+          replace(r, r.error, lit("nxt_error", {str(r.b.name), str(ev.text)}));
+        }
+      },
+      e);
+}
+
+void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
+  if (stopping_) return;
+  std::vector<ActionCallback> fail_waiters;
+  bool give_up_exit = false, poke = false;
+  {
+    std::lock_guard lock(mutex_);
+    switch (e.state) {
+      case LinkState::connected:
+        r.state = RobotState::connected;
+        if (r.disconnected) {
+          remove(r, *r.disconnected);
+          r.disconnected.reset();
+        }
+        r.failure_reported = false;
+        r.connected_percept = true;
+        add(r, lit("nxt_connected", {str(r.b.name)}));
+        break;
+      case LinkState::disconnected:
+        r.state = RobotState::retrying;
+        if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
+        r.connected_percept = false;
+        r.failure_reported = true;
+        replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
+        if (r.b.profile == ProfileKind::legacy) fail_waiters.swap(r.legacy_search_waiters);
+        break;
+      case LinkState::connect_failed:
+        r.state = RobotState::retrying;
+        if (!r.first_failure_logged) {
+          r.first_failure_logged = true;
+          std::fprintf(stderr,
+                       "teamd: agent %s: cannot reach robot %s at %s: %s; retrying with backoff "
+                       "(nxt_retry=%s)\n",
+                       r.b.agent.c_str(), r.b.name.c_str(), r.b.url.c_str(), e.reason.c_str(),
+                       r.b.retry ? std::to_string(r.b.retry).c_str() : "forever");
+        }
+        if (!r.failure_reported) {
+          r.failure_reported = true;
+          replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
+        }
+        break;
+      case LinkState::gave_up: {
+        r.state = RobotState::gave_up;
+        const std::string why = "gave up after " + std::to_string(r.b.retry) +
+                                " connection attempts: " + e.reason;
+        if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
+        r.connected_percept = false;
+        replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(why)}));
+        fail_waiters.swap(r.legacy_search_waiters);
+        give_up_exit = r.b.exit_on_give_up;
+        poke = true;
+        std::fprintf(stderr, "teamd: agent %s: robot %s (%s) unreachable, %s%s\n", r.b.agent.c_str(),
+                     r.b.name.c_str(), r.b.url.c_str(), why.c_str(),
+                     give_up_exit ? "; stopping the MAS (nxt_give_up=\"exit\")"
+                                  : "; its actions fail from now on (nxt_give_up=\"continue\")");
+        break;
+      }
+    }
+  }
+  for (auto& w : fail_waiters) {
+    w(ActionOutcome{false, "robot " + r.b.name + " disconnected: " + e.reason, Term()});
+  }
+  if (give_up_exit) {
+    // A moment (200 ms real) for the agents to see their failed actions, then exit.
+    const int code = o_.give_up_exit_code;
+    Runtime* runtime = runtime_;
+    runtime_->schedule_at(runtime_->clock().now_ms() + 200 * runtime_->clock().speed(),
+                          [runtime, code] { runtime->stop(code); });
+  } else if (poke) {
+    // busy() may have become false: let the runtime look at idleness again.
+    runtime_->schedule_at(runtime_->clock().now_ms(), [] {});
+  }
+}
+
+}  // namespace teamd::nxt
