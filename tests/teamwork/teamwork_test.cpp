@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <sstream>
@@ -138,6 +139,38 @@ TEST(Termination, TheTeamIsToldAndEveryMemberEndsTheCycle) {
   EXPECT_TRUE(r.has("[rescuer] ended hook: rescue achieved")) << r.out;
 }
 
+// The rescuer's lines between "a1 begins"/"a3 begins" and the matching "ends": how many of
+// its actions ran at once, at most.
+int max_overlap(const Outcome& r) {
+  int running = 0, most = 0;
+  for (const auto& l : r.lines) {
+    if (l.rfind("[rescuer] a", 0) != 0) continue;
+    if (l.find(" begins") != std::string::npos) most = std::max(most, ++running);
+    if (l.find(" ends") != std::string::npos) --running;
+  }
+  return most;
+}
+
+TEST(Execution, AMemberRunsIndependentActionsAtOnce) {
+  Outcome r = rescue("lanes");
+  EXPECT_EQ(r.status, 0) << r.out;
+  // injured(1) is discharged while the search for injured(2) is still going on.
+  ASSERT_GE(r.line("[rescuer] discharged injured(1)"), 0) << r.out;
+  EXPECT_LT(r.line("[rescuer] discharged injured(1)"), r.line("[rescuer] found injured(2)")) << r.out;
+  EXPECT_EQ(max_overlap(r), 2) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
+}
+
+TEST(Execution, ActionsSharingAnExclusiveRequirementTakeTurns) {
+  Outcome r = rescue("lanes_exclusive");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(max_overlap(r), 1) << r.out;
+  EXPECT_GT(r.line("[rescuer] discharged injured(1)"), r.line("[rescuer] found injured(2)")) << r.out;
+  for (int k = 1; k <= 3; ++k)
+    EXPECT_EQ(r.count("[rescuer] discharged injured(" + std::to_string(k) + ")"), 1) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
+}
+
 TEST(AlternativePlans, APlanThatFailsGivesWayToTheNext) {
   Outcome r = rescue("plan_failed");
   EXPECT_EQ(r.status, 0) << r.out;
@@ -191,6 +224,17 @@ TEST(Repair, AMemberWhoseRobotComesBackRejoins) {
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
   for (int k = 1; k <= 3; ++k)
     EXPECT_EQ(r.count("] attended injured(" + std::to_string(k) + ")"), 1) << r.out;
+}
+
+TEST(Repair, ALinkBackWithinTheGraceIsNoLoss) {
+  Outcome r = rescue("repair_grace");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_LT(r.line("[world] robot of doctor1 disconnected"), r.line("[world] robot of doctor1 connected again"))
+      << r.out;
+  EXPECT_FALSE(r.has("leaving the team")) << r.out;
+  EXPECT_FALSE(r.has("lost")) << r.out;
+  EXPECT_EQ(r.count("call for proposals"), 1) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] mission accomplished: [(injured(1)-doctor1),")) << r.out;
 }
 
 TEST(Repair, NobodyCanReplaceTheTaskIsImpossible) {
