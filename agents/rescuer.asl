@@ -90,6 +90,11 @@ tour_over :- search_ended | tour_done.
            "; injured ", Old, " goes to the next free doctor").
 
 +!team_changed(rescue, P, Team) <- .print("team for plan ", P, ": ", Team).
+// The library noticed a member lost (its robot link down longer than link_grace, no
+// heartbeat answer, ...): its patient goes back to the pool; the new team is printed next.
++lost(rescue, M, Why) <-
+    ?mission_seconds(S);
+    .print("[", S, "s] LOST ", M, " (", Why, "): whatever it was doing goes back to the pool").
 +!task_ended(rescue, St) <- .print("task rescue ended: ", St, " (told to every member)").
 
 // ---------------------------------------------------------------- the summary

@@ -18,3 +18,14 @@ set_tests_properties(rescue_fake_nxt_legacy PROPERTIES
     PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 3 found, 3 attended, 3 discharged"
     FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED"
     TIMEOUT 120)
+
+# tests/mission: the same mission with the real teamd binary against three fake-nxt
+# processes over loopback TCP (teamd and legacy profiles), repair with robots killed and
+# restarted, fake-nxt --svg, and the robot soak (short form; scripts/soak MINUTES runs it long).
+if(TARGET teamd_nxt_bridge AND TARGET fake-nxt)
+  teamd_test_suite(mission_tests mission teamd_nxt_bridge)
+  if(TARGET mission_tests)
+    target_compile_definitions(mission_tests PRIVATE FAKE_NXT_BINARY="$<TARGET_FILE:fake-nxt>")
+    add_dependencies(mission_tests fake-nxt)
+  endif()
+endif()
