@@ -107,13 +107,14 @@ tour_over :- search_ended | tour_done.
         ?found(K, X, Y, C);
         ?found_at(K, F);
         ?severity(C, Sev);
-        if (outcome(rescue, a2, injured(K), attended(D, _))) { Who = D } else { Who = nobody };
-        if (attended_at(K, A)) { At = A } else { At = "-" };
-        if (discharged_at(K, Dc)) { DAt = Dc } else { DAt = "-" };
+        if (outcome(rescue, a2, injured(K), attended(D, _)) & attended_at(K, A)) {
+            .concat("attended by ", D, " until ", A, "s", Att)
+        } else { Att = "not attended" };
+        if (discharged_at(K, Dc)) { .concat("discharged ", Dc, "s", Dis) } else { Dis = "not discharged" };
         .findall(Txt, left_at(K, LD, LN, LS) & .concat(LD, " left them at ", LS, "s for injured ", LN, "; ", Txt), Ls);
         !joined(Ls, Left);
         .print("injured ", K, " (", C, ", severity ", Sev, ") at (", X, ",", Y, "): found ", F, "s; ", Left,
-               "attended by ", Who, " until ", At, "s; discharged ", DAt, "s")
+               Att, "; ", Dis)
     };
     .count(left_at(_, _, _, _), NP);
     .length(Ks, NF);

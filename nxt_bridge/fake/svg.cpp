@@ -17,6 +17,21 @@ std::string fill_for(const std::string& colour) {
   return lower;
 }
 
+// Names and titles come from the command line and the .mas2j: escaped, so the file stays XML.
+std::string text(const std::string& raw) {
+  std::string out;
+  for (char c : raw) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", v);
@@ -37,7 +52,7 @@ std::string render_team_svg(const std::vector<std::pair<std::string, World>>& ro
   std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w + 20) +
                     "\" height=\"" + num(h + 40) + "\" viewBox=\"-10 -30 " + num(w + 20) + " " +
                     num(h + 40) + "\">\n";
-  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + title + "</text>\n";
+  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + text(title) + "</text>\n";
   out += "<rect x=\"0\" y=\"0\" width=\"" + num(w) + "\" height=\"" + num(h) +
          "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
   for (const auto& b : a.obstacles) {
@@ -53,7 +68,7 @@ std::string render_team_svg(const std::vector<std::pair<std::string, World>>& ro
     }
     out += "<rect x=\"" + X(s.x - s.w / 2) + "\" y=\"" + Y(s.y + s.h / 2) + "\" width=\"" +
            num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
-           "\" opacity=\"" + (removed ? "0.25" : "0.9") + "\"><title>" + s.colour +
+           "\" opacity=\"" + (removed ? "0.25" : "0.9") + "\"><title>" + text(s.colour) +
            (removed ? " (removed)" : "") + "</title></rect>\n";
   }
   std::size_t k = 0;
@@ -62,13 +77,13 @@ std::string render_team_svg(const std::vector<std::pair<std::string, World>>& ro
     std::string points;
     for (const auto& p : world.track()) points += X(p.x) + "," + Y(p.y) + " ";
     out += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + colour +
-           "\" stroke-width=\"2\"><title>" + name + "</title></polyline>\n";
+           "\" stroke-width=\"2\"><title>" + text(name) + " (track)</title></polyline>\n";
     const auto& t = world.truth();
     out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + num(World::body_radius * scale) +
-           "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\"><title>" + name +
+           "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\"><title>" + text(name) +
            "</title></circle>\n";
     out += "<text x=\"" + X(t.x + World::body_radius + 2) + "\" y=\"" + Y(t.y) +
-           "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"" + colour + "\">" + name + "</text>\n";
+           "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"" + colour + "\">" + text(name) + "</text>\n";
   }
   out += "</svg>\n";
   return out;
@@ -82,7 +97,7 @@ std::string render_svg(const World& world, const std::string& title) {
   std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w + 20) +
                     "\" height=\"" + num(h + 40) + "\" viewBox=\"-10 -30 " + num(w + 20) + " " +
                     num(h + 40) + "\">\n";
-  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + title + "</text>\n";
+  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + text(title) + "</text>\n";
   out += "<rect x=\"0\" y=\"0\" width=\"" + num(w) + "\" height=\"" + num(h) +
          "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
   for (const auto& b : a.obstacles) {
@@ -93,12 +108,13 @@ std::string render_svg(const World& world, const std::string& title) {
     const auto& s = a.sheets[i];
     out += "<rect x=\"" + X(s.x - s.w / 2) + "\" y=\"" + Y(s.y + s.h / 2) + "\" width=\"" +
            num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
-           "\" opacity=\"" + (world.removed(i) ? "0.25" : "0.9") + "\"><title>" + s.colour +
+           "\" opacity=\"" + (world.removed(i) ? "0.25" : "0.9") + "\"><title>" + text(s.colour) +
            (world.removed(i) ? " (removed)" : "") + "</title></rect>\n";
   }
   std::string points;
   for (const auto& p : world.track()) points += X(p.x) + "," + Y(p.y) + " ";
-  out += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"/>\n";
+  out += "<polyline points=\"" + points +
+         "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true track</title></polyline>\n";
   const auto& t = world.truth();
   const auto& o = world.odometry();
   out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + num(World::body_radius * scale) +

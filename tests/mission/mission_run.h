@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -215,6 +217,7 @@ inline Mission finish(ChildProcess& teamd, int limit_ms = kMissionMs) {
   m.out = teamd.out();
   m.err = teamd.err();
   m.lines = split_lines(m.out);
+  if (std::getenv("TEAMD_TEST_VERBOSE")) std::fprintf(stderr, "%s%s", m.out.c_str(), m.err.c_str());
   return m;
 }
 
