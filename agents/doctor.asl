@@ -33,11 +33,11 @@ free_doctor(Me) :- doctor(M) & M \== Me & not claimed(rescue, a2, _, M).
 better_candidate(Me, Mine) :- doctor(M) & M \== Me & busy_with(M, S) & (S < Mine | (S == Mine & M < Me)).
 
 +!outcome_received(rescue, a1, J, found(_, _, C)) :
-        attending(I, Mine) & severity(C, New) & New > Mine & .my_name(Me) &
+        attending(I, Mine) & severity(C, New) & New > Mine & .my_name(Me) & I = injured(KI) & J = injured(KJ) &
         not claimed(rescue, a2, J, _) & not free_doctor(Me) & not better_candidate(Me, Mine) &
         initiator(rescue, L) <-
     .abolish(attending(_, _));
-    .print("PREEMPT: leaving ", I, " (severity ", Mine, ") for ", J, " (severity ", New, ")");
+    .print("PREEMPT: leaving injured ", KI, " (severity ", Mine, ") for injured ", KJ, " (severity ", New, ")");
     .send(L, tell, preempted(Me, I, J));
     !abandon(rescue, a2, I);
     stop.

@@ -15,6 +15,7 @@ teamwork_quiet.                 // the library's own lines off: one line per eve
 +!start <-
     .nano_time(T0); +t0(T0);
     .print("mission: find, attend and discharge every injured person on the table");
+    .print("(times in [brackets] are mission seconds; lines starting with a date are teamd's log of the robot links)");
     !check_requirements(rescue);
     !summary;
     .stopMAS.

@@ -39,7 +39,7 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
       [&](const auto& ev) {
         using T = std::decay_t<decltype(ev)>;
         if constexpr (std::is_same_v<T, Hello>) {
-          spdlog::info("nxt {}: hello from {} ({}, protocol {}, boot {})", r.b.name, ev.name, ev.role,
+          spdlog::debug("nxt {}: hello from {} ({}, protocol {}, boot {})", r.b.name, ev.name, ev.role,
                        ev.version, ev.boot);
           auto role = parse_role(ev.role);
           if (r.role && role && *role != *r.role) {

@@ -35,7 +35,7 @@ struct FakeOptions {
   Arena arena = default_arena();
   std::optional<RobotPose> start;  // default: the 2012 start pose for the name/role
   std::uint64_t seed = 1;
-  std::optional<std::uint32_t> boot;  // HELLO's boot number (a restarted program: a new one)
+  std::optional<std::uint32_t> boot = std::nullopt;  // HELLO's boot number (a restarted program: a new one)
   FaultPlan faults;
   double step_ms = 20;        // simulation step (mission ms)
   double speed_cm_s = 18;

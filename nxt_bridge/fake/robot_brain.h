@@ -28,7 +28,7 @@ struct BrainOptions {
   ProfileKind profile = ProfileKind::teamd;
   std::string name = "Doctor1";
   std::uint64_t seed = 1;
-  std::optional<std::uint32_t> boot;  // HELLO's boot number; default: from the seed
+  std::optional<std::uint32_t> boot = std::nullopt;  // HELLO's boot number; default: from the seed
   double speed_cm_s = 18;     // the 2012 robots' travel speed, about
   double turn_deg_s = 90;
   double beep_ms = 200;

@@ -36,6 +36,10 @@ inline std::vector<std::string> split_lines(const std::string& text) {
   return out;
 }
 
+// After a child exited, its last output may still be in the pipes: wait until the reader
+// threads saw both pipes close (wait_for returns then, the text never being there).
+inline void drain(ChildProcess& child) { child.wait_for(std::string("\x01end of output\x01"), 5000); }
+
 // A fresh directory under the build's temporary area, removed at the end.
 class TempDir {
  public:
@@ -86,7 +90,9 @@ class FakeRobot {
   std::string stop() {
     if (!process_) return "";
     process_->kill(SIGTERM);
-    process_->wait_exit(10000);
+    auto st = process_->wait_exit(10000);
+    exit_status_ = st ? *st : -1;
+    drain(*process_);
     for (const auto& l : split_lines(process_->out()))
       if (l.find(" report: ") != std::string::npos) report_ = l;
     return report_;
@@ -94,6 +100,7 @@ class FakeRobot {
   const std::string& url() const { return url_; }
   const std::string& name() const { return name_; }
   const std::string& report() const { return report_; }
+  int exit_status() const { return exit_status_; }
   ChildProcess& process() { return *process_; }
 
  private:
@@ -102,6 +109,7 @@ class FakeRobot {
   std::string profile_, faults_, svg_;
   int port_;
   std::string url_, report_;
+  int exit_status_ = -1;
   std::unique_ptr<ChildProcess> process_;
 };
 
@@ -214,6 +222,7 @@ inline Mission finish(ChildProcess& teamd, int limit_ms = kMissionMs) {
   Mission m;
   auto st = teamd.wait_exit(limit_ms);
   m.status = st ? *st : -1;
+  drain(teamd);
   m.out = teamd.out();
   m.err = teamd.err();
   m.lines = split_lines(m.out);

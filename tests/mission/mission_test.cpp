@@ -59,7 +59,7 @@ void expect_preemption(const Mission& m) {
   const std::string leaver = sm[1];
   const int left = std::stoi(sm[2]), taken = std::stoi(sm[3]);
   EXPECT_GT(severity_of(colour_of(m, taken)), severity_of(colour_of(m, left))) << m.out;
-  const int preempted_at = m.line("[" + leaver + "] PREEMPT: leaving injured(" + std::to_string(left) + ")");
+  const int preempted_at = m.line("[" + leaver + "] PREEMPT: leaving injured " + std::to_string(left) + " ");
   ASSERT_GE(preempted_at, 0) << m.out;
   EXPECT_GT(m.line("[" + leaver + "] ASSIGNED injured " + std::to_string(taken) + " ", preempted_at), preempted_at)
       << m.out;

@@ -55,7 +55,8 @@ void soak_run(std::uint64_t seed, Figures& fig) {
   for (FakeRobot* r : {&lab.rescuer, &lab.doctor1, &lab.doctor2}) {
     auto f = report_fields(r->report());
     auto c = command_report(m.err, r->name());
-    loss(!f.empty() && c.has_value(), r->name() + ": no report");
+    loss(!f.empty() && c.has_value(), r->name() + ": no report (fake-nxt exit status " +
+                                          std::to_string(r->exit_status()) + ", stderr: " + r->process().err() + ")");
     if (f.empty() || !c) continue;
     loss(field(f, "executed_twice") == 0, r->name() + ": a command carried out twice: " + r->report());
     loss(field(f, "commands") == c->commands,
@@ -80,7 +81,8 @@ TEST(RobotSoak, TheMissionCompletesWithLinksDroppingAndFramesCorrupted) {
   const double minutes = minutes_env ? std::atof(minutes_env) : 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(minutes * 60);
   Figures fig;
-  std::uint64_t seed = 1;
+  const char* seed_env = std::getenv("TEAMD_SOAK_SEED");  // to replay a run the soak reported
+  std::uint64_t seed = seed_env ? std::strtoull(seed_env, nullptr, 10) : 1;
   do {
     soak_run(seed, fig);
     seed += 10;
