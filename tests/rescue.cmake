@@ -9,8 +9,10 @@ set_tests_properties(rescue_fake_nxt PROPERTIES
     FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED"
     TIMEOUT 120)
 
-# The same agents over the 2012 wire and strings (nxt_profile="legacy"): the fake legacy
-# rescuer, like the 2012 one, does not report Green sheets, so 3 of the 4 are rescued.
+# The same agents over the 2012 wire and strings (nxt_profile="legacy"): the 2012 rescuer
+# program reports only Red and Navy sheets (../shared/reference/original-system.md; that
+# is the robot's behaviour, not one of its listed defects), and the fake legacy rescuer is
+# faithful to it, so the mission is the 3 people it can see, and it completes.
 add_test(NAME rescue_fake_nxt_legacy
          COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
                  ${PROJECT_SOURCE_DIR}/agents/rescue_legacy.mas2j)
