@@ -33,10 +33,11 @@ teamwork_quiet.                 // the library's own lines off: one line per eve
 // reports becomes one work item injured(K). A sheet already reported is never reported
 // again (the robot keeps the percept; reported/1 guards it too).
 unreported(K) :- found(K, _, _, _) & not reported(K).
-// The robot's SEARCH_END, or the tour's command completing (its report may be lost with a link).
-tour_over :- search_ended | tour_done.
+// The tour's command completed (after the robot's SEARCH_END and its FOUND reports; with a
+// flaky link its DONE may come only after a reconnect, and no command is left unfinished).
+tour_over :- tour_done.
 
-+!perform(rescue, a1, I, O) : not searching & not search_ended <-
++!perform(rescue, a1, I, O) : not searching & not tour_over <-
     +searching;
     ?mission_seconds(S);
     .print("[", S, "s] search tour started");
@@ -57,7 +58,7 @@ tour_over :- search_ended | tour_done.
     !perform(rescue, a1, I, O).
 
 // The robot may still be connecting: wait for its link; a failed tour is tried again
-// (at most 3 times); a tour that cannot run at all ends the search (search_ended by hand).
+// (at most 3 times); a tour that cannot run at all ends the search (tour_done by hand).
 +!search <- !search(1).
 +!search(_N) <-
     if (not nxt_connected(_)) { .wait(nxt_connected(_), 10000, _) };

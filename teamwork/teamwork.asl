@@ -64,8 +64,6 @@ tw_alive(T) :- team(T, _, _) & not tw_left(T).
 
 tw_prio(T, A, I, P) :- priority(T, A, I, P).
 tw_prio(T, A, I, 0) :- not priority(T, A, I, _).
-// c(-Priority, Kind, -PlanPosition, Item, Action): work on known items (Kind 0) before
-// producing new ones (Kind 1), later actions of the plan first, items in term order.
 // A member performs several actions at once (one lane per action: the rescuer discharges
 // while its search goes on), but never two performs of one action, nor two actions that
 // share a requirement declared exclusive(R) (one robot's wheels, say).
@@ -73,6 +71,8 @@ tw_free(T, A) :- not tw_running(T, A, _) & not tw_conflict(T, A).
 tw_conflict(T, A) :-
     tw_running(T, B, _) & exclusive(R) &
     tw_action_reqs(A, Ra) & .member(R, Ra) & tw_action_reqs(B, Rb) & .member(R, Rb).
+// c(-Priority, Kind, -PlanPosition, Item, Action): work on known items (Kind 0) before
+// producing new ones (Kind 1), later actions of the plan first, items in term order.
 tw_candidate(T, c(NP, 0, NIdx, I, A)) :-
     .my_name(Me) & team(T, P, _) & plan(P, As) & .nth(Idx, As, A) &
     prerequisite(A, Pre1) & tw_can(T, Me, A) & tw_free(T, A) &

@@ -255,6 +255,7 @@ void RobotBrain::start_job() {
       waypoint_ = 0;
       reported_this_pass_.assign(reported_this_pass_.size(), false);
       pass_reports_.clear();
+      colour_timer_ = 0;  // polls from the tour's start: the same finds whenever it starts
       nav_to(rescuer_tour()[0].x, rescuer_tour()[0].y);
       break;
     default: break;

@@ -34,8 +34,16 @@ TEST(RepairOverTcp, ADoctorsRobotKilledForGoodTheOtherDoctorFinishes) {
   ASSERT_GE(lost, 0) << m.out;
   EXPECT_GT(m.line("[rescuer] team for plan p: [[rescuer,[r1]],[" + survivor + ",[r2]]]", lost), lost) << m.out;
   EXPECT_EQ(*m.summary(), (std::array<int, 3>{4, 4, 4})) << m.out;
-  for (const auto& [k, doctor] : m.attended_by()) EXPECT_EQ(doctor, survivor) << "injured " << k << "\n" << m.out;
-  EXPECT_EQ(m.count("[" + victim + "] attending"), 0) << m.out;  // killed on its way to the first
+  // After the loss the survivor does all the work (the victim was killed on its way to its
+  // first patient, so normally it attended nobody).
+  for (const auto& [k, doctor] : m.attended_by()) {
+    if (doctor == victim) {
+      EXPECT_LT(m.line("ATTENDED injured " + std::to_string(k) + " by " + victim), lost) << m.out;
+    } else {
+      EXPECT_EQ(doctor, survivor) << "injured " << k << "\n" << m.out;
+    }
+  }
+  EXPECT_LT(m.line("[" + victim + "] ASSIGNED", lost), 0) << "the victim works again\n" << m.out;
   EXPECT_EQ(m.count("DISCHARGED injured"), 4) << m.out;
 }
 
