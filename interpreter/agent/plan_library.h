@@ -21,7 +21,8 @@ class PlanLibrary {
   // `label_annots` are added to the label (Jason's source(self), url("file:...")).
   Expected<PlanPtr> add(PlanPtr plan, bool at_beginning = false,
                         const std::vector<Term>& label_annots = {});
-  // Removes the plan with this label (its functor and args); true if one was removed.
+  // Takes `source` (a source(S) term) off the label of the plan with this label (its functor
+  // and args); the plan is removed when no source is left. True if the label exists.
   bool remove(const Term& label, const Term& source);
 
   // Plans whose trigger has the same operator, type, functor and arity, in order.
@@ -50,6 +51,8 @@ class PlanLibrary {
             literal.negated()};
   }
   void rebuild_index();
+  static PlanPtr with_label(const Plan& plan, const Term& annots);
+  void replace(PlanPtr& slot, PlanPtr plan);
 
   std::vector<PlanPtr> plans_;
   std::unordered_map<Key, std::vector<PlanPtr>, KeyHash> index_;

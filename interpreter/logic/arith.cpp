@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <string>
@@ -34,6 +36,16 @@ Expected<std::vector<double>> number_list(const Term& t, std::uint32_t offset, c
   return out;
 }
 
+// Java's (int) cast of a double: truncates toward zero, saturates, NaN becomes 0.
+std::int32_t java_int(double v) {
+  if (std::isnan(v)) return 0;
+  if (v >= static_cast<double>(std::numeric_limits<std::int32_t>::max()))
+    return std::numeric_limits<std::int32_t>::max();
+  if (v <= static_cast<double>(std::numeric_limits<std::int32_t>::min()))
+    return std::numeric_limits<std::int32_t>::min();
+  return static_cast<std::int32_t>(v);
+}
+
 class Evaluator {
  public:
   Evaluator(const Bindings& env, ArithContext* context) : env_(env), context_(context) {}
@@ -60,15 +72,14 @@ class Evaluator {
       case Op::div: return a / b;
       case Op::pow: return std::pow(a, b);
       case Op::int_div: {
-        const auto la = static_cast<long long>(a), lb = static_cast<long long>(b);
+        // Jason: (int) x / (int) y, Java's saturating double-to-int cast and int division.
+        const std::int32_t la = java_int(a), lb = java_int(b);
         if (lb == 0) return Error{"division by zero in div"};
+        if (la == std::numeric_limits<std::int32_t>::min() && lb == -1) return static_cast<double>(la);
         return static_cast<double>(la / lb);
       }
-      case Op::mod: {
-        const auto la = static_cast<long long>(a), lb = static_cast<long long>(b);
-        if (lb == 0) return Error{"division by zero in mod"};
-        return static_cast<double>(la % lb);
-      }
+      // Jason: Java's double remainder (sign of the dividend, 7.5 mod 2 is 1.5, x mod 0 is NaN).
+      case Op::mod: return std::fmod(a, b);
       default: return not_a_number(expr);
     }
   }

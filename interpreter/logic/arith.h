@@ -1,5 +1,6 @@
 // Arithmetic with Jason's results: numbers are doubles, `/` divides exactly (5/2 = 2.5),
-// `div` and `mod` truncate as Java's long / and % (-7 mod 3 = -1), and the math.* functions.
+// `div` as Java's (int) x / (int) y, `mod` as Java's double % (-7 mod 3 = -1, 7.5 mod 2 = 1.5),
+// and the math.* functions.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +20,7 @@ class ArithContext {
 };
 
 // Evaluates the arithmetic term `t` (a number, a bound variable or an expression).
-// Errors: unbound variable, non-number operand, unknown function, division by zero in div/mod.
+// Errors: unbound variable, non-number operand, unknown function, division by zero in div (x mod 0 is NaN, as in Java).
 Expected<double> evaluate(const Term& t, std::uint32_t offset, const Bindings& env,
                           ArithContext* context = nullptr);
 

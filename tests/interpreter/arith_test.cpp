@@ -1,0 +1,66 @@
+// Arithmetic evaluation against the results Jason 3.x (Java) gives: parsed expressions, evaluated.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "logic/arith.h"
+#include "syntax/parse.h"
+#include "terms/term_print.h"
+
+namespace teamd {
+namespace {
+
+Expected<double> eval_text(const std::string& text) {
+  auto parsed = parse_term(text);
+  EXPECT_TRUE(parsed.ok()) << text;
+  Bindings env;
+  return evaluate(*parsed.value, 0, env);
+}
+
+double value_of(const std::string& text) {
+  auto result = eval_text(text);
+  EXPECT_TRUE(result) << text << ": " << (result ? "" : result.error().message);
+  return result ? *result : std::nan("");
+}
+
+TEST(Arith, DivisionIsExactAndDivTruncatesTowardZero) {
+  EXPECT_EQ(value_of("5 / 2"), 2.5);
+  EXPECT_EQ(value_of("7 div 2"), 3);
+  EXPECT_EQ(value_of("-7 div 2"), -3);
+  EXPECT_EQ(value_of("7 div -2"), -3);
+  EXPECT_EQ(value_of("7.9 div 2.9"), 3);  // both operands truncated first: 7 / 2
+}
+
+TEST(Arith, DivSaturatesLikeJavasIntCast) {
+  EXPECT_EQ(value_of("10000000000 div 1"), 2147483647);
+  EXPECT_EQ(value_of("-10000000000 div 1"), -2147483648.0);
+  EXPECT_EQ(value_of("-10000000000 div -1"), -2147483648.0);  // Java's int overflow wraps
+}
+
+TEST(Arith, DivByZeroIsAnError) {
+  auto result = eval_text("1 div 0");
+  ASSERT_FALSE(result);
+  EXPECT_NE(result.error().message.find("division by zero"), std::string::npos);
+  EXPECT_FALSE(eval_text("1 div 0.5"));  // 0.5 truncates to 0
+}
+
+TEST(Arith, ModIsJavasDoubleRemainder) {
+  EXPECT_EQ(value_of("7 mod 3"), 1);
+  EXPECT_EQ(value_of("-7 mod 3"), -1);
+  EXPECT_EQ(value_of("-7 mod 2"), -1);
+  EXPECT_EQ(value_of("7 mod -2"), 1);
+  EXPECT_EQ(value_of("7.5 mod 2"), 1.5);
+  EXPECT_TRUE(std::isnan(value_of("1 mod 0")));
+}
+
+TEST(Arith, PowerAndFunctions) {
+  EXPECT_EQ(value_of("2 ** 3"), 8);
+  EXPECT_EQ(value_of("2 ** -1"), 0.5);
+  EXPECT_EQ(value_of("math.round(2.5)"), 3);
+  EXPECT_EQ(value_of("math.round(-2.5)"), -2);
+  EXPECT_EQ(value_of("math.abs(-3) + math.max(1, 4)"), 7);
+}
+
+}  // namespace
+}  // namespace teamd
