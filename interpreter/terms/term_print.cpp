@@ -181,7 +181,8 @@ void print_term(std::string& out, const Term& t) {
       print_expr(out, t);
       return;
     case TermKind::structure: {
-      if (source_form && t.arity() == 1 && t.arg(0).is_string() && !t.negated() &&
+      // Plan, trigger and body terms print as Jason prints them (and as they parse back).
+      if (t.arity() == 1 && t.arg(0).is_string() && !t.negated() &&
           (atom_name(t.functor()) == "$plan" || atom_name(t.functor()) == "$body")) {
         out += "{ ";
         out += t.arg(0).string_value();

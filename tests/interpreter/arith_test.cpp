@@ -62,5 +62,45 @@ TEST(Arith, PowerAndFunctions) {
   EXPECT_EQ(value_of("math.abs(-3) + math.max(1, 4)"), 7);
 }
 
+TEST(Arith, EveryMathFunctionAsJavasMath) {
+  EXPECT_EQ(value_of("math.sqrt(16)"), 4);
+  EXPECT_EQ(value_of("math.floor(-2.5)"), -3);
+  EXPECT_EQ(value_of("math.ceil(2.1)"), 3);
+  EXPECT_EQ(value_of("math.min(2, -1)"), -1);
+  EXPECT_EQ(value_of("math.pow(2, 10)"), 1024);
+  EXPECT_DOUBLE_EQ(value_of("math.e"), std::exp(1.0));
+  EXPECT_DOUBLE_EQ(value_of("math.pi"), M_PI);
+  EXPECT_DOUBLE_EQ(value_of("math.exp(1)"), std::exp(1.0));
+  EXPECT_DOUBLE_EQ(value_of("math.log(math.e)"), 1);
+  EXPECT_DOUBLE_EQ(value_of("math.sin(math.pi / 2)"), 1);
+  EXPECT_DOUBLE_EQ(value_of("math.cos(0)"), 1);
+  EXPECT_DOUBLE_EQ(value_of("math.tan(0)"), 0);
+  EXPECT_DOUBLE_EQ(value_of("math.asin(1)"), M_PI / 2);
+  EXPECT_DOUBLE_EQ(value_of("math.acos(1)"), 0);
+  EXPECT_DOUBLE_EQ(value_of("math.atan(1)"), M_PI / 4);
+  EXPECT_TRUE(std::isnan(value_of("math.sqrt(-1)")));
+}
+
+TEST(Arith, ListStatistics) {
+  EXPECT_EQ(value_of("math.sum([1, 2, 3.5])"), 6.5);
+  EXPECT_EQ(value_of("math.average([1, 2, 3, 6])"), 3);
+  EXPECT_EQ(value_of("math.median([5, 1, 3])"), 3);
+  EXPECT_EQ(value_of("math.median([4, 1, 3, 2])"), 2.5);
+  EXPECT_DOUBLE_EQ(value_of("math.std_dev([2, 4, 4, 4, 5, 5, 7, 9])"), std::sqrt(32.0 / 7.0));
+  EXPECT_EQ(value_of(".length([a, b, c])"), 3);
+  EXPECT_FALSE(eval_text("math.sum([1, a])"));
+}
+
+TEST(Arith, RandomIsInItsRange) {
+  for (int i = 0; i < 100; ++i) {
+    const double r = value_of("math.random(5)");
+    EXPECT_GE(r, 0);
+    EXPECT_LT(r, 5);
+    const double u = value_of("math.random");
+    EXPECT_GE(u, 0);
+    EXPECT_LT(u, 1);
+  }
+}
+
 }  // namespace
 }  // namespace teamd

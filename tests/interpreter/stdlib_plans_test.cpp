@@ -46,5 +46,36 @@ TEST(StdlibPlans, ADifferentPlanUnderAnExistingLabelIsAnError) {
   });
 }
 
+TEST(StdlibPlans, PlanLabelGivesThePlanAsATerm) {
+  run_cases({
+      {".add_plan({ @lbl +!g(X) <- .print(X) }); .plan_label(P, lbl); .print(P)",
+       {"{ @lbl[source(self)] +!g(X) <- .print(X) }"}},
+      {".plan_label(P, nothing_here)", {"error ia_failed: "}},
+  });
+}
+
+TEST(StdlibPlans, ListPlansPrintsThePlansOfATrigger) {
+  const auto lines = run_program(
+      "!t.\n+!t <- .list_plans({+!g(_)}).\n@a +!g(1) <- .print(one).\n@b +!g(N) <- .print(N).\n"
+      "@c +!h <- true.\n");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[0].find("@a"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("@b"), std::string::npos) << lines[1];
+}
+
+TEST(StdlibTypes, NumberStructureLiteralList) {
+  run_cases({
+      {"if (.number(3) & .number(-2.5)) { .print(yes) }; if (not .number(a) & not .number(\"3\")) { .print(no) }",
+       {"yes", "no"}},
+      {"if (.structure(f(x)) & .structure([a])) { .print(yes) }; if (not .structure(3)) { .print(no) }",
+       {"yes", "no"}},
+      {"if (.literal(p) & .literal(~p(1)[a])) { .print(yes) }; if (not .literal(3) & not .literal(\"s\")) { .print(no) }",
+       {"yes", "no"}},
+      {"if (.list([]) & .list([a|_])) { .print(yes) }; if (not .list(a) & not .list(f([]))) { .print(no) }",
+       {"yes", "no"}},
+      {".perceive; .print(perceived)", {"perceived"}},
+  });
+}
+
 }  // namespace
 }  // namespace teamd::testing

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "agent/agent.h"
+#include "logic/unify.h"
 #include "stdlib/goals/goals.h"
 
 namespace teamd {
@@ -33,14 +34,20 @@ IaResult drop_all_events(IaCall& call) {
   return IaResult::success();
 }
 
+// Jason's drop_event: every +!D event that unifies with D leaves the queue (events only:
+// intentions with the goal stay; no event is generated).
 IaResult drop_event(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".drop_event needs a goal", "wrong_arguments");
   const Term goal = call.arg(0);
+  const std::uint32_t goal_span = var_span(goal);
   auto& events = call.agent().events();
   events.erase(std::remove_if(events.begin(), events.end(),
                               [&](const Event& e) {
-                                return !e.intention && e.trigger.literal.functor() == goal.functor() &&
-                                       e.trigger.literal.arity() == goal.arity();
+                                if (e.trigger.op != TriggerOp::add || e.trigger.type != TriggerType::achieve)
+                                  return false;
+                                Bindings env;
+                                env.allocate(goal_span + var_span(e.trigger.literal));
+                                return unify(goal, 0, e.trigger.literal, goal_span, env);
                               }),
                events.end());
   return IaResult::success();

@@ -1,6 +1,9 @@
 // .intend(G), .desire(G), .intention(Id, State, Stack), .current_intention(I): what the
 // agent is committed to, as backtracking internal actions.
+#include <algorithm>
+
 #include "agent/agent.h"
+#include "agent/plan_text.h"
 #include "logic/unify.h"
 #include "stdlib/goals/goals.h"
 #include "terms/term_print.h"
@@ -57,13 +60,53 @@ IaResult desire(IaCall& call) {
   return IaResult::solutions(std::make_unique<Candidates>(call, 0, std::move(goals)));
 }
 
+// Jason's IntendedMeans.getAsTerm: im(Label, {Trigger}, {RemainingBody}, Unifier), the label
+// with the plan's code_src and code_line, the unifier as [map(_, Value), ...] of bound variables.
+Term describe_intended_means(const IntendedMeans& im) {
+  static const AtomId im_functor = intern("im"), plan_term = intern("$plan"),
+                      body_term = intern("$body"), map_functor = intern("map");
+  Term label;
+  Body remaining;
+  Term unifier = Term::list({});
+  if (im.plan) {
+    const Plan& plan = *im.plan;
+    Term annots = plan.label.annots();
+    annots = add_annot(annots, Term::structure(intern("code_src"),
+                                               {Term::string(plan.pos.file == atoms::nil
+                                                                 ? std::string_view("no_code")
+                                                                 : atom_name(plan.pos.file))}));
+    annots = add_annot(annots, Term::structure(intern("code_line"),
+                                               {Term::number(static_cast<double>(plan.pos.line))}));
+    label = with_annots(plan.label, annots);
+    if (!im.cursors.empty() && im.cursors.front().body) {
+      const Body& body = *im.cursors.front().body;
+      const std::size_t from = std::min(im.cursors.front().index, body.size());
+      remaining.assign(body.begin() + static_cast<std::ptrdiff_t>(from), body.end());
+    }
+    // Fresh slots for the keys, so that each key is a distinct free variable after resolve.
+    std::vector<std::uint32_t> bound;
+    for (std::uint32_t slot = 0; slot < plan.var_count && slot < im.env.size(); ++slot)
+      if (im.env.is_bound(slot)) bound.push_back(slot);
+    Bindings env = im.env;
+    const std::uint32_t keys = env.allocate(static_cast<std::uint32_t>(bound.size()));
+    std::vector<Term> pairs;
+    for (std::size_t k = 0; k < bound.size(); ++k) {
+      const AtomId name = bound[k] < plan.var_names.size() ? plan.var_names[bound[k]] : atoms::nil;
+      pairs.push_back(Term::structure(map_functor, {Term::var(keys + static_cast<std::uint32_t>(k), name),
+                                                    Term::var(bound[k], name)}));
+    }
+    unifier = resolve(Term::list(pairs), 0, env);
+  }
+  return Term::structure(im_functor, {label,
+                                      Term::structure(plan_term, {Term::string(to_string(im.trigger))}),
+                                      Term::structure(body_term, {Term::string(body_to_string(remaining))}),
+                                      unifier});
+}
+
 Term describe_intention(const Intention& intention) {
   std::vector<Term> stack;
-  for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it) {
-    const IntendedMeans& im = **it;
-    stack.push_back(Term::structure(intern("im"), {im.plan ? im.plan->label : Term(),
-                                                   Term::string(to_string(im.trigger))}));
-  }
+  for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
+    stack.push_back(describe_intended_means(**it));
   return Term::structure(intern("intention"),
                          {Term::number(static_cast<double>(intention.id)), Term::list(stack)});
 }

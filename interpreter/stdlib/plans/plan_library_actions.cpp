@@ -38,6 +38,25 @@ IaResult add_plan(IaCall& call) {
   return IaResult::success();
 }
 
+// A plan as a plan term, printed as Jason prints one: { @label +!g : c <- b } (no final dot).
+Term plan_as_term(const Plan& plan) {
+  static const AtomId plan_functor = intern("$plan");
+  std::string text = plan_to_string(plan);
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return Term::structure(plan_functor, {Term::string(text)});
+}
+
+// The plans whose trigger unifies with `trigger`, in library order.
+std::vector<PlanPtr> relevant_to(Agent& agent, const Trigger& trigger) {
+  std::vector<PlanPtr> out;
+  for (const PlanPtr& plan : agent.plans().candidates(trigger)) {
+    Bindings env;
+    env.allocate(plan->var_count + var_span(trigger.literal));
+    if (unify(plan->trigger.literal, 0, trigger.literal, plan->var_count, env)) out.push_back(plan);
+  }
+  return out;
+}
+
 IaResult remove_plan(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".remove_plan needs a label", "wrong_arguments");
   const Term what = call.arg(0);
@@ -53,11 +72,8 @@ IaResult relevant_plans(IaCall& call) {
   if (!trigger) return IaResult::error(trigger.error().message, "wrong_arguments");
   std::vector<Term> plans;
   std::vector<Term> labels;
-  for (const PlanPtr& plan : call.agent().plans().candidates(*trigger)) {
-    Bindings env;
-    env.allocate(plan->var_count + var_span(trigger->literal));
-    if (!unify(plan->trigger.literal, 0, trigger->literal, plan->var_count, env)) continue;
-    plans.push_back(Term::structure(intern("$plan"), {Term::string(plan_to_string(*plan))}));
+  for (const PlanPtr& plan : relevant_to(call.agent(), *trigger)) {
+    plans.push_back(plan_as_term(*plan));
     labels.push_back(plan->label);
   }
   if (!call.unify_arg(1, Term::list(plans))) return IaResult::fail();
@@ -70,15 +86,22 @@ IaResult plan_label(IaCall& call) {
   const Term label = call.arg(1);
   for (const PlanPtr& plan : call.agent().plans().all()) {
     if (plan->label.functor() != label.functor()) continue;
-    return call.unify_arg(0, Term::structure(intern("$plan"), {Term::string(plan_to_string(*plan))}))
+    return call.unify_arg(0, plan_as_term(*plan))
                ? IaResult::success()
                : IaResult::fail();
   }
   return IaResult::fail();
 }
 
+// .list_plans prints every plan; .list_plans({+!g(_)}) the plans relevant for that trigger.
 IaResult list_plans(IaCall& call) {
-  for (const PlanPtr& plan : call.agent().plans().all()) call.agent().print(plan_to_string(*plan));
+  if (call.arity() == 0) {
+    for (const PlanPtr& plan : call.agent().plans().all()) call.agent().print(plan_to_string(*plan));
+    return IaResult::success();
+  }
+  auto trigger = trigger_from_term(call.arg(0));
+  if (!trigger) return IaResult::error(trigger.error().message, "wrong_arguments");
+  for (const PlanPtr& plan : relevant_to(call.agent(), *trigger)) call.agent().print(plan_to_string(*plan));
   return IaResult::success();
 }
 
