@@ -239,6 +239,22 @@ void Lowering::append_step(Body& out, const ast::Step& step, VarScope& scope) {
   }
 }
 
+// Jason's parser turns if/while/for and the fork operators into these internal actions; in
+// teamd they are body steps, and the hand-written action (whose {..} arguments would need
+// the plan's variables) is refused at load time rather than failing when it runs.
+void Lowering::reject_control_action(const ast::Node& node) {
+  static const std::pair<std::string_view, std::string_view> control[] = {
+      {".if_then_else", "if (C) { ... } elif (C) { ... } else { ... }"},
+      {".loop", "while (C) { ... }"},
+      {".foreach", "for (C) { ... }"},
+      {".fork", "B1 |&| B2 or B1 ||| B2"},
+      {".join", "B1 |&| B2 or B1 ||| B2"}};
+  for (const auto& [name, construct] : control)
+    if (node.text == name)
+      error(ast::offset_of(node), "'" + std::string(name) + "' is what Jason makes of " +
+                                      std::string(construct) + ": write that instead");
+}
+
 // Simple steps: classifies a plain formula (action, internal action or constraint) and
 // checks that goals and belief updates have a literal.
 void Lowering::append_formula(Body& out, const ast::Step& step, VarScope& scope) {
@@ -257,6 +273,7 @@ void Lowering::append_formula(Body& out, const ast::Step& step, VarScope& scope)
           return;  // `<- true` and `; true;` do nothing
         } else if (is_internal_action_text(node.text)) {
           s.kind = StepKind::internal_action;
+          reject_control_action(node);
         } else if (node.negated) {
           error(at, "an action cannot be strongly negated");
         }

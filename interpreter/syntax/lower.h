@@ -55,6 +55,7 @@ class Lowering {
   BodyPtr body(const ast::Body& steps, VarScope& scope);
   void append_step(Body& out, const ast::Step& step, VarScope& scope);
   void append_formula(Body& out, const ast::Step& step, VarScope& scope);
+  void reject_control_action(const ast::Node& node);
   void warn_singletons(const VarScope& scope, const std::string& where);
 
   const SourceText& source_;
