@@ -62,5 +62,10 @@ if(EXISTS ${conformance_dir}/check)
              COMMAND bash ${conformance_dir}/check -r "$<TARGET_FILE:teamd> --threads 1" ${program})
     set_tests_properties(conformance_${program} PROPERTIES
       PASS_REGULAR_EXPRESSION "^PASS ${program}\n1 passed, 0 failed" TIMEOUT 90)
+    # And `teamd check` accepts the project and the agents it reaches (status 0; warnings,
+    # such as the corpus's deliberate singleton variables, are allowed).
+    add_test(NAME conformance_check_${program}
+             COMMAND $<TARGET_FILE:teamd> check ${program_dir}/${program}.mas2j)
+    set_tests_properties(conformance_check_${program} PROPERTIES TIMEOUT 30)
   endforeach()
 endif()
