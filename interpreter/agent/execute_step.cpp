@@ -67,6 +67,7 @@ bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
 
 bool ReasoningCycle::run_action(const IntentionPtr& intention, IntendedMeans& means,
                                 const Step& step) {
+  if (step.term.is_var()) return run_variable_step(intention, means, step);
   const Term action = resolve(step.term, 0, means.env);
   const std::uint64_t token = agent_.suspend(*intention, IntentionState::waiting_action);
   const std::uint64_t id = intention->id;
@@ -85,9 +86,44 @@ bool ReasoningCycle::run_action(const IntentionPtr& intention, IntendedMeans& me
   return false;
 }
 
+// Jason: a variable as a body formula runs what it is bound to (an internal action or an
+// environment action); unbound it fails with body_var_without_value, bound to a number or
+// a string with body_var_not_literal.
+bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMeans& means,
+                                       const Step& step) {
+  const auto bound = means.env.deref(step.term, 0);
+  const Term value = *bound.term;
+  const std::uint32_t offset = bound.offset;
+  const std::string where = std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
+  if (value.is_var()) {
+    generate_goal_deletion(intention, failure("body_var_without_value",
+                                              where + ": Variable '" + to_string(step.term) +
+                                                  "' must be ground."));
+    return false;
+  }
+  if (!value.is_literal()) {
+    generate_goal_deletion(intention, failure("body_var_not_literal",
+                                              where + ": Variable '" + to_string(step.term) +
+                                                  "' must be a Literal and not '" + to_string(value) +
+                                                  "' to be used in '" + to_string(step.term) + "'."));
+    return false;
+  }
+  if (is_internal_action_name(value.functor()))
+    return finish_internal_action(
+        intention, means, agent_.call_action(value, offset, means.env, intention.get(), step.pos));
+  Step action = step;
+  action.term = resolve(value, offset, means.env);
+  return run_action(intention, means, action);
+}
+
 bool ReasoningCycle::run_internal_action(const IntentionPtr& intention, IntendedMeans& means,
                                          const Step& step) {
-  IaResult result = agent_.call_action(step.term, 0, means.env, intention.get(), step.pos);
+  return finish_internal_action(
+      intention, means, agent_.call_action(step.term, 0, means.env, intention.get(), step.pos));
+}
+
+bool ReasoningCycle::finish_internal_action(const IntentionPtr& intention, IntendedMeans& means,
+                                            IaResult result) {
   switch (result.kind()) {
     case IaResult::Kind::succeeded:
       break;

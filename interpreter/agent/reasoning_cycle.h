@@ -63,6 +63,8 @@ class ReasoningCycle {
   // (back in the queue) now.
   bool run_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool run_internal_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool run_variable_step(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool finish_internal_action(const IntentionPtr& intention, IntendedMeans& means, IaResult result);
   bool run_achieve(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   // Fails the intention's step when the event queue holds max_events already.

@@ -1,0 +1,37 @@
+// A variable as a body formula (Jason's "body variable"): it runs what it is bound to, an
+// internal action or an environment action; unbound, or bound to a non-literal, it fails the
+// goal with Jason's error ids and messages.
+#include <gtest/gtest.h>
+
+#include "agent_fixture.h"
+
+namespace teamd {
+namespace {
+
+using testing::run_program;
+using Lines = std::vector<std::string>;
+
+TEST(VariableSteps, ABoundVariableRunsItsInternalAction) {
+  auto run = run_program(R"(
+    !t.
+    +!t <- A = .print(hello); A; B = .concat("a", "b", R); B; .print(R).
+  )");
+  EXPECT_EQ(run.lines_of("ag"), (Lines{"hello", "ab"}));
+}
+
+TEST(VariableSteps, AnUnboundOrNonLiteralVariableFailsTheGoal) {
+  auto run = run_program(R"(
+    !u. !w.
+    +!u <- C; .print(not_here).
+    -!u[error(E), error_msg(M)] <- .print(E, " ", M).
+    +!w <- D = 3; D.
+    -!w[error(E), error_msg(M)] <- .print(E, " ", M).
+  )");
+  EXPECT_EQ(run.lines_of("ag"),
+            (Lines{"body_var_without_value ag.asl:3: Variable 'C' must be ground.",
+                   "body_var_not_literal ag.asl:5: Variable 'D' must be a Literal and not '3' to be "
+                   "used in 'D'."}));
+}
+
+}  // namespace
+}  // namespace teamd
