@@ -9,3 +9,9 @@ if(TARGET teamd_nxt_bridge AND TARGET teamd_micro_bench)
   # benchmark_main supplies main() unless a bench file defines BENCHMARK_MAIN itself.
   target_link_libraries(teamd_micro_bench PRIVATE teamd_nxt_bridge benchmark::benchmark_main)
 endif()
+if(TARGET teamd_nxt_bridge)
+  # Benchmark 9 (reaction latency): a minimal loopback robot that times BUMP -> CMD BEEP.
+  add_executable(nxt_latency latency/nxt_latency.cpp)
+  target_link_libraries(nxt_latency PRIVATE teamd_nxt_bridge)
+  teamd_warnings(nxt_latency)
+endif()

@@ -24,8 +24,7 @@ Agent::Agent(std::string name, AgentHost& host, const IaRegistry& actions, Agent
       name_atom_(intern(name_)),
       host_(host),
       actions_(actions),
-      settings_(settings),
-      rng_(std::hash<std::string>{}(name_)) {}
+      settings_(settings) {}
 
 Agent::~Agent() = default;
 
@@ -274,6 +273,11 @@ Expected<double> Agent::count_solutions(const Term& query) {
   return n;
 }
 
-double Agent::random_unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_); }
+std::mt19937_64& Agent::rng() {
+  if (!rng_) rng_ = std::make_unique<std::mt19937_64>(std::hash<std::string>{}(name_));
+  return *rng_;
+}
+
+double Agent::random_unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng()); }
 
 }  // namespace teamd

@@ -20,6 +20,7 @@
 #include "agent/agent_host.h"
 #include "agent/event.h"
 #include "agent/intention.h"
+#include "agent/lazy_deque.h"
 #include "agent/internal_action.h"
 #include "agent/message.h"
 #include "agent/plan_library.h"
@@ -92,8 +93,8 @@ class Agent final : public QueryHost, public ArithContext {
   Intention* current_intention() { return current_.get(); }
   IntentionPtr find_intention(std::uint64_t id);
   const std::map<std::uint64_t, IntentionPtr>& intentions() const { return intentions_; }
-  std::deque<Event>& events() { return events_; }
-  std::mt19937_64& rng() { return rng_; }
+  LazyDeque<Event>& events() { return events_; }
+  std::mt19937_64& rng();
 
   // Queues an event (every event goes through here).
   void push_event(Event event);
@@ -185,18 +186,19 @@ class Agent final : public QueryHost, public ArithContext {
   BeliefBase beliefs_;
   PlanLibrary plans_;
 
-  std::deque<Event> events_;
-  std::deque<IntentionPtr> running_;   // round-robin queue
+  LazyDeque<Event> events_;
+  LazyDeque<IntentionPtr> running_;   // round-robin queue
   std::map<std::uint64_t, IntentionPtr> intentions_;  // every live intention
-  std::deque<Message> mailbox_;
+  LazyDeque<Message> mailbox_;
   std::unordered_map<std::string, PendingAsk> pending_asks_;
   std::vector<ConditionalWait> conditional_waits_;
   std::vector<std::unique_ptr<IntendedMeans>> means_pool_;
   std::uint64_t event_sequence_ = 0;
   IntentionPtr current_;               // the intention whose step is executing
   IntentionPtr atomic_;                // an intention running an atomic plan
+  std::uint64_t atomic_since_ = 0;     // the event sequence when it turned atomic
   std::uint64_t last_intention_id_ = 0;
-  std::mt19937_64 rng_;
+  std::unique_ptr<std::mt19937_64> rng_;  // made on first use: 2.5 KB an idle agent does not need
   bool stopped_ = false;
   bool kqml_overridden_ = false;       // the agent has its own +!kqml_received plans
 

@@ -63,7 +63,12 @@ void ReasoningCycle::check_mail() {
 std::optional<Event> ReasoningCycle::select_event() {
   auto& events = agent_.events_;
   if (agent_.atomic_ && agent_.atomic_->state != IntentionState::done) {
-    auto it = std::find_if(events.begin(), events.end(),
+    // Its events came after it turned atomic (events are in sequence order): skip the
+    // older ones by bisection, or every cycle scanned a queue that grows by one a cycle.
+    auto from = std::partition_point(events.begin(), events.end(), [&](const Event& e) {
+      return e.sequence <= agent_.atomic_since_;
+    });
+    auto it = std::find_if(from, events.end(),
                            [&](const Event& e) { return e.intention == agent_.atomic_; });
     if (it == events.end()) return std::nullopt;
     Event e = std::move(*it);
@@ -169,7 +174,10 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     intention->stack.push_back(std::move(means));
     agent_.requeue(intention);
   }
-  if (atomic) agent_.atomic_ = intention;
+  if (atomic) {
+    agent_.atomic_ = intention;
+    agent_.atomic_since_ = agent_.event_sequence_;
+  }
 }
 
 IntentionPtr ReasoningCycle::select_intention() {
