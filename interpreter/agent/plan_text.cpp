@@ -13,35 +13,52 @@ std::string first_error(const std::vector<Diagnostic>& diagnostics) {
   return "cannot parse the plan";
 }
 
+// Built with append only: gcc 12 at -O3 reports a false -Wrestrict for
+// `"literal" + std::string`, a known false positive that
+// -Werror would turn into an error.
+std::string prefixed(std::string_view prefix, const Term& term) {
+  std::string out(prefix);
+  out.append(to_string(term));
+  return out;
+}
+
+void append_block(std::string& out, std::string_view opening, const Branch& branch) {
+  out.append(opening).append(to_string(branch.condition)).append(") { ");
+  out.append(body_to_string(*branch.body)).append(" }");
+}
+
 std::string step_to_string(const Step& step) {
-  auto t = [](const Term& term) { return to_string(term); };
   switch (step.kind) {
     case StepKind::action:
     case StepKind::internal_action:
-    case StepKind::constraint: return t(step.term);
-    case StepKind::achieve: return "!" + t(step.term);
-    case StepKind::achieve_new_focus: return "!!" + t(step.term);
-    case StepKind::test: return "?" + t(step.term);
-    case StepKind::add_belief: return "+" + t(step.term);
-    case StepKind::add_belief_new_focus: return "++" + t(step.term);
-    case StepKind::add_belief_front: return "+<" + t(step.term);
-    case StepKind::add_belief_end: return "+>" + t(step.term);
-    case StepKind::remove_belief: return "-" + t(step.term);
-    case StepKind::remove_belief_new_focus: return "--" + t(step.term);
-    case StepKind::replace_belief: return "-+" + t(step.term);
+    case StepKind::constraint: return to_string(step.term);
+    case StepKind::achieve: return prefixed("!", step.term);
+    case StepKind::achieve_new_focus: return prefixed("!!", step.term);
+    case StepKind::test: return prefixed("?", step.term);
+    case StepKind::add_belief: return prefixed("+", step.term);
+    case StepKind::add_belief_new_focus: return prefixed("++", step.term);
+    case StepKind::add_belief_front: return prefixed("+<", step.term);
+    case StepKind::add_belief_end: return prefixed("+>", step.term);
+    case StepKind::remove_belief: return prefixed("-", step.term);
+    case StepKind::remove_belief_new_focus: return prefixed("--", step.term);
+    case StepKind::replace_belief: return prefixed("-+", step.term);
     case StepKind::if_: {
       std::string out;
-      for (std::size_t i = 0; i < step.branches.size(); ++i) {
-        out += (i == 0 ? "if (" : " elif (") + t(step.branches[i].condition) + ") { " +
-               body_to_string(*step.branches[i].body) + " }";
-      }
-      if (step.else_body) out += " else { " + body_to_string(*step.else_body) + " }";
+      for (std::size_t i = 0; i < step.branches.size(); ++i)
+        append_block(out, i == 0 ? "if (" : " elif (", step.branches[i]);
+      if (step.else_body) out.append(" else { ").append(body_to_string(*step.else_body)).append(" }");
       return out;
     }
-    case StepKind::while_:
-      return "while (" + t(step.branches[0].condition) + ") { " + body_to_string(*step.branches[0].body) + " }";
-    case StepKind::for_:
-      return "for (" + t(step.branches[0].condition) + ") { " + body_to_string(*step.branches[0].body) + " }";
+    case StepKind::while_: {
+      std::string out;
+      append_block(out, "while (", step.branches[0]);
+      return out;
+    }
+    case StepKind::for_: {
+      std::string out;
+      append_block(out, "for (", step.branches[0]);
+      return out;
+    }
     case StepKind::fork_and:
     case StepKind::fork_or: {
       std::string out;
@@ -51,7 +68,11 @@ std::string step_to_string(const Step& step) {
         if (i) out += step.kind == StepKind::fork_and ? " |&| " : " ||| ";
         const Body& branch = *step.branches[i].body;
         const bool bare = branch.size() == 1 && branch[0].branches.empty();
-        out += bare ? body_to_string(branch) : "(" + body_to_string(branch) + ")";
+        if (bare) {
+          out.append(body_to_string(branch));
+        } else {
+          out.append("(").append(body_to_string(branch)).append(")");
+        }
       }
       return out;
     }
@@ -69,7 +90,7 @@ Expected<PlanPtr> plan_from_term(const Term& term) {
              term.arg(0).is_string()) {
     text = std::string(term.arg(0).string_value());
   } else {
-    return Error{"not a plan: " + to_string(term)};
+    return Error{prefixed("not a plan: ", term)};
   }
   auto parsed = parse_plan(text);
   if (!parsed.ok()) return Error{first_error(parsed.diagnostics)};
@@ -109,12 +130,12 @@ std::string body_to_string(const Body& body) {
 std::string plan_to_string(const Plan& plan) {
   const SourceForm source_form;  // text that parse_plan reads back
   std::string out;
-  if (!plan.label.is_nil()) out += "@" + to_string(plan.label) + " ";
-  out += to_string(plan.trigger);
+  if (!plan.label.is_nil()) out.append("@").append(to_string(plan.label)).append(" ");
+  out.append(to_string(plan.trigger));
   if (!(plan.context.is_atom() && plan.context.atom_id() == atoms::true_))
-    out += " : " + to_string(plan.context);
-  if (plan.body && !plan.body->empty()) out += " <- " + body_to_string(*plan.body);
-  out += ".";
+    out.append(" : ").append(to_string(plan.context));
+  if (plan.body && !plan.body->empty()) out.append(" <- ").append(body_to_string(*plan.body));
+  out.append(".");
   return out;
 }
 

@@ -63,6 +63,10 @@ void ReasoningCycle::check_mail() {
 std::optional<Event> ReasoningCycle::select_event() {
   auto& events = agent_.events_;
   if (agent_.atomic_ && agent_.atomic_->state != IntentionState::done) {
+    // Every event queued for an intention leaves it waiting (waiting_event) until the event
+    // is handled: a running atomic intention has none, and the queue need not be scanned
+    // (it may hold 100,000 events of other intentions).
+    if (agent_.atomic_->state == IntentionState::running) return std::nullopt;
     auto it = std::find_if(events.begin(), events.end(),
                            [&](const Event& e) { return e.intention == agent_.atomic_; });
     if (it == events.end()) return std::nullopt;

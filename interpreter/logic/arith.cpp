@@ -159,8 +159,30 @@ class Evaluator {
 
 }  // namespace
 
+namespace {
+
+// `N + 1` and the like, with both operands numbers once dereferenced: the common case in
+// plan bodies, computed without the general evaluator's error plumbing.
+bool simple_binary(const Term& t, std::uint32_t offset, const Bindings& env, double& out) {
+  if (!t.is_expr()) return false;
+  const Op op = t.op();
+  if (op != Op::add && op != Op::sub && op != Op::mul) return false;
+  const auto ops = t.operands();
+  if (ops.size() != 2) return false;
+  const Term& x = *env.deref(ops[0], offset).term;
+  if (!x.is_number()) return false;
+  const Term& y = *env.deref(ops[1], offset).term;
+  if (!y.is_number()) return false;
+  const double a = x.number_value(), b = y.number_value();
+  out = op == Op::add ? a + b : (op == Op::sub ? a - b : a * b);
+  return true;
+}
+
+}  // namespace
+
 Expected<double> evaluate(const Term& t, std::uint32_t offset, const Bindings& env,
                           ArithContext* context) {
+  if (double value; simple_binary(t, offset, env, value)) return value;
   return Evaluator(env, context).eval(t, offset);
 }
 

@@ -22,6 +22,34 @@ bool contains_annot(const Term& annots, const Term& annot) {
   return false;
 }
 
+// Beliefs of one key are indexed by their first argument from this many on.
+constexpr std::size_t first_index_threshold = 16;
+
+// A hash of a first argument that equal (unifiable ground) values share; nothing for a
+// variable or a term whose unifiers cannot be told by a hash (lists, expressions).
+std::optional<std::uint64_t> first_arg_hash(const Term& t) {
+  switch (t.kind()) {
+    case TermKind::atom:  // an atom unifies with a structure of no arguments (a[x])
+    case TermKind::structure:
+      return (std::uint64_t{1} << 56) ^ (std::uint64_t{t.functor()} << 9) ^ (t.arity() << 1) ^
+             std::uint64_t{t.negated()};
+    case TermKind::number: {
+      double v = t.number_value();
+      if (v == 0) v = 0;  // -0.0 unifies with 0.0
+      return (std::uint64_t{2} << 56) ^ std::hash<double>{}(v);
+    }
+    case TermKind::string:
+      return (std::uint64_t{3} << 56) ^ std::hash<std::string_view>{}(t.string_value());
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<std::uint64_t> first_arg_hash_of(const Belief& b) {
+  if (b.literal.arity() == 0) return std::nullopt;
+  return first_arg_hash(b.literal.arg(0));
+}
+
 }  // namespace
 
 bool has_source(const Term& literal) {
@@ -31,24 +59,98 @@ bool has_source(const Term& literal) {
 }
 
 BeliefSnapshot BeliefBase::candidates(const Term& literal) const {
+  return candidates(literal, nullptr);
+}
+
+BeliefSnapshot BeliefBase::candidates(const Term& literal, const Term* first_arg) const {
   static const BeliefSnapshot empty = std::make_shared<const std::vector<BeliefPtr>>();
   auto it = index_.find(key_of(literal));
   if (it == index_.end()) return empty;
-  return it->second;
+  const Entry& e = it->second;
+  if (!first_arg || e.all->size() < first_index_threshold) return e.all;
+  const auto hash = first_arg_hash(*first_arg);
+  if (!hash) return e.all;
+  if (!e.indexed && !build_first_index(e)) return e.all;
+  auto bucket = e.by_first.find(*hash);
+  return bucket == e.by_first.end() ? empty : bucket->second;
 }
 
-std::vector<BeliefPtr>& BeliefBase::writable(const Key& key) {
-  auto& slot = index_[key];
-  if (!slot) {
-    slot = std::make_shared<std::vector<BeliefPtr>>();
-  } else if (slot.use_count() > 1) {
-    slot = std::make_shared<std::vector<BeliefPtr>>(*slot);
+bool BeliefBase::build_first_index(const Entry& e) const {
+  std::unordered_map<std::uint64_t, Beliefs> by_first;
+  for (const BeliefPtr& b : *e.all) {
+    const auto hash = first_arg_hash_of(*b);
+    if (!hash) return false;  // a variable first argument matches every look-up
+    auto& bucket = by_first[*hash];
+    if (!bucket) bucket = std::make_shared<std::vector<BeliefPtr>>();
+    bucket->push_back(b);
   }
-  return *slot;
+  e.by_first = std::move(by_first);
+  e.indexed = true;
+  return true;
+}
+
+BeliefBase::Entry& BeliefBase::entry(const Key& key) {
+  Entry& e = index_[key];
+  if (!e.all) e.all = std::make_shared<std::vector<BeliefPtr>>();
+  return e;
+}
+
+std::vector<BeliefPtr>& BeliefBase::writable(Entry& e) {
+  if (e.all.use_count() > 1) e.all = std::make_shared<std::vector<BeliefPtr>>(*e.all);
+  return *e.all;
+}
+
+namespace {
+std::vector<BeliefPtr>& writable_bucket(std::shared_ptr<std::vector<BeliefPtr>>& bucket) {
+  if (!bucket) {
+    bucket = std::make_shared<std::vector<BeliefPtr>>();
+  } else if (bucket.use_count() > 1) {
+    bucket = std::make_shared<std::vector<BeliefPtr>>(*bucket);
+  }
+  return *bucket;
+}
+}  // namespace
+
+void BeliefBase::index_insert(Entry& e, const BeliefPtr& belief, bool front) {
+  if (!e.indexed) return;
+  const auto hash = first_arg_hash_of(*belief);
+  if (!hash) {
+    e.indexed = false;
+    e.by_first.clear();
+    return;
+  }
+  auto& bucket = writable_bucket(e.by_first[*hash]);
+  if (front) {
+    bucket.insert(bucket.begin(), belief);
+  } else {
+    bucket.push_back(belief);
+  }
+}
+
+void BeliefBase::index_replace(Entry& e, const BeliefPtr& old_belief, const BeliefPtr& new_belief) {
+  if (!e.indexed) return;
+  auto it = e.by_first.find(*first_arg_hash_of(*old_belief));
+  auto& bucket = writable_bucket(it->second);
+  for (BeliefPtr& b : bucket)
+    if (b == old_belief) b = new_belief;
+}
+
+void BeliefBase::index_erase(Entry& e, const BeliefPtr& belief) {
+  if (!e.indexed) return;
+  auto it = e.by_first.find(*first_arg_hash_of(*belief));
+  auto& bucket = writable_bucket(it->second);
+  for (auto b = bucket.begin(); b != bucket.end(); ++b) {
+    if (*b == belief) {
+      bucket.erase(b);
+      break;
+    }
+  }
+  if (bucket.empty()) e.by_first.erase(it);
 }
 
 std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
-  auto& beliefs = writable(key_of(literal));
+  Entry& e = entry(key_of(literal));
+  auto& beliefs = writable(e);
   for (auto& existing : beliefs) {
     if (existing->is_rule() || !same_literal_part(existing->literal, literal)) continue;
     Term merged = existing->literal.annots();
@@ -59,14 +161,17 @@ std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
       added.push_back(c->head());
     }
     if (added.empty()) return std::nullopt;
-    existing = std::make_shared<const Belief>(
+    BeliefPtr replaced = std::make_shared<const Belief>(
         Belief{with_annots(literal, merged), Term::atom(atoms::true_), 0});
+    index_replace(e, existing, replaced);
+    existing = std::move(replaced);
     Term delta;
     for (const Term& a : added) delta = add_annot(delta, a);
     return with_annots(literal, delta);
   }
   auto belief = std::make_shared<const Belief>(
       Belief{literal, Term::atom(atoms::true_), var_span(literal)});
+  index_insert(e, belief, where == Where::front);
   if (where == Where::front) {
     beliefs.insert(beliefs.begin(), std::move(belief));
   } else {
@@ -77,15 +182,18 @@ std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
 }
 
 void BeliefBase::add_rule(const Clause& rule) {
-  writable(key_of(rule.head))
-      .push_back(std::make_shared<const Belief>(Belief{rule.head, rule.body, rule.var_count}));
+  Entry& e = entry(key_of(rule.head));
+  auto belief = std::make_shared<const Belief>(Belief{rule.head, rule.body, rule.var_count});
+  index_insert(e, belief, false);
+  writable(e).push_back(std::move(belief));
   ++size_;
 }
 
 std::optional<Term> BeliefBase::remove(const Term& literal) {
   auto it_key = index_.find(key_of(literal));
   if (it_key == index_.end()) return std::nullopt;
-  auto& beliefs = writable(key_of(literal));
+  Entry& e = it_key->second;
+  auto& beliefs = writable(e);
   const std::uint32_t pattern_vars = var_span(literal);
   for (auto it = beliefs.begin(); it != beliefs.end(); ++it) {
     const Belief& b = **it;
@@ -110,10 +218,14 @@ std::optional<Term> BeliefBase::remove(const Term& literal) {
     for (const Term* c = &kept; c->is_cons(); c = &c->tail())
       if (c->head().is_structure() && c->head().functor() == atoms::source) keep_any_source = true;
     if (!keep_any_source) {
+      index_erase(e, *it);
       beliefs.erase(it);
       --size_;
     } else {
-      *it = std::make_shared<const Belief>(Belief{with_annots(b.literal, kept), b.body, b.var_count});
+      BeliefPtr replaced =
+          std::make_shared<const Belief>(Belief{with_annots(b.literal, kept), b.body, b.var_count});
+      index_replace(e, *it, replaced);
+      *it = std::move(replaced);
     }
     return removed_literal;
   }
@@ -124,7 +236,10 @@ std::vector<Term> BeliefBase::abolish(const Term& pattern) {
   std::vector<Term> removed;
   auto it_key = index_.find(key_of(pattern));
   if (it_key == index_.end()) return removed;
-  auto& beliefs = writable(key_of(pattern));
+  Entry& e = it_key->second;
+  e.indexed = false;  // rebuilt on the next look-up
+  e.by_first.clear();
+  auto& beliefs = writable(e);
   const std::uint32_t pattern_vars = var_span(pattern);
   for (auto it = beliefs.begin(); it != beliefs.end();) {
     Bindings env;
@@ -142,7 +257,7 @@ std::vector<Term> BeliefBase::abolish(const Term& pattern) {
 
 std::vector<BeliefPtr> BeliefBase::all() const {
   std::vector<BeliefPtr> out;
-  for (const auto& [key, beliefs] : index_) out.insert(out.end(), beliefs->begin(), beliefs->end());
+  for (const auto& [key, e] : index_) out.insert(out.end(), e.all->begin(), e.all->end());
   return out;
 }
 

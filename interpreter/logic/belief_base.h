@@ -2,6 +2,9 @@
 // Jason's order (initial beliefs in source order, `+b` at the front, `+>b` at the back).
 // Adding a belief that exists merges annotations; removing annotations removes a belief
 // left without a source. Not thread-safe: owned by one agent.
+// A key with many beliefs is also indexed by its first argument (built on the first
+// look-up with a bound first argument, then kept up to date): a look-up gets the beliefs
+// whose first argument may match, still in Jason's order.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +35,9 @@ class BeliefBase {
 
   // Beliefs and rules whose head has the literal's functor, arity and negation.
   BeliefSnapshot candidates(const Term& literal) const;
+  // The same, narrowed to those whose first argument may unify with `first_arg` (the
+  // literal's first argument as bound; null or a variable: no narrowing).
+  BeliefSnapshot candidates(const Term& literal, const Term* first_arg) const;
 
   // Adds a ground literal (merging annotations into an existing equal belief). Returns
   // the literal with the annotations that were new, or nothing when nothing changed.
@@ -64,10 +70,24 @@ class BeliefBase {
   static Key key_of(const Term& literal) {
     return {literal.functor(), static_cast<std::uint32_t>(literal.arity()), literal.negated()};
   }
+  using Beliefs = std::shared_ptr<std::vector<BeliefPtr>>;
+  struct Entry {
+    Beliefs all;
+    // First-argument index: beliefs by a hash of their first argument, each bucket in
+    // the order of `all`. Only when every first argument can be hashed (no variable).
+    mutable std::unordered_map<std::uint64_t, Beliefs> by_first;
+    mutable bool indexed = false;
+  };
   // The key's vector, copied first when a query still holds a snapshot of it.
-  std::vector<BeliefPtr>& writable(const Key& key);
+  std::vector<BeliefPtr>& writable(Entry& entry);
+  Entry& entry(const Key& key);
+  bool build_first_index(const Entry& entry) const;
+  // Keeps the first-argument index in step with a change of `all`.
+  void index_insert(Entry& entry, const BeliefPtr& belief, bool front);
+  void index_replace(Entry& entry, const BeliefPtr& old_belief, const BeliefPtr& new_belief);
+  void index_erase(Entry& entry, const BeliefPtr& belief);
 
-  std::unordered_map<Key, std::shared_ptr<std::vector<BeliefPtr>>, KeyHash> index_;
+  std::unordered_map<Key, Entry, KeyHash> index_;
   std::size_t size_ = 0;
 };
 

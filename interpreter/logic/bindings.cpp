@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include <boost/container/small_vector.hpp>
+
 #include "logic/arith.h"
 
 namespace teamd {
@@ -23,26 +25,10 @@ void Bindings::undo(Mark m) {
   if (slots_.size() > m.slots) slots_.resize(m.slots);
 }
 
-void Bindings::bind(std::uint32_t slot, const Term& value, std::uint32_t offset) {
-  Slot& s = slots_[slot];
-  s.value = value;
-  s.offset = offset;
-  s.bound = true;
-  trail_.push_back(slot);
-}
-
-Bindings::Deref Bindings::deref(const Term& t, std::uint32_t offset) const {
-  const Term* term = &t;
-  while (term->is_var()) {
-    const std::uint32_t slot = offset + term->var_index();
-    if (slot >= slots_.size() || !slots_[slot].bound) break;
-    offset = slots_[slot].offset;
-    term = &slots_[slot].value;
-  }
-  return {term, offset};
-}
-
 namespace {
+
+// Arguments being built: most literals have few, which then need no allocation.
+using Args = boost::container::small_vector<Term, 8>;
 
 // Maps slots of free variables to their new canonical indices.
 class Renamer {
@@ -79,16 +65,16 @@ class Resolver {
         return *t;
       case TermKind::structure: {
         if (t->is_plain() || (!evaluate_ && t->is_ground())) return *t;
-        std::vector<Term> args;
-        args.reserve(t->arity());
-        for (const Term& a : t->args()) args.push_back(run(a, offset));
-        Term annots = t->has_annots() ? run(t->annots(), offset) : Term();
-        return Term::structure(t->functor(), std::move(args), std::move(annots), t->negated());
+        const Term& literal = *t;  // stays valid: resolving never allocates slots
+        Args args;
+        for (const Term& a : literal.args()) args.push_back(run(a, offset));
+        Term annots = literal.has_annots() ? run(literal.annots(), offset) : Term();
+        return Term::structure_moving(literal.functor(), {args.data(), args.size()}, std::move(annots), literal.negated());
       }
       case TermKind::cons:
         return run_list(*t, offset);
       case TermKind::expr: {
-        const Term copy = *t;  // deref pointers may move when evaluating
+        const Term& copy = *t;  // stays valid: evaluating never allocates slots
         if (evaluate_ && is_arithmetic_expr(copy)) {
           if (auto value = evaluate(copy, offset, env_); value.ok()) return Term::number(*value);
         }
@@ -181,10 +167,9 @@ Term resolve_with_annots(const Term& literal_in, std::uint32_t offset_in, const 
   auto [literal, offset] = env.deref(literal_in, offset_in);
   if (!literal->is_literal()) return resolve(*literal, offset, env);
   Resolver r(env, true);
-  std::vector<Term> args;
-  args.reserve(literal->arity());
+  Args args;
   for (const Term& a : literal->args()) args.push_back(r.run(a, offset));
-  return Term::structure(literal->functor(), std::move(args), annots, literal->negated());
+  return Term::structure_moving(literal->functor(), {args.data(), args.size()}, annots, literal->negated());
 }
 
 Term instantiate(const Term& t, std::uint32_t offset, const Bindings& env) {

@@ -31,14 +31,29 @@ class Bindings {
   void clear_trail() { trail_.clear(); }
 
   bool is_bound(std::uint32_t slot) const { return slots_[slot].bound; }
-  void bind(std::uint32_t slot, const Term& value, std::uint32_t offset);
+  void bind(std::uint32_t slot, const Term& value, std::uint32_t offset) {
+    Slot& s = slots_[slot];
+    s.value = value;
+    s.offset = offset;
+    s.bound = true;
+    trail_.push_back(slot);
+  }
 
   // Follows bound variables. The returned pointer is valid until the next allocate().
   struct Deref {
     const Term* term;
     std::uint32_t offset;
   };
-  Deref deref(const Term& t, std::uint32_t offset) const;
+  Deref deref(const Term& t, std::uint32_t offset) const {
+    const Term* term = &t;
+    while (term->is_var()) {
+      const std::uint32_t slot = offset + term->var_index();
+      if (slot >= slots_.size() || !slots_[slot].bound) break;
+      offset = slots_[slot].offset;
+      term = &slots_[slot].value;
+    }
+    return {term, offset};
+  }
 
  private:
   struct Slot {

@@ -400,7 +400,9 @@ bool Query::solve_literal(const Term& literal, std::uint32_t offset) {
     if (!source) return fail_with(source.error().message);
     return push_choice(std::make_unique<ActionAlternatives>(std::move(*source)));
   }
-  BeliefSnapshot candidates = host_.belief_base().candidates(literal);
+  const Term* first_arg = nullptr;
+  if (literal.arity() > 0) first_arg = env_.deref(literal.arg(0), offset).term;
+  BeliefSnapshot candidates = host_.belief_base().candidates(literal, first_arg);
   if (candidates->empty()) return false;
   return push_choice(std::make_unique<ClauseAlternatives>(literal, offset, std::move(candidates)));
 }

@@ -22,23 +22,73 @@ bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& targ
                   std::uint32_t to, Bindings& env);
 
 bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to, Bindings& env,
+                bool with_annots);
+
+// Beyond this nesting plain_match gives up, and the general loop (its own work stack)
+// takes the pair: the C++ stack stays bounded for terms of any depth.
+constexpr int plain_depth_limit = 32;
+
+enum class Plain { equal, differ, too_deep };
+
+// Unification of two plain terms (ground, no expressions): a comparison, binding nothing,
+// without the work stack, dereferencing and arithmetic checks of the general loop.
+Plain plain_match(const Term& a, const Term& b, Bindings& env, bool with_annots, int depth) {
+  for (const Term *x = &a, *y = &b;;) {
+    if (depth > plain_depth_limit) return Plain::too_deep;
+    if (x->same_as(*y) && !x->is_number()) return Plain::equal;  // a node equals itself
+    if (x->is_literal() && y->is_literal()) {
+      if (x->functor() != y->functor() || x->arity() != y->arity() || x->negated() != y->negated())
+        return Plain::differ;
+      if (with_annots && x->has_annots() && !unify_annots(x->annots(), 0, y->annots(), 0, env))
+        return Plain::differ;
+      const auto xs = x->args();
+      if (xs.empty()) return Plain::equal;
+      const auto ys = y->args();
+      for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+        if (Plain r = plain_match(xs[i], ys[i], env, with_annots, depth + 1); r != Plain::equal)
+          return r;
+      x = &xs.back();
+      y = &ys.back();
+      ++depth;
+      continue;
+    }
+    if (x->kind() != y->kind()) return Plain::differ;
+    switch (x->kind()) {
+      case TermKind::number:
+        return x->number_value() == y->number_value() ? Plain::equal : Plain::differ;
+      case TermKind::string:
+        return x->string_value() == y->string_value() ? Plain::equal : Plain::differ;
+      case TermKind::cons:
+        if (Plain r = plain_match(x->head(), y->head(), env, with_annots, depth + 1); r != Plain::equal)
+          return r;
+        x = &x->tail();
+        y = &y->tail();
+        ++depth;
+        continue;
+      default:
+        return Plain::differ;
+    }
+  }
+}
+
+bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to, Bindings& env,
                 bool with_annots) {
-  boost::container::small_vector<Pair, 32> work;
-  work.push_back({&p, po, &t, to});
-  while (!work.empty()) {
-    Pair w = work.back();
-    work.pop_back();
+  boost::container::small_vector<Pair, 16> work;
+  // Values of evaluated arithmetic: numbers, so nothing pushed refers into them.
+  Term evaluated_a, evaluated_b;
+  bool deep = false;  // plain_match found the terms too deep: the loop alone goes on
+  Pair w{&p, po, &t, to};
+  for (;;) {
     auto da = env.deref(*w.a, w.ao);
     auto db = env.deref(*w.b, w.bo);
     // Arithmetic is evaluated before it is unified (as Jason's unifier does).
-    Term evaluated_a, evaluated_b;
-    if (is_arithmetic_expr(*da.term)) {
+    if (is_arithmetic_expr(*da.term)) [[unlikely]] {
       if (auto v = evaluate(*da.term, da.offset, env); v.ok()) {
         evaluated_a = Term::number(*v);
         da = {&evaluated_a, 0};
       }
     }
-    if (is_arithmetic_expr(*db.term)) {
+    if (is_arithmetic_expr(*db.term)) [[unlikely]] {
       if (auto v = evaluate(*db.term, db.offset, env); v.ok()) {
         evaluated_b = Term::number(*v);
         db = {&evaluated_b, 0};
@@ -46,52 +96,64 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
     }
     const Term& a = *da.term;
     const Term& b = *db.term;
+    bool matched = true;
     if (a.is_var()) {
       const std::uint32_t sa = da.offset + a.var_index();
-      if (b.is_var() && db.offset + b.var_index() == sa) continue;
-      env.bind(sa, b, db.offset);
-      continue;
-    }
-    if (b.is_var()) {
+      if (!(b.is_var() && db.offset + b.var_index() == sa)) env.bind(sa, b, db.offset);
+    } else if (b.is_var()) {
       env.bind(db.offset + b.var_index(), a, da.offset);
-      continue;
-    }
-    if (a.is_literal() && b.is_literal()) {
+    } else if (!deep && a.is_plain() && b.is_plain()) {
+      const Plain r = plain_match(a, b, env, with_annots, 0);
+      if (r == Plain::differ) return false;
+      if (r == Plain::too_deep) {
+        deep = true;  // this pair again, by the loop
+        w = {&a, da.offset, &b, db.offset};
+        continue;
+      }
+    } else if (a.is_literal() && b.is_literal()) {
       if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated())
         return false;
       if (with_annots && a.has_annots() &&
           !unify_annots(a.annots(), da.offset, b.annots(), db.offset, env))
         return false;
       auto xs = a.args();
-      auto ys = b.args();
-      for (std::size_t i = xs.size(); i-- > 0;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
-      continue;
-    }
-    if (a.kind() != b.kind()) return false;
-    switch (a.kind()) {
-      case TermKind::number:
-        if (a.number_value() != b.number_value()) return false;
-        break;
-      case TermKind::string:
-        if (a.string_value() != b.string_value()) return false;
-        break;
-      case TermKind::cons:
-        work.push_back({&a.tail(), da.offset, &b.tail(), db.offset});
-        work.push_back({&a.head(), da.offset, &b.head(), db.offset});
-        break;
-      case TermKind::expr: {
-        if (a.op() != b.op() || a.function() != b.function()) return false;
-        auto xs = a.operands();
-        auto ys = b.operands();
-        if (xs.size() != ys.size()) return false;
-        for (std::size_t i = xs.size(); i-- > 0;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
-        break;
+      if (!xs.empty()) {
+        auto ys = b.args();
+        for (std::size_t i = xs.size(); i-- > 1;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
+        w = {&xs[0], da.offset, &ys[0], db.offset};
+        continue;
       }
-      default:
-        return false;
+    } else if (a.kind() != b.kind()) {
+      return false;
+    } else {
+      switch (a.kind()) {
+        case TermKind::number:
+          matched = a.number_value() == b.number_value();
+          break;
+        case TermKind::string:
+          matched = a.string_value() == b.string_value();
+          break;
+        case TermKind::cons:
+          work.push_back({&a.tail(), da.offset, &b.tail(), db.offset});
+          w = {&a.head(), da.offset, &b.head(), db.offset};
+          continue;
+        case TermKind::expr: {
+          if (a.op() != b.op() || a.function() != b.function()) return false;
+          auto xs = a.operands();
+          auto ys = b.operands();
+          if (xs.size() != ys.size()) return false;
+          for (std::size_t i = xs.size(); i-- > 0;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
+          break;
+        }
+        default:
+          matched = false;
+      }
+      if (!matched) return false;
     }
+    if (work.empty()) return true;
+    w = work.back();
+    work.pop_back();
   }
-  return true;
 }
 
 // Each annotation of the pattern must unify with some annotation of the target (the

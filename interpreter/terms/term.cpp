@@ -47,13 +47,32 @@ std::unique_ptr<NodeT> new_node() {
   return std::make_unique<NodeT>();
 }
 
+// A structure node and its arguments in one block: the node, then `arity` terms.
+struct StructBlock {
+  StructNode* node;
+  Term* args;
+};
+StructBlock new_struct_node(std::uint32_t arity) {
+  void* block = ::operator new(StructNode::args_offset() + arity * sizeof(Term));
+  auto* node = new (block) StructNode();
+  node->arity = arity;
+  return {node, node->args()};
+}
+
+void delete_struct_node(const StructNode* node) {
+  Term* args = const_cast<StructNode*>(node)->args();
+  for (std::uint32_t i = 0; i < node->arity; ++i) args[i].~Term();
+  node->~StructNode();
+  ::operator delete(const_cast<StructNode*>(node));
+}
+
 void delete_node(const Node* node, TermKind kind) {
   switch (kind) {
     case TermKind::string:
       std::unique_ptr<const StringNode>(static_cast<const StringNode*>(node)).reset();
       break;
     case TermKind::structure:
-      std::unique_ptr<const StructNode>(static_cast<const StructNode*>(node)).reset();
+      delete_struct_node(static_cast<const StructNode*>(node));
       break;
     case TermKind::cons:
       std::unique_ptr<const ConsNode>(static_cast<const ConsNode*>(node)).reset();
@@ -64,33 +83,6 @@ void delete_node(const Node* node, TermKind kind) {
     default:
       break;
   }
-}
-
-// Freeing a node frees its children, whose destructors would recurse: a million-element
-// list would overflow the stack. Nodes freed while one is being freed are queued instead
-// and freed by the outermost call, one after the other.
-void destroy(const Node* node, TermKind kind) {
-  // A pointer, not a thread_local vector: terms held in statics are freed at exit, after
-  // thread_local objects are gone; a trivially destructible pointer is always usable.
-  thread_local std::vector<std::pair<const Node*, TermKind>>* active_queue = nullptr;
-  if (active_queue) {
-    active_queue->emplace_back(node, kind);
-    return;
-  }
-  std::vector<std::pair<const Node*, TermKind>> queue;
-  active_queue = &queue;
-  delete_node(node, kind);
-  while (!queue.empty()) {
-    auto [next, next_kind] = queue.back();
-    queue.pop_back();
-    delete_node(next, next_kind);
-  }
-  active_queue = nullptr;
-}
-
-const Term& nil_term() {
-  static const Term nil;
-  return nil;
 }
 
 bool any_expr(std::span<const Term> terms) {
@@ -110,58 +102,33 @@ bool all_ground(std::span<const Term> terms) {
 Term::Term(TermKind kind, const Node* node) noexcept
     : kind_(kind), aux_(0), bits_(reinterpret_cast<std::uint64_t>(node)) {}
 
-Term::Term(const Term& other) noexcept
-    : kind_(other.kind_), aux_(other.aux_), bits_(other.bits_) {
-  retain();
-}
-
-Term::Term(Term&& other) noexcept : kind_(other.kind_), aux_(other.aux_), bits_(other.bits_) {
-  other.kind_ = TermKind::atom;
-  other.aux_ = 0;
-  other.bits_ = atoms::nil;
-}
-
-Term& Term::operator=(const Term& other) noexcept {
-  if (this != &other) {
-    other.retain();
-    release();
-    kind_ = other.kind_;
-    aux_ = other.aux_;
-    bits_ = other.bits_;
+// Freeing a node frees its children, whose destructors would recurse: a million-element
+// list would overflow the stack. Nodes freed while one is being freed are queued instead
+// and freed by the outermost call, one after the other.
+void Term::destroy(const Node* node, TermKind kind) noexcept {
+  // A pointer, not a thread_local vector: terms held in statics are freed at exit, after
+  // thread_local objects are gone; a trivially destructible pointer is always usable.
+  thread_local std::vector<std::pair<const Node*, TermKind>>* active_queue = nullptr;
+  if (active_queue) {
+    active_queue->emplace_back(node, kind);
+    return;
   }
-  return *this;
-}
-
-Term& Term::operator=(Term&& other) noexcept {
-  if (this != &other) {
-    release();
-    kind_ = other.kind_;
-    aux_ = other.aux_;
-    bits_ = other.bits_;
-    other.kind_ = TermKind::atom;
-    other.aux_ = 0;
-    other.bits_ = atoms::nil;
+  // Most nodes free no further node (their children are shared or unboxed): the queue
+  // allocates only when one does.
+  std::vector<std::pair<const Node*, TermKind>> queue;
+  active_queue = &queue;
+  delete_node(node, kind);
+  while (!queue.empty()) {
+    auto [next, next_kind] = queue.back();
+    queue.pop_back();
+    delete_node(next, next_kind);
   }
-  return *this;
-}
-
-Term::~Term() { release(); }
-
-void Term::retain() const noexcept {
-  if (has_node()) node()->refs.fetch_add(1, std::memory_order_relaxed);
-}
-
-void Term::release() noexcept {
-  if (has_node() && node()->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-    destroy(node(), kind_);
-  }
+  active_queue = nullptr;
 }
 
 Term Term::number(double value) noexcept {
   return Term(TermKind::number, 0, std::bit_cast<std::uint64_t>(value));
 }
-
-double Term::number_value() const noexcept { return std::bit_cast<double>(bits_); }
 
 Term Term::string(std::string_view text) {
   auto node = new_node<StringNode>();
@@ -169,16 +136,32 @@ Term Term::string(std::string_view text) {
   return Term(TermKind::string, node.release());
 }
 
-Term Term::structure(AtomId functor, std::vector<Term> args, Term annots, bool negated) {
+Term Term::structure_moving(AtomId functor, std::span<Term> args, Term annots, bool negated) {
   if (args.empty() && annots.is_nil() && !negated) return atom(functor);
-  auto node = new_node<StructNode>();
+  auto [node, slots] = new_struct_node(static_cast<std::uint32_t>(args.size()));
   node->functor = functor;
   node->negated = negated;
   node->ground = all_ground(args) && annots.is_ground();
   node->has_expr = any_expr(args) || annots.has_expr();
-  node->args = std::move(args);
+  for (std::size_t i = 0; i < args.size(); ++i) new (&slots[i]) Term(std::move(args[i]));
   node->annots = std::move(annots);
-  return Term(TermKind::structure, node.release());
+  return Term(TermKind::structure, node);
+}
+
+Term Term::structure(AtomId functor, std::span<const Term> args, Term annots, bool negated) {
+  if (args.empty() && annots.is_nil() && !negated) return atom(functor);
+  auto [node, slots] = new_struct_node(static_cast<std::uint32_t>(args.size()));
+  node->functor = functor;
+  node->negated = negated;
+  node->ground = all_ground(args) && annots.is_ground();
+  node->has_expr = any_expr(args) || annots.has_expr();
+  for (std::size_t i = 0; i < args.size(); ++i) new (&slots[i]) Term(args[i]);
+  node->annots = std::move(annots);
+  return Term(TermKind::structure, node);
+}
+
+Term Term::structure(AtomId functor, std::vector<Term> args, Term annots, bool negated) {
+  return structure_moving(functor, std::span<Term>(args), std::move(annots), negated);
 }
 
 Term Term::cons(Term head, Term tail) {
@@ -206,50 +189,6 @@ Term Term::expr(Op op, std::vector<Term> operands, AtomId function) {
   return Term(TermKind::expr, node.release());
 }
 
-bool Term::is_ground() const noexcept {
-  if (kind_ == TermKind::var) return false;
-  return !has_node() || node()->ground;
-}
-
-bool Term::has_expr() const noexcept { return has_node() && node()->has_expr; }
-
-std::string_view Term::string_value() const noexcept {
-  return static_cast<const StringNode*>(node())->text;
-}
-
-const StructNode& Term::as_struct() const noexcept { return *static_cast<const StructNode*>(node()); }
-
-AtomId Term::functor() const noexcept {
-  if (kind_ == TermKind::structure) return as_struct().functor;
-  if (kind_ == TermKind::atom) return atom_id();
-  return atoms::nil;
-}
-
-std::size_t Term::arity() const noexcept {
-  return kind_ == TermKind::structure ? as_struct().args.size() : 0;
-}
-
-std::span<const Term> Term::args() const noexcept {
-  if (kind_ == TermKind::structure) return as_struct().args;
-  return {};
-}
-
-const Term& Term::annots() const noexcept {
-  return kind_ == TermKind::structure ? as_struct().annots : nil_term();
-}
-
-bool Term::negated() const noexcept {
-  return kind_ == TermKind::structure && as_struct().negated;
-}
-
-const Term& Term::head() const noexcept { return static_cast<const ConsNode*>(node())->head; }
-const Term& Term::tail() const noexcept { return static_cast<const ConsNode*>(node())->tail; }
-Op Term::op() const noexcept { return static_cast<const ExprNode*>(node())->op; }
-AtomId Term::function() const noexcept { return static_cast<const ExprNode*>(node())->function; }
-std::span<const Term> Term::operands() const noexcept {
-  return static_cast<const ExprNode*>(node())->operands;
-}
-
 std::vector<Term> list_items(const Term& list, Term* tail) {
   std::vector<Term> items;
   const Term* cursor = &list;
@@ -275,8 +214,7 @@ Term add_annot(const Term& annots, const Term& annot) {
 
 Term with_annots(const Term& literal, Term annots) {
   if (!literal.is_literal()) return literal;
-  std::vector<Term> args(literal.args().begin(), literal.args().end());
-  return Term::structure(literal.functor(), std::move(args), std::move(annots), literal.negated());
+  return Term::structure(literal.functor(), literal.args(), std::move(annots), literal.negated());
 }
 
 }  // namespace teamd

@@ -1,9 +1,12 @@
 // Immutable AgentSpeak terms: a 16-byte value (kind, small payload, or a pointer to a
 // shared, reference-counted node). Copying a term copies a pointer; sub-terms are shared.
 // Thread-safe to share across threads (atomic reference counts, nodes never change).
+// The accessors and reference counting are inline: unification and resolution call them
+// for every sub-term.
 #pragma once
 
 #include <atomic>
+#include <bit>
 #include <cstdint>
 #include <initializer_list>
 #include <span>
@@ -46,11 +49,38 @@ struct ExprNode;
 class Term {
  public:
   Term() noexcept : kind_(TermKind::atom), aux_(0), bits_(atoms::nil) {}
-  Term(const Term& other) noexcept;
-  Term(Term&& other) noexcept;
-  Term& operator=(const Term& other) noexcept;
-  Term& operator=(Term&& other) noexcept;
-  ~Term();
+  Term(const Term& other) noexcept : kind_(other.kind_), aux_(other.aux_), bits_(other.bits_) {
+    retain();
+  }
+  Term(Term&& other) noexcept : kind_(other.kind_), aux_(other.aux_), bits_(other.bits_) {
+    other.kind_ = TermKind::atom;
+    other.aux_ = 0;
+    other.bits_ = atoms::nil;
+  }
+  Term& operator=(const Term& other) noexcept {
+    other.retain();  // before release: `other` may be held by this term's node
+    release();
+    kind_ = other.kind_;
+    aux_ = other.aux_;
+    bits_ = other.bits_;
+    return *this;
+  }
+  Term& operator=(Term&& other) noexcept {
+    if (this != &other) {
+      const TermKind kind = other.kind_;
+      const std::uint32_t aux = other.aux_;
+      const std::uint64_t bits = other.bits_;
+      other.kind_ = TermKind::atom;
+      other.aux_ = 0;
+      other.bits_ = atoms::nil;
+      release();
+      kind_ = kind;
+      aux_ = aux;
+      bits_ = bits;
+    }
+    return *this;
+  }
+  ~Term() { release(); }
 
   static Term atom(AtomId id) noexcept { return Term(TermKind::atom, 0, id); }
   static Term atom(std::string_view name) { return atom(intern(name)); }
@@ -64,6 +94,9 @@ class Term {
   // to an atom term. `annots` must be a list term (or nil).
   static Term structure(AtomId functor, std::vector<Term> args, Term annots = Term(),
                         bool negated = false);
+  // The same from a span of arguments (copied) or a vector whose elements are moved.
+  static Term structure(AtomId functor, std::span<const Term> args, Term annots, bool negated);
+  static Term structure_moving(AtomId functor, std::span<Term> args, Term annots, bool negated);
   static Term cons(Term head, Term tail);
   static Term list(std::span<const Term> items, Term tail = Term());
   static Term list(std::initializer_list<Term> items, Term tail = Term()) {
@@ -83,35 +116,35 @@ class Term {
   bool is_list() const noexcept { return is_nil() || is_cons(); }
   // Atoms and structures: the things that can be beliefs, goals and triggers.
   bool is_literal() const noexcept { return is_atom() || is_structure(); }
-  bool is_ground() const noexcept;
+  inline bool is_ground() const noexcept;
   // True when an expression is inside (so resolving may evaluate something).
-  bool has_expr() const noexcept;
+  inline bool has_expr() const noexcept;
   // Ground and free of expressions: resolving returns the term itself.
   bool is_plain() const noexcept { return is_ground() && !has_expr(); }
 
   AtomId atom_id() const noexcept { return static_cast<AtomId>(bits_); }
-  double number_value() const noexcept;
+  inline double number_value() const noexcept;
   std::uint32_t var_index() const noexcept { return static_cast<std::uint32_t>(bits_); }
   AtomId var_name() const noexcept { return aux_; }
-  std::string_view string_value() const noexcept;
+  inline std::string_view string_value() const noexcept;
 
   // Literal view (atoms answer as functor with no args and no annots).
-  AtomId functor() const noexcept;
-  std::size_t arity() const noexcept;
-  std::span<const Term> args() const noexcept;
+  inline AtomId functor() const noexcept;
+  inline std::size_t arity() const noexcept;
+  inline std::span<const Term> args() const noexcept;
   const Term& arg(std::size_t i) const noexcept { return args()[i]; }
-  const Term& annots() const noexcept;  // a list term, nil when none
-  bool negated() const noexcept;
+  inline const Term& annots() const noexcept;  // a list term, nil when none
+  inline bool negated() const noexcept;
   bool has_annots() const noexcept { return !annots().is_nil(); }
 
   // Cons view.
-  const Term& head() const noexcept;
-  const Term& tail() const noexcept;
+  inline const Term& head() const noexcept;
+  inline const Term& tail() const noexcept;
 
   // Expression view.
-  Op op() const noexcept;
-  AtomId function() const noexcept;  // for Op::call
-  std::span<const Term> operands() const noexcept;
+  inline Op op() const noexcept;
+  inline AtomId function() const noexcept;  // for Op::call
+  inline std::span<const Term> operands() const noexcept;
 
   // Identity of the representation: same node or same payload (no deep compare).
   bool same_as(const Term& other) const noexcept {
@@ -124,9 +157,11 @@ class Term {
   explicit Term(TermKind kind, const Node* node) noexcept;
   bool has_node() const noexcept { return kind_ >= TermKind::string; }
   const Node* node() const noexcept { return reinterpret_cast<const Node*>(bits_); }
-  const StructNode& as_struct() const noexcept;
-  void retain() const noexcept;
-  void release() noexcept;
+  inline const StructNode& as_struct() const noexcept;
+  inline void retain() const noexcept;
+  inline void release() noexcept;
+  // Frees a node whose last reference went (iteratively: deep terms cost no stack).
+  static void destroy(const Node* node, TermKind kind) noexcept;
 
   TermKind kind_;
   std::uint32_t aux_;
@@ -144,11 +179,20 @@ struct Node {
 struct StringNode : Node {
   std::string text;
 };
+// The arguments are stored right after the node, in the same allocation (one malloc
+// per structure); args() views them.
 struct StructNode : Node {
   AtomId functor = atoms::nil;
   bool negated = false;
-  std::vector<Term> args;
+  std::uint32_t arity = 0;
   Term annots;
+  Term* args() noexcept { return reinterpret_cast<Term*>(reinterpret_cast<char*>(this) + args_offset()); }
+  const Term* args() const noexcept {
+    return reinterpret_cast<const Term*>(reinterpret_cast<const char*>(this) + args_offset());
+  }
+  static constexpr std::size_t args_offset() noexcept {
+    return (sizeof(StructNode) + alignof(Term) - 1) / alignof(Term) * alignof(Term);
+  }
 };
 struct ConsNode : Node {
   Term head;
@@ -159,6 +203,62 @@ struct ExprNode : Node {
   AtomId function = atoms::nil;
   std::vector<Term> operands;
 };
+
+namespace detail {
+inline const Term nil_term{};
+}
+
+inline void Term::retain() const noexcept {
+  if (has_node()) node()->refs.fetch_add(1, std::memory_order_relaxed);
+}
+
+inline void Term::release() noexcept {
+  if (!has_node()) return;
+  // The only reference (no other thread can be copying it): no atomic read-modify-write.
+  if (node()->refs.load(std::memory_order_acquire) == 1 ||
+      node()->refs.fetch_sub(1, std::memory_order_acq_rel) == 1)
+    destroy(node(), kind_);
+}
+
+inline bool Term::is_ground() const noexcept {
+  if (kind_ == TermKind::var) return false;
+  return !has_node() || node()->ground;
+}
+inline bool Term::has_expr() const noexcept { return has_node() && node()->has_expr; }
+inline double Term::number_value() const noexcept {
+  return std::bit_cast<double>(bits_);
+}
+inline std::string_view Term::string_value() const noexcept {
+  return static_cast<const StringNode*>(node())->text;
+}
+inline const StructNode& Term::as_struct() const noexcept {
+  return *static_cast<const StructNode*>(node());
+}
+inline AtomId Term::functor() const noexcept {
+  if (kind_ == TermKind::structure) return as_struct().functor;
+  if (kind_ == TermKind::atom) return atom_id();
+  return atoms::nil;
+}
+inline std::size_t Term::arity() const noexcept {
+  return kind_ == TermKind::structure ? as_struct().arity : 0;
+}
+inline std::span<const Term> Term::args() const noexcept {
+  if (kind_ == TermKind::structure) return {as_struct().args(), as_struct().arity};
+  return {};
+}
+inline const Term& Term::annots() const noexcept {
+  return kind_ == TermKind::structure ? as_struct().annots : detail::nil_term;
+}
+inline bool Term::negated() const noexcept {
+  return kind_ == TermKind::structure && as_struct().negated;
+}
+inline const Term& Term::head() const noexcept { return static_cast<const ConsNode*>(node())->head; }
+inline const Term& Term::tail() const noexcept { return static_cast<const ConsNode*>(node())->tail; }
+inline Op Term::op() const noexcept { return static_cast<const ExprNode*>(node())->op; }
+inline AtomId Term::function() const noexcept { return static_cast<const ExprNode*>(node())->function; }
+inline std::span<const Term> Term::operands() const noexcept {
+  return static_cast<const ExprNode*>(node())->operands;
+}
 
 // Builds the list of a literal's annotations with `annot` added in Jason's order
 // (annotations are kept sorted and without duplicates).

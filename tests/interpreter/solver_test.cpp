@@ -68,7 +68,7 @@ TEST(Unify, ListsWithTails) {
 
 TEST(Unify, StrongNegationMustMatch) {
   Bindings env;
-  EXPECT_FALSE(unify(Term::structure(intern("rain"), {}, Term(), true), 0, a("rain"), 0, env));
+  EXPECT_FALSE(unify(Term::structure(intern("rain"), std::vector<Term>{}, Term(), true), 0, a("rain"), 0, env));
 }
 
 TEST(Solver, RulesBacktrackOverAllSolutionsInOrder) {
@@ -147,6 +147,48 @@ TEST(BeliefBase, NewBeliefsGoFirstUnlessAskedOtherwise) {
   host.bb.add(s("seen", {a("z")}), BeliefBase::Where::back);
   EXPECT_EQ(solutions(host, s("seen", {v(0, "X")}), 1, v(0, "X")),
             (std::vector<std::string>{"b", "a", "z"}));
+}
+
+// A key with many beliefs is indexed by the first argument: look-ups with a bound first
+// argument must see exactly what a scan would, in the same order, through every change.
+TEST(BeliefBase, FirstArgumentIndexKeepsOrderAndFollowsChanges) {
+  Host host;
+  Term self = Term::list({s("source", {a("self")})});
+  for (int i = 0; i < 40; ++i) host.bb.add(s("p", {num(i % 4), num(i)}, self), BeliefBase::Where::back);
+  const Term query = s("p", {num(2), v(0, "X")});
+  EXPECT_EQ(solutions(host, query, 1, v(0, "X")),
+            (std::vector<std::string>{"2", "6", "10", "14", "18", "22", "26", "30", "34", "38"}));
+  // Changes after the index is built: front, back, removal, and a merge of annotations.
+  host.bb.add(s("p", {num(2), num(100)}, self));
+  host.bb.add(s("p", {num(2), num(101)}, self), BeliefBase::Where::back);
+  ASSERT_TRUE(host.bb.remove(s("p", {num(2), num(6)}, self)));
+  host.bb.add(s("p", {num(2), num(10)}, Term::list({a("extra")})));
+  EXPECT_EQ(solutions(host, query, 1, v(0, "X")),
+            (std::vector<std::string>{"100", "2", "10", "14", "18", "22", "26", "30", "34", "38", "101"}));
+  EXPECT_EQ(solutions(host, s("p", {num(2), num(10)}, Term::list({a("extra")})), 0, a("yes")),
+            (std::vector<std::string>{"yes"}));
+  // -0 is 0, a bound variable narrows as its value does, an unbound one scans everything.
+  EXPECT_EQ(solutions(host, s("p", {num(-0.0), num(4)}), 0, a("yes")), (std::vector<std::string>{"yes"}));
+  EXPECT_EQ(solutions(host, op(Op::and_, op(Op::unify, v(0, "K"), num(3)), s("p", {v(0, "K"), v(1, "X")})), 2,
+                      v(1, "X")).size(), 10u);
+  EXPECT_EQ(solutions(host, s("p", {v(0, "K"), v(1, "X")}), 2, v(1, "X")).size(), 41u);
+  EXPECT_TRUE(solutions(host, s("p", {num(7), v(0, "X")}), 1, v(0, "X")).empty());
+}
+
+TEST(BeliefBase, FirstArgumentIndexMatchesAtomsWithAnnotatedAtomsAndRules) {
+  Host host;
+  Term self = Term::list({s("source", {a("self")})});
+  for (int i = 0; i < 20; ++i) host.bb.add(s("q", {s("k", {}, Term::list({num(i)})), num(i)}, self));
+  // The atom k unifies with k[0], k[1] ...: all twenty, newest first.
+  EXPECT_EQ(solutions(host, s("q", {a("k"), v(0, "X")}), 1, v(0, "X")).size(), 20u);
+  // A rule whose head's first argument is a variable matches every first argument.
+  for (int i = 0; i < 20; ++i) host.bb.add(s("r", {num(i)}, self), BeliefBase::Where::back);
+  Clause rule;
+  rule.head = s("r", {v(0, "X")});
+  rule.body = op(Op::eq, v(0, "X"), num(5));
+  rule.var_count = 1;
+  host.bb.add_rule(rule);
+  EXPECT_EQ(solutions(host, s("r", {num(5)}), 0, a("yes")), (std::vector<std::string>{"yes", "yes"}));
 }
 
 }  // namespace

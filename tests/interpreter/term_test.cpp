@@ -20,7 +20,7 @@ TEST(Term, AtomsAreInternedOnceAndComparedById) {
 
 TEST(Term, StructureWithNothingIsAnAtom) {
   EXPECT_TRUE(Term::structure(intern("p"), {}).is_atom());
-  EXPECT_TRUE(Term::structure(intern("p"), {}, Term(), true).is_structure());
+  EXPECT_TRUE(Term::structure(intern("p"), std::vector<Term>{}, Term(), true).is_structure());
 }
 
 TEST(Term, PrintsLikeJason) {
@@ -29,7 +29,7 @@ TEST(Term, PrintsLikeJason) {
                            {a("a"), Term::string("s"), num(2.5), Term::list({num(1), num(2)})},
                            annots);
   EXPECT_EQ(to_string(t), "f(a,\"s\",2.5,[1,2])[source(self)]");
-  EXPECT_EQ(to_string(Term::structure(intern("rain"), {}, Term(), true)), "~rain");
+  EXPECT_EQ(to_string(Term::structure(intern("rain"), std::vector<Term>{}, Term(), true)), "~rain");
   EXPECT_EQ(to_string(Term::list({a("a")}, Term::var(0, intern("T")))), "[a|T]");
   EXPECT_EQ(to_string(Term::nil()), "[]");
   EXPECT_EQ(to_display_string(Term::string("hi")), "hi");
