@@ -63,6 +63,9 @@ void ReasoningCycle::check_mail() {
 std::optional<Event> ReasoningCycle::select_event() {
   auto& events = agent_.events_;
   if (agent_.atomic_ && agent_.atomic_->state != IntentionState::done) {
+    // Every event queued for an intention leaves it waiting (waiting_event) until the event
+    // is handled: a running atomic intention has none, and the queue need not be scanned.
+    if (agent_.atomic_->state == IntentionState::running) return std::nullopt;
     // Its events came after it turned atomic (events are in sequence order): skip the
     // older ones by bisection, or every cycle scanned a queue that grows by one a cycle.
     auto from = std::partition_point(events.begin(), events.end(), [&](const Event& e) {
