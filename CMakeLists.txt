@@ -58,7 +58,5 @@ add_subdirectory(examples/embedding)
 
 if(TEAMD_BENCH)
   find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_subdirectory(bench)
-  endif()
+  add_subdirectory(bench)  # the micro-benchmarks only with Google Benchmark
 endif()

@@ -1,6 +1,6 @@
 # Micro-benchmarks (Google Benchmark). Whole-program benchmarks are run by scripts/bench.
 file(GLOB micro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
-if(micro_sources)
+if(micro_sources AND benchmark_FOUND)
   add_executable(teamd_micro_bench ${micro_sources})
   target_link_libraries(teamd_micro_bench PRIVATE teamd_interpreter benchmark::benchmark)
   teamd_warnings(teamd_micro_bench)

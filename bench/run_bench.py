@@ -806,7 +806,7 @@ def main() -> int:
 
     if not binary.exists():
         print(f"bench: {binary} not found; build it first:\n  cmake -S . -B {args.build_dir} -G Ninja "
-              f"-DCMAKE_BUILD_TYPE=Release && cmake --build {args.build_dir} -j2 --target teamd "
+              f"-DCMAKE_BUILD_TYPE=Release && cmake --build {args.build_dir} -j2 --target teamd fake-nxt nxt_latency "
               f"teamd_micro_bench", file=sys.stderr)
         return 2
 

@@ -40,6 +40,17 @@ teamd_program_test(bench_counter_runs_to_completion "\\[counter\\] counted to 10
 teamd_program_test(bench_ring_500_agents_runs_to_completion
   "^\\[ring1\\] all 500 agents ready, sending token\\(50000\\) to ring2\n\\[ring[0-9]+\\] token reached 0\n$"
   $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/ring/ring.mas2j --threads 2 --max-time 60)
+# The benchmark suite in its small size (issue 5: correctness only, no timing asserted):
+# every bench/programs program, the reaction-latency run included, must exit 0 and print
+# its completion line. A crash at exit (the heap corruption session 1's bench runs hit)
+# fails it too.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND TEAMD_BENCH AND TARGET fake-nxt)  # nxt_latency: bench/
+  add_test(NAME bench_suite_quick_runs_every_program
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/run_bench.py --quick --skip micro
+                   --no-doc --build-dir ${CMAKE_BINARY_DIR})
+  set_tests_properties(bench_suite_quick_runs_every_program PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+endif()
 option(TEAMD_RELIABILITY_TESTS "Build and run tests/reliability (bounds, faults, security, fuzz regressions)" ON)
 if(TARGET teamd_nxt_bridge AND TEAMD_RELIABILITY_TESTS)
   # Reliability: fuzz regressions (fuzz/entries.cpp, the fuzzers' entry functions), resource

@@ -28,7 +28,30 @@ Agent::Agent(std::string name, AgentHost& host, const IaRegistry& actions, Agent
 
 Agent::~Agent() = default;
 
+Expected<std::vector<PlanPtr>> Agent::labelled_plans(const AgentProgram& program, const std::string& url) {
+  const std::vector<Term> label_annots =
+      url.empty() ? std::vector<Term>{source_self()}
+                  : std::vector<Term>{source_self(), Term::structure(atoms::url, {Term::string(url)})};
+  PlanLibrary scratch;
+  std::vector<PlanPtr> plans;
+  plans.reserve(program.plans.size());
+  for (const PlanPtr& plan : program.plans) {
+    auto added = scratch.add(plan, false, label_annots);
+    if (!added) return added.error();
+    plans.push_back(*added);
+  }
+  return plans;
+}
+
 Expected<bool> Agent::load(const AgentProgram& program, const std::string& url) {
+  auto plans = labelled_plans(program, url);
+  if (!plans) return plans.error();
+  return load(program, url, *plans);
+}
+
+Expected<bool> Agent::load(const AgentProgram& program, const std::string& url,
+                           const std::vector<PlanPtr>& labelled_plans) {
+  (void)url;
   std::vector<Term> initial_events;
   for (const Clause& clause : program.beliefs) {
     if (clause.is_rule() || clause.var_count > 0) {
@@ -43,11 +66,8 @@ Expected<bool> Agent::load(const AgentProgram& program, const std::string& url) 
   // Jason queues the events of initial beliefs in reverse source order.
   for (auto it = initial_events.rbegin(); it != initial_events.rend(); ++it)
     push_event(Event{Trigger{TriggerOp::add, TriggerType::belief, *it}, nullptr, false});
-  const std::vector<Term> label_annots = {
-      source_self(), Term::structure(atoms::url, {Term::string(url)})};
-  for (const PlanPtr& plan : program.plans) {
-    auto added = plans_.add(plan, false, url.empty() ? std::vector<Term>{source_self()} : label_annots);
-    if (!added) return added.error();
+  for (const PlanPtr& plan : labelled_plans) {
+    plans_.add_labelled(plan);
     if (plan->trigger.type == TriggerType::achieve &&
         atom_name(plan->trigger.literal.functor()) == "kqml_received")
       kqml_overridden_ = true;

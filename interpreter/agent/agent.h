@@ -62,6 +62,13 @@ class Agent final : public QueryHost, public ArithContext {
   // Installs initial beliefs, rules, plans and goals. `url` names the source for plan
   // labels (Jason's url("file:main.asl")).
   Expected<bool> load(const AgentProgram& program, const std::string& url);
+  // The same with the program's plans already labelled by labelled_plans(): the agents of
+  // one source file then share its plans instead of each copying every one.
+  Expected<bool> load(const AgentProgram& program, const std::string& url,
+                      const std::vector<PlanPtr>& labelled_plans);
+  // The program's plans as load() labels them (p__N for unlabelled ones, source(self),
+  // url(...)); an error for a duplicate label.
+  static Expected<std::vector<PlanPtr>> labelled_plans(const AgentProgram& program, const std::string& url);
 
   const std::string& name() const { return name_; }
   AtomId name_atom() const { return name_atom_; }

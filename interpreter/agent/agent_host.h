@@ -32,6 +32,12 @@ class AgentHost {
   // Routes a message; an error when the receiver does not exist.
   virtual Expected<bool> send(const Message& message) = 0;
   virtual std::vector<std::string> agent_names() const = 0;
+  // The same as atoms, in the same order (.broadcast: no string per receiver).
+  virtual std::vector<AtomId> agent_atoms() const {
+    std::vector<AtomId> atoms;
+    for (const std::string& name : agent_names()) atoms.push_back(intern(name));
+    return atoms;
+  }
   virtual const Clock& clock() const = 0;
   // Runs `task` on the agent's own thread once mission time `delay_ms` has passed.
   virtual void after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) = 0;

@@ -58,6 +58,11 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
   return plan;
 }
 
+void PlanLibrary::add_labelled(PlanPtr plan) {
+  index_[key_of(plan->trigger.op, plan->trigger.type, plan->trigger.literal)].push_back(plan);
+  plans_.push_back(std::move(plan));
+}
+
 bool PlanLibrary::remove(const Term& label, const Term& source) {
   (void)source;
   auto it = std::find_if(plans_.begin(), plans_.end(),

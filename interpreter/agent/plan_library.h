@@ -23,6 +23,9 @@ class PlanLibrary {
                         const std::vector<Term>& label_annots = {});
   // Removes the plan with this label (its functor and args); true if one was removed.
   bool remove(const Term& label, const Term& source);
+  // Adds a plan at the end as it is: its label is known to be new in this library (plans
+  // labelled once for every agent of a source file, Agent::labelled_plans).
+  void add_labelled(PlanPtr plan);
 
   // Plans whose trigger has the same operator, type, functor and arity, in order.
   const std::vector<PlanPtr>& candidates(const Trigger& trigger) const;

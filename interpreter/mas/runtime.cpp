@@ -56,8 +56,16 @@ void* Runtime::executor_context() { return &impl_->io; }
 
 Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram& program,
                                     const std::string& url, const AgentSettings* settings) {
+  auto plans = Agent::labelled_plans(program, url);
+  if (!plans) return Error{"agent " + name + ": " + plans.error().message};
+  return add_agent(name, program, url, settings, *plans);
+}
+
+Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram& program,
+                                    const std::string& url, const AgentSettings* settings,
+                                    const std::vector<PlanPtr>& labelled_plans) {
   auto agent = std::make_unique<Agent>(name, *this, actions_, settings ? *settings : options_.agent_settings);
-  if (auto loaded = agent->load(program, url); !loaded)
+  if (auto loaded = agent->load(program, url, labelled_plans); !loaded)
     return Error{"agent " + name + ": " + loaded.error().message};
   Agent* raw = agent.get();
   std::unique_lock lock(agents_mutex_);
@@ -165,10 +173,14 @@ Expected<bool> Runtime::load(const MasProject& project) {
     const std::string url = "file:" + relative;
     auto settings = agent_settings(decl, options_.agent_settings);
     if (!settings) return settings.error();
+    // Parsed once per file and labelled once per declaration: every instance shares the
+    // immutable plans (100,000 agents of one file hold one copy of its program).
+    auto plans = Agent::labelled_plans(program, url);
+    if (!plans) return Error{"agent " + decl.name + ": " + plans.error().message};
     const int count = decl.numbered ? decl.instances : 1;
     for (int i = 1; i <= count; ++i) {
       const std::string name = decl.numbered ? decl.name + std::to_string(i) : decl.name;
-      auto added = add_agent(name, program, url, &*settings);
+      auto added = add_agent(name, program, url, &*settings, *plans);
       if (!added) return added.error();
     }
   }
@@ -307,6 +319,15 @@ Expected<bool> Runtime::send(const Message& message) {
   if (!receiver->post_message(message)) return false;
   schedule(*receiver);
   return true;
+}
+
+std::vector<AtomId> Runtime::agent_atoms() const {
+  std::shared_lock lock(agents_mutex_);
+  std::vector<AtomId> atoms;
+  atoms.reserve(agents_.size());
+  for (const auto& agent : agents_)
+    if (!agent->stopped()) atoms.push_back(agent->name_atom());
+  return atoms;
 }
 
 std::vector<std::string> Runtime::agent_names() const {

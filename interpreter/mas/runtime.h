@@ -11,6 +11,7 @@
 #include <mutex>
 #include <shared_mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "agent/agent.h"
@@ -72,6 +73,7 @@ class Runtime final : public AgentHost {
   void output(const Agent& agent, std::string_view line) override;
   Expected<bool> send(const Message& message) override;
   std::vector<std::string> agent_names() const override;
+  std::vector<AtomId> agent_atoms() const override;
   const Clock& clock() const override { return clock_; }
   void after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) override;
   void execute_action(Agent& agent, const Term& action, ActionCallback done) override;
@@ -83,6 +85,8 @@ class Runtime final : public AgentHost {
 
  private:
   struct Impl;
+  Expected<Agent*> add_agent(const std::string& name, const AgentProgram& program, const std::string& url,
+                             const AgentSettings* settings, const std::vector<PlanPtr>& labelled_plans);
   void schedule(Agent& agent);
   void run_agent(Agent& agent);
   void activity_started();
@@ -96,7 +100,7 @@ class Runtime final : public AgentHost {
   std::unique_ptr<Environment> environment_;
   mutable std::shared_mutex agents_mutex_;
   std::vector<std::unique_ptr<Agent>> agents_;   // in creation order
-  std::map<AtomId, Agent*> by_name_;
+  std::unordered_map<AtomId, Agent*> by_name_;
   std::atomic<std::uint64_t> message_number_{0};
   std::atomic<bool> stopping_{false};
   std::atomic<int> exit_code_{0};

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "agent_fixture.h"
+#include "syntax/parse.h"
+#include "terms/term_print.h"
 
 namespace teamd {
 namespace {
@@ -152,6 +154,41 @@ TEST(Runtime, ManyTokensOnARingWithTwoThreadsAllArrive) {
 // ---- the teamd command ----
 
 const char* kLoopingAgent = "!loop.\n+!loop <- .wait(10); !loop.\n";
+
+TEST(Runtime, AgentsOfOneSourceFileShareItsPlans) {
+  TempDir dir;
+  dir.write("w.asl", "+!go <- .print(go).\n@l +!stop <- .stopMAS.\n");
+  const std::string file = dir.write("p.mas2j", "MAS p {\n  agents: w #3; v w.asl;\n}\n");
+  auto project = parse_mas2j_file(file);
+  ASSERT_TRUE(project.ok());
+  Runtime runtime;
+  ASSERT_TRUE(runtime.load(*project.value));
+  std::vector<const Plan*> first;
+  for (const PlanPtr& plan : runtime.find_agent("w1")->plans().all()) first.push_back(plan.get());
+  ASSERT_EQ(first.size(), 2u);
+  for (const char* name : {"w2", "w3"}) {
+    const auto& plans = runtime.find_agent(name)->plans().all();
+    ASSERT_EQ(plans.size(), 2u);
+    EXPECT_EQ(plans[0].get(), first[0]) << name;  // the same immutable plan, not a copy
+    EXPECT_EQ(plans[1].get(), first[1]) << name;
+  }
+  // Labels are still Jason's: the url of the source and source(self).
+  EXPECT_EQ(to_string(runtime.find_agent("v")->plans().all()[1]->label), "l[source(self),url(\"file:w.asl\")]");
+}
+
+TEST(Runtime, AnAtomicIntentionGetsItsEventsWhileMessagesPileUp) {
+  // The counter's [atomic] plan runs while 300 achieve messages keep arriving; each of its
+  // -+left events must still be found among them (the cycle skips older events), and the
+  // final count is exact.
+  RunOptions options;
+  auto run = run_agents({AgentSource{"c", "left(300).\n"
+                                          "@c[atomic] +!pong : left(L) & L > 1 <- -+left(L - 1).\n"
+                                          "@d[atomic] +!pong : left(1) <- .print(all); .stopMAS.\n"},
+                         AgentSource{"s", "!go.\n+!go <- for (.range(I, 1, 300)) { .send(c, achieve, pong) }.\n"}},
+                        options);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.lines_of("c"), (Lines{"all"}));
+}
 
 TEST(Command, ASingleAslFileRunsAsOneAgentNamedAfterIt) {
   TempDir dir;

@@ -137,11 +137,11 @@ IaResult broadcast(IaCall& call) {
   if (auto failed = too_big(agent, m.content)) return std::move(*failed);
   // Every agent whose mailbox has room gets it; the step fails if any did not.
   std::string full;
-  for (const std::string& name : agent.host().agent_names()) {
-    if (name == agent.name()) continue;
-    m.receiver = intern(name);
+  for (const AtomId receiver : agent.host().agent_atoms()) {
+    if (receiver == agent.name_atom()) continue;
+    m.receiver = receiver;
     auto sent = agent.host().send(m);
-    if (sent && !*sent) full += (full.empty() ? "" : ", ") + name;
+    if (sent && !*sent) full += (full.empty() ? "" : ", ") + std::string(atom_name(receiver));
   }
   if (!full.empty()) return mailbox_full(full);
   return IaResult::success();
