@@ -580,8 +580,8 @@ def report(results: list[Result], many_small: Result | None, micro: tuple, quick
     if latency and latency["ok"]:
         p99m = statistics.median([r["p99_us"] for r in latency["runs"]])
         maxm = statistics.median([r["max_us"] for r in latency["runs"]])
-        verdict_text = ("**met**" if p99m <= 200 and maxm <= 2000 else
-                        f"missed: p99 {p99m / 200:.1f}x" + ("" if maxm <= 2000 else f", max {maxm / 2000:.1f}x") + " the target")
+        verdict_text = ("p99 " + ("**met**" if p99m <= 200 else f"missed: {p99m / 200:.1f}x") + "; max " +
+                        ("**met**" if maxm <= 2000 else f"missed: {maxm / 2000:.1f}x"))
         out.append(f"| 9. reaction latency | 1 | p99 {p99m:.0f} us, max {maxm:.0f} us | - | p99 <= 200 us, max <= 2 ms | "
                    f"{verdict_text} | - (2012 link code: 100 ms sleeps) | - | {latency['load']} |")
     elif latency:
