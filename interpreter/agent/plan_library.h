@@ -24,6 +24,9 @@ class PlanLibrary {
   // Takes `source` (a source(S) term) off the label of the plan with this label (its functor
   // and args); the plan is removed when no source is left. True if the label exists.
   bool remove(const Term& label, const Term& source);
+  // Adds a plan at the end as it is: its label is known to be new in this library (plans
+  // labelled once for every agent of a source file, Agent::labelled_plans).
+  void add_labelled(PlanPtr plan);
 
   // Plans whose trigger has the same operator, type, functor and arity, in order.
   const std::vector<PlanPtr>& candidates(const Trigger& trigger) const;
