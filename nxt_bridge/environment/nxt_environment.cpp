@@ -22,6 +22,7 @@
 
 #include "fake/fake_nxt.h"
 #include "fake/svg.h"
+#include "agent/agent.h"
 #include "mas/runtime.h"
 #include "protocol/text_fields.h"
 #include "session/robot_session.h"
@@ -178,8 +179,12 @@ struct Robot {
   bool failure_reported = false;  // nxt_disconnected told since the last connect
   bool first_failure_logged = false;
   bool search_ended = false;
-  bool bump = false;
-  std::optional<Term> pose, obstacle, battery, disconnected, error;
+  std::optional<Term> pose, obstacle, battery, bump, disconnected, error;
+  // Percept changes not yet taken by the agent, in order (true: add), and where the pending
+  // add of each replaced slot's value is: a newer value overwrites it there (see deliver()).
+  std::vector<std::pair<bool, Term>> outbox;
+  std::map<const std::optional<Term>*, std::size_t> pending_slot_add;
+  bool delivery_posted = false;
   std::set<std::string> notes;  // "does without" notes, said once each
   std::vector<ActionCallback> legacy_search_waiters;
 };
@@ -302,16 +307,70 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   }
 
   // ---- percepts ------------------------------------------------------------------------------
-  void add(Robot& r, const Term& t) {
-    if (!stopping_) runtime_->add_percept(r.b.agent, t);
-  }
-  void remove(Robot& r, const Term& t) {
-    if (!stopping_) runtime_->remove_percept(r.b.agent, t);
-  }
+  // Percept changes go to the robot's outbox (under mutex_) and reach the agent in order, in
+  // one task at a time, taken only while the agent's event queue is short. A value replacing
+  // one the agent has not taken yet (a pose after a pose) overwrites it in the outbox. So a
+  // robot flooding its link costs a bounded outbox and one task per agent cycle, and its
+  // agent sees the latest reports at its own pace, as Jason perceives the current state
+  // each cycle; the agent's turns stay short and no other agent waits behind them.
+  static constexpr std::size_t max_agent_events_for_percepts = 1000;
+
+  void add(Robot& r, const Term& t) { queue_percept(r, true, t); }
+  void remove(Robot& r, const Term& t) { queue_percept(r, false, t); }
   void replace(Robot& r, std::optional<Term>& slot, const Term& t) {
+    auto pending = r.pending_slot_add.find(&slot);
+    if (pending != r.pending_slot_add.end()) {
+      r.outbox[pending->second].second = t;  // the agent never saw the previous value
+      slot = t;
+      return;
+    }
     if (slot) remove(r, *slot);
     slot = t;
     add(r, t);
+    r.pending_slot_add[&slot] = r.outbox.size() - 1;
+  }
+  void clear(Robot& r, std::optional<Term>& slot) {
+    if (!slot) return;
+    remove(r, *slot);
+    slot.reset();
+    r.pending_slot_add.erase(&slot);
+  }
+  void queue_percept(Robot& r, bool add, const Term& t) {
+    if (stopping_) return;
+    r.outbox.emplace_back(add, t);
+    if (r.delivery_posted) return;
+    r.delivery_posted = true;
+    post_delivery(r);
+  }
+  void post_delivery(Robot& r) {
+    runtime_->post_to_agent(r.b.agent, [weak = weak_from_this(), robot = &r](Agent& a) {
+      if (auto self = weak.lock()) self->deliver(*robot, a);
+    });
+  }
+  // On the agent's thread.
+  void deliver(Robot& r, Agent& a) {
+    if (a.events().size() > max_agent_events_for_percepts) {
+      a.post_task([weak = weak_from_this(), robot = &r](Agent& again) {  // next cycle
+        if (auto self = weak.lock()) self->deliver(*robot, again);
+      });
+      return;
+    }
+    std::vector<std::pair<bool, Term>> changes;
+    {
+      std::lock_guard lock(mutex_);
+      changes.swap(r.outbox);
+      r.pending_slot_add.clear();
+      r.delivery_posted = false;
+    }
+    const Term source = Term::structure(atoms::source, {Term::atom(atoms::percept)});
+    for (const auto& [adding, literal] : changes) {
+      const Term percept = with_annots(literal, add_annot(literal.annots(), source));
+      if (adding) {
+        a.add_belief(percept, BeliefBase::Where::back, nullptr);
+      } else {
+        a.remove_belief(percept, nullptr);
+      }
+    }
   }
   // Says once per robot what a legacy robot cannot do.
   void note(Robot& r, const std::string& key, const std::string& text) {
@@ -334,6 +393,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
                            role_name(*r.role), ev.role);
             }
           } else if constexpr (std::is_same_v<T, Found>) {
+            std::lock_guard lock(mutex_);
             add(r, lit("found", {Term::number(ev.key), num(ev.x), num(ev.y),
                                  Term::atom(colour_atom_name(ev.colour))}));
           } else if constexpr (std::is_same_v<T, Pose>) {
@@ -344,9 +404,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
             replace(r, r.obstacle, lit("obstacle", {num(ev.distance_cm)}));
           } else if constexpr (std::is_same_v<T, Bump>) {
             std::lock_guard lock(mutex_);
-            if (r.bump) remove(r, Term::atom("bump"));
-            r.bump = true;
-            add(r, Term::atom("bump"));
+            replace(r, r.bump, Term::atom("bump"));
           } else if constexpr (std::is_same_v<T, Battery>) {
             std::lock_guard lock(mutex_);
             replace(r, r.battery, lit("battery", {Term::number(ev.millivolts)}));
@@ -376,10 +434,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
       switch (e.state) {
         case LinkState::connected:
           r.state = RobotState::connected;
-          if (r.disconnected) {
-            remove(r, *r.disconnected);
-            r.disconnected.reset();
-          }
+          clear(r, r.disconnected);
           r.failure_reported = false;
           r.connected_percept = true;
           add(r, lit("nxt_connected", {str(r.b.name)}));
