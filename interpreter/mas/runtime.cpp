@@ -2,6 +2,7 @@
 // yields), timers on the scaled clock, routing, idleness, signals and --max-time.
 #include "mas/runtime.h"
 
+#include <atomic>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
@@ -336,11 +337,20 @@ void Runtime::execute_action(Agent& agent, const Term& action, ActionCallback do
     return;
   }
   activity_started();
-  environment_->execute(agent.name(), action, [this, &agent, done = std::move(done)](ActionOutcome outcome) {
+  // Exactly once, also when execute() throws (a bug in the environment): then only this
+  // action fails, with the exception's text, instead of the exception ending the MAS.
+  auto called = std::make_shared<std::atomic<bool>>(false);
+  ActionCallback finish = [this, &agent, called, done = std::move(done)](ActionOutcome outcome) {
+    if (called->exchange(true)) return;
     done(std::move(outcome));
     schedule(agent);
     activity_ended();
-  });
+  };
+  try {
+    environment_->execute(agent.name(), action, finish);
+  } catch (const std::exception& e) {
+    finish(ActionOutcome{false, "the environment failed to execute " + to_string(action) + ": " + e.what(), Term()});
+  }
 }
 
 Expected<std::string> Runtime::create_agent(const std::string& name, const std::string& source,
