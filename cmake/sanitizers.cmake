@@ -22,3 +22,10 @@ if(TEAMD_TSAN)
     add_compile_options(-Wno-error=tsan)
   endif()
 endif()
+if((TEAMD_ASAN OR TEAMD_TSAN) AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # scripts/sanitize builds with clang. gcc's -Werror build is the one that enforces
+  # warnings; clang warns about more (X3's operator mixes), which must not stop these builds.
+  function(teamd_warnings target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endfunction()
+endif()

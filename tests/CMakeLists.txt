@@ -26,6 +26,17 @@ endif()
 if(TARGET teamd_teamwork)
   teamd_test_suite(teamwork_tests teamwork teamd_teamwork)
 endif()
+if(TEAMD_TSAN)
+  # ThreadSanitizer (scripts/sanitize tsan): the runtime's tests (multi-threaded runs, the
+  # teamd command) as a binary of their own; the rest of interpreter_tests runs on one thread.
+  add_executable(runtime_tests interpreter/runtime_test.cpp)
+  target_link_libraries(runtime_tests PRIVATE teamd_interpreter GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(runtime_tests PRIVATE
+    TEAMD_BINARY="$<TARGET_FILE:teamd>" TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(runtime_tests teamd)
+  teamd_warnings(runtime_tests)
+  gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/rescue.cmake)
 
 # The whole programs bench/ times, run to completion with the real binary (the ring with

@@ -193,7 +193,17 @@ double resident_bytes() {
   return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TEAMD_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEAMD_UNDER_ASAN 1
+#endif
+#endif
 TEST(Communication, ALongExchangeOfMessagesRunsInConstantMemory) {
+#ifdef TEAMD_UNDER_ASAN
+  GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
+#endif
   auto samples = std::make_shared<std::vector<double>>();
   testing::RunOptions options;
   options.runtime.max_time_s = 60;

@@ -201,7 +201,17 @@ double resident_bytes() {
   return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TEAMD_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEAMD_UNDER_ASAN 1
+#endif
+#endif
 TEST(ClearIntention, ATailRecursiveGoalCountsToAMillionInConstantSpace) {
+#ifdef TEAMD_UNDER_ASAN
+  GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
+#endif
   auto memory = std::make_shared<std::vector<double>>();
   auto depths = std::make_shared<std::vector<double>>();
   RunOptions options;

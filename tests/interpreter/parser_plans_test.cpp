@@ -148,7 +148,8 @@ TEST(ParseAgent, fork_join_binds_and_tighter_than_or_and_takes_groups) {
 }
 
 TEST(ParseAgent, variables_are_numbered_across_label_trigger_context_and_body) {
-  const Plan& plan = only_plan(parse_ok("@l[source(S)] +!g(X, _) : b(X, Y) <- Z = X + Y; .print(Z, S, _)."));
+  const AgentProgram program = parse_ok("@l[source(S)] +!g(X, _) : b(X, Y) <- Z = X + Y; .print(Z, S, _).");
+  const Plan& plan = only_plan(program);  // the program owns the plan: keep it alive
   EXPECT_EQ(plan.var_count, 6u);  // S=0 X=1 _=2 Y=3 Z=4 _=5
   EXPECT_EQ(plan.trigger.literal.arg(0).var_index(), 1u);
   EXPECT_EQ(plan.context.arg(1).var_index(), 3u);

@@ -181,7 +181,19 @@ TEST(Command, MaxTimeEndsWithStatus124AndSaysSo) {
   EXPECT_LT(result.seconds, 3);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TEAMD_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEAMD_UNDER_ASAN 1
+#endif
+#endif
 TEST(Command, SigtermStopsTheMasWithStatus143WithinTwoSeconds) {
+#ifdef TEAMD_UNDER_ASAN
+  // The signal goes at a fixed 400 ms, before a sanitized teamd has started its agent; the
+  // reliability suite's Signals/ShutdownDuringAMission.* waits for the agents instead.
+  GTEST_SKIP() << "fixed 400 ms start-up assumption";
+#endif
   TempDir dir;
   dir.write("looper.asl", "!s.\n+!s <- .print(started); !loop.\n+!loop <- .wait(10); !loop.\n");
   const std::string project = dir.write("p.mas2j", "MAS p {\n  agents: looper;\n}\n");

@@ -141,7 +141,9 @@ TEST(Link, BluetoothWithoutBluetoothIsAClearErrorNotACrash) {
 TEST(Link, FaultyLinkSplitsWritesAndDropsOnCue) {
   boost::asio::io_context io;
   Clock clock(50);
-  auto [a, b] = make_memory_pair(io.get_executor(), io.get_executor(), clock);
+  auto links = make_memory_pair(io.get_executor(), io.get_executor(), clock);  // no structured binding:
+  auto& a = links.first;                                                       // clang 14 cannot capture one
+  auto& b = links.second;
   LinkFaults faults;
   faults.split_max = 3;
   faults.drop_after_writes = 3;
