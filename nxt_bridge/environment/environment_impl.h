@@ -34,8 +34,12 @@ struct Robot {
   bool failure_reported = false;  // nxt_disconnected told since the last connect
   bool first_failure_logged = false;
   bool search_ended = false;
-  bool bump = false;
-  std::optional<Term> pose, obstacle, battery, disconnected, error;
+  std::optional<Term> pose, obstacle, battery, bump, disconnected, error;
+  // Percept changes not yet taken by the agent, in order (true: add), and where the pending
+  // add of each replaced slot's value is: a newer value overwrites it there (see deliver()).
+  std::vector<std::pair<bool, Term>> outbox;
+  std::map<const std::optional<Term>*, std::size_t> pending_slot_add;
+  bool delivery_posted = false;
   std::set<std::string> notes;  // "does without" notes, said once each
   std::vector<ActionCallback> legacy_search_waiters;
   // Robot commands the agent's actions sent, and how they ended (the exit report).
@@ -66,10 +70,16 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void write_svg();
   void report();
 
-  // robot_percepts.cpp
+  // robot_percepts.cpp. Percept changes are made under mutex_ and reach the agent through
+  // the robot's outbox (queue_percept, deliver).
+  static constexpr std::size_t max_agent_events_for_percepts = 1000;
   void add(Robot& r, const Term& t);
   void remove(Robot& r, const Term& t);
   void replace(Robot& r, std::optional<Term>& slot, const Term& t);
+  void clear(Robot& r, std::optional<Term>& slot);
+  void queue_percept(Robot& r, bool add, const Term& t);
+  void post_delivery(Robot& r);
+  void deliver(Robot& r, Agent& agent);
   void note(Robot& r, const std::string& key, const std::string& text);
   void on_event(Robot& r, const RobotEvent& e);
   void on_link(Robot& r, const LinkEvent& e);
