@@ -38,17 +38,17 @@ std::string num(double v) {
   return buf;
 }
 
-}  // namespace
+// The picture's frame, the table, its obstacles and sheets (faded once `removed(i)`), in
+// table coordinates flipped so that y grows upwards.
+struct Canvas {
+  double h;
+  std::string X(double x) const { return num(x * scale); }
+  std::string Y(double y) const { return num(h - y * scale); }
+};
 
-std::string render_team_svg(const std::vector<std::pair<std::string, World>>& robots,
-                            const std::string& title) {
-  if (robots.empty()) return render_svg(World(default_arena(), RobotPose{}, 1), title);
-  static const char* colours[] = {"#1f5fbf", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085"};
-  const World& first = robots.front().second;
-  const Arena& a = first.arena();
-  const double w = a.width * scale, h = a.height * scale;
-  const auto X = [&](double x) { return num(x * scale); };
-  const auto Y = [&](double y) { return num(h - y * scale); };
+template <class Removed>
+std::string svg_table(const Arena& a, const std::string& title, const Canvas& c, Removed removed) {
+  const double w = a.width * scale, h = c.h;
   std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w + 20) +
                     "\" height=\"" + num(h + 40) + "\" viewBox=\"-10 -30 " + num(w + 20) + " " +
                     num(h + 40) + "\">\n";
@@ -56,21 +56,37 @@ std::string render_team_svg(const std::vector<std::pair<std::string, World>>& ro
   out += "<rect x=\"0\" y=\"0\" width=\"" + num(w) + "\" height=\"" + num(h) +
          "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
   for (const auto& b : a.obstacles) {
-    out += "<rect x=\"" + X(b.x0) + "\" y=\"" + Y(b.y1) + "\" width=\"" + num((b.x1 - b.x0) * scale) +
+    out += "<rect x=\"" + c.X(b.x0) + "\" y=\"" + c.Y(b.y1) + "\" width=\"" + num((b.x1 - b.x0) * scale) +
            "\" height=\"" + num((b.y1 - b.y0) * scale) + "\" fill=\"#777\"/>\n";
   }
   for (std::size_t i = 0; i < a.sheets.size(); ++i) {
     const auto& s = a.sheets[i];
-    bool removed = false;
+    const bool gone = removed(i);
+    out += "<rect x=\"" + c.X(s.x - s.w / 2) + "\" y=\"" + c.Y(s.y + s.h / 2) + "\" width=\"" +
+           num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
+           "\" opacity=\"" + (gone ? "0.25" : "0.9") + "\"><title>" + text(s.colour) +
+           (gone ? " (removed)" : "") + "</title></rect>\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string render_team_svg(const std::vector<std::pair<std::string, World>>& robots,
+                            const std::string& title) {
+  if (robots.empty()) return render_svg(World(default_arena(), RobotPose{}, 1), title);
+  static const char* colours[] = {"#1f5fbf", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085"};
+  const Arena& a = robots.front().second.arena();
+  const Canvas c{a.height * scale};
+  const auto X = [&](double x) { return c.X(x); };
+  const auto Y = [&](double y) { return c.Y(y); };
+  std::string out = svg_table(a, title, c, [&](std::size_t i) {
     for (const auto& robot : robots) {
       const World& world = robot.second;
-      if (i < world.arena().sheets.size() && world.removed(i)) removed = true;
+      if (i < world.arena().sheets.size() && world.removed(i)) return true;
     }
-    out += "<rect x=\"" + X(s.x - s.w / 2) + "\" y=\"" + Y(s.y + s.h / 2) + "\" width=\"" +
-           num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
-           "\" opacity=\"" + (removed ? "0.25" : "0.9") + "\"><title>" + text(s.colour) +
-           (removed ? " (removed)" : "") + "</title></rect>\n";
-  }
+    return false;
+  });
   std::size_t k = 0;
   for (const auto& [name, world] : robots) {
     const char* colour = colours[k++ % (sizeof colours / sizeof *colours)];
@@ -90,27 +106,10 @@ std::string render_team_svg(const std::vector<std::pair<std::string, World>>& ro
 }
 
 std::string render_svg(const World& world, const std::string& title) {
-  const Arena& a = world.arena();
-  const double w = a.width * scale, h = a.height * scale;
-  const auto X = [&](double x) { return num(x * scale); };
-  const auto Y = [&](double y) { return num(h - y * scale); };
-  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w + 20) +
-                    "\" height=\"" + num(h + 40) + "\" viewBox=\"-10 -30 " + num(w + 20) + " " +
-                    num(h + 40) + "\">\n";
-  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + text(title) + "</text>\n";
-  out += "<rect x=\"0\" y=\"0\" width=\"" + num(w) + "\" height=\"" + num(h) +
-         "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
-  for (const auto& b : a.obstacles) {
-    out += "<rect x=\"" + X(b.x0) + "\" y=\"" + Y(b.y1) + "\" width=\"" + num((b.x1 - b.x0) * scale) +
-           "\" height=\"" + num((b.y1 - b.y0) * scale) + "\" fill=\"#777\"/>\n";
-  }
-  for (std::size_t i = 0; i < a.sheets.size(); ++i) {
-    const auto& s = a.sheets[i];
-    out += "<rect x=\"" + X(s.x - s.w / 2) + "\" y=\"" + Y(s.y + s.h / 2) + "\" width=\"" +
-           num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
-           "\" opacity=\"" + (world.removed(i) ? "0.25" : "0.9") + "\"><title>" + text(s.colour) +
-           (world.removed(i) ? " (removed)" : "") + "</title></rect>\n";
-  }
+  const Canvas c{world.arena().height * scale};
+  const auto X = [&](double x) { return c.X(x); };
+  const auto Y = [&](double y) { return c.Y(y); };
+  std::string out = svg_table(world.arena(), title, c, [&](std::size_t i) { return world.removed(i); });
   std::string points;
   for (const auto& p : world.track()) points += X(p.x) + "," + Y(p.y) + " ";
   out += "<polyline points=\"" + points +

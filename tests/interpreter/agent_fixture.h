@@ -25,7 +25,25 @@
 #include "syntax/parse.h"
 #include "terms/term_print.h"
 
+// Tests that measure memory skip themselves under AddressSanitizer (its quarantine keeps
+// freed memory resident); gcc says so with __SANITIZE_ADDRESS__, clang with __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define TEAMD_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEAMD_UNDER_ASAN 1
+#endif
+#endif
+
 namespace teamd::testing {
+
+// Resident memory of this process in bytes (Linux), or 0 when it cannot be read.
+inline double resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0, resident = 0;
+  if (!(statm >> pages >> resident)) return 0;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
 
 struct AgentSource {
   std::string name;

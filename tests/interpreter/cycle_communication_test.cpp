@@ -186,20 +186,6 @@ TEST(Communication, MessagesAreHandledOnePerCycleInArrivalOrder) {
   EXPECT_EQ(run.lines_of("bob"), (Lines{"1", "2", "3"}));
 }
 
-double resident_bytes() {
-  std::ifstream statm("/proc/self/statm");
-  double pages = 0, resident = 0;
-  if (!(statm >> pages >> resident)) return 0;
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
-}
-
-#if defined(__SANITIZE_ADDRESS__)
-#define TEAMD_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TEAMD_UNDER_ASAN 1
-#endif
-#endif
 TEST(Communication, ALongExchangeOfMessagesRunsInConstantMemory) {
 #ifdef TEAMD_UNDER_ASAN
   GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
@@ -209,7 +195,7 @@ TEST(Communication, ALongExchangeOfMessagesRunsInConstantMemory) {
   options.runtime.max_time_s = 60;
   options.setup = [samples](Runtime& runtime) {
     runtime.internal_actions().add("test.sample", [samples](IaCall&) {
-      samples->push_back(resident_bytes());
+      samples->push_back(testing::resident_bytes());
       return IaResult::success();
     });
   };

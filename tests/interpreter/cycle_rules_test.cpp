@@ -193,21 +193,6 @@ TEST(ClearIntention, FinishedMeansArePoppedSoTheIntentionEndsWithItsBottomPlan) 
   EXPECT_TRUE(run.runtime->find_agent("ag")->intentions().empty());
 }
 
-// Resident memory in bytes (Linux), or 0 when it cannot be read.
-double resident_bytes() {
-  std::ifstream statm("/proc/self/statm");
-  double pages = 0, resident = 0;
-  if (!(statm >> pages >> resident)) return 0;
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
-}
-
-#if defined(__SANITIZE_ADDRESS__)
-#define TEAMD_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TEAMD_UNDER_ASAN 1
-#endif
-#endif
 TEST(ClearIntention, ATailRecursiveGoalCountsToAMillionInConstantSpace) {
 #ifdef TEAMD_UNDER_ASAN
   GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
@@ -219,7 +204,7 @@ TEST(ClearIntention, ATailRecursiveGoalCountsToAMillionInConstantSpace) {
   options.setup = [memory, depths](Runtime& runtime) {
     register_intention_probe(runtime);
     runtime.internal_actions().add("test.sample", [memory, depths](IaCall& call) {
-      memory->push_back(resident_bytes());
+      memory->push_back(testing::resident_bytes());
       depths->push_back(static_cast<double>(call.intention()->stack.size()));
       return IaResult::success();
     });

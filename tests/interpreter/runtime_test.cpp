@@ -218,13 +218,6 @@ TEST(Command, MaxTimeEndsWithStatus124AndSaysSo) {
   EXPECT_LT(result.seconds, 3);
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define TEAMD_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TEAMD_UNDER_ASAN 1
-#endif
-#endif
 TEST(Command, SigtermStopsTheMasWithStatus143WithinTwoSeconds) {
 #ifdef TEAMD_UNDER_ASAN
   // The signal goes at a fixed 400 ms, before a sanitized teamd has started its agent; the
