@@ -89,7 +89,7 @@ struct ExprBuilder {
     operands.push_back(std::move(first));
     has_first = false;
   }
-  void add_operand(ast::Node node) {
+  void add_operand(ast::Node&& node) {
     if (!has_first && operands.empty() && ops.empty()) {
       first = std::move(node);
       has_first = true;
@@ -126,10 +126,13 @@ struct ExprBuilder {
     ops.push_back(Pending{op, p, 0});
     return depth;
   }
-  ast::Node finish() {
-    if (has_first) return std::move(first);
+  void finish_into(ast::Node& target) {
+    if (has_first) {
+      target = std::move(first);
+      return;
+    }
     while (!ops.empty()) reduce();
-    return std::move(operands.back());
+    target = std::move(operands.back());
   }
 };
 
@@ -150,7 +153,7 @@ inline auto const on_not = [](auto& ctx) {
       Op::not_, precedence(Op::not_), static_cast<std::uint32_t>(&*x3::_where(ctx).begin() - tracker.base)});
 };
 inline auto const finish_expr = [](auto& ctx) {
-  _val(ctx) = _attr(ctx).finish();
+  _attr(ctx).finish_into(_val(ctx));
   check_depth(ctx, _val(ctx));
 };
 
@@ -177,11 +180,8 @@ inline auto const apply_sign = [](auto& ctx) {
 };
 
 inline auto const make_number = [](auto& ctx) {
-  const auto& range = _attr(ctx);
-  double value = 0;
-  std::from_chars(&*range.begin(), &*range.begin() + range.size(), value);
   _val(ctx).kind = ast::NodeKind::number;
-  _val(ctx).number = value;
+  _val(ctx).number = _attr(ctx);
 };
 
 inline auto const make_string = [](auto& ctx) {
@@ -208,10 +208,7 @@ inline auto const set_args = [](auto& ctx) {
 inline void take_annots(ast::Node& target, ast::Node& list) {
   target.has_annots = true;
   for (const ast::Node& item : list.args) raise_depth(target, item);
-  if (list.has_tail) {
-    target.annot_tail.push_back(std::move(list.args.back()));
-    list.args.pop_back();
-  }
+  target.has_annot_tail = list.has_tail;
   target.annots = std::move(list.args);
 }
 inline auto const set_annots = [](auto& ctx) { take_annots(_val(ctx), _attr(ctx)); };

@@ -16,6 +16,7 @@
 #include "syntax/ast.h"
 #include "syntax/ast_adapted.h"
 #include "syntax/grammar_support.h"
+#include "syntax/tokens.h"
 
 namespace teamd::syntax::parser {
 
@@ -50,11 +51,8 @@ struct term_entry_class {};
 struct plan_entry_class : x3::annotate_on_success {};
 
 // ---- Rules, with the names that appear in "expected ..." messages. -----------------
-x3::rule<class atom_name_class, std::string> const atom_name = "an atom";
-x3::rule<class quoted_class, std::string> const quoted_atom = "a quoted atom";
 x3::rule<class functor_class, std::string> const functor_name = "an atom";
 x3::rule<class var_name_class, std::string> const var_name = "a variable";
-x3::rule<class escape_class, char> const escape = "an escape sequence (\\n \\t \\\" \\\\ ...)";
 x3::rule<class string_body_class, std::string> const string_body = "a string";
 x3::rule<number_class, ast::Node> const number = "a number";
 x3::rule<string_class, ast::Node> const string_lit = "a string";
@@ -66,7 +64,6 @@ x3::rule<unary_class, ast::Node> const unary = "a term";
 x3::rule<primary_class, ast::Node> const primary = "a term";
 x3::rule<class binop_class, Op> const binop = "an operator";
 x3::rule<class arith_op_class, Op> const arith_op = "an operator";
-x3::rule<class rel_op_class, Op> const rel_op = "a relational operator";
 x3::rule<class args_class, std::vector<ast::Node>> const args = "a term";
 x3::rule<literal_class, ast::Node> const literal = "a literal";
 x3::rule<var_class, ast::Node> const variable = "a variable";
@@ -102,29 +99,11 @@ agent_type const agent_rule = "an agent";
 term_entry_type const term_rule = "a term";
 plan_entry_type const plan_rule = "a plan";
 
-// ---- Lexemes ------------------------------------------------------------------------
-auto const keyword = lexeme[(lit("not") | "div" | "mod" | "if" | "elif" | "else" | "for" |
-                             "while") >> !idchar];
-auto const atom_name_def =
-    raw[lexeme[(x3::char_("a-z") | ('.' >> idchar)) >> *(idchar | ('.' >> idchar))]] - keyword;
-auto const quoted_atom_def = raw[lexeme['\'' >> *(x3::char_ - '\'') >> '\'']];
-auto const functor_name_def = atom_name | quoted_atom;
-auto const var_name_def = raw[lexeme[x3::char_("A-Z_") >> *idchar]];
-// '0'..'9' by value: x3::digit calls isdigit(), which asserts on (and is undefined for)
-// the negative chars of UTF-8 bytes (found by fuzz_message).
-auto const ascii_digit = x3::char_('0', '9');
-auto const number_def = mark >> (raw[lexeme[+ascii_digit >> -('.' >> +ascii_digit) >>
-                                   -(x3::char_("eE") >> -x3::char_("+-") >> +ascii_digit)]]
-    [actions::make_number]);
-
-struct escapes_table : x3::symbols<char> {
-  escapes_table() {
-    add("n", '\n')("t", '\t')("r", '\r')("b", '\b')("f", '\f')("\\", '\\')("\"", '"')("'", '\'');
-  }
-};
-inline const escapes_table escapes;
-auto const escape_def = escapes;
-auto const string_body_def = lexeme['"' >> *(('\\' > escape) | ~x3::char_("\"\\\n\r")) > '"'];
+// ---- Lexemes (hand-written X3 primitives, see tokens.h) -------------------------------
+auto const functor_name_def = functor_chars;
+auto const var_name_def = var_chars;
+auto const number_def = mark >> number_chars[actions::make_number];
+auto const string_body_def = string_token("an escape sequence (\\n \\t \\\" \\\\ ...)");
 auto const string_lit_def = mark >> (string_body[actions::make_string]);
 
 auto const ns_guard = -(&lit("::") >> reject("namespaces (ns::name) are not supported"));
@@ -134,17 +113,8 @@ auto const plan_end_def = clause_end;
 // ---- Terms and expressions ------------------------------------------------------------
 // A term is `[not]* unary (operator [not]* unary)*`, built by precedence in one action
 // (see ExprBuilder); list elements are arithmetic only, since '|' there starts the tail.
-auto const rel_op_def = lexeme[lit("=..") >> x3::attr(Op::univ) | lit("==") >> x3::attr(Op::eq) |
-                               lit('=') >> x3::attr(Op::unify) | lit("\\==") >> x3::attr(Op::ne) |
-                               lit("<=") >> x3::attr(Op::le) |
-                               lit('<') >> !x3::char_("-:") >> x3::attr(Op::lt) |
-                               lit(">=") >> x3::attr(Op::ge) | lit('>') >> x3::attr(Op::gt)];
-auto const arith_op_def = lit("**") >> x3::attr(Op::pow) | lit('*') >> x3::attr(Op::mul) |
-                          lit('/') >> x3::attr(Op::div) | kw("div") >> x3::attr(Op::int_div) |
-                          kw("mod") >> x3::attr(Op::mod) | lit('+') >> x3::attr(Op::add) |
-                          lit('-') >> x3::attr(Op::sub);
-auto const binop_def = lexeme['|' >> !x3::char_("|&")] >> x3::attr(Op::or_) |
-                       lit('&') >> x3::attr(Op::and_) | rel_op | arith_op;
+auto const arith_op_def = arithmetic_operator;
+auto const binop_def = any_operator;
 // Not a rule: its actions must reach term_items' builder as _val.
 auto const operand = *kw("not")[actions::on_not] >> unary[actions::on_operand];
 auto const term_items_def = operand >> *(binop[actions::on_operator] >> (operand | expected("a term")));
@@ -157,7 +127,7 @@ auto const unary_def = mark >> ((x3::char_("+-")[actions::set_sign] > primary[ac
 // before its parser runs, so unguarded alternatives would build and drop a node each.
 auto const primary_def = (&x3::char_("a-z.':~") >> literal[actions::assign]) |
                          (&x3::char_("A-Z_") >> variable[actions::assign]) |
-                         (&ascii_digit >> number[actions::assign]) |
+                         (&x3::char_('0', '9') >> number[actions::assign]) |
                          (&lit('"') >> string_lit[actions::assign]) | (&lit('[') >> list[actions::assign]) |
                          (&lit('{') >> plan_term[actions::assign]) | (lit('(') >> term[actions::assign] > ')');
 
@@ -240,8 +210,8 @@ auto const agent_rule_def = *((&lit('{') >> directive[actions::push_component]) 
 auto const term_rule_def = term > end_of_text;
 auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
 
-BOOST_SPIRIT_DEFINE(atom_name, quoted_atom, functor_name, var_name, escape, string_body, number, string_lit, term,
-                    term_items, arith, arith_items, unary, primary, binop, arith_op, rel_op, args, literal, variable, goal_literal, list,
+BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, term,
+                    term_items, arith, arith_items, unary, primary, binop, arith_op, args, literal, variable, goal_literal, list,
                     list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
                     cond_block, body_formula, group, fork_and, fork_and_list, fork_or, fork_or_list,
                     statement, body_element, plan_label, trigger, plan, clause, initial_goal, directive,

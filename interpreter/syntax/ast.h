@@ -43,12 +43,12 @@ struct Node : x3::position_tagged {
   bool negated = false;     // literal: strong negation ~
   bool has_annots = false;  // literal/var: an annotation list was written
   bool has_tail = false;    // list: the last element of args is the tail after '|'
+  bool has_annot_tail = false;  // literal/var: the last of annots is the tail after '|'
   std::uint32_t depth = 0;  // height of the tree below (0 for a leaf), bounded while parsing
   double number = 0;
   std::string text;
   std::vector<Node> args;
-  std::vector<Node> annots;  // annotation items; annot_tail holds a '|' tail if any
-  std::vector<Node> annot_tail;
+  std::vector<Node> annots;  // annotation items (the last is the tail when has_annot_tail)
 };
 
 struct Step;

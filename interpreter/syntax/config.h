@@ -45,6 +45,8 @@ struct skipper_parser : x3::parser<skipper_parser> {
   bool parse(iterator_type& first, iterator_type const& last, Context const&, RContext&,
              Attribute&) const {
     const char* p = first;
+    // Most calls find a token straight away: one test decides that.
+    if (p == last || (static_cast<unsigned char>(*p) > ' ' && *p != '/')) return false;
     for (;;) {
       while (p != last && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' ||
                            *p == '\f' || *p == '\v'))

@@ -119,11 +119,13 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
   args.reserve(node.args.size());
   for (const ast::Node& arg : node.args) args.push_back(term(arg, scope));
   Term annots;
-  for (const ast::Node& annot : node.annots) annots = add_annot(annots, term(annot, scope));
-  if (!node.annot_tail.empty())
-    annots = Term::list(list_items(annots), term(node.annot_tail.front(), scope));
+  const std::size_t items = node.annots.size() - (node.has_annot_tail ? 1 : 0);
+  for (std::size_t i = 0; i < items; ++i) annots = add_annot(annots, term(node.annots[i], scope));
+  if (node.has_annot_tail) annots = Term::list(list_items(annots), term(node.annots.back(), scope));
   const AtomId functor = intern(node.text);
-  if (!node.negated && !node.has_annots && is_arithmetic_function(node.text, args.size()))
+  // Only math.* and .length/.count are functions: test the first character before the table.
+  if (!node.negated && !node.has_annots && (node.text[0] == 'm' || node.text[0] == '.') &&
+      is_arithmetic_function(node.text, args.size()))
     return Term::expr(Op::call, std::move(args), functor);
   if (is_internal_action_text(node.text)) {
     if (node.has_annots) error(ast::offset_of(node), "internal actions cannot have annotations");

@@ -1,0 +1,283 @@
+// Hand-written X3 primitive parsers for the tokens of the AgentSpeak grammar: atoms,
+// variables, numbers, strings and binary operators. Each skips blanks once and scans
+// with a plain loop, where the combinator forms re-skipped and re-tested per alternative.
+#pragma once
+
+#include <charconv>
+#include <cstring>
+#include <string>
+
+#include <boost/spirit/home/x3.hpp>
+
+#include "program/plan.h"
+#include "syntax/config.h"
+
+namespace teamd::syntax::parser {
+
+inline bool is_lower(char c) { return c >= 'a' && c <= 'z'; }
+inline bool is_upper(char c) { return c >= 'A' && c <= 'Z'; }
+inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
+inline bool is_idchar(char c) { return is_lower(c) || is_upper(c) || is_digit(c) || c == '_'; }
+
+// Where a keyword-or-identifier scan ends: identifier characters, and '.' when followed by
+// one (".print", "lib.act"), starting at `p`.
+inline const char* scan_dotted(const char* p, const char* last) {
+  for (;;) {
+    while (p != last && is_idchar(*p)) ++p;
+    if (last - p >= 2 && p[0] == '.' && is_idchar(p[1])) {
+      p += 2;
+      continue;
+    }
+    return p;
+  }
+}
+
+// The words that are never atoms: `not div mod if elif else for while` not followed by an
+// identifier character (so "note" and "format" are atoms, "not.x" is not).
+inline bool starts_with_keyword(const char* first, const char* end) {
+  static constexpr const char* words[] = {"not", "div", "mod", "if", "elif", "else", "for", "while"};
+  const std::size_t length = static_cast<std::size_t>(end - first);
+  for (const char* word : words) {
+    const std::size_t n = std::strlen(word);
+    if (length >= n && std::memcmp(first, word, n) == 0 && (length == n || first[n] == '.')) return true;
+  }
+  return false;
+}
+
+template <class Attribute>
+void assign_text(const char* first, const char* last, Attribute& attr) {
+  if constexpr (!std::is_same_v<Attribute, x3::unused_type>) attr.assign(first, last);
+}
+
+// A functor: an atom `[a-z]...` or `.name`, dotted segments allowed, not a keyword; or a
+// quoted atom 'any text' (kept with its quotes).
+struct functor_token : x3::parser<functor_token> {
+  using attribute_type = std::string;
+  static bool const has_attribute = true;
+
+  template <class Context, class RContext, class Attribute>
+  bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext&,
+             Attribute& attr) const {
+    x3::skip_over(first, last, context);
+    const char* p = first;
+    if (p == last) return false;
+    if (*p == '\'') {
+      const char* close = static_cast<const char*>(std::memchr(p + 1, '\'', static_cast<std::size_t>(last - p - 1)));
+      if (!close) return false;
+      assign_text(p, close + 1, attr);
+      first = close + 1;
+      return true;
+    }
+    if (is_lower(*p)) {
+      ++p;
+    } else if (*p == '.' && last - p >= 2 && is_idchar(p[1])) {
+      p += 2;
+    } else {
+      return false;
+    }
+    p = scan_dotted(p, last);
+    if (starts_with_keyword(first, p)) return false;
+    assign_text(first, p, attr);
+    first = p;
+    return true;
+  }
+};
+
+// A variable name: [A-Z_] followed by identifier characters.
+struct var_token : x3::parser<var_token> {
+  using attribute_type = std::string;
+  static bool const has_attribute = true;
+
+  template <class Context, class RContext, class Attribute>
+  bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext&,
+             Attribute& attr) const {
+    x3::skip_over(first, last, context);
+    const char* p = first;
+    if (p == last || !(is_upper(*p) || *p == '_')) return false;
+    ++p;
+    while (p != last && is_idchar(*p)) ++p;
+    assign_text(first, p, attr);
+    first = p;
+    return true;
+  }
+};
+
+// A number: digits, an optional fraction `.digits` and exponent `e[+-]digits` (each
+// only when complete, so `1.` is the number 1 then '.').
+struct number_token : x3::parser<number_token> {
+  using attribute_type = double;
+  static bool const has_attribute = true;
+
+  template <class Context, class RContext, class Attribute>
+  bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext&,
+             Attribute& attr) const {
+    x3::skip_over(first, last, context);
+    const char* p = first;
+    if (p == last || !is_digit(*p)) return false;
+    while (p != last && is_digit(*p)) ++p;
+    if (last - p >= 2 && p[0] == '.' && is_digit(p[1])) {
+      p += 2;
+      while (p != last && is_digit(*p)) ++p;
+    }
+    if (p != last && (*p == 'e' || *p == 'E')) {
+      const char* q = p + 1;
+      if (q != last && (*q == '+' || *q == '-')) ++q;
+      if (q != last && is_digit(*q)) {
+        while (q != last && is_digit(*q)) ++q;
+        p = q;
+      }
+    }
+    if constexpr (!std::is_same_v<Attribute, x3::unused_type>) {
+      double value = 0;
+      std::from_chars(first, p, value);
+      attr = value;
+    }
+    first = p;
+    return true;
+  }
+};
+
+// A string "..." with the escapes \n \t \r \b \f \\ \" \'; it may not span lines. A bad
+// escape or a missing closing quote is an expectation failure at that point, named
+// like the grammar rules before this parser existed.
+struct string_token : x3::parser<string_token> {
+  using attribute_type = std::string;
+  static bool const has_attribute = true;
+  const char* escape_name;  // what a bad escape is reported as expecting
+  constexpr explicit string_token(const char* name) : escape_name(name) {}
+
+  template <class Context, class RContext, class Attribute>
+  bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext&,
+             Attribute& attr) const {
+    x3::skip_over(first, last, context);
+    const char* p = first;
+    if (p == last || *p != '"') return false;
+    ++p;
+    std::string value;
+    for (;;) {
+      const char* run = p;
+      while (p != last && *p != '"' && *p != '\\' && *p != '\n' && *p != '\r') ++p;
+      value.append(run, p);
+      if (p == last || *p != '\\') break;
+      ++p;
+      char c = 0;
+      switch (p == last ? '\0' : *p) {
+        case 'n': c = '\n'; break;
+        case 't': c = '\t'; break;
+        case 'r': c = '\r'; break;
+        case 'b': c = '\b'; break;
+        case 'f': c = '\f'; break;
+        case '\\': c = '\\'; break;
+        case '"': c = '"'; break;
+        case '\'': c = '\''; break;
+        default: boost::throw_exception(x3::expectation_failure<iterator_type>(p, escape_name));
+      }
+      value.push_back(c);
+      ++p;
+    }
+    if (p == last || *p != '"')
+      boost::throw_exception(x3::expectation_failure<iterator_type>(p, x3::what(x3::lit('"'))));
+    first = p + 1;
+    if constexpr (!std::is_same_v<Attribute, x3::unused_type>) attr = std::move(value);
+    return true;
+  }
+};
+
+// A binary operator of a term, after its left operand. Jason's tokens, tried in the
+// order of the former alternatives: `|` (not `||` `|&`, which start fork operators),
+// `&`, `=..` `==` `=` `\==` `<=` `<` (not `<-` `<:`) `>=` `>`, then the arithmetic ones
+// `**` `*` `/` `div` `mod` `+` `-`. With arithmetic_only, just the last group.
+template <bool arithmetic_only>
+struct operator_token : x3::parser<operator_token<arithmetic_only>> {
+  using attribute_type = Op;
+  static bool const has_attribute = true;
+
+  template <class Context, class RContext, class Attribute>
+  bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext&,
+             Attribute& attr) const {
+    x3::skip_over(first, last, context);
+    const char* p = first;
+    if (p == last) return false;
+    const auto next_is = [&](std::size_t k, char c) { return last - p > static_cast<std::ptrdiff_t>(k) && p[k] == c; };
+    Op op;
+    std::size_t length = 1;
+    switch (*p) {
+      case '*':
+        if (next_is(1, '*')) {
+          op = Op::pow;
+          length = 2;
+        } else {
+          op = Op::mul;
+        }
+        break;
+      case '/': op = Op::div; break;
+      case '+': op = Op::add; break;
+      case '-': op = Op::sub; break;
+      case 'd':
+      case 'm':
+        if (last - p < 3 || std::memcmp(p, *p == 'd' ? "div" : "mod", 3) != 0 || (last - p > 3 && is_idchar(p[3])))
+          return false;
+        op = *p == 'd' ? Op::int_div : Op::mod;
+        length = 3;
+        break;
+      default:
+        if constexpr (arithmetic_only) {
+          return false;
+        } else {
+          switch (*p) {
+            case '|':
+              if (next_is(1, '|') || next_is(1, '&')) return false;
+              op = Op::or_;
+              break;
+            case '&': op = Op::and_; break;
+            case '=':
+              if (next_is(1, '.') && next_is(2, '.')) {
+                op = Op::univ;
+                length = 3;
+              } else if (next_is(1, '=')) {
+                op = Op::eq;
+                length = 2;
+              } else {
+                op = Op::unify;
+              }
+              break;
+            case '\\':
+              if (!(next_is(1, '=') && next_is(2, '='))) return false;
+              op = Op::ne;
+              length = 3;
+              break;
+            case '<':
+              if (next_is(1, '=')) {
+                op = Op::le;
+                length = 2;
+              } else if (next_is(1, '-') || next_is(1, ':')) {
+                return false;
+              } else {
+                op = Op::lt;
+              }
+              break;
+            case '>':
+              if (next_is(1, '=')) {
+                op = Op::ge;
+                length = 2;
+              } else {
+                op = Op::gt;
+              }
+              break;
+            default: return false;
+          }
+        }
+    }
+    if constexpr (!std::is_same_v<Attribute, x3::unused_type>) attr = op;
+    first = p + length;
+    return true;
+  }
+};
+
+inline constexpr functor_token functor_chars{};
+inline constexpr var_token var_chars{};
+inline constexpr number_token number_chars{};
+inline constexpr operator_token<false> any_operator{};
+inline constexpr operator_token<true> arithmetic_operator{};
+
+}  // namespace teamd::syntax::parser
