@@ -36,20 +36,6 @@ inline void raise_depth(ast::Node& parent, const ast::Node& child) {
   if (child.depth + 1 > parent.depth) parent.depth = child.depth + 1;
 }
 
-inline ast::Node make_binary_node(Op op, ast::Node left, ast::Node right) {
-  ast::Node node;
-  raise_depth(node, left);
-  raise_depth(node, right);
-  node.kind = ast::NodeKind::binary;
-  node.op = op;
-  node.id_first = left.id_first;
-  node.id_last = right.id_last;
-  node.args.reserve(2);
-  node.args.push_back(std::move(left));
-  node.args.push_back(std::move(right));
-  return node;
-}
-
 inline auto const assign = [](auto& ctx) { _val(ctx) = std::move(_attr(ctx)); };
 
 // Operator precedence, loosest first: | & not relational (+ -) (* / div mod) **.
@@ -86,6 +72,7 @@ struct ExprBuilder {
 
   void spill_first() {
     if (!has_first) return;
+    operands.reserve(4);
     operands.push_back(std::move(first));
     has_first = false;
   }
@@ -109,12 +96,23 @@ struct ExprBuilder {
       node.id_first = static_cast<int>(top.offset);
       node.depth = operands.back().depth + 1;
       node.args.push_back(std::move(operands.back()));
+      operands.back() = std::move(node);
     } else {
-      ast::Node right = std::move(operands.back());
+      // The left operand's slot receives the new node; both operands move in once.
+      ast::Node& left = operands[operands.size() - 2];
+      ast::Node& right = operands.back();
+      raise_depth(node, left);
+      raise_depth(node, right);
+      node.kind = ast::NodeKind::binary;
+      node.op = top.op;
+      node.id_first = left.id_first;
+      node.id_last = right.id_last;
+      node.args.reserve(2);
+      node.args.push_back(std::move(left));
+      node.args.push_back(std::move(right));
       operands.pop_back();
-      node = make_binary_node(top.op, std::move(operands.back()), std::move(right));
+      operands.back() = std::move(node);
     }
-    operands.back() = std::move(node);
     return operands.back().depth;
   }
   std::uint32_t add_operator(Op op) {
@@ -198,6 +196,12 @@ inline auto const set_var = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::var;
   _val(ctx).text = std::move(_attr(ctx));
 };
+// Most argument lists are short: one allocation instead of growing 1, 2, 4.
+inline auto const first_arg = [](auto& ctx) {
+  _val(ctx).reserve(4);
+  _val(ctx).push_back(std::move(_attr(ctx)));
+};
+inline auto const next_arg = [](auto& ctx) { _val(ctx).push_back(std::move(_attr(ctx))); };
 inline auto const set_args = [](auto& ctx) {
   for (const ast::Node& arg : _attr(ctx)) raise_depth(_val(ctx), arg);
   check_depth(ctx, _val(ctx));

@@ -131,7 +131,7 @@ auto const primary_def = (&x3::char_("a-z.':~") >> literal[actions::assign]) |
                          (&lit('"') >> string_lit[actions::assign]) | (&lit('[') >> list[actions::assign]) |
                          (&lit('{') >> plan_term[actions::assign]) | (lit('(') >> term[actions::assign] > ')');
 
-auto const args_def = term >> *(',' > term);
+auto const args_def = term[actions::first_arg] >> *(',' > term[actions::next_arg]);
 auto const literal_def =
 mark >> (    (&lit("::") >> reject("namespaces (ns::name) are not supported")) |
     (lit('~') >> &var_name >> reject("strong negation of a variable (~X) is not supported")) |

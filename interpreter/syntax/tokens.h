@@ -35,13 +35,20 @@ inline const char* scan_dotted(const char* p, const char* last) {
 // The words that are never atoms: `not div mod if elif else for while` not followed by an
 // identifier character (so "note" and "format" are atoms, "not.x" is not).
 inline bool starts_with_keyword(const char* first, const char* end) {
-  static constexpr const char* words[] = {"not", "div", "mod", "if", "elif", "else", "for", "while"};
-  const std::size_t length = static_cast<std::size_t>(end - first);
-  for (const char* word : words) {
-    const std::size_t n = std::strlen(word);
-    if (length >= n && std::memcmp(first, word, n) == 0 && (length == n || first[n] == '.')) return true;
+  const auto length = static_cast<std::size_t>(end - first);
+  const auto is = [&](const char* word, std::size_t n) {
+    return length >= n && std::memcmp(first, word, n) == 0 && (length == n || first[n] == '.');
+  };
+  switch (*first) {
+    case 'n': return is("not", 3);
+    case 'd': return is("div", 3);
+    case 'm': return is("mod", 3);
+    case 'i': return is("if", 2);
+    case 'e': return is("elif", 4) || is("else", 4);
+    case 'f': return is("for", 3);
+    case 'w': return is("while", 5);
+    default: return false;
   }
-  return false;
 }
 
 template <class Attribute>
