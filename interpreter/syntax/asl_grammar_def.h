@@ -62,6 +62,7 @@ x3::rule<arith_class, ast::Node> const arith = "a term";
 x3::rule<class arith_items_class, actions::ExprBuilder> const arith_items = "a term";
 x3::rule<unary_class, ast::Node> const unary = "a term";
 x3::rule<primary_class, ast::Node> const primary = "a term";
+x3::rule<class signed_primary_class, ast::Node> const signed_primary = "a term";
 x3::rule<class binop_class, Op> const binop = "an operator";
 x3::rule<class arith_op_class, Op> const arith_op = "an operator";
 x3::rule<class args_class, std::vector<ast::Node>> const args = "a term";
@@ -121,15 +122,15 @@ auto const term_items_def = operand >> *(binop[actions::on_operator] >> (operand
 auto const term_def = term_items[actions::finish_expr];
 auto const arith_items_def = unary[actions::on_operand] >> *(arith_op[actions::on_operator] > unary[actions::on_operand]);
 auto const arith_def = arith_items[actions::finish_expr];
-auto const unary_def = mark >> ((x3::char_("+-")[actions::set_sign] > primary[actions::apply_sign]) |
-                                primary[actions::assign]);
-// Each alternative is guarded by its first character: an action's attribute is built
-// before its parser runs, so unguarded alternatives would build and drop a node each.
-auto const primary_def = (&x3::char_("a-z.':~") >> literal[actions::assign]) |
-                         (&x3::char_("A-Z_") >> variable[actions::assign]) |
-                         (&x3::char_('0', '9') >> number[actions::assign]) |
-                         (&lit('"') >> string_lit[actions::assign]) | (&lit('[') >> list[actions::assign]) |
-                         (&lit('{') >> plan_term[actions::assign]) | (lit('(') >> term[actions::assign] > ')');
+// No attribute-bearing action at the top of these alternatives, so that X3 passes the
+// rule's node straight down instead of building and moving a temporary per level.
+auto const signed_primary_def = x3::char_("+-")[actions::set_sign] > primary[actions::apply_sign];
+auto const unary_def = signed_primary | primary;
+// Each alternative is guarded by its first character, so a failing one leaves the node
+// untouched for the next.
+auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_") >> variable) |
+                         (&x3::char_('0', '9') >> number) | (&lit('"') >> string_lit) |
+                         (&lit('[') >> list) | (&lit('{') >> plan_term) | (lit('(') >> term > ')');
 
 auto const args_def = term[actions::first_arg] >> *(',' > term[actions::next_arg]);
 auto const literal_def =
@@ -211,7 +212,7 @@ auto const term_rule_def = term > end_of_text;
 auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
 
 BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, term,
-                    term_items, arith, arith_items, unary, primary, binop, arith_op, args, literal, variable, goal_literal, list,
+                    term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, goal_literal, list,
                     list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
                     cond_block, body_formula, group, fork_and, fork_and_list, fork_or, fork_or_list,
                     statement, body_element, plan_label, trigger, plan, clause, initial_goal, directive,
