@@ -270,26 +270,34 @@ inline auto const make_group = [](auto& ctx) {
   _val(ctx).branches.push_back(ast::Branch{ast::Node{}, std::move(_attr(ctx))});
 };
 // A |&| B |&| C (or |||): one fork step whose branches are the operands; a group
-// operand `( ... )` contributes its steps as the branch body.
-inline auto make_fork(StepKind kind) {
+// operand `( ... )` contributes its steps as the branch body. The first operand was
+// parsed into the fork's place; the second one turns it into a fork.
+inline void add_branch(ast::Step& fork, ast::Step&& item) {
+  ast::Branch branch;
+  if (item.group) {
+    branch.body = std::move(item.branches.front().body);
+  } else {
+    branch.body.push_back(std::move(item));
+  }
+  fork.branches.push_back(std::move(branch));
+}
+inline auto add_fork_branch(StepKind kind) {
   return [kind](auto& ctx) {
-    std::vector<ast::Step>& items = _attr(ctx);
-    if (items.size() == 1) {
-      _val(ctx) = std::move(items.front());
-      return;
+    ast::Step& fork = _val(ctx);
+    if (fork.kind != kind) {  // operands are never forks of the same kind themselves
+      ast::Step first = std::move(fork);
+      fork = ast::Step{};
+      fork.kind = kind;
+      add_branch(fork, std::move(first));
     }
-    _val(ctx).kind = kind;
-    for (ast::Step& item : items) {
-      ast::Branch branch;
-      if (item.group) {
-        branch.body = std::move(item.branches.front().body);
-      } else {
-        branch.body.push_back(std::move(item));
-      }
-      _val(ctx).branches.push_back(std::move(branch));
-    }
+    add_branch(fork, std::move(_attr(ctx)));
   };
 }
+inline auto const first_step = [](auto& ctx) {
+  _val(ctx).reserve(4);
+  _val(ctx).push_back(std::move(_attr(ctx)));
+};
+inline auto const next_step = [](auto& ctx) { _val(ctx).push_back(std::move(_attr(ctx))); };
 inline auto const set_condition = [](auto& ctx) { _val(ctx).condition = std::move(_attr(ctx)); };
 inline auto const set_branch_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ctx)); };
 inline auto const push_branch = [](auto& ctx) { _val(ctx).branches.push_back(std::move(_attr(ctx))); };

@@ -82,9 +82,7 @@ x3::rule<class cond_block_class, ast::Branch> const cond_block = "'('";
 x3::rule<step_class, ast::Step> const body_formula = "a body formula";
 x3::rule<group_class, ast::Step> const group = "a body formula";
 x3::rule<fork_and_class, ast::Step> const fork_and = "a body formula";
-x3::rule<class fork_and_list_class, std::vector<ast::Step>> const fork_and_list = "a body formula";
 x3::rule<fork_or_class, ast::Step> const fork_or = "a body formula";
-x3::rule<class fork_or_list_class, std::vector<ast::Step>> const fork_or_list = "a body formula";
 x3::rule<statement_class, ast::Step> const statement = "a statement";
 x3::rule<class body_element_class, ast::Step> const body_element = "a body formula";
 x3::rule<label_class, ast::Node> const plan_label = "a plan label";
@@ -153,13 +151,15 @@ auto const plan_term_def = mark >> (raw[lit('{') >> plan_in_term >> '}'][actions
 // ---- Plan bodies ------------------------------------------------------------------------
 auto const body_end_def = lit('}') | lit(')') | clause_end | x3::eoi;
 auto const step_end_def = lit(';') | &body_end;
-auto const body_def = +body_element;
+// Steps go straight into the body (reserved once) and forks are built as their branches
+// arrive: no vector of candidate steps per body formula.
+auto const body_def = x3::omit[body_element[actions::first_step]] >> *x3::omit[body_element[actions::next_step]];
 auto const statement_start = kw("if") | kw("while") | kw("for");
 auto const body_element_def = (&statement_start >> statement >> -lit(';')) | (fork_or > step_end);
-auto const fork_or_def = mark >> (fork_or_list[actions::make_fork(StepKind::fork_or)]);
-auto const fork_or_list_def = fork_and >> *(lit("|||") > fork_and);
-auto const fork_and_def = mark >> (fork_and_list[actions::make_fork(StepKind::fork_and)]);
-auto const fork_and_list_def = body_formula >> *(lit("|&|") > body_formula);
+auto const fork_or_def = fork_and[actions::assign] >>
+                         *x3::omit[lit("|||") > fork_and[actions::add_fork_branch(StepKind::fork_or)]];
+auto const fork_and_def = body_formula[actions::assign] >>
+                          *x3::omit[lit("|&|") > body_formula[actions::add_fork_branch(StepKind::fork_and)]];
 auto const group_follow = lit(';') | lit("|&|") | lit("|||") | body_end;
 auto const group_def = mark >> ((lit('(') >> body >> ')' >> &group_follow)[actions::make_group]);
 struct body_prefix_table : x3::symbols<StepKind> {
@@ -214,7 +214,7 @@ auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
 BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, term,
                     term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, goal_literal, list,
                     list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
-                    cond_block, body_formula, group, fork_and, fork_and_list, fork_or, fork_or_list,
+                    cond_block, body_formula, group, fork_and, fork_or,
                     statement, body_element, plan_label, trigger, plan, clause, initial_goal, directive,
                     end_of_agent, end_of_text, agent_rule, term_rule, plan_rule)
 
