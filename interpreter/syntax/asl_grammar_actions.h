@@ -288,8 +288,10 @@ inline auto add_fork_branch(StepKind kind) {
       ast::Step first = std::move(fork);
       fork = ast::Step{};
       fork.kind = kind;
+      fork.id_first = first.id_first;  // the fork starts where its first operand does
       add_branch(fork, std::move(first));
     }
+    fork.id_last = _attr(ctx).id_last;
     add_branch(fork, std::move(_attr(ctx)));
   };
 }

@@ -204,5 +204,22 @@ TEST(ParseAgent, a_singleton_variable_in_a_plan_is_a_warning) {
             "                        ^");
 }
 
+TEST(ParseAgent, fork_steps_are_positioned_at_their_first_operand) {
+  const ParseResult<AgentProgram> result =
+      parse_agent_text("+!g <- a;\n   b |&| c;\n  (d ||| e) ||| f;\n  g.", "f.asl");
+  ASSERT_TRUE(result.ok());
+  const Body& body = *result.value->plans.at(0)->body;
+  ASSERT_EQ(body.size(), 4u);
+  const auto at = [](const Step& s) { return std::to_string(s.pos.line) + ":" + std::to_string(s.pos.column); };
+  EXPECT_EQ(body[1].kind, StepKind::fork_and);
+  EXPECT_EQ(at(body[1]), "2:4");
+  EXPECT_EQ(at(body[1].branches.at(1).body->at(0)), "2:10");
+  EXPECT_EQ(body[2].kind, StepKind::fork_or);
+  EXPECT_EQ(at(body[2]), "3:3") << "the group's parenthesis";
+  EXPECT_EQ(at(body[2].branches.at(0).body->at(0)), "3:4") << "the inner fork, at d";
+  EXPECT_EQ(at(body[2].branches.at(1).body->at(0)), "3:17");
+  EXPECT_EQ(at(body[3]), "4:3");
+}
+
 }  // namespace
 }  // namespace teamd
