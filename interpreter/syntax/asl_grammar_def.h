@@ -132,10 +132,8 @@ auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_"
 
 auto const args_def = term[actions::first_arg] >> *(',' > term[actions::next_arg]);
 auto const literal_def =
-mark >> (    (&lit("::") >> reject("namespaces (ns::name) are not supported")) |
-    (lit('~') >> &var_name >> reject("strong negation of a variable (~X) is not supported")) |
-    (-lit('~')[actions::set_negated] >> functor_name[actions::set_functor] >>
-     ns_guard >> -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots])));
+mark >> literal_start >> functor_name[actions::set_functor] >> ns_guard >>
+    -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots]);
 auto const variable_def =
 mark >> (    var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots]));
 auto const goal_literal_def = literal | variable;

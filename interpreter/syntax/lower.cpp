@@ -114,6 +114,17 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
   return Term();
 }
 
+AtomId Lowering::atom(const std::string& text) {
+  std::uint32_t hash = 2166136261u;  // FNV-1a
+  for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
+  CachedAtom& slot = atom_cache_[hash % atom_cache_.size()];
+  if (slot.valid && slot.text == text) return slot.id;
+  slot.text = text;
+  slot.id = intern(text);
+  slot.valid = true;
+  return slot.id;
+}
+
 Term Lowering::literal(const ast::Node& node, VarScope& scope) {
   std::vector<Term> args;
   args.reserve(node.args.size());
@@ -122,7 +133,7 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
   const std::size_t items = node.annots.size() - (node.has_annot_tail ? 1 : 0);
   for (std::size_t i = 0; i < items; ++i) annots = add_annot(annots, term(node.annots[i], scope));
   if (node.has_annot_tail) annots = Term::list(list_items(annots), term(node.annots.back(), scope));
-  const AtomId functor = intern(node.text);
+  const AtomId functor = atom(node.text);
   // Only math.* and .length/.count are functions: test the first character before the table.
   if (!node.negated && !node.has_annots && (node.text[0] == 'm' || node.text[0] == '.') &&
       is_arithmetic_function(node.text, args.size()))

@@ -4,6 +4,7 @@
 // the runtime cannot run (annotated internal actions, variable triggers, ...).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -58,9 +59,19 @@ class Lowering {
   void reject_control_action(const ast::Node& node);
   void warn_singletons(const VarScope& scope, const std::string& where);
 
+  // intern() through a small direct-mapped cache: a file names the same few functors
+  // over and over, and the atom table takes a lock and a hash lookup per call.
+  AtomId atom(const std::string& text);
+
   const SourceText& source_;
   std::vector<Diagnostic>& diagnostics_;
   AtomId file_;
+  struct CachedAtom {
+    std::string text;
+    AtomId id = 0;
+    bool valid = false;
+  };
+  std::array<CachedAtom, 64> atom_cache_;
 };
 
 }  // namespace teamd::syntax

@@ -11,6 +11,7 @@
 
 #include "program/plan.h"
 #include "syntax/config.h"
+#include "syntax/grammar_support.h"
 
 namespace teamd::syntax::parser {
 
@@ -281,6 +282,34 @@ struct operator_token : x3::parser<operator_token<arithmetic_only>> {
   }
 };
 
+// The start of a literal, before its functor: refuses `::name` and `~Var` with their
+// messages, and takes a strong negation `~` (setting the literal's flag). Never fails.
+struct literal_start_token : x3::parser<literal_start_token> {
+  using attribute_type = x3::unused_type;
+  static bool const has_attribute = false;
+
+  template <class Context, class RContext, class Attribute>
+  bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext& rcontext,
+             Attribute&) const {
+    x3::skip_over(first, last, context);
+    if (last - first >= 2 && first[0] == ':' && first[1] == ':')
+      reject_at(first, "namespaces (ns::name) are not supported");
+    if (first == last || *first != '~') return true;
+    const char* after = skip_blanks(first + 1, last);
+    if (after != last && (is_upper(*after) || *after == '_'))
+      reject_at(after, "strong negation of a variable (~X) is not supported");
+    ++first;
+    if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>) rcontext.negated = true;
+    return true;
+  }
+
+ private:
+  [[noreturn]] static void reject_at(const char* where, const char* message) {
+    boost::throw_exception(x3::expectation_failure<iterator_type>(where, std::string(1, message_marker) + message));
+  }
+};
+
+inline constexpr literal_start_token literal_start{};
 inline constexpr functor_token functor_chars{};
 inline constexpr var_token var_chars{};
 inline constexpr number_token number_chars{};
