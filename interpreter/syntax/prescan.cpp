@@ -1,6 +1,8 @@
 // The pre-scan: one loop over the bytes, tracking strings, comments and bracket depth.
 #include "syntax/prescan.h"
 
+#include <array>
+
 namespace teamd::syntax {
 namespace {
 
@@ -32,6 +34,14 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   return n;
 }
 
+// Bytes the scan just steps over: everything but NUL, non-ASCII, '/', quotes and brackets.
+constexpr std::array<bool, 256> plain_bytes = [] {
+  std::array<bool, 256> plain{};
+  for (int c = 1; c < 0x80; ++c) plain[static_cast<std::size_t>(c)] = true;
+  for (const char c : {'/', '"', '\'', '(', '[', '{', ')', ']', '}'}) plain[static_cast<unsigned char>(c)] = false;
+  return plain;
+}();
+
 ScanProblem problem(std::size_t offset, std::string message) {
   return ScanProblem{static_cast<std::uint32_t>(offset), std::move(message)};
 }
@@ -44,6 +54,8 @@ ScanResult prescan(std::string_view text, std::size_t max_nesting) {
   const std::size_t size = text.size();
   std::size_t i = 0;
   while (i < size) {
+    while (i < size && plain_bytes[static_cast<unsigned char>(text[i])]) ++i;
+    if (i == size) break;
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c == 0) {
       result.problem = problem(i, "the file is binary (it contains a NUL byte), not source text");
