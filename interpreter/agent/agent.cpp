@@ -8,16 +8,12 @@
 #include "terms/term_print.h"
 
 namespace teamd {
-namespace {
-
 Term source_self() { return Term::structure(atoms::source, {Term::atom(atoms::self)}); }
 
 Term with_source_self(const Term& literal) {
   if (has_source(literal)) return literal;
   return with_annots(literal, add_annot(literal.annots(), source_self()));
 }
-
-}  // namespace
 
 Agent::Agent(std::string name, AgentHost& host, const IaRegistry& actions, AgentSettings settings)
     : name_(std::move(name)),

@@ -8,8 +8,6 @@
 namespace teamd {
 namespace {
 
-Term source_self() { return Term::structure(atoms::source, {Term::atom(atoms::self)}); }
-
 // The step's literal as an event or belief: resolved, with source(self) unless it names
 // a source.
 Term prepare_literal(const Term& term, const Bindings& env) {
@@ -19,8 +17,8 @@ Term prepare_literal(const Term& term, const Bindings& env) {
   if ((d.term->is_structure() && !d.term->has_annots()) || (d.term->is_atom() && !d.term->is_nil()))
     return resolve_with_annots(*d.term, d.offset, env, self_only);
   Term literal = resolve(term, 0, env);
-  if (!literal.is_literal() || has_source(literal)) return literal;
-  return with_annots(literal, add_annot(literal.annots(), source_self()));
+  if (!literal.is_literal()) return literal;
+  return with_source_self(literal);
 }
 
 Failure failure(std::string_view error, std::string message) {

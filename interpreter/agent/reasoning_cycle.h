@@ -82,6 +82,11 @@ class ReasoningCycle {
   Agent& agent_;
 };
 
+// source(self), and a literal with it added unless it names a source already: what an
+// agent's own beliefs and goals carry (agent.cpp).
+Term source_self();
+Term with_source_self(const Term& literal);
+
 // Jason's failure annotations for the failed step `code` (error, error_msg, code,
 // code_src, code_line) added to `literal`.
 Term add_failure_annots(const Term& literal, const Failure& failure, const Term& code,

@@ -28,10 +28,9 @@ class Query::Alternatives {
   virtual bool exhausted() const { return false; }
 };
 
-namespace {
-
 // Enumerates, in order, every way of matching each annotation of the pattern with a
 // distinct annotation of the target (Jason backtracks over annotations in queries).
+// Outside the anonymous namespace: ClauseAlternatives (a friend of Query) holds one.
 class AnnotationMatcher {
  public:
   AnnotationMatcher(const Term& pattern_annots, std::uint32_t po, const Term& target_annots,
@@ -102,6 +101,8 @@ class AnnotationMatcher {
   std::vector<Bindings::Mark> marks_;
   bool started_ = false;
 };
+
+namespace {
 
 bool annots_have_var_tail(const Term& annots) {
   const Term* c = &annots;

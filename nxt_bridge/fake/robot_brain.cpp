@@ -20,11 +20,6 @@ constexpr std::size_t ledger_capacity = 1024;
 constexpr double colour_period_ms = 500;
 
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
-double normalize(double d) {
-  while (d > 180) d -= 360;
-  while (d <= -180) d += 360;
-  return d;
-}
 std::string printable(std::string_view text) {
   std::string out;
   for (char c : text.substr(0, 200)) out += (c >= 0x20 && c <= 0x7E) ? c : '?';
@@ -357,7 +352,7 @@ RobotBrain::NavResult RobotBrain::nav_step(double dt) {
         nav_ = NavMode::off;
         return NavResult::arrived;
       }
-      const double err = normalize(deg(std::atan2(ty_ - p.y, tx_ - p.x)) - p.heading);
+      const double err = normalize_degrees(deg(std::atan2(ty_ - p.y, tx_ - p.x)) - p.heading);
       if (std::abs(err) > 2) {
         world_.move(0, std::copysign(std::min(turn, std::abs(err)), err));
         return NavResult::running;

@@ -32,7 +32,7 @@ std::string text(const std::string& raw) {
   return out;
 }
 
-std::string num(double v) {
+std::string svg_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", v);
   return buf;
@@ -42,28 +42,28 @@ std::string num(double v) {
 // table coordinates flipped so that y grows upwards.
 struct Canvas {
   double h;
-  std::string X(double x) const { return num(x * scale); }
-  std::string Y(double y) const { return num(h - y * scale); }
+  std::string X(double x) const { return svg_number(x * scale); }
+  std::string Y(double y) const { return svg_number(h - y * scale); }
 };
 
 template <class Removed>
 std::string svg_table(const Arena& a, const std::string& title, const Canvas& c, Removed removed) {
   const double w = a.width * scale, h = c.h;
-  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w + 20) +
-                    "\" height=\"" + num(h + 40) + "\" viewBox=\"-10 -30 " + num(w + 20) + " " +
-                    num(h + 40) + "\">\n";
+  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(w + 20) +
+                    "\" height=\"" + svg_number(h + 40) + "\" viewBox=\"-10 -30 " + svg_number(w + 20) + " " +
+                    svg_number(h + 40) + "\">\n";
   out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + text(title) + "</text>\n";
-  out += "<rect x=\"0\" y=\"0\" width=\"" + num(w) + "\" height=\"" + num(h) +
+  out += "<rect x=\"0\" y=\"0\" width=\"" + svg_number(w) + "\" height=\"" + svg_number(h) +
          "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
   for (const auto& b : a.obstacles) {
-    out += "<rect x=\"" + c.X(b.x0) + "\" y=\"" + c.Y(b.y1) + "\" width=\"" + num((b.x1 - b.x0) * scale) +
-           "\" height=\"" + num((b.y1 - b.y0) * scale) + "\" fill=\"#777\"/>\n";
+    out += "<rect x=\"" + c.X(b.x0) + "\" y=\"" + c.Y(b.y1) + "\" width=\"" + svg_number((b.x1 - b.x0) * scale) +
+           "\" height=\"" + svg_number((b.y1 - b.y0) * scale) + "\" fill=\"#777\"/>\n";
   }
   for (std::size_t i = 0; i < a.sheets.size(); ++i) {
     const auto& s = a.sheets[i];
     const bool gone = removed(i);
     out += "<rect x=\"" + c.X(s.x - s.w / 2) + "\" y=\"" + c.Y(s.y + s.h / 2) + "\" width=\"" +
-           num(s.w * scale) + "\" height=\"" + num(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
+           svg_number(s.w * scale) + "\" height=\"" + svg_number(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
            "\" opacity=\"" + (gone ? "0.25" : "0.9") + "\"><title>" + text(s.colour) +
            (gone ? " (removed)" : "") + "</title></rect>\n";
   }
@@ -95,7 +95,7 @@ std::string render_team_svg(const std::vector<std::pair<std::string, World>>& ro
     out += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + colour +
            "\" stroke-width=\"2\"><title>" + text(name) + " (track)</title></polyline>\n";
     const auto& t = world.truth();
-    out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + num(World::body_radius * scale) +
+    out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + svg_number(World::body_radius * scale) +
            "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\"><title>" + text(name) +
            "</title></circle>\n";
     out += "<text x=\"" + X(t.x + World::body_radius + 2) + "\" y=\"" + Y(t.y) +
@@ -116,7 +116,7 @@ std::string render_svg(const World& world, const std::string& title) {
          "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true track</title></polyline>\n";
   const auto& t = world.truth();
   const auto& o = world.odometry();
-  out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + num(World::body_radius * scale) +
+  out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + svg_number(World::body_radius * scale) +
          "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true pose</title></circle>\n";
   out += "<circle cx=\"" + X(o.x) + "\" cy=\"" + Y(o.y) + "\" r=\"4\" fill=\"#e07b00\"><title>odometry</title></circle>\n";
   out += "</svg>\n";

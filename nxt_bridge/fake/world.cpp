@@ -11,13 +11,14 @@ namespace {
 
 constexpr double track_width = 19.8;  // cm, the 2012 robots
 double rad(double deg) { return deg * std::numbers::pi / 180.0; }
-double normalize(double deg) {
+
+}  // namespace
+
+double normalize_degrees(double deg) {
   while (deg > 180) deg -= 360;
   while (deg <= -180) deg += 360;
   return deg;
 }
-
-}  // namespace
 
 World::World(Arena arena, RobotPose start, std::uint64_t seed)
     : arena_(std::move(arena)), truth_(start), odometry_(start), removed_(arena_.sheets.size(), false) {
@@ -37,10 +38,10 @@ bool World::move(double cm, double degrees) {
   const double mid = rad(truth_.heading + true_deg / 2);
   const double nx = truth_.x + true_cm * std::cos(mid), ny = truth_.y + true_cm * std::sin(mid);
   if (cm != 0 && collides(nx, ny) && !collides(truth_.x, truth_.y)) return false;
-  truth_ = {nx, ny, normalize(truth_.heading + true_deg)};
+  truth_ = {nx, ny, normalize_degrees(truth_.heading + true_deg)};
   const double omid = rad(odometry_.heading + degrees / 2);
   odometry_ = {odometry_.x + cm * std::cos(omid), odometry_.y + cm * std::sin(omid),
-               normalize(odometry_.heading + degrees)};
+               normalize_degrees(odometry_.heading + degrees)};
   return true;
 }
 

@@ -14,6 +14,9 @@
 
 namespace teamd::nxt {
 
+// An angle in degrees brought into (-180, 180].
+double normalize_degrees(double deg);
+
 struct RobotPose {
   double x = 0, y = 0, heading = 0;  // cm, degrees (0 = +x, counter-clockwise)
 };

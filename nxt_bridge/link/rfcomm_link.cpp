@@ -18,7 +18,7 @@ namespace {
 
 namespace asio = boost::asio;
 using protocol = asio::generic::stream_protocol;
-using Core = detail::SocketCore<protocol::socket>;
+using RfcommCore = detail::SocketCore<protocol::socket>;
 
 const char* errno_name(int e) {
   switch (e) {
@@ -40,7 +40,7 @@ const char* errno_name(int e) {
   }
 }
 
-void connect(std::shared_ptr<Core> core, LinkAddress address, std::string robot, std::string url,
+void connect(std::shared_ptr<RfcommCore> core, LinkAddress address, std::string robot, std::string url,
              double timeout_ms, RobotLink::ConnectHandler handler) {
   const int fd = ::socket(AF_BLUETOOTH, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, BTPROTO_RFCOMM);
   if (fd < 0) {
@@ -123,8 +123,8 @@ std::unique_ptr<RobotLink> make_rfcomm_link(const asio::any_io_executor& executo
   auto map = [robot, url](const char* op, const boost::system::error_code& ec) {
     return rfcomm_error(robot, url, op, ec.value());
   };
-  auto core = std::make_shared<Core>(protocol::socket(executor), clock, map);
-  auto connector = [address, robot, url](std::shared_ptr<Core> c, double timeout_ms,
+  auto core = std::make_shared<RfcommCore>(protocol::socket(executor), clock, map);
+  auto connector = [address, robot, url](std::shared_ptr<RfcommCore> c, double timeout_ms,
                                          RobotLink::ConnectHandler h) {
     connect(std::move(c), address, robot, url, timeout_ms, std::move(h));
   };

@@ -10,7 +10,7 @@ namespace {
 
 namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
-using Core = detail::SocketCore<tcp::socket>;
+using TcpCore = detail::SocketCore<tcp::socket>;
 
 detail::ErrorMapper mapper(std::string robot, std::string url) {
   return [robot = std::move(robot), url = std::move(url)](const char* op,
@@ -19,7 +19,7 @@ detail::ErrorMapper mapper(std::string robot, std::string url) {
   };
 }
 
-void connect(std::shared_ptr<Core> core, std::string host, std::string port, std::string robot,
+void connect(std::shared_ptr<TcpCore> core, std::string host, std::string port, std::string robot,
              std::string url, double timeout_ms, RobotLink::ConnectHandler handler) {
   auto resolver = std::make_shared<tcp::resolver>(core->socket.get_executor());
   auto timed_out = std::make_shared<bool>(false);
@@ -124,9 +124,9 @@ Error tcp_error(std::string_view robot, std::string_view url, const char* op,
 std::unique_ptr<RobotLink> make_tcp_link(const asio::any_io_executor& executor, const Clock& clock,
                                          const LinkAddress& address, std::string robot) {
   const std::string url = address.url();
-  auto core = std::make_shared<Core>(tcp::socket(executor), clock, mapper(robot, url));
+  auto core = std::make_shared<TcpCore>(tcp::socket(executor), clock, mapper(robot, url));
   auto connector = [host = address.host, port = std::to_string(address.port), robot, url](
-                       std::shared_ptr<Core> c, double timeout_ms, RobotLink::ConnectHandler h) {
+                       std::shared_ptr<TcpCore> c, double timeout_ms, RobotLink::ConnectHandler h) {
     connect(std::move(c), host, port, robot, url, timeout_ms, std::move(h));
   };
   return std::make_unique<detail::SocketLink<tcp::socket>>(std::move(core), url, connector);
@@ -134,7 +134,7 @@ std::unique_ptr<RobotLink> make_tcp_link(const asio::any_io_executor& executor, 
 
 std::unique_ptr<RobotLink> adopt_tcp_socket(tcp::socket socket, const Clock& clock,
                                             std::string url) {
-  auto core = std::make_shared<Core>(std::move(socket), clock, mapper("(peer)", url));
+  auto core = std::make_shared<TcpCore>(std::move(socket), clock, mapper("(peer)", url));
   return std::make_unique<detail::SocketLink<tcp::socket>>(std::move(core), std::move(url), nullptr);
 }
 

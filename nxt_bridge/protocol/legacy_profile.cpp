@@ -7,15 +7,6 @@
 #include "protocol/text_fields.h"
 
 namespace teamd::nxt {
-namespace {
-
-Error malformed(std::string_view text, std::string why) {
-  return make_error(ErrorKind::malformed_message, "'" + std::string(text) + "': " + why,
-                    std::vector<std::uint8_t>(text.begin(), text.end()));
-}
-
-}  // namespace
-
 std::string format_legacy_target(const LegacyTarget& t) {
   return std::to_string(t.key) + ";" + format_decimal(t.x) + ";" + format_decimal(t.y) + ";" +
          (t.colour.empty() ? std::string("Red") : t.colour);
@@ -35,8 +26,8 @@ Result<LegacyTarget> parse_legacy_target(std::string_view text) {
   }
   auto key = parse_unsigned(f[0], 1'000'000);
   auto x = parse_decimal(f[1]), y = parse_decimal(f[2]);
-  if (!key || *key == 0 || !x || !y) return malformed(text, "K;X;Y;Colour needs numbers");
-  if (!is_lejos_colour(f[3])) return malformed(text, "unknown colour name");
+  if (!key || *key == 0 || !x || !y) return malformed_message(text, "K;X;Y;Colour needs numbers");
+  if (!is_lejos_colour(f[3])) return malformed_message(text, "unknown colour name");
   return LegacyTarget{static_cast<int>(*key), *x, *y, std::string(f[3])};
 }
 

@@ -11,10 +11,6 @@ namespace {
 std::vector<std::uint8_t> bytes_of(std::string_view text) {
   return std::vector<std::uint8_t>(text.begin(), text.end());
 }
-Error malformed(std::string_view text, std::string why) {
-  return make_error(ErrorKind::malformed_message, "'" + std::string(text) + "': " + why,
-                    bytes_of(text));
-}
 Error unknown(std::string_view text) {
   return make_error(ErrorKind::unknown_message, "'" + std::string(text) + "'", bytes_of(text));
 }
@@ -48,16 +44,16 @@ std::string format_command(const PcCommand& c) {
 
 Result<PcMessage> parse_command(std::string_view text, const std::vector<std::string_view>& t) {
   // CMD id VERB args...
-  if (t.size() < 3) return malformed(text, "CMD needs an id and a verb");
+  if (t.size() < 3) return malformed_message(text, "CMD needs an id and a verb");
   auto id = parse_unsigned(t[1]);
-  if (!id) return malformed(text, "bad command id");
+  if (!id) return malformed_message(text, "bad command id");
   PcCommand c{static_cast<CommandId>(*id), {}};
   const auto verb = t[2];
   const auto argc = t.size() - 3;
   const auto want = [&](std::size_t n) { return argc == n; };
   if (verb == "GOTO" && want(2)) {
     auto x = parse_decimal(t[3]), y = parse_decimal(t[4]);
-    if (!x || !y) return malformed(text, "GOTO needs two decimals");
+    if (!x || !y) return malformed_message(text, "GOTO needs two decimals");
     c.command = Command::go_to(*x, *y);
   } else if (verb == "STOP" && want(0)) {
     c.command = Command::simple(CommandKind::stop);
@@ -65,7 +61,7 @@ Result<PcMessage> parse_command(std::string_view text, const std::vector<std::st
     c.command = Command::simple(CommandKind::beep);
   } else if (verb == "ATTEND" && want(1)) {
     auto ms = parse_unsigned(t[3], 86'400'000);
-    if (!ms) return malformed(text, "ATTEND needs milliseconds (0..86400000)");
+    if (!ms) return malformed_message(text, "ATTEND needs milliseconds (0..86400000)");
     c.command = Command::attend(static_cast<std::int64_t>(*ms));
   } else if (verb == "SEARCH_START" && want(0)) {
     c.command = Command::simple(CommandKind::start_search);
@@ -73,19 +69,19 @@ Result<PcMessage> parse_command(std::string_view text, const std::vector<std::st
     c.command = Command::simple(CommandKind::stop_search);
   } else if (verb == "REMOVE" && want(1)) {
     auto key = parse_unsigned(t[3], 1'000'000);
-    if (!key) return malformed(text, "REMOVE needs a sheet key");
+    if (!key) return malformed_message(text, "REMOVE needs a sheet key");
     c.command = Command::remove_sheet(static_cast<int>(*key));
   } else {
-    return malformed(text, "unknown command or wrong number of fields");
+    return malformed_message(text, "unknown command or wrong number of fields");
   }
   return PcMessage{c};
 }
 
 template <class T>
 Result<T> parse_counter(std::string_view text, const std::vector<std::string_view>& t) {
-  if (t.size() != 2) return malformed(text, "needs one number");
+  if (t.size() != 2) return malformed_message(text, "needs one number");
   auto n = parse_unsigned(t[1]);
-  if (!n) return malformed(text, "bad number");
+  if (!n) return malformed_message(text, "bad number");
   return T{static_cast<std::uint32_t>(*n)};
 }
 
@@ -100,22 +96,22 @@ std::string format_pc_message(const PcMessage& m) {
 
 Result<PcMessage> parse_pc_message(std::string_view text) {
   if (text.empty()) return unknown(text);
-  if (!printable(text)) return malformed(text, "non-printable character");
+  if (!printable(text)) return malformed_message(text, "non-printable character");
   const auto verb = verb_of(text);
   const std::size_t max_tokens = 0;
   auto t = split_tokens(text, max_tokens);
   if (verb == "HELLO") {
-    if (!t || t->size() != 3) return malformed(text, "HELLO session version");
+    if (!t || t->size() != 3) return malformed_message(text, "HELLO session version");
     auto v = parse_unsigned((*t)[2], 1000);
-    if (!v || (*t)[1].size() > 32) return malformed(text, "bad HELLO fields");
+    if (!v || (*t)[1].size() > 32) return malformed_message(text, "bad HELLO fields");
     return PcMessage{PcHello{std::string((*t)[1]), static_cast<int>(*v)}};
   }
   if (verb == "CMD") {
-    if (!t) return malformed(text, "empty field");
+    if (!t) return malformed_message(text, "empty field");
     return parse_command(text, *t);
   }
   if (verb == "PING" || verb == "PONG") {
-    if (!t) return malformed(text, "empty field");
+    if (!t) return malformed_message(text, "empty field");
     if (verb == "PING") {
       auto p = parse_counter<Ping>(text, *t);
       if (!p) return p.error();
@@ -163,7 +159,7 @@ std::string format_robot_message(const RobotMessage& m) {
 
 Result<RobotMessage> parse_robot_message(std::string_view text) {
   if (text.empty()) return unknown(text);
-  if (!printable(text)) return malformed(text, "non-printable character");
+  if (!printable(text)) return malformed_message(text, "non-printable character");
   const auto verb = verb_of(text);
   // Verbs whose last field is free text keep their spaces.
   std::size_t max_tokens = 0;
@@ -171,62 +167,62 @@ Result<RobotMessage> parse_robot_message(std::string_view text) {
   if (verb == "FOUND") max_tokens = 5;
   if (verb == "ERR") max_tokens = 2;
   auto t = split_tokens(text, max_tokens);
-  if (!t) return malformed(text, "empty field (double or trailing space)");
+  if (!t) return malformed_message(text, "empty field (double or trailing space)");
   const auto& f = *t;
   const auto n = f.size();
   const auto id = [&](std::size_t i) { return parse_unsigned(f[i]); };
   if (verb == "HELLO") {
-    if (n != 5) return malformed(text, "HELLO name role version boot");
+    if (n != 5) return malformed_message(text, "HELLO name role version boot");
     auto v = parse_unsigned(f[3], 1000);
     auto boot = parse_unsigned(f[4]);
-    if (!v || !boot) return malformed(text, "bad HELLO numbers");
+    if (!v || !boot) return malformed_message(text, "bad HELLO numbers");
     return RobotMessage{Hello{std::string(f[1]), std::string(f[2]), static_cast<int>(*v),
                               static_cast<std::uint32_t>(*boot)}};
   }
   if (verb == "ACK" || verb == "DONE") {
-    if (n != 2 || !id(1)) return malformed(text, "needs one command id");
+    if (n != 2 || !id(1)) return malformed_message(text, "needs one command id");
     const auto i = static_cast<CommandId>(*id(1));
     return verb == "ACK" ? RobotMessage{Ack{i}} : RobotMessage{Done{i}};
   }
   if (verb == "FAIL") {
-    if (n != 3 || !id(1)) return malformed(text, "FAIL id reason");
+    if (n != 3 || !id(1)) return malformed_message(text, "FAIL id reason");
     return RobotMessage{Fail{static_cast<CommandId>(*id(1)), std::string(f[2])}};
   }
   if (verb == "FOUND") {
-    if (n != 5) return malformed(text, "FOUND key x y colour");
+    if (n != 5) return malformed_message(text, "FOUND key x y colour");
     auto key = parse_unsigned(f[1], 1'000'000);
     auto x = parse_decimal(f[2]), y = parse_decimal(f[3]);
-    if (!key || *key == 0 || !x || !y) return malformed(text, "bad FOUND numbers");
-    if (!is_lejos_colour(f[4])) return malformed(text, "unknown colour name");
+    if (!key || *key == 0 || !x || !y) return malformed_message(text, "bad FOUND numbers");
+    if (!is_lejos_colour(f[4])) return malformed_message(text, "unknown colour name");
     return RobotMessage{Found{static_cast<int>(*key), *x, *y, std::string(f[4])}};
   }
   if (verb == "POSE") {
-    if (n != 4) return malformed(text, "POSE x y heading");
+    if (n != 4) return malformed_message(text, "POSE x y heading");
     auto x = parse_decimal(f[1]), y = parse_decimal(f[2]), h = parse_decimal(f[3]);
-    if (!x || !y || !h) return malformed(text, "bad POSE numbers");
+    if (!x || !y || !h) return malformed_message(text, "bad POSE numbers");
     return RobotMessage{Pose{*x, *y, *h}};
   }
   if (verb == "OBSTACLE") {
     auto d = n == 2 ? parse_decimal(f[1]) : std::nullopt;
-    if (!d || *d < 0) return malformed(text, "OBSTACLE distance");
+    if (!d || *d < 0) return malformed_message(text, "OBSTACLE distance");
     return RobotMessage{Obstacle{*d}};
   }
   if (verb == "BATTERY") {
     auto mv = n == 2 ? parse_unsigned(f[1], 20000) : std::nullopt;
-    if (!mv) return malformed(text, "BATTERY millivolts");
+    if (!mv) return malformed_message(text, "BATTERY millivolts");
     return RobotMessage{Battery{static_cast<int>(*mv)}};
   }
   if (verb == "BUMP" || verb == "SEARCH_END") {
-    if (n != 1) return malformed(text, "takes no fields");
+    if (n != 1) return malformed_message(text, "takes no fields");
     return verb == "BUMP" ? RobotMessage{Bump{}} : RobotMessage{SearchEnd{}};
   }
   if (verb == "PING" || verb == "PONG") {
-    if (n != 2 || !id(1)) return malformed(text, "needs one number");
+    if (n != 2 || !id(1)) return malformed_message(text, "needs one number");
     const auto v = static_cast<std::uint32_t>(*id(1));
     return verb == "PING" ? RobotMessage{Ping{v}} : RobotMessage{Pong{v}};
   }
   if (verb == "ERR") {
-    if (n != 2) return malformed(text, "ERR text");
+    if (n != 2) return malformed_message(text, "ERR text");
     return RobotMessage{RobotError{std::string(f[1])}};
   }
   return unknown(text);

@@ -71,6 +71,11 @@ std::optional<std::vector<std::string_view>> split_tokens(std::string_view text,
   return out;
 }
 
+Error malformed_message(std::string_view text, std::string why) {
+  return make_error(ErrorKind::malformed_message, "'" + std::string(text) + "': " + why,
+                    std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
 bool is_lejos_colour(std::string_view name) {
   static constexpr std::array<std::string_view, 13> names = {
       "Red",   "Green", "Blue", "Yellow", "Navy",      "Orange",   "White",

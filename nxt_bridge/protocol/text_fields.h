@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "wire/result.h"
+
 namespace teamd::nxt {
 
 // -?[0-9]{1,7}(\.[0-9]{1,6})? ; nothing else (no '+', exponent, spaces, "nan").
@@ -22,6 +24,10 @@ std::string format_decimal(double value);
 // `max_tokens` tokens: the last one keeps the rest of the text (spaces included).
 std::optional<std::vector<std::string_view>> split_tokens(std::string_view text,
                                                           std::size_t max_tokens);
+
+// The error both profiles give for a message they cannot read: the text quoted, why, and
+// its bytes.
+Error malformed_message(std::string_view text, std::string why);
 
 // The LeJOS colour names (Color ids 0..12, as the 2012 robots printed them).
 bool is_lejos_colour(std::string_view name);

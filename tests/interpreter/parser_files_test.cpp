@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir : public ::testing::Test {
+class FilesFixture : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("teamd_parser_" + std::to_string(std::random_device{}()));
@@ -37,7 +37,7 @@ class TempDir : public ::testing::Test {
   fs::path dir_;
 };
 
-using Include = TempDir;
+using Include = FilesFixture;
 
 TEST_F(Include, a_relative_include_is_expanded_in_place) {
   write("lib/util.asl", "greeting(hello).\n+!greet(W) <- .print(W).\n");
@@ -107,7 +107,7 @@ TEST_F(Include, an_unreadable_agent_file_is_a_diagnostic) {
   EXPECT_NE(format_diagnostic(result.diagnostics.at(0)).find("cannot read file"), std::string::npos);
 }
 
-using Mas2j = TempDir;
+using Mas2j = FilesFixture;
 
 TEST_F(Mas2j, a_project_with_options_classes_instances_and_source_paths) {
   write("boss.asl", "!start.\n");
@@ -185,7 +185,7 @@ int run(const std::string& command) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-using Check = TempDir;
+using Check = FilesFixture;
 
 TEST_F(Check, exits_0_when_clean_and_2_on_errors) {
   const std::string good = write("good.asl", "+!g(X) <- .print(Y).\n");  // warnings only

@@ -20,7 +20,7 @@ TEST(StdlibBeliefs, asserta_assertz_abolish_and_belief) {
 }
 
 TEST(StdlibBeliefs, assert_generates_external_events) {
-  const auto lines = run_program(
+  const auto lines = lines_printed_by(
       "!t.\n"
       "+!t <- .asserta(b(1)).\n"
       "+b(X)[source(S)] <- .print(\"added \", X, \" from \", S).\n");

@@ -50,7 +50,7 @@ inline const IaRegistry& standard_library() {
 
 // Runs the agent program `source` (agent "bob") for at most `budget` cycles; returns the
 // lines it printed.
-inline std::vector<std::string> run_program(std::string_view source, std::size_t budget = 2000) {
+inline std::vector<std::string> lines_printed_by(std::string_view source, std::size_t budget = 2000) {
   ParseResult<AgentProgram> parsed = parse_agent_text(source, "test.asl");
   std::string errors;
   for (const Diagnostic& d : parsed.diagnostics)
@@ -72,7 +72,7 @@ inline std::vector<std::string> run_body(std::string_view body, std::string_view
   source += "\n!t.\n+!t <- ";
   source += body;
   source += ".\n-!t[error(E), error_msg(M)] <- .print(\"error \", E, \": \", M).\n";
-  return run_program(source);
+  return lines_printed_by(source);
 }
 
 // One table row: a plan body and the lines it must print.

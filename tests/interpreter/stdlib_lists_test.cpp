@@ -100,7 +100,7 @@ TEST(StdlibLists, length_empty_and_shuffle) {
 }
 
 TEST(StdlibLists, backtracking_actions_work_in_plan_contexts) {
-  const auto lines = run_program(
+  const auto lines = lines_printed_by(
       "!t.\n"
       "+!t : .member(X, [a,b,c]) & X \\== a & .nth(I, [c,b], X) <- .print(X, I).\n");
   EXPECT_EQ(lines, std::vector<std::string>{"b1"});

@@ -16,7 +16,7 @@ TEST(StdlibMisc, names_version_and_fail) {
 }
 
 TEST(StdlibMisc, fail_arguments_become_annotations_of_the_failure_event) {
-  const auto lines = run_program(
+  const auto lines = lines_printed_by(
       "!t.\n"
       "+!t <- .fail(reason(blocked), error_msg(\"no way\")).\n"
       "-!t[reason(R), error(E), error_msg(M)] <- .print(R, \" \", E, \" \", M).\n");

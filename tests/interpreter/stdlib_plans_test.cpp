@@ -55,7 +55,7 @@ TEST(StdlibPlans, PlanLabelGivesThePlanAsATerm) {
 }
 
 TEST(StdlibPlans, ListPlansPrintsThePlansOfATrigger) {
-  const auto lines = run_program(
+  const auto lines = lines_printed_by(
       "!t.\n+!t <- .list_plans({+!g(_)}).\n@a +!g(1) <- .print(one).\n@b +!g(N) <- .print(N).\n"
       "@c +!h <- true.\n");
   ASSERT_EQ(lines.size(), 2u);
