@@ -7,6 +7,7 @@ function(teamd_test_suite name dir)
   endif()
   add_executable(${name} ${suite_sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # sanitizer_pace.h
   target_compile_definitions(${name} PRIVATE
     TEAMD_BINARY="$<TARGET_FILE:teamd>"
     TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -31,6 +32,7 @@ if(TEAMD_TSAN)
   # teamd command) as a binary of their own; the rest of interpreter_tests runs on one thread.
   add_executable(runtime_tests interpreter/runtime_test.cpp)
   target_link_libraries(runtime_tests PRIVATE teamd_interpreter GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(runtime_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(runtime_tests PRIVATE
     TEAMD_BINARY="$<TARGET_FILE:teamd>" TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(runtime_tests teamd)

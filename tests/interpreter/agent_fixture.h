@@ -26,14 +26,8 @@
 #include "terms/term_print.h"
 
 // Tests that measure memory skip themselves under AddressSanitizer (its quarantine keeps
-// freed memory resident); gcc says so with __SANITIZE_ADDRESS__, clang with __has_feature.
-#if defined(__SANITIZE_ADDRESS__)
-#define TEAMD_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TEAMD_UNDER_ASAN 1
-#endif
-#endif
+// freed memory resident): TEAMD_UNDER_ASAN.
+#include "sanitizer_pace.h"
 
 namespace teamd::testing {
 

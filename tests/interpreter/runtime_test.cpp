@@ -219,7 +219,7 @@ TEST(Command, MaxTimeEndsWithStatus124AndSaysSo) {
 }
 
 TEST(Command, SigtermStopsTheMasWithStatus143WithinTwoSeconds) {
-#ifdef TEAMD_UNDER_ASAN
+#if defined(TEAMD_UNDER_ASAN) || defined(TEAMD_UNDER_TSAN)
   // The signal goes at a fixed 400 ms, before a sanitized teamd has started its agent; the
   // reliability suite's Signals/ShutdownDuringAMission.* waits for the agents instead.
   GTEST_SKIP() << "fixed 400 ms start-up assumption";

@@ -4,6 +4,7 @@
 
 #include "fake/fake_nxt.h"
 #include "session/robot_session.h"
+#include "sanitizer_pace.h"
 #include "test_loop.h"
 
 namespace teamd::nxt {
@@ -14,7 +15,7 @@ using testing::Recorder;
 using testing::wait_until;
 
 struct Rig {
-  explicit Rig(double speed) : clock(speed) {}
+  explicit Rig(double speed) : clock(teamd::testing::paced_speed(speed)) {}
   Loop loop;
   teamd::Clock clock;
   Recorder rec;

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "sanitizer_pace.h"
 #include "session/robot_session.h"
 
 namespace teamd::nxt::testing {
@@ -32,7 +33,9 @@ class Loop {
 
 template <class Pred>
 bool wait_until(Pred pred, int limit_ms = 8000) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(limit_ms);
+  // A sanitizer build runs slower, and tests pace their clocks down by as much.
+  const auto limit = std::chrono::milliseconds(limit_ms) * static_cast<int>(teamd::testing::sanitizer_slowdown);
+  const auto end = std::chrono::steady_clock::now() + limit;
   while (std::chrono::steady_clock::now() < end) {
     if (pred()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));

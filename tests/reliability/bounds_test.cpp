@@ -8,6 +8,7 @@
 
 #include "agent/agent.h"
 #include "mas_fixture.h"
+#include "sanitizer_pace.h"
 #include "stdlib/stdlib.h"
 
 namespace teamd::reliability {
@@ -56,6 +57,11 @@ TEST(RuleRecursion, growing_recursion_is_bounded_by_query_size_with_default_limi
 }
 
 TEST(RuleRecursion, branching_recursion_is_bounded_with_default_limits) {
+#ifdef TEAMD_UNDER_TSAN
+  // One agent on one thread running into a limit of a million goals: minutes under TSan,
+  // and nothing it can find; the ordinary and ASan builds run it.
+  GTEST_SKIP() << "single-threaded and slow under TSan";
+#endif
   // p :- p & p grows the goal list; r :- r. r. grows the choice points.
   const MasRun run = run_agents(
       {{"bob", "p :- p & p.\nr :- r.\nr.\n!t.\n!u.\n+!t <- ?p.\n+!u <- .findall(x, r, L); .print(never).\n"

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sanitizer_pace.h"
+
 namespace {
 
 struct Outcome {
@@ -32,9 +34,11 @@ struct Outcome {
   }
 };
 
-// Mission time 10x real time; --threads 1 for determinism; a hard limit of 30 s.
-Outcome teamd(const std::string& project, const std::string& speed = "10") {
-  const std::string cmd = std::string(TEAMD_BINARY) + " --threads 1 --speed " + speed + " --max-time 30 " +
+// Mission time 10x real time (less under a sanitizer); --threads 1 for determinism; a hard
+// limit of 30 s of mission time.
+Outcome teamd(const std::string& project, double speed = 10) {
+  const std::string cmd = std::string(TEAMD_BINARY) + " --threads 1 --speed " +
+                          teamd::testing::paced_speed_arg(speed) + " --max-time 30 " +
                           std::string(TEAMD_SOURCE_DIR) + "/" + project + " 2>&1";
   Outcome run;
   FILE* pipe = popen(cmd.c_str(), "r");
