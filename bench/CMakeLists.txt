@@ -4,6 +4,9 @@ if(micro_sources AND benchmark_FOUND)
   add_executable(teamd_micro_bench ${micro_sources})
   target_link_libraries(teamd_micro_bench PRIVATE teamd_interpreter benchmark::benchmark)
   teamd_warnings(teamd_micro_bench)
+  # Each benchmark file opens the namespace of the library it measures (teamd, teamd::nxt):
+  # compiled together their names would clash.
+  set_target_properties(teamd_micro_bench PROPERTIES UNITY_BUILD OFF)
 endif()
 if(TARGET teamd_nxt_bridge AND TARGET teamd_micro_bench)
   # benchmark_main supplies main() unless a bench file defines BENCHMARK_MAIN itself.

@@ -9,14 +9,14 @@
 namespace teamd {
 namespace {
 
-std::string printed(std::string_view text) {
+std::string token_printed(std::string_view text) {
   const ParseResult<Term> result = parse_term(text);
   if (!result.ok()) return "ERROR";
   return to_string(*result.value);
 }
 
 // "column: message" of the first diagnostic of parse_term.
-std::string error_of(std::string_view text) {
+std::string token_error_of(std::string_view text) {
   const ParseResult<Term> result = parse_term(text);
   if (result.diagnostics.empty()) return "no error";
   const Diagnostic& d = result.diagnostics.front();
@@ -24,57 +24,57 @@ std::string error_of(std::string_view text) {
 }
 
 TEST(Tokens, keywords_are_whole_words_only) {
-  EXPECT_EQ(printed("note(format, iffy, elsewhere, modx, divide, whiles)"),
+  EXPECT_EQ(token_printed("note(format, iffy, elsewhere, modx, divide, whiles)"),
             "note(format,iffy,elsewhere,modx,divide,whiles)");
-  EXPECT_EQ(printed("not.x"), "not (.x)") << "'not' then the atom .x";
-  EXPECT_EQ(printed("x div y mod z"), "((x div y) mod z)");
-  EXPECT_EQ(error_of("x divy"), "1:3: expected the end of the text but found 'divy'");
+  EXPECT_EQ(token_printed("not.x"), "not (.x)") << "'not' then the atom .x";
+  EXPECT_EQ(token_printed("x div y mod z"), "((x div y) mod z)");
+  EXPECT_EQ(token_error_of("x divy"), "1:3: expected the end of the text but found 'divy'");
 }
 
 TEST(Tokens, atoms_may_be_dotted_or_quoted) {
-  EXPECT_EQ(printed("a.b.c(lib.act, .print)"), "a.b.c(lib.act,.print)");
-  EXPECT_EQ(printed("'two\nlines'"), "'two\nlines'");
-  EXPECT_EQ(error_of("f(a.)"), "1:4: expected ')' but found '.'");
-  EXPECT_EQ(error_of("'it''s'"), "1:5: expected the end of the text but found '''");
+  EXPECT_EQ(token_printed("a.b.c(lib.act, .print)"), "a.b.c(lib.act,.print)");
+  EXPECT_EQ(token_printed("'two\nlines'"), "'two\nlines'");
+  EXPECT_EQ(token_error_of("f(a.)"), "1:4: expected ')' but found '.'");
+  EXPECT_EQ(token_error_of("'it''s'"), "1:5: expected the end of the text but found '''");
 }
 
 TEST(Tokens, variables_start_upper_case_or_with_an_underscore) {
-  EXPECT_EQ(printed("_Under + _ + X1_y"), "((_Under+_1)+X1_y)");
+  EXPECT_EQ(token_printed("_Under + _ + X1_y"), "((_Under+_1)+X1_y)");
 }
 
 TEST(Tokens, numbers_take_a_fraction_or_exponent_only_when_complete) {
-  EXPECT_EQ(printed("[1.5, 2e3, 3E-2, 4e+1, 007]"), "[1.5,2000,0.03,40,7]");
-  EXPECT_EQ(error_of("[1., 2]"), "1:3: expected ']' but found '.'");
-  EXPECT_EQ(error_of("1.5e"), "1:4: expected the end of the text but found 'e'");
-  EXPECT_EQ(error_of("f(1e+, 2)"), "1:4: expected ')' but found 'e'");
-  EXPECT_EQ(error_of("X = 1.e5"), "1:6: expected the end of the text but found '.e5'");
+  EXPECT_EQ(token_printed("[1.5, 2e3, 3E-2, 4e+1, 007]"), "[1.5,2000,0.03,40,7]");
+  EXPECT_EQ(token_error_of("[1., 2]"), "1:3: expected ']' but found '.'");
+  EXPECT_EQ(token_error_of("1.5e"), "1:4: expected the end of the text but found 'e'");
+  EXPECT_EQ(token_error_of("f(1e+, 2)"), "1:4: expected ')' but found 'e'");
+  EXPECT_EQ(token_error_of("X = 1.e5"), "1:6: expected the end of the text but found '.e5'");
 }
 
 TEST(Tokens, strings_unescape_and_report_bad_escapes_where_they_are) {
-  EXPECT_EQ(printed("\"tab\\tquote\\\"end\\\\\""), "\"tab\tquote\"end\\\"");
-  EXPECT_EQ(printed("\"caf\xc3\xa9\""), "\"caf\xc3\xa9\"");
-  EXPECT_EQ(error_of("\"bad \\q escape\""),
+  EXPECT_EQ(token_printed("\"tab\\tquote\\\"end\\\\\""), "\"tab\tquote\"end\\\"");
+  EXPECT_EQ(token_printed("\"caf\xc3\xa9\""), "\"caf\xc3\xa9\"");
+  EXPECT_EQ(token_error_of("\"bad \\q escape\""),
             "1:7: expected an escape sequence (\\n \\t \\\" \\\\ ...) but found 'q'");
-  EXPECT_EQ(error_of("\"unterminated"), "1:1: unterminated string");
+  EXPECT_EQ(token_error_of("\"unterminated"), "1:1: unterminated string");
 }
 
 TEST(Tokens, operators_that_prefix_others_are_told_apart) {
-  EXPECT_EQ(printed("X =.. Y"), "(X =.. Y)");
-  EXPECT_EQ(printed("X \\== Y"), "(X \\== Y)");
-  EXPECT_EQ(printed("X == Y"), "(X == Y)");
-  EXPECT_EQ(printed("X <= Y & X >= 1"), "((X <= Y) & (X >= 1))");
-  EXPECT_EQ(printed("X < -1"), "(X < -1)");
-  EXPECT_EQ(printed("2 ** 3 * 4"), "((2**3)*4)");
-  EXPECT_EQ(printed("a | b & c"), "(a | (b & c))");
+  EXPECT_EQ(token_printed("X =.. Y"), "(X =.. Y)");
+  EXPECT_EQ(token_printed("X \\== Y"), "(X \\== Y)");
+  EXPECT_EQ(token_printed("X == Y"), "(X == Y)");
+  EXPECT_EQ(token_printed("X <= Y & X >= 1"), "((X <= Y) & (X >= 1))");
+  EXPECT_EQ(token_printed("X < -1"), "(X < -1)");
+  EXPECT_EQ(token_printed("2 ** 3 * 4"), "((2**3)*4)");
+  EXPECT_EQ(token_printed("a | b & c"), "(a | (b & c))");
   // '|&|' and '|||' are fork operators of plan bodies, never 'or'.
-  EXPECT_EQ(error_of("a |&| b"), "1:3: expected the end of the text but found '|'");
-  EXPECT_EQ(error_of("a ||| b"), "1:3: expected the end of the text but found '|'");
+  EXPECT_EQ(token_error_of("a |&| b"), "1:3: expected the end of the text but found '|'");
+  EXPECT_EQ(token_error_of("a ||| b"), "1:3: expected the end of the text but found '|'");
 }
 
 TEST(Tokens, comments_and_blanks_separate_tokens) {
-  EXPECT_EQ(printed("a /* c */ + // line\n b"), "(a+b)");
-  EXPECT_EQ(printed("f(\n\t1 ,/**/2\r\n)"), "f(1,2)");
-  EXPECT_EQ(error_of("a /* c */ + // line"), "1:20: expected a term but found the end of the input");
+  EXPECT_EQ(token_printed("a /* c */ + // line\n b"), "(a+b)");
+  EXPECT_EQ(token_printed("f(\n\t1 ,/**/2\r\n)"), "f(1,2)");
+  EXPECT_EQ(token_error_of("a /* c */ + // line"), "1:20: expected a term but found the end of the input");
 }
 
 TEST(Tokens, plan_bodies_still_split_on_arrows_and_forks) {

@@ -4,17 +4,16 @@
 #include "logic/solver.h"
 #include "logic/unify.h"
 #include "terms/term_print.h"
+#include "term_builders.h"
 
 namespace teamd {
 namespace {
 
-Term a(std::string_view n) { return Term::atom(n); }
-Term v(std::uint32_t i, std::string_view n) { return Term::var(i, intern(n)); }
-Term s(std::string_view f, std::vector<Term> args, Term annots = Term()) {
-  return Term::structure(intern(f), std::move(args), std::move(annots));
-}
-Term num(double d) { return Term::number(d); }
-Term op(Op o, Term x, Term y) { return Term::expr(o, {std::move(x), std::move(y)}); }
+using testing::a;
+using testing::num;
+using testing::op;
+using testing::s;
+using testing::v;
 
 class Host : public QueryHost {
  public:

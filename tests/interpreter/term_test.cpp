@@ -4,12 +4,13 @@
 #include "terms/term.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
+#include "term_builders.h"
 
 namespace teamd {
 namespace {
 
-Term a(std::string_view n) { return Term::atom(n); }
-Term num(double d) { return Term::number(d); }
+using testing::a;
+using testing::num;
 
 TEST(Term, AtomsAreInternedOnceAndComparedById) {
   EXPECT_EQ(intern("foo"), intern("foo"));
