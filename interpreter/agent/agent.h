@@ -94,6 +94,8 @@ class Agent final : public QueryHost, public ArithContext {
   void post_task(std::function<void(Agent&)> task);
   // The runtime's wake-up flag: true while the agent is queued to run.
   std::atomic<bool>& scheduled() { return scheduled_; }
+  // Any thread: a message or task has arrived since the last cycle took the inbox.
+  bool inbox_pending() const { return inbox_size_.load(std::memory_order_acquire) > 0; }
 
   // ---- services for internal actions and the environment ----
   void print(std::string_view line);

@@ -1,5 +1,6 @@
-// The runtime on Boost.Asio: scheduling (an agent runs a bounded turn of cycles, then
-// yields), timers on the scaled clock, routing, idleness, signals and --max-time.
+// The runtime: agents run bounded turns of cycles on the Scheduler's workers; timers on the
+// scaled clock, robot sockets and signals on a Boost.Asio io_context run by the calling
+// thread; routing, idleness and --max-time.
 #include "mas/runtime.h"
 
 #include <atomic>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "mas/scheduler.h"
 #include "stdlib/stdlib.h"
 #include "syntax/parse.h"
 #include "terms/term_print.h"
@@ -20,13 +22,24 @@ namespace teamd {
 
 namespace asio = boost::asio;
 
+namespace {
+unsigned worker_count(unsigned threads) {
+  return threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+}
+}  // namespace
+
 struct Runtime::Impl {
+  Impl(Runtime& runtime, unsigned threads)
+      : scheduler(worker_count(threads), [&runtime](Agent* agent) { runtime.run_agent(*agent); },
+                  [&runtime] { runtime.check_idle(); }) {}
   asio::io_context io;
   asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
+  Scheduler<Agent*> scheduler;
 };
 
 Runtime::Runtime(RuntimeOptions options)
-    : options_(std::move(options)), clock_(options_.speed), impl_(std::make_unique<Impl>()) {
+    : options_(std::move(options)), clock_(options_.speed),
+      impl_(std::make_unique<Impl>(*this, options_.threads)) {
   register_standard_library(actions_);
   if (!options_.output) {
     options_.output = [](std::string_view line) {
@@ -198,31 +211,44 @@ Expected<bool> Runtime::load(const MasProject& project) {
   return true;
 }
 
-void Runtime::activity_started() { activity_.fetch_add(1, std::memory_order_acq_rel); }
+void Runtime::activity_started() { activity_.fetch_add(1, std::memory_order_seq_cst); }
 
+// Idle: no timer or action in flight and no agent queued or running. The two halves are
+// checked from both sides (here when activity ends, in check_idle() when the last worker
+// parks), each after publishing its own, so the last one to finish sees the other's.
 void Runtime::activity_ended() {
-  if (activity_.fetch_sub(1, std::memory_order_acq_rel) != 1) return;
-  if (!options_.exit_when_idle) return;
-  // Re-check from the executor: something may start between here and there.
-  asio::post(impl_->io, [this] {
-    if (activity_.load() == 0 && !(environment_ && environment_->busy())) stop(0);
-  });
+  if (activity_.fetch_sub(1, std::memory_order_seq_cst) != 1) return;
+  if (options_.exit_when_idle && impl_->scheduler.quiescent()) check_idle();
+}
+
+void Runtime::check_idle() {
+  if (!options_.exit_when_idle || activity_.load(std::memory_order_seq_cst) != 0) return;
+  if (!(environment_ && environment_->busy())) stop(0);
 }
 
 void Runtime::schedule(Agent& agent) {
-  if (agent.scheduled().exchange(true)) return;
-  activity_started();
-  asio::post(impl_->io, [this, &agent] { run_agent(agent); });
+  if (agent.scheduled().exchange(true, std::memory_order_acq_rel)) return;
+  impl_->scheduler.push(&agent);
 }
 
 void Runtime::run_agent(Agent& agent) {
-  if (!stopping_ && !agent.stopped()) agent.run(options_.cycles_per_turn);
-  agent.scheduled().store(false);
-  if (!stopping_ && !agent.stopped() && agent.has_work() && !agent.scheduled().exchange(true)) {
-    asio::post(impl_->io, [this, &agent] { run_agent(agent); });
+  if (stopping_ || agent.stopped()) {
+    agent.scheduled().store(false, std::memory_order_release);
     return;
   }
-  activity_ended();
+  agent.run(options_.cycles_per_turn);
+  // Still its owner: more of its own work (events, intentions, the mailbox) means another
+  // turn, at the back of this worker's queue.
+  if (!agent.stopped() && agent.has_work()) {
+    impl_->scheduler.push(&agent);
+    return;
+  }
+  // Released: from here only the inbox may be looked at. A sender that found the flag
+  // still set did not schedule; the exchange reads its write (acquire), so its message
+  // or task is seen here.
+  agent.scheduled().exchange(false, std::memory_order_acq_rel);
+  if (!stopping_ && agent.inbox_pending() && !agent.scheduled().exchange(true, std::memory_order_acq_rel))
+    impl_->scheduler.push(&agent);
 }
 
 int Runtime::run() {
@@ -249,11 +275,10 @@ int Runtime::run() {
     }
     for (auto& agent : agents_) schedule(*agent);
   }
-  unsigned threads = options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back([this] { impl_->io.run(); });
+  // The agents on the workers; timers, sockets and signals on this thread.
+  impl_->scheduler.start();
   impl_->io.run();
-  for (auto& t : pool) t.join();
+  impl_->scheduler.join();
   signals.cancel();
   if (environment_) environment_->stop();
   std::fflush(stdout);
@@ -265,6 +290,7 @@ void Runtime::stop(int exit_code) {
   exit_code_ = exit_code;
   impl_->work.reset();
   impl_->io.stop();
+  impl_->scheduler.stop();
 }
 
 Agent* Runtime::find_agent(const std::string& name) {

@@ -1,5 +1,5 @@
-// The multi-agent runtime: agents scheduled on Boost.Asio (an io_context and a pool of
-// threads; an agent runs on one thread at a time), one clock, message routing, timers,
+// The multi-agent runtime: agents scheduled on worker threads with their own run queues (an
+// agent runs on one thread at a time), one clock, message routing, timers on Boost.Asio,
 // environments. Thread-safe unless a method says otherwise.
 #pragma once
 
@@ -22,7 +22,7 @@
 namespace teamd {
 
 struct RuntimeOptions {
-  unsigned threads = 0;        // 0: one per core
+  unsigned threads = 0;        // worker threads running agents; 0: one per core
   double speed = 1.0;          // mission time runs this many times faster than real time
   double max_time_s = 0;       // 0: no limit; else stop with status 124 after this real time
   bool exit_when_idle = true;  // end (status 0) when nothing can happen any more
@@ -91,6 +91,7 @@ class Runtime final : public AgentHost {
   void run_agent(Agent& agent);
   void activity_started();
   void activity_ended();
+  void check_idle();
 
   RuntimeOptions options_;
   Clock clock_;
@@ -104,7 +105,7 @@ class Runtime final : public AgentHost {
   std::atomic<std::uint64_t> message_number_{0};
   std::atomic<bool> stopping_{false};
   std::atomic<int> exit_code_{0};
-  std::atomic<std::int64_t> activity_{0};   // scheduled agents + timers + actions in flight
+  std::atomic<std::int64_t> activity_{0};   // timers + actions in flight (queued agents: the scheduler's)
   std::mutex output_mutex_;
   std::unique_ptr<Impl> impl_;
 };
