@@ -28,8 +28,9 @@ if(TARGET teamd_teamwork)
 endif()
 if(TEAMD_TSAN)
   # ThreadSanitizer (scripts/sanitize tsan): the runtime's tests (multi-threaded runs, the
-  # teamd command) as a binary of their own; the rest of interpreter_tests runs on one thread.
-  add_executable(runtime_tests interpreter/runtime_test.cpp)
+  # teamd command) and the scheduler's as a binary of their own; the rest of interpreter_tests
+  # runs on one thread.
+  add_executable(runtime_tests interpreter/runtime_test.cpp interpreter/scheduler_test.cpp)
   target_link_libraries(runtime_tests PRIVATE teamd_interpreter GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(runtime_tests PRIVATE
     TEAMD_BINARY="$<TARGET_FILE:teamd>" TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
