@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <mutex>
+#include <thread>
 #include <stdexcept>
 
 #include "agent_fixture.h"
@@ -149,6 +152,81 @@ TEST(Runtime, ManyTokensOnARingWithTwoThreadsAllArrive) {
   auto run = run_agents(agents, options);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.lines(), (Lines{"[r1] all_arrived"})) << run.output().substr(0, 2000);
+}
+
+TEST(Runtime, NoAgentRunsOnTwoThreadsAtOnceAndEveryTokenArrivesOnce) {
+  // test.inside marks the agent as running on this thread while it yields a few times: a
+  // second thread running the same agent meanwhile is caught.
+  struct Watch {
+    std::mutex mutex;
+    std::map<std::string, int> inside;
+    int overlaps = 0;
+  };
+  auto watch = std::make_shared<Watch>();
+  RunOptions options;
+  options.runtime.threads = 2;
+  options.runtime.max_time_s = 60;
+  options.setup = [watch](Runtime& runtime) {
+    runtime.internal_actions().add("test.inside", [watch](IaCall& call) {
+      const std::string& name = call.agent().name();
+      {
+        std::lock_guard lock(watch->mutex);
+        if (watch->inside[name]++ != 0) ++watch->overlaps;
+      }
+      for (int i = 0; i < 3; ++i) std::this_thread::yield();
+      std::lock_guard lock(watch->mutex);
+      --watch->inside[name];
+      return IaResult::success();
+    });
+  };
+  std::vector<AgentSource> agents;
+  const int size = 20, tokens = 6, hops = 1000;
+  for (int i = 1; i <= size; ++i) {
+    std::string text = "next(r" + std::to_string(i % size + 1) + ").\n"
+                       "+!token(T, 0) <- test.inside; .send(r1, achieve, arrived(T)).\n"
+                       "+!token(T, K) : next(N) <- test.inside; .send(N, achieve, token(T, K - 1)).\n";
+    if (i == 1) {
+      text += "!start.\n+!start <- for (.range(T, 1, " + std::to_string(tokens) + ")) {"
+              " .concat(\"r\", T * 3, S); .term2string(A, S); .send(A, achieve, token(T, " +
+              std::to_string(hops) + ")) }.\n"
+              "+!arrived(T) <- +arrived(T); .print(arrived(T)).\n";
+    }
+    agents.push_back(AgentSource{"r" + std::to_string(i), text});
+  }
+  auto run = run_agents(agents, options);
+  EXPECT_EQ(run.exit_code, 0);  // idle once every token has arrived
+  EXPECT_EQ(watch->overlaps, 0);
+  Lines lines = run.lines();
+  std::sort(lines.begin(), lines.end());
+  Lines expected;
+  for (int t = 1; t <= tokens; ++t) expected.push_back("[r1] arrived(" + std::to_string(t) + ")");
+  EXPECT_EQ(lines, expected);
+}
+
+TEST(Runtime, TwoThreadsEndAnIdleMasOnlyAfterItsTimersAndMessages) {
+  // The ping-pong goes idle between hops while a .wait is pending: only the timer's count
+  // keeps the MAS alive then.
+  RunOptions options;
+  options.runtime.threads = 2;
+  auto run = run_agents({AgentSource{"ping", R"(
+      !go(3).
+      +!go(0) <- .print(done).
+      +!go(N) <- .wait(15); .send(pong, achieve, back(N)).
+      +!again(N) <- !go(N - 1).
+    )"},
+                         AgentSource{"pong", "+!back(N)[source(S)] <- .wait(5); .send(S, achieve, again(N)).\n"}},
+                        options);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.lines(), (Lines{"[ping] done"}));
+}
+
+TEST(Runtime, TwoThreadsStopAMasWithNothingToDoAtOnce) {
+  RunOptions options;
+  options.runtime.threads = 2;
+  options.runtime.max_time_s = 30;  // idleness must end it, not the limit (status 124)
+  auto run = run_agents({AgentSource{"a", "x.\n"}, AgentSource{"b", "!g.\n+!g <- .print(hi).\n"}}, options);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.lines(), (Lines{"[b] hi"}));
 }
 
 // ---- the teamd command ----
