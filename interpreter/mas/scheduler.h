@@ -202,7 +202,10 @@ class Scheduler {
         ++me.stats.wakeups;
         return false;
       }
-      // Something may have been pushed by on_quiescent_ itself; its push saw us asleep.
+      if (me.queue.size() != 0) {  // pushed by on_quiescent_ itself, which wakes nobody
+        unpark(me);
+        return false;
+      }
     }
     auto woken = [&] { return !me.asleep || stopping_.load(std::memory_order_relaxed); };
     if (lone_item) {

@@ -232,6 +232,24 @@ TEST(Scheduler, OneWorkerRunsItemsInTheOrderTheyWerePushed) {
   EXPECT_EQ(order, (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
 }
 
+TEST(Scheduler, AnItemPushedByTheQuiescenceCallbackRuns) {
+  for (unsigned workers : {1u, 2u}) {
+    Scheduler<int>* self = nullptr;
+    std::atomic<int> ran{0}, phase{0};
+    Scheduler<int> scheduler(
+        workers, [&](int) { ran.fetch_add(1); },
+        [&] {
+          if (phase.fetch_add(1) == 0) self->push(2);  // from the worker that parked last
+          else self->stop();
+        });
+    self = &scheduler;
+    scheduler.push(1);
+    scheduler.start();
+    scheduler.join();
+    EXPECT_EQ(ran.load(), 2) << workers << " workers";
+  }
+}
+
 TEST(Scheduler, StopEndsWorkersThatAreAsleep) {
   Scheduler<int> scheduler(2, [](int) {}, [] {});
   scheduler.start();
