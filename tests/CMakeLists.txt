@@ -29,8 +29,9 @@ if(TARGET teamd_teamwork)
 endif()
 if(TEAMD_TSAN)
   # ThreadSanitizer (scripts/sanitize tsan): the runtime's tests (multi-threaded runs, the
-  # teamd command) as a binary of their own; the rest of interpreter_tests runs on one thread.
-  add_executable(runtime_tests interpreter/runtime_test.cpp)
+  # teamd command) and the scheduler's as a binary of their own; the rest of interpreter_tests
+  # runs on one thread.
+  add_executable(runtime_tests interpreter/runtime_test.cpp interpreter/scheduler_test.cpp)
   target_link_libraries(runtime_tests PRIVATE teamd_interpreter GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(runtime_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(runtime_tests PRIVATE
