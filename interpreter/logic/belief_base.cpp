@@ -50,6 +50,28 @@ std::optional<std::uint64_t> first_arg_hash_of(const Belief& b) {
   return first_arg_hash(b.literal.arg(0));
 }
 
+bool unhashable(const Belief& b) { return b.literal.arity() > 0 && !first_arg_hash_of(b); }
+
+const Term* first_arg_of(const Term& literal) { return literal.arity() > 0 ? &literal.arg(0) : nullptr; }
+
+const BeliefSnapshot& empty_snapshot() {
+  static const BeliefSnapshot empty = std::make_shared<const std::vector<BeliefPtr>>();
+  return empty;
+}
+
+// `annots` as a list; kept sorted as add_annot keeps them (they are unless a literal came
+// in unsorted, when add_annot's insertion order is the one to reproduce).
+Term annot_list(const std::vector<Term>& annots) {
+  for (std::size_t i = 1; i < annots.size(); ++i) {
+    if (compare_terms(annots[i - 1], annots[i]) >= 0) {
+      Term list;
+      for (const Term& a : annots) list = add_annot(list, a);
+      return list;
+    }
+  }
+  return Term::list(annots);
+}
+
 }  // namespace
 
 bool has_source(const Term& literal) {
@@ -63,16 +85,18 @@ BeliefSnapshot BeliefBase::candidates(const Term& literal) const {
 }
 
 BeliefSnapshot BeliefBase::candidates(const Term& literal, const Term* first_arg) const {
-  static const BeliefSnapshot empty = std::make_shared<const std::vector<BeliefPtr>>();
   auto it = index_.find(key_of(literal));
-  if (it == index_.end()) return empty;
-  const Entry& e = it->second;
-  if (!first_arg || e.all->size() < first_index_threshold) return e.all;
+  if (it == index_.end()) return empty_snapshot();
+  return matching(it->second, first_arg);
+}
+
+BeliefSnapshot BeliefBase::matching(const Entry& e, const Term* first_arg) const {
+  if (!first_arg || e.all->size() < first_index_threshold || e.unhashable > 0) return e.all;
   const auto hash = first_arg_hash(*first_arg);
   if (!hash) return e.all;
   if (!e.indexed && !build_first_index(e)) return e.all;
   auto bucket = e.by_first.find(*hash);
-  return bucket == e.by_first.end() ? empty : bucket->second;
+  return bucket == e.by_first.end() ? empty_snapshot() : bucket->second;
 }
 
 bool BeliefBase::build_first_index(const Entry& e) const {
@@ -150,9 +174,7 @@ void BeliefBase::index_erase(Entry& e, const BeliefPtr& belief) {
 
 std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
   Entry& e = entry(key_of(literal));
-  auto& beliefs = writable(e);
-  for (auto& existing : beliefs) {
-    if (existing->is_rule() || !same_literal_part(existing->literal, literal)) continue;
+  if (BeliefPtr existing = find_equal(e, literal)) {
     Term merged = existing->literal.annots();
     std::vector<Term> added;
     for (const Term* c = &literal.annots(); c->is_cons(); c = &c->tail()) {
@@ -161,17 +183,17 @@ std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
       added.push_back(c->head());
     }
     if (added.empty()) return std::nullopt;
-    BeliefPtr replaced = std::make_shared<const Belief>(
-        Belief{with_annots(literal, merged), Term::atom(atoms::true_), 0});
-    index_replace(e, existing, replaced);
-    existing = std::move(replaced);
+    replace(e, existing,
+            std::make_shared<const Belief>(Belief{with_annots(literal, merged), Term::atom(atoms::true_), 0}));
     Term delta;
     for (const Term& a : added) delta = add_annot(delta, a);
     return with_annots(literal, delta);
   }
   auto belief = std::make_shared<const Belief>(
       Belief{literal, Term::atom(atoms::true_), var_span(literal)});
+  if (unhashable(*belief)) ++e.unhashable;
   index_insert(e, belief, where == Where::front);
+  auto& beliefs = writable(e);
   if (where == Where::front) {
     beliefs.insert(beliefs.begin(), std::move(belief));
   } else {
@@ -184,52 +206,84 @@ std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
 void BeliefBase::add_rule(const Clause& rule) {
   Entry& e = entry(key_of(rule.head));
   auto belief = std::make_shared<const Belief>(Belief{rule.head, rule.body, rule.var_count});
+  if (unhashable(*belief)) ++e.unhashable;
   index_insert(e, belief, false);
   writable(e).push_back(std::move(belief));
   ++size_;
+}
+
+void BeliefBase::replace(Entry& e, const BeliefPtr& old_belief, BeliefPtr new_belief) {
+  index_replace(e, old_belief, new_belief);
+  for (BeliefPtr& b : writable(e)) {
+    if (b == old_belief) {
+      b = std::move(new_belief);
+      return;
+    }
+  }
+}
+
+void BeliefBase::erase(Entry& e, const BeliefPtr& belief) {
+  index_erase(e, belief);
+  auto& beliefs = writable(e);
+  for (auto it = beliefs.begin(); it != beliefs.end(); ++it) {
+    if (*it == belief) {
+      beliefs.erase(it);
+      break;
+    }
+  }
+  if (unhashable(*belief)) --e.unhashable;
+  --size_;
+}
+
+BeliefPtr BeliefBase::find_equal(const Entry& e, const Term& literal) const {
+  for (const BeliefPtr& b : *matching(e, first_arg_of(literal)))
+    if (!b->is_rule() && same_literal_part(b->literal, literal)) return b;
+  return nullptr;
 }
 
 std::optional<Term> BeliefBase::remove(const Term& literal) {
   auto it_key = index_.find(key_of(literal));
   if (it_key == index_.end()) return std::nullopt;
   Entry& e = it_key->second;
-  auto& beliefs = writable(e);
   const std::uint32_t pattern_vars = var_span(literal);
-  for (auto it = beliefs.begin(); it != beliefs.end(); ++it) {
-    const Belief& b = **it;
+  BeliefPtr found;
+  std::vector<Term> kept;
+  std::vector<Term> removed;
+  bool keep_any_source = false;
+  for (const BeliefPtr& candidate : *matching(e, first_arg_of(literal))) {
+    const Belief& b = *candidate;
     if (b.is_rule()) continue;
     Bindings env;
     const std::uint32_t belief_offset = env.allocate(pattern_vars + b.var_count);
     if (!unify(literal, 0, b.literal, belief_offset + pattern_vars, env)) continue;
     // Remove the pattern's annotations (as instantiated) from the belief.
     const Term removed_annots = resolve(literal.annots(), 0, env);
-    Term kept;
-    Term removed;
+    kept.clear();
+    removed.clear();
+    keep_any_source = false;
     for (const Term* c = &b.literal.annots(); c->is_cons(); c = &c->tail()) {
       if (contains_annot(removed_annots, c->head())) {
-        removed = add_annot(removed, c->head());
+        removed.push_back(c->head());
       } else {
-        kept = add_annot(kept, c->head());
+        kept.push_back(c->head());
+        if (c->head().is_structure() && c->head().functor() == atoms::source) keep_any_source = true;
       }
     }
-    if (removed.is_nil()) continue;
-    const Term removed_literal = with_annots(b.literal, removed);
-    bool keep_any_source = false;
-    for (const Term* c = &kept; c->is_cons(); c = &c->tail())
-      if (c->head().is_structure() && c->head().functor() == atoms::source) keep_any_source = true;
-    if (!keep_any_source) {
-      index_erase(e, *it);
-      beliefs.erase(it);
-      --size_;
-    } else {
-      BeliefPtr replaced =
-          std::make_shared<const Belief>(Belief{with_annots(b.literal, kept), b.body, b.var_count});
-      index_replace(e, *it, replaced);
-      *it = std::move(replaced);
-    }
-    return removed_literal;
+    if (removed.empty()) continue;
+    found = candidate;
+    break;
   }
-  return std::nullopt;
+  // (The snapshot scanned is released by now: changing the key copies nothing for it.)
+  if (!found) return std::nullopt;
+  Term removed_literal = with_annots(found->literal, annot_list(removed));
+  if (!keep_any_source) {
+    erase(e, found);
+  } else {
+    replace(e, found,
+            std::make_shared<const Belief>(
+                Belief{with_annots(found->literal, annot_list(kept)), found->body, found->var_count}));
+  }
+  return removed_literal;
 }
 
 std::vector<Term> BeliefBase::abolish(const Term& pattern) {
@@ -246,6 +300,7 @@ std::vector<Term> BeliefBase::abolish(const Term& pattern) {
     env.allocate(pattern_vars + (*it)->var_count);
     if (!(*it)->is_rule() && unify(pattern, 0, (*it)->literal, pattern_vars, env)) {
       removed.push_back((*it)->literal);
+      if (unhashable(**it)) --e.unhashable;
       it = beliefs.erase(it);
       --size_;
     } else {

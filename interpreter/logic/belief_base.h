@@ -3,8 +3,8 @@
 // Adding a belief that exists merges annotations; removing annotations removes a belief
 // left without a source. Not thread-safe: owned by one agent.
 // A key with many beliefs is also indexed by its first argument (built on the first
-// look-up with a bound first argument, then kept up to date): a look-up gets the beliefs
-// whose first argument may match, still in Jason's order.
+// look-up, addition or removal with a bound first argument, then kept up to date): these
+// see only the beliefs whose first argument may match, still in Jason's order.
 #pragma once
 
 #include <cstdint>
@@ -77,11 +77,21 @@ class BeliefBase {
     // the order of `all`. Only when every first argument can be hashed (no variable).
     mutable std::unordered_map<std::uint64_t, Beliefs> by_first;
     mutable bool indexed = false;
+    // Beliefs and rules whose first argument cannot be hashed: while any, no index.
+    std::size_t unhashable = 0;
   };
   // The key's vector, copied first when a query still holds a snapshot of it.
   std::vector<BeliefPtr>& writable(Entry& entry);
   Entry& entry(const Key& key);
   bool build_first_index(const Entry& entry) const;
+  // The key's beliefs that may unify with a literal whose first argument is `first_arg`
+  // (null or a variable: all of them), in Jason's order.
+  BeliefSnapshot matching(const Entry& entry, const Term* first_arg) const;
+  // The key's belief (not rule) equal to `literal` but for annotations, or null.
+  BeliefPtr find_equal(const Entry& entry, const Term& literal) const;
+  // Replaces or deletes one belief of the key, in `all` and in the index.
+  void replace(Entry& entry, const BeliefPtr& old_belief, BeliefPtr new_belief);
+  void erase(Entry& entry, const BeliefPtr& belief);
   // Keeps the first-argument index in step with a change of `all`.
   void index_insert(Entry& entry, const BeliefPtr& belief, bool front);
   void index_replace(Entry& entry, const BeliefPtr& old_belief, const BeliefPtr& new_belief);
