@@ -335,7 +335,11 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     } elif (plan_failed(T, P)) {
         .fail(error(plan_failed), task(T), plan(P))
     }.
-+!execute_team_plan(T)[source(L)] : initiator(T, L) & not tw_is_initiator(T) <-
+// The initiator tells the team just before asking: the team belief is there, but its
+// +team plan (which records the initiator) may not have run yet, so wait for it.
++!execute_team_plan(T)[source(L)]
+    : not tw_is_initiator(T) & (initiator(T, L) | team(T, _, _)[source(L)]) <-
+    if (not initiator(T, L)) { ?tw_deadline(D); .wait(initiator(T, L), D, _) };
     .abolish(tw_stopped(T)); .abolish(tw_left(T)); .abolish(tw_running(T, _, _));
     !tw_cycle(T).
 +!execute_team_plan(T) <-
