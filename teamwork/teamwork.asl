@@ -540,13 +540,17 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
 
 // A link that comes back within link_grace(Ms) is no loss: the bridge resends the robot's
 // commands after a reconnect, so the member goes on; still down after it, the member leaves.
+// Whether it came back is what the wait says (met before its timeout), not the link's state
+// afterwards: a link that flaps is down again by then, and that later drop has its own event
+// and its own grace.
++nxt_disconnected(_, Why) : tw_link_grace(G) & G > 0 <-
+    .wait(nxt_connected(_), G, Waited);
+    if (Waited >= G - 1 & not nxt_connected(_) & nxt_disconnected(_, _)) { !tw_link_lost(Why) }.
 +nxt_disconnected(_, Why) <-
-    ?tw_link_grace(G);
-    if (G > 0) { .wait(nxt_connected(_), G, _) };
-    if (not nxt_connected(_) & nxt_disconnected(_, _)) {
-        .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
-        for (.member(T, Ts)) { !leave_team(T, nxt_disconnected(Why)) }
-    }.
+    if (not nxt_connected(_)) { !tw_link_lost(Why) }.
++!tw_link_lost(Why) <-
+    .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
+    for (.member(T, Ts)) { !leave_team(T, nxt_disconnected(Why)) }.
 +nxt_connected(_) <-
     .abolish(nxt_disconnected(_, _));
     .findall(T, tw_left(T) & initiator(T, _) & not task_status(T, _), Ts);
