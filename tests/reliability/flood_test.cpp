@@ -131,10 +131,14 @@ TEST(Flood, a_robot_flooding_its_link_does_not_starve_the_other_agents) {
   FloodingRobot robot;
   ASSERT_FALSE(robot.url().empty());
   MissionDir dir;
-  // The rounds start once the flood is under way.
+  // The rounds start once the flooded agent has taken its first pose, so the flood is under
+  // way and being read (a MAS that never delivers a pose never ends: --max-time fails it).
+  // It takes the latest pose each cycle (the outbox keeps only the newest), a few per
+  // thousand rounds: the rounds are fast.
   dir.write("flooded.asl",
-            "+nxt_connected(R) <- .print(\"connected \", R); .send(ping, achieve, round(1)).\n"
+            "+nxt_connected(R) <- .print(\"connected \", R).\n"
             "seen(0).\n"
+            "+pose(_, _, _) : seen(0) <- -+seen(1); .send(ping, achieve, round(1)).\n"
             "+pose(_, _, _) : seen(N) <- -+seen(N + 1).\n");
   dir.write("ping.asl",
             "+!round(N) : N > 1000 <- .send(flooded, askOne, seen(S), seen(S));\n"
