@@ -37,6 +37,14 @@ TEST(StdlibStrings, case_conversion_and_regex_replace) {
       {R"(.replace("a1b22", "[0-9]+", "#", S); .print(S))", {"a#b#"}},
       {R"~(.replace("ab", "(a)(b)", "$2$1", S); .print(S))~", {"ba"}},
       {R"(.replace("ab", a, "x", S))", {"error unknown: "}},
+      // Patterns without metacharacters take the literal path; its results are Java's too.
+      {R"(.replace("aaaa", "aa", "b", S); .print(S))", {"bb"}},
+      {R"(.replace("aaa", "aa", "", S); .print(S))", {"a"}},
+      {R"~(.replace("a-b", "-", "\\$", S); .print(S))~", {"a$b"}},
+      {R"(.replace("a-b", "-", "\\n", S); .print(S))", {"anb"}},
+      {R"(.replace("a.b", ".", "x", S); .print(S))", {"xxx"}},
+      {R"(.delete("ri", "ring ring", S); .print(S))", {"ng ng"}},
+      {R"(.puts("#{X} #{} #{a b} ##{_1}#{Y", S); .print(S))", {"X #{} #{a b} #_1#{Y"}},
   });
 }
 

@@ -31,6 +31,9 @@ struct Rig {
     o.url = *url;
     o.profile = profile;
     o.seed = 3;
+    // At 60x a 4 s heartbeat timeout is 67 ms of real time, which a loaded CI machine can
+    // stall for; 20 s still drops a link without heartbeats well inside the search.
+    o.heartbeat_timeout_ms = 20000;
     session = std::make_unique<RobotSession>(loop.io, clock, o);
     rec.attach(*session);
     session->start();

@@ -3,8 +3,6 @@
 // unbound variable prints its name); atoms and numbers inside #{} print themselves.
 // When the last argument is an unbound variable it is unified with the text; otherwise
 // the text is printed as one line.
-#include <regex>
-
 #include "agent/agent.h"
 #include "stdlib/output/output.h"
 #include "stdlib/support/ia_support.h"
@@ -52,26 +50,40 @@ std::optional<std::string> replacement(const IaCall& call, const std::string& na
   return name;  // an atom (or "_")
 }
 
+bool is_name_char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+// Where the next "#{Name}" reference at or after `from` starts, and its length; the same
+// leftmost matches as Jason's pattern #\{[A-Za-z0-9_]+\}.
+std::optional<std::pair<std::size_t, std::size_t>> next_reference(std::string_view s, std::size_t from) {
+  for (std::size_t at = s.find("#{", from); at != std::string_view::npos; at = s.find("#{", at + 1)) {
+    std::size_t end = at + 2;
+    while (end < s.size() && is_name_char(s[end])) ++end;
+    if (end > at + 2 && end < s.size() && s[end] == '}') return std::pair{at, end + 1 - at};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 void register_puts(IaRegistry& registry) {
   registry.add(".puts", [](IaCall& call) {
     if (auto error = check_arity(call, "puts", 1, 2)) return std::move(*error);
     if (!arg_value(call, 0).is_string()) return wrong_argument("puts", "first argument must be a string");
-    static const std::regex reference(R"(#\{[A-Za-z0-9_]+\})");
     std::string text;
     for (std::size_t i = 0; i < call.arity(); ++i) {
       const Term t = arg_value(call, i);
       if (!t.is_string()) continue;
-      const std::string s(t.string_value());
+      const std::string_view s = t.string_value();
       std::size_t last = 0;
-      for (auto it = std::sregex_iterator(s.begin(), s.end(), reference); it != std::sregex_iterator(); ++it) {
-        const auto& m = *it;
-        text += s.substr(last, static_cast<std::size_t>(m.position()) - last);
-        auto value = replacement(call, m.str().substr(2, m.str().size() - 3));
+      while (auto ref = next_reference(s, last)) {
+        const auto [at, length] = *ref;
+        text += s.substr(last, at - last);
+        auto value = replacement(call, std::string(s.substr(at + 2, length - 3)));
         if (!value) return java_exception();
         text += *value;
-        last = static_cast<std::size_t>(m.position() + m.length());
+        last = at + length;
       }
       text += s.substr(last);
     }
