@@ -402,11 +402,15 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     if (not .ground(I)) { I = none };
     S = failed(unknown); V = none.
 
+// Atomic: telling the team and recording the outcome must not straddle a repair's
+// change of team and its catch-up of the newcomers, or a newcomer misses the outcome.
 +!tw_inform(T, _A, _I, _V) : tw_left(T) <- true.
+@tw_inform[atomic]
 +!tw_inform(T, A, I, V) <-
     !tw_tell_team(T, outcome(T, A, I, V));
     +outcome(T, A, I, V).
 
+@tw_exhausted[atomic]
 +!tw_exhausted(T, A) <-
     .my_name(Me);
     !tw_tell_team(T, exhausted(T, A, Me));
@@ -589,8 +593,8 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
     .abolish(lost(T, M, _));
     .concat(Rest, [[M, O]], New);
     !tw_say([M, " rejoins the team for ", T, " with ", O]);
-    !tw_bring_up_to_date(T, [M]);
     !tw_set_team(T, P, New);
+    !tw_bring_up_to_date(T, [M]);
     !tw_send(T, M, achieve, execute_team_plan(T));
     .abolish(tw_repairing(T)).
 +!tw_rejoin(_, _, _).
@@ -637,15 +641,17 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
         } else {
             .findall(A, .member([A, _], New), Newcomers);
             .concat(Kept, New, Team2);
-            !tw_bring_up_to_date(T, Newcomers);
             !tw_set_team(T, P, Team2);
+            !tw_bring_up_to_date(T, Newcomers);
             !tw_say(["team for ", T, " repaired: ", Team2]);
             for (.member(A, Newcomers)) { !tw_send(T, A, achieve, execute_team_plan(T)) }
         }
     };
     !tw_check_end(T).
 
-// What a newcomer must know: outcomes so far, claims, exhausted sources.
+// What a newcomer must know: outcomes so far, claims, exhausted sources. Called after the
+// team changed: whatever is informed from then on reaches the newcomer by the team, and
+// what was informed before is in this snapshot (informing is atomic).
 +!tw_bring_up_to_date(T, Ms) <-
     .findall(outcome(T, A, I, V), outcome(T, A, I, V), Os);
     .findall(claimed(T, A, I, W), claimed(T, A, I, W), Cs);

@@ -47,30 +47,33 @@ bool has_applicable_user_plan(Agent& agent, const Trigger& trigger) {
   return ReasoningCycle(agent).select_option(Event{trigger, nullptr, false, {}}, relevant).has_value();
 }
 
-void ask_one(Agent& agent, const Message& m) {
+// The beliefs and rules answering `question` (the first, or all), each without
+// source(self): the question's annotations must be among the answer's, the rest are kept.
+std::vector<Term> belief_answers(Agent& agent, const Term& question, bool all) {
   std::vector<Term> found;
-  {
-    // The first belief or rule answering the question, without source(self).
-    const Term& content = m.content;
-    if (content.is_literal()) {
-      const std::uint32_t tail_index = var_span(content);
-      const Term pattern = with_annots(
-          content, Term::list(list_items(content.annots()), Term::var(tail_index, intern("LA"))));
-      Bindings env;
-      env.allocate(tail_index + 1);
-      Query q(agent, env, pattern, 0, agent.settings().query_limits);
-      if (q.next()) {
-        Term answer = resolve(pattern, 0, env);
-        Term annots;
-        for (const Term& a : list_items(answer.annots())) {
-          const bool self = a.is_structure() && a.functor() == atoms::source && a.arity() == 1 &&
-                            a.arg(0).is_atom() && a.arg(0).atom_id() == atoms::self;
-          if (!self) annots = add_annot(annots, a);
-        }
-        found.push_back(with_annots(answer, annots));
-      }
+  if (!question.is_literal()) return found;
+  const std::uint32_t tail_index = var_span(question);
+  const Term pattern = with_annots(
+      question, Term::list(list_items(question.annots()), Term::var(tail_index, intern("LA"))));
+  Bindings env;
+  env.allocate(tail_index + 1);
+  Query q(agent, env, pattern, 0, agent.settings().query_limits);
+  while (q.next()) {
+    const Term answer = resolve(pattern, 0, env);
+    Term annots;
+    for (const Term& a : list_items(answer.annots())) {
+      const bool self = a.is_structure() && a.functor() == atoms::source && a.arity() == 1 &&
+                        a.arg(0).is_atom() && a.arg(0).atom_id() == atoms::self;
+      if (!self) annots = add_annot(annots, a);
     }
+    found.push_back(with_annots(answer, annots));
+    if (!all) break;
   }
+  return found;
+}
+
+void ask_one(Agent& agent, const Message& m) {
+  const std::vector<Term> found = belief_answers(agent, m.content, false);
   if (!found.empty()) {
     send_reply(agent, make_reply(agent, m, "tell", found.front()));
     return;
@@ -90,25 +93,7 @@ void ask_one(Agent& agent, const Message& m) {
 }
 
 void ask_all(Agent& agent, const Message& m) {
-  std::vector<Term> found;
-  if (m.content.is_literal()) {
-    const std::uint32_t tail_index = var_span(m.content);
-    const Term pattern = with_annots(
-        m.content, Term::list(list_items(m.content.annots()), Term::var(tail_index, intern("LA"))));
-    Bindings env;
-    env.allocate(tail_index + 1);
-    Query q(agent, env, pattern, 0, agent.settings().query_limits);
-    while (q.next()) {
-      Term answer = resolve(pattern, 0, env);
-      Term annots;
-      for (const Term& a : list_items(answer.annots())) {
-        const bool self = a.is_structure() && a.functor() == atoms::source && a.arity() == 1 &&
-                          a.arg(0).is_atom() && a.arg(0).atom_id() == atoms::self;
-        if (!self) annots = add_annot(annots, a);
-      }
-      found.push_back(with_annots(answer, annots));
-    }
-  }
+  const std::vector<Term> found = belief_answers(agent, m.content, true);
   send_reply(agent, make_reply(agent, m, "tell", Term::list(found)));
 }
 
