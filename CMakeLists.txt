@@ -16,6 +16,7 @@ option(TEAMD_TSAN "Build with ThreadSanitizer" OFF)
 option(TEAMD_TESTS "Build the test suite" ON)
 option(TEAMD_BENCH "Build the micro-benchmarks" ON)
 option(TEAMD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies address + undefined sanitizers)" OFF)
+option(TEAMD_STATIC_RUNTIME "Link libstdc++ and libgcc into teamd and fake-nxt (startup without the C++ runtime's relocations); never under a sanitizer" ON)
 option(TEAMD_UNITY_BUILD "Compile each target's sources in batches of 16 (a unity build): half the CPU of a full build; OFF makes rebuilding after a one-file change quicker" ON)
 if(TEAMD_UNITY_BUILD)
   # Every header and template is compiled once per batch instead of once per file. Names in
@@ -44,6 +45,22 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
+
+# spdlog and fmt compiled into the programs, not loaded as shared libraries: their loading
+# and relocation were most of a 3-agent MAS's start-up, and with them gone libstdc++ can be
+# linked statically too (the shared spdlog would drag the shared libstdc++ back in).
+add_library(teamd_logging INTERFACE)
+target_compile_definitions(teamd_logging INTERFACE SPDLOG_FMT_EXTERNAL)
+target_include_directories(teamd_logging SYSTEM INTERFACE
+  $<TARGET_PROPERTY:spdlog::spdlog_header_only,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(teamd_logging INTERFACE fmt::fmt-header-only Threads::Threads)
+
+# The programs users run: the C++ runtime linked in when TEAMD_STATIC_RUNTIME allows it.
+function(teamd_program target)
+  if(TEAMD_STATIC_RUNTIME AND NOT TEAMD_ASAN AND NOT TEAMD_TSAN AND NOT TEAMD_FUZZ)
+    target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
+endfunction()
 
 add_subdirectory(interpreter)
 add_subdirectory(nxt_bridge)

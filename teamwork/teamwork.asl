@@ -24,7 +24,7 @@ tw_idle(2000) :- not idle_timeout(_).
 tw_max_attempts(N) :- max_attempts(N).
 tw_max_attempts(3) :- not max_attempts(_).
 tw_heartbeat(Period, Timeout) :- heartbeat(Period, Timeout).
-tw_heartbeat(1000, 1000) :- not heartbeat(_, _) & not heartbeat(off).
+tw_heartbeat(1000, 3000) :- not heartbeat(_, _) & not heartbeat(off).
 tw_link_grace(Ms) :- link_grace(Ms).
 tw_link_grace(0) :- not link_grace(_).
 // Robot link down (the NXT bridge's percept): no volunteering, no requirements to offer.
@@ -586,8 +586,7 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
 +!rejoin_team(_).
 
 +!tw_rejoin(T, P, O)[source(M)] : team(T, P, _) & tw_is_initiator(T) & not tw_ended(T) <-
-    .wait(not tw_repairing(T));
-    +tw_repairing(T);
+    !tw_lock_repair(T);
     ?team(T, P, Team);
     .findall([A, X], .member([A, X], Team) & A \== M, Rest);
     .abolish(lost(T, M, _));
@@ -601,15 +600,24 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
 
 // The initiator repairs: the lost member's items return to the pool; still covered ->
 // go on; else formation again for what is missing; no cover -> the task is impossible.
+// A loss is often reported several ways at once (heartbeat, undeliverable message, the
+// bridge): one repair at a time, and each checks under the lock that X is still a member.
 +!tw_repair(T, X, _Why) : not tw_member(T, X) | task_status(T, _) | plan_failed(T, _) <- true.
 +!tw_repair(T, X, Why) <-
-    .wait(not tw_repairing(T));
-    if (tw_member(T, X) & not task_status(T, _) & not plan_failed(T, _)) {
-        +tw_repairing(T);
-        !tw_do_repair(T, X, Why);
-        .abolish(tw_repairing(T))
-    }.
+    !tw_lock_repair(T);
+    if (tw_member(T, X) & not task_status(T, _) & not plan_failed(T, _)) { !tw_do_repair(T, X, Why) };
+    .abolish(tw_repairing(T)).
 -!tw_repair(T, _X, _Why)[error(E)] <- .abolish(tw_repairing(T)); !tw_say(["repair failed: ", E]).
+
+// Waiting for the lock and taking it are two steps, and another intention may take it in
+// between: the taking is atomic and tried again until it succeeds.
++!tw_lock_repair(T) <-
+    .wait(not tw_repairing(T));
+    !tw_try_lock_repair(T, Got);
+    if (Got == no) { !tw_lock_repair(T) }.
+@tw_try_lock_repair[atomic]
++!tw_try_lock_repair(T, yes) : not tw_repairing(T) <- +tw_repairing(T).
++!tw_try_lock_repair(_, no).
 
 +!tw_do_repair(T, X, Why) <-
     .my_name(Me);
@@ -659,7 +667,7 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
     .concat(Os, Cs, L1); .concat(L1, Es, All);
     for (.member(M, Ms)) { !tw_send(T, M, tell, All) }.
 
-// ---- heartbeat: heartbeat(PeriodMs, TimeoutMs) at the initiator, default (1000, 1000);
+// ---- heartbeat: heartbeat(PeriodMs, TimeoutMs) at the initiator, default (1000, 3000);
 // heartbeat(off) disables it
 
 +!tw_heartbeat(T) : task_status(T, _) | plan_failed(T, _) <- true.

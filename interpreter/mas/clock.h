@@ -1,5 +1,6 @@
 // The one clock of a MAS: mission time in milliseconds, real or scaled by --speed, used
-// by .wait, .time, timers, the NXT bridge and the fake NXT alike. Thread-safe (immutable).
+// by .wait, .time, timers, the NXT bridge and the fake NXT alike. Thread-safe (immutable);
+// copies share the timeline, so objects with asynchronous work keep their own copy.
 #pragma once
 
 #include <chrono>

@@ -3,6 +3,7 @@
 #include "terms/atom.h"
 
 #include <array>
+#include <bit>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -17,13 +18,30 @@ struct AtomEntry {
   bool internal_action = false;
 };
 
-constexpr std::size_t kChunkBits = 12;
-constexpr std::size_t kChunkSize = std::size_t{1} << kChunkBits;
-constexpr std::size_t kMaxChunks = 4096;  // 16 M atoms
+// Chunk k holds kFirstChunk << k entries, so a program with a few hundred atoms touches
+// 10 KB at start-up (a flat 4,096-entry first chunk was 160 KB of page faults), and ids
+// still map to a chunk and a slot with one bit_width.
+constexpr std::size_t kFirstChunkBits = 8;
+constexpr std::size_t kFirstChunk = std::size_t{1} << kFirstChunkBits;
+constexpr std::size_t kMaxChunks = 16;  // 256 x (2^16 - 1): 16 M atoms
+
+struct Slot {
+  std::size_t chunk;
+  std::size_t index;
+};
+
+constexpr Slot slot_of(std::size_t id) {
+  const std::size_t v = id + kFirstChunk;
+  const auto chunk = static_cast<std::size_t>(std::bit_width(v)) - kFirstChunkBits - 1;
+  return {chunk, v - (kFirstChunk << chunk)};
+}
+static_assert(slot_of(0).chunk == 0 && slot_of(kFirstChunk - 1).index == kFirstChunk - 1);
+static_assert(slot_of(kFirstChunk).chunk == 1 && slot_of(kFirstChunk).index == 0);
 
 class AtomTable {
  public:
   AtomTable() {
+    ids_.reserve(kFirstChunk);
     static constexpr std::array<std::string_view, 16> fixed = {
         "[]",   "true",   "false",  "source",  "self",      "percept",  "_",         "url",
         "atomic", "error", "error_msg", "code", "code_src", "code_line", "kqml", "count"};
@@ -34,10 +52,10 @@ class AtomTable {
     std::lock_guard lock(mutex_);
     if (auto it = ids_.find(name); it != ids_.end()) return it->second;
     const auto id = static_cast<AtomId>(size_.load(std::memory_order_relaxed));
-    const std::size_t chunk = id >> kChunkBits;
-    if (chunk >= kMaxChunks) throw std::length_error("atom table full");
-    if (!chunks_[chunk]) chunks_[chunk] = std::make_unique<AtomEntry[]>(kChunkSize);
-    AtomEntry& entry = chunks_[chunk][id & (kChunkSize - 1)];
+    const Slot at = slot_of(id);
+    if (at.chunk >= kMaxChunks) throw std::length_error("atom table full");
+    if (!chunks_[at.chunk]) chunks_[at.chunk] = std::make_unique<AtomEntry[]>(kFirstChunk << at.chunk);
+    AtomEntry& entry = chunks_[at.chunk][at.index];
     entry.text = std::string(name);
     entry.internal_action = !name.empty() && name.find('.') != std::string_view::npos;
     ids_.emplace(std::string_view(entry.text), id);
@@ -46,7 +64,8 @@ class AtomTable {
   }
 
   const AtomEntry& entry(AtomId id) const {
-    return chunks_[id >> kChunkBits][id & (kChunkSize - 1)];
+    const Slot at = slot_of(id);
+    return chunks_[at.chunk][at.index];
   }
 
  private:

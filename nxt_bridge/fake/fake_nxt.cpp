@@ -296,7 +296,7 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
   }
 
   asio::strand<asio::io_context::executor_type> strand_;
-  const Clock& clock_;
+  const Clock clock_;  // a copy (same timeline): async handlers may outlive the owner's clock
   FakeOptions o_;
   mutable std::mutex mutex_;
   RobotBrain brain_;

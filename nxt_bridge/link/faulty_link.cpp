@@ -111,7 +111,7 @@ class FaultyLink final : public RobotLink {
 
   std::shared_ptr<State> state_;
   asio::any_io_executor ex_;
-  const Clock& clock_;
+  const Clock clock_;  // a copy (same timeline): async handlers may outlive the owner's clock
   std::shared_ptr<asio::steady_timer> timer_;
   std::deque<Pending> queue_;
 };

@@ -108,7 +108,7 @@ class MemoryEnd final : public RobotLink {
   std::shared_ptr<Pipe> pipe_;
   int side_;
   asio::any_io_executor ex_;
-  const Clock& clock_;
+  const Clock clock_;  // a copy (same timeline): async handlers may outlive the owner's clock
   std::string url_;
   std::shared_ptr<asio::steady_timer> timer_;
 };

@@ -87,7 +87,7 @@ class TcpListener final : public LinkListener {
     return ec ? 0 : ep.port();
   }
   tcp::acceptor acceptor_;
-  const Clock& clock_;
+  const Clock clock_;  // a copy (same timeline): async handlers may outlive the owner's clock
   std::string host_;
 };
 

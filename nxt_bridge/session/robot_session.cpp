@@ -412,7 +412,7 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
   }
 
   asio::strand<asio::io_context::executor_type> strand_;
-  const Clock& clock_;
+  const Clock clock_;  // a copy (same timeline): async handlers may outlive the owner's clock
   SessionOptions o_;
   OutboundQueue queue_;
   asio::steady_timer retry_timer_, heartbeat_timer_;

@@ -209,6 +209,14 @@ TEST(Repair, LostMemberNotCoveredFormationRunsAgain) {
       << r.out;
 }
 
+TEST(Repair, ALossReportedTwiceAtOnceIsRepairedOnce) {
+  Outcome r = teamd("tests/teamwork/projects/repair/twice.mas2j");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.count("[boss] teamwork: member x lost"), 1) << r.out;
+  EXPECT_TRUE(r.has("[boss] teamwork: member x lost (first)")) << r.out;
+  EXPECT_TRUE(r.has("[boss] team: [[boss,[]],[y,[r2]]]")) << r.out;
+}
+
 TEST(Repair, MemberLostBeliefDismissesTheMember) {
   Outcome r = rescue("repair_lost");
   EXPECT_EQ(r.status, 0) << r.out;

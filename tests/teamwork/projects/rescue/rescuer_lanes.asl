@@ -1,4 +1,4 @@
-// A rescuer whose search is slow (a find every 600 ms) and whose discharges are quick: with
+// A rescuer whose search is slow (a find every 2 s, against 300 ms to attend and discharge) and whose discharges are quick: with
 // lanes it discharges while the search goes on; with exclusive(r1) (lanes_exclusive.mas2j
 // adds it through rescuer_lanes_exclusive.asl) its a1 and a3 never overlap.
 { include("teamwork.asl") }
@@ -14,7 +14,7 @@ victims([1, 2, 3]).
 
 +!perform(rescue, a1, I, found(red)) : victims([K | Rest]) <-
     .print("a1 begins");
-    .wait(600);
+    .wait(2000);
     -+victims(Rest);
     I = injured(K);
     .print("found ", I);
