@@ -30,8 +30,10 @@ unsigned worker_count(unsigned threads) {
 
 struct Runtime::Impl {
   Impl(Runtime& runtime, unsigned threads)
-      : scheduler(worker_count(threads), [&runtime](Agent* agent) { runtime.run_agent(*agent); },
-                  [&runtime] { runtime.check_idle(); }) {}
+      : scheduler(
+            worker_count(threads), [&runtime](Agent* agent) { runtime.run_agent(*agent); },
+            [&runtime] { runtime.check_idle(); },
+            [this](std::function<void()> turn) { asio::post(io, std::move(turn)); }) {}
   asio::io_context io;
   asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
   Scheduler<Agent*> scheduler;
@@ -228,7 +230,10 @@ void Runtime::check_idle() {
 
 void Runtime::schedule(Agent& agent) {
   if (agent.scheduled().exchange(true, std::memory_order_acq_rel)) return;
-  impl_->scheduler.push(&agent);
+  // A robot's event or a timer with every worker parked: its turn runs on this thread (see
+  // Scheduler::push_from_host) instead of a worker's wake-up and the epoll interrupt back.
+  if (impl_->io.get_executor().running_in_this_thread()) impl_->scheduler.push_from_host(&agent);
+  else impl_->scheduler.push(&agent);
 }
 
 void Runtime::run_agent(Agent& agent) {

@@ -10,6 +10,15 @@
 // that sees a lone item behind a worker stuck in one turn for a millisecond takes it.
 // With one worker every item goes through one FIFO: the order of a --threads 1 run.
 //
+// The host thread (the one running the io_context: robots, timers) pushes through
+// push_from_host(). When every worker is parked and every queue is empty, waking a worker
+// would cost a futex wake there and an epoll interrupt back for the robot command the turn
+// sends (benchmark 9: ~2 of those per sensor event). Instead the host borrows a parked worker
+// (it stays parked, out of the sleeping count) and runs that item's turn itself, from its
+// own loop once the current handler (which may hold locks) has returned; then it hands the
+// worker back, waking it if anything was queued meanwhile. At most one worker is lent, and
+// its thread never runs while lent: a --threads 1 run still has one runner and one FIFO.
+//
 // Running an item on one thread at a time is the caller's business (an agent's scheduled
 // flag): the Scheduler runs each pushed item once.
 
@@ -34,20 +43,24 @@ template <class Item>
 class Scheduler {
  public:
   using RunTurn = std::function<void(Item)>;
+  // Queues a callback on the host thread's own loop (e.g. boost::asio::post to its io_context).
+  using HostPost = std::function<void(std::function<void()>)>;
   // Counted by each worker for itself; read them after join().
   struct Stats {
     std::uint64_t turns = 0;
     std::uint64_t steals = 0;     // steals that took at least one item
     std::uint64_t rescues = 0;    // lone items taken from a worker stuck in one turn
     std::uint64_t wakeups = 0;    // parks ended by a push (not by a timeout)
+    std::uint64_t host_turns = 0; // of `turns`, run by the host thread while it had the worker lent
   };
   // How long a lone item may wait behind its worker's current turn before an idle worker takes it.
   static constexpr std::chrono::microseconds long_turn{1000};
 
   // `on_quiescent` runs (on a worker, no lock held) each time the last worker parks with
-  // every queue empty; it may call stop() and push().
-  Scheduler(unsigned workers, RunTurn run_turn, std::function<void()> on_quiescent)
-      : run_turn_(std::move(run_turn)), on_quiescent_(std::move(on_quiescent)) {
+  // every queue empty (or on the host, when it hands back the last worker); it may call
+  // stop() and push(). Without `host_post`, push_from_host() is push().
+  Scheduler(unsigned workers, RunTurn run_turn, std::function<void()> on_quiescent, HostPost host_post = {})
+      : run_turn_(std::move(run_turn)), on_quiescent_(std::move(on_quiescent)), host_post_(std::move(host_post)) {
     workers = std::max(1u, workers);
     for (unsigned i = 0; i < workers; ++i) workers_.push_back(std::make_unique<Worker>(workers));
   }
@@ -84,12 +97,36 @@ class Scheduler {
     if (workers_[target]->asleep) wake(*workers_[target]);
   }
 
+  // Only from the host thread, the one whose loop runs `host_post`'s callbacks (never from
+  // inside such a callback's turn: there it is push()). Like push(), except that when every
+  // worker is parked and every queue is empty the item's turn runs on the host, from its
+  // loop, instead of waking a worker.
+  void push_from_host(Item item) {
+    if (!host_post_ || tl_scheduler == this) return push(std::move(item));
+    std::unique_lock lock(park_mutex_);
+    if (stopping_.load(std::memory_order_relaxed) || !all_parked_and_empty()) {
+      lock.unlock();
+      return push(std::move(item));
+    }
+    // Worker 0 is as good as any: all are parked. Out of the sleeping count, so nobody
+    // reports quiescence and foreign pushes wake another worker (or wait in a queue).
+    constexpr unsigned w = 0;
+    Worker& worker = *workers_[w];
+    worker.lent = true;
+    unpark(worker);
+    worker.queue.push(std::move(item), std::memory_order_seq_cst);
+    lock.unlock();
+    host_post_([this] { run_lent(w); });
+  }
+
   // Any thread: workers finish their current turn and end; queued items are dropped.
   void stop() {
     std::lock_guard lock(park_mutex_);
     stopping_.store(true, std::memory_order_release);
-    for (auto& worker : workers_)
+    for (auto& worker : workers_) {
       if (worker->asleep) wake(*worker);
+      else if (worker->lent) worker->wake_up.notify_one();
+    }
   }
 
   // Waits for the worker threads to end (after stop()). Not from a worker.
@@ -102,13 +139,10 @@ class Scheduler {
     for (auto& thread : threads) thread.join();
   }
 
-  // True while every worker is parked and every queue is empty.
+  // True while every worker is parked (none lent) and every queue is empty.
   bool quiescent() {
     std::lock_guard lock(park_mutex_);
-    if (sleeping_.load(std::memory_order_relaxed) != workers()) return false;
-    for (auto& worker : workers_)
-      if (worker->queue.size(std::memory_order_seq_cst) != 0) return false;
-    return true;
+    return all_parked_and_empty();
   }
 
   // The calling thread's worker index in this scheduler, or -1.
@@ -129,6 +163,7 @@ class Scheduler {
     std::vector<std::uint64_t> seen_turns;   // the others' turn counts when it last parked
     // Under park_mutex_.
     bool asleep = false;
+    bool lent = false;  // to the host, which runs a turn as this worker; its thread stays parked
     std::condition_variable wake_up;
   };
 
@@ -198,27 +233,72 @@ class Scheduler {
       lock.unlock();
       on_quiescent_();
       lock.lock();
-      if (!me.asleep) {
-        ++me.stats.wakeups;
-        return false;
-      }
-      if (me.queue.size() != 0) {  // pushed by on_quiescent_ itself, which wakes nobody
-        unpark(me);
-        return false;
+      if (!me.lent) {  // lent meanwhile: the host has the queue until it hands the worker back
+        if (!me.asleep) {
+          ++me.stats.wakeups;
+          return false;
+        }
+        if (me.queue.size() != 0) {  // pushed by on_quiescent_ itself, which wakes nobody
+          unpark(me);
+          return false;
+        }
       }
     }
-    auto woken = [&] { return !me.asleep || stopping_.load(std::memory_order_relaxed); };
-    if (lone_item) {
+    auto woken = [&] { return (!me.asleep && !me.lent) || stopping_.load(std::memory_order_relaxed); };
+    if (lone_item && !me.lent) {
       if (!me.wake_up.wait_for(lock, long_turn, woken)) {
-        unpark(me);
-        return true;
+        if (!me.lent) {
+          unpark(me);
+          return true;
+        }
+        me.wake_up.wait(lock, woken);  // lent during the wait: no rescue, wait to be handed back
       }
     } else {
       me.wake_up.wait(lock, woken);
     }
     if (me.asleep) unpark(me);  // stopped
-    else ++me.stats.wakeups;
+    else if (!me.lent) ++me.stats.wakeups;
     return false;
+  }
+
+  // On the host, from its loop: the lent worker's oldest item (the one push_from_host()
+  // queued, unless a rescuing worker took it) runs one turn here, as that worker.
+  void run_lent(unsigned w) {
+    Worker& me = *workers_[w];
+    if (!stopping_.load(std::memory_order_acquire)) {
+      if (std::optional<Item> item = me.queue.pop()) {
+        tl_scheduler = this;
+        tl_worker = w;
+        me.queue.count_turn();
+        ++me.stats.turns;
+        ++me.stats.host_turns;
+        run_turn_(std::move(*item));
+        tl_scheduler = nullptr;
+      }
+    }
+    // Handed back: it wakes for what was queued meanwhile (its own FIFO, in order), else it
+    // is parked again, and if it was the last, the host reports quiescence in its place.
+    bool quiescent = false;
+    {
+      std::lock_guard lock(park_mutex_);
+      me.lent = false;
+      if (stopping_.load(std::memory_order_relaxed) || me.queue.size(std::memory_order_seq_cst) != 0) {
+        me.wake_up.notify_one();
+      } else {
+        me.asleep = true;
+        sleeping_.fetch_add(1, std::memory_order_seq_cst);
+        quiescent = all_parked_and_empty();
+      }
+    }
+    if (quiescent) on_quiescent_();
+  }
+
+  // Under park_mutex_.
+  bool all_parked_and_empty() const {
+    if (sleeping_.load(std::memory_order_seq_cst) != workers()) return false;
+    for (const auto& worker : workers_)
+      if (worker->queue.size(std::memory_order_seq_cst) != 0) return false;
+    return true;
   }
 
   // Under park_mutex_.
@@ -254,6 +334,7 @@ class Scheduler {
 
   RunTurn run_turn_;
   std::function<void()> on_quiescent_;
+  HostPost host_post_;
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<std::thread> threads_;
   std::mutex park_mutex_;

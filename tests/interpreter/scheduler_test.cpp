@@ -1,6 +1,7 @@
 // The Scheduler on real threads: every pushed item runs exactly once, a ring of items
 // guarded like agents never runs one item on two threads, idle workers steal (and rescue a
-// lone item from a worker stuck in one turn), quiescence is reported, one worker is FIFO.
+// lone item from a worker stuck in one turn), quiescence is reported, one worker is FIFO,
+// and the host thread runs an item itself when every worker is parked (push_from_host).
 #include "mas/scheduler.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +9,10 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
+#include <deque>
+#include <functional>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 namespace teamd {
@@ -35,6 +39,42 @@ class Latch {
   std::condition_variable changed_;
   bool open_ = false;
 };
+
+// The host's loop (the runtime's io_context): callbacks posted to it run where run_one() is called.
+class HostLoop {
+ public:
+  void post(std::function<void()> callback) {
+    std::lock_guard lock(mutex_);
+    callbacks_.push_back(std::move(callback));
+    changed_.notify_all();
+  }
+  // Runs the oldest posted callback on the calling thread; false if none came.
+  bool run_one() {
+    std::function<void()> next;
+    {
+      std::unique_lock lock(mutex_);
+      if (!changed_.wait_for(lock, kHangGuard, [&] { return !callbacks_.empty(); })) return false;
+      next = std::move(callbacks_.front());
+      callbacks_.pop_front();
+    }
+    next();
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::function<void()>> callbacks_;
+};
+
+template <class Item>
+bool every_worker_parks(Scheduler<Item>& scheduler) {
+  const auto give_up = std::chrono::steady_clock::now() + kHangGuard;
+  while (!scheduler.quiescent())
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    else std::this_thread::yield();
+  return true;
+}
 
 TEST(Scheduler, EveryItemPushedFromAnyThreadRunsExactlyOnce) {
   constexpr int kOutside = 4000, kInside = 4000;  // pushed by two foreign threads, then by the turns
@@ -257,6 +297,95 @@ TEST(Scheduler, StopEndsWorkersThatAreAsleep) {
   scheduler.stop();
   scheduler.join();
   SUCCEED();  // join() returned: both workers, asleep or not, ended
+}
+
+TEST(Scheduler, WithEveryWorkerParkedAnItemPushedFromTheHostRunsOnTheHostWhichThenReportsQuiescence) {
+  for (unsigned workers : {1u, 2u}) {
+    HostLoop host;
+    std::mutex mutex;
+    std::thread::id ran_on, last_report_on;
+    Scheduler<int> scheduler(
+        workers,
+        [&](int) {
+          std::lock_guard lock(mutex);
+          ran_on = std::this_thread::get_id();
+        },
+        [&] {
+          std::lock_guard lock(mutex);
+          last_report_on = std::this_thread::get_id();
+        },
+        [&](std::function<void()> callback) { host.post(std::move(callback)); });
+    scheduler.start();
+    ASSERT_TRUE(every_worker_parks(scheduler));
+    scheduler.push_from_host(1);
+    EXPECT_FALSE(scheduler.quiescent()) << "a worker is lent until the host has run the item";
+    ASSERT_TRUE(host.run_one());
+    {
+      std::lock_guard lock(mutex);
+      EXPECT_EQ(ran_on, std::this_thread::get_id()) << workers << " workers";
+      EXPECT_EQ(last_report_on, std::this_thread::get_id()) << "the host reports quiescence after its turn";
+    }
+    EXPECT_TRUE(scheduler.quiescent());
+    scheduler.stop();
+    scheduler.join();
+    std::uint64_t host_turns = 0;
+    for (const auto& s : scheduler.stats()) host_turns += s.host_turns;
+    EXPECT_EQ(host_turns, 1u);
+  }
+}
+
+TEST(Scheduler, OneWorkerLentToTheHostStillRunsItemsOneAtATimeInPushOrder) {
+  HostLoop host;
+  Scheduler<int>* self = nullptr;
+  std::mutex mutex;
+  std::vector<int> order;
+  std::vector<std::thread::id> threads;
+  std::atomic<int> running{0}, overlaps{0};
+  Scheduler<int> scheduler(
+      1,
+      [&](int item) {
+        if (running.fetch_add(1) != 0) overlaps.fetch_add(1);
+        {
+          std::lock_guard lock(mutex);
+          order.push_back(item);
+          threads.push_back(std::this_thread::get_id());
+        }
+        if (item == 1) self->push(4);  // from the host's turn: behind what is queued already
+        running.fetch_sub(1);
+      },
+      [&] {
+        std::lock_guard lock(mutex);
+        if (order.size() == 4) self->stop();
+      },
+      [&](std::function<void()> callback) { host.post(std::move(callback)); });
+  self = &scheduler;
+  scheduler.start();
+  ASSERT_TRUE(every_worker_parks(scheduler));
+  scheduler.push_from_host(1);  // the worker is lent: 2 and 3 must wait for the host's turn
+  scheduler.push_from_host(2);
+  std::thread([&] { scheduler.push(3); }).join();
+  ASSERT_TRUE(host.run_one());
+  scheduler.join();
+  EXPECT_EQ(order, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(overlaps.load(), 0);
+  ASSERT_EQ(threads.size(), 4u);
+  EXPECT_EQ(threads[0], std::this_thread::get_id());
+  EXPECT_NE(threads[1], std::this_thread::get_id());
+}
+
+TEST(Scheduler, StopEndsAWorkerLentToTheHostAndTheHostThenRunsNothing) {
+  HostLoop host;
+  std::atomic<int> ran{0};
+  Scheduler<int> scheduler(
+      1, [&](int) { ran.fetch_add(1); }, [] {},
+      [&](std::function<void()> callback) { host.post(std::move(callback)); });
+  scheduler.start();
+  ASSERT_TRUE(every_worker_parks(scheduler));
+  scheduler.push_from_host(1);
+  scheduler.stop();
+  scheduler.join();  // returned: the lent worker's thread ended too
+  ASSERT_TRUE(host.run_one());
+  EXPECT_EQ(ran.load(), 0);
 }
 
 }  // namespace
