@@ -2,10 +2,12 @@
 // TCP port: after the bridge's HELLO it sends BUMP, waits until the bound agent's reacting
 // command (CMD id BEEP) is on the socket, answers ACK and DONE, and repeats; then prints
 // the p50, p99 and max of the BUMP-written to CMD-read times.
-//   nxt_latency --listen tcp://127.0.0.1:PORT [--events N] [--gap-us US] [--name NAME]
+//   nxt_latency --listen tcp://127.0.0.1:PORT [--events N] [--gap-us US] [--name NAME] [--slow-us US]
 // Prints "listening on tcp://127.0.0.1:PORT" first (PORT 0 picks one), serves one
 // connection, and ends with "latency events N p50_us X p99_us Y max_us Z" once N events
 // were timed (or an error on stderr, exit status 1). Heartbeats (PING) are answered.
+// --slow-us lists on stderr each event slower than US: its number, latency and when BUMP
+// was sent (CLOCK_MONOTONIC ms, the clock of `perf record -k mono`), to find what delayed it.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
@@ -15,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -118,13 +121,14 @@ double percentile(const std::vector<double>& sorted, double p) {
 
 int main(int argc, char** argv) {
   std::string listen = "tcp://127.0.0.1:0", name = "Reflex";
-  long events = 10000, gap_us = 200;
+  long events = 10000, gap_us = 200, slow_us = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i], value = argv[i + 1];
     if (arg == "--listen") listen = value;
     else if (arg == "--events") events = std::atol(value.c_str());
     else if (arg == "--gap-us") gap_us = std::atol(value.c_str());
     else if (arg == "--name") name = value;
+    else if (arg == "--slow-us") slow_us = std::atol(value.c_str());
     else return fail("unknown option " + arg);
   }
   const std::string prefix = "tcp://127.0.0.1:";
@@ -160,6 +164,8 @@ int main(int argc, char** argv) {
   latencies_us.reserve(static_cast<std::size_t>(events));
   while (static_cast<long>(latencies_us.size()) < events) {
     std::this_thread::sleep_for(std::chrono::microseconds(gap_us));
+    timespec sent_mono{};
+    if (slow_us > 0) ::clock_gettime(CLOCK_MONOTONIC, &sent_mono);
     const Clock::time_point sent = Clock::now();
     if (!link.send("BUMP")) return fail("cannot send BUMP");
     for (;;) {
@@ -178,6 +184,9 @@ int main(int argc, char** argv) {
         continue;
       }
       latencies_us.push_back(std::chrono::duration<double, std::micro>(received - sent).count());
+      if (slow_us > 0 && latencies_us.back() > static_cast<double>(slow_us))
+        std::fprintf(stderr, "slow event %zu: %.0f us, sent at %.3f ms\n", latencies_us.size(), latencies_us.back(),
+                     static_cast<double>(sent_mono.tv_sec) * 1e3 + static_cast<double>(sent_mono.tv_nsec) / 1e6);
       link.send("ACK " + id);
       link.send("DONE " + id);
       break;
