@@ -15,9 +15,13 @@
 // would cost a futex wake there and an epoll interrupt back for the robot command the turn
 // sends (benchmark 9: ~2 of those per sensor event). Instead the host borrows a parked worker
 // (it stays parked, out of the sleeping count) and runs that item's turn itself, from its
-// own loop once the current handler (which may hold locks) has returned; then it hands the
-// worker back, waking it if anything was queued meanwhile. At most one worker is lent, and
-// its thread never runs while lent: a --threads 1 run still has one runner and one FIFO.
+// own loop once the current handler (which may hold locks) has returned. What that turn or
+// the host's other handlers queue on the lent worker the host runs too, one turn per callback
+// (its sockets and timers in between), for up to host_budget; then it hands the worker back,
+// waking it if anything is still queued. Waking the worker for a turn's follow-up would put
+// every robot event behind that wake-up, and behind the OS's delay in running the woken
+// thread on a loaded machine (9 ms seen). At most one worker is lent, and its thread never
+// runs while lent: a --threads 1 run still has one runner and one FIFO.
 //
 // Running an item on one thread at a time is the caller's business (an agent's scheduled
 // flag): the Scheduler runs each pushed item once.
@@ -55,12 +59,16 @@ class Scheduler {
   };
   // How long a lone item may wait behind its worker's current turn before an idle worker takes it.
   static constexpr std::chrono::microseconds long_turn{1000};
+  // How long the host may keep a lent worker, running its queue, before handing it back.
+  static constexpr std::chrono::microseconds default_host_budget{1000};
 
   // `on_quiescent` runs (on a worker, no lock held) each time the last worker parks with
   // every queue empty (or on the host, when it hands back the last worker); it may call
   // stop() and push(). Without `host_post`, push_from_host() is push().
-  Scheduler(unsigned workers, RunTurn run_turn, std::function<void()> on_quiescent, HostPost host_post = {})
-      : run_turn_(std::move(run_turn)), on_quiescent_(std::move(on_quiescent)), host_post_(std::move(host_post)) {
+  Scheduler(unsigned workers, RunTurn run_turn, std::function<void()> on_quiescent, HostPost host_post = {},
+            std::chrono::microseconds host_budget = default_host_budget)
+      : run_turn_(std::move(run_turn)), on_quiescent_(std::move(on_quiescent)), host_post_(std::move(host_post)),
+        host_budget_(host_budget) {
     workers = std::max(1u, workers);
     for (unsigned i = 0; i < workers; ++i) workers_.push_back(std::make_unique<Worker>(workers));
   }
@@ -116,6 +124,7 @@ class Scheduler {
     unpark(worker);
     worker.queue.push(std::move(item), std::memory_order_seq_cst);
     lock.unlock();
+    lent_at_ = std::chrono::steady_clock::now();
     host_post_([this] { run_lent(w); });
   }
 
@@ -261,7 +270,7 @@ class Scheduler {
     return false;
   }
 
-  // On the host, from its loop: the lent worker's oldest item (the one push_from_host()
+  // On the host, from its loop: the lent worker's oldest item (first the one push_from_host()
   // queued, unless a rescuing worker took it) runs one turn here, as that worker.
   void run_lent(unsigned w) {
     Worker& me = *workers_[w];
@@ -274,6 +283,11 @@ class Scheduler {
         ++me.stats.host_turns;
         run_turn_(std::move(*item));
         tl_scheduler = nullptr;
+      }
+      // A stale size only hands the worker back early: the check below is under the lock.
+      if (me.queue.size() != 0 && std::chrono::steady_clock::now() - lent_at_ < host_budget_) {
+        host_post_([this, w] { run_lent(w); });
+        return;
       }
     }
     // Handed back: it wakes for what was queued meanwhile (its own FIFO, in order), else it
@@ -335,6 +349,8 @@ class Scheduler {
   RunTurn run_turn_;
   std::function<void()> on_quiescent_;
   HostPost host_post_;
+  std::chrono::microseconds host_budget_;
+  std::chrono::steady_clock::time_point lent_at_;  // host thread only
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<std::thread> threads_;
   std::mutex park_mutex_;

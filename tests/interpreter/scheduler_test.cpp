@@ -334,7 +334,7 @@ TEST(Scheduler, WithEveryWorkerParkedAnItemPushedFromTheHostRunsOnTheHostWhichTh
   }
 }
 
-TEST(Scheduler, OneWorkerLentToTheHostStillRunsItemsOneAtATimeInPushOrder) {
+TEST(Scheduler, OneWorkerLentToTheHostForOneTurnStillRunsItemsOneAtATimeInPushOrder) {
   HostLoop host;
   Scheduler<int>* self = nullptr;
   std::mutex mutex;
@@ -357,7 +357,7 @@ TEST(Scheduler, OneWorkerLentToTheHostStillRunsItemsOneAtATimeInPushOrder) {
         std::lock_guard lock(mutex);
         if (order.size() == 4) self->stop();
       },
-      [&](std::function<void()> callback) { host.post(std::move(callback)); });
+      [&](std::function<void()> callback) { host.post(std::move(callback)); }, std::chrono::microseconds(0));
   self = &scheduler;
   scheduler.start();
   ASSERT_TRUE(every_worker_parks(scheduler));
@@ -371,6 +371,49 @@ TEST(Scheduler, OneWorkerLentToTheHostStillRunsItemsOneAtATimeInPushOrder) {
   ASSERT_EQ(threads.size(), 4u);
   EXPECT_EQ(threads[0], std::this_thread::get_id());
   EXPECT_NE(threads[1], std::this_thread::get_id());
+}
+
+TEST(Scheduler, WithinItsBudgetTheHostAlsoRunsWhatItsTurnQueuedInOrderThenHandsTheWorkerBack) {
+  HostLoop host;
+  Scheduler<int>* self = nullptr;
+  std::vector<int> order;  // host thread only
+  std::atomic<bool> ran_elsewhere{false};
+  std::thread::id last_report_on;
+  std::mutex mutex;
+  const std::thread::id host_thread = std::this_thread::get_id();
+  Scheduler<int> scheduler(
+      1,
+      [&](int item) {
+        if (std::this_thread::get_id() != host_thread) {
+          ran_elsewhere = true;
+          return;
+        }
+        order.push_back(item);
+        if (item == 1) {
+          self->push(2);
+          self->push(3);
+        }
+      },
+      [&] {
+        std::lock_guard lock(mutex);
+        last_report_on = std::this_thread::get_id();
+      },
+      [&](std::function<void()> callback) { host.post(std::move(callback)); }, std::chrono::hours(1));
+  self = &scheduler;
+  scheduler.start();
+  ASSERT_TRUE(every_worker_parks(scheduler));
+  scheduler.push_from_host(1);
+  while (order.size() < 3) ASSERT_TRUE(host.run_one());
+  EXPECT_EQ(order, (std::vector<int>{1, 2, 3}));
+  {
+    std::lock_guard lock(mutex);
+    EXPECT_EQ(last_report_on, host_thread) << "handed back after the last turn, reported by the host";
+  }
+  EXPECT_TRUE(scheduler.quiescent());
+  scheduler.stop();
+  scheduler.join();
+  EXPECT_FALSE(ran_elsewhere.load());
+  EXPECT_EQ(scheduler.stats()[0].host_turns, 3u);
 }
 
 TEST(Scheduler, StopEndsAWorkerLentToTheHostAndTheHostThenRunsNothing) {
