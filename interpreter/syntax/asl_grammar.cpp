@@ -23,12 +23,12 @@ namespace {
 // Runs `grammar` over the whole text; every failure ends as an expectation failure
 // (each entry rule ends in `> eoi`), which becomes the SyntaxError.
 template <class Grammar, class Attribute>
-bool run(const Grammar& grammar, std::string_view text, Attribute& out, SyntaxError& error,
+bool run(const Grammar& grammar, std::string_view text, Arena& arena, Attribute& out, SyntaxError& error,
          std::uint32_t max_depth, const std::function<void(ast::Component&&)>* sink = nullptr) {
   const char* const base = text.data();
   const char* const last = base + text.size();
   const char* first = base;
-  SourceTracker tracker{base, max_depth, sink};
+  SourceTracker tracker{base, &arena, max_depth, sink};
   auto const parser = x3::with<x3::error_handler_tag>(std::ref(tracker))[grammar];
   try {
     if (x3::phrase_parse(first, last, parser, skipper, out)) return true;
@@ -44,19 +44,19 @@ bool run(const Grammar& grammar, std::string_view text, Attribute& out, SyntaxEr
 
 }  // namespace
 
-bool parse_agent_syntax(std::string_view text, ast::Agent& out, SyntaxError& error,
+bool parse_agent_syntax(std::string_view text, Arena& arena, ast::Agent& out, SyntaxError& error,
                         std::uint32_t max_depth, const std::function<void(ast::Component&&)>* sink) {
-  return run(parser::agent_grammar(), text, out, error, max_depth, sink);
+  return run(parser::agent_grammar(), text, arena, out, error, max_depth, sink);
 }
 
-bool parse_term_syntax(std::string_view text, ast::Node& out, SyntaxError& error,
-                        std::uint32_t max_depth) {
-  return run(parser::term_grammar(), text, out, error, max_depth);
+bool parse_term_syntax(std::string_view text, Arena& arena, ast::Node& out, SyntaxError& error,
+                       std::uint32_t max_depth) {
+  return run(parser::term_grammar(), text, arena, out, error, max_depth);
 }
 
-bool parse_plan_syntax(std::string_view text, ast::Plan& out, SyntaxError& error,
-                        std::uint32_t max_depth) {
-  return run(parser::plan_grammar(), text, out, error, max_depth);
+bool parse_plan_syntax(std::string_view text, Arena& arena, ast::Plan& out, SyntaxError& error,
+                       std::uint32_t max_depth) {
+  return run(parser::plan_grammar(), text, arena, out, error, max_depth);
 }
 
 }  // namespace teamd::syntax

@@ -1,5 +1,6 @@
 // Semantic actions of the AgentSpeak grammar: they build ast::Node trees without the
 // nested wrapper types that X3's automatic attributes would give one per precedence level.
+// Child nodes are copied into the tracker's arena as they are attached to their parent.
 // Included by asl_grammar_def.h only.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/fusion/include/at_c.hpp>
 #include <boost/spirit/home/x3.hpp>
 
@@ -34,6 +36,15 @@ void check_depth(const Context& ctx, const ast::Node& node) {
 
 inline void raise_depth(ast::Node& parent, const ast::Node& child) {
   if (child.depth + 1 > parent.depth) parent.depth = child.depth + 1;
+}
+
+template <class Context>
+Arena& arena_of(const Context& ctx) {
+  return *x3::get<x3::error_handler_tag>(ctx).get().arena;
+}
+// Attaches a copy of `child`, placed in the arena, at the end of `list`.
+inline void append(Arena& arena, ast::NodeList& list, const ast::Node& child) {
+  list.push_back(arena.make(child));
 }
 
 inline auto const assign = [](auto& ctx) { _val(ctx) = std::move(_attr(ctx)); };
@@ -65,28 +76,27 @@ struct ExprBuilder {
     int precedence;
     std::uint32_t offset;  // where a prefix `not` was written
   };
-  ast::Node first;  // the only operand, until an operator arrives (no allocation)
+  ast::Node first;  // the only operand, until an operator arrives
   bool has_first = false;
-  std::vector<ast::Node> operands;
-  std::vector<Pending> ops;
+  boost::container::small_vector<ast::Node, 4> operands;
+  boost::container::small_vector<Pending, 4> ops;
 
   void spill_first() {
     if (!has_first) return;
-    operands.reserve(4);
-    operands.push_back(std::move(first));
+    operands.push_back(first);
     has_first = false;
   }
-  void add_operand(ast::Node&& node) {
+  void add_operand(const ast::Node& node) {
     if (!has_first && operands.empty() && ops.empty()) {
-      first = std::move(node);
+      first = node;
       has_first = true;
       return;
     }
     spill_first();
-    operands.push_back(std::move(node));
+    operands.push_back(node);
   }
   // Pops one operator and combines its operands; returns the new node's depth.
-  std::uint32_t reduce() {
+  std::uint32_t reduce(Arena& arena) {
     const Pending top = ops.back();
     ops.pop_back();
     ast::Node node;
@@ -95,42 +105,41 @@ struct ExprBuilder {
       node.op = Op::not_;
       node.id_first = static_cast<int>(top.offset);
       node.depth = operands.back().depth + 1;
-      node.args.push_back(std::move(operands.back()));
-      operands.back() = std::move(node);
+      append(arena, node.args, operands.back());
+      operands.back() = node;
     } else {
-      // The left operand's slot receives the new node; both operands move in once.
-      ast::Node& left = operands[operands.size() - 2];
-      ast::Node& right = operands.back();
+      // The left operand's slot receives the new node.
+      const ast::Node& left = operands[operands.size() - 2];
+      const ast::Node& right = operands.back();
       raise_depth(node, left);
       raise_depth(node, right);
       node.kind = ast::NodeKind::binary;
       node.op = top.op;
       node.id_first = left.id_first;
       node.id_last = right.id_last;
-      node.args.reserve(2);
-      node.args.push_back(std::move(left));
-      node.args.push_back(std::move(right));
+      append(arena, node.args, left);
+      append(arena, node.args, right);
       operands.pop_back();
-      operands.back() = std::move(node);
+      operands.back() = node;
     }
     return operands.back().depth;
   }
-  std::uint32_t add_operator(Op op) {
+  std::uint32_t add_operator(Arena& arena, Op op) {
     spill_first();
     const int p = precedence(op);
     std::uint32_t depth = 0;
     while (!ops.empty() && (ops.back().precedence > p || (ops.back().precedence == p && !right_associative(op))))
-      depth = std::max(depth, reduce());
+      depth = std::max(depth, reduce(arena));
     ops.push_back(Pending{op, p, 0});
     return depth;
   }
-  void finish_into(ast::Node& target) {
+  void finish_into(Arena& arena, ast::Node& target) {
     if (has_first) {
-      target = std::move(first);
+      target = first;
       return;
     }
-    while (!ops.empty()) reduce();
-    target = std::move(operands.back());
+    while (!ops.empty()) reduce(arena);
+    target = operands.back();
   }
 };
 
@@ -141,8 +150,10 @@ void check_depth_value(const Context& ctx, std::uint32_t depth) {
   check_depth(ctx, probe);
 }
 
-inline auto const on_operand = [](auto& ctx) { _val(ctx).add_operand(std::move(_attr(ctx))); };
-inline auto const on_operator = [](auto& ctx) { check_depth_value(ctx, _val(ctx).add_operator(_attr(ctx))); };
+inline auto const on_operand = [](auto& ctx) { _val(ctx).add_operand(_attr(ctx)); };
+inline auto const on_operator = [](auto& ctx) {
+  check_depth_value(ctx, _val(ctx).add_operator(arena_of(ctx), _attr(ctx)));
+};
 inline auto const on_not = [](auto& ctx) {
   auto& builder = _val(ctx);
   builder.spill_first();
@@ -151,7 +162,7 @@ inline auto const on_not = [](auto& ctx) {
       Op::not_, precedence(Op::not_), static_cast<std::uint32_t>(&*x3::_where(ctx).begin() - tracker.base)});
 };
 inline auto const finish_expr = [](auto& ctx) {
-  _attr(ctx).finish_into(_val(ctx));
+  _attr(ctx).finish_into(arena_of(ctx), _val(ctx));
   check_depth(ctx, _val(ctx));
 };
 
@@ -160,12 +171,12 @@ inline auto const set_sign = [](auto& ctx) { _val(ctx).negated = _attr(ctx) == '
 inline auto const apply_sign = [](auto& ctx) {
   ast::Node& operand = _attr(ctx);
   if (!_val(ctx).negated) {
-    _val(ctx) = std::move(operand);
+    _val(ctx) = operand;
     return;
   }
   if (operand.kind == ast::NodeKind::number) {
     operand.number = -operand.number;
-    _val(ctx) = std::move(operand);
+    _val(ctx) = operand;
     return;
   }
   ast::Node node;
@@ -173,8 +184,8 @@ inline auto const apply_sign = [](auto& ctx) {
   node.op = Op::neg;
   raise_depth(node, operand);
   check_depth(ctx, node);
-  node.args.push_back(std::move(operand));
-  _val(ctx) = std::move(node);
+  append(arena_of(ctx), node.args, operand);
+  _val(ctx) = node;
 };
 
 inline auto const make_number = [](auto& ctx) {
@@ -184,28 +195,23 @@ inline auto const make_number = [](auto& ctx) {
 
 inline auto const make_string = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::string;
-  _val(ctx).text = std::move(_attr(ctx));
+  _val(ctx).text = _attr(ctx);
 };
 
 inline auto const set_negated = [](auto& ctx) { _val(ctx).negated = true; };
 inline auto const set_functor = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::literal;
-  _val(ctx).text = std::move(_attr(ctx));
+  _val(ctx).text = _attr(ctx);
 };
 inline auto const set_var = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::var;
-  _val(ctx).text = std::move(_attr(ctx));
+  _val(ctx).text = _attr(ctx);
 };
-// Most argument lists are short: one allocation instead of growing 1, 2, 4.
-inline auto const first_arg = [](auto& ctx) {
-  _val(ctx).reserve(4);
-  _val(ctx).push_back(std::move(_attr(ctx)));
-};
-inline auto const next_arg = [](auto& ctx) { _val(ctx).push_back(std::move(_attr(ctx))); };
+inline auto const push_item = [](auto& ctx) { append(arena_of(ctx), _val(ctx), _attr(ctx)); };
 inline auto const set_args = [](auto& ctx) {
   for (const ast::Node& arg : _attr(ctx)) raise_depth(_val(ctx), arg);
   check_depth(ctx, _val(ctx));
-  _val(ctx).args = std::move(_attr(ctx));
+  _val(ctx).args = _attr(ctx);
 };
 
 // Moves a parsed list node's items (and tail) into the annotations of the literal.
@@ -213,7 +219,7 @@ inline void take_annots(ast::Node& target, ast::Node& list) {
   target.has_annots = true;
   for (const ast::Node& item : list.args) raise_depth(target, item);
   target.has_annot_tail = list.has_tail;
-  target.annots = std::move(list.args);
+  target.annots = list.args;
 }
 inline auto const set_annots = [](auto& ctx) { take_annots(_val(ctx), _attr(ctx)); };
 inline auto const make_unnamed_label = [](auto& ctx) {
@@ -225,22 +231,22 @@ inline auto const set_list = [](auto& ctx) { _val(ctx).kind = ast::NodeKind::lis
 inline auto const push_arg = [](auto& ctx) {
   raise_depth(_val(ctx), _attr(ctx));
   check_depth(ctx, _val(ctx));
-  _val(ctx).args.push_back(std::move(_attr(ctx)));
+  append(arena_of(ctx), _val(ctx).args, _attr(ctx));
 };
 inline auto const set_tail = [](auto& ctx) {
   raise_depth(_val(ctx), _attr(ctx));
   check_depth(ctx, _val(ctx));
   _val(ctx).has_tail = true;
-  _val(ctx).args.push_back(std::move(_attr(ctx)));
+  append(arena_of(ctx), _val(ctx).args, _attr(ctx));
 };
 
 // The text between the braces, without surrounding blanks.
-inline std::string inner_text(const char* first, const char* last) {
+inline std::string_view inner_text(const char* first, const char* last) {
   ++first;
   --last;
   while (first < last && std::isspace(static_cast<unsigned char>(*first))) ++first;
   while (last > first && std::isspace(static_cast<unsigned char>(last[-1]))) --last;
-  return std::string(first, last);
+  return std::string_view(first, static_cast<std::size_t>(last - first));
 }
 inline auto const make_plan_term = [](auto& ctx) {
   const auto& range = _attr(ctx);
@@ -255,11 +261,11 @@ inline auto const make_body_term = [](auto& ctx) {
 
 // ---- Bodies ----
 inline auto const set_step_kind = [](auto& ctx) { _val(ctx).kind = _attr(ctx); };
-inline auto const set_step_term = [](auto& ctx) { _val(ctx).term = std::move(_attr(ctx)); };
+inline auto const set_step_term = [](auto& ctx) { _val(ctx).term = _attr(ctx); };
 inline auto make_step(StepKind kind) {
   return [kind](auto& ctx) {
     _val(ctx).kind = kind;
-    _val(ctx).term = std::move(_attr(ctx));
+    _val(ctx).term = _attr(ctx);
   };
 }
 inline auto set_kind(StepKind kind) {
@@ -322,6 +328,7 @@ inline auto const push_component = [](auto& ctx) {
   const auto& tracker = x3::get<x3::error_handler_tag>(ctx).get();
   if (tracker.sink) {
     (*tracker.sink)(ast::Component(std::move(_attr(ctx))));
+    tracker.arena->reset();
     return;
   }
   _val(ctx).components.emplace_back(std::move(_attr(ctx)));

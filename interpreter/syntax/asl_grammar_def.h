@@ -51,9 +51,9 @@ struct term_entry_class {};
 struct plan_entry_class : x3::annotate_on_success {};
 
 // ---- Rules, with the names that appear in "expected ..." messages. -----------------
-x3::rule<class functor_class, std::string> const functor_name = "an atom";
-x3::rule<class var_name_class, std::string> const var_name = "a variable";
-x3::rule<class string_body_class, std::string> const string_body = "a string";
+x3::rule<class functor_class, std::string_view> const functor_name = "an atom";
+x3::rule<class var_name_class, std::string_view> const var_name = "a variable";
+x3::rule<class string_body_class, std::string_view> const string_body = "a string";
 x3::rule<number_class, ast::Node> const number = "a number";
 x3::rule<string_class, ast::Node> const string_lit = "a string";
 x3::rule<term_class, ast::Node> const term = "a term";
@@ -65,7 +65,7 @@ x3::rule<primary_class, ast::Node> const primary = "a term";
 x3::rule<class signed_primary_class, ast::Node> const signed_primary = "a term";
 x3::rule<class binop_class, Op> const binop = "an operator";
 x3::rule<class arith_op_class, Op> const arith_op = "an operator";
-x3::rule<class args_class, std::vector<ast::Node>> const args = "a term";
+x3::rule<class args_class, ast::NodeList> const args = "a term";
 x3::rule<literal_class, ast::Node> const literal = "a literal";
 x3::rule<var_class, ast::Node> const variable = "a variable";
 x3::rule<class goal_literal_class, ast::Node> const goal_literal = "a literal";
@@ -130,7 +130,7 @@ auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_"
                          (&x3::char_('0', '9') >> number) | (&lit('"') >> string_lit) |
                          (&lit('[') >> list) | (&lit('{') >> plan_term) | (lit('(') >> term > ')');
 
-auto const args_def = term[actions::first_arg] >> *(',' > term[actions::next_arg]);
+auto const args_def = term[actions::push_item] >> *(',' > term[actions::push_item]);
 auto const literal_def =
 mark >> literal_start >> functor_name[actions::set_functor] >> ns_guard >>
     -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots]);

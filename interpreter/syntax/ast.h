@@ -1,9 +1,11 @@
 // The syntax tree of `.asl` and `.mas2j` text as the X3 grammars build it, before
 // lowering to runtime terms and plans. Every node is position-tagged with byte offsets.
+// Terms live in an Arena and view their text in the source: valid while both are.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -35,8 +37,33 @@ enum class NodeKind : std::uint8_t {
   binary,     // op; args[0], args[1]
 };
 
-// One term or expression. A single node type keeps X3's attribute handling simple and
-// moves cheap: the grammar builds the tree in semantic actions.
+struct Node;
+
+// The children of a node, linked in source order. The nodes live in the parse's Arena,
+// so a list is three words and copying a node never copies its subtree.
+struct NodeList {
+  Node* first = nullptr;
+  Node* last = nullptr;
+  std::uint32_t count = 0;
+
+  struct iterator {
+    const Node* node;
+    inline const Node& operator*() const;
+    inline iterator& operator++();
+    bool operator!=(const iterator& other) const { return node != other.node; }
+  };
+  std::uint32_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  const Node& front() const { return *first; }
+  const Node& back() const { return *last; }
+  iterator begin() const { return {first}; }
+  iterator end() const { return {nullptr}; }
+  inline void push_back(Node* node);
+};
+
+// One term or expression. A single node type keeps X3's attribute handling simple, and
+// plain data (text views into the source or the arena, children in the arena) makes
+// moving a node a copy of a few words and destroying it free.
 struct Node : x3::position_tagged {
   NodeKind kind = NodeKind::number;
   Op op = Op::add;
@@ -46,10 +73,27 @@ struct Node : x3::position_tagged {
   bool has_annot_tail = false;  // literal/var: the last of annots is the tail after '|'
   std::uint32_t depth = 0;  // height of the tree below (0 for a leaf), bounded while parsing
   double number = 0;
-  std::string text;
-  std::vector<Node> args;
-  std::vector<Node> annots;  // annotation items (the last is the tail when has_annot_tail)
+  std::string_view text;
+  NodeList args;
+  NodeList annots;  // annotation items (the last is the tail when has_annot_tail)
+  Node* next = nullptr;  // the following node of the NodeList this node is in
 };
+
+inline const Node& NodeList::iterator::operator*() const { return *node; }
+inline NodeList::iterator& NodeList::iterator::operator++() {
+  node = node->next;
+  return *this;
+}
+inline void NodeList::push_back(Node* node) {
+  node->next = nullptr;
+  if (last) {
+    last->next = node;
+  } else {
+    first = node;
+  }
+  last = node;
+  ++count;
+}
 
 struct Step;
 using Body = std::vector<Step>;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "syntax/arena.h"
 #include "syntax/ast.h"
 
 #include <boost/spirit/home/x3.hpp>
@@ -20,6 +21,7 @@ using iterator_type = const char*;
 // tag(), which stores byte offsets in the node instead of growing an iterator table.
 struct SourceTracker {
   const char* base = nullptr;
+  Arena* arena = nullptr;  // where nodes and unescaped strings go
   std::uint32_t max_depth = 2000;  // deepest term tree accepted (ParseOptions::max_nesting)
   // When set, each top-level component goes here as soon as it is parsed (and is not
   // kept in the Agent), so that a large file never has its whole tree in memory.

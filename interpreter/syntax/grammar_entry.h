@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "syntax/arena.h"
 #include "syntax/ast.h"
 
 namespace teamd::syntax {
@@ -17,17 +18,19 @@ struct SyntaxError {
   std::string message;
 };
 
+// The tree's nodes go into `arena` and view `text`: both must outlive `out`.
 // `max_depth` bounds the height of term trees (operator chains nest without brackets).
-// With a `sink`, components are handed to it as they are parsed instead of stored.
-bool parse_agent_syntax(std::string_view text, ast::Agent& out, SyntaxError& error,
+// With a `sink`, components are handed to it as they are parsed instead of stored, and
+// the arena is reset after each (a sink must not keep the component).
+bool parse_agent_syntax(std::string_view text, Arena& arena, ast::Agent& out, SyntaxError& error,
                         std::uint32_t max_depth,
                         const std::function<void(ast::Component&&)>* sink = nullptr);
 // A term or logical formula (Jason's log_expr), then the end of the text.
-bool parse_term_syntax(std::string_view text, ast::Node& out, SyntaxError& error,
+bool parse_term_syntax(std::string_view text, Arena& arena, ast::Node& out, SyntaxError& error,
                        std::uint32_t max_depth);
 // A plan or a trigger alone, with an optional final '.'.
-bool parse_plan_syntax(std::string_view text, ast::Plan& out, SyntaxError& error,
+bool parse_plan_syntax(std::string_view text, Arena& arena, ast::Plan& out, SyntaxError& error,
                        std::uint32_t max_depth);
-bool parse_mas_syntax(std::string_view text, ast::Mas& out, SyntaxError& error);
+bool parse_mas_syntax(std::string_view text, Arena& arena, ast::Mas& out, SyntaxError& error);
 
 }  // namespace teamd::syntax

@@ -9,8 +9,8 @@
 namespace teamd::syntax {
 namespace {
 
-bool is_internal_action_text(const std::string& functor) {
-  return !functor.empty() && functor[0] != '\'' && functor.find('.') != std::string::npos;
+bool is_internal_action_text(std::string_view functor) {
+  return !functor.empty() && functor[0] != '\'' && functor.find('.') != std::string_view::npos;
 }
 
 bool is_formula_op(Op op) { return is_relational(op) || is_logical(op); }
@@ -34,7 +34,7 @@ const char* describe(const ast::Node& node) {
 
 // ---- Variables ----------------------------------------------------------------------
 
-Term VarScope::variable(const std::string& name, std::uint32_t offset) {
+Term VarScope::variable(std::string_view name, std::uint32_t offset) {
   const auto index = static_cast<std::uint32_t>(names_.size());
   if (name[0] == '_') {  // `_` and `_Name`: a fresh variable at each occurrence (Jason)
     names_.push_back(name.size() == 1 ? atoms::anonymous : intern(name));
@@ -54,7 +54,7 @@ Term VarScope::variable(const std::string& name, std::uint32_t offset) {
 std::vector<std::pair<std::string, std::uint32_t>> VarScope::singletons() const {
   std::vector<std::pair<std::string, std::uint32_t>> out;
   for (const Named& named : named_)
-    if (named.occurrences == 1) out.emplace_back(named.name, named.offset);
+    if (named.occurrences == 1) out.emplace_back(std::string(named.name), named.offset);
   return out;
 }
 
@@ -92,7 +92,8 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
       const std::size_t count = node.args.size() - (node.has_tail ? 1 : 0);
       std::vector<Term> items;
       items.reserve(count);
-      for (std::size_t i = 0; i < count; ++i) items.push_back(term(node.args[i], scope));
+      auto item = node.args.begin();
+      for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
       Term tail = node.has_tail ? term(node.args.back(), scope) : Term();
       return Term::list(items, std::move(tail));
     }
@@ -105,16 +106,16 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
       return Term::structure(body_functor, {Term::string(node.text)});
     }
     case ast::NodeKind::unary:
-      return Term::expr(node.op, {term(node.args[0], scope)});
+      return Term::expr(node.op, {term(node.args.front(), scope)});
     case ast::NodeKind::binary: {
-      Term left = term(node.args[0], scope);
-      return Term::expr(node.op, {std::move(left), term(node.args[1], scope)});
+      Term left = term(node.args.front(), scope);
+      return Term::expr(node.op, {std::move(left), term(node.args.back(), scope)});
     }
   }
   return Term();
 }
 
-AtomId Lowering::atom(const std::string& text) {
+AtomId Lowering::atom(std::string_view text) {
   std::uint32_t hash = 2166136261u;  // FNV-1a
   for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
   CachedAtom& slot = atom_cache_[hash % atom_cache_.size()];
@@ -131,11 +132,12 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
   for (const ast::Node& arg : node.args) args.push_back(term(arg, scope));
   Term annots;
   const std::size_t items = node.annots.size() - (node.has_annot_tail ? 1 : 0);
-  for (std::size_t i = 0; i < items; ++i) annots = add_annot(annots, term(node.annots[i], scope));
+  auto item = node.annots.begin();
+  for (std::size_t i = 0; i < items; ++i, ++item) annots = add_annot(annots, term(*item, scope));
   if (node.has_annot_tail) annots = Term::list(list_items(annots), term(node.annots.back(), scope));
   const AtomId functor = atom(node.text);
   // Only math.* and .length/.count are functions: test the first character before the table.
-  if (!node.negated && !node.has_annots && (node.text[0] == 'm' || node.text[0] == '.') &&
+  if (!node.negated && !node.has_annots && !node.text.empty() && (node.text[0] == 'm' || node.text[0] == '.') &&
       is_arithmetic_function(node.text, args.size()))
     return Term::expr(Op::call, std::move(args), functor);
   if (is_internal_action_text(node.text)) {
@@ -281,7 +283,7 @@ void Lowering::append_formula(Body& out, const ast::Step& step, VarScope& scope)
       if (node.kind == ast::NodeKind::literal) {
         s.term = term(node, scope);
         if (s.term.is_expr()) {
-          error(at, "'" + node.text + "' is an arithmetic function, not a body formula");
+          error(at, "'" + std::string(node.text) + "' is an arithmetic function, not a body formula");
         } else if (s.term.is_atom() && s.term.atom_id() == atoms::true_) {
           return;  // `<- true` and `; true;` do nothing
         } else if (is_internal_action_text(node.text)) {

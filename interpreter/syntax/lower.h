@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -19,7 +20,8 @@ namespace teamd::syntax {
 // The variables of one clause, plan or standalone term, in order of first appearance.
 class VarScope {
  public:
-  Term variable(const std::string& name, std::uint32_t offset);
+  // `name` must stay valid as long as the scope (it views the source).
+  Term variable(std::string_view name, std::uint32_t offset);
   std::uint32_t count() const { return static_cast<std::uint32_t>(names_.size()); }
   const std::vector<AtomId>& names() const { return names_; }
   // Named variables (not `_...`) that occur once, with the offset of that occurrence.
@@ -27,7 +29,7 @@ class VarScope {
 
  private:
   struct Named {
-    std::string name;
+    std::string_view name;
     std::uint32_t index;
     std::uint32_t occurrences;
     std::uint32_t offset;
@@ -61,7 +63,7 @@ class Lowering {
 
   // intern() through a small direct-mapped cache: a file names the same few functors
   // over and over, and the atom table takes a lock and a hash lookup per call.
-  AtomId atom(const std::string& text);
+  AtomId atom(std::string_view text);
 
   const SourceText& source_;
   std::vector<Diagnostic>& diagnostics_;

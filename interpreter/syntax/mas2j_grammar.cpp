@@ -12,11 +12,11 @@ const mas_type& mas_grammar() { return mas_rule; }
 
 }  // namespace parser
 
-bool parse_mas_syntax(std::string_view text, ast::Mas& out, SyntaxError& error) {
+bool parse_mas_syntax(std::string_view text, Arena& arena, ast::Mas& out, SyntaxError& error) {
   const char* const base = text.data();
   const char* const last = base + text.size();
   const char* first = base;
-  SourceTracker tracker{base, 64, nullptr};
+  SourceTracker tracker{base, &arena, 64, nullptr};
   auto const parser = x3::with<x3::error_handler_tag>(std::ref(tracker))[parser::mas_grammar()];
   try {
     if (x3::phrase_parse(first, last, parser, skipper, out)) return true;

@@ -44,11 +44,23 @@ x3::rule<class mas_end_class> const end_of_project = "the end of the file";
 x3::rule<class section_start_class> const section_start =
     "a section (infrastructure, environment, executionControl, agents, classpath, aslSourcePath) or '}'";
 
+// Node text and children live in the tracker's arena.
+template <class Context>
+Arena& mas_arena(const Context& ctx) {
+  return *x3::get<x3::error_handler_tag>(ctx).get().arena;
+}
+template <class Context>
+ast::Node mas_string_node(const Context& ctx, const std::string& text) {
+  ast::Node node;
+  node.kind = ast::NodeKind::string;
+  node.text = mas_arena(ctx).keep(text);
+  return node;
+}
 auto const set_text = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::literal;
-  _val(ctx).text = std::move(_attr(ctx));
+  _val(ctx).text = mas_arena(ctx).keep(_attr(ctx));
 };
-auto const push_value = [](auto& ctx) { _val(ctx).args.push_back(std::move(_attr(ctx))); };
+auto const push_value = [](auto& ctx) { _val(ctx).args.push_back(mas_arena(ctx).make(_attr(ctx))); };
 auto const set_number = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::number;
   _val(ctx).number = _attr(ctx);
@@ -59,7 +71,7 @@ auto const set_negative = [](auto& ctx) {
 };
 auto const set_string = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::string;
-  _val(ctx).text = std::move(_attr(ctx));
+  _val(ctx).text = mas_arena(ctx).keep(_attr(ctx));
 };
 auto const set_list = [](auto& ctx) { _val(ctx).kind = ast::NodeKind::list; };
 auto const assign = [](auto& ctx) { _val(ctx) = std::move(_attr(ctx)); };
@@ -69,16 +81,10 @@ inline auto set_key(const char* key) {
 auto const set_section_value = [](auto& ctx) { _val(ctx).value = std::move(_attr(ctx)); };
 auto const push_section_string = [](auto& ctx) {
   _val(ctx).value.kind = ast::NodeKind::list;
-  ast::Node item;
-  item.kind = ast::NodeKind::string;
-  item.text = std::move(_attr(ctx));
-  _val(ctx).value.args.push_back(std::move(item));
+  _val(ctx).value.args.push_back(mas_arena(ctx).make(mas_string_node(ctx, _attr(ctx))));
 };
 auto const set_at = [](auto& ctx) {
-  ast::Node host;
-  host.kind = ast::NodeKind::string;
-  host.text = std::move(_attr(ctx));
-  _val(ctx).value.annots.push_back(std::move(host));
+  _val(ctx).value.annots.push_back(mas_arena(ctx).make(mas_string_node(ctx, _attr(ctx))));
 };
 auto const set_name = [](auto& ctx) { _val(ctx).name = std::move(_attr(ctx)); };
 auto const set_file = [](auto& ctx) { _val(ctx).file = std::move(_attr(ctx)); };
@@ -87,10 +93,7 @@ inline auto push_setting(const char* key) {
   return [key](auto& ctx) { _val(ctx).settings.push_back(ast::MasOption{key, std::move(_attr(ctx))}); };
 }
 auto const push_host = [](auto& ctx) {
-  ast::Node host;
-  host.kind = ast::NodeKind::string;
-  host.text = std::move(_attr(ctx));
-  _val(ctx).settings.push_back(ast::MasOption{"at", std::move(host)});
+  _val(ctx).settings.push_back(ast::MasOption{"at", mas_string_node(ctx, _attr(ctx))});
 };
 auto const set_instances = [](auto& ctx) {
   _val(ctx).instances = static_cast<int>(_attr(ctx));

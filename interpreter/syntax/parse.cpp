@@ -98,9 +98,10 @@ void AgentLoader::load_text(std::string_view text, const std::string& file) {
       const std::function<void(ast::Component&&)> sink = [&](ast::Component&& component) {
         lower_component(component, lower, source);
       };
+      Arena arena;
       ast::Agent unused;
       SyntaxError error;
-      if (!parse_agent_syntax(text, unused, error, static_cast<std::uint32_t>(options_.max_nesting), &sink))
+      if (!parse_agent_syntax(text, arena, unused, error, static_cast<std::uint32_t>(options_.max_nesting), &sink))
         diagnostics_.push_back(source.error(error.offset, error.message));
     });
   });
@@ -126,18 +127,18 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
   const ast::Node& literal = directive.literal;
   const std::uint32_t at = ast::offset_of(literal);
   if (literal.text != "include") {
-    lower.error(at, "unsupported directive '" + literal.text + "' (only include is supported)");
+    lower.error(at, "unsupported directive '" + std::string(literal.text) + "' (only include is supported)");
     return;
   }
   if (literal.args.size() == 2) {
     lower.error(at, "include with a namespace (include(file, ns)) is not supported");
     return;
   }
-  if (literal.args.size() != 1 || literal.args[0].kind != ast::NodeKind::string) {
+  if (literal.args.size() != 1 || literal.args.front().kind != ast::NodeKind::string) {
     lower.error(at, "include expects one string argument: { include(\"file.asl\") }");
     return;
   }
-  const std::string& name = literal.args[0].text;
+  const std::string name(literal.args.front().text);
   std::vector<fs::path> candidates;
   const fs::path written(name);
   if (written.is_absolute()) {
@@ -156,7 +157,7 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
   std::string searched;
   for (const fs::path& candidate : candidates)
     searched += (searched.empty() ? "" : ", ") + candidate.lexically_normal().string();
-  lower.error(ast::offset_of(literal.args[0]), "included file '" + name + "' not found (searched " + searched + ")");
+  lower.error(ast::offset_of(literal.args.front()), "included file '" + name + "' not found (searched " + searched + ")");
 }
 
 template <class T, class Parse>
@@ -199,9 +200,10 @@ ParseResult<AgentProgram> parse_agent_text(std::string_view text, const std::str
 
 ParseResult<Term> parse_term(std::string_view text) {
   return syntax::parse_string<Term>(text, "", [&](const syntax::SourceText& source, ParseResult<Term>& result) {
+    syntax::Arena arena;
     syntax::ast::Node node;
     syntax::SyntaxError error;
-    if (!syntax::parse_term_syntax(text, node, error, ParseOptions{}.max_nesting)) {
+    if (!syntax::parse_term_syntax(text, arena, node, error, ParseOptions{}.max_nesting)) {
       result.diagnostics.push_back(source.error(error.offset, error.message));
       return;
     }
@@ -226,9 +228,10 @@ ParseResult<Term> parse_formula(std::string_view text) {
 
 ParseResult<PlanPtr> parse_plan(std::string_view text, const std::string& file_name) {
   return syntax::parse_string<PlanPtr>(text, file_name, [&](const syntax::SourceText& source, ParseResult<PlanPtr>& result) {
+    syntax::Arena arena;
     syntax::ast::Plan plan;
     syntax::SyntaxError error;
-    if (!syntax::parse_plan_syntax(text, plan, error, ParseOptions{}.max_nesting)) {
+    if (!syntax::parse_plan_syntax(text, arena, plan, error, ParseOptions{}.max_nesting)) {
       result.diagnostics.push_back(source.error(error.offset, error.message));
       return;
     }

@@ -102,9 +102,10 @@ ParseResult<MasProject> parse_mas2j_text(std::string_view text, const std::strin
       result.diagnostics.push_back(source.error(scan.problem->offset, scan.problem->message));
       return result;
     }
+    syntax::Arena arena;
     syntax::ast::Mas mas;
     syntax::SyntaxError error;
-    if (!syntax::parse_mas_syntax(text, mas, error)) {
+    if (!syntax::parse_mas_syntax(text, arena, mas, error)) {
       result.diagnostics.push_back(source.error(error.offset, error.message));
       return result;
     }

@@ -52,15 +52,17 @@ inline bool starts_with_keyword(const char* first, const char* end) {
   }
 }
 
+// Token text is a view into the source (the source outlives the tree).
 template <class Attribute>
 void assign_text(const char* first, const char* last, Attribute& attr) {
-  if constexpr (!std::is_same_v<Attribute, x3::unused_type>) attr.assign(first, last);
+  if constexpr (!std::is_same_v<Attribute, x3::unused_type>)
+    attr = std::string_view(first, static_cast<std::size_t>(last - first));
 }
 
 // A functor: an atom `[a-z]...` or `.name`, dotted segments allowed, not a keyword; or a
 // quoted atom 'any text' (kept with its quotes).
 struct functor_token : x3::parser<functor_token> {
-  using attribute_type = std::string;
+  using attribute_type = std::string_view;
   static bool const has_attribute = true;
 
   template <class Context, class RContext, class Attribute>
@@ -93,7 +95,7 @@ struct functor_token : x3::parser<functor_token> {
 
 // A variable name: [A-Z_] followed by identifier characters.
 struct var_token : x3::parser<var_token> {
-  using attribute_type = std::string;
+  using attribute_type = std::string_view;
   static bool const has_attribute = true;
 
   template <class Context, class RContext, class Attribute>
@@ -147,9 +149,10 @@ struct number_token : x3::parser<number_token> {
 
 // A string "..." with the escapes \n \t \r \b \f \\ \" \'; it may not span lines. A bad
 // escape or a missing closing quote is an expectation failure at that point, named
-// like the grammar rules before this parser existed.
+// like the grammar rules before this parser existed. The value views the source, or
+// the arena when an escape had to be replaced.
 struct string_token : x3::parser<string_token> {
-  using attribute_type = std::string;
+  using attribute_type = std::string_view;
   static bool const has_attribute = true;
   const char* escape_name;  // what a bad escape is reported as expecting
   constexpr explicit string_token(const char* name) : escape_name(name) {}
@@ -161,12 +164,19 @@ struct string_token : x3::parser<string_token> {
     const char* p = first;
     if (p == last || *p != '"') return false;
     ++p;
-    std::string value;
-    for (;;) {
-      const char* run = p;
+    const auto plain_run = [&] {
       while (p != last && *p != '"' && *p != '\\' && *p != '\n' && *p != '\r') ++p;
-      value.append(run, p);
-      if (p == last || *p != '\\') break;
+    };
+    plain_run();
+    const char* const start = first + 1;
+    if (p != last && *p == '"') {  // no escapes: the text as written
+      if constexpr (!std::is_same_v<Attribute, x3::unused_type>)
+        attr = std::string_view(start, static_cast<std::size_t>(p - start));
+      first = p + 1;
+      return true;
+    }
+    std::string value(start, p);
+    while (p != last && *p == '\\') {
       ++p;
       char c = 0;
       switch (p == last ? '\0' : *p) {
@@ -182,11 +192,15 @@ struct string_token : x3::parser<string_token> {
       }
       value.push_back(c);
       ++p;
+      const char* run = p;
+      plain_run();
+      value.append(run, p);
     }
     if (p == last || *p != '"')
       boost::throw_exception(x3::expectation_failure<iterator_type>(p, x3::what(x3::lit('"'))));
     first = p + 1;
-    if constexpr (!std::is_same_v<Attribute, x3::unused_type>) attr = std::move(value);
+    if constexpr (!std::is_same_v<Attribute, x3::unused_type>)
+      attr = x3::get<x3::error_handler_tag>(context).get().arena->keep(value);
     return true;
   }
 };
