@@ -2,6 +2,7 @@
 #include "syntax/diagnostics.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace teamd {
 
@@ -43,9 +44,16 @@ namespace syntax {
 
 SourceText::SourceText(std::string_view text, std::string file)
     : text_(text), file_(std::move(file)) {
+  line_starts_.reserve(text.size() / 32 + 1);
   line_starts_.push_back(0);
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+  for (const char* p = begin; p != end;) {
+    const auto* newline = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (!newline) break;
+    p = newline + 1;
+    line_starts_.push_back(static_cast<std::uint32_t>(p - begin));
+  }
 }
 
 std::uint32_t SourceText::line_of(std::uint32_t offset) const {
@@ -53,10 +61,31 @@ std::uint32_t SourceText::line_of(std::uint32_t offset) const {
   return static_cast<std::uint32_t>(it - line_starts_.begin());
 }
 
-std::uint32_t SourceText::column_of(std::uint32_t offset) const {
-  const std::uint32_t start = line_starts_[line_of(offset) - 1];
+std::uint32_t SourceText::line_of(std::uint32_t offset, std::uint32_t hint) const {
+  const auto lines = static_cast<std::uint32_t>(line_starts_.size());
+  if (hint >= 1 && hint <= lines && line_starts_[hint - 1] <= offset) {
+    for (std::uint32_t line = hint; line < hint + 4; ++line)
+      if (line == lines || offset < line_starts_[line]) return line;
+  }
+  return line_of(offset);
+}
+
+std::uint32_t SourceText::column_in_line(std::uint32_t line, std::uint32_t offset) const {
+  const std::uint32_t start = line_starts_[line - 1];
+  const std::uint32_t end = std::min(offset, static_cast<std::uint32_t>(text_.size()));
+  if (end <= start) return 1;
+  // Columns count code points: in ASCII text (checked eight bytes at a time) they are bytes.
+  std::uint32_t i = start;
+  std::uint64_t high = 0;
+  for (; i + 8 <= end; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, text_.data() + i, 8);
+    high |= word;
+  }
+  for (; i < end; ++i) high |= static_cast<unsigned char>(text_[i]);
+  if ((high & 0x8080808080808080ull) == 0) return end - start + 1;
   std::uint32_t column = 1;
-  for (std::uint32_t i = start; i < offset && i < text_.size(); ++i)
+  for (i = start; i < end; ++i)
     if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;
   return column;
 }

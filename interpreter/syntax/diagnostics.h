@@ -34,7 +34,11 @@ class SourceText {
   const std::string& file() const { return file_; }
   std::string_view text() const { return text_; }
   std::uint32_t line_of(std::uint32_t offset) const;
-  std::uint32_t column_of(std::uint32_t offset) const;
+  // The same, looking first at line `hint` and the few after it (offsets asked for in
+  // source order are found without a search).
+  std::uint32_t line_of(std::uint32_t offset, std::uint32_t hint) const;
+  std::uint32_t column_of(std::uint32_t offset) const { return column_in_line(line_of(offset), offset); }
+  std::uint32_t column_in_line(std::uint32_t line, std::uint32_t offset) const;
   std::string_view line_text(std::uint32_t line) const;
 
   Diagnostic make(Diagnostic::Severity severity, std::uint32_t offset, std::string message) const;

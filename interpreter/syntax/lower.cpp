@@ -1,13 +1,21 @@
 // Lowering of terms, clauses, goals and plans (see lower.h).
 #include "syntax/lower.h"
 
+#include <algorithm>
 #include <memory>
 
+#include <boost/container/small_vector.hpp>
+
 #include "logic/arith_functions.h"
+#include "terms/term_order.h"
 #include "terms/term_print.h"
 
 namespace teamd::syntax {
 namespace {
+
+// Arguments, list items and annotations are collected on the stack before the term that
+// holds them is built: most are short.
+using TermBuffer = boost::container::small_vector<Term, 8>;
 
 bool is_internal_action_text(std::string_view functor) {
   return !functor.empty() && functor[0] != '\'' && functor.find('.') != std::string_view::npos;
@@ -65,8 +73,9 @@ Lowering::Lowering(const SourceText& source, std::vector<Diagnostic>& diagnostic
       diagnostics_(diagnostics),
       file_(source.file().empty() ? atoms::nil : intern(source.file())) {}
 
-SourcePos Lowering::pos(std::uint32_t offset) const {
-  return SourcePos{file_, source_.line_of(offset), source_.column_of(offset)};
+SourcePos Lowering::pos(std::uint32_t offset) {
+  last_line_ = source_.line_of(offset, last_line_);
+  return SourcePos{file_, last_line_, source_.column_in_line(last_line_, offset)};
 }
 
 void Lowering::error(std::uint32_t offset, std::string message) {
@@ -88,15 +97,8 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
       return scope.variable(node.text, ast::offset_of(node));
     case ast::NodeKind::literal:
       return literal(node, scope);
-    case ast::NodeKind::list: {
-      const std::size_t count = node.args.size() - (node.has_tail ? 1 : 0);
-      std::vector<Term> items;
-      items.reserve(count);
-      auto item = node.args.begin();
-      for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
-      Term tail = node.has_tail ? term(node.args.back(), scope) : Term();
-      return Term::list(items, std::move(tail));
-    }
+    case ast::NodeKind::list:
+      return list(node, scope);
     case ast::NodeKind::plan_term: {
       static const AtomId plan_functor = intern("$plan");
       return Term::structure(plan_functor, {Term::string(node.text)});
@@ -115,6 +117,15 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
   return Term();
 }
 
+Term Lowering::list(const ast::Node& node, VarScope& scope) {
+  const std::size_t count = node.args.size() - (node.has_tail ? 1 : 0);
+  TermBuffer items;
+  auto item = node.args.begin();
+  for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
+  Term tail = node.has_tail ? term(node.args.back(), scope) : Term();
+  return Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
+}
+
 AtomId Lowering::atom(std::string_view text) {
   std::uint32_t hash = 2166136261u;  // FNV-1a
   for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
@@ -127,24 +138,35 @@ AtomId Lowering::atom(std::string_view text) {
 }
 
 Term Lowering::literal(const ast::Node& node, VarScope& scope) {
-  std::vector<Term> args;
-  args.reserve(node.args.size());
+  TermBuffer args;
   for (const ast::Node& arg : node.args) args.push_back(term(arg, scope));
   Term annots;
-  const std::size_t items = node.annots.size() - (node.has_annot_tail ? 1 : 0);
-  auto item = node.annots.begin();
-  for (std::size_t i = 0; i < items; ++i, ++item) annots = add_annot(annots, term(*item, scope));
-  if (node.has_annot_tail) annots = Term::list(list_items(annots), term(node.annots.back(), scope));
+  if (!node.annots.empty()) {
+    // Annotations are a sorted set (as add_annot keeps them): sort once, keep the first
+    // of equal ones, and build the list once.
+    const std::size_t count = node.annots.size() - (node.has_annot_tail ? 1 : 0);
+    TermBuffer items;
+    auto item = node.annots.begin();
+    for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
+    std::stable_sort(items.begin(), items.end(),
+                     [](const Term& a, const Term& b) { return compare_terms(a, b) < 0; });
+    items.erase(std::unique(items.begin(), items.end(),
+                            [](const Term& a, const Term& b) { return compare_terms(a, b) == 0; }),
+                items.end());
+    Term tail = node.has_annot_tail ? term(node.annots.back(), scope) : Term();
+    annots = Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
+  }
   const AtomId functor = atom(node.text);
   // Only math.* and .length/.count are functions: test the first character before the table.
   if (!node.negated && !node.has_annots && !node.text.empty() && (node.text[0] == 'm' || node.text[0] == '.') &&
       is_arithmetic_function(node.text, args.size()))
-    return Term::expr(Op::call, std::move(args), functor);
+    return Term::expr(Op::call, std::vector<Term>(std::make_move_iterator(args.begin()), std::make_move_iterator(args.end())),
+                      functor);
   if (is_internal_action_text(node.text)) {
     if (node.has_annots) error(ast::offset_of(node), "internal actions cannot have annotations");
     if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");
   }
-  return Term::structure(functor, std::move(args), std::move(annots), node.negated);
+  return Term::structure_moving(functor, std::span<Term>(args.data(), args.size()), std::move(annots), node.negated);
 }
 
 Term Lowering::required_literal(const ast::Node& node, VarScope& scope, const char* what) {

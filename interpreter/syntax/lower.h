@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "program/program.h"
 #include "syntax/ast.h"
 #include "syntax/diagnostics.h"
@@ -23,7 +25,7 @@ class VarScope {
   // `name` must stay valid as long as the scope (it views the source).
   Term variable(std::string_view name, std::uint32_t offset);
   std::uint32_t count() const { return static_cast<std::uint32_t>(names_.size()); }
-  const std::vector<AtomId>& names() const { return names_; }
+  std::vector<AtomId> names() const { return {names_.begin(), names_.end()}; }
   // Named variables (not `_...`) that occur once, with the offset of that occurrence.
   std::vector<std::pair<std::string, std::uint32_t>> singletons() const;
 
@@ -34,8 +36,9 @@ class VarScope {
     std::uint32_t occurrences;
     std::uint32_t offset;
   };
-  std::vector<Named> named_;
-  std::vector<AtomId> names_;
+  // Most clauses and plans have a handful of variables: no allocation for those.
+  boost::container::small_vector<Named, 8> named_;
+  boost::container::small_vector<AtomId, 8> names_;
 };
 
 class Lowering {
@@ -47,12 +50,15 @@ class Lowering {
   InitialGoal goal(const ast::Goal& goal);
   PlanPtr plan(const ast::Plan& plan, bool warn_singletons);
 
-  SourcePos pos(std::uint32_t offset) const;
+  SourcePos pos(std::uint32_t offset);
   void error(std::uint32_t offset, std::string message);
   void warning(std::uint32_t offset, std::string message);
 
  private:
-  Term literal(const ast::Node& node, VarScope& scope);
+  // Out of line, so that their buffers do not enlarge the frame of every term() call
+  // (operator chains recurse through term() once per operator).
+  [[gnu::noinline]] Term literal(const ast::Node& node, VarScope& scope);
+  [[gnu::noinline]] Term list(const ast::Node& node, VarScope& scope);
   // A literal (or variable) where a belief, goal or trigger is required.
   Term required_literal(const ast::Node& node, VarScope& scope, const char* what);
   BodyPtr body(const ast::Body& steps, VarScope& scope);
@@ -74,6 +80,7 @@ class Lowering {
     bool valid = false;
   };
   std::array<CachedAtom, 64> atom_cache_;
+  std::uint32_t last_line_ = 1;  // the line of the last pos(), where the next is looked for first
 };
 
 }  // namespace teamd::syntax
