@@ -42,9 +42,10 @@ template <class Context>
 Arena& arena_of(const Context& ctx) {
   return *x3::get<x3::error_handler_tag>(ctx).get().arena;
 }
-// Attaches a copy of `child`, placed in the arena, at the end of `list`.
-inline void append(Arena& arena, ast::NodeList& list, const ast::Node& child) {
-  list.push_back(arena.make(child));
+// Attaches a copy of `item`, placed in the arena, at the end of `list`.
+template <class T>
+void append(Arena& arena, ast::ArenaList<T>& list, const T& item) {
+  list.push_back(arena.make(item));
 }
 
 inline auto const assign = [](auto& ctx) { _val(ctx) = std::move(_attr(ctx)); };
@@ -273,45 +274,42 @@ inline auto set_kind(StepKind kind) {
 }
 inline auto const make_group = [](auto& ctx) {
   _val(ctx).group = true;
-  _val(ctx).branches.push_back(ast::Branch{ast::Node{}, std::move(_attr(ctx))});
+  append(arena_of(ctx), _val(ctx).branches, ast::Branch{ast::Node{}, _attr(ctx)});
 };
 // A |&| B |&| C (or |||): one fork step whose branches are the operands; a group
 // operand `( ... )` contributes its steps as the branch body. The first operand was
 // parsed into the fork's place; the second one turns it into a fork.
-inline void add_branch(ast::Step& fork, ast::Step&& item) {
+inline void add_branch(Arena& arena, ast::Step& fork, const ast::Step& item) {
   ast::Branch branch;
   if (item.group) {
-    branch.body = std::move(item.branches.front().body);
+    branch.body = item.branches.front().body;
   } else {
-    branch.body.push_back(std::move(item));
+    append(arena, branch.body, item);
   }
-  fork.branches.push_back(std::move(branch));
+  append(arena, fork.branches, branch);
 }
 inline auto add_fork_branch(StepKind kind) {
   return [kind](auto& ctx) {
+    Arena& arena = arena_of(ctx);
     ast::Step& fork = _val(ctx);
     if (fork.kind != kind) {  // operands are never forks of the same kind themselves
-      ast::Step first = std::move(fork);
+      const ast::Step first = fork;
       fork = ast::Step{};
       fork.kind = kind;
       fork.id_first = first.id_first;  // the fork starts where its first operand does
-      add_branch(fork, std::move(first));
+      add_branch(arena, fork, first);
     }
     fork.id_last = _attr(ctx).id_last;
-    add_branch(fork, std::move(_attr(ctx)));
+    add_branch(arena, fork, _attr(ctx));
   };
 }
-inline auto const first_step = [](auto& ctx) {
-  _val(ctx).reserve(4);
-  _val(ctx).push_back(std::move(_attr(ctx)));
-};
-inline auto const next_step = [](auto& ctx) { _val(ctx).push_back(std::move(_attr(ctx))); };
-inline auto const set_condition = [](auto& ctx) { _val(ctx).condition = std::move(_attr(ctx)); };
-inline auto const set_branch_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ctx)); };
-inline auto const push_branch = [](auto& ctx) { _val(ctx).branches.push_back(std::move(_attr(ctx))); };
+inline auto const push_step = [](auto& ctx) { append(arena_of(ctx), _val(ctx), _attr(ctx)); };
+inline auto const set_condition = [](auto& ctx) { _val(ctx).condition = _attr(ctx); };
+inline auto const set_branch_body = [](auto& ctx) { _val(ctx).body = _attr(ctx); };
+inline auto const push_branch = [](auto& ctx) { append(arena_of(ctx), _val(ctx).branches, _attr(ctx)); };
 inline auto const set_else = [](auto& ctx) {
   _val(ctx).has_else = true;
-  _val(ctx).else_body = std::move(_attr(ctx));
+  _val(ctx).else_body = _attr(ctx);
 };
 
 // ---- Plans and agent components ----

@@ -149,9 +149,9 @@ auto const plan_term_def = mark >> (raw[lit('{') >> plan_in_term >> '}'][actions
 // ---- Plan bodies ------------------------------------------------------------------------
 auto const body_end_def = lit('}') | lit(')') | clause_end | x3::eoi;
 auto const step_end_def = lit(';') | &body_end;
-// Steps go straight into the body (reserved once) and forks are built as their branches
-// arrive: no vector of candidate steps per body formula.
-auto const body_def = x3::omit[body_element[actions::first_step]] >> *x3::omit[body_element[actions::next_step]];
+// Steps go straight into the body and forks are built as their branches arrive: no
+// vector of candidate steps per body formula.
+auto const body_def = x3::omit[body_element[actions::push_step]] >> *x3::omit[body_element[actions::push_step]];
 auto const statement_start = kw("if") | kw("while") | kw("for");
 auto const body_element_def = (&statement_start >> statement >> -lit(';')) | (fork_or > step_end);
 auto const fork_or_def = fork_and[actions::assign] >>

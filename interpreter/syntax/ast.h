@@ -37,29 +37,45 @@ enum class NodeKind : std::uint8_t {
   binary,     // op; args[0], args[1]
 };
 
-struct Node;
-
-// The children of a node, linked in source order. The nodes live in the parse's Arena,
-// so a list is three words and copying a node never copies its subtree.
-struct NodeList {
-  Node* first = nullptr;
-  Node* last = nullptr;
+// Children of a node and steps of a body, linked in source order through their `next`
+// member. The items live in the parse's Arena, so a list is three words and copying a
+// node never copies its subtree.
+template <class T>
+struct ArenaList {
+  T* first = nullptr;
+  T* last = nullptr;
   std::uint32_t count = 0;
 
   struct iterator {
-    const Node* node;
-    inline const Node& operator*() const;
-    inline iterator& operator++();
-    bool operator!=(const iterator& other) const { return node != other.node; }
+    const T* item;
+    const T& operator*() const { return *item; }
+    const T* operator->() const { return item; }
+    iterator& operator++() {
+      item = item->next;
+      return *this;
+    }
+    bool operator!=(const iterator& other) const { return item != other.item; }
   };
   std::uint32_t size() const { return count; }
   bool empty() const { return count == 0; }
-  const Node& front() const { return *first; }
-  const Node& back() const { return *last; }
+  const T& front() const { return *first; }
+  const T& back() const { return *last; }
   iterator begin() const { return {first}; }
   iterator end() const { return {nullptr}; }
-  inline void push_back(Node* node);
+  void push_back(T* item) {
+    item->next = nullptr;
+    if (last) {
+      last->next = item;
+    } else {
+      first = item;
+    }
+    last = item;
+    ++count;
+  }
 };
+
+struct Node;
+using NodeList = ArenaList<Node>;
 
 // One term or expression. A single node type keeps X3's attribute handling simple, and
 // plain data (text views into the source or the arena, children in the arena) makes
@@ -79,29 +95,14 @@ struct Node : x3::position_tagged {
   Node* next = nullptr;  // the following node of the NodeList this node is in
 };
 
-inline const Node& NodeList::iterator::operator*() const { return *node; }
-inline NodeList::iterator& NodeList::iterator::operator++() {
-  node = node->next;
-  return *this;
-}
-inline void NodeList::push_back(Node* node) {
-  node->next = nullptr;
-  if (last) {
-    last->next = node;
-  } else {
-    first = node;
-  }
-  last = node;
-  ++count;
-}
-
 struct Step;
-using Body = std::vector<Step>;
+using Body = ArenaList<Step>;
 
 // A guarded body: if/elif/while/for condition, or a fork branch (no condition).
 struct Branch {
   Node condition;
   Body body;
+  Branch* next = nullptr;
 };
 
 // One body formula. `group` marks a parenthesised body `( !a; !b )` (as a fork branch);
@@ -111,8 +112,9 @@ struct Step : x3::position_tagged {
   bool group = false;
   bool has_else = false;
   Node term;
-  std::vector<Branch> branches;
+  ArenaList<Branch> branches;
   Body else_body;
+  Step* next = nullptr;
 };
 
 struct Trigger : x3::position_tagged {

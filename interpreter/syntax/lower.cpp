@@ -263,6 +263,7 @@ void Lowering::append_step(Body& out, const ast::Step& step, VarScope& scope) {
       s.kind = step.kind;
       s.pos = pos(ast::offset_of(step));
       const bool forks = step.kind == StepKind::fork_and || step.kind == StepKind::fork_or;
+      s.branches.reserve(step.branches.size());
       for (const ast::Branch& branch : step.branches) {
         Term condition = forks ? Term() : term(branch.condition, scope);
         s.branches.push_back(Branch{std::move(condition), body(branch.body, scope)});
