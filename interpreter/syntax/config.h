@@ -36,35 +36,38 @@ struct SourceTracker {
   void tag(const x3::unused_type&, iterator_type, iterator_type) const {}
 };
 
-// Skips blanks, `// ...` line comments and `/* ... */` block comments. Hand-written:
-// it runs before every token, so it is the hottest parser. Unterminated comments are
-// caught by the pre-scan before X3 runs; here they just end at the end of input.
+// Skips blanks, `// ...` line comments and `/* ... */` block comments from `p`; returns
+// where the next token starts. Unterminated comments are caught by the pre-scan before
+// X3 runs; here they just end at the end of input. Out of line: see skipper_parser.
+[[gnu::noinline]] inline const char* skip_blanks_and_comments(const char* p, const char* last) {
+  for (;;) {
+    while (p != last && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v')) ++p;
+    if (last - p >= 2 && p[0] == '/' && p[1] == '/') {
+      while (p != last && *p != '\n') ++p;
+      continue;
+    }
+    if (last - p >= 2 && p[0] == '/' && p[1] == '*') {
+      p += 2;
+      while (p != last && !(p[0] == '*' && last - p >= 2 && p[1] == '/')) ++p;
+      p = (p == last) ? last : p + 2;
+      continue;
+    }
+    return p;
+  }
+}
+
+// The skipper. X3 runs it before every token, in every rule that records a position and
+// in every alternative tried, a few times per byte of source: the test that decides
+// nothing is to be skipped is inlined at each of those places, the loop is not.
 struct skipper_parser : x3::parser<skipper_parser> {
   using attribute_type = x3::unused_type;
   static bool const has_attribute = false;
 
   template <class Context, class RContext, class Attribute>
-  bool parse(iterator_type& first, iterator_type const& last, Context const&, RContext&,
-             Attribute&) const {
-    const char* p = first;
-    // Most calls find a token straight away: one test decides that.
-    if (p == last || (static_cast<unsigned char>(*p) > ' ' && *p != '/')) return false;
-    for (;;) {
-      while (p != last && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' ||
-                           *p == '\f' || *p == '\v'))
-        ++p;
-      if (last - p >= 2 && p[0] == '/' && p[1] == '/') {
-        while (p != last && *p != '\n') ++p;
-        continue;
-      }
-      if (last - p >= 2 && p[0] == '/' && p[1] == '*') {
-        p += 2;
-        while (p != last && !(p[0] == '*' && last - p >= 2 && p[1] == '/')) ++p;
-        p = (p == last) ? last : p + 2;
-        continue;
-      }
-      break;
-    }
+  [[gnu::always_inline]] bool parse(iterator_type& first, iterator_type const& last, Context const&, RContext&,
+                                    Attribute&) const {
+    if (first == last || (static_cast<unsigned char>(*first) > ' ' && *first != '/')) return false;
+    const char* p = skip_blanks_and_comments(first, last);
     const bool skipped = p != first;
     first = p;
     return skipped;
@@ -73,8 +76,34 @@ struct skipper_parser : x3::parser<skipper_parser> {
 
 inline constexpr skipper_parser skipper{};
 
+
 using phrase_context_type = x3::phrase_parse_context<skipper_parser>::type;
 using context_type = x3::context<x3::error_handler_tag, std::reference_wrapper<SourceTracker>,
                                  phrase_context_type>;
 
+[[gnu::always_inline]] inline void skip_fast(iterator_type& first, iterator_type const& last) {
+  if (first != last && (static_cast<unsigned char>(*first) <= ' ' || *first == '/'))
+    first = skip_blanks_and_comments(first, last);
+}
+
 }  // namespace teamd::syntax
+
+// X3's skip functions, for our skipper and context: inlined wherever X3 skips (GCC keeps
+// the generic templates out of line, and their call costs more than the usual "nothing
+// to skip").
+namespace boost::spirit::x3 {
+namespace detail {
+template <>
+[[gnu::always_inline]] inline void skip_over<teamd::syntax::iterator_type, teamd::syntax::skipper_parser>(
+    teamd::syntax::iterator_type& first, teamd::syntax::iterator_type const& last,
+    teamd::syntax::skipper_parser const&) {
+  teamd::syntax::skip_fast(first, last);
+}
+}  // namespace detail
+template <>
+[[gnu::always_inline]] inline void skip_over<teamd::syntax::iterator_type, teamd::syntax::context_type>(
+    teamd::syntax::iterator_type& first, teamd::syntax::iterator_type const& last,
+    teamd::syntax::context_type const&) {
+  teamd::syntax::skip_fast(first, last);
+}
+}  // namespace boost::spirit::x3

@@ -73,11 +73,7 @@ inline auto const idchar = x3::char_("a-zA-Z0-9_");
 inline auto kw(const char* word) { return x3::lexeme[x3::lit(word) >> !idchar]; }
 
 // Skips blanks and comments from `p`, for reporting the position of the next token.
-inline const char* skip_blanks(const char* p, const char* last) {
-  x3::unused_type unused;
-  skipper.parse(p, last, unused, unused, unused);
-  return p;
-}
+inline const char* skip_blanks(const char* p, const char* last) { return skip_blanks_and_comments(p, last); }
 
 // "expected ')' but found ';'" from an X3 expectation failure.
 inline SyntaxError make_syntax_error(const char* base, const char* last, const char* where,
