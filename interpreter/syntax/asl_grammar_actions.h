@@ -77,6 +77,7 @@ struct ExprBuilder {
     int precedence;
     std::uint32_t offset;  // where a prefix `not` was written
   };
+  ExprBuilder() {}  // user-provided: see ast::Node
   ast::Node first;  // the only operand, until an operator arrives
   bool has_first = false;
   boost::container::small_vector<ast::Node, 4> operands;

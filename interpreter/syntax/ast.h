@@ -80,7 +80,12 @@ using NodeList = ArenaList<Node>;
 // One term or expression. A single node type keeps X3's attribute handling simple, and
 // plain data (text views into the source or the arena, children in the arena) makes
 // moving a node a copy of a few words and destroying it free.
+//
+// The nodes here have a user-provided default constructor: X3 value-initialises
+// attributes (`T attr{}`), which for an implicit constructor zeroes the whole object
+// before the member initialisers run again, once per rule and action.
 struct Node : x3::position_tagged {
+  Node() {}
   NodeKind kind = NodeKind::number;
   Op op = Op::add;
   bool negated = false;     // literal: strong negation ~
@@ -108,6 +113,7 @@ struct Branch {
 // One body formula. `group` marks a parenthesised body `( !a; !b )` (as a fork branch);
 // plain formulas get their final kind (action, internal action, constraint) in lowering.
 struct Step : x3::position_tagged {
+  Step() {}
   StepKind kind = StepKind::action;
   bool group = false;
   bool has_else = false;
@@ -118,12 +124,14 @@ struct Step : x3::position_tagged {
 };
 
 struct Trigger : x3::position_tagged {
+  Trigger() {}
   char op = '+';    // '+' or '-'
   char type = ' ';  // ' ' belief, '!' achieve, '?' test
   Node literal;
 };
 
 struct Plan : x3::position_tagged {
+  Plan() {}
   boost::optional<Node> label;
   Trigger trigger;
   boost::optional<Node> context;

@@ -108,10 +108,12 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
       return Term::structure(body_functor, {Term::string(node.text)});
     }
     case ast::NodeKind::unary:
-      return Term::expr(node.op, {term(node.args.front(), scope)});
     case ast::NodeKind::binary: {
-      Term left = term(node.args.front(), scope);
-      return Term::expr(node.op, {std::move(left), term(node.args.back(), scope)});
+      // Moved in, not copied from an initializer list (no reference count traffic).
+      std::vector<Term> operands;
+      operands.reserve(node.args.size());
+      for (const ast::Node& operand : node.args) operands.push_back(term(operand, scope));
+      return Term::expr(node.op, std::move(operands));
     }
   }
   return Term();
