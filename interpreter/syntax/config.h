@@ -39,7 +39,8 @@ struct SourceTracker {
 // Skips blanks, `// ...` line comments and `/* ... */` block comments from `p`; returns
 // where the next token starts. Unterminated comments are caught by the pre-scan before
 // X3 runs; here they just end at the end of input. Out of line: see skipper_parser.
-[[gnu::noinline]] inline const char* skip_blanks_and_comments(const char* p, const char* last) {
+// Pure, so that the skips X3 makes for rules that record no position are dropped.
+[[gnu::noinline, gnu::pure]] inline const char* skip_blanks_and_comments(const char* p, const char* last) {
   for (;;) {
     while (p != last && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v')) ++p;
     if (last - p >= 2 && p[0] == '/' && p[1] == '/') {

@@ -45,7 +45,7 @@ const char* describe(const ast::Node& node) {
 Term VarScope::variable(std::string_view name, std::uint32_t offset) {
   const auto index = static_cast<std::uint32_t>(names_.size());
   if (name[0] == '_') {  // `_` and `_Name`: a fresh variable at each occurrence (Jason)
-    names_.push_back(name.size() == 1 ? atoms::anonymous : intern(name));
+    names_.push_back(name.size() == 1 ? atoms::anonymous : intern_name(name));
     return Term::var(index, names_.back());
   }
   for (Named& named : named_) {
@@ -54,7 +54,7 @@ Term VarScope::variable(std::string_view name, std::uint32_t offset) {
       return Term::var(named.index, names_[named.index]);
     }
   }
-  names_.push_back(intern(name));
+  names_.push_back(intern_name(name));
   named_.push_back(Named{name, index, 1, offset});
   return Term::var(index, names_.back());
 }
@@ -128,10 +128,10 @@ Term Lowering::list(const ast::Node& node, VarScope& scope) {
   return Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
 }
 
-AtomId Lowering::atom(std::string_view text) {
+AtomId AtomCache::get(std::string_view text) {
   std::uint32_t hash = 2166136261u;  // FNV-1a
   for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
-  CachedAtom& slot = atom_cache_[hash % atom_cache_.size()];
+  Slot& slot = slots_[hash % slots_.size()];
   if (slot.valid && slot.text == text) return slot.id;
   slot.text = text;
   slot.id = intern(text);
@@ -158,7 +158,7 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
     Term tail = node.has_annot_tail ? term(node.annots.back(), scope) : Term();
     annots = Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
   }
-  const AtomId functor = atom(node.text);
+  const AtomId functor = atoms_.get(node.text);
   // Only math.* and .length/.count are functions: test the first character before the table.
   if (!node.negated && !node.has_annots && !node.text.empty() && (node.text[0] == 'm' || node.text[0] == '.') &&
       is_arithmetic_function(node.text, args.size()))
@@ -185,7 +185,7 @@ Term Lowering::required_literal(const ast::Node& node, VarScope& scope, const ch
 // ---- Clauses, goals, plans -----------------------------------------------------------------
 
 Clause Lowering::clause(const ast::Clause& clause) {
-  VarScope scope;
+  VarScope scope(&atoms_);
   Clause out;
   out.pos = pos(ast::offset_of(clause));
   if (clause.head.kind == ast::NodeKind::var)
@@ -198,7 +198,7 @@ Clause Lowering::clause(const ast::Clause& clause) {
 }
 
 InitialGoal Lowering::goal(const ast::Goal& goal) {
-  VarScope scope;
+  VarScope scope(&atoms_);
   InitialGoal out;
   out.pos = pos(ast::offset_of(goal));
   if (goal.literal.kind == ast::NodeKind::var)
@@ -209,7 +209,7 @@ InitialGoal Lowering::goal(const ast::Goal& goal) {
 }
 
 PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
-  VarScope scope;
+  VarScope scope(&atoms_);
   auto out = std::make_shared<Plan>();
   out->pos = pos(ast::offset_of(plan));
   if (plan.label) {

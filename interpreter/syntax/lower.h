@@ -19,9 +19,26 @@
 
 namespace teamd::syntax {
 
+// intern() through a small direct-mapped cache: a file names the same few functors and
+// variables over and over, and the atom table takes a lock and a hash lookup per call.
+class AtomCache {
+ public:
+  AtomId get(std::string_view text);
+
+ private:
+  struct Slot {
+    std::string text;
+    AtomId id = 0;
+    bool valid = false;
+  };
+  std::array<Slot, 256> slots_;
+};
+
 // The variables of one clause, plan or standalone term, in order of first appearance.
 class VarScope {
  public:
+  // Variable names are interned through `atoms` when given.
+  explicit VarScope(AtomCache* atoms = nullptr) : atoms_(atoms) {}
   // `name` must stay valid as long as the scope (it views the source).
   Term variable(std::string_view name, std::uint32_t offset);
   std::uint32_t count() const { return static_cast<std::uint32_t>(names_.size()); }
@@ -36,6 +53,9 @@ class VarScope {
     std::uint32_t occurrences;
     std::uint32_t offset;
   };
+  AtomId intern_name(std::string_view name) { return atoms_ ? atoms_->get(name) : intern(name); }
+
+  AtomCache* atoms_;
   // Most clauses and plans have a handful of variables: no allocation for those.
   boost::container::small_vector<Named, 8> named_;
   boost::container::small_vector<AtomId, 8> names_;
@@ -67,19 +87,11 @@ class Lowering {
   void reject_control_action(const ast::Node& node);
   void warn_singletons(const VarScope& scope, const std::string& where);
 
-  // intern() through a small direct-mapped cache: a file names the same few functors
-  // over and over, and the atom table takes a lock and a hash lookup per call.
-  AtomId atom(std::string_view text);
 
   const SourceText& source_;
   std::vector<Diagnostic>& diagnostics_;
   AtomId file_;
-  struct CachedAtom {
-    std::string text;
-    AtomId id = 0;
-    bool valid = false;
-  };
-  std::array<CachedAtom, 64> atom_cache_;
+  AtomCache atoms_;
   std::uint32_t last_line_ = 1;  // the line of the last pos(), where the next is looked for first
 };
 

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <memory>
 
+#include <boost/container/small_vector.hpp>
+
 #include "terms/term_order.h"
 
 namespace teamd {
@@ -108,14 +110,15 @@ Term::Term(TermKind kind, const Node* node) noexcept
 void Term::destroy(const Node* node, TermKind kind) noexcept {
   // A pointer, not a thread_local vector: terms held in statics are freed at exit, after
   // thread_local objects are gone; a trivially destructible pointer is always usable.
-  thread_local std::vector<std::pair<const Node*, TermKind>>* active_queue = nullptr;
+  using Queue = boost::container::small_vector<std::pair<const Node*, TermKind>, 16>;
+  thread_local Queue* active_queue = nullptr;
   if (active_queue) {
     active_queue->emplace_back(node, kind);
     return;
   }
-  // Most nodes free no further node (their children are shared or unboxed): the queue
-  // allocates only when one does.
-  std::vector<std::pair<const Node*, TermKind>> queue;
+  // The queue stays short (children are freed as soon as they are queued), so it lives
+  // on the stack: freeing a parsed program allocated one per structure with children.
+  Queue queue;
   active_queue = &queue;
   delete_node(node, kind);
   while (!queue.empty()) {
