@@ -109,11 +109,10 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
     }
     case ast::NodeKind::unary:
     case ast::NodeKind::binary: {
-      // Moved in, not copied from an initializer list (no reference count traffic).
-      std::vector<Term> operands;
-      operands.reserve(node.args.size());
-      for (const ast::Node& operand : node.args) operands.push_back(term(operand, scope));
-      return Term::expr(node.op, std::move(operands));
+      Term operands[2];  // a unary node has one, a binary node two
+      std::size_t count = 0;
+      for (const ast::Node& operand : node.args) operands[count++] = term(operand, scope);
+      return Term::expr_moving(node.op, std::span<Term>(operands, count));
     }
   }
   return Term();
@@ -162,8 +161,7 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
   // Only math.* and .length/.count are functions: test the first character before the table.
   if (!node.negated && !node.has_annots && !node.text.empty() && (node.text[0] == 'm' || node.text[0] == '.') &&
       is_arithmetic_function(node.text, args.size()))
-    return Term::expr(Op::call, std::vector<Term>(std::make_move_iterator(args.begin()), std::make_move_iterator(args.end())),
-                      functor);
+    return Term::expr_moving(Op::call, std::span<Term>(args.data(), args.size()), functor);
   if (is_internal_action_text(node.text)) {
     if (node.has_annots) error(ast::offset_of(node), "internal actions cannot have annotations");
     if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");

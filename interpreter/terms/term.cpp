@@ -61,6 +61,20 @@ StructBlock new_struct_node(std::uint32_t arity) {
   return {node, node->args()};
 }
 
+ExprNode* new_expr_node(std::uint32_t count) {
+  void* block = ::operator new(ExprNode::operands_offset() + count * sizeof(Term));
+  auto* node = new (block) ExprNode();
+  node->count = count;
+  return node;
+}
+
+void delete_expr_node(const ExprNode* node) {
+  Term* operands = const_cast<ExprNode*>(node)->operands();
+  for (std::uint32_t i = 0; i < node->count; ++i) operands[i].~Term();
+  node->~ExprNode();
+  ::operator delete(const_cast<ExprNode*>(node));
+}
+
 void delete_struct_node(const StructNode* node) {
   Term* args = const_cast<StructNode*>(node)->args();
   for (std::uint32_t i = 0; i < node->arity; ++i) args[i].~Term();
@@ -80,7 +94,7 @@ void delete_node(const Node* node, TermKind kind) {
       std::unique_ptr<const ConsNode>(static_cast<const ConsNode*>(node)).reset();
       break;
     case TermKind::expr:
-      std::unique_ptr<const ExprNode>(static_cast<const ExprNode*>(node)).reset();
+      delete_expr_node(static_cast<const ExprNode*>(node));
       break;
     default:
       break;
@@ -183,13 +197,18 @@ Term Term::list(std::span<const Term> items, Term tail) {
 }
 
 Term Term::expr(Op op, std::vector<Term> operands, AtomId function) {
-  auto node = new_node<ExprNode>();
+  return expr_moving(op, std::span<Term>(operands), function);
+}
+
+Term Term::expr_moving(Op op, std::span<Term> operands, AtomId function) {
+  ExprNode* node = new_expr_node(static_cast<std::uint32_t>(operands.size()));
   node->op = op;
   node->function = function;
   node->ground = all_ground(operands);
   node->has_expr = true;
-  node->operands = std::move(operands);
-  return Term(TermKind::expr, node.release());
+  Term* slots = node->operands();
+  for (std::size_t i = 0; i < operands.size(); ++i) new (&slots[i]) Term(std::move(operands[i]));
+  return Term(TermKind::expr, node);
 }
 
 std::vector<Term> list_items(const Term& list, Term* tail) {

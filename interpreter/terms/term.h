@@ -103,6 +103,8 @@ class Term {
     return list(std::span<const Term>(items.begin(), items.size()), std::move(tail));
   }
   static Term expr(Op op, std::vector<Term> operands, AtomId function = atoms::nil);
+  // The same from a span whose elements are moved.
+  static Term expr_moving(Op op, std::span<Term> operands, AtomId function = atoms::nil);
 
   TermKind kind() const noexcept { return kind_; }
   bool is_atom() const noexcept { return kind_ == TermKind::atom; }
@@ -198,10 +200,20 @@ struct ConsNode : Node {
   Term head;
   Term tail;
 };
+// The operands, like a structure's arguments, follow the node in its allocation.
 struct ExprNode : Node {
   Op op = Op::add;
   AtomId function = atoms::nil;
-  std::vector<Term> operands;
+  std::uint32_t count = 0;
+  Term* operands() noexcept {
+    return reinterpret_cast<Term*>(reinterpret_cast<char*>(this) + operands_offset());
+  }
+  const Term* operands() const noexcept {
+    return reinterpret_cast<const Term*>(reinterpret_cast<const char*>(this) + operands_offset());
+  }
+  static constexpr std::size_t operands_offset() noexcept {
+    return (sizeof(ExprNode) + alignof(Term) - 1) / alignof(Term) * alignof(Term);
+  }
 };
 
 namespace detail {
@@ -257,7 +269,8 @@ inline const Term& Term::tail() const noexcept { return static_cast<const ConsNo
 inline Op Term::op() const noexcept { return static_cast<const ExprNode*>(node())->op; }
 inline AtomId Term::function() const noexcept { return static_cast<const ExprNode*>(node())->function; }
 inline std::span<const Term> Term::operands() const noexcept {
-  return static_cast<const ExprNode*>(node())->operands;
+  const auto* expr = static_cast<const ExprNode*>(node());
+  return {expr->operands(), expr->count};
 }
 
 // Builds the list of a literal's annotations with `annot` added in Jason's order
