@@ -1,6 +1,7 @@
 // The hand-written token parsers (syntax/tokens.h) at their edges: keyword boundaries,
 // dotted and quoted atoms, incomplete fractions and exponents, string escapes, operator
-// tokens that are prefixes of others, comments between tokens, and error positions.
+// tokens that are prefixes of others, comments between tokens, and error positions; and
+// texts whose syntax trees outgrow one block of the parse arena.
 #include <gtest/gtest.h>
 
 #include "syntax/parse.h"
@@ -84,6 +85,37 @@ TEST(Tokens, plan_bodies_still_split_on_arrows_and_forks) {
   ASSERT_EQ(result.value->plans.size(), 1u);
   EXPECT_EQ(to_string(result.value->plans[0]->context), "(X < -1)");
   EXPECT_EQ(result.value->plans[0]->body->size(), 3u);
+}
+
+// Escaped strings are copied into the parse arena, and each component's tree reuses the
+// arena of the one before: values must survive long strings, many components and large
+// bodies (the arena's blocks are 32 KB).
+TEST(Tokens, trees_larger_than_an_arena_block_keep_their_values) {
+  std::string value;
+  std::string literal = "\"";
+  for (int i = 0; i < 4000; ++i) {
+    value += "chunk " + std::to_string(i) + "\t";
+    literal += "chunk " + std::to_string(i) + "\\t";
+  }
+  literal += "\"";
+  const ParseResult<Term> term = parse_term(literal);
+  ASSERT_TRUE(term.ok());
+  EXPECT_EQ(term.value->string_value(), value);
+
+  std::string agent;
+  for (int i = 0; i < 300; ++i)
+    agent += "+!g" + std::to_string(i) + " <- .print(\"n\\t" + std::to_string(i) + "\"); !h(" + std::to_string(i) + ").\n";
+  agent += "+!big <- ";
+  for (int i = 0; i < 3000; ++i) agent += "!s(" + std::to_string(i) + ", \"v\\n" + std::to_string(i) + "\"); ";
+  agent += "!last.\n";
+  const ParseResult<AgentProgram> program = parse_agent_text(agent, "big.asl");
+  ASSERT_TRUE(program.ok());
+  ASSERT_EQ(program.value->plans.size(), 301u);
+  EXPECT_EQ(to_string(program.value->plans[299]->body->front().term), ".print(\"n\t299\")");
+  const Body& big = *program.value->plans[300]->body;
+  ASSERT_EQ(big.size(), 3001u);
+  EXPECT_EQ(to_string(big[2999].term), "s(2999,\"v\n2999\")");
+  EXPECT_EQ(big[3000].pos.line, 301u);
 }
 
 }  // namespace
