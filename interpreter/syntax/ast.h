@@ -1,9 +1,11 @@
 // The syntax tree of `.asl` and `.mas2j` text as the X3 grammars build it, before
 // lowering to runtime terms and plans. Every node is position-tagged with byte offsets.
+// Terms live in an Arena and view their text in the source: valid while both are.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -35,9 +37,55 @@ enum class NodeKind : std::uint8_t {
   binary,     // op; args[0], args[1]
 };
 
-// One term or expression. A single node type keeps X3's attribute handling simple and
-// moves cheap: the grammar builds the tree in semantic actions.
+// Children of a node and steps of a body, linked in source order through their `next`
+// member. The items live in the parse's Arena, so a list is three words and copying a
+// node never copies its subtree.
+template <class T>
+struct ArenaList {
+  T* first = nullptr;
+  T* last = nullptr;
+  std::uint32_t count = 0;
+
+  struct iterator {
+    const T* item;
+    const T& operator*() const { return *item; }
+    const T* operator->() const { return item; }
+    iterator& operator++() {
+      item = item->next;
+      return *this;
+    }
+    bool operator!=(const iterator& other) const { return item != other.item; }
+  };
+  std::uint32_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  const T& front() const { return *first; }
+  const T& back() const { return *last; }
+  iterator begin() const { return {first}; }
+  iterator end() const { return {nullptr}; }
+  void push_back(T* item) {
+    item->next = nullptr;
+    if (last) {
+      last->next = item;
+    } else {
+      first = item;
+    }
+    last = item;
+    ++count;
+  }
+};
+
+struct Node;
+using NodeList = ArenaList<Node>;
+
+// One term or expression. A single node type keeps X3's attribute handling simple, and
+// plain data (text views into the source or the arena, children in the arena) makes
+// moving a node a copy of a few words and destroying it free.
+//
+// The nodes here have a user-provided default constructor: X3 value-initialises
+// attributes (`T attr{}`), which for an implicit constructor zeroes the whole object
+// before the member initialisers run again, once per rule and action.
 struct Node : x3::position_tagged {
+  Node() {}
   NodeKind kind = NodeKind::number;
   Op op = Op::add;
   bool negated = false;     // literal: strong negation ~
@@ -46,38 +94,44 @@ struct Node : x3::position_tagged {
   bool has_annot_tail = false;  // literal/var: the last of annots is the tail after '|'
   std::uint32_t depth = 0;  // height of the tree below (0 for a leaf), bounded while parsing
   double number = 0;
-  std::string text;
-  std::vector<Node> args;
-  std::vector<Node> annots;  // annotation items (the last is the tail when has_annot_tail)
+  std::string_view text;
+  NodeList args;
+  NodeList annots;  // annotation items (the last is the tail when has_annot_tail)
+  Node* next = nullptr;  // the following node of the NodeList this node is in
 };
 
 struct Step;
-using Body = std::vector<Step>;
+using Body = ArenaList<Step>;
 
 // A guarded body: if/elif/while/for condition, or a fork branch (no condition).
 struct Branch {
   Node condition;
   Body body;
+  Branch* next = nullptr;
 };
 
 // One body formula. `group` marks a parenthesised body `( !a; !b )` (as a fork branch);
 // plain formulas get their final kind (action, internal action, constraint) in lowering.
 struct Step : x3::position_tagged {
+  Step() {}
   StepKind kind = StepKind::action;
   bool group = false;
   bool has_else = false;
   Node term;
-  std::vector<Branch> branches;
+  ArenaList<Branch> branches;
   Body else_body;
+  Step* next = nullptr;
 };
 
 struct Trigger : x3::position_tagged {
+  Trigger() {}
   char op = '+';    // '+' or '-'
   char type = ' ';  // ' ' belief, '!' achieve, '?' test
   Node literal;
 };
 
 struct Plan : x3::position_tagged {
+  Plan() {}
   boost::optional<Node> label;
   Trigger trigger;
   boost::optional<Node> context;

@@ -1,16 +1,24 @@
 // Lowering of terms, clauses, goals and plans (see lower.h).
 #include "syntax/lower.h"
 
+#include <algorithm>
 #include <memory>
 
+#include <boost/container/small_vector.hpp>
+
 #include "logic/arith_functions.h"
+#include "terms/term_order.h"
 #include "terms/term_print.h"
 
 namespace teamd::syntax {
 namespace {
 
-bool is_internal_action_text(const std::string& functor) {
-  return !functor.empty() && functor[0] != '\'' && functor.find('.') != std::string::npos;
+// Arguments, list items and annotations are collected on the stack before the term that
+// holds them is built: most are short.
+using TermBuffer = boost::container::small_vector<Term, 8>;
+
+bool is_internal_action_text(std::string_view functor) {
+  return !functor.empty() && functor[0] != '\'' && functor.find('.') != std::string_view::npos;
 }
 
 bool is_formula_op(Op op) { return is_relational(op) || is_logical(op); }
@@ -34,10 +42,10 @@ const char* describe(const ast::Node& node) {
 
 // ---- Variables ----------------------------------------------------------------------
 
-Term VarScope::variable(const std::string& name, std::uint32_t offset) {
+Term VarScope::variable(std::string_view name, std::uint32_t offset) {
   const auto index = static_cast<std::uint32_t>(names_.size());
   if (name[0] == '_') {  // `_` and `_Name`: a fresh variable at each occurrence (Jason)
-    names_.push_back(name.size() == 1 ? atoms::anonymous : intern(name));
+    names_.push_back(name.size() == 1 ? atoms::anonymous : intern_name(name));
     return Term::var(index, names_.back());
   }
   for (Named& named : named_) {
@@ -46,7 +54,7 @@ Term VarScope::variable(const std::string& name, std::uint32_t offset) {
       return Term::var(named.index, names_[named.index]);
     }
   }
-  names_.push_back(intern(name));
+  names_.push_back(intern_name(name));
   named_.push_back(Named{name, index, 1, offset});
   return Term::var(index, names_.back());
 }
@@ -54,7 +62,7 @@ Term VarScope::variable(const std::string& name, std::uint32_t offset) {
 std::vector<std::pair<std::string, std::uint32_t>> VarScope::singletons() const {
   std::vector<std::pair<std::string, std::uint32_t>> out;
   for (const Named& named : named_)
-    if (named.occurrences == 1) out.emplace_back(named.name, named.offset);
+    if (named.occurrences == 1) out.emplace_back(std::string(named.name), named.offset);
   return out;
 }
 
@@ -65,8 +73,9 @@ Lowering::Lowering(const SourceText& source, std::vector<Diagnostic>& diagnostic
       diagnostics_(diagnostics),
       file_(source.file().empty() ? atoms::nil : intern(source.file())) {}
 
-SourcePos Lowering::pos(std::uint32_t offset) const {
-  return SourcePos{file_, source_.line_of(offset), source_.column_of(offset)};
+SourcePos Lowering::pos(std::uint32_t offset) {
+  last_line_ = source_.line_of(offset, last_line_);
+  return SourcePos{file_, last_line_, source_.column_in_line(last_line_, offset)};
 }
 
 void Lowering::error(std::uint32_t offset, std::string message) {
@@ -88,14 +97,8 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
       return scope.variable(node.text, ast::offset_of(node));
     case ast::NodeKind::literal:
       return literal(node, scope);
-    case ast::NodeKind::list: {
-      const std::size_t count = node.args.size() - (node.has_tail ? 1 : 0);
-      std::vector<Term> items;
-      items.reserve(count);
-      for (std::size_t i = 0; i < count; ++i) items.push_back(term(node.args[i], scope));
-      Term tail = node.has_tail ? term(node.args.back(), scope) : Term();
-      return Term::list(items, std::move(tail));
-    }
+    case ast::NodeKind::list:
+      return list(node, scope);
     case ast::NodeKind::plan_term: {
       static const AtomId plan_functor = intern("$plan");
       return Term::structure(plan_functor, {Term::string(node.text)});
@@ -105,19 +108,29 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
       return Term::structure(body_functor, {Term::string(node.text)});
     }
     case ast::NodeKind::unary:
-      return Term::expr(node.op, {term(node.args[0], scope)});
     case ast::NodeKind::binary: {
-      Term left = term(node.args[0], scope);
-      return Term::expr(node.op, {std::move(left), term(node.args[1], scope)});
+      Term operands[2];  // a unary node has one, a binary node two
+      std::size_t count = 0;
+      for (const ast::Node& operand : node.args) operands[count++] = term(operand, scope);
+      return Term::expr_moving(node.op, std::span<Term>(operands, count));
     }
   }
   return Term();
 }
 
-AtomId Lowering::atom(const std::string& text) {
+Term Lowering::list(const ast::Node& node, VarScope& scope) {
+  const std::size_t count = node.args.size() - (node.has_tail ? 1 : 0);
+  TermBuffer items;
+  auto item = node.args.begin();
+  for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
+  Term tail = node.has_tail ? term(node.args.back(), scope) : Term();
+  return Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
+}
+
+AtomId AtomCache::get(std::string_view text) {
   std::uint32_t hash = 2166136261u;  // FNV-1a
   for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
-  CachedAtom& slot = atom_cache_[hash % atom_cache_.size()];
+  Slot& slot = slots_[hash % slots_.size()];
   if (slot.valid && slot.text == text) return slot.id;
   slot.text = text;
   slot.id = intern(text);
@@ -126,23 +139,34 @@ AtomId Lowering::atom(const std::string& text) {
 }
 
 Term Lowering::literal(const ast::Node& node, VarScope& scope) {
-  std::vector<Term> args;
-  args.reserve(node.args.size());
+  TermBuffer args;
   for (const ast::Node& arg : node.args) args.push_back(term(arg, scope));
   Term annots;
-  const std::size_t items = node.annots.size() - (node.has_annot_tail ? 1 : 0);
-  for (std::size_t i = 0; i < items; ++i) annots = add_annot(annots, term(node.annots[i], scope));
-  if (node.has_annot_tail) annots = Term::list(list_items(annots), term(node.annots.back(), scope));
-  const AtomId functor = atom(node.text);
+  if (!node.annots.empty()) {
+    // Annotations are a sorted set (as add_annot keeps them): sort once, keep the first
+    // of equal ones, and build the list once.
+    const std::size_t count = node.annots.size() - (node.has_annot_tail ? 1 : 0);
+    TermBuffer items;
+    auto item = node.annots.begin();
+    for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
+    std::stable_sort(items.begin(), items.end(),
+                     [](const Term& a, const Term& b) { return compare_terms(a, b) < 0; });
+    items.erase(std::unique(items.begin(), items.end(),
+                            [](const Term& a, const Term& b) { return compare_terms(a, b) == 0; }),
+                items.end());
+    Term tail = node.has_annot_tail ? term(node.annots.back(), scope) : Term();
+    annots = Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
+  }
+  const AtomId functor = atoms_.get(node.text);
   // Only math.* and .length/.count are functions: test the first character before the table.
-  if (!node.negated && !node.has_annots && (node.text[0] == 'm' || node.text[0] == '.') &&
+  if (!node.negated && !node.has_annots && !node.text.empty() && (node.text[0] == 'm' || node.text[0] == '.') &&
       is_arithmetic_function(node.text, args.size()))
-    return Term::expr(Op::call, std::move(args), functor);
+    return Term::expr_moving(Op::call, std::span<Term>(args.data(), args.size()), functor);
   if (is_internal_action_text(node.text)) {
     if (node.has_annots) error(ast::offset_of(node), "internal actions cannot have annotations");
     if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");
   }
-  return Term::structure(functor, std::move(args), std::move(annots), node.negated);
+  return Term::structure_moving(functor, std::span<Term>(args.data(), args.size()), std::move(annots), node.negated);
 }
 
 Term Lowering::required_literal(const ast::Node& node, VarScope& scope, const char* what) {
@@ -159,7 +183,7 @@ Term Lowering::required_literal(const ast::Node& node, VarScope& scope, const ch
 // ---- Clauses, goals, plans -----------------------------------------------------------------
 
 Clause Lowering::clause(const ast::Clause& clause) {
-  VarScope scope;
+  VarScope scope(&atoms_);
   Clause out;
   out.pos = pos(ast::offset_of(clause));
   if (clause.head.kind == ast::NodeKind::var)
@@ -172,7 +196,7 @@ Clause Lowering::clause(const ast::Clause& clause) {
 }
 
 InitialGoal Lowering::goal(const ast::Goal& goal) {
-  VarScope scope;
+  VarScope scope(&atoms_);
   InitialGoal out;
   out.pos = pos(ast::offset_of(goal));
   if (goal.literal.kind == ast::NodeKind::var)
@@ -183,7 +207,7 @@ InitialGoal Lowering::goal(const ast::Goal& goal) {
 }
 
 PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
-  VarScope scope;
+  VarScope scope(&atoms_);
   auto out = std::make_shared<Plan>();
   out->pos = pos(ast::offset_of(plan));
   if (plan.label) {
@@ -239,6 +263,7 @@ void Lowering::append_step(Body& out, const ast::Step& step, VarScope& scope) {
       s.kind = step.kind;
       s.pos = pos(ast::offset_of(step));
       const bool forks = step.kind == StepKind::fork_and || step.kind == StepKind::fork_or;
+      s.branches.reserve(step.branches.size());
       for (const ast::Branch& branch : step.branches) {
         Term condition = forks ? Term() : term(branch.condition, scope);
         s.branches.push_back(Branch{std::move(condition), body(branch.body, scope)});
@@ -281,7 +306,7 @@ void Lowering::append_formula(Body& out, const ast::Step& step, VarScope& scope)
       if (node.kind == ast::NodeKind::literal) {
         s.term = term(node, scope);
         if (s.term.is_expr()) {
-          error(at, "'" + node.text + "' is an arithmetic function, not a body formula");
+          error(at, "'" + std::string(node.text) + "' is an arithmetic function, not a body formula");
         } else if (s.term.is_atom() && s.term.atom_id() == atoms::true_) {
           return;  // `<- true` and `; true;` do nothing
         } else if (is_internal_action_text(node.text)) {

@@ -7,8 +7,11 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
+
+#include <boost/container/small_vector.hpp>
 
 #include "program/program.h"
 #include "syntax/ast.h"
@@ -16,24 +19,46 @@
 
 namespace teamd::syntax {
 
+// intern() through a small direct-mapped cache: a file names the same few functors and
+// variables over and over, and the atom table takes a lock and a hash lookup per call.
+class AtomCache {
+ public:
+  AtomId get(std::string_view text);
+
+ private:
+  struct Slot {
+    std::string text;
+    AtomId id = 0;
+    bool valid = false;
+  };
+  std::array<Slot, 256> slots_;
+};
+
 // The variables of one clause, plan or standalone term, in order of first appearance.
 class VarScope {
  public:
-  Term variable(const std::string& name, std::uint32_t offset);
+  // Variable names are interned through `atoms` when given.
+  explicit VarScope(AtomCache* atoms = nullptr) : atoms_(atoms) {}
+  // `name` must stay valid as long as the scope (it views the source).
+  Term variable(std::string_view name, std::uint32_t offset);
   std::uint32_t count() const { return static_cast<std::uint32_t>(names_.size()); }
-  const std::vector<AtomId>& names() const { return names_; }
+  std::vector<AtomId> names() const { return {names_.begin(), names_.end()}; }
   // Named variables (not `_...`) that occur once, with the offset of that occurrence.
   std::vector<std::pair<std::string, std::uint32_t>> singletons() const;
 
  private:
   struct Named {
-    std::string name;
+    std::string_view name;
     std::uint32_t index;
     std::uint32_t occurrences;
     std::uint32_t offset;
   };
-  std::vector<Named> named_;
-  std::vector<AtomId> names_;
+  AtomId intern_name(std::string_view name) { return atoms_ ? atoms_->get(name) : intern(name); }
+
+  AtomCache* atoms_;
+  // Most clauses and plans have a handful of variables: no allocation for those.
+  boost::container::small_vector<Named, 8> named_;
+  boost::container::small_vector<AtomId, 8> names_;
 };
 
 class Lowering {
@@ -45,12 +70,15 @@ class Lowering {
   InitialGoal goal(const ast::Goal& goal);
   PlanPtr plan(const ast::Plan& plan, bool warn_singletons);
 
-  SourcePos pos(std::uint32_t offset) const;
+  SourcePos pos(std::uint32_t offset);
   void error(std::uint32_t offset, std::string message);
   void warning(std::uint32_t offset, std::string message);
 
  private:
-  Term literal(const ast::Node& node, VarScope& scope);
+  // Out of line, so that their buffers do not enlarge the frame of every term() call
+  // (operator chains recurse through term() once per operator).
+  [[gnu::noinline]] Term literal(const ast::Node& node, VarScope& scope);
+  [[gnu::noinline]] Term list(const ast::Node& node, VarScope& scope);
   // A literal (or variable) where a belief, goal or trigger is required.
   Term required_literal(const ast::Node& node, VarScope& scope, const char* what);
   BodyPtr body(const ast::Body& steps, VarScope& scope);
@@ -59,19 +87,12 @@ class Lowering {
   void reject_control_action(const ast::Node& node);
   void warn_singletons(const VarScope& scope, const std::string& where);
 
-  // intern() through a small direct-mapped cache: a file names the same few functors
-  // over and over, and the atom table takes a lock and a hash lookup per call.
-  AtomId atom(const std::string& text);
 
   const SourceText& source_;
   std::vector<Diagnostic>& diagnostics_;
   AtomId file_;
-  struct CachedAtom {
-    std::string text;
-    AtomId id = 0;
-    bool valid = false;
-  };
-  std::array<CachedAtom, 64> atom_cache_;
+  AtomCache atoms_;
+  std::uint32_t last_line_ = 1;  // the line of the last pos(), where the next is looked for first
 };
 
 }  // namespace teamd::syntax
