@@ -29,7 +29,7 @@ class SocketCore : public std::enable_shared_from_this<SocketCore<Socket>> {
 
   Socket socket;
   boost::asio::steady_timer timer;  // connect timeout, then close linger
-  const Clock& clock;
+  const Clock clock;  // a copy (same timeline): async handlers may outlive the owner's clock
   ErrorMapper map;
   bool closed = false;
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <atomic>
 #include <cstdio>
 #include <algorithm>
@@ -196,7 +197,7 @@ TEST_F(JavaRobotTest, TheJavaRescuerReportsAndAMalformedMessageGetsErrNotADeadRe
   for (const char* m : {"HELLO raw 1", "CMD 1 FLY", "PING 7"}) {
     ASSERT_TRUE(encode_message(m, pc_max_payload, bytes));
   }
-  (*link)->async_write(bytes, [](Status) {});
+  // A link belongs to its executor: every call on it from here on is posted to the loop.
   std::mutex mutex;
   std::vector<std::string> said;
   MessageDecoder decoder(robot_max_payload);
@@ -209,16 +210,29 @@ TEST_F(JavaRobotTest, TheJavaRescuerReportsAndAMalformedMessageGetsErrNotADeadRe
       read_more();
     });
   };
-  read_more();
-  ASSERT_TRUE(wait_until([&] {
+  boost::asio::post(loop.io, [&] {
+    (*link)->async_write(bytes, [](Status) {});
+    read_more();
+  });
+  const bool answered = wait_until([&] {
     std::lock_guard lock(mutex);
     return said.size() >= 3;
-  }));
-  std::lock_guard lock(mutex);
-  EXPECT_EQ(said[0].rfind("HELLO Rescuer rescuer 1 ", 0), 0u) << said[0];
-  EXPECT_EQ(said[1].rfind("ERR ", 0), 0u) << said[1];
-  EXPECT_EQ(said[2], "PONG 7");
-  (*link)->abort();
+  });
+  {
+    std::lock_guard lock(mutex);
+    EXPECT_TRUE(answered) << said.size() << " messages";
+    if (answered) {
+      EXPECT_EQ(said[0].rfind("HELLO Rescuer rescuer 1 ", 0), 0u) << said[0];
+      EXPECT_EQ(said[1].rfind("ERR ", 0), 0u) << said[1];
+      EXPECT_EQ(said[2], "PONG 7");
+    }
+  }
+  std::atomic<bool> aborted = false;
+  boost::asio::post(loop.io, [&] {
+    (*link)->abort();
+    aborted = true;
+  });
+  EXPECT_TRUE(wait_until([&] { return aborted.load(); }));
 }
 
 }  // namespace
