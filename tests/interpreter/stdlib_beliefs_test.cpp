@@ -5,7 +5,7 @@ namespace teamd::testing {
 namespace {
 
 TEST(StdlibBeliefs, asserta_assertz_abolish_and_belief) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.asserta(b(1)); .asserta(b(2)); .findall(X, b(X), L); .print(L))", {"[2,1]"}},
       {R"(.assertz(b(1)); .assertz(b(2)); .findall(X, b(X), L); .print(L))", {"[1,2]"}},
       {R"(.asserta(c(1)); .belief(c(1)[source(S)]); .print(S))", {"self"}},
@@ -16,7 +16,7 @@ TEST(StdlibBeliefs, asserta_assertz_abolish_and_belief) {
       {R"(.asserta(X))",
        {"error wrong_arguments: Wrong argument for internal action 'asserta': first argument must be a ground literal (or rule)."}},
   },
-  "k(1). k(2).");
+  "k(1). k(2)."), "");
 }
 
 TEST(StdlibBeliefs, assert_generates_external_events) {
@@ -28,7 +28,7 @@ TEST(StdlibBeliefs, assert_generates_external_events) {
 }
 
 TEST(StdlibBeliefs, annotation_rewrites) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.add_annot(p(1), x, R); .print(R))", {"p(1)[x]"}},
       {R"(.add_annot(p[z], source(self), R); .add_annot(R, a, S); .print(S))", {"p[a,source(self),z]"}},
       {R"(.add_annot([a, b[y], 3], x, R); .print(R))", {"[a[x],b[x,y],3]"}},
@@ -37,7 +37,7 @@ TEST(StdlibBeliefs, annotation_rewrites) {
       {R"(.add_nested_source(p[source(a)], b, R); .print(R))", {"p[source(b)[source(a)]]"}},
       {R"(.add_nested_source([q, r[x]], b, R); .print(R))", {"[q[source(b)],r[source(b),x]]"}},
       {R"(.perceive; .print(ok))", {"ok"}},
-  });
+  }), "");
 }
 
 }  // namespace

@@ -81,8 +81,21 @@ struct Case {
   std::vector<std::string> expected;
 };
 
-inline void run_cases(const std::vector<Case>& cases, std::string_view beliefs = "") {
-  for (const Case& c : cases) EXPECT_EQ(run_body(c.body, beliefs), c.expected) << c.body;
+// Each row whose printed lines differ from what it expects, with what it printed; empty
+// when every row prints its lines (tests assert EXPECT_EQ(mismatched_cases(...), "")).
+inline std::string mismatched_cases(const std::vector<Case>& cases, std::string_view beliefs = "") {
+  auto joined = [](const std::vector<std::string>& lines) {
+    std::string text;
+    for (const std::string& l : lines) text += "\n    | " + l;
+    return text;
+  };
+  std::string report;
+  for (const Case& c : cases) {
+    const std::vector<std::string> got = run_body(c.body, beliefs);
+    if (got != c.expected)
+      report += c.body + "\n  printed:" + joined(got) + "\n  expected:" + joined(c.expected) + "\n";
+  }
+  return report;
 }
 
 }  // namespace teamd::testing

@@ -6,33 +6,33 @@ namespace teamd::testing {
 namespace {
 
 TEST(StdlibOutput, print_joins_arguments_with_strings_raw_and_free_variables_marked) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.print("a", 1, " ", f("s"), X))", {R"(a1 f("s")X<no-value>)"}},
       {R"(.println(1.5, [1,"x"], 2/4))", {R"(1.5[1,"x"]0.5)"}},
       {R"(.print)", {""}},
       {R"(.print("one"); .print("two"))", {"one", "two"}},
-  });
+  }), "");
 }
 
 TEST(StdlibOutput, printf_follows_java_format) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.printf("%s-%5.2f|%-4s|", a, 3.14159, "b"))", {"a- 3.14|b   |"}},
       {R"(.printf("%.0f items, %s", 3, 3))", {"3 items, 3.0"}},
       {R"(.printf("%d", 3))", {"error unknown: "}},
-  });
+  }), "");
 }
 
 TEST(StdlibOutput, puts_interpolates_plan_variables) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(X = 5; .puts("v=#{X} #{Y} #{a}"))", {"v=5 Y a"}},
       {R"(X = "s"; .puts("v=#{X}", S); .print(S, "!"))", {"v=s!"}},
-  });
+  }), "");
 }
 
 TEST(StdlibOutput, log_prints_info_and_above_only) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.log(info, "a", 1); .log(fine, "hidden"); .log(warning, w))", {"a1", "w"}},
-  });
+  }), "");
 }
 
 TEST(JavaFormat, conversions_as_java_prints_them) {

@@ -9,7 +9,7 @@ constexpr std::string_view count_g =
     ".relevant_plans({+!g}, L); .length(L, N); .print(N)";
 
 TEST(StdlibPlans, AnEqualPlanAddedTwiceIsStoredOnceWithBothSources) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {".add_plan({ @lbl +!g <- .print(hi) }, alice); "
        ".add_plan({ @lbl +!g <- .print(hi) }, self); " + std::string(count_g) + "; "
        ".relevant_plans({+!g}, _, [Label]); .print(Label)",
@@ -18,11 +18,11 @@ TEST(StdlibPlans, AnEqualPlanAddedTwiceIsStoredOnceWithBothSources) {
       {".add_plan({ +!g <- .print(hi) }, alice); .add_plan({ +!g <- .print(hi) }, bob); " +
            std::string(count_g),
        {"1"}},
-  });
+  }), "");
 }
 
 TEST(StdlibPlans, RemovePlanTakesOffOneSourceAndThePlanGoesWithTheLast) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {".add_plan({ @lbl +!g <- .print(hi) }, alice); "
        ".add_plan({ @lbl +!g <- .print(hi) }, self); "
        ".remove_plan(lbl, alice); " + std::string(count_g) + "; "
@@ -36,22 +36,22 @@ TEST(StdlibPlans, RemovePlanTakesOffOneSourceAndThePlanGoesWithTheLast) {
       // A plan of the agent's own source (source(self)) is removed by .remove_plan(L).
       {".add_plan({ @lbl +!g <- .print(hi) }); .remove_plan(lbl); " + std::string(count_g),
        {"0"}},
-  });
+  }), "");
 }
 
 TEST(StdlibPlans, ADifferentPlanUnderAnExistingLabelIsAnError) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {".add_plan({ @lbl +!g <- .print(hi) }); .add_plan({ @lbl +!g <- .print(other) })",
        {"error internal_action: there already is a plan with label lbl[source(self)]"}},
-  });
+  }), "");
 }
 
 TEST(StdlibPlans, PlanLabelGivesThePlanAsATerm) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {".add_plan({ @lbl +!g(X) <- .print(X) }); .plan_label(P, lbl); .print(P)",
        {"{ @lbl[source(self)] +!g(X) <- .print(X) }"}},
       {".plan_label(P, nothing_here)", {"error ia_failed: "}},
-  });
+  }), "");
 }
 
 TEST(StdlibPlans, ListPlansPrintsThePlansOfATrigger) {
@@ -64,7 +64,7 @@ TEST(StdlibPlans, ListPlansPrintsThePlansOfATrigger) {
 }
 
 TEST(StdlibTypes, NumberStructureLiteralList) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {"if (.number(3) & .number(-2.5)) { .print(yes) }; if (not .number(a) & not .number(\"3\")) { .print(no) }",
        {"yes", "no"}},
       {"if (.structure(f(x)) & .structure([a])) { .print(yes) }; if (not .structure(3)) { .print(no) }",
@@ -74,7 +74,7 @@ TEST(StdlibTypes, NumberStructureLiteralList) {
       {"if (.list([]) & .list([a|_])) { .print(yes) }; if (not .list(a) & not .list(f([]))) { .print(no) }",
        {"yes", "no"}},
       {".perceive; .print(perceived)", {"perceived"}},
-  });
+  }), "");
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ namespace {
 constexpr std::string_view kBeliefs = "p(1). p(2). p(3). q(X) :- p(X) & X > 1.";
 
 TEST(StdlibQueries, findall_setof_count_and_eval) {
-  run_cases(
+  EXPECT_EQ(mismatched_cases(
       {
           {R"(.findall(X, p(X), L); .print(L))", {"[1,2,3]"}},
           {R"(.findall(X, q(X), L); .print(L))", {"[2,3]"}},
@@ -21,7 +21,7 @@ TEST(StdlibQueries, findall_setof_count_and_eval) {
           {R"(.findall(X, 3, L))",
            {"error wrong_arguments: Wrong argument for internal action 'findall': second argument must be a formula"}},
       },
-      kBeliefs);
+      kBeliefs), "");
 }
 
 }  // namespace

@@ -5,7 +5,7 @@ namespace teamd::testing {
 namespace {
 
 TEST(StdlibStrings, string_and_term2string_both_directions) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.string("a"); .print(yes))", {"yes"}},
       {R"(.string(a))", {"error ia_failed: "}},
       {R"(.term2string(f(X,"s",1.5), S); .print(S); .string(S))", {R"(f(X,"s",1.5))"}},
@@ -14,11 +14,11 @@ TEST(StdlibStrings, string_and_term2string_both_directions) {
       {R"(.term2string(a, "a"); .print(same))", {"same"}},
       {R"(.term2string(a, "b"))", {"error ia_failed: "}},
       {R"(.term2string(a, b))", {"error internal_action: invalid case of term2string"}},
-  });
+  }), "");
 }
 
 TEST(StdlibStrings, substring_searches_and_extracts) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.substring("b", "abcb"); .print(yes))", {"yes"}},
       {R"(.substring("z", "abcb"))", {"error ia_failed: "}},
       {R"(.findall(P, .substring("b", "abcb", P), L); .print(L))", {"[1,3]"}},
@@ -27,11 +27,11 @@ TEST(StdlibStrings, substring_searches_and_extracts) {
       {R"(.substring(S, "hello", 2); .print(S))", {"llo"}},
       {R"(.substring(S, "hello", 2, 9))", {"error unknown: "}},
       {R"(.substring(ell, hello); .print(atoms))", {"atoms"}},
-  });
+  }), "");
 }
 
 TEST(StdlibStrings, case_conversion_and_regex_replace) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.lower_case("HeLLo", S); .upper_case(abc, T); .print(S, T))", {"helloABC"}},
       {R"(.replace("banana", "an", "AN", S); .print(S))", {"bANANa"}},
       {R"(.replace("a1b22", "[0-9]+", "#", S); .print(S))", {"a#b#"}},
@@ -45,7 +45,7 @@ TEST(StdlibStrings, case_conversion_and_regex_replace) {
       {R"(.replace("a.b", ".", "x", S); .print(S))", {"xxx"}},
       {R"(.delete("ri", "ring ring", S); .print(S))", {"ng ng"}},
       {R"(.puts("#{X} #{} #{a b} ##{_1}#{Y", S); .print(S))", {"X #{} #{a b} #_1#{Y"}},
-  });
+  }), "");
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ TEST(StdlibTypes, type_tests_follow_jasons_term_classes) {
 }
 
 TEST(StdlibTypes, type_names_and_copy_term) {
-  run_cases({
+  EXPECT_EQ(mismatched_cases({
       {R"(.findall(T, .type(b, T), L); .print(L))", {"[atom,literal,ground]"}},
       {R"(.findall(T, .type([a], T), L); .print(L))", {"[list,structure,ground]"}},
       {R"(.findall(T, .type(f(X), T), L); .print(L))", {"[literal,structure]"}},
@@ -52,7 +52,7 @@ TEST(StdlibTypes, type_names_and_copy_term) {
       {R"(X = g(Y); .rename_apart(X, g(Z)); Y = 1; .ground(Z))", {"error ia_failed: "}},
       {R"(.internal_action(.print(a)); .internal_action(lib.act); .print(yes))", {"yes"}},
       {R"(.internal_action(print(a)))", {"error ia_failed: "}},
-  });
+  }), "");
 }
 
 }  // namespace
