@@ -98,3 +98,16 @@ if(EXISTS ${conformance_dir}/check)
     set_tests_properties(conformance_check_${program} PROPERTIES TIMEOUT 30)
   endforeach()
 endif()
+
+# Programs with the output Jason 3.3.2 gives them (tests/jason/NAME: a .mas2j, its .asl files,
+# expected.txt and expected.rc recorded with scripts/jason-expect): one test each, run through
+# the real teamd and compared as tests/jason/run_program.sh says.
+file(GLOB jason_programs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jason/*)
+foreach(program_dir ${jason_programs})
+  if(IS_DIRECTORY ${program_dir} AND EXISTS ${program_dir}/expected.txt)
+    get_filename_component(program ${program_dir} NAME)
+    add_test(NAME jason_${program}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jason/run_program.sh $<TARGET_FILE:teamd> ${program_dir})
+    set_tests_properties(jason_${program} PROPERTIES TIMEOUT 60)
+  endif()
+endforeach()
