@@ -58,7 +58,9 @@ class Resolver {
     auto [t, offset] = env_.deref(t_in, offset_in);
     switch (t->kind()) {
       case TermKind::var:
-        return renamer_.rename(offset + t->var_index(), t->var_name());
+        // A variable bound to a free one keeps its own name, as Jason prints it (X = Y;
+        // .print(X) shows X, not Y): only the identity is the other variable's.
+        return renamer_.rename(offset + t->var_index(), t_in.is_var() ? t_in.var_name() : t->var_name());
       case TermKind::atom:
       case TermKind::number:
       case TermKind::string:
