@@ -147,10 +147,13 @@ struct number_token : x3::parser<number_token> {
   }
 };
 
-// A string "..." with the escapes \n \t \r \b \f \\ \" \'; it may not span lines. A bad
-// escape or a missing closing quote is an expectation failure at that point, named
-// like the grammar rules before this parser existed. The value views the source, or
-// the arena when an escape had to be replaced.
+// A string "..." as Jason's lexer takes it: the escapes \n \t \r \b \f \\ \' \" and octal
+// ones (\7, \77, \377); it may not span lines. Jason's value is the text as written with
+// only `\n` made a newline and `\"` a quote, scanning left to right (so `\t` stays two
+// characters and `\\n` is a backslash and a newline): the same here. A bad escape or a
+// missing closing quote is an expectation failure at that point, named like the grammar
+// rules before this parser existed. The value views the source, or the arena when an
+// escape had to be replaced.
 struct string_token : x3::parser<string_token> {
   using attribute_type = std::string_view;
   static bool const has_attribute = true;
@@ -176,22 +179,27 @@ struct string_token : x3::parser<string_token> {
       return true;
     }
     std::string value(start, p);
+    const auto is_octal = [](char c) { return c >= '0' && c <= '7'; };
     while (p != last && *p == '\\') {
-      ++p;
-      char c = 0;
-      switch (p == last ? '\0' : *p) {
-        case 'n': c = '\n'; break;
-        case 't': c = '\t'; break;
-        case 'r': c = '\r'; break;
-        case 'b': c = '\b'; break;
-        case 'f': c = '\f'; break;
-        case '\\': c = '\\'; break;
-        case '"': c = '"'; break;
-        case '\'': c = '\''; break;
-        default: boost::throw_exception(x3::expectation_failure<iterator_type>(p, escape_name));
+      const char* const escape = p++;
+      const char e = p == last ? '\0' : *p;
+      if (e == 'n' || e == '"') {
+        value.push_back(e == 'n' ? '\n' : '"');
+        ++p;
+      } else if (e == '\\' && p + 1 != last && p[1] == 'n') {
+        value += "\\\n";  // Jason's replacement pairs the second backslash with the n
+        p += 2;
+      } else if (e == 't' || e == 'r' || e == 'b' || e == 'f' || e == '\\' || e == '\'') {
+        value.append(escape, p + 1);
+        ++p;
+      } else if (is_octal(e)) {
+        const char* end = p + 1;
+        for (int more = e <= '3' ? 2 : 1; more > 0 && end != last && is_octal(*end); --more) ++end;
+        value.append(escape, end);
+        p = end;
+      } else {
+        boost::throw_exception(x3::expectation_failure<iterator_type>(p, escape_name));
       }
-      value.push_back(c);
-      ++p;
       const char* run = p;
       plain_run();
       value.append(run, p);

@@ -52,7 +52,11 @@ TEST(Tokens, numbers_take_a_fraction_or_exponent_only_when_complete) {
 }
 
 TEST(Tokens, strings_unescape_and_report_bad_escapes_where_they_are) {
-  EXPECT_EQ(token_printed("\"tab\\tquote\\\"end\\\\\""), "\"tab\tquote\"end\\\"");
+  // As Jason: only \n and \" are replaced; \t, \\ and octal escapes stay as written.
+  EXPECT_EQ(token_printed("\"tab\\tquote\\\"end\\\\\""), "\"tab\\tquote\"end\\\\\"");
+  EXPECT_EQ(token_printed("\"nl\\nend\""), "\"nl\nend\"");
+  EXPECT_EQ(token_printed("\"bsn\\\\nend\""), "\"bsn\\\nend\"");
+  EXPECT_EQ(token_printed("\"oct\\101\\7\\3777\""), "\"oct\\101\\7\\3777\"");
   EXPECT_EQ(token_printed("\"caf\xc3\xa9\""), "\"caf\xc3\xa9\"");
   EXPECT_EQ(token_error_of("\"bad \\q escape\""),
             "1:7: expected an escape sequence (\\n \\t \\\" \\\\ ...) but found 'q'");
@@ -94,8 +98,8 @@ TEST(Tokens, trees_larger_than_an_arena_block_keep_their_values) {
   std::string value;
   std::string literal = "\"";
   for (int i = 0; i < 4000; ++i) {
-    value += "chunk " + std::to_string(i) + "\t";
-    literal += "chunk " + std::to_string(i) + "\\t";
+    value += "chunk " + std::to_string(i) + "\n";
+    literal += "chunk " + std::to_string(i) + "\\n";
   }
   literal += "\"";
   const ParseResult<Term> term = parse_term(literal);
@@ -104,14 +108,14 @@ TEST(Tokens, trees_larger_than_an_arena_block_keep_their_values) {
 
   std::string agent;
   for (int i = 0; i < 300; ++i)
-    agent += "+!g" + std::to_string(i) + " <- .print(\"n\\t" + std::to_string(i) + "\"); !h(" + std::to_string(i) + ").\n";
+    agent += "+!g" + std::to_string(i) + " <- .print(\"n\\n" + std::to_string(i) + "\"); !h(" + std::to_string(i) + ").\n";
   agent += "+!big <- ";
   for (int i = 0; i < 3000; ++i) agent += "!s(" + std::to_string(i) + ", \"v\\n" + std::to_string(i) + "\"); ";
   agent += "!last.\n";
   const ParseResult<AgentProgram> program = parse_agent_text(agent, "big.asl");
   ASSERT_TRUE(program.ok());
   ASSERT_EQ(program.value->plans.size(), 301u);
-  EXPECT_EQ(to_string(program.value->plans[299]->body->front().term), ".print(\"n\t299\")");
+  EXPECT_EQ(to_string(program.value->plans[299]->body->front().term), ".print(\"n\n299\")");
   const Body& big = *program.value->plans[300]->body;
   ASSERT_EQ(big.size(), 3001u);
   EXPECT_EQ(to_string(big[2999].term), "s(2999,\"v\n2999\")");

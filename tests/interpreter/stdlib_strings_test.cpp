@@ -40,8 +40,10 @@ TEST(StdlibStrings, case_conversion_and_regex_replace) {
       // Patterns without metacharacters take the literal path; its results are Java's too.
       {R"(.replace("aaaa", "aa", "b", S); .print(S))", {"bb"}},
       {R"(.replace("aaa", "aa", "", S); .print(S))", {"a"}},
-      {R"~(.replace("a-b", "-", "\\$", S); .print(S))~", {"a$b"}},
-      {R"(.replace("a-b", "-", "\\n", S); .print(S))", {"anb"}},
+      // "\\$" is two backslashes and a dollar (Jason's strings keep \\): Java's "Illegal group
+      // reference"; "\\n" is a backslash and a newline, which Java's replacement makes a newline.
+      {R"~(.replace("a-b", "-", "\\$", S); .print(S))~", {"error unknown: "}},
+      {R"(.replace("a-b", "-", "\\n", S); .print(S))", {"a\nb"}},
       {R"(.replace("a.b", ".", "x", S); .print(S))", {"xxx"}},
       {R"(.delete("ri", "ring ring", S); .print(S))", {"ng ng"}},
       {R"(.puts("#{X} #{} #{a b} ##{_1}#{Y", S); .print(S))", {"X #{} #{a b} #_1#{Y"}},

@@ -7,7 +7,8 @@
 #   exact | sorted | filter:REGEX | filter-sorted:REGEX | count:REGEX=N (one per line)
 # Several expected*.txt files mean Jason prints one of them (it is not deterministic there).
 set -u
-teamd=$1 dir=$(cd "$2" && pwd)
+case $1 in */*) teamd=$(cd "$(dirname "$1")" && pwd)/$(basename "$1");; *) teamd=$1;; esac
+dir=$(cd "$2" && pwd)
 mas2j=$(basename "$(ls "$dir"/*.mas2j | head -1)")
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 limit=$(cat "$dir/time-limit" 2>/dev/null || echo 20)
