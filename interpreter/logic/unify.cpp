@@ -157,15 +157,22 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
 }
 
 // Each annotation of the pattern must unify with some annotation of the target (the
-// first that does: Jason's greedy rule). A variable tail of the pattern's annotation
-// list takes the target's annotations that were not matched.
+// first that does: Jason's greedy rule, Pred.hasSubsetAnnot). One that none matches goes
+// into the target's variable tail when it has one (t[a] = t[b|V] binds V = [a]). A
+// variable tail of the pattern's list takes the target's annotations that were not
+// matched, followed by the target's tail. Both are built with `instantiate`, so that free
+// variables in them stay the target's.
 bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& target_annots,
                   std::uint32_t to, Bindings& env) {
   auto target = env.deref(target_annots, to);
   std::vector<std::pair<const Term*, std::uint32_t>> candidates;
-  for (auto c = target; c.term->is_cons(); c = env.deref(c.term->tail(), c.offset))
+  auto c = target;
+  for (; c.term->is_cons(); c = env.deref(c.term->tail(), c.offset))
     candidates.emplace_back(&c.term->head(), c.offset);
+  const bool target_has_tail = c.term->is_var();
+  const std::uint32_t target_tail_slot = target_has_tail ? c.offset + c.term->var_index() : 0;
   std::vector<bool> used(candidates.size(), false);
+  std::vector<Term> added_to_target;
   auto cursor = env.deref(pattern_annots, po);
   for (; cursor.term->is_cons(); cursor = env.deref(cursor.term->tail(), cursor.offset)) {
     bool matched = false;
@@ -176,13 +183,18 @@ bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& targ
         used[i] = matched = true;
       }
     }
-    if (!matched) return false;
+    if (!matched) {
+      if (!target_has_tail) return false;
+      added_to_target.push_back(instantiate(cursor.term->head(), cursor.offset, env));
+    }
   }
+  if (!added_to_target.empty()) env.bind(target_tail_slot, Term::list(std::span<const Term>(added_to_target)), 0);
   if (cursor.term->is_var()) {
     std::vector<Term> rest;
     for (std::size_t i = 0; i < candidates.size(); ++i)
-      if (!used[i]) rest.push_back(resolve(*candidates[i].first, candidates[i].second, env));
-    env.bind(cursor.offset + cursor.term->var_index(), Term::list(rest), 0);
+      if (!used[i]) rest.push_back(instantiate(*candidates[i].first, candidates[i].second, env));
+    Term tail = target_has_tail ? instantiate(*c.term, c.offset, env) : Term::nil();
+    env.bind(cursor.offset + cursor.term->var_index(), Term::list(std::span<const Term>(rest), std::move(tail)), 0);
   }
   return true;
 }
