@@ -2,6 +2,7 @@
 // hold a trail mark, the continuation to restore, and a generator of alternatives.
 #include "logic/solver.h"
 
+#include <optional>
 #include <utility>
 
 #include "logic/unify.h"
@@ -342,9 +343,41 @@ bool Query::solve_expr(const Term& expr, std::uint32_t offset) {
 
 namespace {
 
-Term univ_list(const Term& literal) {
+// `Literal =.. List` as Jason 3 writes it: [Namespace, Functor, Args, Annots], or without
+// the namespace when the other side is a list of three (Literal.getAsListOfTerms). A
+// negated literal's functor is the negated atom (~f).
+Term univ_list(const Term& literal, bool with_namespace) {
+  static const Term default_namespace = Term::atom("default");
   std::vector<Term> args(literal.args().begin(), literal.args().end());
-  return Term::list({Term::atom(literal.functor()), Term::list(args), literal.annots()});
+  Term functor = literal.negated() ? Term::structure(literal.functor(), std::vector<Term>{}, Term(), true)
+                                   : Term::atom(literal.functor());
+  if (!with_namespace) return Term::list({std::move(functor), Term::list(args), literal.annots()});
+  return Term::list({default_namespace, std::move(functor), Term::list(args), literal.annots()});
+}
+
+// The literal a =.. list describes: [Namespace,] Functor, Args, Annots (the namespace,
+// the arguments and the annotations may be left out); the functor an atom, a negated
+// atom or a string (Literal.newFromListOfTerms).
+std::optional<Term> literal_of_univ(const Term& list) {
+  std::vector<Term> parts = list_items(list);
+  std::size_t at = parts.size() == 4 ? 1 : 0;  // skip the namespace
+  if (parts.size() < at + 1) return std::nullopt;
+  const Term& functor = parts[at];
+  AtomId name;
+  bool negated = false;
+  if (functor.is_atom()) {
+    name = functor.atom_id();
+  } else if (functor.is_string()) {
+    name = intern(functor.string_value());
+  } else if (functor.is_literal() && functor.negated() && functor.args().empty()) {
+    name = functor.functor();
+    negated = true;
+  } else {
+    return std::nullopt;
+  }
+  std::vector<Term> args = parts.size() > at + 1 ? list_items(parts[at + 1]) : std::vector<Term>{};
+  Term annots = parts.size() > at + 2 ? parts[at + 2] : Term();
+  return Term::structure(name, std::move(args), std::move(annots), negated);
 }
 
 }  // namespace
@@ -366,14 +399,15 @@ bool Query::solve_relation(const Term& expr, std::uint32_t offset) {
     }
     case Op::univ: {
       const Term left = instantiate(lhs, offset, env_);
-      if (left.is_literal()) return unify(univ_list(left), 0, rhs, offset, env_);
-      if (!left.is_var()) return false;
       const Term right = instantiate(rhs, offset, env_);
-      std::vector<Term> parts = list_items(right);
-      if (parts.size() < 2 || !parts[0].is_atom()) return false;
-      Term annots = parts.size() > 2 ? parts[2] : Term();
-      Term built = Term::structure(parts[0].atom_id(), list_items(parts[1]), annots);
-      return unify(left, 0, built, 0, env_);
+      if (left.is_literal()) {
+        Term tail;
+        const bool three = right.is_cons() && list_items(right, &tail).size() == 3 && tail.is_nil();
+        return unify(univ_list(left, !three), 0, right, 0, env_);
+      }
+      if (!left.is_var()) return false;
+      const std::optional<Term> built = literal_of_univ(right);
+      return built && unify(left, 0, *built, 0, env_);
     }
     default: {
       auto x = evaluate(lhs, offset, env_, host_.arith_context());
