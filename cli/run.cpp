@@ -27,6 +27,7 @@ struct Options {
 constexpr const char* kUsage =
     "usage: teamd FILE.mas2j|FILE.asl [--threads N] [--speed X] [--log-level LEVEL]\n"
     "             [--max-time SECONDS] [--fake-nxt] [--seed N] [--svg FILE] [--arena FILE]\n"
+    "             [--faults delay=MIN-MAX,reorder=P,dup=P,drop=P,seed=N]\n"
     "       teamd check FILE.asl|FILE.mas2j ...\n";
 
 std::optional<double> number(const std::string& text) {
@@ -74,6 +75,15 @@ std::optional<Options> parse_options(const std::vector<std::string>& args) {
         return std::nullopt;
       }
       o.environments.seed = seed;
+    } else if (a == "--faults") {
+      auto v = value();
+      if (!v) return std::nullopt;
+      auto faults = parse_message_faults(*v);
+      if (!faults) {
+        std::fprintf(stderr, "teamd: %s\n", faults.error().message.c_str());
+        return std::nullopt;
+      }
+      o.runtime.message_faults = *faults;
     } else if (a == "--svg" || a == "--arena") {
       auto v = value();
       if (!v) return std::nullopt;
@@ -137,7 +147,15 @@ int run_mas(const std::vector<std::string>& args) {
       return 2;
     }
   }
-  return runtime.run();
+  const int status = runtime.run();
+  if (const MessageFaults* faults = runtime.message_faults()) {
+    const auto c = faults->counts();
+    std::fprintf(stderr, "teamd: message faults (%s): %llu messages, %llu delayed, %llu overtaken, %llu duplicated, %llu dropped\n",
+                 describe(faults->options()).c_str(), static_cast<unsigned long long>(c.messages),
+                 static_cast<unsigned long long>(c.delayed), static_cast<unsigned long long>(c.reordered),
+                 static_cast<unsigned long long>(c.duplicated), static_cast<unsigned long long>(c.dropped));
+  }
+  return status;
 }
 
 }  // namespace teamd

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "mas/message_faults.h"
 #include "mas/scheduler.h"
 #include "stdlib/stdlib.h"
 #include "syntax/parse.h"
@@ -37,12 +38,14 @@ struct Runtime::Impl {
   asio::io_context io;
   asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
   Scheduler<Agent*> scheduler;
+  std::unique_ptr<MessageFaults> faults;  // --faults: delay, reorder, duplicate, drop
 };
 
 Runtime::Runtime(RuntimeOptions options)
     : options_(std::move(options)), clock_(options_.speed),
       impl_(std::make_unique<Impl>(*this, options_.threads)) {
   register_standard_library(actions_);
+  if (options_.message_faults.enabled) impl_->faults = std::make_unique<MessageFaults>(options_.message_faults);
   if (!options_.output) {
     options_.output = [](std::string_view line) {
       std::fwrite(line.data(), 1, line.size(), stdout);
@@ -69,6 +72,8 @@ void Runtime::set_environment(std::unique_ptr<Environment> environment) {
 }
 
 void* Runtime::executor_context() { return &impl_->io; }
+
+const MessageFaults* Runtime::message_faults() const { return impl_->faults.get(); }
 
 Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram& program,
                                     const std::string& url, const AgentSettings* settings) {
@@ -348,6 +353,19 @@ Expected<bool> Runtime::send(const Message& message) {
     if (it != by_name_.end()) receiver = it->second;
   }
   if (!receiver || receiver->stopped()) return Error{"no agent " + std::string(atom_name(message.receiver))};
+  if (impl_->faults) {  // each copy delivered later (or never); the sender is told it was sent
+    for (const double real_ms : impl_->faults->deliveries(message)) {
+      schedule_at(clock_.now_ms() + real_ms * clock_.speed(), [this, message] {
+        Agent* r = nullptr;
+        {
+          std::shared_lock lock(agents_mutex_);
+          if (auto it = by_name_.find(message.receiver); it != by_name_.end()) r = it->second;
+        }
+        if (r && !r->stopped() && r->post_message(message)) schedule(*r);
+      });
+    }
+    return true;
+  }
   if (!receiver->post_message(message)) return false;
   schedule(*receiver);
   return true;
