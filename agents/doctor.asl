@@ -7,6 +7,13 @@ available_requirements([r2]).
 teamwork_quiet.
 care_ms(Sev, Ms) :- Ms = Sev * 8000.          // Red 24 s, Navy 16 s, Green 8 s
 
+// My bid for a patient: how far my robot (its pose percept) is from them. The rescuer gives
+// each patient to the free doctor with the lowest bid (claim_policy(cheapest)); no pose
+// yet: bid 0, ties by name.
+bid(rescue, a2, injured(K), D) :-
+    pose(X0, Y0, _) & outcome(rescue, a1, injured(K), found(X, Y, _)) &
+    D = math.sqrt((X - X0) * (X - X0) + (Y - Y0) * (Y - Y0)).
+
 // The most severe patient first (the library's priority rule).
 priority(rescue, a2, I, Sev) :- outcome(rescue, a1, I, found(_, _, C)) & severity(C, Sev).
 

@@ -6,6 +6,7 @@
 mission(rescue, p).
 available_requirements([r1]).
 team_policy(p, all).            // both doctors join: they share the patients
+claim_policy(cheapest).         // each patient to the nearest free doctor (their bids)
 formation_deadline(1000).
 heartbeat(2000, 6000).          // generous: at --speed 20 one mission second is 50 ms
 teamwork_quiet.                 // the library's own lines off: one line per event below

@@ -27,7 +27,7 @@ struct Options {
 constexpr const char* kUsage =
     "usage: teamd FILE.mas2j|FILE.asl [--threads N] [--speed X] [--log-level LEVEL]\n"
     "             [--max-time SECONDS] [--fake-nxt] [--seed N] [--svg FILE] [--arena FILE]\n"
-    "             [--faults delay=MIN-MAX,reorder=P,dup=P,drop=P,seed=N]\n"
+    "             [--message-faults delay=MIN-MAX,reorder=P,dup=P,drop=P,seed=N]\n"
     "       teamd check FILE.asl|FILE.mas2j ...\n";
 
 std::optional<double> number(const std::string& text) {
@@ -75,7 +75,7 @@ std::optional<Options> parse_options(const std::vector<std::string>& args) {
         return std::nullopt;
       }
       o.environments.seed = seed;
-    } else if (a == "--faults") {
+    } else if (a == "--message-faults") {
       auto v = value();
       if (!v) return std::nullopt;
       auto faults = parse_message_faults(*v);

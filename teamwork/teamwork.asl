@@ -14,21 +14,41 @@
 
 // ---------------------------------------------------------------- parameters
 
-tw_deadline(D) :- formation_deadline(D).
-tw_deadline(1000) :- not formation_deadline(_).
+// Every timeout of the library is mission time (scaled by --speed) with a floor in real
+// time, real_time_floor(Ms) (default 2000 real ms; tw_floor_ms/1 holds it in mission ms,
+// set by !tw_init): at --speed 200 a 1000 ms deadline would be 5 ms of real time.
+tw_real_floor(F) :- real_time_floor(F).
+tw_real_floor(2000) :- not real_time_floor(_).
+tw_at_least(Ms, E) :- tw_floor_ms(F) & E = math.max(Ms, F).
+tw_at_least(Ms, Ms) :- not tw_floor_ms(_).
+tw_deadline(D) :- formation_deadline(D0) & tw_at_least(D0, D).
+tw_deadline(D) :- not formation_deadline(_) & tw_at_least(1000, D).
 tw_policy(P, X) :- team_policy(P, X).
 tw_policy(P, X) :- not team_policy(P, _) & team_policy(X).
 tw_policy(P, minimal) :- not team_policy(P, _) & not team_policy(_).
 tw_idle(Ms) :- idle_timeout(Ms).
 tw_idle(2000) :- not idle_timeout(_).
+// How long a request waits for its answer before it is asked again (3 times at most).
+tw_answer_wait(W) :- tw_idle(I) & tw_at_least(I, W).
 tw_max_attempts(N) :- max_attempts(N).
 tw_max_attempts(3) :- not max_attempts(_).
-tw_heartbeat(Period, Timeout) :- heartbeat(Period, Timeout).
-tw_heartbeat(1000, 3000) :- not heartbeat(_, _) & not heartbeat(off).
+tw_heartbeat(Period, Timeout) :- heartbeat(P0, T0) & tw_hb_floor(P0, T0, Period, Timeout).
+tw_heartbeat(Period, Timeout) :- not heartbeat(_, _) & not heartbeat(off) & tw_hb_floor(1000, 3000, Period, Timeout).
+tw_hb_floor(P0, T0, P, T) :- tw_floor_ms(F) & P = math.max(P0, F / 8) & T = math.max(T0, F).
+tw_hb_floor(P, T, P, T) :- not tw_floor_ms(_).
+// Consecutive heartbeats a member may miss before it counts as lost.
+tw_heartbeat_misses(2).
 tw_link_grace(Ms) :- link_grace(Ms).
 tw_link_grace(0) :- not link_grace(_).
-// Robot link down (the NXT bridge's percept): no volunteering, no requirements to offer.
-tw_offline :- nxt_disconnected(_, _).
+// Body or link down: the environment-neutral percept body_down(Name, Reason) (the NXT
+// bridge adds it with its nxt_disconnected; any environment may): no volunteering.
+tw_offline :- body_down(_, _).
+// The volunteer's bid for a call (bid/3, the application's rule) and for an item (bid/4):
+// a cost, lower is better, 0 when the application has none.
+tw_bid(T, P, C) :- bid(T, P, C).
+tw_bid(T, P, 0) :- not bid(T, P, _).
+tw_item_bid(T, A, I, C) :- bid(T, A, I, C).
+tw_item_bid(T, A, I, 0) :- not bid(T, A, I, _).
 
 // ---------------------------------------------------------------- requirements
 
@@ -107,29 +127,53 @@ tw_all_done(T) :-
 +!tw_next_round(R) <- R = 1; +tw_round_counter(1).
 
 // C++ actions when teamd registered them (register_teamwork_actions), else AgentSpeak.
-+!tw_missing(R, A, M) : tw_impl(asl) <- .difference(R, A, M).
-+!tw_missing(R, A, M) <- teamwork.missing(R, A, M).
--!tw_missing(R, A, M) <- +tw_impl(asl); .difference(R, A, M).
+// Which: a probe that cannot fail when they are registered (teamwork.missing of empty
+// lists), once per agent; then the real-time floor in mission ms (teamwork.mission_ms
+// knows the clock's speed; without it the speed is taken as 1).
++!tw_init : tw_impl(_) <- true.
++!tw_init <-
+    !tw_probe;
+    ?tw_real_floor(F);
+    if (tw_impl(cpp)) { teamwork.mission_ms(F, Ms) } else { Ms = F };
+    .abolish(tw_floor_ms(_)); +tw_floor_ms(Ms).
++!tw_probe <- teamwork.missing([], [], []); +tw_impl(cpp).
+-!tw_probe <- +tw_impl(asl).
+
++!tw_missing(R, A, M) : tw_impl(cpp) <- teamwork.missing(R, A, M).
++!tw_missing(R, A, M) <- .difference(R, A, M).
 
 // Team = [[Agent, Assigned], ...], or none when the offers cannot cover Missing.
-+!tw_cover(M, Offers, Pol, Team) : tw_impl(asl) <- !tw_cover_asl(M, Offers, Pol, Team).
-+!tw_cover(M, Offers, Pol, Team) <- teamwork.cover(M, Offers, Team, Pol).
--!tw_cover(M, Offers, Pol, Team)[error_msg(Msg)] : .substring("was not found", Msg) <-
-    +tw_impl(asl); !tw_cover_asl(M, Offers, Pol, Team).
--!tw_cover(_M, _Offers, _Pol, none).
++!tw_cover(M, Offers, Pol, Team) : tw_impl(cpp) <-
+    if (teamwork.cover(M, Offers, T0, Pol)) { Team = T0 } else { Team = none }.
++!tw_cover(M, Offers, Pol, Team) <- !tw_cover_asl(M, Offers, Pol, Team).
 
+tw_offer(Offers, A, Pr, 0) :- .member([A, Pr], Offers).
+tw_offer(Offers, A, Pr, C) :- .member([A, Pr, C], Offers).
 +!tw_cover_asl(M0, Offers, Pol, Team) <-
     .union(M0, [], M);
-    .findall(A, .member([A, _], Offers), As0);
+    .findall(A, tw_offer(Offers, A, _, _), As0);
     .union(As0, [], As);
     .findall([A, P],
              .member(A, As) &
-             .findall(R, .member([A, Pr], Offers) & .member(R, Pr) & .member(R, M), P0) &
+             .findall(R, tw_offer(Offers, A, Pr, _) & .member(R, Pr) & .member(R, M), P0) &
              .union(P0, [], P) & P \== [],
              Norm);
     if (M == []) { Team = [] }
     elif (Pol == all) { if (tw_covers(M, Norm)) { Team = Norm } else { Team = none } }
+    elif (Pol == cheapest) {
+        .length(Norm, N);
+        .findall(c(Cost, K, C),
+                 .range(K, 1, N) & tw_combination(K, Norm, C) & tw_covers(M, C) & tw_cost(Offers, C, Cost),
+                 Cs);
+        if (Cs == []) { Team = none } else { .min(Cs, c(_, _, Team)) }
+    }
     else { .length(Norm, N); !tw_min_cover(M, Norm, 1, N, Team) }.
+// The cost of a cover: each member's least bid.
+tw_cost(Offers, C, Cost) :-
+    .findall(X, .member([A, _], C) & .findall(Y, tw_offer(Offers, A, _, Y), Ys) & .min(Ys, X), Xs) &
+    tw_sum(Xs, Cost).
+tw_sum([], 0).
+tw_sum([X | Xs], S) :- tw_sum(Xs, S0) & S = S0 + X.
 +!tw_min_cover(_M, _Norm, K, N, Team) : K > N <- Team = none.
 +!tw_min_cover(M, Norm, K, _N, Team) : tw_combination(K, Norm, C) & tw_covers(M, C) <- Team = C.
 +!tw_min_cover(M, Norm, K, N, Team) <- !tw_min_cover(M, Norm, K + 1, N, Team).
@@ -171,14 +215,18 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 +!tw_cleanup(T) <-
     .abolish(outcome(T, _, _, _)); .abolish(claimed(T, _, _, _)); .abolish(exhausted(T, _, _));
     .abolish(plan_failed(T, _)); .abolish(task_status(T, _)); .abolish(tw_stopped(T));
-    .abolish(tw_grant(T, _, _, _)); .abolish(tw_failures(T, _, _, _)); .abolish(team(T, _, _));
+    .abolish(tw_grant(T, _, _, _, _)); .abolish(tw_failures(T, _, _, _)); .abolish(team(T, _, _));
     .abolish(initiator(T, _)); .abolish(lost(T, _, _)); .abolish(tw_left(T));
     .abolish(impossible_reason(T, _)); .abolish(tw_joined(T, _)); .abolish(tw_repairing(T));
-    .abolish(tw_end_ack(T)); .abolish(tw_running(T, _, _)).
+    .abolish(tw_end_ack(T)); .abolish(tw_running(T, _, _));
+    .abolish(tw_claiming(T, _, _, _)); .abolish(tw_holding(T, _, _, _)); .abolish(tw_claim_no(T, _, _, _, _));
+    .abolish(tw_taken(T, _, _, _, _)); .abolish(tw_news_seq(T, _, _, _)); .abolish(tw_team_v(T, _, _));
+    .abolish(tw_misses(T, _, _)); .abolish(tw_bids(T, _, _, _)); .abolish(tw_seen(T, _, _, _, _)).
 
 // ================================================================ 1. recognition
 
 +!check_requirements(T) : tw_task_plans(T, [P | _]) <-
+    !tw_init;
     ?tw_plan_reqs(P, Rs); ?tw_available(Av);
     !tw_missing(Rs, Av, M);
     !tw_note_requirements(T, P, Rs, M);
@@ -236,6 +284,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 // Contract net: call for proposals with the missing requirements; after the deadline a
 // cover of them among the volunteers; the team told to every member, who confirm.
 +!form_team(T, P) <-
+    !tw_init;
     .my_name(Me);
     ?tw_plan_reqs(P, Rs); ?tw_available(Av);
     !tw_missing(Rs, Av, M);
@@ -251,6 +300,12 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     !tw_set_team(T, P, [[Me, Mine] | New]);
     ?tw_deadline(D);
     .wait(tw_all_joined(T, P, [[Me, Mine] | New]), D, _);
+    // A member silent so far is asked once more (its confirmation may have been lost).
+    .findall(A, .member([A, _], New) & not tw_joined(T, P)[source(A)], Silent0);
+    if (Silent0 \== []) {
+        for (.member(A, Silent0)) { !tw_send_quietly(A, achieve, tw_confirm(T, P)) };
+        .wait(tw_all_joined(T, P, [[Me, Mine] | New]), D, _)
+    };
     .findall(A, .member([A, _], New) & not tw_joined(T, P)[source(A)], Silent);
     if (Silent \== []) {
         !tw_say(["no confirmation from ", Silent, ": they are left out"]);
@@ -265,17 +320,23 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     ?team(T, P, Team);
     !tw_say(["team for ", T, " with plan ", P, ": ", Team]).
 
-// New = [[Agent, Assigned], ...] covering Missing, or none(NobodyOffered).
+// New = [[Agent, Assigned], ...] covering Missing, or none(NobodyOffered). Every agent
+// answers a call (propose or refuse): formation goes on as soon as all have answered; the
+// deadline only bounds the silence of those that do not.
+tw_proposal(T, P, A, O, R, 0) :- propose(T, P, A, O, R)[source(A)].
+tw_proposal(T, P, A, O, R, C) :- propose(T, P, A, O, R, C)[source(A)].
+tw_answered(R, N) :- propose(_, _, N, _, R)[source(N)] | propose(_, _, N, _, R, _)[source(N)] | refuse(_, _, N, R)[source(N)].
+tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \== Me & not tw_answered(R, N)).
 +!tw_recruit(T, P, Missing, Exclude, New) <-
     !tw_next_round(Round);
     !tw_say(["call for proposals for ", T, " with plan ", P, ": missing ", Missing]);
     +tw_open(Round);
     .broadcast(tell, cfp(T, P, Missing, Round));
     ?tw_deadline(D);
-    .wait(D);
+    .wait(tw_all_answered(Round), D, _);
     -tw_open(Round);
-    .findall([A, O], propose(T, P, A, O, Round)[source(A)] & not .member(A, Exclude), Offers);
-    .abolish(propose(_, _, _, _, Round));
+    .findall([A, O, C], tw_proposal(T, P, A, O, Round, C) & not .member(A, Exclude), Offers);
+    .abolish(propose(_, _, _, _, Round)); .abolish(propose(_, _, _, _, Round, _)); .abolish(refuse(_, _, _, Round));
     ?tw_policy(P, Pol);
     !tw_cover(Missing, Offers, Pol, Cover);
     if (Cover == none) {
@@ -286,35 +347,60 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
         New = Cover
     }.
 
-// A late or foreign proposal is dropped.
+// A late or foreign answer is dropped.
 +propose(T, P, A, O, Round)[source(_S)] : not tw_open(Round) <- .abolish(propose(T, P, A, O, Round)).
 +propose(_, _, _, _, _).
++propose(T, P, A, O, Round, C)[source(_S)] : not tw_open(Round) <- .abolish(propose(T, P, A, O, Round, C)).
++propose(_, _, _, _, _, _).
++refuse(T, P, A, Round)[source(_S)] : not tw_open(Round) <- .abolish(refuse(T, P, A, Round)).
++refuse(_, _, _, _).
 
-// Volunteering: I know the plan and have some of what is missing.
+// Volunteering: I know the plan and have some of what is missing; the proposal carries my
+// bid (bid/3). Otherwise I refuse, so that the initiator need not wait for me.
 +cfp(T, P, Missing, Round)[source(L)] :
         plan(P, _) & tw_available(Av) & .intersection(Missing, Av, O) & O \== [] &
         .my_name(Me) & L \== Me & not tw_offline & not tw_left(T) &
         not (initiator(T, L) & tw_member(T, Me) & not tw_ended(T)) <-
     .abolish(cfp(T, P, Missing, Round));
+    !tw_init;
+    ?tw_bid(T, P, Cost);
     !tw_say(["volunteering for ", T, " (plan ", P, ", asked by ", L, ") with ", O]);
-    .send(L, tell, propose(T, P, Me, O, Round)).
-+cfp(T, P, Missing, Round) <- .abolish(cfp(T, P, Missing, Round)).
+    .send(L, tell, propose(T, P, Me, O, Round, Cost)).
++cfp(T, P, Missing, Round)[source(L)] <-
+    .abolish(cfp(T, P, Missing, Round));
+    .my_name(Me);
+    if (L \== Me) { !tw_send_quietly(L, tell, refuse(T, P, Me, Round)) }.
 
+// The team is told with a version (the initiator's counter, never reset): a member keeps
+// the latest, so a team message overtaken by an older one does not undo a repair.
 +!tw_set_team(T, P, Team) <-
     .abolish(team(T, _, _));
     +team(T, P, Team);
-    !tw_tell_team(T, team(T, P, Team));
+    !tw_next_team_version(V);
+    !tw_tell_team(T, tw_team(T, P, Team, V));
     !tw_hook(team_changed(T, P, Team)).
++!tw_next_team_version(V) : tw_team_counter(N) <- -tw_team_counter(N); V = N + 1; +tw_team_counter(V).
++!tw_next_team_version(1) <- +tw_team_counter(1).
 
 // A member learns its team (first time or after a repair).
-+team(T, P, Team)[source(L)] : L \== self <-
-    .findall(X, team(T, _, X) & X \== Team, Old);
-    for (.member(X, Old)) { .abolish(team(T, _, X)) };
++tw_team(T, P, Team, V)[source(L)] <-
+    .abolish(tw_team(T, P, Team, V));
+    !tw_init;
+    !tw_take_team(T, P, Team, V, L).
+@tw_take_team_old[atomic]
++!tw_take_team(T, P, _Team, V, L) : tw_team_v(T, L, V0) & V0 >= V <- .send(L, tell, tw_joined(T, P)).
+@tw_take_team[atomic]
++!tw_take_team(T, P, Team, V, L) <-
+    .abolish(tw_team_v(T, _, _)); +tw_team_v(T, L, V);
+    .abolish(team(T, _, _)); +team(T, P, Team);
     .abolish(initiator(T, _)); +initiator(T, L);
     .abolish(tw_left(T));
     .send(L, tell, tw_joined(T, P));
     !tw_hook(team_changed(T, P, Team)).
 +team(_, _, _).
+// The initiator asks again for a confirmation it did not get.
++!tw_confirm(T, P)[source(L)] : team(T, P, _) & initiator(T, L) <- .send(L, tell, tw_joined(T, P)).
++!tw_confirm(_, _).
 
 // ================================================================ 4. plan execution cycle
 
@@ -327,7 +413,17 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     !!tw_cycle(T);
     if (tw_heartbeat(_, _)) { !!tw_heartbeat(T) };
     .wait(task_status(T, _) | plan_failed(T, _));
-    if (task_status(T, _)) { ?tw_deadline(D); .wait(tw_all_acked_end(T), D, _) };
+    if (task_status(T, S)) {
+        ?tw_deadline(D);
+        .wait(tw_all_acked_end(T), D, _);
+        // A member that did not acknowledge is told once more (either message may be lost).
+        .my_name(Me2);
+        .findall(X, tw_member(T, X) & X \== Me2 & not tw_end_ack(T)[source(X)], Silent);
+        if (Silent \== []) {
+            for (.member(X, Silent)) { !tw_send_quietly(X, achieve, tw_end(T, S)) };
+            .wait(tw_all_acked_end(T), D, _)
+        }
+    };
     if (task_status(T, impossible)) {
         if (not impossible_reason(T, _)) { +impossible_reason(T, unknown) };
         ?impossible_reason(T, Why);
@@ -335,13 +431,20 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     } elif (plan_failed(T, P)) {
         .fail(error(plan_failed), task(T), plan(P))
     }.
-// The initiator tells the team just before asking: the team belief is there, but its
-// +team plan (which records the initiator) may not have run yet, so wait for it.
-+!execute_team_plan(T)[source(L)]
-    : not tw_is_initiator(T) & (initiator(T, L) | team(T, _, _)[source(L)]) <-
+// The initiator tells the team before asking, but messages may overtake each other: wait
+// for the team from L. A second request while the cycle runs (a duplicate) is ignored.
++!execute_team_plan(T)[source(L)] : not tw_is_initiator(T) & L \== self <-
+    !tw_init;
     if (not initiator(T, L)) { ?tw_deadline(D); .wait(initiator(T, L), D, _) };
-    .abolish(tw_stopped(T)); .abolish(tw_left(T)); .abolish(tw_running(T, _, _));
-    !tw_cycle(T).
+    if (not initiator(T, L)) { !tw_say(["no team for ", T]); .fail(error(no_team), task(T)) };
+    if (not .intend(tw_cycle(T))) {
+        .abolish(tw_stopped(T)); .abolish(tw_left(T)); .abolish(tw_running(T, _, _));
+        !tw_cycle(T)
+    }.
+// The initiator asks again for an end it was not told of.
++!tw_end(T, _S)[source(L)] : initiator(T, L) & task_status(T, _) <- .send(L, tell, tw_end_ack(T)).
++!tw_end(T, S)[source(L)] : initiator(T, L) <- +task_status(T, S).
++!tw_end(_, _).
 +!execute_team_plan(T) <-
     !tw_say(["no team for ", T]);
     .fail(error(no_team), task(T)).
@@ -418,57 +521,13 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 
 // Outcomes reach every member; the producer and the initiator look for the end.
 +outcome(T, A, I, V)[source(S)] <-
-    .abolish(claimed(T, A, I, _));
+    .abolish(claimed(T, A, I, _)); .abolish(tw_claim_no(T, A, I, _, _)); .abolish(tw_bids(T, A, I, _));
     !tw_hook(outcome_received(T, A, I, V));
     if (S == self | tw_is_initiator(T)) { !tw_check_end(T) }.
 +exhausted(T, _A, _M)[source(S)] : S == self | tw_is_initiator(T) <- !tw_check_end(T).
 +exhausted(_, _, _).
 
-// ---- claims, arbitrated by the initiator in arrival order
-
-+!tw_claim(T, A, I, G) : tw_is_initiator(T) <- .my_name(Me); !tw_grant(T, A, I, Me, G).
-+!tw_claim(T, A, I, G) : initiator(T, L) <-
-    .abolish(tw_grant(T, A, I, _));
-    !tw_send(T, L, achieve, tw_claim_request(T, A, I));
-    ?tw_idle(Ms);
-    .wait(tw_grant(T, A, I, _), Ms, _);
-    if (tw_grant(T, A, I, yes)) { G = yes } else { G = no };
-    .abolish(tw_grant(T, A, I, _)).
-+!tw_claim(_T, _A, _I, no).
-
-+!tw_claim_request(T, A, I)[source(M)] <- !tw_grant(T, A, I, M, G); .send(M, tell, tw_grant(T, A, I, G)).
-
-@tw_grant_yes[atomic]
-+!tw_grant(T, A, I, M, G) :
-        tw_member(T, M) & not tw_ended(T) & not claimed(T, A, I, _) & not outcome(T, A, I, _) <-
-    +claimed(T, A, I, M);
-    G = yes;
-    !tw_tell_team(T, claimed(T, A, I, M)).
-+!tw_grant(_T, _A, _I, _M, G) <- G = no.
-
-// ---- releasing an item (the perform failed or was abandoned): back to the pool
-
-+!tw_release(T, A, I, Why) : tw_is_initiator(T) <- .my_name(Me); !tw_do_release(T, A, I, Me, Why).
-+!tw_release(T, A, I, Why) : initiator(T, L) <-
-    .abolish(claimed(T, A, I, _));
-    !tw_send(T, L, achieve, tw_release_request(T, A, I, Why)).
-+!tw_release(_, _, _, _).
-
-+!tw_release_request(T, A, I, Why)[source(M)] <- !tw_do_release(T, A, I, M, Why).
-
-@tw_release[atomic]
-+!tw_do_release(T, A, I, M, Why) <-
-    if (claimed(T, A, I, M)) {
-        .abolish(claimed(T, A, I, M));
-        !tw_untell_team(T, claimed(T, A, I, M))
-    };
-    !tw_say([M, " released ", A, " on ", I, " (", Why, ")"]);
-    if (Why \== abandoned) {
-        if (tw_failures(T, A, I, N0)) { N = N0 + 1 } else { N = 1 };
-        .abolish(tw_failures(T, A, I, _)); +tw_failures(T, A, I, N);
-        ?tw_max_attempts(Max);
-        if (N >= Max) { !fail_plan(T, attempts(A, I, N)) }
-    }.
+{ include("teamwork_claims.asl") }
 
 // The application gives up an item it is performing (e.g. for a more urgent one).
 +!abandon(T, A, I) <- +tw_abandoning(T, A, I); .fail_goal(perform(T, A, I, _)).
@@ -520,166 +579,6 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     }.
 tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_end_ack(T)[source(M)]).
 
-// ================================================================ repair
+// ================================================================ repair, heartbeat
 
-// Ways a member is noticed lost: member_lost(A) added by the application or a bridge;
-// its robot's link down (nxt_disconnected at the member itself); an explicit leave; a
-// missed heartbeat; a message that cannot be delivered.
-+member_lost(M) <-
-    .findall(T, tw_member(T, M) & not task_status(T, _), Ts);
-    for (.member(T, Ts)) { !tw_lost(T, M, lost) }.
-
-+!tw_lost(T, M, Why) : tw_is_initiator(T) <- !!tw_repair(T, M, Why).
-+!tw_lost(T, M, Why) : initiator(T, M) & not task_status(T, _) <-
-    !tw_say(["initiator ", M, " of ", T, " lost (", Why, ")"]);
-    .abolish(impossible_reason(T, _)); +impossible_reason(T, initiator_lost(M));
-    +task_status(T, impossible).
-+!tw_lost(T, M, Why) : initiator(T, L) & not task_status(T, _) <-
-    .send(L, achieve, tw_report_lost(T, M, Why)).
-+!tw_lost(_, _, _).
--!tw_lost(_, _, _).
-
-+!tw_report_lost(T, M, Why) <- !tw_lost(T, M, Why).
-+!tw_leave(T, Why)[source(M)] <- !tw_lost(T, M, left(Why)).
-
-// A link that comes back within link_grace(Ms) is no loss: the bridge resends the robot's
-// commands after a reconnect, so the member goes on; still down after it, the member leaves.
-// Whether it came back is what the wait says (met before its timeout), not the link's state
-// afterwards: a link that flaps is down again by then, and that later drop has its own event
-// and its own grace.
-+nxt_disconnected(_, Why) : tw_link_grace(G) & G > 0 <-
-    .wait(nxt_connected(_), G, Waited);
-    if (Waited >= G - 1 & not nxt_connected(_) & nxt_disconnected(_, _)) { !tw_link_lost(Why) }.
-+nxt_disconnected(_, Why) <-
-    if (not nxt_connected(_)) { !tw_link_lost(Why) }.
-+!tw_link_lost(Why) <-
-    .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
-    for (.member(T, Ts)) { !leave_team(T, nxt_disconnected(Why)) }.
-+nxt_connected(_) <-
-    .abolish(nxt_disconnected(_, _));
-    .findall(T, tw_left(T) & initiator(T, _) & not task_status(T, _), Ts);
-    for (.member(T, Ts)) { !rejoin_team(T) }.
-
-// A member leaves (the initiator stays as coordinator but loses its requirements).
-+!leave_team(T, Why) : tw_is_initiator(T) <- .my_name(Me); !!tw_repair(T, Me, Why).
-+!leave_team(T, Why) : initiator(T, L) <-
-    +tw_left(T);
-    !tw_say(["leaving the team for ", T, " (", Why, ")"]);
-    !!tw_drop_cycle(T);
-    .send(L, achieve, tw_leave(T, Why)).
-+!leave_team(_, _).
--!leave_team(_, _).
-
-// The initiator counts me lost (say a bridge reported my robot gone): I stop working.
-+!tw_dismissed(T, Why)[source(L)] : initiator(T, L) & not tw_left(T) <-
-    +tw_left(T);
-    !tw_say(["dismissed from the team for ", T, " (", Why, ")"]);
-    !!tw_drop_cycle(T).
-+!tw_dismissed(_, _).
-
-// A member that left offers itself again to its initiator.
-+!rejoin_team(T) : initiator(T, L) & team(T, P, _) <-
-    ?tw_available(Av); ?tw_plan_reqs(P, Rs);
-    .intersection(Av, Rs, O);
-    !tw_say(["offering to rejoin the team for ", T, " with ", O]);
-    .send(L, achieve, tw_rejoin(T, P, O)).
-+!rejoin_team(_).
-
-+!tw_rejoin(T, P, O)[source(M)] : team(T, P, _) & tw_is_initiator(T) & not tw_ended(T) <-
-    !tw_lock_repair(T);
-    ?team(T, P, Team);
-    .findall([A, X], .member([A, X], Team) & A \== M, Rest);
-    .abolish(lost(T, M, _));
-    .concat(Rest, [[M, O]], New);
-    !tw_say([M, " rejoins the team for ", T, " with ", O]);
-    !tw_set_team(T, P, New);
-    !tw_bring_up_to_date(T, [M]);
-    !tw_send(T, M, achieve, execute_team_plan(T));
-    .abolish(tw_repairing(T)).
-+!tw_rejoin(_, _, _).
-
-// The initiator repairs: the lost member's items return to the pool; still covered ->
-// go on; else formation again for what is missing; no cover -> the task is impossible.
-// A loss is often reported several ways at once (heartbeat, undeliverable message, the
-// bridge): one repair at a time, and each checks under the lock that X is still a member.
-+!tw_repair(T, X, _Why) : not tw_member(T, X) | task_status(T, _) | plan_failed(T, _) <- true.
-+!tw_repair(T, X, Why) <-
-    !tw_lock_repair(T);
-    if (tw_member(T, X) & not task_status(T, _) & not plan_failed(T, _)) { !tw_do_repair(T, X, Why) };
-    .abolish(tw_repairing(T)).
--!tw_repair(T, _X, _Why)[error(E)] <- .abolish(tw_repairing(T)); !tw_say(["repair failed: ", E]).
-
-// Waiting for the lock and taking it are two steps, and another intention may take it in
-// between: the taking is atomic and tried again until it succeeds.
-+!tw_lock_repair(T) <-
-    .wait(not tw_repairing(T));
-    !tw_try_lock_repair(T, Got);
-    if (Got == no) { !tw_lock_repair(T) }.
-@tw_try_lock_repair[atomic]
-+!tw_try_lock_repair(T, yes) : not tw_repairing(T) <- +tw_repairing(T).
-+!tw_try_lock_repair(_, no).
-
-+!tw_do_repair(T, X, Why) <-
-    .my_name(Me);
-    ?team(T, P, Team);
-    !tw_say(["member ", X, " lost (", Why, ")"]);
-    .abolish(lost(T, X, _)); +lost(T, X, Why);
-    if (X \== Me) { !tw_send_quietly(X, achieve, tw_dismissed(T, Why)) };
-    .findall([A, R], .member([A, R], Team) & A \== X, Rest);
-    if (X == Me) { Kept = [[Me, []] | Rest] } else { Kept = Rest };
-    !tw_set_team(T, P, Kept);
-    .findall(c(A, I), claimed(T, A, I, X), Cs);
-    for (.member(c(A, I), Cs)) {
-        .abolish(claimed(T, A, I, X));
-        !tw_untell_team(T, claimed(T, A, I, X));
-        !tw_say([A, " on ", I, " returns to the pool"])
-    };
-    ?tw_plan_reqs(P, Rs); ?tw_covered(Kept, Cov);
-    .difference(Rs, Cov, Missing);
-    if (Missing == []) {
-        !tw_say(["team for ", T, " still covers ", Rs, ": going on with ", Kept])
-    } else {
-        !tw_say(["team for ", T, " no longer covers ", Missing, ": forming again"]);
-        .findall(A, .member([A, _], Kept) | lost(T, A, _), Exclude);
-        !tw_recruit(T, P, Missing, Exclude, New);
-        if (New = none(Still)) {
-            !tw_say(["nobody can replace ", X, " for ", Still]);
-            .abolish(impossible_reason(T, _)); +impossible_reason(T, uncovered(Still));
-            !end_task(T, impossible)
-        } else {
-            .findall(A, .member([A, _], New), Newcomers);
-            .concat(Kept, New, Team2);
-            !tw_set_team(T, P, Team2);
-            !tw_bring_up_to_date(T, Newcomers);
-            !tw_say(["team for ", T, " repaired: ", Team2]);
-            for (.member(A, Newcomers)) { !tw_send(T, A, achieve, execute_team_plan(T)) }
-        }
-    };
-    !tw_check_end(T).
-
-// What a newcomer must know: outcomes so far, claims, exhausted sources. Called after the
-// team changed: whatever is informed from then on reaches the newcomer by the team, and
-// what was informed before is in this snapshot (informing is atomic).
-+!tw_bring_up_to_date(T, Ms) <-
-    .findall(outcome(T, A, I, V), outcome(T, A, I, V), Os);
-    .findall(claimed(T, A, I, W), claimed(T, A, I, W), Cs);
-    .findall(exhausted(T, A, W), exhausted(T, A, W), Es);
-    .concat(Os, Cs, L1); .concat(L1, Es, All);
-    for (.member(M, Ms)) { !tw_send(T, M, tell, All) }.
-
-// ---- heartbeat: heartbeat(PeriodMs, TimeoutMs) at the initiator, default (1000, 3000);
-// heartbeat(off) disables it
-
-+!tw_heartbeat(T) : task_status(T, _) | plan_failed(T, _) <- true.
-+!tw_heartbeat(T) : tw_heartbeat(Period, Timeout) <-
-    .wait(Period);
-    .my_name(Me);
-    .findall(M, tw_member(T, M) & M \== Me, Ms);
-    for (.member(M, Ms)) { !tw_ping(T, M, Timeout) };
-    !tw_heartbeat(T).
-+!tw_heartbeat(_).
-+!tw_ping(T, _M, _Timeout) : task_status(T, _) | plan_failed(T, _) <- true.
-+!tw_ping(T, M, Timeout) <-
-    .send(M, askOne, tw_alive(T), Answer, Timeout);
-    if (Answer == timeout | Answer == false) { !tw_lost(T, M, no_heartbeat) }.
--!tw_ping(T, M, _) <- !tw_lost(T, M, unreachable).
+{ include("teamwork_repair.asl") }

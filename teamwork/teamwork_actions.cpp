@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <string>
 
+#include "agent/agent.h"
+#include "agent/agent_host.h"
 #include "stdlib/support/ia_support.h"
 #include "stdlib/support/jason_order.h"
 #include "terms/term_print.h"
@@ -36,6 +38,7 @@ std::vector<Offer> normalise(const std::vector<Term>& missing, std::vector<Offer
     if (!merged.empty() && jason_compare(merged.back().agent, o.agent) == 0) {
       auto& p = merged.back().provides;
       p.insert(p.end(), o.provides.begin(), o.provides.end());
+      merged.back().cost = std::min(merged.back().cost, o.cost);
     } else {
       merged.push_back(std::move(o));
     }
@@ -127,6 +130,30 @@ std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs, s
     return usable;
   }
   if (usable.size() > kExhaustiveCoverLimit) return greedy(need, usable);
+  if (policy == CoverPolicy::cheapest) {
+    std::optional<std::vector<std::size_t>> best;
+    double best_cost = 0;
+    const std::size_t n = usable.size();
+    for (std::size_t k = 1; k <= n; ++k) {
+      std::vector<std::size_t> idx(k);
+      for (std::size_t i = 0; i < k; ++i) idx[i] = i;
+      std::vector<const Offer*> chosen(k);
+      while (true) {
+        double cost = 0;
+        for (std::size_t i = 0; i < k; ++i) chosen[i] = &usable[idx[i]], cost += usable[idx[i]].cost;
+        if ((!best || cost < best_cost) && covers(need, chosen)) best = idx, best_cost = cost;
+        std::size_t i = k;
+        while (i > 0 && idx[i - 1] == n - k + (i - 1)) --i;
+        if (i == 0) break;
+        ++idx[i - 1];
+        for (std::size_t j = i; j < k; ++j) idx[j] = idx[j - 1] + 1;
+      }
+    }
+    if (!best) return std::nullopt;
+    std::vector<Offer> team;
+    for (std::size_t i : *best) team.push_back(usable[i]);
+    return team;
+  }
   for (std::size_t k = 1; k <= usable.size(); ++k) {
     if (auto idx = first_cover_of_size(need, usable, k)) {
       std::vector<Offer> team;
@@ -166,16 +193,19 @@ IaResult cover_action(IaCall& call) {
     const Term p = arg_value(call, 3);
     if (p.is_atom() && atom_name(p.atom_id()) == "all") {
       policy = teamwork::CoverPolicy::all;
+    } else if (p.is_atom() && atom_name(p.atom_id()) == "cheapest") {
+      policy = teamwork::CoverPolicy::cheapest;
     } else if (!(p.is_atom() && atom_name(p.atom_id()) == "minimal")) {
-      return wrong_argument("teamwork.cover", "the policy must be minimal or all, got " + to_string(p));
+      return wrong_argument("teamwork.cover", "the policy must be minimal, all or cheapest, got " + to_string(p));
     }
   }
   std::vector<teamwork::Offer> list;
   for (const Term& o : list_items(offers)) {
     std::vector<Term> pair = o.is_list() ? list_items(o) : std::vector<Term>{};
-    if (pair.size() != 2 || !pair[1].is_list())
-      return wrong_argument("teamwork.cover", "an offer must be [Agent, Provides], got " + to_string(o));
-    list.push_back({pair[0], list_items(pair[1])});
+    if (pair.size() < 2 || pair.size() > 3 || !pair[1].is_list() || (pair.size() == 3 && !pair[2].is_number()))
+      return wrong_argument("teamwork.cover", "an offer must be [Agent, Provides] or [Agent, Provides, Cost], got " +
+                                                  to_string(o));
+    list.push_back({pair[0], list_items(pair[1]), pair.size() == 3 ? pair[2].number_value() : 0.0});
   }
   auto team = teamwork::cover(list_items(missing), std::move(list), policy);
   if (!team) return IaResult::fail();
@@ -184,11 +214,20 @@ IaResult cover_action(IaCall& call) {
   return stdlib::truth(unify_arg(call, 2, Term::list(members)));
 }
 
+IaResult mission_ms_action(IaCall& call) {
+  if (auto error = stdlib::check_arity(call, "teamwork.mission_ms", 2, 2)) return std::move(*error);
+  const Term real = arg_value(call, 0);
+  if (!real.is_number()) return wrong_argument("teamwork.mission_ms", "the real time must be a number of ms");
+  const double mission = real.number_value() * call.agent().host().clock().speed();
+  return stdlib::truth(unify_arg(call, 1, Term::number(mission)));
+}
+
 }  // namespace
 
 void register_teamwork_actions(IaRegistry& registry) {
   registry.add("teamwork.missing", missing_action);
   registry.add("teamwork.cover", cover_action);
+  registry.add("teamwork.mission_ms", mission_ms_action);
 }
 
 }  // namespace teamd

@@ -9,8 +9,13 @@
 //       agent name, where Assigned = Provides ∩ Missing. Policy `minimal` (the default):
 //       the fewest members; among covers of that size the first in name order (agents
 //       compared in Jason's order, then combinations in index order). Policy `all`: every
-//       volunteer that provides something missing, when together they cover it. Fails
-//       when no cover exists. Missing = [] gives Team = [].
+//       volunteer that provides something missing, when together they cover it. Policy
+//       `cheapest`: offers may be [Agent, Provides, Cost] (a number; 0 when absent); the
+//       cover of least total cost, ties by fewer members, then name order. Fails when no
+//       cover exists. Missing = [] gives Team = [].
+//   teamwork.mission_ms(RealMs, MissionMs)
+//       MissionMs = the mission time that RealMs of real time takes at the MAS's --speed
+//       (the library's real-time floors on its timeouts).
 //
 // teamwork.asl has AgentSpeak fallbacks with the same results, used when these actions
 // are not registered. Thread-safe: the actions are pure functions of their arguments.
@@ -24,7 +29,7 @@
 
 namespace teamd {
 
-// Registers teamwork.missing and teamwork.cover. Call once, before agents run, e.g.
+// Registers teamwork.missing, teamwork.cover and teamwork.mission_ms. Call once, before agents run, e.g.
 // `register_teamwork_actions(runtime.internal_actions());`.
 void register_teamwork_actions(IaRegistry& registry);
 
@@ -33,9 +38,10 @@ namespace teamwork {
 struct Offer {
   Term agent;
   std::vector<Term> provides;
+  double cost = 0;  // the volunteer's bid (policy cheapest)
 };
 
-enum class CoverPolicy { minimal, all };
+enum class CoverPolicy { minimal, all, cheapest };
 
 // Required minus available, as a sorted set.
 std::vector<Term> missing(const std::vector<Term>& required, const std::vector<Term>& available);

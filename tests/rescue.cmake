@@ -9,6 +9,26 @@ set_tests_properties(rescue_fake_nxt PROPERTIES
     FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED"
     TIMEOUT 120)
 
+# At --speed 10 and 100 too (the library's timeouts have real-time floors), and each
+# patient to the nearer free doctor by bid: the only patient lies by Doctor2's start.
+foreach(speed 10 100)
+  add_test(NAME rescue_fake_nxt_speed_${speed}
+           COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed ${speed} --threads 1 --seed 1 --max-time 90
+                   ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
+  set_tests_properties(rescue_fake_nxt_speed_${speed} PROPERTIES
+      PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 4 found, 4 attended, 4 discharged"
+      FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED|LOST"
+      TIMEOUT 120)
+  add_test(NAME rescue_fake_nxt_nearest_doctor_speed_${speed}
+           COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed ${speed} --threads 1 --seed 1 --max-time 90
+                   --arena ${PROJECT_SOURCE_DIR}/tests/teamwork/projects/rescue/near_doctor2.arena
+                   ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
+  set_tests_properties(rescue_fake_nxt_nearest_doctor_speed_${speed} PROPERTIES
+      PASS_REGULAR_EXPRESSION "doctor2\\] ASSIGNED injured 1 .*RESCUE SUMMARY: 1 found, 1 attended, 1 discharged"
+      FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED|doctor1\\] ASSIGNED"
+      TIMEOUT 120)
+endforeach()
+
 # The same agents over the 2012 wire and strings (nxt_profile="legacy"): the 2012 rescuer
 # program reports only Red and Navy sheets (../shared/reference/original-system.md; that
 # is the robot's behaviour, not one of its listed defects), and the fake legacy rescuer is

@@ -23,9 +23,9 @@ Expected<MessageFaultOptions> parse_message_faults(std::string_view spec) {
     spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
     if (part.empty()) continue;
     const std::size_t eq = part.find('=');
-    if (eq == std::string_view::npos) return Error{"--faults: '" + std::string(part) + "' needs a value"};
+    if (eq == std::string_view::npos) return Error{"--message-faults: '" + std::string(part) + "' needs a value"};
     const std::string_view key = part.substr(0, eq), value = part.substr(eq + 1);
-    auto bad = [&] { return Error{"--faults: bad value for " + std::string(key) + ": '" + std::string(value) + "'"}; };
+    auto bad = [&] { return Error{"--message-faults: bad value for " + std::string(key) + ": '" + std::string(value) + "'"}; };
     if (key == "delay") {
       const std::size_t dash = value.find('-');
       double lo = 0, hi = 0;
@@ -47,7 +47,7 @@ Expected<MessageFaultOptions> parse_message_faults(std::string_view spec) {
       if (key == "reorder") o.reorder = p;
       else if (key == "dup" || key == "duplicate") o.duplicate = p;
       else if (key == "drop") o.drop = p;
-      else return Error{"--faults: unknown fault '" + std::string(key) + "' (delay, reorder, dup, drop, seed)"};
+      else return Error{"--message-faults: unknown fault '" + std::string(key) + "' (delay, reorder, dup, drop, seed)"};
     }
   }
   return o;

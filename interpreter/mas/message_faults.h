@@ -1,5 +1,5 @@
 // Fault injection between agents: every .send (and ask answer) the runtime routes may be
-// delayed, overtaken, duplicated or dropped, by `teamd --faults SPEC` or a test's RuntimeOptions.
+// delayed, overtaken, duplicated or dropped, by `teamd --message-faults SPEC` or a test's RuntimeOptions.
 // Used to prove that protocols (the teamwork library's) hold under any timing. Thread-safe.
 #pragma once
 

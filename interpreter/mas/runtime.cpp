@@ -38,7 +38,7 @@ struct Runtime::Impl {
   asio::io_context io;
   asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
   Scheduler<Agent*> scheduler;
-  std::unique_ptr<MessageFaults> faults;  // --faults: delay, reorder, duplicate, drop
+  std::unique_ptr<MessageFaults> faults;  // --message-faults: delay, reorder, duplicate, drop
 };
 
 Runtime::Runtime(RuntimeOptions options)

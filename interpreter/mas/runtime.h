@@ -32,7 +32,7 @@ struct RuntimeOptions {
   std::vector<std::string> library_paths;   // for include()
   // Where agent output lines go ("[agent] text"); default: stdout.
   std::function<void(std::string_view)> output;
-  MessageFaultOptions message_faults;  // --faults (tests: set enabled and the mix)
+  MessageFaultOptions message_faults;  // --message-faults (tests: set enabled and the mix)
 };
 
 class Runtime final : public AgentHost {
@@ -70,7 +70,7 @@ class Runtime final : public AgentHost {
   // Mission milliseconds, and a timer on the runtime's executor (any thread).
   void schedule_at(double mission_ms, std::function<void()> task);
   void* executor_context();  // the boost::asio::io_context, for components that need it
-  const MessageFaults* message_faults() const;  // null without --faults
+  const MessageFaults* message_faults() const;  // null without --message-faults
 
   // ---- AgentHost ----
   void output(const Agent& agent, std::string_view line) override;

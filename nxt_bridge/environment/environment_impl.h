@@ -35,6 +35,7 @@ struct Robot {
   bool first_failure_logged = false;
   bool search_ended = false;
   std::optional<Term> pose, obstacle, battery, bump, disconnected, error;
+  std::optional<Term> body_down;  // the environment-neutral body_down(Name, Why) beside nxt_disconnected
   // Percept changes not yet taken by the agent, in order (true: add), and where the pending
   // add of each replaced slot's value is: a newer value overwrites it there (see deliver()).
   std::vector<std::pair<bool, Term>> outbox;

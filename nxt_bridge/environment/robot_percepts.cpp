@@ -147,16 +147,20 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
       case LinkState::connected:
         r.state = RobotState::connected;
         clear(r, r.disconnected);
+        clear(r, r.body_down);
         r.failure_reported = false;
         r.connected_percept = true;
         add(r, lit("nxt_connected", {str(r.b.name)}));
+        add(r, lit("body_up", {str(r.b.name)}));  // the neutral percepts (docs/teamwork.md)
         break;
       case LinkState::disconnected:
         r.state = RobotState::retrying;
         if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
+        if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
         r.connected_percept = false;
         r.failure_reported = true;
         replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
+        replace(r, r.body_down, lit("body_down", {str(r.b.name), str(e.reason)}));
         if (r.b.profile == ProfileKind::legacy) fail_waiters.swap(r.legacy_search_waiters);
         break;
       case LinkState::connect_failed:
@@ -172,6 +176,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         if (!r.failure_reported) {
           r.failure_reported = true;
           replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
+          replace(r, r.body_down, lit("body_down", {str(r.b.name), str(e.reason)}));
         }
         break;
       case LinkState::gave_up: {
@@ -179,8 +184,10 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         const std::string why = "gave up after " + std::to_string(r.b.retry) +
                                 " connection attempts: " + e.reason;
         if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
+        if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
         r.connected_percept = false;
         replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(why)}));
+        replace(r, r.body_down, lit("body_down", {str(r.b.name), str(why)}));
         fail_waiters.swap(r.legacy_search_waiters);
         give_up_exit = r.b.exit_on_give_up;
         poke = true;

@@ -95,8 +95,39 @@ TEST(TeamworkCover, InternalActionsAgreeWithTheAgentSpeakFallbacks) {
   EXPECT_NE(all.find("[compare] cover 1 same [[doctor1,[r2]]]"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] cover 4 same none"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] cover 6 same [[c,[r2,r3]],[e,[r1,r3,r4]]]"), std::string::npos) << all;
+  EXPECT_NE(all.find("[compare] cover 9 same [[b,[r1]],[c,[r2]]]"), std::string::npos) << all;
+  EXPECT_NE(all.find("[compare] cover 10 same [[a,[r1,r2]]]"), std::string::npos) << all;
+  EXPECT_NE(all.find("[compare] cover 11 same [[c,[r1]]]"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] missing 1 same [r1,r3]"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] done"), std::string::npos) << all;
+}
+
+// The library finds out whether the C++ helpers are there by a probe, not by an error
+// text; with them it knows the clock's speed (its real-time floor in mission ms).
+std::string probe(bool registered) {
+  std::vector<std::string> lines;
+  RuntimeOptions options;
+  options.threads = 1;
+  options.speed = 4;
+  options.library_paths = {std::string(TEAMD_SOURCE_DIR) + "/teamwork"};
+  options.output = [&](std::string_view line) { lines.emplace_back(line); };
+  Runtime runtime(options);
+  if (registered) register_teamwork_actions(runtime.internal_actions());
+  ParseOptions parse;
+  parse.library_paths = options.library_paths;
+  const std::string file = std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/equivalence/probe.asl";
+  auto program = parse_agent_file(file, parse);
+  if (!program.ok()) return "parse error";
+  if (!runtime.add_agent("probe", *program.value, "file:probe.asl")) return "add error";
+  runtime.run();
+  std::string all;
+  for (const auto& l : lines) all += l + "\n";
+  return all;
+}
+
+TEST(TeamworkCover, TheLibraryProbesForItsHelpers) {
+  EXPECT_EQ(probe(true), "[probe] impl cpp floor 8000 cover [[b,[r1]]]\n");
+  EXPECT_EQ(probe(false), "[probe] impl asl floor 2000 cover [[b,[r1]]]\n");
 }
 
 }  // namespace

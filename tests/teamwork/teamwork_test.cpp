@@ -109,6 +109,31 @@ TEST(Formation, FirstPlanNobodyCanCoverSecondPlanSucceeds) {
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
 }
 
+TEST(Formation, CheapestPolicyTakesTheLowestBid) {
+  Outcome r = rescue("bids_cheapest");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;
+  EXPECT_EQ(r.count("[doctor2] attended"), 3) << r.out;
+}
+
+TEST(Formation, EveryoneAnsweredFormationDoesNotWaitForTheDeadline) {
+  // deadline(600000) at the rescuer (60 s real): with every agent answering (propose or
+  // refuse), the team is formed at once; the whole run is far shorter than the deadline.
+  Outcome r = rescue("formation_quick");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor1,[r2]]]")) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
+}
+
+TEST(Execution, EachItemGoesToTheClaimantWithTheLowestBid) {
+  for (int i = 0; i < 2; ++i) {
+    Outcome r = rescue("claims_by_bid");
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_TRUE(r.has("[rescuer] mission accomplished: "
+                      "[(injured(1)-doctor1),(injured(2)-doctor2),(injured(3)-doctor1)]")) << r.out;
+  }
+}
+
 // ---------------------------------------------------------------- execution, termination
 
 TEST(Execution, PrerequisitesOrderEveryItem) {
@@ -201,7 +226,7 @@ TEST(Repair, LostMemberStillCoveredTheTeamGoesOn) {
 TEST(Repair, LostMemberNotCoveredFormationRunsAgain) {
   Outcome r = rescue("repair_reform");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(r.has("[doctor1] teamwork: leaving the team for rescue (nxt_disconnected(link_lost))")) << r.out;
+  EXPECT_TRUE(r.has("[doctor1] teamwork: leaving the team for rescue (body_down(link_lost))")) << r.out;
   EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue no longer covers [r2]: forming again")) << r.out;
   EXPECT_EQ(r.count("[doctor1] teamwork: volunteering"), 1) << r.out;  // not while its robot is down
   EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue repaired: [[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;

@@ -9,6 +9,9 @@ case(5, [], [[a, [r2]]], minimal).
 case(6, [r1, r2, r3, r4], [[e, [r4, r1]], [d, [r2]], [c, [r3, r2]], [b, [r1, r5]], [a, [r4]], [e, [r3]]], minimal).
 case(7, [r2], [[a, [r3]], [b, []]], all).
 case(8, [r1, r2, r3], [[z, [r1, r2, r3]], [a, [r1]], [b, [r2]], [c, [r3]]], minimal).
+case(9, [r1, r2], [[a, [r1, r2], 10], [b, [r1], 3], [c, [r2], 4]], cheapest).
+case(10, [r1, r2], [[a, [r1, r2], 7], [b, [r1], 3], [c, [r2], 4]], cheapest).
+case(11, [r1], [[b, [r1], 5], [a, [r1], 5], [c, [r1], 2], [c, [r1], 9]], cheapest).
 missing_case(1, [r3, r1, r2, r1], [r2]).
 missing_case(2, [a, b], [a, b, c]).
 missing_case(3, [], [a]).

@@ -4,7 +4,8 @@
 { include("teamwork.asl") }
 { include("plan_p.asl") }
 mission(rescue, p).
-formation_deadline(300).
+formation_deadline(D) :- deadline(D).
+formation_deadline(300) :- not deadline(_).
 victims([v(1, red), v(2, navy), v(3, green)]).
 found_count(0).
 

@@ -3,6 +3,7 @@
 { include("plan_p.asl") }
 available_requirements([r1]).
 formation_deadline(300).
+real_time_floor(0).   // the deadline in mission time only: the slowpoke is late by 1200 mission ms
 !start.
 +!start <- !form_team(rescue, p); .print("unexpected team"); .stopMAS(0, 1).
 -!start[error(no_team_cover), missing(M)] <-
