@@ -218,7 +218,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .abolish(tw_grant(T, _, _, _, _)); .abolish(tw_failures(T, _, _, _)); .abolish(team(T, _, _));
     .abolish(initiator(T, _)); .abolish(lost(T, _, _)); .abolish(tw_left(T));
     .abolish(impossible_reason(T, _)); .abolish(tw_joined(T, _)); .abolish(tw_repairing(T));
-    .abolish(tw_end_ack(T)); .abolish(tw_running(T, _, _));
+    .abolish(tw_end_ack(T)); .abolish(tw_running(T, _, _)); .abolish(tw_cycling(T));
     .abolish(tw_claiming(T, _, _, _)); .abolish(tw_holding(T, _, _, _)); .abolish(tw_claim_no(T, _, _, _, _));
     .abolish(tw_taken(T, _, _, _, _)); .abolish(tw_news_seq(T, _, _, _)); .abolish(tw_team_v(T, _, _));
     .abolish(tw_misses(T, _, _)); .abolish(tw_bids(T, _, _, _)); .abolish(tw_seen(T, _, _, _, _)).
@@ -227,6 +227,7 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 
 +!check_requirements(T) : tw_task_plans(T, [P | _]) <-
     !tw_init;
+    !tw_start_deadline(T);
     ?tw_plan_reqs(P, Rs); ?tw_available(Av);
     !tw_missing(Rs, Av, M);
     !tw_note_requirements(T, P, Rs, M);
@@ -255,6 +256,10 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .abolish(impossible_reason(T, _)); +impossible_reason(T, no_plan_left(Tried));
     +task_status(T, impossible);
     .fail(error(task_impossible), task(T), reason(no_plan_left(Tried))).
++!tw_try_plans(T, [_P | _Ps], _Tried) : tw_deadline_passed(T) <-
+    .abolish(impossible_reason(T, _)); +impossible_reason(T, deadline);
+    +task_status(T, impossible);
+    .fail(error(task_impossible), task(T), reason(deadline)).
 +!tw_try_plans(T, [P | Ps], Tried) <-
     .abolish(tw_result(T, P, _));
     !tw_attempt(T, P);
@@ -278,6 +283,22 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
 -!tw_attempt(T, P)[error(plan_failed)] <- +tw_result(T, P, plan_failed).
 -!tw_attempt(T, P)[error(task_impossible)] <- +tw_result(T, P, impossible).
 -!tw_attempt(T, P)[error(E)] <- !tw_say(["plan ", P, " for ", T, " failed: ", E]); +tw_result(T, P, error(E)).
+
+// A task deadline (task_deadline(T, Ms), mission ms from !check_requirements): when it
+// passes, a running team is told impossible (reason deadline); during formation the
+// next plan is not tried.
++!tw_start_deadline(T) : task_deadline(T, D) <- .abolish(tw_deadline_passed(T)); !!tw_watch_deadline(T, D).
++!tw_start_deadline(_).
++!tw_watch_deadline(T, D) <-
+    .wait(D);
+    if (not task_status(T, achieved) & not task_status(T, irrelevant) & not task_status(T, impossible)) {
+        +tw_deadline_passed(T);
+        if (tw_is_initiator(T) & team(T, _, _) & not task_status(T, _) & not plan_failed(T, _)) {
+            !tw_say(["task ", T, " passed its deadline (", D, " ms)"]);
+            .abolish(impossible_reason(T, _)); +impossible_reason(T, deadline);
+            !end_task(T, impossible)
+        }
+    }.
 
 // ================================================================ 3. team formation
 
@@ -333,7 +354,14 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     +tw_open(Round);
     .broadcast(tell, cfp(T, P, Missing, Round));
     ?tw_deadline(D);
-    .wait(tw_all_answered(Round), D, _);
+    // Halfway, the agents still silent are called again (a call may have been lost).
+    .wait(tw_all_answered(Round), D / 2, _);
+    if (not tw_all_answered(Round)) {
+        .my_name(Me); .all_names(Ns);
+        .findall(N, .member(N, Ns) & N \== Me & not tw_answered(Round, N), Silent);
+        for (.member(N, Silent)) { !tw_send_quietly(N, tell, cfp(T, P, Missing, Round)) };
+        .wait(tw_all_answered(Round), D / 2, _)
+    };
     -tw_open(Round);
     .findall([A, O, C], tw_proposal(T, P, A, O, Round, C) & not .member(A, Exclude), Offers);
     .abolish(propose(_, _, _, _, Round)); .abolish(propose(_, _, _, _, Round, _)); .abolish(refuse(_, _, _, Round));
@@ -437,10 +465,16 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     !tw_init;
     if (not initiator(T, L)) { ?tw_deadline(D); .wait(initiator(T, L), D, _) };
     if (not initiator(T, L)) { !tw_say(["no team for ", T]); .fail(error(no_team), task(T)) };
-    if (not .intend(tw_cycle(T))) {
+    !tw_take_cycle(T, Got);
+    if (Got == yes) {
         .abolish(tw_stopped(T)); .abolish(tw_left(T)); .abolish(tw_running(T, _, _));
-        !tw_cycle(T)
+        !tw_cycle(T);
+        .abolish(tw_cycling(T))
     }.
+// Atomic: two requests (a duplicate) both waiting for the team must not start two cycles.
+@tw_take_cycle[atomic]
++!tw_take_cycle(T, yes) : not tw_cycling(T) <- +tw_cycling(T).
++!tw_take_cycle(_, no).
 // The initiator asks again for an end it was not told of.
 +!tw_end(T, _S)[source(L)] : initiator(T, L) & task_status(T, _) <- .send(L, tell, tw_end_ack(T)).
 +!tw_end(T, S)[source(L)] : initiator(T, L) <- +task_status(T, S).
@@ -466,7 +500,7 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
 +!tw_drop_cycle(T) <-
     .drop_desire(tw_cycle(T));
     .drop_desire(tw_lane(T, _, _));
-    .abolish(tw_running(T, _, _)).
+    .abolish(tw_running(T, _, _)); .abolish(tw_cycling(T)).
 
 // A source action (no prerequisites) produces a new item, or Item = none: no more.
 +!tw_do(T, A, new) <-
@@ -521,7 +555,7 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
 
 // Outcomes reach every member; the producer and the initiator look for the end.
 +outcome(T, A, I, V)[source(S)] <-
-    .abolish(claimed(T, A, I, _)); .abolish(tw_claim_no(T, A, I, _, _)); .abolish(tw_bids(T, A, I, _));
+    .abolish(claimed(T, A, I, _)); .abolish(tw_claim_no(T, A, I, _, _));
     !tw_hook(outcome_received(T, A, I, V));
     if (S == self | tw_is_initiator(T)) { !tw_check_end(T) }.
 +exhausted(T, _A, _M)[source(S)] : S == self | tw_is_initiator(T) <- !tw_check_end(T).

@@ -115,9 +115,10 @@ tw_grantable(T, A, I, M) :- tw_member(T, M) & not tw_ended(T) & not outcome(T, A
         +tw_bids(T, A, I, [b(Bid, M, N)]);
         !!tw_award(T, A, I)
     }.
+// Free items only: a member that holds the item under another number (a second lane of
+// its own, or a give-up still on its way) is told no, and asks again later.
 @tw_grant_yes[atomic]
-+!tw_grant_request(T, A, I, M, N, _Bid, yes) :
-        tw_grantable(T, A, I, M) & (not claimed(T, A, I, _) | claimed(T, A, I, M)) <-
++!tw_grant_request(T, A, I, M, N, _Bid, yes) : tw_grantable(T, A, I, M) & not claimed(T, A, I, _) <-
     !tw_record_claim(T, A, I, M, N).
 +!tw_grant_request(_, _, _, _, _, _, no).
 

@@ -110,4 +110,14 @@ TEST(TeamworkUnderFaults, TheOnlyCheckerLostTheTaskIsImpossibleForThatReason) {
   expect_each_once(r, false);
 }
 
+TEST(TaskDeadline, APassedDeadlineEndsTheTaskImpossible) {
+  // Performs of 1 mission second, a deadline of 1.5: the find of item(1) ends, then the
+  // deadline; nothing is done after it.
+  FaultRun r = teamd("chain_deadline", 10, "delay=0-5,seed=1");
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_TRUE(r.has("[boss] RESULT impossible deadline")) << r.out;
+  EXPECT_LT(r.count("DID "), 4) << r.out;
+  EXPECT_FALSE(r.has("LOST ")) << r.out;
+}
+
 }  // namespace

@@ -8,4 +8,5 @@ prerequisite(fix, find).
 prerequisite(check, fix).
 teamwork_quiet.
 // Every perform takes a little while (mission ms), in a random order.
++!work : slow <- .wait(1000).
 +!work <- .random(R); .wait(20 + R * 60).
