@@ -111,7 +111,9 @@ tw_all_done(T) :-
     team(T, P, Team) & plan(P, As) &
     not (.member(A, As) & tw_source(A) & not exhausted(T, A, _)) &
     not (.member(A, As) & tw_source(A) & .member([M, _], Team) & tw_can(T, M, A) & not exhausted(T, A, M)) &
-    not (outcome(T, S, I, _) & tw_source(S) & .member(A, As) & not tw_source(A) & not outcome(T, A, I, _)).
+    not (outcome(T, S, I, _) & tw_source(S) & .member(A, As) & not tw_source(A) & not outcome(T, A, I, _)) &
+    not (exhausted(T, S, M) & not tw_exhausted_items(T, S, M, _)) &
+    not (tw_exhausted_items(T, S, M, Is) & .member(I, Is) & not outcome(T, S, I, _)).
 
 // ---------------------------------------------------------------- helpers
 
@@ -221,7 +223,8 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     .abolish(tw_end_ack(T)); .abolish(tw_running(T, _, _)); .abolish(tw_cycling(T));
     .abolish(tw_claiming(T, _, _, _)); .abolish(tw_holding(T, _, _, _)); .abolish(tw_claim_no(T, _, _, _, _));
     .abolish(tw_taken(T, _, _, _, _)); .abolish(tw_news_seq(T, _, _, _)); .abolish(tw_team_v(T, _, _));
-    .abolish(tw_misses(T, _, _)); .abolish(tw_bids(T, _, _, _)); .abolish(tw_seen(T, _, _, _, _)).
+    .abolish(tw_misses(T, _, _)); .abolish(tw_bids(T, _, _, _)); .abolish(tw_seen(T, _, _, _, _));
+    .abolish(tw_exhausted_items(T, _, _, _)); .abolish(tw_team_sent(T, _)).
 
 // ================================================================ 1. recognition
 
@@ -324,7 +327,8 @@ tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(
     // A member silent so far is asked once more (its confirmation may have been lost).
     .findall(A, .member([A, _], New) & not tw_joined(T, P)[source(A)], Silent0);
     if (Silent0 \== []) {
-        for (.member(A, Silent0)) { !tw_send_quietly(A, achieve, tw_confirm(T, P)) };
+        ?tw_team_sent(T, Msg);
+        for (.member(A, Silent0)) { !tw_send_quietly(A, tell, Msg) };
         .wait(tw_all_joined(T, P, [[Me, Mine] | New]), D, _)
     };
     .findall(A, .member([A, _], New) & not tw_joined(T, P)[source(A)], Silent);
@@ -405,6 +409,7 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     .abolish(team(T, _, _));
     +team(T, P, Team);
     !tw_next_team_version(V);
+    .abolish(tw_team_sent(T, _)); +tw_team_sent(T, tw_team(T, P, Team, V));
     !tw_tell_team(T, tw_team(T, P, Team, V));
     !tw_hook(team_changed(T, P, Team)).
 +!tw_next_team_version(V) : tw_team_counter(N) <- -tw_team_counter(N); V = N + 1; +tw_team_counter(V).
@@ -426,9 +431,7 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     .send(L, tell, tw_joined(T, P));
     !tw_hook(team_changed(T, P, Team)).
 +team(_, _, _).
-// The initiator asks again for a confirmation it did not get.
-+!tw_confirm(T, P)[source(L)] : team(T, P, _) & initiator(T, L) <- .send(L, tell, tw_joined(T, P)).
-+!tw_confirm(_, _).
+
 
 // ================================================================ 4. plan execution cycle
 
@@ -461,7 +464,8 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     }.
 // The initiator tells the team before asking, but messages may overtake each other: wait
 // for the team from L. A second request while the cycle runs (a duplicate) is ignored.
-+!execute_team_plan(T)[source(L)] : not tw_is_initiator(T) & L \== self <-
++!execute_team_plan(T)[source(L)] : not tw_is_initiator(T) & L \== self <- !tw_member_run(T, L).
++!tw_member_run(T, L) <-
     !tw_init;
     if (not initiator(T, L)) { ?tw_deadline(D); .wait(initiator(T, L), D, _) };
     if (not initiator(T, L)) { !tw_say(["no team for ", T]); .fail(error(no_team), task(T)) };
@@ -547,9 +551,14 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     !tw_tell_team(T, outcome(T, A, I, V));
     +outcome(T, A, I, V).
 
+// With the items this member produced: an exhausted that overtakes an item's outcome
+// does not end the task before the item is done.
 @tw_exhausted[atomic]
 +!tw_exhausted(T, A) <-
     .my_name(Me);
+    .findall(I, outcome(T, A, I, _)[source(self)], Is);
+    !tw_tell_team(T, tw_exhausted_items(T, A, Me, Is));
+    +tw_exhausted_items(T, A, Me, Is);
     !tw_tell_team(T, exhausted(T, A, Me));
     +exhausted(T, A, Me).
 
@@ -570,7 +579,9 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
 
 +!tw_check_end(T) : tw_ended(T) | tw_stopped(T) <- true.
 +!tw_check_end(T) : task_achieved(T) <- !end_task(T, achieved).
-+!tw_check_end(T) : tw_all_done(T) <- !end_task(T, achieved).
+// Only the initiator decides from the team's state: a member's view may lack an outcome
+// still on its way (or lost), the initiator's is completed by the heartbeat's sync.
++!tw_check_end(T) : tw_is_initiator(T) & tw_all_done(T) <- !end_task(T, achieved).
 +!tw_check_end(T) : task_irrelevant(T) <- !end_task(T, irrelevant).
 +!tw_check_end(_T).
 

@@ -155,7 +155,9 @@
     .findall(tw_claim_news(T, A, I, S, W), claimed(T, A, I, W) & tw_news_seq(T, A, I, S), Cs0);
     .findall(tw_claim_news(T, A, I, S, none), tw_news_seq(T, A, I, S) & not claimed(T, A, I, _), Fs);
     .concat(Cs0, Fs, Cs);
-    .findall(exhausted(T, A, W), exhausted(T, A, W), Es);
+    .findall(exhausted(T, A, W), exhausted(T, A, W), Es0);
+    .findall(tw_exhausted_items(T, A, W, Is), tw_exhausted_items(T, A, W, Is), Xs);
+    .concat(Es0, Xs, Es);
     .concat(Os, Cs, L1); .concat(L1, Es, All).
 
 // ---- heartbeat: heartbeat(PeriodMs, TimeoutMs) at the initiator, default (1000, 3000);
@@ -173,13 +175,16 @@
     !tw_heartbeat(T).
 +!tw_heartbeat(_).
 // At a member: what I produced and the initiator does not know yet (lost on the way) is
-// told again.
+// told again; a member that never got execute_team_plan (lost) starts its cycle.
 +!tw_sync(T, Known)[source(L)] : initiator(T, L) & not tw_left(T) <-
     .findall(outcome(T, A, I, V), outcome(T, A, I, V)[source(self)] & not .member(outcome(T, A, I, V), Known), Os);
     .my_name(Me);
     .findall(exhausted(T, A, Me), exhausted(T, A, Me)[source(self)] & not .member(exhausted(T, A, Me), Known), Es);
-    .concat(Os, Es, Missing);
-    if (Missing \== []) { !tw_send_quietly(L, tell, Missing) }.
+    .findall(tw_exhausted_items(T, A, Me, Is),
+             tw_exhausted_items(T, A, Me, Is)[source(self)] & not .member(tw_exhausted_items(T, A, Me, Is), Known), Xs);
+    .concat(Os, Es, M1); .concat(M1, Xs, Missing);
+    if (Missing \== []) { !tw_send_quietly(L, tell, Missing) };
+    if (not tw_cycling(T) & not tw_ended(T) & team(T, _, _)) { !!tw_member_run(T, L) }.
 +!tw_sync(_, _).
 // Lost after tw_heartbeat_misses silent (or negative: a team message may still be on its
 // way to a newcomer) answers in a row.
