@@ -9,7 +9,7 @@
 //   yes, still waiting: tw_taken(N)    ---->   the claim is confirmed
 //   yes, no longer waiting: tw_give_up ---->   the claim is released (only claim N of M)
 //   no answer in time: asked again (same N, answered the same), at most 3 times, then give up
-//   the initiator re-sends an unconfirmed grant; a member silent 3 times is lost.
+//   the initiator re-sends an unconfirmed grant (backing off) until it is answered.
 // N is the member's own counter: a request, grant or release of an older claim never
 // touches a newer one. Members learn claims as news numbered by the initiator
 // (tw_claim_news(T, A, I, Seq, Holder|none)) and keep the latest: claimed/4 at a member is
@@ -150,15 +150,16 @@ tw_all_bid(T, A, I) :- tw_bids(T, A, I, Bs) & not (tw_member(T, M) & tw_can(T, M
 +!tw_award_now(_, _, _, none, 0, []).
 
 // The grant is answered; unanswered, it is sent again (the member answers taken or give
-// up); after three silences the member is counted lost and its claims return to the pool.
-+!tw_await_taken(T, A, I, M, N, K) <-
-    ?tw_answer_wait(W);
+// up), waiting twice as long each time (up to the formation deadline), until an answer,
+// the end, or the member's loss (decided by the heartbeat, not here: a slow answer is no
+// loss), which returns its claims to the pool.
++!tw_await_taken(T, A, I, M, N, _K) <- ?tw_answer_wait(W); !tw_await_taken_for(T, A, I, M, N, W).
++!tw_await_taken_for(T, A, I, M, N, W) <-
     .wait(tw_taken(T, A, I, M, N) | not tw_claim_no(T, A, I, M, N) | tw_ended(T), W, _);
-    if (tw_claim_no(T, A, I, M, N) & not tw_taken(T, A, I, M, N) & not tw_ended(T)) {
-        if (K > 1) {
-            !tw_send_quietly(M, tell, tw_grant(T, A, I, N, yes));
-            !tw_await_taken(T, A, I, M, N, K - 1)
-        } else { !tw_lost(T, M, silent) }
+    if (tw_claim_no(T, A, I, M, N) & not tw_taken(T, A, I, M, N) & not tw_ended(T) & tw_member(T, M)) {
+        !tw_send_quietly(M, tell, tw_grant(T, A, I, N, yes));
+        ?tw_deadline(D);
+        !tw_await_taken_for(T, A, I, M, N, math.min(W * 2, D))
     }.
 
 +!tw_taken(T, A, I, N)[source(M)] : tw_claim_no(T, A, I, M, N) <- +tw_taken(T, A, I, M, N).

@@ -110,6 +110,21 @@ TEST(TeamworkUnderFaults, TheOnlyCheckerLostTheTaskIsImpossibleForThatReason) {
   expect_each_once(r, false);
 }
 
+TEST(TeamworkUnderFaults, GrantsArrivingAfterTheMemberStoppedWaitingAreGivenUp) {
+  // No real-time floor and a 2 ms (real) wait for a grant, with delays up to 30 ms: most
+  // grants come late. The members give them up, the initiator releases them, the members
+  // claim again: every item once, nobody lost, no stall (the library before: claims left
+  // granted to members that never did the work, ended by a false loss).
+  for (int seed = 1; seed <= 2; ++seed) {
+    FaultRun r = teamd("chain_late", 10, "delay=0-30,reorder=0.2,seed=" + std::to_string(seed));
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_TRUE(r.has("[boss] RESULT achieved")) << r.out;
+    EXPECT_FALSE(r.has("LOST ")) << r.out;
+    expect_each_once(r, true);
+    expect_faults_happened(r, false);
+  }
+}
+
 TEST(TaskDeadline, APassedDeadlineEndsTheTaskImpossible) {
   // Performs of 1 mission second, a deadline of 1.5: the find of item(1) ends, then the
   // deadline; nothing is done after it.
