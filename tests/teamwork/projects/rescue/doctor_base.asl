@@ -1,11 +1,12 @@
 // A doctor of the simulated rescue: attends (a2) an injured person found by the rescuer.
-// crash_on(Item, How) (in a variant file) makes the doctor's robot fail at that item:
+// crash_on(Item, How) (in a variant file) makes the doctor's robot fail once at that item:
 // the world agent then kills the doctor (How = killed) or tells it its robot link is
 // down (How = disconnected).
 { include("teamwork.asl") }
 { include("plan_p.asl") }
 available_requirements([r2]).
 +!perform(rescue, a2, I, attended(Me)) : crash_on(I, How) <-
+    -crash_on(I, How);  // the robot fails once at that item
     .my_name(Me);
     .print("crashing while attending ", I);
     .send(world, achieve, crash(Me, How));
