@@ -98,3 +98,12 @@ if(EXISTS ${conformance_dir}/check)
     set_tests_properties(conformance_check_${program} PROPERTIES TIMEOUT 30)
   endforeach()
 endif()
+
+# tests/jason: small programs of teamd's own with the output Jason 3.3.2 printed for them.
+file(GLOB jason_programs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/jason/l_*)
+foreach(program_dir ${jason_programs})
+  get_filename_component(program ${program_dir} NAME)
+  add_test(NAME jason_${program}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jason/run_one.sh $<TARGET_FILE:teamd> ${program_dir})
+  set_tests_properties(jason_${program} PROPERTIES TIMEOUT 90)
+endforeach()

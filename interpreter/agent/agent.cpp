@@ -5,6 +5,7 @@
 
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
+#include "terms/rule_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -88,7 +89,7 @@ std::size_t Agent::run(std::size_t budget) {
 
 bool Agent::has_work() {
   return inbox_size_.load(std::memory_order_acquire) > 0 || !mailbox_.empty() || !events_.empty() ||
-         !running_.empty();
+         !running_.empty() || !goal_state_events_.empty();
 }
 
 bool Agent::post_message(Message message) {
@@ -147,6 +148,14 @@ void Agent::add_external_event(Trigger trigger) {
 }
 
 bool Agent::add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention) {
+  if (is_rule_term(literal)) [[unlikely]] {  // +{a :- b}, a told rule: the rule, no event
+    Clause rule;
+    rule.head = with_annots(literal.arg(0), literal.annots());
+    rule.body = literal.arg(1);
+    rule.var_count = var_span(literal);
+    beliefs_.add_rule(rule);
+    return false;  // no event: the adding intention goes on
+  }
   auto delta = beliefs_.add(literal, where);
   if (!delta) return false;
   push_event(Event{Trigger{TriggerOp::add, TriggerType::belief, *delta}, intention, false});
@@ -164,6 +173,8 @@ bool Agent::remove_belief(const Term& literal, const IntentionPtr& intention) {
 
 std::uint64_t Agent::suspend(Intention& intention, IntentionState why) {
   intention.state = why;
+  if (IntendedMeans* top = intention.top(); top && why != IntentionState::waiting_event)
+    goal_state(top->trigger, why == IntentionState::suspended ? "suspended" : "waiting");
   return ++intention.wait_token;
 }
 
@@ -186,6 +197,7 @@ void Agent::resume(std::uint64_t intention_id, std::uint64_t token,
     intention->state = IntentionState::suspended;
     return;
   }
+  goal_state(top->trigger, "executing");
   requeue(intention);
 }
 

@@ -155,12 +155,24 @@ class Agent final : public QueryHost, public ArithContext {
   // Goal management (.succeed_goal, .fail_goal, .drop_desire ...). Returns how many
   // goals matched.
   enum class DropMode { succeed, fail, drop };
-  int drop_goal(const Term& goal, DropMode mode);
+  // `fail_annots` (a list) are added to the literal of the failure event (DropMode::fail).
+  int drop_goal(const Term& goal, DropMode mode, const Term& fail_annots = Term());
   void drop_intention(const IntentionPtr& intention);
   void fail_intention(const IntentionPtr& intention, Failure failure);
 
   // Generates the failure event of the intention's current step (Jason's goal deletion).
   void fail_step(const IntentionPtr& intention, Failure failure);
+
+  // Jason's goal-state events: `^!g[state(S)[reason(R)]]` for an achievement goal `g` that
+  // becomes pending, executing, waiting, achieved, failed, dropped or finished, queued at
+  // the beginning of the next cycle ahead of the other events, and only when a plan is
+  // relevant for it (nothing is done when no plan has a goal-state trigger).
+  void goal_state(const Trigger& goal, std::string_view state, const Term& reason = Term()) {
+    if (plans_.has_goal_state_plans()) [[unlikely]] queue_goal_state(goal, state, reason);
+  }
+  // `!g[hard_deadline(Ms)]`: fails the goal, as .fail_goal with error(deadline_reached), if
+  // the intention still pursues it after Ms milliseconds.
+  void schedule_hard_deadline(const IntentionPtr& intention, const Term& goal);
 
   // ---- QueryHost / ArithContext ----
   const BeliefBase& belief_base() const override { return beliefs_; }
@@ -186,6 +198,7 @@ class Agent final : public QueryHost, public ArithContext {
  private:
   friend class ReasoningCycle;
   void check_conditional_waits();
+  void queue_goal_state(const Trigger& goal, std::string_view state, const Term& reason);
 
   std::string name_;
   AtomId name_atom_;
@@ -202,6 +215,7 @@ class Agent final : public QueryHost, public ArithContext {
   std::unordered_map<std::string, PendingAsk> pending_asks_;
   std::vector<ConditionalWait> conditional_waits_;
   std::vector<std::unique_ptr<IntendedMeans>> means_pool_;
+  std::vector<Event> goal_state_events_;  // queued for the beginning of the next cycle
   std::uint64_t event_sequence_ = 0;
   IntentionPtr current_;               // the intention whose step is executing
   IntentionPtr atomic_;                // an intention running an atomic plan

@@ -3,6 +3,7 @@
 
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
+#include "terms/rule_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -156,6 +157,9 @@ bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& m
     return false;
   }
   if (event_queue_full(intention)) return false;
+  // More annotations than source(self): one may be hard_deadline(Ms).
+  if (goal.annots().is_cons() && goal.annots().tail().is_cons()) [[unlikely]]
+    agent_.schedule_hard_deadline(intention, goal);
   agent_.push_event(
       Event{Trigger{TriggerOp::add, TriggerType::achieve, std::move(goal)}, intention, true});
   intention->state = IntentionState::waiting_event;
@@ -173,8 +177,10 @@ bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
 bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means,
                                            const Step& step) {
   if (event_queue_full(intention)) return false;
-  agent_.add_external_event(
-      Trigger{TriggerOp::add, TriggerType::achieve, prepare_literal(step.term, means.env)});
+  Term goal = prepare_literal(step.term, means.env);
+  if (goal.annots().is_cons() && goal.annots().tail().is_cons()) [[unlikely]]
+    agent_.schedule_hard_deadline(nullptr, goal);
+  agent_.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, std::move(goal)});
   means.advance();
   return true;
 }
@@ -207,7 +213,7 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
                                     const Step& step) {
   if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
-  if (!literal.is_literal() || !literal.is_ground()) {
+  if (!literal.is_literal() || (!literal.is_ground() && !is_rule_term(literal))) {
     generate_goal_deletion(intention, failure("body_var_without_value",
                                               "the belief " + to_string(literal) + " is not ground"));
     return false;
@@ -235,7 +241,7 @@ bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedM
                                         const Step& step) {
   if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
-  if (!literal.is_literal() || !literal.is_ground()) {
+  if (!literal.is_literal() || (!literal.is_ground() && !is_rule_term(literal))) {
     generate_goal_deletion(intention, failure("body_var_without_value",
                                               "the belief " + to_string(literal) + " is not ground"));
     return false;

@@ -50,6 +50,8 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     return;
   }
   IntendedMeans& top = *stack.back();
+  const Trigger failed_goal = top.trigger;  // the goal-state events below name it
+  const Term reason = Term::atom(failure.error == atoms::nil ? intern("unknown") : failure.error);
   Term code;
   SourcePos pos;
   if (const Step* step = top.current_step()) {
@@ -70,7 +72,19 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
                 intention, false, static_cast<std::size_t>(d)};
     agent_.push_event(std::move(event));
     intention->state = IntentionState::waiting_event;
+    agent_.goal_state(failed_goal, "failed", reason);
+    agent_.goal_state(failed_goal, "executing", Term::atom("has_failure_plan"));
     return;
+  }
+  if (agent_.plans_.has_goal_state_plans() && !intention->fork) [[unlikely]] {
+    // Jason's goal listener: no failure plan, so the goal finishes and each goal below it
+    // in the intention fails and finishes.
+    agent_.goal_state(failed_goal, "failed", reason);
+    agent_.goal_state(failed_goal, "finished");
+    for (std::size_t d = stack.size() - 1; d-- > 0;) {
+      agent_.goal_state(stack[d]->trigger, "failed");
+      agent_.goal_state(stack[d]->trigger, "finished");
+    }
   }
   if (intention->fork) {
     fail_fork_branch(intention, std::move(failure));
@@ -89,6 +103,30 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
 void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
   const Trigger& trigger = event.trigger;
   if (trigger.type == TriggerType::achieve && trigger.op == TriggerOp::add) {
+    if (agent_.plans_.has_goal_state_plans()) [[unlikely]] {
+      // Jason: the goal failed; it goes on in a failure plan or finishes with its intention.
+      const Term reason = Term::atom(relevant ? "no_applicable" : "no_relevant");
+      auto has_failure_plan = [&](const Trigger& t) {
+        return t.op == TriggerOp::add && t.type == TriggerType::achieve &&
+               agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal);
+      };
+      bool handled = has_failure_plan(trigger);
+      if (event.intention)
+        for (const auto& means : event.intention->stack)
+          handled = handled || has_failure_plan(means->trigger);
+      agent_.goal_state(trigger, "failed", reason);
+      if (handled) {
+        agent_.goal_state(trigger, "executing", Term::atom("has_failure_plan"));
+      } else {
+        agent_.goal_state(trigger, "finished");
+        if (event.intention)
+          for (auto it = event.intention->stack.rbegin(); it != event.intention->stack.rend();
+               ++it) {
+            agent_.goal_state((*it)->trigger, "failed");
+            agent_.goal_state((*it)->trigger, "finished");
+          }
+      }
+    }
     const std::string kind = relevant ? "applicable" : "relevant";
     const std::string message =
         "Found a goal for which there is no " + kind + " plan: " + to_string(trigger);

@@ -39,7 +39,55 @@ void Agent::fail_intention(const IntentionPtr& intention, Failure failure) {
   fail_step(intention, std::move(failure));
 }
 
-int Agent::drop_goal(const Term& goal, DropMode mode) {
+// Jason's GoalListenerForMetaEvents: the goal's literal with state(S)[reason(R)] added.
+void Agent::queue_goal_state(const Trigger& goal, std::string_view state, const Term& reason) {
+  if (goal.type == TriggerType::belief || goal.op == TriggerOp::goal_state) return;
+  static const AtomId state_functor = intern("state"), reason_functor = intern("reason");
+  Term why = Term::structure(reason_functor, {reason.is_nil() ? Term::string("") : reason});
+  Term annot = Term::structure(state_functor, {Term::atom(state)}, Term::list({why}));
+  Trigger trigger{TriggerOp::goal_state, goal.type,
+                  with_annots(goal.literal, add_annot(goal.literal.annots(), annot))};
+  if (!plans_.has_candidates(trigger.op, trigger.type, trigger.literal)) return;
+  goal_state_events_.push_back(Event{std::move(trigger)});
+}
+
+void Agent::schedule_hard_deadline(const IntentionPtr& intention, const Term& goal) {
+  static const AtomId hard_deadline = intern("hard_deadline");
+  double ms = -1;
+  for (const Term& annot : list_items(goal.annots()))
+    if (annot.is_structure() && annot.functor() == hard_deadline && annot.arity() >= 1 &&
+        annot.arg(0).is_number())
+      ms = annot.arg(0).number_value();
+  if (ms < 0) return;
+  const std::uint64_t id = intention ? intention->id : 0;
+  const std::size_t depth = intention ? intention->stack.size() : 0;
+  host_.after(*this, ms, [goal, id, depth](Agent& agent) {
+    // Jason: the goal fails if its intention (at least as deep as then) still has it, or,
+    // for !!g, if the agent still desires it.
+    bool pursued = false;
+    if (id == 0) {
+      for (const Event& e : agent.events_) pursued = pursued || goal_matches(goal, e.trigger);
+      for (const auto& [other, intention] : agent.intentions_)
+        for (const auto& means : intention->stack)
+          pursued = pursued || goal_matches(goal, means->trigger);
+    } else if (IntentionPtr intention = agent.find_intention(id);
+               intention && intention->stack.size() >= depth) {
+      for (const auto& means : intention->stack)
+        pursued = pursued || goal_matches(goal, means->trigger);
+      for (const Event& e : agent.events_)
+        pursued = pursued || (e.intention == intention && goal_matches(goal, e.trigger));
+    }
+    if (!pursued) return;
+    agent.drop_goal(goal, DropMode::fail,
+                    Term::list({Term::structure(atoms::error, {Term::atom("deadline_reached")}),
+                                Term::structure(atoms::error_msg, {Term::string("")})}));
+  });
+}
+
+int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
+  Term failed_goal = goal;
+  for (const Term& annot : list_items(fail_annots))
+    failed_goal = with_annots(failed_goal, add_annot(failed_goal.annots(), annot));
   int matched = 0;
   // Goals not started yet: still events.
   for (auto it = events_.begin(); it != events_.end();) {
@@ -50,7 +98,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode) {
     ++matched;
     if (mode == DropMode::fail) {
       it->trigger.op = TriggerOp::remove;
-      it->trigger.literal = goal;
+      it->trigger.literal = failed_goal;
       ++it;
       continue;
     }
@@ -78,6 +126,12 @@ int Agent::drop_goal(const Term& goal, DropMode mode) {
     ++matched;
     const bool is_current = intention == current_;
     if (mode == DropMode::drop) {
+      if (plans_.has_goal_state_plans()) [[unlikely]]
+        for (auto it = stack.rbegin(); it != stack.rend(); ++it)
+          if ((*it)->trigger.op == TriggerOp::add) {
+            goal_state((*it)->trigger, "dropped");
+            goal_state((*it)->trigger, "finished");
+          }
       drop_intention(intention);
       continue;
     }
@@ -87,7 +141,10 @@ int Agent::drop_goal(const Term& goal, DropMode mode) {
     events_.erase(std::remove_if(events_.begin(), events_.end(),
                                  [&](const Event& e) { return e.intention == intention; }),
                   events_.end());
-    if (stack.empty()) {
+    // A failed goal at the bottom of its intention is still handled there by its -!g plan
+    // (Jason), e.g. !!g[hard_deadline(Ms)].
+    if (stack.empty() && !(mode == DropMode::fail &&
+                           plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal))) {
       drop_intention(intention);
       continue;
     }
@@ -103,16 +160,19 @@ int Agent::drop_goal(const Term& goal, DropMode mode) {
     // fail: the -!g event of the goal itself, or of a goal below it.
     bool handled = false;
     if (plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal)) {
-      push_event(Event{Trigger{TriggerOp::remove, TriggerType::achieve, goal}, intention,
-                              false, stack.size()});
+      push_event(Event{Trigger{TriggerOp::remove, TriggerType::achieve, failed_goal}, intention,
+                       false, stack.size()});
       handled = true;
     } else {
       for (std::size_t d = stack.size(); d-- > 0;) {
         const Trigger& t = stack[d]->trigger;
         if (t.type == TriggerType::achieve && t.op == TriggerOp::add &&
             plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal)) {
-          push_event(Event{Trigger{TriggerOp::remove, TriggerType::achieve, t.literal},
-                                  intention, false, d});
+          Term failed = t.literal;
+          for (const Term& annot : list_items(fail_annots))
+            failed = with_annots(failed, add_annot(failed.annots(), annot));
+          push_event(Event{Trigger{TriggerOp::remove, TriggerType::achieve, std::move(failed)},
+                           intention, false, d});
           handled = true;
           break;
         }

@@ -5,6 +5,7 @@
 #include "agent/communication.h"
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
+#include "terms/rule_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -100,7 +101,7 @@ void ask_all(Agent& agent, const Message& m) {
 void tell(Agent& agent, const Message& m) {
   std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
   for (const Term& item : items) {
-    if (!item.is_literal() || !item.is_ground()) continue;
+    if (!item.is_literal() || (!item.is_ground() && !is_rule_term(item))) continue;  // {h :- b}: a rule
     agent.add_belief(with_source(item, m.sender), BeliefBase::Where::front, nullptr);
   }
 }

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "agent/plan_text.h"
+#include "terms/annotated_var.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
 
@@ -37,6 +38,42 @@ bool is_source_annot(const Term& annot) {
 // Jason's p__N labels come from one counter for the whole process (a static in Jason's
 // PlanLibrary), so plans passed between agents (tellHow, askHow) keep distinct labels.
 std::atomic<std::size_t> next_label{1};
+
+// Jason's variable triggers (`+!X`, `-!P[error(E)]`): such a plan is a candidate for
+// every event of its operator and type. It is kept under its own key (var_key), for the
+// events of keys without plans, and in every list of its operator and type, in library
+// order, as Jason's PlanLibrary does.
+template <class Key>
+Key var_key(TriggerOp op, TriggerType type) {
+  return Key{op, type, avar_functor, ~std::uint32_t{0}, false};
+}
+
+template <class Index>
+void index_plan(Index& index, const PlanPtr& plan, bool at_beginning) {
+  using Key = typename Index::key_type;
+  const Trigger& t = plan->trigger;
+  auto put = [&](std::vector<PlanPtr>& slot) {
+    if (at_beginning) {
+      slot.insert(slot.begin(), plan);
+    } else {
+      slot.push_back(plan);
+    }
+  };
+  const Key own_var_key = var_key<Key>(t.op, t.type);
+  if (is_var_literal(t.literal)) [[unlikely]] {
+    for (auto& [key, slot] : index)
+      if (key.op == t.op && key.type == t.type && !(key == own_var_key)) put(slot);
+    put(index[own_var_key]);
+    return;
+  }
+  const Key key{t.op, t.type, t.literal.functor(), static_cast<std::uint32_t>(t.literal.arity()),
+                t.literal.negated()};
+  auto [it, added] = index.try_emplace(key);
+  if (added) {  // a new key starts with the variable plans of its operator and type
+    if (auto vars = index.find(own_var_key); vars != index.end()) it->second = vars->second;
+  }
+  put(it->second);
+}
 
 }  // namespace
 
@@ -73,17 +110,14 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
   } else {
     plans_.push_back(plan);
   }
-  auto& slot = index_[key_of(plan->trigger.op, plan->trigger.type, plan->trigger.literal)];
-  if (at_beginning) {
-    slot.insert(slot.begin(), plan);
-  } else {
-    slot.push_back(plan);
-  }
+  index_plan(index_, plan, at_beginning);
+  count(*plan);
   return plan;
 }
 
 void PlanLibrary::add_labelled(PlanPtr plan) {
-  index_[key_of(plan->trigger.op, plan->trigger.type, plan->trigger.literal)].push_back(plan);
+  index_plan(index_, plan, false);
+  count(*plan);
   plans_.push_back(std::move(plan));
 }
 
@@ -125,18 +159,30 @@ void PlanLibrary::replace(PlanPtr& slot, PlanPtr plan) {
 
 void PlanLibrary::rebuild_index() {
   index_.clear();
-  for (const PlanPtr& p : plans_)
-    index_[key_of(p->trigger.op, p->trigger.type, p->trigger.literal)].push_back(p);
+  var_plans_ = goal_state_plans_ = 0;
+  for (const PlanPtr& p : plans_) {
+    index_plan(index_, p, false);
+    count(*p);
+  }
+}
+
+void PlanLibrary::count(const Plan& plan) {
+  if (is_var_literal(plan.trigger.literal)) ++var_plans_;
+  if (plan.trigger.op == TriggerOp::goal_state) ++goal_state_plans_;
 }
 
 const std::vector<PlanPtr>& PlanLibrary::candidates(const Trigger& trigger) const {
   static const std::vector<PlanPtr> none;
   auto it = index_.find(key_of(trigger.op, trigger.type, trigger.literal));
+  if (it == index_.end() && var_plans_ > 0) [[unlikely]]
+    it = index_.find(var_key<Key>(trigger.op, trigger.type));
   return it == index_.end() ? none : it->second;
 }
 
 bool PlanLibrary::has_candidates(TriggerOp op, TriggerType type, const Term& literal) const {
   auto it = index_.find(key_of(op, type, literal));
+  if (it == index_.end() && var_plans_ > 0) [[unlikely]]
+    it = index_.find(var_key<Key>(op, type));
   return it != index_.end() && !it->second.empty();
 }
 

@@ -32,6 +32,9 @@ class PlanLibrary {
   const std::vector<PlanPtr>& candidates(const Trigger& trigger) const;
   bool has_candidates(TriggerOp op, TriggerType type, const Term& literal) const;
   const std::vector<PlanPtr>& all() const { return plans_; }
+  // Whether some plan has a goal-state trigger (`^!g[state(S)]`): only then does the agent
+  // generate goal-state events.
+  bool has_goal_state_plans() const { return goal_state_plans_ > 0; }
 
  private:
   struct Key {
@@ -57,8 +60,14 @@ class PlanLibrary {
   static PlanPtr with_label(const Plan& plan, const Term& annots);
   void replace(PlanPtr& slot, PlanPtr plan);
 
+  void count(const Plan& plan);
+
   std::vector<PlanPtr> plans_;
+  // By trigger key; the plans of variable triggers (`+!X`) also under a key of their own
+  // and in every list of their operator and type (see plan_library.cpp).
   std::unordered_map<Key, std::vector<PlanPtr>, KeyHash> index_;
+  std::uint32_t var_plans_ = 0;
+  std::uint32_t goal_state_plans_ = 0;
 };
 
 }  // namespace teamd

@@ -12,6 +12,10 @@ namespace teamd {
 void ReasoningCycle::run_once() {
   // sense
   check_mail();
+  // Goal-state events of the last cycle and of the tasks just run (Jason runs both at the
+  // beginning of the cycle) go first, behind those already queued.
+  if (!agent_.goal_state_events_.empty()) [[unlikely]]
+    queue_goal_state_events();
   process_message();
   // deliberate
   for (;;) {
@@ -44,6 +48,20 @@ void ReasoningCycle::run_once() {
   agent_.current_ = nullptr;
   if (agent_.atomic_ && !agent_.atomic_->atomic()) agent_.atomic_ = nullptr;
   agent_.check_conditional_waits();
+}
+
+// Jason's insertMetaEvent: at the front of the queue, after the goal-state events there.
+void ReasoningCycle::queue_goal_state_events() {
+  auto& events = agent_.events_;
+  std::vector<Event> earlier;
+  while (!events.empty() && events.front().trigger.op == TriggerOp::goal_state) {
+    earlier.push_back(std::move(events.front()));
+    events.pop_front();
+  }
+  auto& queued = agent_.goal_state_events_;
+  for (auto it = queued.rbegin(); it != queued.rend(); ++it) events.push_front(std::move(*it));
+  for (auto it = earlier.rbegin(); it != earlier.rend(); ++it) events.push_front(std::move(*it));
+  queued.clear();
 }
 
 void ReasoningCycle::check_mail() {
@@ -144,6 +162,8 @@ bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, co
     callee.return_literal = std::move(result);
   }
   callee.returns_bindings = top->returns_bindings;
+  agent.goal_state(top->trigger, "achieved");
+  agent.goal_state(top->trigger, "finished");
   agent.recycle(std::move(intention.stack.back()));
   intention.stack.pop_back();
   return true;
@@ -156,6 +176,8 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
   means->returns_bindings = event.returns_bindings;
   means->handles_failure_at = event.failure_depth;
   const bool atomic = option.plan->atomic;
+  if (event.trigger.op == TriggerOp::add && event.trigger.type == TriggerType::achieve)
+    agent_.goal_state(event.trigger, "executing");
   IntentionPtr intention = event.intention;
   if (!intention) {
     intention = agent_.new_intention();
@@ -214,6 +236,10 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
     if (!stack.back()->finished()) return;
     std::unique_ptr<IntendedMeans> done = std::move(stack.back());
     stack.pop_back();
+    if (done->trigger.type != TriggerType::belief) {
+      agent_.goal_state(done->trigger, "achieved");
+      agent_.goal_state(done->trigger, "finished");
+    }
     if (intention->fork && stack.size() < intention->fork_depth) {
       finish_fork_branch(intention);
       return;

@@ -20,6 +20,7 @@ class ReasoningCycle {
   // ---- sense ----
   // Runs tasks posted from other threads (timers, action feedback) and moves arrived
   // messages into the mailbox.
+  void queue_goal_state_events();  // goal-state events of the last cycle (Jason's meta events)
   void check_mail();
   // ProcMsg: handles at most one message per cycle.
   void process_message();

@@ -6,6 +6,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include "logic/arith.h"
+#include "terms/annotated_var.h"
 
 namespace teamd {
 
@@ -66,6 +67,8 @@ class Resolver {
       case TermKind::structure: {
         if (t->is_plain() || (!evaluate_ && t->is_ground())) return *t;
         const Term& literal = *t;  // stays valid: resolving never allocates slots
+        if (literal.functor() == avar_functor) [[unlikely]]
+          return run_annotated_var(literal, offset);
         Args args;
         for (const Term& a : literal.args()) args.push_back(run(a, offset));
         Term annots = literal.has_annots() ? run(literal.annots(), offset) : Term();
@@ -90,6 +93,27 @@ class Resolver {
   std::uint32_t free_count() const { return renamer_.count(); }
 
  private:
+  // X[a] and ~X: with X bound to a literal, the literal with the annotations added (and
+  // negated for ~X), as Jason's VarTerm.capply; otherwise the variable with its annotations.
+  Term run_annotated_var(const Term& avar, std::uint32_t offset) {
+    Term value = run(avar.arg(0), offset);
+    Term annots = avar.has_annots() ? run(avar.annots(), offset) : Term();
+    if (value.is_literal() && !is_annotated_var(value)) {
+      Term merged = value.annots();
+      if (merged.is_nil()) {
+        merged = annots;
+      } else {
+        Term tail;
+        for (const Term& a : list_items(annots, &tail)) merged = add_annot(merged, a);
+      }
+      return Term::structure(value.functor(), value.args(), std::move(merged),
+                             value.negated() || avar.negated());
+    }
+    if (!value.is_var()) return value;
+    return Term::structure(avar_functor, std::span<const Term>(&value, 1), std::move(annots),
+                           avar.negated());
+  }
+
   // Lists resolve along their spine iteratively, so long lists cost no stack.
   Term run_list(const Term& list, std::uint32_t offset) {
     if (list.is_plain() || (!evaluate_ && list.is_ground())) return list;

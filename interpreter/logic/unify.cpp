@@ -7,6 +7,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include "logic/arith.h"
+#include "terms/annotated_var.h"
 
 namespace teamd {
 namespace {
@@ -23,6 +24,50 @@ bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& targ
 
 bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to, Bindings& env,
                 bool with_annots);
+
+// X[a] (or ~X) against a term that is not one (Jason's Unifier): with X bound, its value
+// with the annotations added unifies with the other; with X free, the annotations of the
+// pattern must be a subset of the target's, and X takes the other literal without its
+// annotations (and without the ~ of ~X, which only matches a negated literal).
+bool unify_annotated_var(const Term& a, std::uint32_t ao, const Term& b, std::uint32_t bo,
+                         Bindings& env, bool with_annots) {
+  const bool a_is_var = is_annotated_var(a);
+  const Term& avar = a_is_var ? a : b;
+  const std::uint32_t vo = a_is_var ? ao : bo;
+  const Term& other = a_is_var ? b : a;
+  const std::uint32_t oo = a_is_var ? bo : ao;
+  auto inner = env.deref(avar.arg(0), vo);
+  if (!inner.term->is_var()) {
+    Term value = instantiate(avar, vo, env);
+    return a_is_var ? unify_loop(value, 0, other, oo, env, with_annots)
+                    : unify_loop(other, oo, value, 0, env, with_annots);
+  }
+  const std::uint32_t slot = inner.offset + inner.term->var_index();
+  if (!other.is_literal()) {
+    if (avar.negated()) return false;
+    env.bind(slot, other, oo);
+    return true;
+  }
+  if (avar.negated() && !other.negated()) return false;
+  // `Label = Name[H|T]` (the annotated variable second, with a tail): Jason's subset test
+  // puts what the first has beyond H into T, which is the subset test the other way round.
+  bool open_tail = false;
+  if (!a_is_var) {
+    Term tail;
+    list_items(avar.annots(), &tail);
+    open_tail = tail.is_var();
+  }
+  if (with_annots && (a_is_var || open_tail)) {
+    if (avar.has_annots() && !unify_annots(avar.annots(), vo, other.annots(), oo, env)) return false;
+  } else if (with_annots && other.has_annots()) {
+    if (!unify_annots(other.annots(), oo, avar.annots(), vo, env)) return false;
+  }
+  env.bind(
+      slot,
+      Term::structure(other.functor(), other.args(), Term(), other.negated() && !avar.negated()),
+      oo);
+  return true;
+}
 
 // Beyond this nesting plain_match gives up, and the general loop (its own work stack)
 // takes the pair: the C++ stack stays bounded for terms of any depth.
@@ -111,8 +156,14 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
         continue;
       }
     } else if (a.is_literal() && b.is_literal()) {
-      if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated())
-        return false;
+      if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated()) {
+        if (!is_annotated_var(a) && !is_annotated_var(b)) return false;
+        if (!unify_annotated_var(a, da.offset, b, db.offset, env, with_annots)) return false;
+        if (work.empty()) return true;
+        w = work.back();
+        work.pop_back();
+        continue;
+      }
       if (with_annots && a.has_annots() &&
           !unify_annots(a.annots(), da.offset, b.annots(), db.offset, env))
         return false;
@@ -124,7 +175,8 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
         continue;
       }
     } else if (a.kind() != b.kind()) {
-      return false;
+      if (!is_annotated_var(a) && !is_annotated_var(b)) return false;
+      if (!unify_annotated_var(a, da.offset, b, db.offset, env, with_annots)) return false;
     } else {
       switch (a.kind()) {
         case TermKind::number:

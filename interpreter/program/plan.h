@@ -12,7 +12,7 @@
 
 namespace teamd {
 
-enum class TriggerOp : std::uint8_t { add, remove };           // + -
+enum class TriggerOp : std::uint8_t { add, remove, goal_state };  // + - ^ (^!g[state(S)])
 enum class TriggerType : std::uint8_t { belief, achieve, test };  // b !g ?g
 
 struct Trigger {

@@ -17,7 +17,7 @@ std::string to_string(const SourcePos& pos) {
 }
 
 std::string to_string(const Trigger& trigger) {
-  std::string out(trigger.op == TriggerOp::add ? "+" : "-");
+  std::string out(trigger.op == TriggerOp::add ? "+" : trigger.op == TriggerOp::remove ? "-" : "^");
   if (trigger.type == TriggerType::achieve) out += '!';
   if (trigger.type == TriggerType::test) out += '?';
   print_term(out, trigger.literal);

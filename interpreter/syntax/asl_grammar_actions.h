@@ -255,6 +255,10 @@ inline auto const make_plan_term = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::plan_term;
   _val(ctx).text = inner_text(&*range.begin(), &*range.begin() + range.size());
 };
+inline auto const set_rule_term = [](auto& ctx) {
+  _val(ctx).kind = ast::NodeKind::literal;
+  _val(ctx).text = ":-";
+};
 inline auto const make_body_term = [](auto& ctx) {
   const auto& range = _attr(ctx);
   _val(ctx).kind = ast::NodeKind::body_term;

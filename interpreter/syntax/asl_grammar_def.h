@@ -132,8 +132,9 @@ auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_"
 
 auto const args_def = term[actions::push_item] >> *(',' > term[actions::push_item]);
 auto const literal_def =
-mark >> literal_start >> functor_name[actions::set_functor] >> ns_guard >>
-    -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots]);
+mark >> literal_start >> ((functor_name[actions::set_functor] >> ns_guard >>
+    -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots])) |
+    (var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots])));  // ~X
 auto const variable_def =
 mark >> (    var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots]));
 auto const goal_literal_def = literal | variable;
@@ -143,8 +144,12 @@ auto const list_tail_def = variable | list;
 
 // {+!g <- ...} and {+!g}: a plan or trigger, kept as source text; { !a; !b }: a body.
 auto const plan_in_term = -plan_label >> trigger >> -(lit(':') > term) >> -(lit("<-") > body);
+// {a :- b & c}: a rule as a term, ":-"(Head, Body) in the enclosing plan's variables.
+auto const rule_in_term = &(lit('{') >> goal_literal >> lit(":-")) >> lit('{') >>
+                          goal_literal[actions::push_arg] >> lit(":-")[actions::set_rule_term] >
+                          term[actions::push_arg] > '}';
 auto const plan_term_def = mark >> (raw[lit('{') >> plan_in_term >> '}'][actions::make_plan_term] |
-                           raw[lit('{') > -body > '}'][actions::make_body_term]);
+                           rule_in_term | raw[lit('{') > -body > '}'][actions::make_body_term]);
 
 // ---- Plan bodies ------------------------------------------------------------------------
 auto const body_end_def = lit('}') | lit(')') | clause_end | x3::eoi;
@@ -185,7 +190,8 @@ auto const plan_label_def = mark >> (lit('@') > ((variable >> reject("a variable
                                         literal[actions::assign] | list[actions::make_unnamed_label] |
                                         expected("a plan label")));
 auto const trigger_def =
-mark >> (    (&lit('^') >> reject("goal-state triggers (^!g) are not supported")) |
+mark >> (    (x3::char_('^')[actions::set_trigger_op] > x3::char_("!?")[actions::set_trigger_type] >
+     goal_literal[actions::set_trigger_literal]) |
     (x3::char_("+-")[actions::set_trigger_op] >> -x3::char_("!?")[actions::set_trigger_type] >
      goal_literal[actions::set_trigger_literal]));
 auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >>

@@ -7,6 +7,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include "logic/arith_functions.h"
+#include "terms/annotated_var.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
 
@@ -93,7 +94,8 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
     case ast::NodeKind::string:
       return Term::string(node.text);
     case ast::NodeKind::var:
-      if (node.has_annots) error(ast::offset_of(node), "annotations on a variable (X[...]) are not supported");
+      if (node.has_annots || node.negated) [[unlikely]]
+        return annotated_var(node, scope);
       return scope.variable(node.text, ast::offset_of(node));
     case ast::NodeKind::literal:
       return literal(node, scope);
@@ -138,25 +140,27 @@ AtomId AtomCache::get(std::string_view text) {
   return slot.id;
 }
 
+// Annotations are a sorted set (as add_annot keeps them): sort once, keep the first of
+// equal ones, and build the list once.
+Term Lowering::lower_annots(const ast::Node& node, VarScope& scope) {
+  const std::size_t count = node.annots.size() - (node.has_annot_tail ? 1 : 0);
+  TermBuffer items;
+  auto item = node.annots.begin();
+  for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Term& a, const Term& b) { return compare_terms(a, b) < 0; });
+  items.erase(std::unique(items.begin(), items.end(),
+                          [](const Term& a, const Term& b) { return compare_terms(a, b) == 0; }),
+              items.end());
+  Term tail = node.has_annot_tail ? term(node.annots.back(), scope) : Term();
+  return Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
+}
+
 Term Lowering::literal(const ast::Node& node, VarScope& scope) {
   TermBuffer args;
   for (const ast::Node& arg : node.args) args.push_back(term(arg, scope));
   Term annots;
-  if (!node.annots.empty()) {
-    // Annotations are a sorted set (as add_annot keeps them): sort once, keep the first
-    // of equal ones, and build the list once.
-    const std::size_t count = node.annots.size() - (node.has_annot_tail ? 1 : 0);
-    TermBuffer items;
-    auto item = node.annots.begin();
-    for (std::size_t i = 0; i < count; ++i, ++item) items.push_back(term(*item, scope));
-    std::stable_sort(items.begin(), items.end(),
-                     [](const Term& a, const Term& b) { return compare_terms(a, b) < 0; });
-    items.erase(std::unique(items.begin(), items.end(),
-                            [](const Term& a, const Term& b) { return compare_terms(a, b) == 0; }),
-                items.end());
-    Term tail = node.has_annot_tail ? term(node.annots.back(), scope) : Term();
-    annots = Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
-  }
+  if (!node.annots.empty()) annots = lower_annots(node, scope);
   const AtomId functor = atoms_.get(node.text);
   // Only math.* and .length/.count are functions: test the first character before the table.
   if (!node.negated && !node.has_annots && !node.text.empty() && (node.text[0] == 'm' || node.text[0] == '.') &&
@@ -167,6 +171,14 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
     if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");
   }
   return Term::structure_moving(functor, std::span<Term>(args.data(), args.size()), std::move(annots), node.negated);
+}
+
+// X[a], ~X: "$avar"(X)[a], negated for ~X (see is_annotated_var in term.h).
+Term Lowering::annotated_var(const ast::Node& node, VarScope& scope) {
+  Term var = scope.variable(node.text, ast::offset_of(node));
+  Term annots = node.has_annots ? lower_annots(node, scope) : Term();
+  return Term::structure(avar_functor, std::span<const Term>(&var, 1), std::move(annots),
+                         node.negated);
 }
 
 Term Lowering::required_literal(const ast::Node& node, VarScope& scope, const char* what) {
@@ -218,12 +230,12 @@ PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
     if (!plan.label->text.empty()) out->label = std::move(label);
   }
   const ast::Trigger& trigger = plan.trigger;
-  out->trigger.op = trigger.op == '-' ? TriggerOp::remove : TriggerOp::add;
+  out->trigger.op = trigger.op == '-'   ? TriggerOp::remove
+                    : trigger.op == '^' ? TriggerOp::goal_state
+                                        : TriggerOp::add;
   out->trigger.type = trigger.type == '!'   ? TriggerType::achieve
                       : trigger.type == '?' ? TriggerType::test
                                             : TriggerType::belief;
-  if (trigger.literal.kind == ast::NodeKind::var)
-    error(ast::offset_of(trigger.literal), "a variable cannot be a triggering event's literal");
   out->trigger.literal = required_literal(trigger.literal, scope, "a triggering event");
   out->context = plan.context ? term(*plan.context, scope) : Term::atom(atoms::true_);
   out->body = body(plan.body, scope);

@@ -79,6 +79,8 @@ class Lowering {
   // (operator chains recurse through term() once per operator).
   [[gnu::noinline]] Term literal(const ast::Node& node, VarScope& scope);
   [[gnu::noinline]] Term list(const ast::Node& node, VarScope& scope);
+  [[gnu::noinline]] Term annotated_var(const ast::Node& node, VarScope& scope);
+  [[gnu::noinline]] Term lower_annots(const ast::Node& node, VarScope& scope);
   // A literal (or variable) where a belief, goal or trigger is required.
   Term required_literal(const ast::Node& node, VarScope& scope, const char* what);
   BodyPtr body(const ast::Body& steps, VarScope& scope);

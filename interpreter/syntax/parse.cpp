@@ -141,7 +141,17 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
   const std::string name(literal.args.front().text);
   std::vector<fs::path> candidates;
   const fs::path written(name);
-  if (written.is_absolute()) {
+  constexpr std::string_view jason_jar = "$jasonJar/";
+  if (name.rfind(jason_jar, 0) == 0) {
+    // A file of Jason's jar (its test library, e.g. $jasonJar/test/jason/inc/test_assert.asl):
+    // that path in teamd's library folders, else the file's name beside the including file
+    // and in those folders (where a copy of the file is found unchanged).
+    const fs::path inside(name.substr(jason_jar.size()));
+    for (const std::string& dir : options_.library_paths) candidates.push_back(fs::path(dir) / inside);
+    candidates.push_back(fs::path(source.file()).parent_path() / inside.filename());
+    for (const std::string& dir : options_.library_paths)
+      candidates.push_back(fs::path(dir) / inside.filename());
+  } else if (written.is_absolute()) {
     candidates.push_back(written);
   } else {
     candidates.push_back(fs::path(source.file()).parent_path() / written);

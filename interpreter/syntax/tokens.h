@@ -309,9 +309,6 @@ struct literal_start_token : x3::parser<literal_start_token> {
     if (last - first >= 2 && first[0] == ':' && first[1] == ':')
       reject_at(first, "namespaces (ns::name) are not supported");
     if (first == last || *first != '~') return true;
-    const char* after = skip_blanks(first + 1, last);
-    if (after != last && (is_upper(*after) || *after == '_'))
-      reject_at(after, "strong negation of a variable (~X) is not supported");
     ++first;
     if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>) rcontext.negated = true;
     return true;

@@ -42,9 +42,11 @@ class AtomTable {
  public:
   AtomTable() {
     ids_.reserve(kFirstChunk);
-    static constexpr std::array<std::string_view, 16> fixed = {
+    static constexpr std::array<std::string_view, 18> fixed = {
         "[]",   "true",   "false",  "source",  "self",      "percept",  "_",         "url",
-        "atomic", "error", "error_msg", "code", "code_src", "code_line", "kqml", "count"};
+        "atomic", "error", "error_msg", "code", "code_src", "code_line", "kqml", "count",
+        "$avar",  // id 16: avar_functor in terms/annotated_var.h
+        ":-"};    // id 17: rule_functor in terms/rule_term.h
     for (auto name : fixed) intern(name);
   }
 

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "terms/annotated_var.h"
+#include "terms/rule_term.h"
+
 namespace teamd {
 namespace {
 
@@ -189,7 +192,20 @@ void print_term(std::string& out, const Term& t) {
         out += " }";
         return;
       }
+      if (is_rule_term(t) && !t.has_annots()) {  // {a :- b}, as Jason prints rules
+        out += "{ ";
+        print_term(out, t.arg(0));
+        out += " :- ";
+        print_term(out, t.arg(1));
+        out += " }";
+        return;
+      }
       if (t.negated()) out += '~';
+      if (t.functor() == avar_functor) {  // X[a], ~X: the variable and its annotations
+        print_term(out, t.arg(0));
+        print_annots(out, t.annots());
+        return;
+      }
       out += atom_name(t.functor());
       if (t.arity() > 0) {
         out += '(';

@@ -65,6 +65,23 @@ TEST_F(Include, library_paths_are_searched_after_the_including_files_directory) 
   EXPECT_EQ(result.value->beliefs.size(), 1u);
 }
 
+TEST_F(Include, a_jason_jar_path_is_found_in_the_library_then_by_its_name_beside_the_includer) {
+  // Jason's test suite: { include("$jasonJar/test/jason/inc/test_assert.asl") } from inc/.
+  write("inc/test_assert.asl", "assert_lib.\n");
+  const std::string manager = write("inc/tester.asl", "{ include(\"$jasonJar/test/jason/inc/test_assert.asl\") }\n");
+  const ParseResult<AgentProgram> beside = parse_agent_file(manager);
+  ASSERT_TRUE(beside.ok()) << errors(beside.diagnostics);
+  EXPECT_EQ(beside.value->beliefs.size(), 1u);
+
+  write("lib/test/jason/inc/test_assert.asl", "from_library.\n");
+  ParseOptions options;
+  options.library_paths = {(dir_ / "lib").string()};
+  const ParseResult<AgentProgram> library = parse_agent_file(manager, options);
+  ASSERT_TRUE(library.ok()) << errors(library.diagnostics);
+  ASSERT_EQ(library.value->beliefs.size(), 1u);
+  EXPECT_EQ(to_string(library.value->beliefs[0].head), "from_library");
+}
+
 TEST_F(Include, a_missing_include_is_an_error_at_the_directive) {
   const std::string main = write("main.asl", "b.\n  { include(\"nowhere.asl\") }\n");
   const ParseResult<AgentProgram> result = parse_agent_file(main);

@@ -83,6 +83,27 @@ TEST(ParseAgent, plan_parts_labels_and_triggers) {
   EXPECT_TRUE(parse_ok("@[atomic] +!a <- x.").plans[0]->atomic);
 }
 
+TEST(ParseAgent, variable_and_goal_state_triggers) {
+  const AgentProgram program = parse_ok(
+      "+!X[h] <- .print(X).\n"
+      "-!P[error(E)] <- .print(E).\n"
+      "+B <- .print(B).\n"
+      "^!G[state(S)] <- .print(G, S).\n"
+      "^?g(1)[state(achieved)].\n"
+      "+~X <- .print(X).\n");
+  ASSERT_EQ(program.plans.size(), 6u);
+  EXPECT_EQ(to_string(program.plans[0]->trigger), "+!X[h]");
+  EXPECT_EQ(to_string(program.plans[1]->trigger), "-!P[error(E)]");
+  EXPECT_EQ(program.plans[1]->var_count, 2u);
+  EXPECT_TRUE(program.plans[2]->trigger.literal.is_var());
+  EXPECT_EQ(program.plans[3]->trigger.op, TriggerOp::goal_state);
+  EXPECT_EQ(program.plans[3]->trigger.type, TriggerType::achieve);
+  EXPECT_EQ(to_string(program.plans[3]->trigger), "^!G[state(S)]");
+  EXPECT_EQ(program.plans[4]->trigger.type, TriggerType::test);
+  EXPECT_EQ(to_string(program.plans[4]->trigger), "^?g(1)[state(achieved)]");
+  EXPECT_EQ(to_string(program.plans[5]->trigger), "+~X");
+}
+
 TEST(ParseAgent, simple_body_steps_get_their_kinds_and_positions) {
   const AgentProgram program = parse_ok(
       "+!g <- act(1); .print(\"x\"); lib.do(2); !sub; !!spawn; ?b(X);\n"

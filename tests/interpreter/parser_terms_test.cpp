@@ -46,11 +46,18 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"X / 2", "(X/2)"}, Case{"-X", "(-X)"}, Case{"-(1)", "-1"}, Case{"X-1", "(X-1)"},
         Case{"((((1))))", "1"},
         // relational and logical: not > & > |, relational tighter than logical
-        Case{"X > 3", "(X > 3)"}, Case{"X \\== Y", "(X \\== Y)"}, Case{"L =.. [F, A, N]", "(L =.. [F,A,N])"},
-        Case{"a & b | c", "((a & b) | c)"}, Case{"a | b & c", "(a | (b & c))"},
-        Case{"a & b & c", "(a & (b & c))"}, Case{"not a & b", "(not (a) & b)"},
-        Case{"X = Y + 1", "(X = (Y+1))"}, Case{"X <= 3 & Y >= 2", "((X <= 3) & (Y >= 2))"},
-        Case{"f(X > 1)", "f((X > 1))"}, Case{"f(\"s\", 1.5, [x])", "f(\"s\",1.5,[x])"}));
+        Case{"X > 3", "(X > 3)"}, Case{"X \\== Y", "(X \\== Y)"},
+        Case{"L =.. [F, A, N]", "(L =.. [F,A,N])"}, Case{"a & b | c", "((a & b) | c)"},
+        Case{"a | b & c", "(a | (b & c))"}, Case{"a & b & c", "(a & (b & c))"},
+        Case{"not a & b", "(not (a) & b)"}, Case{"X = Y + 1", "(X = (Y+1))"},
+        Case{"X <= 3 & Y >= 2", "((X <= 3) & (Y >= 2))"}, Case{"f(X > 1)", "f((X > 1))"},
+        Case{"f(\"s\", 1.5, [x])", "f(\"s\",1.5,[x])"},
+        // annotated and negated variables
+        Case{"X[a]", "X[a]"}, Case{"X[b, a | T]", "X[a,b|T]"}, Case{"~X", "~X"},
+        Case{"~ X[a]", "~X[a]"}, Case{"f(_[code_line(L)], ~Y)", "f(_0[code_line(L)],~Y)"},
+        Case{"X[a] = p", "(X[a] = p)"},
+        // rule terms
+        Case{"{a :- b & c}", "{ a :- (b & c) }"}, Case{"[{x(V) :- V > 10}]", "[{ x(V) :- (V > 10) }]"}));
 
 TEST(ParseTerm, arithmetic_function_calls_become_call_expressions) {
   const Term abs = *parse_term("math.abs(-4)").value;
@@ -108,7 +115,7 @@ TEST(ParseTerm, braced_plans_and_triggers_become_plan_structures_with_their_text
 }
 
 TEST(ParseTerm, bad_terms_are_diagnostics_not_exceptions) {
-  for (const char* bad : {"", "f(", "f(a,)", "[1,2", "a b", "1 +", "\"open", "X[a]", "ns::b", "~X", ")"}) {
+  for (const char* bad : {"", "f(", "f(a,)", "[1,2", "a b", "1 +", "\"open", "X[", "ns::b", "~X(1)", ")"}) {
     const ParseResult<Term> result = parse_term(bad);
     EXPECT_FALSE(result.ok()) << bad;
     EXPECT_FALSE(result.diagnostics.empty()) << bad;
