@@ -100,7 +100,7 @@ if(EXISTS ${conformance_dir}/check)
 endif()
 
 # tests/jason: small programs of teamd's own with the output Jason 3.3.2 printed for them.
-file(GLOB jason_programs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/jason/l_*)
+file(GLOB jason_programs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jason/l_*)
 foreach(program_dir ${jason_programs})
   get_filename_component(program ${program_dir} NAME)
   add_test(NAME jason_${program}

@@ -169,7 +169,9 @@ Expected<bool> Runtime::load(const MasProject& project) {
   project_ = project;
   const std::filesystem::path project_dir = std::filesystem::path(project.file).parent_path();
   ParseOptions parse_options;
-  parse_options.library_paths = options_.library_paths;
+  // Includes are searched along the aslSourcePath too (as `teamd check` does, and Jason).
+  parse_options.library_paths = project.asl_source_paths;
+  for (const std::string& dir : options_.library_paths) parse_options.library_paths.push_back(dir);
   parse_options.warn_singletons = false;
   std::map<std::string, AgentProgram> programs;
   for (const AgentDecl& decl : project.agents) {
@@ -432,7 +434,8 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
     return Error{"cannot create agent " + name + " from " + source +
                  ": the source is outside the project folder and the library paths"};
   ParseOptions parse_options;
-  parse_options.library_paths = options_.library_paths;
+  parse_options.library_paths = project_.asl_source_paths;
+  for (const std::string& dir : options_.library_paths) parse_options.library_paths.push_back(dir);
   parse_options.warn_singletons = false;
   auto parsed = parse_agent_file(path.string(), parse_options);
   if (!parsed.ok()) return Error{diagnostics_text(parsed.diagnostics)};

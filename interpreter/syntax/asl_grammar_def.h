@@ -87,6 +87,7 @@ x3::rule<statement_class, ast::Step> const statement = "a statement";
 x3::rule<class body_element_class, ast::Step> const body_element = "a body formula";
 x3::rule<label_class, ast::Node> const plan_label = "a plan label";
 x3::rule<trigger_class, ast::Trigger> const trigger = "a triggering event";
+x3::rule<class goal_state_type_class, char> const goal_state_type = "'!' or '?' (^!g, ^?g)";
 x3::rule<plan_class, ast::Plan> const plan = "a plan";
 x3::rule<clause_class, ast::Clause> const clause = "a belief or rule";
 x3::rule<goal_class, ast::Goal> const initial_goal = "an initial goal";
@@ -190,10 +191,11 @@ auto const plan_label_def = mark >> (lit('@') > ((variable >> reject("a variable
                                         literal[actions::assign] | list[actions::make_unnamed_label] |
                                         expected("a plan label")));
 auto const trigger_def =
-mark >> (    (x3::char_('^')[actions::set_trigger_op] > x3::char_("!?")[actions::set_trigger_type] >
+mark >> (    (x3::char_('^')[actions::set_trigger_op] > goal_state_type[actions::set_trigger_type] >
      goal_literal[actions::set_trigger_literal]) |
     (x3::char_("+-")[actions::set_trigger_op] >> -x3::char_("!?")[actions::set_trigger_type] >
      goal_literal[actions::set_trigger_literal]));
+auto const goal_state_type_def = x3::char_("!?");
 auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >>
                         -(lit(':') > term[actions::set_context]) >>
                         -(&lit("<:") >> reject("goal conditions (<:) are not supported")) >>
@@ -219,7 +221,7 @@ BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, ter
                     term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, goal_literal, list,
                     list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
                     cond_block, body_formula, group, fork_and, fork_or,
-                    statement, body_element, plan_label, trigger, plan, clause, initial_goal, directive,
+                    statement, body_element, plan_label, trigger, goal_state_type, plan, clause, initial_goal, directive,
                     end_of_agent, end_of_text, agent_rule, term_rule, plan_rule)
 
 }  // namespace teamd::syntax::parser

@@ -59,6 +59,8 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"+!g : c <: d <- a.", 1, 9, "goal conditions (<:) are not supported"},
         ErrorCase{"{ begin namespace(x) }\n{ end }", 1, 9, "block directives"},
         ErrorCase{"{ register_function(f) }", 1, 3, "unsupported directive 'register_function'"},
+        ErrorCase{"^g <- a.", 1, 2, "expected '!' or '?' (^!g, ^?g) but found 'g'"},
+        ErrorCase{"+!g <- X = {a :- }.", 1, 18, "expected a term but found '}'"},
         ErrorCase{"+!g <- .print(x)[a].", 1, 8, "internal actions cannot have annotations"},
         ErrorCase{"+!g <- !.print(x).", 1, 9, "an internal action cannot be a goal"},
         ErrorCase{"!G.", 1, 2, "a variable cannot be an initial goal"},

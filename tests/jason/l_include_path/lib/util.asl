@@ -1,0 +1,1 @@
++!util <- .print("util from lib").

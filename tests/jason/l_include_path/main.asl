@@ -1,0 +1,4 @@
+{ include("util.asl") }
+
+!start.
++!start <- !util.
