@@ -173,7 +173,8 @@ bool Agent::remove_belief(const Term& literal, const IntentionPtr& intention) {
 
 std::uint64_t Agent::suspend(Intention& intention, IntentionState why) {
   intention.state = why;
-  if (IntendedMeans* top = intention.top(); top && why != IntentionState::waiting_event)
+  if (IntendedMeans* top = intention.top();
+      plans_.has_goal_state_plans() && top && why != IntentionState::waiting_event) [[unlikely]]
     goal_state(top->trigger, why == IntentionState::suspended ? "suspended" : "waiting");
   return ++intention.wait_token;
 }
@@ -197,7 +198,8 @@ void Agent::resume(std::uint64_t intention_id, std::uint64_t token,
     intention->state = IntentionState::suspended;
     return;
   }
-  goal_state(top->trigger, "executing");
+  if (plans_.has_goal_state_plans()) [[unlikely]]
+    goal_state(top->trigger, "executing");
   requeue(intention);
 }
 

@@ -41,7 +41,8 @@ void bind_by_name(IntendedMeans& means, const Term& pattern, const Bindings& env
 
 void Agent::push_event(Event event) {
   event.sequence = ++event_sequence_;
-  if (event.trigger.op == TriggerOp::add && event.trigger.type == TriggerType::achieve)
+  if (plans_.has_goal_state_plans() && event.trigger.op == TriggerOp::add &&
+      event.trigger.type == TriggerType::achieve) [[unlikely]]
     goal_state(event.trigger, "pending");
   events_.push_back(std::move(event));
 }

@@ -162,8 +162,10 @@ bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, co
     callee.return_literal = std::move(result);
   }
   callee.returns_bindings = top->returns_bindings;
-  agent.goal_state(top->trigger, "achieved");
-  agent.goal_state(top->trigger, "finished");
+  if (agent.plans().has_goal_state_plans()) [[unlikely]] {
+    agent.goal_state(top->trigger, "achieved");
+    agent.goal_state(top->trigger, "finished");
+  }
   agent.recycle(std::move(intention.stack.back()));
   intention.stack.pop_back();
   return true;
@@ -176,7 +178,8 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
   means->returns_bindings = event.returns_bindings;
   means->handles_failure_at = event.failure_depth;
   const bool atomic = option.plan->atomic;
-  if (event.trigger.op == TriggerOp::add && event.trigger.type == TriggerType::achieve)
+  if (agent_.plans_.has_goal_state_plans() && event.trigger.op == TriggerOp::add &&
+      event.trigger.type == TriggerType::achieve) [[unlikely]]
     agent_.goal_state(event.trigger, "executing");
   IntentionPtr intention = event.intention;
   if (!intention) {
@@ -236,9 +239,11 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
     if (!stack.back()->finished()) return;
     std::unique_ptr<IntendedMeans> done = std::move(stack.back());
     stack.pop_back();
-    if (done->trigger.type != TriggerType::belief) {
-      agent_.goal_state(done->trigger, "achieved");
-      agent_.goal_state(done->trigger, "finished");
+    if (agent_.plans_.has_goal_state_plans()) [[unlikely]] {
+      if (done->trigger.type != TriggerType::belief) {
+        agent_.goal_state(done->trigger, "achieved");
+        agent_.goal_state(done->trigger, "finished");
+      }
     }
     if (intention->fork && stack.size() < intention->fork_depth) {
       finish_fork_branch(intention);

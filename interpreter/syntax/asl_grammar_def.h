@@ -68,6 +68,7 @@ x3::rule<class arith_op_class, Op> const arith_op = "an operator";
 x3::rule<class args_class, ast::NodeList> const args = "a term";
 x3::rule<literal_class, ast::Node> const literal = "a literal";
 x3::rule<var_class, ast::Node> const variable = "a variable";
+x3::rule<class negated_variable_class, ast::Node> const negated_variable = "a variable";
 x3::rule<class goal_literal_class, ast::Node> const goal_literal = "a literal";
 x3::rule<list_class, ast::Node> const list = "a list";
 x3::rule<class list_tail_class, ast::Node> const list_tail = "a list tail (a variable or a list)";
@@ -129,16 +130,20 @@ auto const unary_def = signed_primary | primary;
 // untouched for the next.
 auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_") >> variable) |
                          (&x3::char_('0', '9') >> number) | (&lit('"') >> string_lit) |
-                         (&lit('[') >> list) | (&lit('{') >> plan_term) | (lit('(') >> term > ')');
+                         (&lit('[') >> list) | (&lit('{') >> plan_term) | (lit('(') >> term > ')') |
+                         (&lit('~') >> negated_variable);
 
 auto const args_def = term[actions::push_item] >> *(',' > term[actions::push_item]);
 auto const literal_def =
-mark >> literal_start >> ((functor_name[actions::set_functor] >> ns_guard >>
-    -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots])) |
-    (var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots])));  // ~X
+mark >> literal_start >> functor_name[actions::set_functor] >> ns_guard >>
+    -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots]);
+// ~X, ~X[a]: tried after literal and variable, so that neither pays for it.
+auto const negated_variable_def =
+mark >> (lit('~')[actions::set_negated] >> var_name[actions::set_var] >> ns_guard >>
+         -(&lit('[') >> list[actions::set_annots]));
 auto const variable_def =
 mark >> (    var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots]));
-auto const goal_literal_def = literal | variable;
+auto const goal_literal_def = literal | variable | negated_variable;
 auto const list_def = mark >> (lit('[')[actions::set_list] >> -(arith[actions::push_arg] % ',') >>
                       -(lit('|') > list_tail[actions::set_tail]) > ']');
 auto const list_tail_def = variable | list;
@@ -218,7 +223,7 @@ auto const term_rule_def = term > end_of_text;
 auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
 
 BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, term,
-                    term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, goal_literal, list,
+                    term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, negated_variable, goal_literal, list,
                     list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
                     cond_block, body_formula, group, fork_and, fork_or,
                     statement, body_element, plan_label, trigger, goal_state_type, plan, clause, initial_goal, directive,

@@ -309,6 +309,9 @@ struct literal_start_token : x3::parser<literal_start_token> {
     if (last - first >= 2 && first[0] == ':' && first[1] == ':')
       reject_at(first, "namespaces (ns::name) are not supported");
     if (first == last || *first != '~') return true;
+    // ~X: not a literal, the negated_variable rule's (see asl_grammar_def.h).
+    const char* after = skip_blanks(first + 1, last);
+    if (after != last && (is_upper(*after) || *after == '_')) return false;
     ++first;
     if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>) rcontext.negated = true;
     return true;
