@@ -555,10 +555,15 @@ tw_all_acked_end(T) :- .my_name(Me) & not (tw_member(T, M) & M \== Me & not tw_e
 +!tw_link_lost(Why) <-
     .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
     for (.member(T, Ts)) { !leave_team(T, nxt_disconnected(Why)) }.
-+nxt_connected(_) <-
-    .abolish(nxt_disconnected(_, _));
+// Only a link still up counts: one that dropped again before this plan ran (HELLO and a bad
+// frame in one read) has a new nxt_disconnected percept with its own grace check, which must
+// not be removed here (the member would rejoin and never be declared lost). The bridge
+// removes its own percept on a reconnect; only told ones are removed here.
++nxt_connected(_) : nxt_connected(_) <-
+    for (nxt_disconnected(R, W)[source(S)] & S \== percept) { -nxt_disconnected(R, W)[source(S)] };
     .findall(T, tw_left(T) & initiator(T, _) & not task_status(T, _), Ts);
     for (.member(T, Ts)) { !rejoin_team(T) }.
++nxt_connected(_).
 
 // A member leaves (the initiator stays as coordinator but loses its requirements).
 +!leave_team(T, Why) : tw_is_initiator(T) <- .my_name(Me); !!tw_repair(T, Me, Why).
