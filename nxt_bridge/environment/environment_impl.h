@@ -34,6 +34,8 @@ struct Robot {
   bool failure_reported = false;  // nxt_disconnected told since the last connect
   bool first_failure_logged = false;
   bool search_ended = false;
+  std::set<int> found_keys;        // distinct FOUND keys so far, at most b.max_found
+  bool found_cap_reported = false;
   std::optional<Term> pose, obstacle, battery, bump, disconnected, error;
   // Percept changes not yet taken by the agent, in order (true: add), and where the pending
   // add of each replaced slot's value is: a newer value overwrites it there (see deliver()).

@@ -8,6 +8,7 @@
 #include <set>
 #include <string_view>
 
+#include "link/link_address.h"
 #include "protocol/text_fields.h"
 #include "terms/term_print.h"
 
@@ -87,6 +88,12 @@ Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& projec
       return fail("nxt must be \"bt://ADDR[/CH]\", \"tcp://HOST:PORT\" or \"mem://NAME\", got \"" +
                   b.url + "\"");
     }
+    // The whole address, at load: `tcp://nonsense` or port 99999 was retried for ever.
+    if (auto address = parse_link_address(b.url); !address) {
+      return fail("nxt: " + address.error().message);
+    } else if (address->scheme == LinkAddress::Scheme::tcp && address->port == 0) {
+      return fail("nxt: '" + b.url + "': port 0 (use 1..65535)");
+    }
     b.name = option_text(decl, "nxt_name").value_or(b.agent);
     if (b.name.empty() || b.name.find_first_of(" \t\n") != std::string::npos) {
       return fail("nxt_name must be one word, got \"" + b.name + "\"");
@@ -119,6 +126,11 @@ Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& projec
         return fail("nxt_give_up must be \"exit\" or \"continue\", got \"" + *g + "\"");
       }
       b.exit_on_give_up = *g == "exit";
+    }
+    if (auto m = option_text(decl, "nxt_max_found")) {
+      auto n = parse_unsigned(*m, 1000000);
+      if (!n || *n == 0) return fail("nxt_max_found must be a number from 1 to 1000000, got \"" + *m + "\"");
+      b.max_found = static_cast<std::size_t>(*n);
     }
     out.push_back(std::move(b));
   }

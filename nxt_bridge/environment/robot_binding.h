@@ -1,5 +1,5 @@
 // Robot bindings: which agent drives which robot, from the agents' options in a .mas2j
-// (nxt, nxt_name, nxt_profile, nxt_role, nxt_retry, nxt_give_up; docs/robots.md), and the
+// (nxt, nxt_name, nxt_profile, nxt_role, nxt_retry, nxt_give_up, nxt_max_found; docs/robots.md), and the
 // colour names robots and agents use. Pure functions.
 #pragma once
 
@@ -23,6 +23,11 @@ struct RobotBinding {
   std::optional<RobotRole> role;       // nxt_role, else inferred from nxt_name/agent name
   std::size_t retry = 0;               // nxt_retry: 0 = "forever", else attempts before giving up
   bool exit_on_give_up = true;         // nxt_give_up="exit" (default) | "continue"
+  // nxt_max_found: distinct FOUND keys the robot may report; later new keys are ignored
+  // (one warning naming the robot). A robot flooding FOUND reports costs at most this many
+  // found/4 percepts.
+  std::size_t max_found = default_max_found;
+  static constexpr std::size_t default_max_found = 1000;
 };
 
 // The bindings of a project (agents without `nxt` are skipped). Errors name the agent and

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 #include "agent/agent.h"
@@ -106,6 +107,18 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
           }
         } else if constexpr (std::is_same_v<T, Found>) {
           std::lock_guard lock(mutex_);
+          if (!r.found_keys.contains(ev.key)) {
+            if (r.found_keys.size() >= r.b.max_found) {
+              if (!std::exchange(r.found_cap_reported, true)) {
+                std::fprintf(stderr,
+                             "teamd: agent %s: robot %s reported more than %zu distinct FOUND keys "
+                             "(nxt_max_found); new keys are ignored from now on\n",
+                             r.b.agent.c_str(), r.b.name.c_str(), r.b.max_found);
+              }
+              return;
+            }
+            r.found_keys.insert(ev.key);
+          }
           add(r, lit("found", {Term::number(ev.key), num(ev.x), num(ev.y),
                                Term::atom(colour_atom_name(ev.colour))}));
         } else if constexpr (std::is_same_v<T, Pose>) {

@@ -75,11 +75,17 @@ Result<Arena> parse_arena(std::string_view text, std::string_view source) {
 }
 
 Result<Arena> load_arena(const std::string& path) {
-  std::ifstream file(path);
+  std::ifstream file(path, std::ios::binary);
   if (!file) return make_error(ErrorKind::io, "cannot read arena file " + path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return parse_arena(text.str(), path);
+  // Bounded: an arena is a few lines (`--arena /dev/zero` read without end).
+  std::string text(max_arena_file_bytes + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > max_arena_file_bytes) {
+    return make_error(ErrorKind::io, "arena file " + path + " is larger than " +
+                                         std::to_string(max_arena_file_bytes) + " bytes");
+  }
+  return parse_arena(text, path);
 }
 
 std::string format_arena(const Arena& a) {

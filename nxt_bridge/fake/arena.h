@@ -41,6 +41,8 @@ Arena default_arena();
 
 // Errors name the line: "arena.txt:3: ...".
 Result<Arena> parse_arena(std::string_view text, std::string_view source_name = "arena");
+// Reads at most max_arena_file_bytes (a larger file, or /dev/zero, is an error).
+inline constexpr std::size_t max_arena_file_bytes = 1 << 20;
 Result<Arena> load_arena(const std::string& path);
 std::string format_arena(const Arena& arena);
 

@@ -81,6 +81,7 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
     s.links_dropped_by_faults = fault_drops_;
     s.frames_corrupted = frames_corrupted_;
     s.reports_repeated = brain_.reports_repeated();
+    s.halts = brain_.halts();
     s.removed_keys = brain_.removed_keys();
     s.beeps = brain_.beeps();
     s.legacy_done_sent = brain_.legacy_done_sent();

@@ -45,7 +45,7 @@ struct FakeSnapshot {
   RobotPose truth, odometry;
   double sim_ms = 0;
   std::size_t connections = 0, messages_sent = 0, messages_received = 0, beeps = 0, legacy_done_sent = 0;
-  std::size_t links_dropped_by_faults = 0, frames_corrupted = 0, reports_repeated = 0;
+  std::size_t links_dropped_by_faults = 0, frames_corrupted = 0, reports_repeated = 0, halts = 0;
   bool connected = false, searching = false;
   std::map<CommandId, int> executions;  // how often each command id was carried out
   std::vector<int> reported_keys;       // FOUND keys in report order (first reports of a pass)

@@ -111,6 +111,10 @@ void RobotBrain::handle_teamd(std::string_view text) {
     send(format_robot_message(Pong{p->n}), false);
   } else if (auto* c = std::get_if<PcCommand>(&*parsed)) {
     handle_command(c->id, c->command);
+  } else if (std::holds_alternative<PcHalt>(*parsed)) {
+    // The PC is leaving: motors off, the tour ended; the robot waits for the next link.
+    ++halts_;
+    fail_jobs("halted: the PC left", false);
   }
 }
 

@@ -69,6 +69,7 @@ class RobotBrain {
   std::size_t legacy_done_sent() const { return legacy_done_; }
   std::size_t beeps() const { return beeps_; }
   std::size_t reports_repeated() const { return reports_repeated_; }
+  std::size_t halts() const { return halts_; }  // HALTs from a leaving PC
   bool searching() const;
   double sim_ms() const { return sim_ms_; }
   std::uint32_t boot() const { return boot_; }
@@ -125,7 +126,7 @@ class RobotBrain {
   std::map<std::size_t, int> keys_;      // sheet index -> key
   std::vector<bool> reported_this_pass_;
   std::map<std::size_t, Found> pass_reports_;  // sheet -> its FOUND in this pass
-  std::size_t reports_repeated_ = 0;
+  std::size_t reports_repeated_ = 0, halts_ = 0;
   std::vector<int> reported_;
   int next_key_ = 1;
   double colour_timer_ = 0, pose_timer_ = 0, battery_timer_ = 0, track_timer_ = 0;

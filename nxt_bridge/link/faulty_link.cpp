@@ -5,19 +5,30 @@
 #include <boost/asio/steady_timer.hpp>
 #include <deque>
 #include <random>
+#include <utility>
 
 namespace teamd::nxt {
 namespace {
 
 namespace asio = boost::asio;
 
-// Shared with handlers so they stay valid after the wrapper is destroyed.
+struct Pending {
+  std::vector<std::uint8_t> bytes;
+  RobotLink::WriteHandler handler;
+};
+
+// Shared with handlers so they stay valid after the wrapper is destroyed: a delay timer's
+// handler may already be queued when the link is aborted or destroyed (cancel() cannot take
+// it back), so it touches only this state, never the wrapper (issue 14: fake-nxt died of a
+// double free and std::bad_function_call under delay_ms with drops).
 struct State {
   std::unique_ptr<RobotLink> inner;
   LinkFaults faults;
   std::mt19937_64 rng;
   std::size_t writes = 0;
   bool dropped = false;
+  bool aborted = false;
+  std::deque<Pending> delayed;  // writes waiting for their delay, in order
 
   bool chance(double p) { return p > 0 && std::uniform_real_distribution<double>(0, 1)(rng) < p; }
   Error drop(const char* where) {
@@ -51,35 +62,37 @@ class FaultyLink final : public RobotLink {
   void async_write(std::vector<std::uint8_t> bytes, WriteHandler handler) override {
     auto s = state_;
     if (s->faults.delay_ms > 0) {
+      if (s->aborted) return post(ex_, std::move(handler), make_error(ErrorKind::closed, "link closed"));
       // Delayed writes keep their order: each waits behind the one before it.
-      queue_.push_back({std::move(bytes), std::move(handler)});
-      if (queue_.size() == 1) start_delay();
+      s->delayed.push_back({std::move(bytes), std::move(handler)});
+      if (s->delayed.size() == 1) start_delay(s, timer_, ex_, clock_);
       return;
     }
-    send(s, std::move(bytes), std::move(handler));
+    send(s, ex_, std::move(bytes), std::move(handler));
   }
   void async_close(double linger_ms, std::function<void()> done) override {
     state_->inner->async_close(linger_ms, std::move(done));
   }
   void abort() override {
     timer_->cancel();
+    state_->aborted = true;
+    // The delayed writes complete as the inner link's pending ones do: closed.
+    for (auto& p : std::exchange(state_->delayed, {})) {
+      post(ex_, std::move(p.handler), make_error(ErrorKind::closed, "link closed"));
+    }
     state_->inner->abort();
   }
   std::string url() const override { return state_->inner->url(); }
 
  private:
-  struct Pending {
-    std::vector<std::uint8_t> bytes;
-    WriteHandler handler;
-  };
-
   // Faults are decided when a write goes out, so delayed writes drop in order too.
-  void send(const std::shared_ptr<State>& s, std::vector<std::uint8_t> bytes, WriteHandler handler) {
+  static void send(const std::shared_ptr<State>& s, const asio::any_io_executor& ex,
+                   std::vector<std::uint8_t> bytes, WriteHandler handler) {
     ++s->writes;
-    if (s->dropped) return post(std::move(handler), make_error(ErrorKind::closed, "link dropped"));
+    if (s->dropped) return post(ex, std::move(handler), make_error(ErrorKind::closed, "link dropped"));
     if ((s->faults.drop_after_writes && s->writes >= s->faults.drop_after_writes) ||
         s->chance(s->faults.drop_per_write)) {
-      return post(std::move(handler), s->drop("write"));
+      return post(ex, std::move(handler), s->drop("write"));
     }
     if (s->faults.split_max == 0 || bytes.size() <= 1) {
       return s->inner->async_write(std::move(bytes), std::move(handler));
@@ -94,26 +107,27 @@ class FaultyLink final : public RobotLink {
     }
   }
 
-  void start_delay() {
-    timer_->expires_after(clock_.real_duration(state_->faults.delay_ms));
-    timer_->async_wait([this, s = state_, t = timer_](const boost::system::error_code& ec) {
-      if (ec) return;  // aborted; `this` may be gone
-      Pending p = std::move(queue_.front());
-      queue_.pop_front();
-      send(s, std::move(p.bytes), std::move(p.handler));
-      if (!queue_.empty()) start_delay();
+  // No `this`: the wrapper may be gone when the handler runs.
+  static void start_delay(std::shared_ptr<State> s, std::shared_ptr<asio::steady_timer> timer,
+                          asio::any_io_executor ex, Clock clock) {
+    timer->expires_after(clock.real_duration(s->faults.delay_ms));
+    timer->async_wait([s, timer, ex, clock](const boost::system::error_code& ec) {
+      if (ec || s->aborted || s->delayed.empty()) return;  // abort() completed the rest
+      Pending p = std::move(s->delayed.front());
+      s->delayed.pop_front();
+      send(s, ex, std::move(p.bytes), std::move(p.handler));
+      if (!s->delayed.empty() && !s->aborted) start_delay(s, timer, ex, clock);
     });
   }
 
-  void post(WriteHandler handler, Error e) {
-    if (handler) asio::post(ex_, [handler = std::move(handler), e]() { handler(e); });
+  static void post(const asio::any_io_executor& ex, WriteHandler handler, Error e) {
+    if (handler) asio::post(ex, [handler = std::move(handler), e]() { handler(e); });
   }
 
   std::shared_ptr<State> state_;
   asio::any_io_executor ex_;
   const Clock clock_;  // a copy (same timeline): async handlers may outlive the owner's clock
   std::shared_ptr<asio::steady_timer> timer_;
-  std::deque<Pending> queue_;
 };
 
 }  // namespace

@@ -15,6 +15,13 @@
 
 namespace teamd::nxt {
 
+// Bytes a socket link keeps queued for writing beyond what the kernel's socket buffer took.
+// A peer that reads nothing (a robot flooding PINGs and never reading the PONGs) cannot make
+// it grow further: the write that would pass it fails with ErrorKind::write_backlog, naming
+// the robot, and the session resets the link. A real robot has at most 256 bytes in flight
+// (its receive buffer), so this is never reached by one that reads (docs/reliability.md).
+inline constexpr std::size_t max_queued_write_bytes = 256 * 1024;
+
 class RobotLink {
  public:
   using ConnectHandler = std::function<void(Status)>;

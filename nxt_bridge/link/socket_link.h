@@ -50,8 +50,24 @@ class SocketCore : public std::enable_shared_from_this<SocketCore<Socket>> {
 
   void write(std::vector<std::uint8_t> bytes, RobotLink::WriteHandler handler) {
     if (closed) return post_error(std::move(handler), closed_error());
+    if (queued_bytes_ + bytes.size() > max_queued_write_bytes) {
+      return post_error(std::move(handler), backlog_error(bytes.size()));
+    }
+    queued_bytes_ += bytes.size();
     queue_.push_back({std::move(bytes), std::move(handler)});
     if (!writing_) start_write();
+  }
+
+  // "robot NAME (URL): write queue full: ..." (the mapper supplies who).
+  Error backlog_error(std::size_t more) const {
+    Error e = map("write", boost::asio::error::no_buffer_space);
+    const auto at = e.message.find("write: ");
+    e.kind = ErrorKind::write_backlog;
+    e.message = e.message.substr(0, at == std::string::npos ? 0 : at) + "write queue full: " +
+                std::to_string(queued_bytes_) + " bytes waiting and " + std::to_string(more) +
+                " more, limit " + std::to_string(max_queued_write_bytes) +
+                " (the robot reads nothing)";
+    return e;
   }
 
   void close_politely(double linger_ms, std::function<void()> done) {
@@ -107,10 +123,12 @@ class SocketCore : public std::enable_shared_from_this<SocketCore<Socket>> {
         [self = this->shared_from_this()](const boost::system::error_code& ec, std::size_t) {
           PendingWrite done = std::move(self->queue_.front());
           self->queue_.pop_front();
+          self->queued_bytes_ -= done.bytes.size();
           if (ec) {
             const Error e = self->closed ? self->closed_error() : self->map("write", ec);
             auto rest = std::move(self->queue_);
             self->queue_.clear();
+            self->queued_bytes_ = 0;
             self->writing_ = false;
             if (done.handler) done.handler(e);
             for (auto& w : rest) {
@@ -127,6 +145,7 @@ class SocketCore : public std::enable_shared_from_this<SocketCore<Socket>> {
   }
 
   std::deque<PendingWrite> queue_;
+  std::size_t queued_bytes_ = 0;  // of queue_, at most max_queued_write_bytes
   bool writing_ = false;
   std::function<void()> drained_;  // the rest of a polite close, once writes have drained
 };

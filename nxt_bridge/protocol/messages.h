@@ -56,7 +56,11 @@ struct PcCommand {
   Command command;
   bool operator==(const PcCommand&) const = default;
 };
-using PcMessage = std::variant<PcHello, PcCommand, Ping, Pong>;
+// The PC is leaving (teamd stops): stop the motors and the search now, whatever runs.
+struct PcHalt {
+  bool operator==(const PcHalt&) const = default;
+};
+using PcMessage = std::variant<PcHello, PcCommand, Ping, Pong, PcHalt>;
 
 // Robot -> PC.
 struct Hello {

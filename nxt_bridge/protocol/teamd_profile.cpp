@@ -91,6 +91,7 @@ std::string format_pc_message(const PcMessage& m) {
   if (auto* h = std::get_if<PcHello>(&m)) return "HELLO " + h->session + " " + std::to_string(h->version);
   if (auto* c = std::get_if<PcCommand>(&m)) return format_command(*c);
   if (auto* p = std::get_if<Ping>(&m)) return "PING " + std::to_string(p->n);
+  if (std::holds_alternative<PcHalt>(m)) return "HALT";
   return "PONG " + std::to_string(std::get<Pong>(m).n);
 }
 
@@ -109,6 +110,10 @@ Result<PcMessage> parse_pc_message(std::string_view text) {
   if (verb == "CMD") {
     if (!t) return malformed_message(text, "empty field");
     return parse_command(text, *t);
+  }
+  if (verb == "HALT") {
+    if (!t || t->size() != 1) return malformed_message(text, "HALT has no fields");
+    return PcMessage{PcHalt{}};
   }
   if (verb == "PING" || verb == "PONG") {
     if (!t) return malformed_message(text, "empty field");

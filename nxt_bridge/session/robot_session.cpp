@@ -98,6 +98,11 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
         if (done) done();
         return;
       }
+      // Motors off before the link closes (every way teamd stops comes here): a robot left
+      // alone drives on with its last command. The 2012 programs have no such message.
+      if (was_ready && self->o_.profile == ProfileKind::teamd) {
+        self->send_text(format_pc_message(PcHalt{}));  // gen_ moved on: its outcome is ignored
+      }
       std::shared_ptr<RobotLink> link = std::move(self->link_);
       link->async_close(self->o_.close_linger_ms, [self, link, done = std::move(done)] {
         self->phase_ = Phase::stopped;

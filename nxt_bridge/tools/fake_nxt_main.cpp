@@ -46,7 +46,7 @@ std::string report_line(const teamd::nxt::FakeNxt& fake) {
   out << "fake-nxt " << fake.name() << " report: commands=" << s.executions.size() << " executed_twice=" << twice
       << " messages_sent=" << s.messages_sent << " messages_received=" << s.messages_received
       << " connections=" << s.connections << " fault_drops=" << s.links_dropped_by_faults
-      << " corrupted_frames=" << s.frames_corrupted << " reports_repeated=" << s.reports_repeated
+      << " corrupted_frames=" << s.frames_corrupted << " reports_repeated=" << s.reports_repeated << " halts=" << s.halts
       << " reported=" << keys(s.reported_keys) << " removed=" << keys(s.removed_keys);
   return out.str();
 }

@@ -21,6 +21,7 @@ const char* error_kind_name(ErrorKind kind) {
     case ErrorKind::timeout: return "timeout";
     case ErrorKind::io: return "io";
     case ErrorKind::closed: return "closed";
+    case ErrorKind::write_backlog: return "write_backlog";
   }
   return "unknown";
 }

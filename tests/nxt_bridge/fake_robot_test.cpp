@@ -94,6 +94,22 @@ TEST(FakeRobot, TheDoctorDrivesAttendsAndSaysDoneOncePerId) {
   EXPECT_EQ(brain.executions(1), 1);
 }
 
+// Issue 14: teamd says HALT before it closes the link; the touring rescuer stops where it is
+// (before, it went on touring and reporting sheets after teamd had exited).
+TEST(FakeRobot, HaltStopsTheMotorsAndTheTour) {
+  auto brain = teamd_robot(RobotRole::rescuer, "Rescuer");
+  brain.receive("CMD 1 SEARCH_START");
+  run_brain(brain, [](const Said&) { return false; }, 3000);  // touring
+  brain.receive("HALT");
+  auto r = run_brain(brain, [](const Said&) { return true; });
+  EXPECT_TRUE(r.contains("FAIL 1 halted: the PC left")) << r.said.size();
+  EXPECT_EQ(brain.halts(), 1u);
+  const RobotPose at = brain.world().truth();
+  run_brain(brain, [](const Said&) { return false; }, 5000);
+  EXPECT_DOUBLE_EQ(brain.world().truth().x, at.x);
+  EXPECT_DOUBLE_EQ(brain.world().truth().y, at.y);
+}
+
 TEST(FakeRobot, StopFailsQueuedMotionAndMalformedInputIsAnsweredWithErr) {
   auto brain = teamd_robot(RobotRole::doctor, "Doctor2");
   brain.receive("CMD 1 GOTO 170 30");

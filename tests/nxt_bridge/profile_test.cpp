@@ -22,6 +22,7 @@ TEST(TeamdProfile, EveryPcMessageRoundTrips) {
       {PcCommand{13, Command::remove_sheet(2)}, "CMD 13 REMOVE 2"},
       {Ping{4}, "PING 4"},
       {Pong{5}, "PONG 5"},
+      {PcHalt{}, "HALT"},  // teamd is stopping: motors off (issue 14)
   };
   for (const auto& [message, text] : cases) {
     EXPECT_EQ(format_pc_message(message), text);

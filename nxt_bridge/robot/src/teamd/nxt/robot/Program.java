@@ -47,6 +47,8 @@ public final class Program {
       say(Protocol.pong(m.n));
     } else if (m.kind.equals("CMD")) {
       command(m);
+    } else if (m.kind.equals("HALT")) {
+      body.stop("halted: the PC left", false);  // teamd is leaving: motors off, tour ended
     }
   }
 

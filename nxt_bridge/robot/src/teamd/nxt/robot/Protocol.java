@@ -8,7 +8,7 @@ public final class Protocol {
 
   private Protocol() {}
 
-  /** A parsed PC message. kind: HELLO, CMD, PING, PONG. */
+  /** A parsed PC message. kind: HELLO, CMD, PING, PONG, HALT. */
   public static final class PcMessage {
     public String kind;
     public String session;    // HELLO
@@ -38,6 +38,8 @@ public final class Protocol {
       want(t, 3, text);
       m.session = t[1];
       unsigned(t[2], text);
+    } else if (t[0].equals("HALT")) {
+      want(t, 1, text);
     } else if (t[0].equals("PING") || t[0].equals("PONG")) {
       want(t, 2, text);
       m.n = unsigned(t[1], text);
