@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <set>
 
+#include "mas/project_check.h"
+#include "mas/runtime.h"
 #include "syntax/parse.h"
 
 namespace teamd {
@@ -36,6 +38,13 @@ void check_project(const std::string& path, Tally& tally) {
   const ParseResult<MasProject> project = parse_mas2j_file(path);
   report(project.diagnostics, tally);
   if (!project.value) return;
+  report(check_project(*project.value, RuntimeOptions{}.max_agents), tally);
+  if (!project.value->environment.is_nil()) {
+    std::fprintf(stderr, "%s: warning: environment %s: teamd has no C++ environment of that name (Jason's "
+                 "Java classes are not run); agents without a robot act without one\n", path.c_str(),
+                 std::string(atom_name(project.value->environment.functor())).c_str());
+    ++tally.warnings;
+  }
   ParseOptions options;
   options.library_paths = project.value->asl_source_paths;
   for (const std::string& dir : library_paths()) options.library_paths.push_back(dir);

@@ -4,13 +4,17 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
 #include <charconv>
+#include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 
 #include "cli/environments.h"
 #include "cli/library_path.h"
+#include "cli/watchdog.h"
 #include "mas/runtime.h"
 #include "syntax/parse.h"
 #include "teamwork_actions.h"
@@ -22,11 +26,13 @@ struct Options {
   std::string file;
   RuntimeOptions runtime;
   EnvironmentOptions environments;
+  std::size_t max_memory_mib = default_max_memory_mib();
 };
 
 constexpr const char* kUsage =
     "usage: teamd FILE.mas2j|FILE.asl [--threads N] [--speed X] [--log-level LEVEL]\n"
     "             [--max-time SECONDS] [--fake-nxt] [--seed N] [--svg FILE] [--arena FILE]\n"
+    "             [--max-agents N] [--max-memory MIB]\n"
     "       teamd check FILE.asl|FILE.mas2j ...\n";
 
 std::optional<double> number(const std::string& text) {
@@ -58,6 +64,15 @@ std::optional<Options> parse_options(const std::vector<std::string>& args) {
       if (a == "--threads") o.runtime.threads = static_cast<unsigned>(*n);
       if (a == "--speed") o.runtime.speed = *n > 0 ? *n : 1;
       if (a == "--max-time") o.runtime.max_time_s = *n;
+    } else if (a == "--max-agents" || a == "--max-memory") {
+      auto v = value();
+      if (!v) return std::nullopt;
+      auto n = number(*v);
+      if (!n || *n < 1 || *n > 1e12 || *n != static_cast<double>(static_cast<std::size_t>(*n))) {
+        std::fprintf(stderr, "teamd: %s needs a positive integer, got '%s'\n", a.c_str(), v->c_str());
+        return std::nullopt;
+      }
+      (a == "--max-agents" ? o.runtime.max_agents : o.max_memory_mib) = static_cast<std::size_t>(*n);
     } else if (a == "--log-level") {
       auto v = value();
       if (!v) return std::nullopt;
@@ -105,10 +120,24 @@ void print_errors(const std::vector<Diagnostic>& diagnostics) {
 int run_mas(const std::vector<std::string>& args) {
   auto options = parse_options(args);
   if (!options) return 2;
+  // A closed stdout (`teamd ... | head -1`) is a write error the runtime reports, not death
+  // by SIGPIPE (status 141, no message, robots not halted).
+  std::signal(SIGPIPE, SIG_IGN);
+  if (!options->environments.svg_path.empty()) {
+    // Checked before the MAS runs: an unwritable --svg file was found only at the end.
+    std::FILE* svg = std::fopen(options->environments.svg_path.c_str(), "a");
+    if (!svg) {
+      std::fprintf(stderr, "teamd: --svg: cannot write %s: %s\n", options->environments.svg_path.c_str(),
+                   std::strerror(errno));
+      return 2;
+    }
+    std::fclose(svg);
+  }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // agents' lines show as they happen, also in pipes
   spdlog::set_default_logger(spdlog::stderr_color_mt("teamd"));
   options->runtime.library_paths = library_paths();
   Runtime runtime(options->runtime);
+  Watchdog watchdog(options->runtime.max_time_s, options->max_memory_mib);  // gone before runtime
   register_teamwork_actions(runtime.internal_actions());
   const std::filesystem::path path(options->file);
   if (path.extension() == ".asl") {
@@ -137,6 +166,7 @@ int run_mas(const std::vector<std::string>& args) {
       return 2;
     }
   }
+  watchdog.running(runtime);
   return runtime.run();
 }
 

@@ -36,6 +36,10 @@ struct AgentSettings {
   std::size_t max_events = 1'000'000;         // queued events before new ones fail
   std::size_t max_mailbox = 1'000'000;        // queued messages before senders fail
   std::size_t max_loop_iterations = 100'000'000;  // per while/for run, then the step fails
+  std::size_t max_intentions = 1'000'000;     // live intentions before `!!g` fails
+  // Longest string and longest list `.concat` may build (string doubling, list growth).
+  std::size_t max_string_bytes = std::size_t{64} << 20;
+  std::size_t max_list_length = 10'000'000;
   // Largest message content a .send or .broadcast may carry, in approximate bytes (16 per
   // term node plus the bytes of strings and atom names); the sender's step fails beyond it.
   std::size_t max_message_bytes = std::size_t{16} << 20;

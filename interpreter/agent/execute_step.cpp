@@ -173,6 +173,12 @@ bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
 bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means,
                                            const Step& step) {
   if (event_queue_full(intention)) return false;
+  if (agent_.intentions_.size() >= agent_.settings_.max_intentions) {  // an `!!` bomb
+    generate_goal_deletion(intention, failure("intention_limit",
+                                              "more than " + std::to_string(agent_.settings_.max_intentions) +
+                                                  " intentions (max_intentions)"));
+    return false;
+  }
   agent_.add_external_event(
       Trigger{TriggerOp::add, TriggerType::achieve, prepare_literal(step.term, means.env)});
   means.advance();

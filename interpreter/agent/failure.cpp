@@ -18,10 +18,22 @@ bool has_annot_functor(const Term& annots, AtomId functor) {
   return false;
 }
 
+// At most 2,000 bytes of a term's text in an error report (cut at a character boundary): a
+// runaway's 64 MiB string printed whole took longer than the runaway (issue 14).
+std::string shown(std::string text) {
+  constexpr std::size_t max_shown = 2000;
+  if (text.size() <= max_shown) return text;
+  std::size_t cut = max_shown;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  const std::size_t size = text.size();
+  text.resize(cut);
+  return text + "... (" + std::to_string(size) + " bytes)";
+}
+
 std::string describe(Intention& intention) {
   std::string out = "intention " + std::to_string(intention.id) + ": ";
   for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
-    out += "\n    " + to_string((*it)->trigger);
+    out += "\n    " + shown(to_string((*it)->trigger));
   return out;
 }
 
@@ -63,6 +75,12 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
   for (std::ptrdiff_t d = start; d >= lowest; --d) {
     IntendedMeans& means = *stack[static_cast<std::size_t>(d)];
     const Trigger& t = means.trigger;
+    if (means.handles_failure_at && t.op == TriggerOp::remove) {
+      // A failure deeper inside a -!g plan: also handled below that +!g (else the same -!g
+      // plan ran again, failed again, for ever: issue 14, intention_too_deep).
+      d = static_cast<std::ptrdiff_t>(*means.handles_failure_at);
+      continue;
+    }
     if (t.op != TriggerOp::add || t.type != TriggerType::achieve) continue;
     if (!agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal)) continue;
     Event event{Trigger{TriggerOp::remove, TriggerType::achieve,
@@ -78,11 +96,11 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
   }
   Trigger reported = top.trigger;
   reported.literal = add_failure_annots(reported.literal, failure, code, pos);
-  agent_.print("No failure event was generated for " + to_string(reported) + "\n" +
+  agent_.print("No failure event was generated for " + shown(to_string(reported)) + "\n" +
                describe(*intention));
   if (!failure.message.empty() && failure.error != intern("test_goal_failed") &&
       failure.error != intern("constraint_failed"))
-    agent_.print("Error in " + to_string(code) + " (" + to_string(pos) + "): " + failure.message);
+    agent_.print("Error in " + shown(to_string(code)) + " (" + to_string(pos) + "): " + shown(failure.message));
   agent_.drop_intention(intention);
 }
 

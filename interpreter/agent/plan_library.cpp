@@ -34,6 +34,16 @@ bool is_source_annot(const Term& annot) {
   return annot.is_structure() && annot.arity() == 1 && annot.functor() == atoms::source;
 }
 
+// The content and label indexes hold every plan, or are rebuilt: add_labelled() leaves its
+// plans out of them.
+template <class Index, class Map>
+void index_all(const std::vector<PlanPtr>& plans, Index index, Map& by_content, Map& by_label) {
+  if (by_content.size() == plans.size()) return;
+  by_content.clear();
+  by_label.clear();
+  for (const PlanPtr& p : plans) index(p);
+}
+
 // Jason's p__N labels come from one counter for the whole process (a static in Jason's
 // PlanLibrary), so plans passed between agents (tellHow, askHow) keep distinct labels.
 std::atomic<std::size_t> next_label{1};
@@ -43,9 +53,15 @@ std::atomic<std::size_t> next_label{1};
 Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
                                    const std::vector<Term>& label_annots) {
   // Jason adds an equal plan (same trigger, context, body) once: a second add, e.g. the same
-  // tellHow from another agent, only adds its source to the stored plan's label.
-  for (PlanPtr& existing : plans_) {
-    if (!same_plan(*existing, *plan)) continue;
+  // tellHow from another agent, only adds its source to the stored plan's label. Found by
+  // a hash of the plan's content, and labels by theirs: adding is near-linear (200,000
+  // plans compared each with every other before).
+  index_all(plans_, [this](const PlanPtr& p) { return index_identity(p, content_hash(*p)); }, by_content_, by_label_);
+  const std::size_t content = content_hash(*plan);
+  auto [from, to] = by_content_.equal_range(content);
+  for (auto it = from; it != to; ++it) {
+    if (!same_plan(*it->second, *plan)) continue;
+    PlanPtr& existing = slot_of(it->second);
     Term annots = existing->label.annots();
     for (const Term& a : label_annots) annots = add_annot(annots, a);
     if (!equal_terms(annots, existing->label.annots())) replace(existing, with_label(*existing, annots));
@@ -56,8 +72,7 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
     if (label.is_nil()) {
       do {
         label = Term::atom("p__" + std::to_string(next_label.fetch_add(1)));
-      } while (std::any_of(plans_.begin(), plans_.end(),
-                           [&](const PlanPtr& p) { return same_label(p->label, label); }));
+      } while (find_label(label));
     }
     Term annots = label.annots();
     for (const Term& a : label_annots) annots = add_annot(annots, a);
@@ -65,9 +80,7 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
     labelled->label = with_annots(label, annots);
     plan = std::move(labelled);
   }
-  for (const PlanPtr& existing : plans_)
-    if (same_label(existing->label, plan->label))
-      return Error{"there already is a plan with label " + to_string(plan->label)};
+  if (find_label(plan->label)) return Error{"there already is a plan with label " + to_string(plan->label)};
   if (at_beginning) {
     plans_.insert(plans_.begin(), plan);
   } else {
@@ -79,9 +92,58 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
   } else {
     slot.push_back(plan);
   }
+  index_identity(plan, content);
   return plan;
 }
 
+std::size_t PlanLibrary::content_hash(const Plan& plan) {
+  std::size_t h = hash_term(plan.trigger.literal);
+  h = h * 31 + static_cast<std::size_t>(plan.trigger.op) * 7 + static_cast<std::size_t>(plan.trigger.type);
+  h = h * 1000003u ^ hash_term(plan.context);
+  // The simple steps' terms and every step's kind: cheap, and plans that differ only inside
+  // control steps just share a hash (same_plan tells them apart).
+  if (plan.body) {
+    for (const Step& step : *plan.body) {
+      h = h * 31 + static_cast<std::size_t>(step.kind);
+      if (step.branches.empty()) h = h * 1000003u ^ hash_term(step.term);
+    }
+  }
+  return h;
+}
+
+const Plan* PlanLibrary::find_label(const Term& label) const {
+  auto [from, to] = by_label_.equal_range(hash_term(label));
+  for (auto it = from; it != to; ++it)
+    if (same_label(it->second->label, label)) return it->second;
+  return nullptr;
+}
+
+PlanPtr& PlanLibrary::slot_of(const Plan* plan) {
+  return *std::find_if(plans_.begin(), plans_.end(), [&](const PlanPtr& p) { return p.get() == plan; });
+}
+
+void PlanLibrary::index_identity(const PlanPtr& plan, std::size_t content) {
+  by_content_.emplace(content, plan.get());
+  if (!plan->label.is_nil()) by_label_.emplace(hash_term(plan->label), plan.get());
+}
+
+void PlanLibrary::unindex_identity(const Plan* plan) {
+  const auto erase_from = [plan](auto& map, std::size_t key) {
+    auto [from, to] = map.equal_range(key);
+    for (auto it = from; it != to; ++it) {
+      if (it->second == plan) {
+        map.erase(it);
+        return;
+      }
+    }
+  };
+  erase_from(by_content_, content_hash(*plan));
+  if (!plan->label.is_nil()) erase_from(by_label_, hash_term(plan->label));
+}
+
+// Not indexed by content here: an agent's own plans come this way, once per agent (100,000
+// agents of one file), and most libraries never see add() or remove(); those index every
+// plan on their first call (index_all).
 void PlanLibrary::add_labelled(PlanPtr plan) {
   index_[key_of(plan->trigger.op, plan->trigger.type, plan->trigger.literal)].push_back(plan);
   plans_.push_back(std::move(plan));
@@ -89,9 +151,10 @@ void PlanLibrary::add_labelled(PlanPtr plan) {
 
 // Jason: the source is taken off the plan's label; the plan goes when no source is left.
 bool PlanLibrary::remove(const Term& label, const Term& source) {
-  auto it = std::find_if(plans_.begin(), plans_.end(),
-                         [&](const PlanPtr& p) { return same_label(p->label, label); });
-  if (it == plans_.end()) return false;
+  index_all(plans_, [this](const PlanPtr& p) { return index_identity(p, content_hash(*p)); }, by_content_, by_label_);
+  const Plan* found = find_label(label);
+  if (!found) return false;
+  auto it = std::find_if(plans_.begin(), plans_.end(), [&](const PlanPtr& p) { return p.get() == found; });
   std::vector<Term> kept;
   bool had_source = false, other_sources = false;
   for (const Term& annot : list_items((*it)->label.annots())) {
@@ -104,8 +167,10 @@ bool PlanLibrary::remove(const Term& label, const Term& source) {
   }
   if (!had_source) return true;
   if (!other_sources) {
+    unindex_identity(it->get());
+    auto& slot = index_[key_of((*it)->trigger.op, (*it)->trigger.type, (*it)->trigger.literal)];
+    slot.erase(std::find(slot.begin(), slot.end(), *it));
     plans_.erase(it);
-    rebuild_index();
     return true;
   }
   replace(*it, with_label(**it, Term::list(std::span<const Term>(kept))));
@@ -118,15 +183,14 @@ PlanPtr PlanLibrary::with_label(const Plan& plan, const Term& annots) {
   return relabelled;
 }
 
+// In place, in the trigger index too (rebuilding it made a flood of the same tellHow from
+// many agents quadratic).
 void PlanLibrary::replace(PlanPtr& slot, PlanPtr plan) {
+  unindex_identity(slot.get());
+  auto& triggers = index_[key_of(slot->trigger.op, slot->trigger.type, slot->trigger.literal)];
+  std::replace(triggers.begin(), triggers.end(), slot, plan);
+  index_identity(plan, content_hash(*plan));
   slot = std::move(plan);
-  rebuild_index();
-}
-
-void PlanLibrary::rebuild_index() {
-  index_.clear();
-  for (const PlanPtr& p : plans_)
-    index_[key_of(p->trigger.op, p->trigger.type, p->trigger.literal)].push_back(p);
 }
 
 const std::vector<PlanPtr>& PlanLibrary::candidates(const Trigger& trigger) const {

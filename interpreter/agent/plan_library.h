@@ -53,12 +53,18 @@ class PlanLibrary {
     return {op, type, literal.functor(), static_cast<std::uint32_t>(literal.arity()),
             literal.negated()};
   }
-  void rebuild_index();
   static PlanPtr with_label(const Plan& plan, const Term& annots);
   void replace(PlanPtr& slot, PlanPtr plan);
+  // Plans by a hash of their content (trigger, context, body) and of their label.
+  static std::size_t content_hash(const Plan& plan);
+  const Plan* find_label(const Term& label) const;
+  PlanPtr& slot_of(const Plan* plan);
+  void index_identity(const PlanPtr& plan, std::size_t content);
+  void unindex_identity(const Plan* plan);
 
   std::vector<PlanPtr> plans_;
   std::unordered_map<Key, std::vector<PlanPtr>, KeyHash> index_;
+  std::unordered_multimap<std::size_t, const Plan*> by_content_, by_label_;
 };
 
 }  // namespace teamd

@@ -163,7 +163,26 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     agent_.requeue(intention);
   } else {
     if (agent_.settings_.tail_recursion) try_tail_call(agent_, *intention, *means, event);
-    if (intention->stack.size() >= agent_.settings_.max_intention_depth) {
+    const std::size_t limit = agent_.settings_.max_intention_depth;
+    if (intention->stack.size() >= limit && event.failure_depth &&
+        *event.failure_depth < intention->stack.size()) {
+      // A -!g plan on a full intention: the goals above g failed and can never resume (they
+      // are popped when the failure plan ends), so drop them now and run the plan; pushing
+      // it on the full stack failed with intention_too_deep again, for ever (issue 14).
+      auto& stack = intention->stack;
+      while (stack.size() > *event.failure_depth + 1) {
+        agent_.recycle(std::move(stack.back()));
+        stack.pop_back();
+      }
+      if (stack.size() > limit) {  // g itself is beyond the limit: nothing can run
+        agent_.print("Error: intention " + std::to_string(intention->id) + " dropped: more than " +
+                     std::to_string(limit) + " nested goals, no room for " + to_string(event.trigger));
+        agent_.drop_intention(intention);
+        return;
+      }
+      intention->stack.push_back(std::move(means));
+      agent_.requeue(intention);
+    } else if (intention->stack.size() >= limit) {
       intention->state = IntentionState::running;
       agent_.current_ = intention;
       generate_goal_deletion(intention,
@@ -173,9 +192,10 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
                                          " nested goals in one intention",
                                      {}});
       return;
+    } else {
+      intention->stack.push_back(std::move(means));
+      agent_.requeue(intention);
     }
-    intention->stack.push_back(std::move(means));
-    agent_.requeue(intention);
   }
   if (atomic) {
     agent_.atomic_ = intention;

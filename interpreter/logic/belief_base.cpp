@@ -193,6 +193,7 @@ std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
       Belief{literal, Term::atom(atoms::true_), var_span(literal)});
   if (unhashable(*belief)) ++e.unhashable;
   index_insert(e, belief, where == Where::front);
+  value_insert(e, belief);
   auto& beliefs = writable(e);
   if (where == Where::front) {
     beliefs.insert(beliefs.begin(), std::move(belief));
@@ -214,6 +215,8 @@ void BeliefBase::add_rule(const Clause& rule) {
 
 void BeliefBase::replace(Entry& e, const BeliefPtr& old_belief, BeliefPtr new_belief) {
   index_replace(e, old_belief, new_belief);
+  value_erase(e, old_belief);
+  value_insert(e, new_belief);
   for (BeliefPtr& b : writable(e)) {
     if (b == old_belief) {
       b = std::move(new_belief);
@@ -224,6 +227,7 @@ void BeliefBase::replace(Entry& e, const BeliefPtr& old_belief, BeliefPtr new_be
 
 void BeliefBase::erase(Entry& e, const BeliefPtr& belief) {
   index_erase(e, belief);
+  value_erase(e, belief);
   auto& beliefs = writable(e);
   for (auto it = beliefs.begin(); it != beliefs.end(); ++it) {
     if (*it == belief) {
@@ -236,9 +240,44 @@ void BeliefBase::erase(Entry& e, const BeliefPtr& belief) {
 }
 
 BeliefPtr BeliefBase::find_equal(const Entry& e, const Term& literal) const {
-  for (const BeliefPtr& b : *matching(e, first_arg_of(literal)))
-    if (!b->is_rule() && same_literal_part(b->literal, literal)) return b;
+  if (!e.value_indexed) {
+    const BeliefSnapshot scan = matching(e, first_arg_of(literal));
+    if (scan->size() < value_index_threshold) {
+      for (const BeliefPtr& b : *scan)
+        if (!b->is_rule() && same_literal_part(b->literal, literal)) return b;
+      return nullptr;
+    }
+    for (const BeliefPtr& b : *e.all)
+      if (!b->is_rule()) e.by_value.emplace(literal_hash(b->literal), b);
+    e.value_indexed = true;
+  }
+  auto [from, to] = e.by_value.equal_range(literal_hash(literal));
+  // Of several equal (hash) candidates the first in Jason's order: there is at most one
+  // equal belief, annotations being merged into it.
+  for (auto it = from; it != to; ++it)
+    if (same_literal_part(it->second->literal, literal)) return it->second;
   return nullptr;
+}
+
+std::size_t BeliefBase::literal_hash(const Term& literal) {
+  std::size_t h = literal.arity();
+  for (std::size_t i = 0; i < literal.arity(); ++i) h = h * 1000003u ^ hash_term(literal.arg(i));
+  return h;
+}
+
+void BeliefBase::value_erase(const Entry& e, const BeliefPtr& belief) {
+  if (!e.value_indexed || belief->is_rule()) return;
+  auto [from, to] = e.by_value.equal_range(literal_hash(belief->literal));
+  for (auto it = from; it != to; ++it) {
+    if (it->second == belief) {
+      e.by_value.erase(it);
+      return;
+    }
+  }
+}
+
+void BeliefBase::value_insert(const Entry& e, const BeliefPtr& belief) {
+  if (e.value_indexed && !belief->is_rule()) e.by_value.emplace(literal_hash(belief->literal), belief);
 }
 
 std::optional<Term> BeliefBase::remove(const Term& literal) {
@@ -293,6 +332,8 @@ std::vector<Term> BeliefBase::abolish(const Term& pattern) {
   Entry& e = it_key->second;
   e.indexed = false;  // rebuilt on the next look-up
   e.by_first.clear();
+  e.value_indexed = false;
+  e.by_value.clear();
   auto& beliefs = writable(e);
   const std::uint32_t pattern_vars = var_span(pattern);
   for (auto it = beliefs.begin(); it != beliefs.end();) {

@@ -79,7 +79,13 @@ class BeliefBase {
     mutable bool indexed = false;
     // Beliefs and rules whose first argument cannot be hashed: while any, no index.
     std::size_t unhashable = 0;
+    // Whole-value index of the beliefs (not rules), for find_equal: built once a look-up
+    // would scan value_index_threshold beliefs (b(0, I) shares one first argument), then
+    // kept up to date.
+    mutable std::unordered_multimap<std::size_t, BeliefPtr> by_value;
+    mutable bool value_indexed = false;
   };
+  static constexpr std::size_t value_index_threshold = 32;
   // The key's vector, copied first when a query still holds a snapshot of it.
   std::vector<BeliefPtr>& writable(Entry& entry);
   Entry& entry(const Key& key);
@@ -96,6 +102,10 @@ class BeliefBase {
   void index_insert(Entry& entry, const BeliefPtr& belief, bool front);
   void index_replace(Entry& entry, const BeliefPtr& old_belief, const BeliefPtr& new_belief);
   void index_erase(Entry& entry, const BeliefPtr& belief);
+  // The same for the whole-value index.
+  static std::size_t literal_hash(const Term& literal);
+  void value_insert(const Entry& entry, const BeliefPtr& belief);
+  void value_erase(const Entry& entry, const BeliefPtr& belief);
 
   std::unordered_map<Key, Entry, KeyHash> index_;
   std::size_t size_ = 0;

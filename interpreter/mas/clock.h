@@ -23,11 +23,16 @@ class Clock {
   }
 
   // The real duration that `mission_ms` of mission time takes.
+  // Saturates at max_real_wait: a huge (or infinite) delay waits that long instead of
+  // overflowing into the past (`.wait(1e13)` returned at once); NaN counts as 0.
   real_clock::duration real_duration(double mission_ms) const {
-    if (mission_ms < 0) mission_ms = 0;
-    return std::chrono::duration_cast<real_clock::duration>(
-        std::chrono::duration<double, std::milli>(mission_ms / speed_));
+    if (!(mission_ms > 0)) return real_clock::duration::zero();
+    const double real_ms = mission_ms / speed_;
+    if (!(real_ms < max_real_wait_ms)) return std::chrono::duration_cast<real_clock::duration>(
+        std::chrono::duration<double, std::milli>(max_real_wait_ms));
+    return std::chrono::duration_cast<real_clock::duration>(std::chrono::duration<double, std::milli>(real_ms));
   }
+  static constexpr double max_real_wait_ms = 100.0 * 365 * 24 * 3600 * 1000;  // 100 years
 
   // The real time point at which mission time reaches `mission_ms`.
   real_clock::time_point real_deadline(double mission_ms) const {

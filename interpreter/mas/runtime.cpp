@@ -9,10 +9,13 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
+#include "mas/project_check.h"
 #include "mas/scheduler.h"
 #include "stdlib/stdlib.h"
 #include "syntax/parse.h"
@@ -44,9 +47,12 @@ Runtime::Runtime(RuntimeOptions options)
       impl_(std::make_unique<Impl>(*this, options_.threads)) {
   register_standard_library(actions_);
   if (!options_.output) {
-    options_.output = [](std::string_view line) {
+    // A stdout that cannot be written (a closed pipe, /dev/full) stops the MAS with status 1
+    // and one message, instead of SIGPIPE's silent death (141) or a success status.
+    options_.output = [this](std::string_view line) {
       std::fwrite(line.data(), 1, line.size(), stdout);
       std::fputc('\n', stdout);
+      if (std::ferror(stdout)) stdout_failed();
     };
   }
 }
@@ -148,6 +154,9 @@ Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings sett
                          : key == "max_events"        ? &settings.max_events
                          : key == "max_message_bytes" ? &settings.max_message_bytes
                          : key == "max_intention_depth" ? &settings.max_intention_depth
+                         : key == "max_intentions"    ? &settings.max_intentions
+                         : key == "max_string_bytes"  ? &settings.max_string_bytes
+                         : key == "max_list_length"   ? &settings.max_list_length
                                                         : nullptr;
     const bool query = key == "max_query_steps" || key == "max_query_size";
     if (!limit && !query) continue;  // Jason's own options, and free ones
@@ -166,6 +175,11 @@ Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings sett
 }  // namespace
 
 Expected<bool> Runtime::load(const MasProject& project) {
+  // Budgets and name clashes first, before anything is parsed or created.
+  for (const Diagnostic& d : check_project(project, options_.max_agents)) {
+    if (d.severity == Diagnostic::Severity::error) return Error{format_diagnostic(d)};
+    std::fprintf(stderr, "teamd: %s\n", format_diagnostic(d).c_str());
+  }
   project_ = project;
   const std::filesystem::path project_dir = std::filesystem::path(project.file).parent_path();
   ParseOptions parse_options;
@@ -257,9 +271,13 @@ void Runtime::run_agent(Agent& agent) {
 }
 
 int Runtime::run() {
-  asio::signal_set signals(impl_->io, SIGINT, SIGTERM);
+  // SIGHUP (the terminal went away) stops the MAS the same orderly way, robots halted; SIGPIPE
+  // is ignored by the command (a closed stdout is a write error, see stdout_failed()).
+  asio::signal_set signals(impl_->io, SIGINT, SIGTERM, SIGHUP);
   signals.async_wait([this](const boost::system::error_code& ec, int signal) {
-    if (!ec) stop(signal == SIGINT ? 130 : 143);
+    if (ec) return;
+    if (signal == SIGHUP) std::fprintf(stderr, "teamd: SIGHUP received, stopping\n");
+    stop(signal == SIGINT ? 130 : signal == SIGHUP ? 129 : 143);
   });
   asio::steady_timer deadline(impl_->io);
   if (options_.max_time_s > 0) {
@@ -286,8 +304,15 @@ int Runtime::run() {
   impl_->scheduler.join();
   signals.cancel();
   if (environment_) environment_->stop();
-  std::fflush(stdout);
-  return exit_code_.load();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) stdout_failed();
+  return exit_code_.load() == 0 && stdout_failed_ ? 1 : exit_code_.load();
+}
+
+void Runtime::stdout_failed() {
+  if (stdout_failed_.exchange(true)) return;
+  const int error = errno;
+  std::fprintf(stderr, "teamd: cannot write to stdout: %s; stopping\n", std::strerror(error));
+  stop(1);
 }
 
 void Runtime::stop(int exit_code) {
@@ -431,9 +456,19 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
   if (!allowed)
     return Error{"cannot create agent " + name + " from " + source +
                  ": the source is outside the project folder and the library paths"};
+  {
+    std::shared_lock lock(agents_mutex_);
+    if (agents_.size() >= options_.max_agents)  // a fork bomb ends here
+      return Error{"cannot create agent " + name + ": the MAS has " + std::to_string(agents_.size()) +
+                   " agents, its limit (--max-agents)"};
+  }
   ParseOptions parse_options;
   parse_options.library_paths = options_.library_paths;
   parse_options.warn_singletons = false;
+  // Its includes obey the same restriction (an absolute include was read and its first
+  // line echoed in the error message).
+  parse_options.allowed_roots = options_.library_paths;
+  parse_options.allowed_roots.push_back(project_dir.string());
   auto parsed = parse_agent_file(path.string(), parse_options);
   if (!parsed.ok()) return Error{diagnostics_text(parsed.diagnostics)};
   std::string unique = name;

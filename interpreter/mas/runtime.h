@@ -27,6 +27,8 @@ struct RuntimeOptions {
   double max_time_s = 0;       // 0: no limit; else stop with status 124 after this real time
   bool exit_when_idle = true;  // end (status 0) when nothing can happen any more
   std::size_t cycles_per_turn = 32;
+  // Agents in the MAS, the project's and those .create_agent makes (a fork bomb, `#100000000`).
+  std::size_t max_agents = 1'000'000;
   AgentSettings agent_settings;
   std::vector<std::string> library_paths;   // for include()
   // Where agent output lines go ("[agent] text"); default: stdout.
@@ -92,6 +94,7 @@ class Runtime final : public AgentHost {
   void activity_started();
   void activity_ended();
   void check_idle();
+  void stdout_failed();  // prints why once, stops with status 1
 
   RuntimeOptions options_;
   Clock clock_;
@@ -103,7 +106,7 @@ class Runtime final : public AgentHost {
   std::vector<std::unique_ptr<Agent>> agents_;   // in creation order
   std::unordered_map<AtomId, Agent*> by_name_;
   std::atomic<std::uint64_t> message_number_{0};
-  std::atomic<bool> stopping_{false};
+  std::atomic<bool> stopping_{false}, stdout_failed_{false};
   std::atomic<int> exit_code_{0};
   std::atomic<std::int64_t> activity_{0};   // timers + actions in flight (queued agents: the scheduler's)
   std::mutex output_mutex_;

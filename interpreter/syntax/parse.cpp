@@ -70,6 +70,12 @@ void AgentLoader::load_file(const std::string& path, const SourceText* from, std
     diagnostics_.push_back(from->error(at, "include cycle: " + cycle));
     return;
   }
+  if (!options_.allowed_roots.empty() && !path_inside(path, options_.allowed_roots)) {
+    // Refused unread: nothing of a file outside the allowed folders reaches any message.
+    const std::string why = "'" + path + "': it is outside the project folder and the library paths";
+    diagnostics_.push_back(from ? from->error(at, "cannot include " + why) : file_error(path, "cannot read " + why));
+    return;
+  }
   std::string text;
   std::string problem;
   if (!read_source_file(path, text, problem)) {
@@ -177,6 +183,28 @@ ParseResult<T> parse_string(std::string_view text, const std::string& file, Pars
 
 }  // namespace
 }  // namespace syntax
+
+bool path_inside(const std::string& path, const std::vector<std::string>& roots) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path wanted = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) return false;
+  for (const std::string& root_text : roots) {
+    std::error_code root_ec;
+    const fs::path root = fs::weakly_canonical(fs::absolute(root_text, root_ec), root_ec);
+    if (root_ec || root.empty()) continue;
+    auto r = root.begin(), w = wanted.begin();
+    bool inside = true;
+    for (; r != root.end() && !r->empty(); ++r, ++w) {
+      if (w == wanted.end() || *r != *w) {
+        inside = false;
+        break;
+      }
+    }
+    if (inside) return true;
+  }
+  return false;
+}
 
 ParseResult<AgentProgram> parse_agent_file(const std::string& path, const ParseOptions& options) {
   ParseResult<AgentProgram> result;

@@ -37,7 +37,13 @@ struct ParseOptions {
   std::size_t max_nesting = 2000;
   // Warn about named variables that occur once in a plan or rule.
   bool warn_singletons = true;
+  // When not empty, every file read (the agent file and its includes) must resolve, symbolic
+  // links followed, inside one of these folders; any other is refused unread (.create_agent).
+  std::vector<std::string> allowed_roots;
 };
+
+// Whether `path` resolves (symbolic links followed) inside one of `roots`.
+bool path_inside(const std::string& path, const std::vector<std::string>& roots);
 
 // An agent file with its includes expanded in place. A missing include is an error.
 ParseResult<AgentProgram> parse_agent_file(const std::string& path, const ParseOptions& options = {});

@@ -94,6 +94,17 @@ ScanResult prescan(std::string_view text, std::size_t max_nesting) {
         if (text[i] == '\0') break;
         if (c == '"' && (text[i] == '\n' || text[i] == '\r')) break;
         if (c == '"' && text[i] == '\\' && i + 1 < size) ++i;
+        if (static_cast<unsigned char>(text[i]) >= 0x80) {
+          // Inside quotes too (FF FE, the overlong C0 AF, the surrogate ED A0 80 were taken).
+          const std::size_t n = utf8_length(text, i);
+          if (n == 0) {
+            result.problem = problem(i, std::string("invalid UTF-8 byte sequence in a ") +
+                                            (c == '"' ? "string" : "quoted atom"));
+            return result;
+          }
+          i += n;
+          continue;
+        }
         ++i;
       }
       if (i >= size || text[i] != static_cast<char>(c)) {

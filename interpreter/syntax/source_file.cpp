@@ -31,6 +31,8 @@ bool read_source_file(const std::string& path, std::string& text, std::string& p
     problem = std::strerror(errno);
     return false;
   }
+  // A UTF-8 byte-order mark (editors on Windows write one) is skipped: it said "found '?'".
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
   return true;
 }
 

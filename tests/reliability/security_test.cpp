@@ -166,5 +166,27 @@ TEST(FileAccess, create_agent_reads_only_inside_the_project_and_library_paths) {
   EXPECT_TRUE(run.has("[made] friend_runs")) << run.text();
 }
 
+// Issue 14, defect 5: a file inside the project that includes a file outside it by an
+// absolute path (or ../) was read, and its first line landed in the error message.
+TEST(FileAccess, create_agent_includes_obey_the_folder_restriction_and_echo_nothing) {
+  ProjectDir outside("outside-include");
+  const std::string secret = outside.write("secret.asl", "SECRET_FIRST_LINE 42 ;;\n!s.\n+!s <- .print(secret_runs).\n");
+  ProjectDir dir("create-agent-include");
+  dir.write("absolute.asl", "{ include(\"" + secret + "\") }\n");
+  dir.write("relative.asl", "{ include(\"../" + outside.path().filename().string() + "/secret.asl\") }\n");
+  dir.write("factory.asl",
+            "!go.\n"
+            "+!go <- !make(\"absolute.asl\"); !make(\"relative.asl\").\n"
+            "+!make(F) <- .create_agent(made, F).\n"
+            "-!make(F)[error_msg(M)] <- .print(\"refused \", F, \": \", M).\n");
+  const std::string project = dir.write("p.mas2j", "MAS p { agents: factory; }\n");
+  const MasRun run = run_project(project);
+  EXPECT_TRUE(run.has("refused absolute.asl: ")) << run.text();
+  EXPECT_TRUE(run.has("refused relative.asl: ")) << run.text();
+  EXPECT_TRUE(run.has("secret.asl': it is outside the project folder and the library paths")) << run.text();
+  EXPECT_FALSE(run.has("SECRET_FIRST_LINE")) << "the outside file was read: " << run.text();
+  EXPECT_FALSE(run.has("secret_runs")) << run.text();
+}
+
 }  // namespace
 }  // namespace teamd::reliability

@@ -1,7 +1,7 @@
 // Shutdown mid-mission: the real teamd binary runs the rescue mission against three fake-nxt
 // processes over loopback TCP; SIGINT or SIGTERM while the doctors drive closes every robot
 // link the LeJOS way (flush, 00 00: each fake logs "end of stream from the PC"), leaves the
-// output whole and exits with 130 or 143 within 2 seconds.
+// output whole and exits with 130 or 143 within 2 seconds; each robot is halted first.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -67,6 +67,14 @@ TEST_P(ShutdownDuringAMission, closes_every_robot_link_politely_flushes_and_exit
   for (const char* robot : {"Rescuer", "Doctor1", "Doctor2"})
     EXPECT_NE(err.find(std::string("nxt ") + robot + ": connected (tcp://127.0.0.1:"), std::string::npos)
         << describe(teamd);
+  // Issue 14: every robot was told to stop its motors (HALT) before its link closed; the
+  // driving doctor and the touring rescuer went on by themselves before.
+  for (auto* fake : {&rescuer, &doctor1, &doctor2}) {
+    fake->child.kill(SIGTERM);
+    ASSERT_TRUE(fake->child.wait_exit(5000)) << describe(fake->child, "fake-nxt");
+    wait_for_end_of_output(fake->child);
+    EXPECT_NE(fake->child.out().find(" halts=1 "), std::string::npos) << describe(fake->child, "fake-nxt");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, ShutdownDuringAMission,

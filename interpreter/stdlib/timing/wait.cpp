@@ -1,5 +1,7 @@
 // .wait(Ms), .wait(+Event), .wait(Formula), .wait(EventOrFormula, Timeout[, Elapsed]):
 // the intention waits without blocking the agent's other intentions.
+#include <cmath>
+
 #include "agent/agent.h"
 #include "agent/plan_text.h"
 #include "stdlib/timing/timing.h"
@@ -14,6 +16,12 @@ IaResult wait(IaCall& call) {
   Intention* intention = call.intention();
   if (!intention) return IaResult::error(".wait cannot be used in a formula");
   const Term what = call.arg(0);
+  const auto not_finite = [](const Term& t) { return t.is_number() && !std::isfinite(t.number_value()); };
+  if (not_finite(what) || (call.arity() >= 2 && not_finite(call.arg(1)))) {
+    return IaResult::error(".wait: the time must be a finite number of milliseconds, got " +
+                               to_string(not_finite(what) ? what : call.arg(1)),
+                           "wrong_arguments");
+  }
   if (what.is_number()) {
     const std::uint64_t token = agent.suspend(*intention, IntentionState::waiting_timer);
     const std::uint64_t id = intention->id;

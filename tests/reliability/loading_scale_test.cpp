@@ -1,0 +1,98 @@
+// Issue 14, defect 7: adding plans and beliefs is near-linear. PlanLibrary::add compared each
+// plan with every other (same_plan printed both, same_label scanned the library): 40,000
+// plans took 22 s to load, a tellHow flood was quadratic too; BeliefBase::find_equal scanned
+// a whole first-argument bucket: 40,000 beliefs b(0, I) took 14 s.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <mutex>
+#include <string>
+
+#include "mas_fixture.h"
+#include "sanitizer_pace.h"
+
+namespace teamd::reliability {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The issue's budgets, lengthened under a sanitizer as the other real-time margins are.
+double budget(double s) { return s * teamd::testing::sanitizer_slowdown; }
+
+// Parses `source` and adds it as agent `name`: the seconds that took (what the budgets are
+// about), then runs the MAS for what it prints.
+struct Loaded {
+  double seconds = 0;
+  MasRun run;
+};
+Loaded load_and_run(const std::string& name, const std::string& source) {
+  Loaded out;
+  RuntimeOptions options = test_options({}, 60);
+  std::mutex mutex;
+  options.output = [&](std::string_view line) {
+    std::lock_guard lock(mutex);
+    out.run.lines.emplace_back(line);
+  };
+  Runtime runtime(options);
+  const auto start = std::chrono::steady_clock::now();
+  ParseOptions parse_options;
+  parse_options.warn_singletons = false;
+  auto parsed = parse_agent_text(source, name + ".asl", parse_options);
+  EXPECT_TRUE(parsed.ok());
+  if (!parsed.ok()) return out;
+  auto added = runtime.add_agent(name, *parsed.value, "file:" + name + ".asl");
+  out.seconds = seconds_since(start);
+  EXPECT_TRUE(added.ok());
+  out.run.status = runtime.run();
+  return out;
+}
+
+TEST(LoadingScale, two_hundred_thousand_plans_load_in_under_two_seconds) {
+  std::string source = "!go.\n+!go <- .relevant_plans({+!p(_)}, L); .length(L, N); .print(N, \" plans\").\n";
+  for (int i = 1; i <= 200000; ++i) source += "+!p(" + std::to_string(i) + ") <- .print(" + std::to_string(i) + ").\n";
+  const Loaded l = load_and_run("many", source);
+  EXPECT_EQ(l.run.status, 0) << l.run.text();
+  EXPECT_TRUE(l.run.has("200000 plans")) << l.run.text();
+  EXPECT_LT(l.seconds, budget(2.0));
+  std::printf("200,000 plans (%zu MB of text) parsed and loaded in %.2f s\n", source.size() >> 20, l.seconds);
+}
+
+TEST(LoadingScale, forty_thousand_beliefs_sharing_a_first_argument_are_fast) {
+  std::string source = "!go.\n+!go <- .count(b(_, _), N); .print(N, \" beliefs\"); !more(0).\n"
+                       "+!more(I) : I < 40000 <- +c(0, I); !more(I + 1).\n"
+                       "+!more(_) <- .count(c(0, _), N); .print(N, \" added\").\n";
+  for (int i = 0; i < 40000; ++i) source += "b(0, " + std::to_string(i) + ").\n";
+  const auto start = std::chrono::steady_clock::now();
+  const Loaded l = load_and_run("facts", source);
+  const double total = seconds_since(start);
+  EXPECT_EQ(l.run.status, 0) << l.run.text();
+  EXPECT_TRUE(l.run.has("40000 beliefs")) << l.run.text();
+  EXPECT_TRUE(l.run.has("40000 added")) << l.run.text();
+  EXPECT_LT(l.seconds, budget(1.0));  // 14 s before
+  // The 40,000 `+c(0, I)` at run time go to the front of the key's vector (Jason's order):
+  // linear each, but no look-up compares with every belief any more.
+  EXPECT_LT(total, budget(5.0));
+  std::printf("40,000 initial beliefs b(0, I) loaded in %.2f s; with 40,000 +c(0, I) at run time %.2f s\n",
+              l.seconds, total);
+}
+
+TEST(LoadingScale, a_tellhow_flood_is_not_quadratic) {
+  const std::string sender =
+      "!go.\n+!go <- for (.range(I, 1, 20000)) { .concat(\"+!q(\", I, \") <- .print(\", I, \").\", P);"
+      " .send(receiver, tellHow, P) }; .send(receiver, tellHow, \"+!q(1) <- .print(1).\");"
+      " .send(receiver, achieve, count).\n";
+  const std::string receiver =
+      "+!count <- .relevant_plans({+!q(_)}, L); .length(L, N); .print(N, \" told\"); .stopMAS.\n";
+  const auto start = std::chrono::steady_clock::now();
+  const MasRun run = run_agents({{"sender", sender}, {"receiver", receiver}}, test_options({}, 60));
+  const double took = seconds_since(start);
+  EXPECT_EQ(run.status, 0) << run.text();
+  EXPECT_TRUE(run.has("20000 told")) << "the repeated plan is merged, not added: " << run.text();
+  EXPECT_LT(took, budget(3.0));
+  std::printf("tellHow flood: 20,001 plans told in %.2f s\n", took);
+}
+
+}  // namespace
+}  // namespace teamd::reliability
