@@ -12,6 +12,14 @@
 namespace teamd {
 namespace {
 
+// What same_label compares: functor, arity and arguments (an annotated label is a structure,
+// a bare one an atom: hash_term tells those apart).
+std::size_t label_hash(const Term& label) {
+  std::size_t h = std::size_t{label.functor()} * 1000003u + label.arity();
+  for (std::size_t i = 0; i < label.arity(); ++i) h = h * 1000003u ^ hash_term(label.args()[i]);
+  return h;
+}
+
 bool same_label(const Term& a, const Term& b) {
   if (a.functor() != b.functor() || a.arity() != b.arity()) return false;
   for (std::size_t i = 0; i < a.arity(); ++i)
@@ -112,7 +120,7 @@ std::size_t PlanLibrary::content_hash(const Plan& plan) {
 }
 
 const Plan* PlanLibrary::find_label(const Term& label) const {
-  auto [from, to] = by_label_.equal_range(hash_term(label));
+  auto [from, to] = by_label_.equal_range(label_hash(label));
   for (auto it = from; it != to; ++it)
     if (same_label(it->second->label, label)) return it->second;
   return nullptr;
@@ -124,7 +132,7 @@ PlanPtr& PlanLibrary::slot_of(const Plan* plan) {
 
 void PlanLibrary::index_identity(const PlanPtr& plan, std::size_t content) {
   by_content_.emplace(content, plan.get());
-  if (!plan->label.is_nil()) by_label_.emplace(hash_term(plan->label), plan.get());
+  if (!plan->label.is_nil()) by_label_.emplace(label_hash(plan->label), plan.get());
 }
 
 void PlanLibrary::unindex_identity(const Plan* plan) {
@@ -138,7 +146,7 @@ void PlanLibrary::unindex_identity(const Plan* plan) {
     }
   };
   erase_from(by_content_, content_hash(*plan));
-  if (!plan->label.is_nil()) erase_from(by_label_, hash_term(plan->label));
+  if (!plan->label.is_nil()) erase_from(by_label_, label_hash(plan->label));
 }
 
 // Not indexed by content here: an agent's own plans come this way, once per agent (100,000

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <mutex>
 #include <string>
 
@@ -18,13 +19,17 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// CPU seconds of the process (the loading runs on this thread only; the runtime's workers
+// have not started): the machine being loaded by other builds does not count.
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
 // The budgets, lengthened under a sanitizer as the other real-time margins are.
 double budget(double s) { return s * teamd::testing::sanitizer_slowdown; }
 
 // Parses `source` and adds it as agent `name`: the seconds that took (what the budgets are
 // about), then runs the MAS for what it prints.
 struct Loaded {
-  double seconds = 0;
+  double seconds = 0, cpu = 0;
   MasRun run;
 };
 Loaded load_and_run(const std::string& name, const std::string& source) {
@@ -37,6 +42,7 @@ Loaded load_and_run(const std::string& name, const std::string& source) {
   };
   Runtime runtime(options);
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
   ParseOptions parse_options;
   parse_options.warn_singletons = false;
   auto parsed = parse_agent_text(source, name + ".asl", parse_options);
@@ -44,6 +50,7 @@ Loaded load_and_run(const std::string& name, const std::string& source) {
   if (!parsed.ok()) return out;
   auto added = runtime.add_agent(name, *parsed.value, "file:" + name + ".asl");
   out.seconds = seconds_since(start);
+  out.cpu = cpu_seconds() - cpu_start;
   EXPECT_TRUE(added.ok());
   out.run.status = runtime.run();
   return out;
@@ -55,8 +62,9 @@ TEST(LoadingScale, two_hundred_thousand_plans_load_in_under_two_seconds) {
   const Loaded l = load_and_run("many", source);
   EXPECT_EQ(l.run.status, 0) << l.run.text();
   EXPECT_TRUE(l.run.has("200000 plans")) << l.run.text();
-  EXPECT_LT(l.seconds, budget(2.0));
-  std::printf("200,000 plans (%zu MB of text) parsed and loaded in %.2f s\n", source.size() >> 20, l.seconds);
+  EXPECT_LT(l.cpu, budget(2.0));  // 22 s for 40,000 before
+  std::printf("200,000 plans (%zu MB of text) parsed and loaded in %.2f s of CPU (%.2f s wall)\n",
+              source.size() >> 20, l.cpu, l.seconds);
 }
 
 TEST(LoadingScale, forty_thousand_beliefs_sharing_a_first_argument_are_fast) {
