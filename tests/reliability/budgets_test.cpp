@@ -64,6 +64,17 @@ TEST(Budgets, string_doubling_ends_with_an_error_naming_agent_plan_and_line) {
       << text(run);
 }
 
+TEST(Budgets, list_doubling_by_concat_ends_at_max_list_length) {
+  MissionDir dir;
+  dir.write("lists.asl", "!g([1]).\n+!g(L) <- .concat(L, L, M); !g(M).\n");
+  const std::string mas2j = dir.write("lists.mas2j", "MAS lists { agents: lists [max_list_length=1000]; }\n");
+  const Ran run = run_teamd({mas2j, "--max-time", "30"});
+  EXPECT_EQ(run.status, 0) << text(run);
+  EXPECT_NE(run.out.find("lists.asl:2:11): .concat: the list would have more than 1000 elements (max_list_length)"),
+            std::string::npos)
+      << text(run);
+}
+
 TEST(Budgets, an_intention_bomb_hits_max_events_or_max_intentions_and_teamd_stays_up) {
   MissionDir dir;
   dir.write("bomb.asl", "!b.\n+!b <- !!b; !!b.\n");
