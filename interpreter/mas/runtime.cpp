@@ -471,12 +471,20 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
   parse_options.allowed_roots.push_back(project_dir.string());
   auto parsed = parse_agent_file(path.string(), parse_options);
   if (!parsed.ok()) return Error{diagnostics_text(parsed.diagnostics)};
+  // The free name is taken under the agents' lock only in add_agent: two agents creating
+  // at once may pick the same one, and the second tries the next ("there already is an agent
+  // named fork8" failed a step of a fork bomb).
   std::string unique = name;
-  for (int i = 2; find_agent(unique); ++i) unique = name + std::to_string(i);
-  auto added = add_agent(unique, *parsed.value, "file:" + source);
-  if (!added) return added.error();
-  if (!stopping_) schedule(**added);
-  return unique;
+  for (int i = 2;; ++i) {
+    while (find_agent(unique)) unique = name + std::to_string(i++);
+    auto added = add_agent(unique, *parsed.value, "file:" + source);
+    if (!added) {
+      if (find_agent(unique)) continue;
+      return added.error();
+    }
+    if (!stopping_) schedule(**added);
+    return unique;
+  }
 }
 
 bool Runtime::kill_agent(const std::string& name) {
