@@ -2,18 +2,22 @@
 #include "logic/arith.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "terms/term_print.h"
 
 namespace teamd {
 namespace {
+
+thread_local ArithContext* thread_context = nullptr;
 
 double fallback_random() {
   thread_local std::mt19937_64 rng{std::random_device{}()};
@@ -24,16 +28,29 @@ Error not_a_number(const Term& t) {
   return Error{"arithmetic on a non-number: " + to_string(t)};
 }
 
-Expected<std::vector<double>> number_list(const Term& t, std::uint32_t offset, const Bindings& env) {
+// The numbers of a list (Jason's list functions skip the elements that are not numbers;
+// `all_numbers` is cleared when there is one, for math.median, which fails then).
+Expected<std::vector<double>> number_list(const Term& t, std::uint32_t offset, const Bindings& env,
+                                          std::string_view name, bool* all_numbers = nullptr) {
   std::vector<double> out;
   auto c = env.deref(t, offset);
+  if (!c.term->is_cons() && !c.term->is_nil())
+    return Error{std::string(name) + " is not implemented for type '" + to_string(resolve(t, offset, env)) + "'."};
   for (; c.term->is_cons(); c = env.deref(c.term->tail(), c.offset)) {
     auto d = env.deref(c.term->head(), c.offset);
-    if (!d.term->is_number()) return not_a_number(*d.term);
-    out.push_back(d.term->number_value());
+    if (d.term->is_number()) {
+      out.push_back(d.term->number_value());
+    } else if (all_numbers) {
+      *all_numbers = false;
+    }
   }
   if (!c.term->is_nil()) return Error{"expected a list, got " + to_string(*c.term)};
   return out;
+}
+
+bool is_list_arg(const Term& t, std::uint32_t offset, const Bindings& env) {
+  const Term& d = *env.deref(t, offset).term;
+  return d.is_cons() || d.is_nil();
 }
 
 // Java's (int) cast of a double: truncates toward zero, saturates, NaN becomes 0.
@@ -109,6 +126,17 @@ class Evaluator {
     if (name == "math.atan") return unary([](double v) { return std::atan(v); });
     if (name == "math.e") return std::exp(1.0);
     if (name == "math.pi") return M_PI;
+    if ((name == "math.max" || name == "math.min") &&
+        (ops.size() == 1 || is_list_arg(ops[0], offset, env_))) {
+      // The list form (Jason takes it whenever the first argument is a list), starting from
+      // Double.MIN_VALUE / MAX_VALUE: [] gives 4.9E-324 / 1.79E308.
+      auto list = number_list(ops[0], offset, env_, name);
+      if (!list) return list.error();
+      const bool max = name == "math.max";
+      double best = max ? std::numeric_limits<double>::denorm_min() : std::numeric_limits<double>::max();
+      for (double v : *list) best = max ? (v > best ? v : best) : (v < best ? v : best);
+      return best;
+    }
     if (name == "math.max" || name == "math.min" || name == "math.pow") {
       auto x = arg(0);
       if (!x) return x;
@@ -117,6 +145,11 @@ class Evaluator {
       if (name == "math.pow") return std::pow(*x, *y);
       return name == "math.max" ? std::max(*x, *y) : std::min(*x, *y);
     }
+    if (name == "system.time")
+      return static_cast<double>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                     std::chrono::system_clock::now().time_since_epoch())
+                                     .count());
+    if (!context_) context_ = thread_context;  // only functions that need the agent look
     if (name == "math.random") {
       const double r = context_ ? context_->random_unit() : fallback_random();
       if (ops.empty()) return r;
@@ -124,10 +157,17 @@ class Evaluator {
       if (!x) return x;
       return r * *x;
     }
-    if (name == "math.sum" || name == "math.average" || name == "math.median" ||
-        name == "math.std_dev") {
-      auto list = number_list(ops[0], offset, env_);
+    if (name == "math.sum" || name == "math.average" || name == "math.mean" ||
+        name == "math.median" || name == "math.std_dev") {
+      bool all_numbers = true;
+      auto list = number_list(ops[0], offset, env_, name, &all_numbers);
       if (!list) return list.error();
+      if (name == "math.median" && !all_numbers)
+        return Error{std::string(name) + " needs '" + to_string(resolve(ops[0], offset, env_)) +
+                     "' made of numeric elements."};
+      if (list->empty() && (name == "math.mean" || name == "math.median"))
+        return Error{std::string(name) + " could not define a median for the empty set '" +
+                     to_string(resolve(ops[0], offset, env_)) + "'."};
       return statistic(name, *list);
     }
     if (name == ".length") return length(ops[0], offset);
@@ -138,20 +178,21 @@ class Evaluator {
     return Error{"unknown arithmetic function " + std::string(name)};
   }
 
+  // As Jason's: average and std_dev of no numbers are NaN (0/0), std_dev divides by n - 1.
   static Expected<double> statistic(std::string_view name, std::vector<double>& xs) {
     const double sum = std::accumulate(xs.begin(), xs.end(), 0.0);
     if (name == "math.sum") return sum;
-    if (xs.empty()) return Error{std::string(name) + " of an empty list"};
-    const double mean = sum / static_cast<double>(xs.size());
-    if (name == "math.average") return mean;
+    const double n = static_cast<double>(xs.size());
+    const double mean = sum / n;
+    if (name == "math.average" || name == "math.mean") return mean;
     if (name == "math.median") {
       std::sort(xs.begin(), xs.end());
-      const std::size_t n = xs.size();
-      return n % 2 ? xs[n / 2] : (xs[n / 2 - 1] + xs[n / 2]) / 2;
+      const std::size_t k = xs.size();
+      return k % 2 ? xs[k / 2] : (xs[k / 2 - 1] + xs[k / 2]) / 2;
     }
     double sq = 0;
     for (double x : xs) sq += (x - mean) * (x - mean);
-    return xs.size() > 1 ? std::sqrt(sq / static_cast<double>(xs.size() - 1)) : 0.0;
+    return std::sqrt(sq / (n - 1));
   }
 
   Expected<double> length(const Term& t, std::uint32_t offset) {
@@ -190,6 +231,11 @@ bool simple_binary(const Term& t, std::uint32_t offset, const Bindings& env, dou
 }
 
 }  // namespace
+
+ArithContextScope::ArithContextScope(ArithContext* context) : previous_(thread_context) {
+  thread_context = context;
+}
+ArithContextScope::~ArithContextScope() { thread_context = previous_; }
 
 Expected<double> evaluate(const Term& t, std::uint32_t offset, const Bindings& env,
                           ArithContext* context) {

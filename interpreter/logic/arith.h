@@ -19,6 +19,20 @@ class ArithContext {
   virtual double random_unit() = 0;  // uniform in [0, 1)
 };
 
+// The context functions use when evaluate() gets none (resolve() evaluating `.count(b(_))`
+// or `math.random` in a plan body): the agent running on this thread, which Agent::run sets
+// with this scope for its turn.
+class ArithContextScope {
+ public:
+  explicit ArithContextScope(ArithContext* context);
+  ~ArithContextScope();
+  ArithContextScope(const ArithContextScope&) = delete;
+  ArithContextScope& operator=(const ArithContextScope&) = delete;
+
+ private:
+  ArithContext* previous_;
+};
+
 // Evaluates the arithmetic term `t` (a number, a bound variable or an expression).
 // Errors: unbound variable, non-number operand, unknown function, division by zero in div (x mod 0 is NaN, as in Java).
 Expected<double> evaluate(const Term& t, std::uint32_t offset, const Bindings& env,

@@ -8,7 +8,7 @@
 namespace teamd {
 
 // True when `name` with `arity` arguments is an arithmetic function
-// (e.g. "math.max"/2, ".length"/1, "math.random"/0 or /1).
+// (e.g. "math.max"/2 or /1 on a list, ".length"/1, "math.random"/0 or /1, "system.time"/0).
 bool is_arithmetic_function(std::string_view name, std::size_t arity);
 
 }  // namespace teamd

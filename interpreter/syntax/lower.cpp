@@ -158,8 +158,10 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
     annots = Term::list(std::span<const Term>(items.data(), items.size()), std::move(tail));
   }
   const AtomId functor = atoms_.get(node.text);
-  // Only math.* and .length/.count are functions: test the first character before the table.
-  if (!node.negated && !node.has_annots && !node.text.empty() && (node.text[0] == 'm' || node.text[0] == '.') &&
+  // Only math.*, system.time and .length/.count are functions: test the first character
+  // before the table.
+  if (!node.negated && !node.has_annots && !node.text.empty() &&
+      (node.text[0] == 'm' || node.text[0] == '.' || node.text[0] == 's') &&
       is_arithmetic_function(node.text, args.size()))
     return Term::expr_moving(Op::call, std::span<Term>(args.data(), args.size()), functor);
   if (is_internal_action_text(node.text)) {

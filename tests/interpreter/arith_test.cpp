@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "logic/arith.h"
@@ -88,7 +89,16 @@ TEST(Arith, ListStatistics) {
   EXPECT_EQ(value_of("math.median([4, 1, 3, 2])"), 2.5);
   EXPECT_DOUBLE_EQ(value_of("math.std_dev([2, 4, 4, 4, 5, 5, 7, 9])"), std::sqrt(32.0 / 7.0));
   EXPECT_EQ(value_of(".length([a, b, c])"), 3);
-  EXPECT_FALSE(eval_text("math.sum([1, a])"));
+  // As Jason's: the list functions skip what is not a number; median and mean fail.
+  EXPECT_EQ(value_of("math.sum([1, a, \"s\", 5])"), 6);
+  EXPECT_EQ(value_of("math.max([3, a, 5])"), 5);
+  EXPECT_EQ(value_of("math.min([3, a, 5])"), 3);
+  EXPECT_EQ(value_of("math.mean([1, 3])"), 2);
+  EXPECT_EQ(value_of("math.max([])"), std::numeric_limits<double>::denorm_min());
+  EXPECT_TRUE(std::isnan(value_of("math.std_dev([1])")));
+  EXPECT_FALSE(eval_text("math.median([1, a])"));
+  EXPECT_FALSE(eval_text("math.mean([])"));
+  EXPECT_FALSE(eval_text("math.sum(3)"));
 }
 
 TEST(Arith, RandomIsInItsRange) {
