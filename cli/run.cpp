@@ -131,6 +131,8 @@ int run_mas(const std::vector<std::string>& args) {
       print_errors(project.diagnostics);
       return 2;
     }
+    for (const Diagnostic& d : project.diagnostics)  // options teamd does not honour
+      if (d.severity == Diagnostic::Severity::warning) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
     if (!install_environments(runtime, *project.value, options->environments)) return 2;
     if (auto loaded = runtime.load(*project.value); !loaded) {
       std::fprintf(stderr, "%s\n", loaded.error().message.c_str());

@@ -78,12 +78,43 @@ Expected<bool> Agent::load(const AgentProgram& program, const std::string& url,
 void Agent::reasoning_cycle() { ReasoningCycle(*this).run_once(); }
 
 std::size_t Agent::run(std::size_t budget) {
+  const ArithContextScope arith(this);  // .count and math.random in resolve() see this agent
   std::size_t cycles = 0;
   while (cycles < budget && !stopped_ && has_work()) {
+    if (sleeping_) check_awaking();
     reasoning_cycle();
     ++cycles;
   }
+  if (!sleeping_ && !stopped_ && !has_work()) check_sleeping();
   return cycles;
+}
+
+// Jason's agent-state events, for agents with plans for them: +jag_sleeping when nothing is
+// left to do (no event, message or running intention, none waiting for a timer or an
+// action), +jag_awaking when a message or another event comes.
+void Agent::check_sleeping() {
+  static const Term sleeping = Term::atom(intern("jag_sleeping"));
+  if (!plans_.has_candidates(TriggerOp::add, TriggerType::belief, sleeping)) return;
+  for (const auto& [id, intention] : intentions_)
+    if (intention->state == IntentionState::waiting_timer || intention->state == IntentionState::waiting_action)
+      return;
+  sleeping_ = true;
+  add_external_event(Trigger{TriggerOp::add, TriggerType::belief, sleeping});
+}
+
+void Agent::check_awaking() {
+  static const AtomId sleeping = intern("jag_sleeping");
+  static const Term awaking = Term::atom(intern("jag_awaking"));
+  bool woken = queued_messages_.load(std::memory_order_relaxed) > 0;
+  for (const Event& e : events_) {
+    if (woken) break;
+    woken = !(e.trigger.type == TriggerType::belief && e.trigger.literal.is_atom() &&
+              e.trigger.literal.atom_id() == sleeping);
+  }
+  if (!woken) return;
+  sleeping_ = false;
+  if (plans_.has_candidates(TriggerOp::add, TriggerType::belief, awaking))
+    add_external_event(Trigger{TriggerOp::add, TriggerType::belief, awaking});
 }
 
 bool Agent::has_work() {

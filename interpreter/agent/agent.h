@@ -31,6 +31,7 @@ namespace teamd {
 
 struct AgentSettings {
   bool tail_recursion = true;       // Jason's TRO (on by default)
+  int verbose = 1;                  // Jason's verbose option; 0: .print writes raw text
   QueryLimits query_limits;
   std::size_t max_intention_depth = 100'000;  // intended means per intention
   std::size_t max_events = 1'000'000;         // queued events before new ones fail
@@ -186,6 +187,8 @@ class Agent final : public QueryHost, public ArithContext {
  private:
   friend class ReasoningCycle;
   void check_conditional_waits();
+  void check_sleeping();  // +jag_sleeping / +jag_awaking (agent.cpp)
+  void check_awaking();
 
   std::string name_;
   AtomId name_atom_;
@@ -210,6 +213,7 @@ class Agent final : public QueryHost, public ArithContext {
   std::unique_ptr<std::mt19937_64> rng_;  // made on first use: 2.5 KB an idle agent does not need
   bool stopped_ = false;
   bool kqml_overridden_ = false;       // the agent has its own +!kqml_received plans
+  bool sleeping_ = false;              // +jag_sleeping was posted, no +jag_awaking yet
 
   std::mutex inbox_mutex_;
   std::vector<Message> inbox_messages_;

@@ -29,6 +29,8 @@ class AgentHost {
   virtual ~AgentHost() = default;
   // One line of agent output, already without the "[name] " prefix.
   virtual void output(const Agent& agent, std::string_view line) = 0;
+  // Text as it is, no prefix, no newline added (.print of an agent with verbose=0).
+  virtual void output_text(const Agent& agent, std::string_view text) { output(agent, text); }
   // Routes a message; an error when the receiver does not exist.
   virtual Expected<bool> send(const Message& message) = 0;
   virtual std::vector<std::string> agent_names() const = 0;
@@ -44,10 +46,40 @@ class AgentHost {
   // Starts an environment action; `done` is called (from any thread) when it ends.
   virtual void execute_action(Agent& agent, const Term& action, ActionCallback done) = 0;
   virtual void stop_mas(int exit_code) = 0;
+  // .stopMAS(Deadline) as Jason's stopAgs: every agent gets the event
+  // +jag_shutting_down(Deadline), and the MAS stops `deadline_ms` later. Default: at once.
+  virtual void stop_mas_after(int exit_code, double deadline_ms) {
+    (void)deadline_ms;
+    stop_mas(exit_code);
+  }
   // Creates an agent from source; returns its name (made unique when taken).
   virtual Expected<std::string> create_agent(const std::string& name, const std::string& source,
                                              const Agent& creator) = 0;
   virtual bool kill_agent(const std::string& name) = 0;
+  // .clone(Name): a new agent with a copy of `source`'s beliefs and plans (no events, no
+  // intentions); returns its name (made unique when taken).
+  virtual Expected<std::string> clone_agent(const Agent& source, const std::string& name) {
+    (void)source;
+    return Error{"cannot clone agent " + name + ": this host creates no agents"};
+  }
+  // Jason's directory facilitator (.df_register ...); a host without one has no services.
+  // Registering or subscribing tells each subscriber provider(Agent, "Service") from "df".
+  virtual void df_register(const std::string& agent, const std::string& service) {
+    (void)agent, (void)service;
+  }
+  virtual void df_deregister(const std::string& agent, const std::string& service) {
+    (void)agent, (void)service;
+  }
+  virtual std::vector<std::string> df_search(const std::string& service) const {
+    (void)service;
+    return {};
+  }
+  virtual void df_subscribe(const std::string& agent, const std::string& service) {
+    (void)agent, (void)service;
+  }
+  // The folder agents' relative file names are read from (.list_files): the project's.
+  // Empty: the current directory.
+  virtual std::string project_folder() const { return ""; }
   // A monotonically increasing message id ("mid" + n), unique across the MAS.
   virtual std::uint64_t next_message_number() = 0;
 };

@@ -1,6 +1,7 @@
 // ExecInt: one step of an intention, one small function per kind of body formula.
 #include <algorithm>
 
+#include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
 #include "terms/term_print.h"
@@ -19,6 +20,21 @@ Term prepare_literal(const Term& term, const Bindings& env) {
   Term literal = resolve(term, 0, env);
   if (!literal.is_literal()) return literal;
   return with_source_self(literal);
+}
+
+// Jason's findBel before -b: the first belief the pattern (with source(self) when it names
+// no source) unifies with binds the pattern's free variables, so `-b(X, From)` gives X, From.
+void bind_from_belief(const BeliefBase& beliefs, const Term& raw, Bindings& env) {
+  if (!raw.is_structure() || raw.is_ground()) return;
+  const Term pattern = has_source(raw) ? raw : with_source_self(raw);
+  const BeliefSnapshot candidates = beliefs.candidates(pattern);
+  if (!candidates) return;
+  for (const BeliefPtr& belief : *candidates) {
+    if (belief->is_rule()) continue;
+    const Bindings::Mark mark = env.mark();
+    if (unify(pattern, 0, belief->literal, 0, env)) return;
+    env.undo(mark);
+  }
 }
 
 Failure failure(std::string_view error, std::string message) {
@@ -224,6 +240,7 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
 bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMeans& means,
                                        const Step& step) {
   if (event_queue_full(intention)) return false;
+  bind_from_belief(agent_.beliefs_, step.term, means.env);
   const Term literal = prepare_literal(step.term, means.env);
   means.advance();
   const bool new_focus = step.kind == StepKind::remove_belief_new_focus;
@@ -262,9 +279,10 @@ bool ReasoningCycle::run_constraint(const IntentionPtr& intention, IntendedMeans
     generate_goal_deletion(intention, failure("internal_action", query.error()->message));
     return false;
   }
-  generate_goal_deletion(intention, failure("constraint_failed",
-                                            "Constraint " + to_string(step.term) +
-                                                " was not satisfied (" + to_string(step.pos) + ")"));
+  generate_goal_deletion(intention, failure("constraint_failed",  // Jason's text
+                                            "Constraint " + to_string(step.term) + " was not satisfied (" +
+                                                jason_position(*means.plan, step.pos) +
+                                                ") un=" + jason_unifier_text(means)));
   return false;
 }
 

@@ -2,6 +2,7 @@
 // plan, with error annotations; otherwise the intention is dropped with Jason's warning.
 #include <algorithm>
 
+#include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
 #include "terms/term_print.h"
 
@@ -18,12 +19,14 @@ bool has_annot_functor(const Term& annots, AtomId functor) {
   return false;
 }
 
+// Jason's Intention.toString: "intention N: " and one line per intended means, top first.
 std::string describe(Intention& intention) {
   std::string out = "intention " + std::to_string(intention.id) + ": ";
   for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
-    out += "\n    " + to_string((*it)->trigger);
-  return out;
+    out += "\n    " + jason_means_text(**it);
+  return out + "\n";
 }
+
 
 }  // namespace
 
@@ -56,6 +59,8 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     code = resolve(step->term, 0, top.env);
     pos = step->pos;
   }
+  if (pos.file != atoms::nil && top.plan && !has_annot_functor(Term::list(failure.annots), atoms::code_src))
+    failure.annots.push_back(annot("code_src", Term::string(jason_source_url(*top.plan, pos.file))));
   // A failure inside a -!g plan is handled below the +!g it was handling.
   std::ptrdiff_t start = static_cast<std::ptrdiff_t>(stack.size()) - 1;
   if (top.handles_failure_at) start = static_cast<std::ptrdiff_t>(*top.handles_failure_at) - 1;
@@ -63,9 +68,10 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
   for (std::ptrdiff_t d = start; d >= lowest; --d) {
     IntendedMeans& means = *stack[static_cast<std::size_t>(d)];
     const Trigger& t = means.trigger;
-    if (t.op != TriggerOp::add || t.type != TriggerType::achieve) continue;
-    if (!agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal)) continue;
-    Event event{Trigger{TriggerOp::remove, TriggerType::achieve,
+    // Jason's findEventForFailure: the -!g of an achieve goal, the -?g of a test goal.
+    if (t.op != TriggerOp::add || t.type == TriggerType::belief) continue;
+    if (!agent_.plans_.has_candidates(TriggerOp::remove, t.type, t.literal)) continue;
+    Event event{Trigger{TriggerOp::remove, t.type,
                         add_failure_annots(t.literal, failure, code, pos)},
                 intention, false, static_cast<std::size_t>(d)};
     agent_.push_event(std::move(event));
@@ -82,7 +88,9 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
                describe(*intention));
   if (!failure.message.empty() && failure.error != intern("test_goal_failed") &&
       failure.error != intern("constraint_failed"))
-    agent_.print("Error in " + to_string(code) + " (" + to_string(pos) + "): " + failure.message);
+    agent_.print((code.is_literal() && is_internal_action_name(code.functor()) ? "Error in internal action '" : "Error in '") +
+                 to_string(code) + "'" + (top.plan ? " (" + jason_position(*top.plan, pos) + ")" : std::string()) +
+                 ": " + failure.message);
   agent_.drop_intention(intention);
 }
 

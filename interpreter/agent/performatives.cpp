@@ -10,15 +10,18 @@
 namespace teamd {
 namespace {
 
-Term source_of(AtomId agent) { return Term::structure(atoms::source, {Term::atom(agent)}); }
 
-Term with_source(const Term& literal, AtomId sender) {
-  return with_annots(literal, add_annot(literal.annots(), source_of(sender)));
+// Jason names the sender `self` in what an agent tells, asks or achieves of itself.
+AtomId sender_of(const Agent& agent, const Message& m) {
+  return m.sender == agent.name_atom() ? atoms::self : m.sender;
 }
 
-Term kqml_event_literal(const Message& m) {
+// As Jason's add_nested_source: the content's own sources go under source(Sender).
+Term with_source(const Term& literal, AtomId sender) { return add_nested_source(literal, sender); }
+
+Term kqml_event_literal(const Agent& agent, const Message& m) {
   return Term::structure(intern("kqml_received"),
-                         {Term::atom(m.sender), Term::atom(m.performative), m.content,
+                         {Term::atom(sender_of(agent, m)), Term::atom(m.performative), m.content,
                           Term::atom(m.id)});
 }
 
@@ -42,9 +45,16 @@ PlanPtr ask_by_test_goal_plan(bool failure_plan) {
   return plan;
 }
 
+// Whether the agent's own +!kqml_received plans take the message (the plan the event would
+// select is one of them, not teamd's built-in askOne plans): Jason's default kqml plans come
+// after the agent's, so they answer whatever the agent's plans do not match.
 bool has_applicable_user_plan(Agent& agent, const Trigger& trigger) {
+  static const AtomId ask = intern("kqml_ask_one"), ask_failed = intern("kqml_ask_one_failed");
   bool relevant = false;
-  return ReasoningCycle(agent).select_option(Event{trigger, nullptr, false, {}}, relevant).has_value();
+  auto option = ReasoningCycle(agent).select_option(Event{trigger, nullptr, false, {}}, relevant);
+  if (!option) return false;
+  const AtomId label = option->plan->label.functor();
+  return label != ask && label != ask_failed;
 }
 
 // The beliefs and rules answering `question` (the first, or all), each without
@@ -82,11 +92,16 @@ void ask_one(Agent& agent, const Message& m) {
       agent.plans().has_candidates(TriggerOp::add, TriggerType::test, m.content)) {
     static const PlanPtr ask = ask_by_test_goal_plan(false);
     static const PlanPtr failed = ask_by_test_goal_plan(true);
-    if (agent.plans().candidates(ask->trigger).empty()) {
+    // Added once, after the agent's own +!kqml_received plans (as Jason's kqmlPlans.asl
+    // comes after the agent's source): a user plan for another content must not hide them.
+    bool installed = false;
+    for (const PlanPtr& p : agent.plans().candidates(ask->trigger))
+      installed = installed || p->label.functor() == ask->label.functor();
+    if (!installed) {
       agent.plans().add(ask);
       agent.plans().add(failed);
     }
-    agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(m)});
+    agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(agent, m)});
     return;
   }
   send_reply(agent, make_reply(agent, m, "untell", m.content));
@@ -101,7 +116,7 @@ void tell(Agent& agent, const Message& m) {
   std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
   for (const Term& item : items) {
     if (!item.is_literal() || !item.is_ground()) continue;
-    agent.add_belief(with_source(item, m.sender), BeliefBase::Where::front, nullptr);
+    agent.add_belief(with_source(item, sender_of(agent, m)), BeliefBase::Where::front, nullptr);
   }
 }
 
@@ -114,9 +129,8 @@ void handle_performative(Agent& agent, const Message& m) {
   static const Term any_kqml_received =
       Term::structure(intern("kqml_received"), {Term(), Term(), Term(), Term()});
   if (agent.plans().has_candidates(TriggerOp::add, TriggerType::achieve, any_kqml_received)) {
-    const Trigger kqml{TriggerOp::add, TriggerType::achieve, kqml_event_literal(m)};
-    if (has_applicable_user_plan(agent, kqml) &&
-        !(agent.plans().candidates(kqml).front()->label.functor() == intern("kqml_ask_one"))) {
+    const Trigger kqml{TriggerOp::add, TriggerType::achieve, kqml_event_literal(agent, m)};
+    if (has_applicable_user_plan(agent, kqml)) {
       agent.add_external_event(kqml);
       return;
     }
@@ -126,12 +140,13 @@ void handle_performative(Agent& agent, const Message& m) {
   } else if (performative == "untell") {
     std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items)
-      if (item.is_literal()) agent.remove_belief(with_source(item, m.sender), nullptr);
+      if (item.is_literal()) agent.remove_belief(with_source(item, sender_of(agent, m)), nullptr);
   } else if (performative == "achieve") {
     std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items)
       if (item.is_literal())
-        agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, with_source(item, m.sender)});
+        agent.add_external_event(
+            Trigger{TriggerOp::add, TriggerType::achieve, with_source(item, sender_of(agent, m))});
   } else if (performative == "unachieve") {
     agent.drop_goal(m.content, Agent::DropMode::drop);
   } else if (performative == "askOne") {
@@ -140,7 +155,7 @@ void handle_performative(Agent& agent, const Message& m) {
     ask_all(agent, m);
   } else if (performative == "signal") {
     if (m.content.is_literal()) {
-      Term literal = with_source(m.content, m.sender);
+      Term literal = with_source(m.content, sender_of(agent, m));
       literal = with_annots(literal, add_annot(literal.annots(), Term::atom("signal")));
       agent.add_external_event(Trigger{TriggerOp::add, TriggerType::belief, literal});
     }

@@ -139,4 +139,49 @@ std::string plan_to_string(const Plan& plan) {
   return out;
 }
 
+std::string jason_source_url(const Plan& plan, AtomId file) {
+  const std::string_view path = atom_name(file);
+  const std::size_t slash = path.find_last_of('/');
+  const std::string_view base = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  for (const Term* c = &plan.label.annots(); c->is_cons(); c = &c->tail()) {
+    const Term& a = c->head();
+    if (!a.is_structure() || a.arity() != 1 || atom_name(a.functor()) != "url" || !a.arg(0).is_string()) continue;
+    const std::string_view url = a.arg(0).string_value();
+    if (url.substr(url.find_last_of("/:") + 1) == base) return std::string(url);
+  }
+  return "file:" + std::string(path);
+}
+
+std::string jason_position(const Plan& plan, const SourcePos& pos) {
+  if (pos.file == atoms::nil) return "nofile" + (pos.line ? ":" + std::to_string(pos.line) : std::string());
+  return jason_source_url(plan, pos.file) + ":" + std::to_string(pos.line);
+}
+
+std::string jason_unifier_text(const IntendedMeans& means) {
+  std::string out = "{";
+  if (means.plan) {
+    const Plan& plan = *means.plan;
+    for (std::uint32_t slot = 0; slot < plan.var_count && slot < means.env.size(); ++slot) {
+      if (!means.env.is_bound(slot) || slot >= plan.var_names.size() || plan.var_names[slot] == atoms::anonymous)
+        continue;
+      if (out.size() > 1) out += ", ";
+      out += std::string(atom_name(plan.var_names[slot])) + "=" +
+             to_string(resolve(Term::var(slot, plan.var_names[slot]), 0, means.env));
+    }
+  }
+  return out + "}";
+}
+
+std::string jason_means_text(const IntendedMeans& means) {
+  std::string out = to_string(means.trigger) + " <- ";
+  Body remaining;
+  if (!means.cursors.empty() && means.cursors.front().body) {
+    const Body& body = *means.cursors.front().body;
+    const std::size_t from = std::min(means.cursors.front().index, body.size());
+    remaining.assign(body.begin() + static_cast<std::ptrdiff_t>(from), body.end());
+  }
+  out += remaining.empty() ? std::string(".") : "... " + body_to_string(remaining);
+  return out + " / " + jason_unifier_text(means);
+}
+
 }  // namespace teamd

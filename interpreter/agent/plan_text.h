@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "agent/intention.h"
 #include "program/plan.h"
 #include "util/expected.h"
 
@@ -19,5 +20,17 @@ Expected<Trigger> trigger_from_term(const Term& term);
 // Jason's text of a plan: "@label +!g(X) : ctx <- a; b."
 std::string plan_to_string(const Plan& plan);
 std::string body_to_string(const Body& body);
+// Jason's code_src of a position in `plan`'s file: the source as the agent's url names it
+// ("file:a.asl", relative to the project), from the label's url(...) when it names the same
+// file, else "file:" + the path.
+std::string jason_source_url(const Plan& plan, AtomId file);
+// Jason's SourceInfo text of a position: "file:a.asl:8".
+std::string jason_position(const Plan& plan, const SourcePos& pos);
+// Jason's text of an intended means, as its warnings print intentions:
+// "+!g[source(self)] <- ... rest; of; body / {X=1, Y=a}" (the unifier: the plan's bound
+// variables in plan order; Jason's is a hash map's).
+std::string jason_means_text(const IntendedMeans& means);
+// Jason's Unifier text "{X=1, Y=a}" of the means' bound plan variables.
+std::string jason_unifier_text(const IntendedMeans& means);
 
 }  // namespace teamd

@@ -13,6 +13,9 @@ void ReasoningCycle::run_once() {
   // sense
   check_mail();
   process_message();
+  // .wait(+Event) sees the events sense added (a told belief, a percept) before
+  // deliberation takes them: an irrelevant belief event is gone by the end of the cycle.
+  agent_.check_conditional_waits();
   // deliberate
   for (;;) {
     std::optional<Event> event = select_event();

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "mas/scheduler.h"
+#include "mas/stall_report.h"
 #include "stdlib/stdlib.h"
 #include "syntax/parse.h"
 #include "terms/term_print.h"
@@ -137,6 +138,14 @@ Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings sett
     return out;
   };
   for (const auto& [key, value] : decl.options) {
+    if (key == "verbose" && value.is_number()) {  // 0: .print writes raw text (Jason's WARNING level)
+      settings.verbose = static_cast<int>(value.number_value());
+      continue;
+    }
+    if (key == "tro") {  // Jason's: tail-recursion optimisation unless tro="true"
+      settings.tail_recursion = text(value) == "true";
+      continue;
+    }
     if (key == "plans_from" || key == "trusted_plan_sources") {
       const std::string v = text(value);
       settings.trust_plans_from_others = v == "all";
@@ -225,7 +234,14 @@ void Runtime::activity_ended() {
 
 void Runtime::check_idle() {
   if (!options_.exit_when_idle || activity_.load(std::memory_order_seq_cst) != 0) return;
-  if (!(environment_ && environment_->busy())) stop(0);
+  if (environment_ && environment_->busy()) return;
+  if (stopping_) return;
+  bool waiting = false;
+  {
+    std::shared_lock lock(agents_mutex_);
+    waiting = report_waiting_intentions(agents_);
+  }
+  stop(waiting ? kStalledExitStatus : 0);
 }
 
 void Runtime::schedule(Agent& agent) {
@@ -333,6 +349,49 @@ void Runtime::schedule_at(double mission_ms, std::function<void()> task) {
   });
 }
 
+std::string Runtime::project_folder() const {
+  return std::filesystem::path(project_.file).parent_path().string();
+}
+
+// The directory facilitator's messages come from "df", as Jason's DF agent sends them.
+void Runtime::df_register(const std::string& agent, const std::string& service) {
+  for (const std::string& subscriber : directory_.add(agent, service)) tell_provider(subscriber, agent, service);
+}
+void Runtime::df_deregister(const std::string& agent, const std::string& service) { directory_.remove(agent, service); }
+std::vector<std::string> Runtime::df_search(const std::string& service) const { return directory_.providers(service); }
+void Runtime::df_subscribe(const std::string& agent, const std::string& service) {
+  for (const std::string& provider : directory_.subscribe(agent, service)) tell_provider(agent, provider, service);
+}
+void Runtime::tell_provider(const std::string& receiver, const std::string& provider, const std::string& service) {
+  Message m;
+  m.id = "mid" + std::to_string(next_message_number());
+  m.performative = intern("tell");
+  m.sender = intern("df");
+  m.receiver = intern(receiver);
+  m.content = Term::structure(intern("provider"), {Term::atom(intern(provider)), Term::string(service)});
+  (void)send(m);
+}
+
+void Runtime::stop_mas_after(int exit_code, double deadline_ms) {
+  if (deadline_ms <= 0) {
+    stop(exit_code);
+    return;
+  }
+  const Term event = Term::structure(intern("jag_shutting_down"), {Term::number(deadline_ms)});
+  for (const std::string& name : agent_names())
+    post_to_agent(name, [event](Agent& a) { a.add_external_event(Trigger{TriggerOp::add, TriggerType::belief, event}); });
+  schedule_at(clock_.now_ms() + deadline_ms, [this, exit_code] { stop(exit_code); });
+}
+
+void Runtime::output_text(const Agent&, std::string_view text) {
+  std::lock_guard lock(output_mutex_);
+  if (options_.raw_output) {
+    options_.raw_output(text);
+  } else {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  }
+}
+
 void Runtime::output(const Agent& agent, std::string_view line) {
   std::string text = "[" + agent.name() + "] ";
   text += line;
@@ -410,8 +469,11 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
   (void)creator;
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path project_dir = project_.file.empty() ? fs::current_path(ec)
-                                                     : fs::absolute(fs::path(project_.file).parent_path(), ec);
+  // `teamd x.mas2j`: the folder of a bare file name is "." (absolute("") is an error).
+  const fs::path project_folder = fs::path(project_.file).parent_path();
+  const fs::path project_dir = project_.file.empty() || project_folder.empty()
+                                   ? fs::current_path(ec)
+                                   : fs::absolute(project_folder, ec);
   fs::path path(source);
   if (path.is_relative()) path = project_dir / path;
   // The source a message may have chosen is read only from the project's folder (the
@@ -444,9 +506,27 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
   return unique;
 }
 
+// Jason's clone: the belief base and the plan library are copied (plans are immutable and
+// shared), the circumstance is not; the clone starts with nothing to do but what it gets.
+Expected<std::string> Runtime::clone_agent(const Agent& source, const std::string& name) {
+  std::string unique = name;
+  for (int i = 2; find_agent(unique); ++i) unique = name + std::to_string(i);
+  Agent& from = const_cast<Agent&>(source);  // read only: the caller's own agent, on its thread
+  const AgentSettings settings = from.settings();
+  auto added = add_agent(unique, AgentProgram{}, "", &settings, from.plans().all());
+  if (!added) return added.error();
+  for (const BeliefPtr& b : from.beliefs().all()) {
+    if (b->is_rule()) (*added)->beliefs().add_rule(Clause{b->literal, b->body, b->var_count, {}});
+    else (*added)->beliefs().add(b->literal, BeliefBase::Where::back);
+  }
+  if (!stopping_) schedule(**added);
+  return unique;
+}
+
 bool Runtime::kill_agent(const std::string& name) {
   Agent* agent = find_agent(name);
   if (!agent) return false;
+  directory_.forget(name);
   agent->post_task([](Agent& a) { a.stop(); });
   schedule(*agent);
   std::unique_lock lock(agents_mutex_);

@@ -17,6 +17,7 @@
 #include "agent/agent.h"
 #include "agent/agent_host.h"
 #include "mas/environment.h"
+#include "mas/directory_facilitator.h"
 #include "program/mas_project.h"
 
 namespace teamd {
@@ -31,6 +32,8 @@ struct RuntimeOptions {
   std::vector<std::string> library_paths;   // for include()
   // Where agent output lines go ("[agent] text"); default: stdout.
   std::function<void(std::string_view)> output;
+  // Where raw text goes (.print of a verbose=0 agent, no newline added); default: stdout.
+  std::function<void(std::string_view)> raw_output;
 };
 
 class Runtime final : public AgentHost {
@@ -71,6 +74,7 @@ class Runtime final : public AgentHost {
 
   // ---- AgentHost ----
   void output(const Agent& agent, std::string_view line) override;
+  void output_text(const Agent& agent, std::string_view text) override;
   Expected<bool> send(const Message& message) override;
   std::vector<std::string> agent_names() const override;
   std::vector<AtomId> agent_atoms() const override;
@@ -78,9 +82,16 @@ class Runtime final : public AgentHost {
   void after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) override;
   void execute_action(Agent& agent, const Term& action, ActionCallback done) override;
   void stop_mas(int exit_code) override { stop(exit_code); }
+  void stop_mas_after(int exit_code, double deadline_ms) override;
+  std::string project_folder() const override;
+  void df_register(const std::string& agent, const std::string& service) override;
+  void df_deregister(const std::string& agent, const std::string& service) override;
+  std::vector<std::string> df_search(const std::string& service) const override;
+  void df_subscribe(const std::string& agent, const std::string& service) override;
   Expected<std::string> create_agent(const std::string& name, const std::string& source,
                                      const Agent& creator) override;
   bool kill_agent(const std::string& name) override;
+  Expected<std::string> clone_agent(const Agent& source, const std::string& name) override;
   std::uint64_t next_message_number() override { return ++message_number_; }
 
  private:
@@ -92,6 +103,7 @@ class Runtime final : public AgentHost {
   void activity_started();
   void activity_ended();
   void check_idle();
+  void tell_provider(const std::string& receiver, const std::string& provider, const std::string& service);
 
   RuntimeOptions options_;
   Clock clock_;
@@ -107,6 +119,7 @@ class Runtime final : public AgentHost {
   std::atomic<int> exit_code_{0};
   std::atomic<std::int64_t> activity_{0};   // timers + actions in flight (queued agents: the scheduler's)
   std::mutex output_mutex_;
+  DirectoryFacilitator directory_;          // .df_register and the others
   std::unique_ptr<Impl> impl_;
 };
 

@@ -17,6 +17,6 @@ void register_communication(IaRegistry& registry);  // .send .broadcast
 void register_timing(IaRegistry& registry);         // .wait
 void register_goals(IaRegistry& registry);          // .intend .desire .drop_* .succeed_goal ...
 void register_plans(IaRegistry& registry);          // .add_plan .remove_plan .relevant_plans ...
-void register_mas(IaRegistry& registry);            // .stopMAS .create_agent .kill_agent
+void register_mas(IaRegistry& registry);            // .stopMAS .create_agent .kill_agent .df_*
 
 }  // namespace teamd

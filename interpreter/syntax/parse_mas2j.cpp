@@ -5,6 +5,7 @@
 
 #include "syntax/grammar_entry.h"
 #include "syntax/lower.h"
+#include "syntax/mas2j_options.h"
 #include "syntax/parse.h"
 #include "syntax/prescan.h"
 #include "syntax/source_file.h"
@@ -73,8 +74,11 @@ void lower_project(const syntax::ast::Mas& mas, const syntax::SourceText& source
       lower.error(syntax::ast::offset_of(agent), "agent '" + agent.name + "' is declared more than once");
     if (agent.numbered && agent.instances < 1)
       lower.error(syntax::ast::offset_of(agent), "the number of instances (#N) must be at least 1");
-    for (const syntax::ast::MasOption& option : agent.options)
-      decl.options[option.key] = lower.term(option.value, scope);
+    for (const syntax::ast::MasOption& option : agent.options) {
+      const Term& value = decl.options[option.key] = lower.term(option.value, scope);
+      if (std::string w = syntax::agent_option_warning(option.key, value); !w.empty())
+        lower.warning(syntax::ast::offset_of(option.value), "agent " + agent.name + ": " + w);
+    }
     for (const syntax::ast::MasOption& setting : agent.settings) {
       const Term value = lower.term(setting.value, scope);
       if (setting.key == "agentArchClass") decl.arch_class = to_string(value);

@@ -165,9 +165,11 @@ struct ProcessResult {
 };
 
 // Runs the teamd binary with `args`; if `kill_after_ms` >= 0, sends `signal_number` to it
-// after that many milliseconds. Never waits longer than `limit_ms` (then kills it).
+// after that many milliseconds. Never waits longer than `limit_ms` (then kills it). `cwd`:
+// the folder it runs in (the test's own when empty).
 inline ProcessResult run_teamd(const std::vector<std::string>& args, int kill_after_ms = -1,
-                               int signal_number = SIGTERM, int limit_ms = 20000) {
+                               int signal_number = SIGTERM, int limit_ms = 20000,
+                               const std::string& cwd = "") {
   ProcessResult result;
   TempDir io;
   const std::string out_path = (io.path() / "out").string();
@@ -186,6 +188,7 @@ inline ProcessResult run_teamd(const std::vector<std::string>& args, int kill_af
   const pid_t pid = fork();
   if (pid == 0) {
     if (dup2(out_fd, 1) < 0 || dup2(err_fd, 2) < 0) _exit(126);
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(125);
     execv(argv[0], argv.data());
     _exit(127);
   }

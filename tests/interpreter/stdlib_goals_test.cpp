@@ -117,7 +117,8 @@ TEST(StdlibGoals, CurrentIntentionDescribesTheStackTopFirst) {
        .length(Rest, D); .print(L, " ", T, " ", D); if (.number(Id)) { .print(numbered) }.
   )");
   EXPECT_EQ(run.lines_of("ag"),
-            (Lines{"sub_plan[code_line(4),code_src(\"ag.asl\"),source(self),url(\"file:ag.asl\")] "
+            (Lines{".current_intention( intention(I,S) ) was replaced by .intention(I,_,S,current)",  // Jason's warning
+                   "sub_plan[code_line(4),code_src(\"file:ag.asl\"),source(self),url(\"file:ag.asl\")] "
                    "{ +!sub(3)[source(self)] } 1",
                    "numbered"}));
 }

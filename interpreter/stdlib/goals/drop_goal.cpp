@@ -1,10 +1,12 @@
 // .succeed_goal(G), .fail_goal(G), .drop_desire(G), .drop_intention(G),
-// .drop_all_desires, .drop_all_intentions, .drop_event(E), .drop_all_events.
+// .drop_all_desires, .drop_all_intentions, .drop_event(E), .drop_all_events,
+// .drop_future_intention(G).
 #include <algorithm>
 
 #include "agent/agent.h"
 #include "logic/unify.h"
 #include "stdlib/goals/goals.h"
+#include "terms/term_print.h"
 
 namespace teamd {
 namespace {
@@ -53,9 +55,44 @@ IaResult drop_event(IaCall& call) {
   return IaResult::success();
 }
 
+// Jason's drop_future_intention: the +!G events go (as .drop_event), and so does every
+// intention whose top plan has a !G or !!G step (anywhere in its outer body) unifying with G.
+IaResult drop_future_intention(IaCall& call) {
+  if (call.arity() != 1) return IaResult::error("Wrong number of arguments for internal action 'drop_future_intention'", "wrong_arguments");
+  const Term goal = call.arg(0);
+  if (!goal.is_literal())
+    return IaResult::error("Wrong argument for internal action 'drop_future_intention': first argument '" +
+                               to_string(goal) + "' must be a literal",
+                           "wrong_arguments");
+  drop_event(call);
+  Agent& agent = call.agent();
+  std::vector<IntentionPtr> doomed;
+  for (const auto& [id, intention] : agent.intentions()) {
+    IntendedMeans* top = intention->top();
+    if (!top || !top->plan || !top->plan->body) continue;
+    for (const Step& step : *top->plan->body) {
+      if (step.kind != StepKind::achieve && step.kind != StepKind::achieve_new_focus) continue;
+      Bindings env = top->env;
+      const std::uint32_t offset = env.allocate(var_span(goal));
+      if (unify(step.term, 0, goal, offset, env)) {
+        doomed.push_back(intention);
+        break;
+      }
+    }
+  }
+  IntentionPtr self;
+  for (const IntentionPtr& i : doomed) {
+    if (i.get() == call.intention()) self = i;
+    else agent.drop_intention(i);
+  }
+  if (self) agent.drop_intention(self);
+  return IaResult::success();
+}
+
 }  // namespace
 
 void register_drop_goal(IaRegistry& registry) {
+  registry.add(".drop_future_intention", drop_future_intention);
   registry.add(".succeed_goal", [](IaCall& c) { return drop_with(c, Agent::DropMode::succeed); });
   registry.add(".fail_goal", [](IaCall& c) { return drop_with(c, Agent::DropMode::fail); });
   registry.add(".drop_desire", [](IaCall& c) { return drop_with(c, Agent::DropMode::drop); });

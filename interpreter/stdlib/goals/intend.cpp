@@ -1,4 +1,4 @@
-// .intend(G), .desire(G), .intention(Id, State, Stack), .current_intention(I): what the
+// .intend(G), .desire(G), .intention(Id, State[, Stack[, current]]), .current_intention(I): what the
 // agent is committed to, as backtracking internal actions.
 #include <algorithm>
 
@@ -16,6 +16,8 @@ class Candidates final : public SolutionSource {
  public:
   Candidates(IaCall& call, std::size_t arg, std::vector<Term> items)
       : pattern_(call.raw_arg(arg)), offset_(call.offset()), items_(std::move(items)) {}
+  Candidates(Term pattern, std::uint32_t offset, std::vector<Term> items)
+      : pattern_(std::move(pattern)), offset_(offset), items_(std::move(items)) {}
   bool next(Bindings& env) override {
     while (index_ < items_.size()) {
       const Term& item = items_[index_++];
@@ -47,7 +49,20 @@ std::vector<Term> intended_goals(Agent& agent, bool include_suspended) {
 
 IaResult intend(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".intend needs a goal", "wrong_arguments");
-  return IaResult::solutions(std::make_unique<Candidates>(call, 0, intended_goals(call.agent(), false)));
+  if (call.arity() == 1)
+    return IaResult::solutions(std::make_unique<Candidates>(call, 0, intended_goals(call.agent(), false)));
+  // .intend(G, Id): also the id of the intention that has G.
+  std::vector<Term> pairs;
+  for (const auto& [id, intention] : call.agent().intentions()) {
+    if (intention->suspended_by_user) continue;
+    for (auto it = intention->stack.rbegin(); it != intention->stack.rend(); ++it) {
+      const Trigger& t = (*it)->trigger;
+      if (t.op == TriggerOp::add && t.type == TriggerType::achieve)
+        pairs.push_back(Term::structure(intern("i"), {t.literal, Term::number(static_cast<double>(id))}));
+    }
+  }
+  const Term pattern = Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1)});
+  return IaResult::solutions(std::make_unique<Candidates>(pattern, call.offset(), std::move(pairs)));
 }
 
 IaResult desire(IaCall& call) {
@@ -73,8 +88,8 @@ Term describe_intended_means(const IntendedMeans& im) {
     Term annots = plan.label.annots();
     annots = add_annot(annots, Term::structure(intern("code_src"),
                                                {Term::string(plan.pos.file == atoms::nil
-                                                                 ? std::string_view("no_code")
-                                                                 : atom_name(plan.pos.file))}));
+                                                                 ? std::string("no_code")
+                                                                 : jason_source_url(plan, plan.pos.file))}));
     annots = add_annot(annots, Term::structure(intern("code_line"),
                                                {Term::number(static_cast<double>(plan.pos.line))}));
     label = with_annots(plan.label, annots);
@@ -112,16 +127,85 @@ Term describe_intention(const Intention& intention) {
 }
 
 IaResult current_intention(IaCall& call) {
+  call.agent().print(".current_intention( intention(I,S) ) was replaced by .intention(I,_,S,current)");
   Intention* current = call.agent().current_intention();
   if (!current || call.arity() < 1) return IaResult::fail();
   return call.unify_arg(0, describe_intention(*current)) ? IaResult::success() : IaResult::fail();
 }
 
+}  // namespace
+
+Term wait_reason(const Intention& intention) {
+  if (intention.stack.empty()) return Term();
+  IntendedMeans& top = *intention.stack.back();
+  const Step* step = top.current_step();
+  if (!step) return Term();
+  Term why = resolve(step->term, 0, top.env);
+  // Jason names a timed .wait wait(IntentionId)[time(Ms)].
+  if (intention.state == IntentionState::waiting_timer && why.arity() == 1 && why.arg(0).is_number())
+    why = with_annots(Term::structure(intern("wait"), {Term::number(static_cast<double>(intention.id))}),
+                      Term::list({Term::structure(intern("time"), {why.arg(0)})}));
+  return why;
+}
+
+namespace {
+
+// Jason's Intention.getStateBasedOnPlace, with the reason of a wait as an annotation:
+// running, waiting[reason(wait(Id)[time(100)])], waiting[reason(.send(...))],
+// waiting[action(go(1))], suspended.
+Term intention_state(const Intention& intention) {
+  static const AtomId running = intern("running"), waiting = intern("waiting"),
+                      suspended = intern("suspended"), reason = intern("reason"), action = intern("action");
+  if (intention.suspended_by_user || intention.state == IntentionState::suspended) return Term::atom(suspended);
+  switch (intention.state) {
+    case IntentionState::waiting_timer:
+    case IntentionState::waiting_condition:
+    case IntentionState::waiting_message:
+    case IntentionState::waiting_action:
+    case IntentionState::waiting_join: {
+      const Term why = wait_reason(intention);
+      if (why.is_nil()) return Term::atom(waiting);
+      const AtomId key = intention.state == IntentionState::waiting_action ? action : reason;
+      return with_annots(Term::atom(waiting), Term::list({Term::structure(key, {why})}));
+    }
+    default: return Term::atom(running);
+  }
+}
+
+// .intention(Id, State[, Stack[, current]]): backtracks over the intentions (Id, State and
+// Stack, the im(...) list of .current_intention); with `current`, only the caller's.
 IaResult intention(IaCall& call) {
-  if (call.arity() < 1) return IaResult::error(".intention needs arguments", "wrong_arguments");
-  std::vector<Term> ids;
-  for (const auto& [id, i] : call.agent().intentions()) ids.push_back(Term::number(static_cast<double>(id)));
-  return IaResult::solutions(std::make_unique<Candidates>(call, 0, std::move(ids)));
+  if (call.arity() < 2 || call.arity() > 4)
+    return IaResult::error("Wrong number of arguments for internal action 'intention'", "wrong_arguments");
+  std::vector<const Intention*> chosen;
+  if (call.arity() == 4 && to_string(call.arg(3)) == "current") {
+    if (!call.intention()) {
+      call.agent().print(".intention wants the current intention, but I cannot identify which is the current intention!");
+      return IaResult::fail();
+    }
+    chosen.push_back(call.intention());
+  } else {
+    for (const auto& [id, i] : call.agent().intentions()) chosen.push_back(i.get());
+  }
+  struct Answer {
+    Term id, state, stack;
+  };
+  const bool current = call.arity() == 4;
+  std::vector<Answer> answers;
+  for (const Intention* i : chosen) {
+    Answer a{Term::number(static_cast<double>(i->id)),
+             current ? Term::atom(intern("running")) : intention_state(*i), Term()};
+    if (call.arity() >= 3) a.stack = describe_intention(*i).arg(1);
+    answers.push_back(std::move(a));
+  }
+  const Term pattern = call.arity() >= 3
+                           ? Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1), call.raw_arg(2)})
+                           : Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1)});
+  std::vector<Term> items;
+  for (Answer& a : answers)
+    items.push_back(call.arity() >= 3 ? Term::structure(intern("i"), {a.id, a.state, a.stack})
+                                      : Term::structure(intern("i"), {a.id, a.state}));
+  return IaResult::solutions(std::make_unique<Candidates>(pattern, call.offset(), std::move(items)));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ void register_goals(IaRegistry& registry) {
   register_intend(registry);
   register_drop_goal(registry);
   register_suspend(registry);
+  register_signal(registry);
 }
 
 }  // namespace teamd

@@ -71,7 +71,13 @@ IaResult suspended(IaCall& call) {
     if (!intention->suspended_by_user) continue;
     for (const auto& im : intention->stack)
       if (call.unify_arg(0, im->trigger.literal)) {
-        if (call.arity() >= 2) call.unify_arg(1, Term::atom("suspended"));
+        if (call.arity() >= 2) {
+          // Jason's reason: what the intention was waiting on when suspended (a .wait).
+          const bool waiting = intention->state != IntentionState::suspended &&
+                               intention->state != IntentionState::running;
+          const Term why = waiting ? wait_reason(*intention) : Term();
+          call.unify_arg(1, why.is_nil() ? Term::atom("suspended") : why);
+        }
         return IaResult::success();
       }
   }

@@ -63,3 +63,17 @@ std::optional<std::string> java_replace_all(std::string_view text, std::string_v
 }
 
 }  // namespace teamd::stdlib
+
+namespace teamd::stdlib {
+
+std::optional<bool> java_matches(std::string_view text, std::string_view regex) {
+  const std::lock_guard lock(regex_mutex());
+  try {
+    const std::regex re{std::string(regex)};
+    return std::regex_match(std::string(text), re);
+  } catch (const std::regex_error&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace teamd::stdlib

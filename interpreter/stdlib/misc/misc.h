@@ -1,5 +1,5 @@
 // The misc family: .random .set_random_seed .time .date .nano_time .my_name .all_names
-// .version .fail.
+// .version .fail .list_files.
 #pragma once
 
 #include "agent/internal_action.h"
@@ -14,5 +14,6 @@ void register_clock(IaRegistry& registry);   // .time .date .nano_time
 void register_names(IaRegistry& registry);   // .my_name .all_names
 void register_version(IaRegistry& registry);
 void register_fail(IaRegistry& registry);
+void register_list_files(IaRegistry& registry);  // list_files.cpp
 
 }  // namespace teamd::stdlib

@@ -10,6 +10,7 @@ void register_misc(IaRegistry& registry) {
   stdlib::register_names(registry);
   stdlib::register_version(registry);
   stdlib::register_fail(registry);
+  stdlib::register_list_files(registry);
 }
 
 }  // namespace teamd

@@ -1,6 +1,7 @@
 // .print(T1, ..., Tn) and .println(T1, ..., Tn) (Jason's print.java / println.java): the
 // arguments joined without a separator, printed as one line. Jason only differs between
-// the two when the console log level is WARNING, which teamd does not model; always succeeds.
+// the two when the agent's verbose option is 0 (Jason's log level WARNING): then the text goes
+// out without prefix and only .println adds a newline. Always succeeds.
 #include "agent/agent.h"
 #include "stdlib/output/output.h"
 #include "stdlib/support/ia_support.h"
@@ -23,12 +24,18 @@ std::string join_for_print(const IaCall& call, std::size_t first) {
 }
 
 void register_print(IaRegistry& registry) {
-  auto print = [](IaCall& call) {
-    call.agent().print(join_for_print(call, 0));
+  // Jason's verbose=0 (log level WARNING): the text goes to stdout as it is, without the
+  // "[agent] " prefix, and only .println ends the line.
+  auto print = [](IaCall& call, bool newline) {
+    if (call.agent().settings().verbose == 0) {
+      call.agent().host().output_text(call.agent(), join_for_print(call, 0) + (newline ? "\n" : ""));
+    } else {
+      call.agent().print(join_for_print(call, 0));
+    }
     return IaResult::success();
   };
-  registry.add(".print", print);
-  registry.add(".println", print);
+  registry.add(".print", [print](IaCall& call) { return print(call, false); });
+  registry.add(".println", [print](IaCall& call) { return print(call, true); });
 }
 
 }  // namespace teamd::stdlib

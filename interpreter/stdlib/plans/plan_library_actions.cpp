@@ -1,9 +1,11 @@
 // .add_plan(P[, Source[, begin|end]]), .remove_plan(Label[, Source]),
-// .relevant_plans(Trigger, Plans[, Labels]), .plan_label(Plan, Label), .list_plans.
+// .relevant_plans(Trigger, Plans[, Labels]), .relevant_plan(Trigger, Plan) (backtracking),
+// .plan_label(Plan, Label), .list_plans.
 #include "agent/agent.h"
 #include "agent/plan_text.h"
 #include "logic/unify.h"
 #include "stdlib/plans/plans.h"
+#include "stdlib/support/ia_support.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -81,16 +83,62 @@ IaResult relevant_plans(IaCall& call) {
   return IaResult::success();
 }
 
+// .plan_label(P, L) as Jason: L given, P is that plan; P a plan term, L its label; both
+// free, backtracking over every plan with its label.
 IaResult plan_label(IaCall& call) {
-  if (call.arity() < 2) return IaResult::error(".plan_label needs 2 arguments", "wrong_arguments");
+  if (auto error = stdlib::check_arity(call, "plan_label", 2, 2)) return std::move(*error);
+  const Term plan_arg = call.arg(0);
   const Term label = call.arg(1);
-  for (const PlanPtr& plan : call.agent().plans().all()) {
-    if (plan->label.functor() != label.functor()) continue;
-    return call.unify_arg(0, plan_as_term(*plan))
-               ? IaResult::success()
-               : IaResult::fail();
+  if (!plan_arg.is_var() && label.is_var()) {
+    auto plan = plan_from_term(plan_arg);
+    if (!plan) return IaResult::fail();
+    return stdlib::truth(call.unify_arg(1, (*plan)->label));
   }
-  return IaResult::fail();
+  if (!label.is_var()) {
+    for (const PlanPtr& plan : call.agent().plans().all()) {
+      if (plan->label.functor() != label.functor()) continue;
+      return stdlib::truth(call.unify_arg(0, plan_as_term(*plan)));
+    }
+    return IaResult::fail();
+  }
+  std::vector<PlanPtr> plans = call.agent().plans().all();
+  const stdlib::ArgRef plan_ref = stdlib::arg_ref(call, 0), label_ref = stdlib::arg_ref(call, 1);
+  std::size_t next = 0;
+  return IaResult::solutions(stdlib::generator([plans = std::move(plans), plan_ref, label_ref, next](Bindings& env) mutable {
+    while (next < plans.size()) {
+      const Plan& plan = *plans[next++];
+      const Bindings::Mark mark = env.mark();
+      if (stdlib::unify_ref(env, label_ref, plan.label) && stdlib::unify_ref(env, plan_ref, plan_as_term(plan)))
+        return true;
+      env.undo(mark);
+    }
+    return false;
+  }));
+}
+
+// .relevant_plan(Trigger, P): backtracks over the relevant plans (Jason's relevant_plan.java);
+// with Trigger free and P a plan term, Trigger is P's trigger.
+IaResult relevant_plan(IaCall& call) {
+  if (auto error = stdlib::check_arity(call, "relevant_plan", 2, 2)) return std::move(*error);
+  const Term trigger_arg = call.arg(0);
+  if (trigger_arg.is_var() && !call.arg(1).is_var()) {
+    auto plan = plan_from_term(call.arg(1));
+    if (!plan) return IaResult::fail();
+    static const AtomId plan_functor = intern("$plan");
+    return stdlib::truth(call.unify_arg(0, Term::structure(plan_functor, {Term::string(to_string((*plan)->trigger))})));
+  }
+  auto trigger = trigger_from_term(trigger_arg);
+  if (!trigger)
+    return stdlib::wrong_argument("relevant_plan", "first argument '" + to_string(trigger_arg) +
+                                                      "' must follow the syntax of a trigger.");
+  std::vector<PlanPtr> plans = relevant_to(call.agent(), *trigger);
+  const stdlib::ArgRef plan_ref = stdlib::arg_ref(call, 1);
+  std::size_t next = 0;
+  return IaResult::solutions(stdlib::generator([plans = std::move(plans), plan_ref, next](Bindings& env) mutable {
+    while (next < plans.size())
+      if (stdlib::unify_ref(env, plan_ref, plan_as_term(*plans[next++]))) return true;
+    return false;
+  }));
 }
 
 // .list_plans prints every plan; .list_plans({+!g(_)}) the plans relevant for that trigger.
@@ -112,6 +160,7 @@ void register_plan_library(IaRegistry& registry) {
   registry.add(".remove_plan", remove_plan);
   registry.add(".relevant_plans", relevant_plans);
   registry.add(".plan_label", plan_label);
+  registry.add(".relevant_plan", relevant_plan);
   registry.add(".list_plans", list_plans);
 }
 

@@ -4,6 +4,9 @@
 
 namespace teamd {
 
-void register_timing(IaRegistry& registry) { register_wait(registry); }
+void register_timing(IaRegistry& registry) {
+  register_wait(registry);
+  register_at(registry);
+}
 
 }  // namespace teamd

@@ -1,4 +1,4 @@
-// The timing family: .wait in all its forms.
+// The timing family: .wait in all its forms, .at.
 #pragma once
 
 #include "agent/agent.h"
@@ -18,5 +18,6 @@ struct WaitCondition {
 IaResult start_conditional_wait(IaCall& call, WaitCondition condition, double timeout_ms);
 
 void register_wait(IaRegistry& registry);
+void register_at(IaRegistry& registry);  // at.cpp
 
 }  // namespace teamd
