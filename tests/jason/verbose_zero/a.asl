@@ -1,0 +1,2 @@
+!s.
++!s <- .print("."); .print("."); .println; .println(x, 1); .send(b, achieve, go); .wait(300); .stopMAS.
