@@ -25,7 +25,7 @@ Term prepare_literal(const Term& term, const Bindings& env) {
 // Jason's findBel before -b: the first belief the pattern (with source(self) when it names
 // no source) unifies with binds the pattern's free variables, so `-b(X, From)` gives X, From.
 void bind_from_belief(const BeliefBase& beliefs, const Term& raw, Bindings& env) {
-  if (!raw.is_structure() || raw.is_ground()) return;
+  if (!raw.is_structure()) return;
   const Term pattern = has_source(raw) ? raw : with_source_self(raw);
   const BeliefSnapshot candidates = beliefs.candidates(pattern);
   if (!candidates) return;
@@ -240,8 +240,11 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
 bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMeans& means,
                                        const Step& step) {
   if (event_queue_full(intention)) return false;
-  bind_from_belief(agent_.beliefs_, step.term, means.env);
-  const Term literal = prepare_literal(step.term, means.env);
+  Term literal = prepare_literal(step.term, means.env);
+  if (!literal.is_ground()) {  // only a pattern with free variables binds them first
+    bind_from_belief(agent_.beliefs_, step.term, means.env);
+    literal = prepare_literal(step.term, means.env);
+  }
   means.advance();
   const bool new_focus = step.kind == StepKind::remove_belief_new_focus;
   const bool changed = agent_.remove_belief(literal, new_focus ? nullptr : intention);

@@ -37,7 +37,7 @@ TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
   // The agent (the output's [bob] prefix), the plan (+!t) and the line (3) are named.
   EXPECT_TRUE(run.has("No failure event was generated for +!t")) << run.text();
   EXPECT_TRUE(run.has("code_line(3)")) << run.text();
-  EXPECT_TRUE(run.has("Error in p (bob.asl:3:")) << run.text();
+  EXPECT_TRUE(run.has("Error in 'p' (file:bob.asl:3)")) << run.text();  // Jason's text
   EXPECT_TRUE(run.has("resolution steps")) << run.text();
   EXPECT_TRUE(run.has("ticks_done")) << run.text();
 }

@@ -41,7 +41,8 @@ TEST(RuntimeErrors, each_is_reported_with_its_line_and_the_mas_goes_on) {
   EXPECT_EQ(*status, 0) << describe(teamd);
   const std::string out = teamd.out();
   EXPECT_NE(out.find("[good] good finished"), std::string::npos) << describe(teamd);
-  EXPECT_EQ(out.find("never_"), std::string::npos) << describe(teamd);
+  // No step after a failure runs (the intention dumps show the rest of the body as Jason's do).
+  EXPECT_EQ(out.find("[bad] never_"), std::string::npos) << describe(teamd);
   EXPECT_NE(out.find("[bad] handled "), std::string::npos) << describe(teamd);
   EXPECT_NE(out.find(" at line 12"), std::string::npos) << describe(teamd);
   // Each unhandled error names the goal and the source line of the failed step.
