@@ -16,6 +16,9 @@ void ReasoningCycle::run_once() {
   // .wait(+Event) sees the events sense added (a told belief, a percept) before
   // deliberation takes them: an irrelevant belief event is gone by the end of the cycle.
   agent_.check_conditional_waits();
+  // A sleeping agent wakes on an event sense brought (a percept, +jag_shutting_down): the
+  // event comes first, +jag_awaking after it, as in Jason (a message wakes it before sense).
+  if (agent_.sleeping_) agent_.check_awaking();
   // deliberate
   for (;;) {
     std::optional<Event> event = select_event();

@@ -96,6 +96,16 @@ TEST(JasonAgentState, StopMasWithADeadlineLetsTheAgentsShutDown) {
   EXPECT_EQ(run.lines_of("b"), (Lines{"b: 300"}));
 }
 
+TEST(JasonAgentState, ASleepingAgentHandlesTheShutdownEventBeforeItsAwaking) {
+  auto run = run_agents({AgentSource{"a", "!s.\n+!s <- .wait(100); .stopMAS(300).\n"},
+                         AgentSource{"b", R"(
++jag_sleeping <- .print(sleeping).
++jag_awaking <- .print(awaking).
++jag_shutting_down(T) <- .print("die in ", T).
+)"}});
+  EXPECT_EQ(run.lines_of("b"), (Lines{"sleeping", "die in 300", "awaking", "sleeping"}));
+}
+
 TEST(JasonGoals, DropFutureIntentionDropsTheIntentionsThatWillAchieveTheGoal) {
   auto run = run_program(R"(
 !s.
