@@ -49,6 +49,12 @@ function(teamd_program_test name regex)
            -P ${PROJECT_SOURCE_DIR}/cmake/run_and_match.cmake)
   set_tests_properties(${name} PROPERTIES TIMEOUT 120)
 endfunction()
+# The shipped missions pass `teamd check` without a warning (their agent options are all
+# teamd's or the NXT bridge's).
+add_test(NAME rescue_checks_without_warnings
+         COMMAND $<TARGET_FILE:teamd> check ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
+set_tests_properties(rescue_checks_without_warnings PROPERTIES
+  FAIL_REGULAR_EXPRESSION "warning|error")
 teamd_program_test(bench_counter_runs_to_completion "\\[counter\\] counted to 1000000\n$"
   $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/counter/counter.mas2j --threads 1 --max-time 60)
 teamd_program_test(bench_ring_500_agents_runs_to_completion

@@ -59,7 +59,7 @@ TEST(Budgets, string_doubling_ends_with_an_error_naming_agent_plan_and_line) {
   EXPECT_NE(run.status, -1) << text(run);
   EXPECT_NE(run.status, 124) << text(run);
   EXPECT_NE(run.out.find("[doubler] No failure event was generated for +!d("), std::string::npos) << text(run);
-  EXPECT_NE(run.out.find("doubler.asl:2:11): .concat: the string would be longer than 67108864 bytes (max_string_bytes)"),
+  EXPECT_NE(run.out.find("(file:doubler.asl:2): .concat: the string would be longer than 67108864 bytes (max_string_bytes)"),
             std::string::npos)
       << text(run);
 }
@@ -70,7 +70,7 @@ TEST(Budgets, list_doubling_by_concat_ends_at_max_list_length) {
   const std::string mas2j = dir.write("lists.mas2j", "MAS lists { agents: lists [max_list_length=1000]; }\n");
   const Ran run = run_teamd({mas2j, "--max-time", "30"});
   EXPECT_EQ(run.status, 0) << text(run);
-  EXPECT_NE(run.out.find("lists.asl:2:11): .concat: the list would have more than 1000 elements (max_list_length)"),
+  EXPECT_NE(run.out.find("(file:lists.asl:2): .concat: the list would have more than 1000 elements (max_list_length)"),
             std::string::npos)
       << text(run);
 }
@@ -84,7 +84,7 @@ TEST(Budgets, an_intention_bomb_hits_max_events_or_max_intentions_and_teamd_stay
   const bool events = run.out.find("more than 20000 pending events (max_events)") != std::string::npos;
   const bool intentions = run.out.find("more than 20000 intentions (max_intentions)") != std::string::npos;
   EXPECT_TRUE(events || intentions) << run.out.substr(0, 2000);
-  EXPECT_NE(run.out.find("bomb.asl:2:"), std::string::npos) << run.out.substr(0, 2000);
+  EXPECT_NE(run.out.find("(file:bomb.asl:2)"), std::string::npos) << run.out.substr(0, 2000);
 }
 
 TEST(Budgets, a_fork_bomb_stops_at_max_agents) {
@@ -96,7 +96,7 @@ TEST(Budgets, a_fork_bomb_stops_at_max_agents) {
   EXPECT_NE(run.out.find("cannot create agent fork: the MAS has 300 agents, its limit (--max-agents)"),
             std::string::npos)
       << run.out.substr(0, 3000);
-  EXPECT_NE(run.out.find("fork.asl:2:"), std::string::npos) << run.out.substr(0, 3000);
+  EXPECT_NE(run.out.find("(file:fork.asl:2)"), std::string::npos) << run.out.substr(0, 3000);
 }
 
 TEST(Budgets, list_growth_ends_at_the_memory_budget) {
