@@ -13,7 +13,7 @@ namespace {
 using testing::run_program;
 using Lines = std::vector<std::string>;
 
-Lines run(const std::string& asl) { return run_program(asl).lines_of("ag"); }
+Lines run_goal_states(const std::string& asl) { return run_program(asl).lines_of("ag"); }
 
 Lines sorted(Lines lines) {
   std::sort(lines.begin(), lines.end());
@@ -21,18 +21,18 @@ Lines sorted(Lines lines) {
 }
 
 TEST(GoalStates, AnAchievedGoalGivesAchievedThenFinished) {
-  EXPECT_EQ(run("!g.\n+!g <- .print(g).\n^!g[state(achieved)] <- .print(achieved).\n"
+  EXPECT_EQ(run_goal_states("!g.\n+!g <- .print(g).\n^!g[state(achieved)] <- .print(achieved).\n"
                 "^!g[state(finished)] <- .print(finished).\n"),
             (Lines{"g", "achieved", "finished"}));
 }
 
 TEST(GoalStates, EveryStateOfASimpleGoal) {
-  EXPECT_EQ(run("!g.\n+!g <- .print(g).\n^!G[state(S)] <- .print(G, \" \", S).\n"),
+  EXPECT_EQ(run_goal_states("!g.\n+!g <- .print(g).\n^!G[state(S)] <- .print(G, \" \", S).\n"),
             (Lines{"g pending", "g", "g executing", "g achieved", "g finished"}));
 }
 
 TEST(GoalStates, AFailureWithoutAPlanFailsAndFinishesEveryGoalOfTheIntention) {
-  const Lines lines = run(
+  const Lines lines = run_goal_states(
       "!a.\n+!a <- !b.\n+!b <- .fail.\n"
       "^!G[state(S)[reason(R)]] : S == failed | S == finished <- .print(G, \" \", S, \" \", R).\n");
   Lines states;
@@ -43,7 +43,7 @@ TEST(GoalStates, AFailureWithoutAPlanFailsAndFinishesEveryGoalOfTheIntention) {
 
 TEST(GoalStates, AFailurePlanMakesTheGoalExecuteAgain) {
   EXPECT_EQ(
-      sorted(run("!f.\n+!f <- .fail.\n-!f <- .print(handled).\n"
+      sorted(run_goal_states("!f.\n+!f <- .fail.\n-!f <- .print(handled).\n"
                  "^!f[state(executing)[reason(R)]] <- .print(executing, \" '\", R, \"'\").\n")),
       sorted(Lines{"executing ''", "executing 'has_failure_plan'", "handled"}));
 }
@@ -54,14 +54,14 @@ TEST(GoalStates, NoPlanForThemMeansNoEvents) {
 }
 
 TEST(HardDeadline, AGoalStillPursuedAtItsDeadlineFailsWithDeadlineReached) {
-  EXPECT_EQ(run("!start.\n+!start <- !slow[hard_deadline(50)]; .print(after).\n"
+  EXPECT_EQ(run_goal_states("!start.\n+!start <- !slow[hard_deadline(50)]; .print(after).\n"
                 "+!slow <- .wait(2000); .print(late).\n"
                 "-!slow[error(E), error_msg(M)] <- .print(E, \" '\", M, \"'\").\n"),
             (Lines{"deadline_reached ''", "after"}));
 }
 
 TEST(HardDeadline, AGoalAchievedInTimeIsLeftAlone) {
-  EXPECT_EQ(run("!start.\n+!start <- !quick[hard_deadline(30)]; .wait(80); .print(end).\n"
+  EXPECT_EQ(run_goal_states("!start.\n+!start <- !quick[hard_deadline(30)]; .wait(80); .print(end).\n"
                 "+!quick <- .print(quick).\n-!quick <- .print(failed).\n"),
             (Lines{"quick", "end"}));
 }

@@ -6,6 +6,7 @@
 
 #include <chrono>
 
+#include "measures.h"
 #include "agent/agent.h"
 #include "mas_fixture.h"
 #include "sanitizer_pace.h"
@@ -15,10 +16,6 @@ namespace teamd::reliability {
 namespace {
 
 using WallClock = std::chrono::steady_clock;
-
-double seconds_since(WallClock::time_point start) {
-  return std::chrono::duration<double>(WallClock::now() - start).count();
-}
 
 // A second intention that must keep running (and finish) while the first runs away.
 constexpr const char* ticker =

@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "measures.h"
 #include "process_fixture.h"
 #include "wire/message_codec.h"
 
@@ -113,19 +114,6 @@ class FloodingRobot {
   std::atomic<long> sent_{0};
 };
 
-long resident_kib(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  long value = 0;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      in >> value;
-      return value;
-    }
-    in.ignore(1 << 10, '\n');
-  }
-  return 0;
-}
 
 TEST(Flood, a_robot_flooding_its_link_does_not_starve_the_other_agents) {
   FloodingRobot robot;

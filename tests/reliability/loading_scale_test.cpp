@@ -9,15 +9,12 @@
 #include <mutex>
 #include <string>
 
+#include "measures.h"
 #include "mas_fixture.h"
 #include "sanitizer_pace.h"
 
 namespace teamd::reliability {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // CPU seconds of the process (the loading runs on this thread only; the runtime's workers
 // have not started): the machine being loaded by other builds does not count.

@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "measures.h"
 #include "process_fixture.h"
 #include "wire/message_codec.h"
 
@@ -97,19 +98,6 @@ class AbusiveRobot {
   std::atomic<long> connections_{0}, sent_{0};
 };
 
-long resident_kib(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  long value = 0;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      in >> value;
-      return value;
-    }
-    in.ignore(1 << 10, '\n');
-  }
-  return 0;
-}
 
 TEST(RobotAbuse, a_robot_flooding_pings_and_never_reading_cannot_grow_the_write_queue) {
   AbusiveRobot robot(false, [](long i) { return "PING " + std::to_string(i % 1000000); });
