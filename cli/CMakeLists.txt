@@ -12,4 +12,5 @@ endif()
 teamd_warnings(teamd)
 teamd_program(teamd)
 target_include_directories(teamd PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(teamd PRIVATE TEAMD_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/teamwork")
+target_compile_definitions(teamd PRIVATE TEAMD_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/teamwork"
+                                         TEAMD_TESTING_DIR="${PROJECT_SOURCE_DIR}/testing")

@@ -28,7 +28,8 @@ constexpr const char* kUsage =
     "usage: teamd FILE.mas2j|FILE.asl [--threads N] [--speed X] [--log-level LEVEL]\n"
     "             [--max-time SECONDS] [--fake-nxt] [--seed N] [--svg FILE] [--arena FILE]\n"
     "             [--message-faults delay=MIN-MAX,reorder=P,dup=P,drop=P,seed=N]\n"
-    "       teamd check FILE.asl|FILE.mas2j ...\n";
+    "       teamd check FILE.asl|FILE.mas2j ...\n"
+    "       teamd test FILE.asl|DIR ... [--timeout MS] [--junit FILE]\n";
 
 std::optional<double> number(const std::string& text) {
   double value = 0;

@@ -53,11 +53,14 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
   }
   if (plan->label.is_nil() || !label_annots.empty()) {
     Term label = plan->label;
-    if (label.is_nil()) {
+    // No label, or annotations without a name (`@[atomic]`): a generated name.
+    if (label.is_nil() || atom_name(label.functor()).empty()) {
+      const Term kept = label.annots();
       do {
         label = Term::atom("p__" + std::to_string(next_label.fetch_add(1)));
       } while (std::any_of(plans_.begin(), plans_.end(),
                            [&](const PlanPtr& p) { return same_label(p->label, label); }));
+      label = with_annots(label, kept);
     }
     Term annots = label.annots();
     for (const Term& a : label_annots) annots = add_annot(annots, a);

@@ -214,8 +214,9 @@ PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
     Term label = term(*plan.label, scope);
     for (const Term& annot : list_items(label.annots()))
       if (annot.is_atom() && annot.atom_id() == atoms::atomic) out->atomic = true;
-    // `@[atomic]` has annotations but no name: a label is generated on load.
-    if (!plan.label->text.empty()) out->label = std::move(label);
+    // `@[atomic, test]` has annotations but no name: the name is generated on load, the
+    // annotations stay (Jason's tester finds its test plans by them).
+    if (!plan.label->text.empty() || label.has_annots()) out->label = std::move(label);
   }
   const ast::Trigger& trigger = plan.trigger;
   out->trigger.op = trigger.op == '-' ? TriggerOp::remove : TriggerOp::add;
