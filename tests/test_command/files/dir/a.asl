@@ -1,0 +1,2 @@
+{ include("test_assert.asl") }
+@[test] +!test_a <- !assert_true(true).

@@ -1,0 +1,2 @@
+// no test plans: not a test file
++!help <- true.

@@ -1,0 +1,1 @@
+this is not AgentSpeak and has no test labels
