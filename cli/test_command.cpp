@@ -148,6 +148,34 @@ struct Totals {
   int interrupted = 0;  // 130/143
 };
 
+// Jason's own test_assert.asl, when it is found and used, records each assertion as a
+// belief test(Test, passed|failed, Src, Line)[Assertion] and goes on after a failed one.
+struct JasonResults {
+  int passed = 0;
+  std::string failure;  // the first failed one
+  std::uint32_t line = 0;
+};
+
+JasonResults jason_results(Runtime& runtime, const std::string& agent_name) {
+  JasonResults out;
+  Agent* agent = runtime.find_agent(agent_name);
+  if (!agent) return out;
+  const AtomId test = intern("test");
+  for (const BeliefPtr& b : agent->beliefs().all()) {
+    const Term& t = b->literal;
+    if (b->is_rule() || t.functor() != test || t.arity() != 4 || !t.arg(1).is_atom()) continue;
+    const std::string_view verdict = atom_name(t.arg(1).atom_id());
+    if (verdict == "passed") ++out.passed;
+    if (verdict != "failed" || !out.failure.empty()) continue;
+    std::string what;
+    for (const Term& a : list_items(t.annots()))
+      if (!(a.is_structure() && atom_name(a.functor()) == "source")) what += (what.empty() ? "" : ", ") + to_string(a);
+    out.failure = (what.empty() ? std::string("an assertion") : what) + " failed (Jason's test_assert.asl)";
+    if (t.arg(3).is_number()) out.line = static_cast<std::uint32_t>(t.arg(3).number_value());
+  }
+  return out;
+}
+
 TestCaseResult run_test(const std::string& file, const AgentProgram& base, const TestCase& test,
                         const Options& options, const std::vector<PlanPtr>& driver, int& interrupted) {
   TestRecord record;
@@ -185,7 +213,9 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   // A project of no agents named after the file: .create_agent finds sources beside it.
   MasProject project;
   project.name = path.stem().string();
-  project.file = file;
+  std::error_code ec;
+  project.file = fs::absolute(path, ec).string();
+  if (ec) project.file = file;
   if (auto loaded = runtime.load(project); !loaded) {
     load_error = loaded.error().message;
   } else if (auto added = runtime.add_agent(path.stem().string(), program, "file:" + path.filename().string());
@@ -195,8 +225,14 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
     status = runtime.run();
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const JasonResults jason = jason_results(runtime, path.stem().string());
   std::lock_guard lock(record.mutex);
-  result.assertions = record.assertions;
+  result.assertions = record.assertions + jason.passed;
+  if (record.end != TestRecord::End::failed && !jason.failure.empty()) {
+    record.end = TestRecord::End::failed;
+    record.message = jason.failure;
+    record.line = jason.line;
+  }
   std::string where = file;
   std::uint32_t line = test.plan->pos.line;
   if (record.end == TestRecord::End::passed) {

@@ -98,6 +98,16 @@ TEST(TeamdTest, JasonJarTestAssertIncludeIsTeamds) {
   EXPECT_TRUE(has_line(r.out, "PASS .*jason_jar.asl test_jar_include \\(1 assertion, [0-9]+ ms\\)")) << r.out;
 }
 
+// A test_assert.asl found beside the file (Jason's own, say) is used, and its test/4
+// beliefs are read: a failed one fails the test.
+TEST(TeamdTest, AFoundHarnessIsUsedAndItsFailedBeliefsCount) {
+  auto r = teamd_test({files() + "jason_own/uses_jasons.asl"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(has_line(r.out, "PASS .*uses_jasons.asl test_good \\(1 assertion, [0-9]+ ms\\)")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "FAIL .*uses_jasons.asl:4 test_bad: assert_equals\\(1,2\\) failed \\(Jason's test_assert.asl\\)"))
+      << r.out;
+}
+
 TEST(TeamdTest, InitialGoalsRunOnlyWhenATestAsks) {
   auto r = teamd_test({files() + "initial_goals.asl"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -188,10 +198,19 @@ TEST(TeamdTest, TeamworkCoverTests) {
   EXPECT_TRUE(has_line(r.out, "6 passed, 0 failed")) << r.out;
 }
 
-TEST(TeamdTest, RescueFormationTests) {
-  auto r = teamd_test({std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/rescue/formation_test.asl"});
+TEST(TeamdTest, RescueTests) {
+  const std::string dir = std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/rescue/";
+  auto r = teamd_test({dir + "formation_test.asl", dir + "alone_test.asl"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_line(r.out, "2 passed, 0 failed")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "3 passed, 0 failed")) << r.out;
+}
+
+// .create_agent's sources are beside the test file also when it is named without a folder.
+TEST(TeamdTest, CreatedAgentsSourcesAreBesideATestFileNamedAlone) {
+  const std::string dir = std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/rescue";
+  const std::string command = "cd '" + dir + "' && '" + TEAMD_BINARY + "' test alone_test.asl >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
 }
 
 }  // namespace
