@@ -68,6 +68,7 @@ x3::rule<class arith_op_class, Op> const arith_op = "an operator";
 x3::rule<class args_class, ast::NodeList> const args = "a term";
 x3::rule<literal_class, ast::Node> const literal = "a literal";
 x3::rule<var_class, ast::Node> const variable = "a variable";
+x3::rule<class negated_variable_class, ast::Node> const negated_variable = "a variable";
 x3::rule<class goal_literal_class, ast::Node> const goal_literal = "a literal";
 x3::rule<list_class, ast::Node> const list = "a list";
 x3::rule<class list_tail_class, ast::Node> const list_tail = "a list tail (a variable or a list)";
@@ -87,6 +88,7 @@ x3::rule<statement_class, ast::Step> const statement = "a statement";
 x3::rule<class body_element_class, ast::Step> const body_element = "a body formula";
 x3::rule<label_class, ast::Node> const plan_label = "a plan label";
 x3::rule<trigger_class, ast::Trigger> const trigger = "a triggering event";
+x3::rule<class goal_state_type_class, char> const goal_state_type = "'!' or '?' (^!g, ^?g)";
 x3::rule<plan_class, ast::Plan> const plan = "a plan";
 x3::rule<clause_class, ast::Clause> const clause = "a belief or rule";
 x3::rule<goal_class, ast::Goal> const initial_goal = "an initial goal";
@@ -128,23 +130,32 @@ auto const unary_def = signed_primary | primary;
 // untouched for the next.
 auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_") >> variable) |
                          (&x3::char_('0', '9') >> number) | (&lit('"') >> string_lit) |
-                         (&lit('[') >> list) | (&lit('{') >> plan_term) | (lit('(') >> term > ')');
+                         (&lit('[') >> list) | (&lit('{') >> plan_term) | (lit('(') >> term > ')') |
+                         (&lit('~') >> negated_variable);
 
 auto const args_def = term[actions::push_item] >> *(',' > term[actions::push_item]);
 auto const literal_def =
 mark >> literal_start >> functor_name[actions::set_functor] >> ns_guard >>
     -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots]);
+// ~X, ~X[a]: tried after literal and variable, so that neither pays for it.
+auto const negated_variable_def =
+mark >> (lit('~')[actions::set_negated] >> var_name[actions::set_var] >> ns_guard >>
+         -(&lit('[') >> list[actions::set_annots]));
 auto const variable_def =
 mark >> (    var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots]));
-auto const goal_literal_def = literal | variable;
+auto const goal_literal_def = literal | variable | negated_variable;
 auto const list_def = mark >> (lit('[')[actions::set_list] >> -(arith[actions::push_arg] % ',') >>
                       -(lit('|') > list_tail[actions::set_tail]) > ']');
 auto const list_tail_def = variable | list;
 
 // {+!g <- ...} and {+!g}: a plan or trigger, kept as source text; { !a; !b }: a body.
 auto const plan_in_term = -plan_label >> trigger >> -(lit(':') > term) >> -(lit("<-") > body);
+// {a :- b & c}: a rule as a term, ":-"(Head, Body) in the enclosing plan's variables.
+auto const rule_in_term = &(lit('{') >> goal_literal >> lit(":-")) >> lit('{') >>
+                          goal_literal[actions::push_arg] >> lit(":-")[actions::set_rule_term] >
+                          term[actions::push_arg] > '}';
 auto const plan_term_def = mark >> (raw[lit('{') >> plan_in_term >> '}'][actions::make_plan_term] |
-                           raw[lit('{') > -body > '}'][actions::make_body_term]);
+                           rule_in_term | raw[lit('{') > -body > '}'][actions::make_body_term]);
 
 // ---- Plan bodies ------------------------------------------------------------------------
 auto const body_end_def = lit('}') | lit(')') | clause_end | x3::eoi;
@@ -185,9 +196,11 @@ auto const plan_label_def = mark >> (lit('@') > ((variable >> reject("a variable
                                         literal[actions::assign] | list[actions::make_unnamed_label] |
                                         expected("a plan label")));
 auto const trigger_def =
-mark >> (    (&lit('^') >> reject("goal-state triggers (^!g) are not supported")) |
+mark >> (    (x3::char_('^')[actions::set_trigger_op] > goal_state_type[actions::set_trigger_type] >
+     goal_literal[actions::set_trigger_literal]) |
     (x3::char_("+-")[actions::set_trigger_op] >> -x3::char_("!?")[actions::set_trigger_type] >
      goal_literal[actions::set_trigger_literal]));
+auto const goal_state_type_def = x3::char_("!?");
 auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >>
                         -(lit(':') > term[actions::set_context]) >>
                         -(&lit("<:") >> reject("goal conditions (<:) are not supported")) >>
@@ -210,10 +223,10 @@ auto const term_rule_def = term > end_of_text;
 auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
 
 BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, term,
-                    term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, goal_literal, list,
+                    term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, negated_variable, goal_literal, list,
                     list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
                     cond_block, body_formula, group, fork_and, fork_or,
-                    statement, body_element, plan_label, trigger, plan, clause, initial_goal, directive,
+                    statement, body_element, plan_label, trigger, goal_state_type, plan, clause, initial_goal, directive,
                     end_of_agent, end_of_text, agent_rule, term_rule, plan_rule)
 
 }  // namespace teamd::syntax::parser
