@@ -2,10 +2,12 @@
 // test: its goal achieved (finished), failed (plan_failed), or an assertion failed.
 #include "cli/test_actions.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "agent/agent.h"
 #include "agent/internal_action.h"
+#include "logic/unify.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
 
@@ -32,9 +34,35 @@ std::pair<std::string, std::string> shown(const Term& a, const Term& b) {
   return {x, y};
 }
 
+// The highest variable slot in a standalone term, or -1.
+long max_var(const Term& t) {
+  if (t.is_var()) return static_cast<long>(t.var_index());
+  long m = -1;
+  if (t.is_cons()) return std::max(max_var(t.head()), max_var(t.tail()));
+  if (t.is_structure()) {
+    for (const Term& a : t.args()) m = std::max(m, max_var(a));
+    m = std::max(m, max_var(t.annots()));
+  }
+  return m;
+}
+
 bool contains(const Term& list, const Term& item) {
   for (const Term& element : list_items(list))
     if (equal_terms(element, item)) return true;
+  return false;
+}
+
+// assert_contains as Jason's .member: an item with variables matches a member it unifies
+// with (both sides standalone parts of one resolved assertion, so sharing its slots).
+bool member(const Term& assertion, const Term& list, const Term& item) {
+  if (item.is_ground()) return contains(list, item);
+  Bindings env;
+  env.allocate(static_cast<std::uint32_t>(max_var(assertion) + 1));
+  for (const Term& element : list_items(list)) {
+    const Bindings::Mark mark = env.mark();
+    if (unify(item, 0, element, 0, env)) return true;
+    env.undo(mark);
+  }
   return false;
 }
 
@@ -81,7 +109,7 @@ std::string check(const Term& assertion) {
   }
   if (name == "assert_contains" || name == "assert_not_contains") {
     if (!args[0].is_list()) return "needs a list, got " + to_string(args[0]) + " (" + type_of(args[0]) + ")";
-    const bool in = contains(args[0], args[1]);
+    const bool in = member(assertion, args[0], args[1]);
     if (name == "assert_contains")
       return in ? "" : "expected " + to_string(args[0]) + " to contain " + to_string(args[1]);
     return in ? "expected " + to_string(args[0]) + " not to contain " + to_string(args[1]) : "";

@@ -47,7 +47,7 @@ TEST(TeamdTest, EveryAssertionHoldingPasses) {
   const std::string f = files() + "passing.asl";
   EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_equals \\(6 assertions, [0-9]+ ms\\)")) << r.out;
   EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_beliefs \\(4 assertions, [0-9]+ ms\\)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_lists_and_numbers \\(6 assertions, [0-9]+ ms\\)")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_lists_and_numbers \\(7 assertions, [0-9]+ ms\\)")) << r.out;
   EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_fresh_agent \\(1 assertion, [0-9]+ ms\\)")) << r.out;
   EXPECT_TRUE(has_line(r.out, "4 passed, 0 failed")) << r.out;
   EXPECT_EQ(count(r.out, "\n"), 5) << r.out;

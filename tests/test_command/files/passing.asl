@@ -32,6 +32,7 @@ started :- false.
 @[atomic, test]
 +!test_lists_and_numbers <-
     !assert_contains([a, b, c], b);
+    !assert_contains([f(1), g(2)], g(_));   // a pattern: some member unifies, as .member
     !assert_not_contains([a, b, c], d);
     !assert_greater_than(3, 2);
     !assert_greater_than_equals(3, 3);
