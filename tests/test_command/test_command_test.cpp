@@ -92,8 +92,6 @@ TEST(TeamdTest, JasonStyleFilesRunWithTeamdsHarness) {
 
 TEST(TeamdTest, JasonJarTestAssertIncludeIsTeamds) {
   auto r = teamd_test({files() + "jason_jar.asl"});
-  if (r.err.find("'$jasonJar/test/jason/inc/test_assert.asl' not found") != std::string::npos)
-    GTEST_SKIP() << "this build's parser does not read $jasonJar/ includes yet";
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_line(r.out, "PASS .*jason_jar.asl test_jar_include \\(1 assertion, [0-9]+ ms\\)")) << r.out;
 }
