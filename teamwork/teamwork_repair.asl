@@ -39,10 +39,15 @@
 +!tw_link_lost(Why) <-
     .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
     for (.member(T, Ts)) { !leave_team(T, body_down(Why)) }.
-+body_up(_) <-
-    .abolish(body_down(_, _));
+// Only a body still up counts: one that went down again before this plan ran (a robot's
+// HELLO and a bad frame in one read) has a new body_down percept with its own grace check,
+// which must not be removed here (the member would rejoin and never be declared lost). An
+// environment removes its own percept when the body is back; only told ones go here.
++body_up(_) : body_up(_) <-
+    for (body_down(R, W)[source(S)] & S \== percept) { -body_down(R, W)[source(S)] };
     .findall(T, tw_left(T) & initiator(T, _) & not task_status(T, _), Ts);
     for (.member(T, Ts)) { !rejoin_team(T) }.
++body_up(_).
 
 // A member leaves (the initiator stays as coordinator but loses its requirements).
 +!leave_team(T, Why) : tw_is_initiator(T) <- .my_name(Me); !!tw_repair(T, Me, Why).

@@ -177,6 +177,12 @@ bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
 bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means,
                                            const Step& step) {
   if (event_queue_full(intention)) return false;
+  if (agent_.intentions_.size() >= agent_.settings_.max_intentions) {  // an `!!` bomb
+    generate_goal_deletion(intention, failure("intention_limit",
+                                              "more than " + std::to_string(agent_.settings_.max_intentions) +
+                                                  " intentions (max_intentions)"));
+    return false;
+  }
   Term goal = prepare_literal(step.term, means.env);
   if (goal.annots().is_cons() && goal.annots().tail().is_cons()) [[unlikely]]
     agent_.schedule_hard_deadline(nullptr, goal);
