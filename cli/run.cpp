@@ -34,7 +34,8 @@ constexpr const char* kUsage =
     "             [--max-time SECONDS] [--fake-nxt] [--seed N] [--svg FILE] [--arena FILE]\n"
     "             [--message-faults delay=MIN-MAX,reorder=P,dup=P,drop=P,seed=N]\n"
     "             [--max-agents N] [--max-memory MIB]\n"
-    "       teamd check FILE.asl|FILE.mas2j ...\n";
+    "       teamd check FILE.asl|FILE.mas2j ...\n"
+    "       teamd test FILE.asl|DIR ... [--timeout MS] [--junit FILE]\n";
 
 std::optional<double> number(const std::string& text) {
   double value = 0;
