@@ -28,7 +28,8 @@
 #endif
 
 namespace teamd {
-namespace {
+// Named, so that a unity batch with run.cpp (its own Options, kUsage, number) keeps them apart.
+namespace test_command {
 
 namespace fs = std::filesystem;
 
@@ -316,9 +317,7 @@ void run_file(const std::string& file, bool named, const Options& options, const
   suites.push_back(std::move(suite));
 }
 
-}  // namespace
-
-int run_tests(const std::vector<std::string>& args) {
+int run(const std::vector<std::string>& args) {
   auto options = parse_options(args);
   if (!options) return 2;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -373,5 +372,9 @@ int run_tests(const std::vector<std::string>& args) {
   if (totals.bad_input) return 2;
   return totals.failed > 0 ? 1 : 0;
 }
+
+}  // namespace test_command
+
+int run_tests(const std::vector<std::string>& args) { return test_command::run(args); }
 
 }  // namespace teamd
