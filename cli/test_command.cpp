@@ -98,6 +98,16 @@ std::optional<Options> parse_options(const std::vector<std::string>& args) {
   return o;
 }
 
+// A failure's code_src as Jason writes it ("file:a.asl", relative to the project folder,
+// which for a test is the test file's) as a path the user can open.
+std::string source_path(std::string src, const fs::path& test_file) {
+  if (src.starts_with("file:")) src.erase(0, 5);
+  fs::path p(src);
+  if (p == test_file.filename()) return test_file.string();
+  if (p.is_relative()) p = test_file.parent_path() / p;
+  return p.lexically_normal().string();
+}
+
 std::vector<std::string> search_path() {
   std::vector<std::string> paths = library_paths();
   // Last: teamd's harness stands in for Jason's only when that is not found first.
@@ -245,7 +255,7 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
     why = load_error;
   } else if (record.end == TestRecord::End::failed) {
     why = record.message;
-    if (!record.file.empty()) where = record.file;
+    if (!record.file.empty()) where = source_path(record.file, path);
     if (record.line > 0) line = record.line;
   } else if (status == 124) {
     char text[64];
