@@ -53,34 +53,43 @@ Loaded load_and_run(const std::string& name, const std::string& source) {
   return out;
 }
 
-TEST(LoadingScale, two_hundred_thousand_plans_load_in_under_two_seconds) {
+// Near-linear, not a speed target (that is bench/'s): four times the plans or beliefs take
+// well under ten times the CPU time (a quadratic load takes sixteen), whatever the machine
+// or the sanitizer costs. The 0.5 s slack keeps a tiny first measurement from deciding.
+bool near_linear(double small_cpu, double large_cpu) { return large_cpu < 10 * small_cpu + 0.5; }
+
+std::string plans_source(int n) {
   std::string source = "!go.\n+!go <- .relevant_plans({+!p(_)}, L); .length(L, N); .print(N, \" plans\").\n";
-  for (int i = 1; i <= 200000; ++i) source += "+!p(" + std::to_string(i) + ") <- .print(" + std::to_string(i) + ").\n";
-  const Loaded l = load_and_run("many", source);
-  EXPECT_EQ(l.run.status, 0) << l.run.text();
-  EXPECT_TRUE(l.run.has("200000 plans")) << l.run.text();
-  EXPECT_LT(l.cpu, budget(2.0));  // 22 s for 40,000 before
-  std::printf("200,000 plans (%zu MB of text) parsed and loaded in %.2f s of CPU (%.2f s wall)\n",
-              source.size() >> 20, l.cpu, l.seconds);
+  for (int i = 1; i <= n; ++i) source += "+!p(" + std::to_string(i) + ") <- .print(" + std::to_string(i) + ").\n";
+  return source;
 }
 
-TEST(LoadingScale, forty_thousand_beliefs_sharing_a_first_argument_are_fast) {
+TEST(LoadingScale, two_hundred_thousand_plans_load_in_near_linear_time) {
+  const Loaded small = load_and_run("few", plans_source(50000));
+  const Loaded l = load_and_run("many", plans_source(200000));
+  EXPECT_EQ(l.run.status, 0) << l.run.text();
+  EXPECT_TRUE(small.run.has("50000 plans")) << small.run.text();
+  EXPECT_TRUE(l.run.has("200000 plans")) << l.run.text();
+  EXPECT_TRUE(near_linear(small.cpu, l.cpu)) << small.cpu << " s for 50,000, " << l.cpu << " s for 200,000";
+  std::printf("plans parsed and loaded: 50,000 in %.2f s, 200,000 in %.2f s of CPU\n", small.cpu, l.cpu);
+}
+
+std::string beliefs_source(int n) {
   std::string source = "!go.\n+!go <- .count(b(_, _), N); .print(N, \" beliefs\"); !more(0).\n"
-                       "+!more(I) : I < 40000 <- +c(0, I); !more(I + 1).\n"
+                       "+!more(I) : I < " + std::to_string(n) + " <- +c(0, I); !more(I + 1).\n"
                        "+!more(_) <- .count(c(0, _), N); .print(N, \" added\").\n";
-  for (int i = 0; i < 40000; ++i) source += "b(0, " + std::to_string(i) + ").\n";
-  const auto start = std::chrono::steady_clock::now();
-  const Loaded l = load_and_run("facts", source);
-  const double total = seconds_since(start);
+  for (int i = 0; i < n; ++i) source += "b(0, " + std::to_string(i) + ").\n";
+  return source;
+}
+
+TEST(LoadingScale, forty_thousand_beliefs_sharing_a_first_argument_load_in_near_linear_time) {
+  const Loaded small = load_and_run("few", beliefs_source(10000));
+  const Loaded l = load_and_run("facts", beliefs_source(40000));
   EXPECT_EQ(l.run.status, 0) << l.run.text();
   EXPECT_TRUE(l.run.has("40000 beliefs")) << l.run.text();
-  EXPECT_TRUE(l.run.has("40000 added")) << l.run.text();
-  EXPECT_LT(l.seconds, budget(1.0));  // 14 s before
-  // The 40,000 `+c(0, I)` at run time go to the front of the key's vector (Jason's order):
-  // linear each, but no look-up compares with every belief any more.
-  EXPECT_LT(total, budget(5.0));
-  std::printf("40,000 initial beliefs b(0, I) loaded in %.2f s; with 40,000 +c(0, I) at run time %.2f s\n",
-              l.seconds, total);
+  EXPECT_TRUE(l.run.has("40000 added")) << l.run.text();  // +c(0, I) at run time: front inserts
+  EXPECT_TRUE(near_linear(small.cpu, l.cpu)) << small.cpu << " s for 10,000, " << l.cpu << " s for 40,000";
+  std::printf("initial beliefs b(0, I) loaded: 10,000 in %.2f s, 40,000 in %.2f s of CPU\n", small.cpu, l.cpu);
 }
 
 TEST(LoadingScale, a_tellhow_flood_is_not_quadratic) {
