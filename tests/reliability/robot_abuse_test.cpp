@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "measures.h"
+#include "sanitizer_pace.h"
 #include "process_fixture.h"
 #include "wire/message_codec.h"
 
@@ -119,7 +120,12 @@ TEST(RobotAbuse, a_robot_flooding_pings_and_never_reading_cannot_grow_the_write_
   EXPECT_NE(teamd.err().find("robot Abuser (" + robot.url() + "): write queue full"), std::string::npos)
       << describe(teamd);
   EXPECT_GT(robot.sent(), 100000) << describe(teamd);
+#if !defined(TEAMD_UNDER_ASAN) && !defined(TEAMD_UNDER_TSAN)
+  // The bound holds for the plain build. Under a sanitizer the resident size says nothing of
+  // the queue: ASan keeps up to 256 MiB of freed memory in quarantine (204 MiB seen in CI),
+  // TSan's shadow multiplies everything.
   EXPECT_LT(peak_kib, 64 * 1024) << "teamd's memory grew to " << peak_kib << " KiB";
+#endif
   std::printf("ping flood: %ld PINGs, %ld connections, teamd peak RSS %ld KiB\n", robot.sent(),
               robot.connections(), peak_kib);
 }
