@@ -82,6 +82,15 @@ void* Runtime::executor_context() { return &impl_->io; }
 
 const MessageFaults* Runtime::message_faults() const { return impl_->faults.get(); }
 
+namespace {
+
+Error max_agents_error(const std::string& name, std::size_t agents) {
+  return Error{"cannot create agent " + name + ": the MAS has " + std::to_string(agents) +
+               " agents, its limit (--max-agents)"};
+}
+
+}  // namespace
+
 Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram& program,
                                     const std::string& url, const AgentSettings* settings) {
   auto plans = Agent::labelled_plans(program, url);
@@ -98,6 +107,9 @@ Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram&
   Agent* raw = agent.get();
   std::unique_lock lock(agents_mutex_);
   if (by_name_.count(raw->name_atom())) return Error{"there already is an agent named " + name};
+  // Checked again under the exclusive lock: two agents creating at once both passed the
+  // early check in create_agent and the MAS grew to 301 of 300.
+  if (agents_.size() >= options_.max_agents) return max_agents_error(name, agents_.size());
   by_name_[raw->name_atom()] = raw;
   agents_.push_back(std::move(agent));
   return raw;
@@ -540,9 +552,8 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
                  ": the source is outside the project folder and the library paths"};
   {
     std::shared_lock lock(agents_mutex_);
-    if (agents_.size() >= options_.max_agents)  // a fork bomb ends here
-      return Error{"cannot create agent " + name + ": the MAS has " + std::to_string(agents_.size()) +
-                   " agents, its limit (--max-agents)"};
+    if (agents_.size() >= options_.max_agents)  // a fork bomb ends here, before its parse
+      return max_agents_error(name, agents_.size());
   }
   ParseOptions parse_options;
   parse_options.library_paths = project_.asl_source_paths;
@@ -563,6 +574,8 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
     auto added = add_agent(unique, *parsed.value, "file:" + source);
     if (!added) {
       if (find_agent(unique)) continue;
+      std::shared_lock lock(agents_mutex_);
+      if (agents_.size() >= options_.max_agents) return max_agents_error(name, agents_.size());
       return added.error();
     }
     if (!stopping_) schedule(**added);
