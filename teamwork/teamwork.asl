@@ -60,6 +60,27 @@ tw_plan_reqs(P, Rs) :-
     plan(P, As) &
     .findall(R, .member(A, As) & tw_action_reqs(A, L) & .member(R, L), L0) &
     .union(L0, [], Rs).
+// Counts: count(Action, R, K) (the plan's data) asks for K distinct members providing R
+// (two lifters for a heavy box). A need is R (one member) or count(R, K); the initiator
+// counts as one when it has R. Recognition, formation (teamwork.cover) and repair count so.
+tw_need_name(count(R, K), R) :- .number(K).
+tw_need_name(R, R) :- not tw_counted_need(R).
+tw_counted_need(count(_, K)) :- .number(K).
+tw_need_count(count(_, K), K) :- .number(K).
+tw_need_count(R, 1) :- not tw_counted_need(R).
+tw_need(R, 1, R).
+tw_need(R, K, count(R, K)) :- K > 1.
+tw_names(Ns, Rs) :- .findall(R, .member(N, Ns) & tw_need_name(N, R), Rs).
+tw_plan_count(P, R, K) :- plan(P, As) & .findall(C, .member(A, As) & count(A, R, C) & .number(C), Cs) & .max([1 | Cs], K).
+tw_plan_needs(P, Ns) :- tw_plan_reqs(P, Rs) & .findall(N, .member(R, Rs) & tw_plan_count(P, R, K) & tw_need(R, K, N), Ns).
+tw_max_need(L, R, K) :- .findall(C, .member(N, L) & tw_need_name(N, R) & tw_need_count(N, C), Cs) & .max(Cs, K).
+tw_have(R, Av, 1) :- .member(R, Av).
+tw_have(R, Av, 0) :- not .member(R, Av).
+// What a team ([[Agent, Provides], ...]) still lacks of the needs Ns.
+tw_team_count(Team, R, H) :- .findall(A, .member([A, Rs], Team) & .member(R, Rs), L) & .length(L, H).
+tw_short(Ns, Team, Short) :-
+    .findall(E, .member(N, Ns) & tw_need_name(N, R) & tw_need_count(N, K) & tw_team_count(Team, R, H) &
+                H < K & D = K - H & tw_need(R, D, E), Short).
 tw_available(Av) :- available_requirements(X) & tw_as_list(X, L) & .union(L, [], Av).
 tw_available([]) :- not available_requirements(_).
 // The plans of a task, in the order they are tried.
@@ -142,7 +163,9 @@ tw_all_done(T) :-
 -!tw_probe <- +tw_impl(asl).
 
 +!tw_missing(R, A, M) : tw_impl(cpp) <- teamwork.missing(R, A, M).
-+!tw_missing(R, A, M) <- .difference(R, A, M).
++!tw_missing(R, A, M) <-
+    ?tw_names(R, Ns0); .union(Ns0, [], Ns);
+    .findall(E, .member(X, Ns) & tw_max_need(R, X, K) & tw_have(X, A, H) & H < K & D = K - H & tw_need(X, D, E), M).
 
 // Team = [[Agent, Assigned], ...], or none when the offers cannot cover Missing.
 +!tw_cover(M, Offers, Pol, Team) : tw_impl(cpp) <-
@@ -192,14 +215,14 @@ tw_all_done(T) :-
     .abolish(tw_claiming(T, _, _, _)); .abolish(tw_holding(T, _, _, _)); .abolish(tw_claim_no(T, _, _, _, _));
     .abolish(tw_taken(T, _, _, _, _)); .abolish(tw_news_seq(T, _, _, _)); .abolish(tw_team_v(T, _, _));
     .abolish(tw_misses(T, _, _)); .abolish(tw_bids(T, _, _, _)); .abolish(tw_seen(T, _, _, _, _));
-    .abolish(tw_exhausted_items(T, _, _, _)); .abolish(tw_team_sent(T, _)).
+    .abolish(tw_exhausted_items(T, _, _, _)); .abolish(tw_team_sent(T, _)); .abolish(tw_item_watch(T, _, _)).
 
 // ================================================================ 1. recognition
 
 +!check_requirements(T) : tw_task_plans(T, [P | _]) <-
     !tw_init;
     !tw_start_deadline(T);
-    ?tw_plan_reqs(P, Rs); ?tw_available(Av);
+    ?tw_plan_needs(P, Rs); ?tw_available(Av);
     !tw_missing(Rs, Av, M);
     !tw_note_requirements(T, P, Rs, M);
     !tw_say(["recognition: ", T, " with plan ", P, " requires ", Rs, ", missing ", M]);
@@ -278,13 +301,13 @@ tw_all_done(T) :-
 +!form_team(T, P) <-
     !tw_init;
     .my_name(Me);
-    ?tw_plan_reqs(P, Rs); ?tw_available(Av);
+    ?tw_plan_needs(P, Rs); ?tw_available(Av);
     !tw_missing(Rs, Av, M);
-    .intersection(Rs, Av, Mine);
+    ?tw_names(Rs, Names); .intersection(Names, Av, Mine);
     !tw_note_requirements(T, P, Rs, M);
     if (M == []) { New = [] } else { !tw_recruit(T, P, M, [Me], New) };
     if (New = none(Still)) {
-        !tw_say(["no team covers ", M, " for ", T, " with plan ", P, " by the deadline; nobody offered ", Still]);
+        !tw_say(["no team covers ", M, " for ", T, " with plan ", P, " by the deadline; the offers lack ", Still]);
         .fail(error(no_team_cover), missing(Still), task(T), plan(P))
     };
     .abolish(team(T, _, _)); .abolish(initiator(T, _)); .abolish(tw_joined(T, _));
@@ -303,7 +326,7 @@ tw_all_done(T) :-
     if (Silent \== []) {
         !tw_say(["no confirmation from ", Silent, ": they are left out"]);
         .findall([A, X], .member([A, X], [[Me, Mine] | New]) & not .member(A, Silent), Kept);
-        ?tw_covered(Kept, Cov); .difference(M, Cov, Uncovered);
+        ?tw_short(Rs, Kept, Uncovered);
         if (Uncovered \== []) {
             !tw_set_team(T, P, [[Me, Mine]]);
             .fail(error(no_team_cover), missing(Uncovered), task(T), plan(P))
@@ -340,8 +363,8 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     ?tw_policy(P, Pol);
     !tw_cover(Missing, Offers, Pol, Cover);
     if (Cover == none) {
-        .findall(R, .member([_, O], Offers) & .member(R, O), Got);
-        .difference(Missing, Got, Still);
+        .findall([A, O], .member([A, O, _], Offers), Got);
+        ?tw_short(Missing, Got, Still);
         New = none(Still)
     } else {
         New = Cover
@@ -358,7 +381,7 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
 // Volunteering: I know the plan and have some of what is missing; the proposal carries my
 // bid (bid/3). Otherwise I refuse, so that the initiator need not wait for me.
 +cfp(T, P, Missing, Round)[source(L)] :
-        plan(P, _) & tw_available(Av) & .intersection(Missing, Av, O) & O \== [] &
+        plan(P, _) & tw_available(Av) & tw_names(Missing, Ns) & .intersection(Ns, Av, O) & O \== [] &
         .my_name(Me) & L \== Me & not tw_offline & not tw_left(T) &
         not (initiator(T, L) & tw_member(T, Me) & not tw_ended(T)) <-
     .abolish(cfp(T, P, Missing, Round));
@@ -534,7 +557,25 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
 +outcome(T, A, I, V)[source(S)] <-
     .abolish(claimed(T, A, I, _)); .abolish(tw_claim_no(T, A, I, _, _));
     !tw_hook(outcome_received(T, A, I, V));
+    if (tw_is_initiator(T)) { !tw_item_deadlines(T, I) };
     if (S == self | tw_is_initiator(T)) { !tw_check_end(T) }.
+
+// Per-item deadlines, item_deadline(T, A, Ms) at the initiator: mission ms from the moment
+// every prerequisite of A has an outcome for the item; A's outcome not there by then: the
+// team is told task_status(T, impossible), impossible_reason(T, deadline(A, Item)).
++!tw_item_deadlines(T, I) <-
+    for (item_deadline(T, A, D) & prerequisite(A, _) & not outcome(T, A, I, _) & not tw_item_watch(T, A, I) &
+         not (prerequisite(A, Pre) & not outcome(T, Pre, I, _))) {
+        +tw_item_watch(T, A, I);
+        !!tw_watch_item(T, A, I, D)
+    }.
++!tw_watch_item(T, A, I, D) <-
+    .wait(outcome(T, A, I, _) | tw_ended(T), D, _);
+    if (not outcome(T, A, I, _) & not tw_ended(T) & tw_is_initiator(T)) {
+        !tw_say(["item ", I, " of ", A, " for ", T, " passed its deadline (", D, " ms)"]);
+        .abolish(impossible_reason(T, _)); +impossible_reason(T, deadline(A, I));
+        !end_task(T, impossible)
+    }.
 +exhausted(T, _A, _M)[source(S)] : S == self | tw_is_initiator(T) <- !tw_check_end(T).
 +exhausted(_, _, _).
 

@@ -51,21 +51,56 @@ std::vector<Offer> normalise(const std::vector<Term>& missing, std::vector<Offer
   return out;
 }
 
-bool covers(const std::vector<Term>& missing, const std::vector<const Offer*>& chosen) {
-  for (const Term& r : missing) {
-    bool found = false;
+// A missing requirement and how many distinct members must provide it: `R` is one,
+// `count(R, K)` (K a number) is K. Needs are merged by name (the largest count) and sorted
+// by name.
+struct Need {
+  Term name;
+  std::size_t count = 1;
+};
+
+std::optional<Need> as_counted(const Term& t) {
+  const Term* name = nullptr;
+  const Term* k = nullptr;
+  if (t.is_structure() && t.arity() == 2 && atom_name(t.functor()) == "count") name = &t.arg(0), k = &t.arg(1);
+  if (name == nullptr || !k->is_number() || k->number_value() < 1) return std::nullopt;
+  return Need{*name, static_cast<std::size_t>(k->number_value())};
+}
+
+std::vector<Need> needs_of(const std::vector<Term>& missing) {
+  std::vector<Need> raw;
+  for (const Term& t : missing) raw.push_back(as_counted(t).value_or(Need{t, 1}));
+  std::stable_sort(raw.begin(), raw.end(),
+                   [](const Need& a, const Need& b) { return jason_compare(a.name, b.name) < 0; });
+  std::vector<Need> out;
+  for (Need& n : raw) {
+    if (!out.empty() && jason_compare(out.back().name, n.name) == 0)
+      out.back().count = std::max(out.back().count, n.count);
+    else
+      out.push_back(std::move(n));
+  }
+  return out;
+}
+
+std::vector<Term> names_of(const std::vector<Need>& needs) {
+  std::vector<Term> out;
+  for (const Need& n : needs) out.push_back(n.name);
+  return out;
+}
+
+// Every need has at least its count of distinct chosen members providing it.
+bool covers(const std::vector<Need>& needs, const std::vector<const Offer*>& chosen) {
+  for (const Need& n : needs) {
+    std::size_t found = 0;
     for (const Offer* o : chosen)
-      if (contains(o->provides, r)) {
-        found = true;
-        break;
-      }
-    if (!found) return false;
+      if (contains(o->provides, n.name) && ++found >= n.count) break;
+    if (found < n.count) return false;
   }
   return true;
 }
 
 // Combinations of k of n indices in lexicographic order; the first covering one.
-std::optional<std::vector<std::size_t>> first_cover_of_size(const std::vector<Term>& missing,
+std::optional<std::vector<std::size_t>> first_cover_of_size(const std::vector<Need>& needs,
                                                             const std::vector<Offer>& offers,
                                                             std::size_t k) {
   const std::size_t n = offers.size();
@@ -74,7 +109,7 @@ std::optional<std::vector<std::size_t>> first_cover_of_size(const std::vector<Te
   std::vector<const Offer*> chosen(k);
   while (true) {
     for (std::size_t i = 0; i < k; ++i) chosen[i] = &offers[idx[i]];
-    if (covers(missing, chosen)) return idx;
+    if (covers(needs, chosen)) return idx;
     // Next combination.
     std::size_t i = k;
     while (i > 0 && idx[i - 1] == n - k + (i - 1)) --i;
@@ -84,24 +119,25 @@ std::optional<std::vector<std::size_t>> first_cover_of_size(const std::vector<Te
   }
 }
 
-std::optional<std::vector<Offer>> greedy(const std::vector<Term>& missing, const std::vector<Offer>& offers) {
-  std::vector<Term> left = jason_set(missing);
+// Most still-needed requirements first (a member counts once towards each), ties by name.
+std::optional<std::vector<Offer>> greedy(std::vector<Need> left, const std::vector<Offer>& offers) {
   std::vector<bool> used(offers.size(), false);
   std::vector<std::size_t> picked;
-  while (!left.empty()) {
+  auto open = [&] { return std::any_of(left.begin(), left.end(), [](const Need& n) { return n.count > 0; }); };
+  while (open()) {
     std::size_t best = offers.size(), best_gain = 0;
     for (std::size_t i = 0; i < offers.size(); ++i) {
       if (used[i]) continue;
-      std::size_t gain = intersection(offers[i].provides, left).size();
+      std::size_t gain = 0;
+      for (const Need& n : left)
+        if (n.count > 0 && contains(offers[i].provides, n.name)) ++gain;
       if (gain > best_gain) best = i, best_gain = gain;
     }
     if (best == offers.size()) return std::nullopt;
     used[best] = true;
     picked.push_back(best);
-    std::vector<Term> rest;
-    for (const Term& r : left)
-      if (!contains(offers[best].provides, r)) rest.push_back(r);
-    left = std::move(rest);
+    for (Need& n : left)
+      if (n.count > 0 && contains(offers[best].provides, n.name)) --n.count;
   }
   std::sort(picked.begin(), picked.end());
   std::vector<Offer> team;
@@ -111,18 +147,25 @@ std::optional<std::vector<Offer>> greedy(const std::vector<Term>& missing, const
 
 }  // namespace
 
+Term counted(const Term& name, std::size_t count) {
+  if (count == 1) return name;
+  return Term::structure(intern("count"), {name, Term::number(static_cast<double>(count))});
+}
+
 std::vector<Term> missing(const std::vector<Term>& required, const std::vector<Term>& available) {
   std::vector<Term> out;
-  for (const Term& t : jason_set(required))
-    if (!contains(available, t)) out.push_back(t);
+  for (const Need& n : needs_of(required)) {
+    const std::size_t have = contains(available, n.name) ? 1 : 0;
+    if (n.count > have) out.push_back(counted(n.name, n.count - have));
+  }
   return out;
 }
 
 std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs, std::vector<Offer> offers,
                                         CoverPolicy policy) {
-  const std::vector<Term> need = jason_set(missing_reqs);
+  const std::vector<Need> need = needs_of(missing_reqs);
   if (need.empty()) return std::vector<Offer>{};
-  std::vector<Offer> usable = normalise(need, std::move(offers));
+  std::vector<Offer> usable = normalise(names_of(need), std::move(offers));
   if (policy == CoverPolicy::all) {
     std::vector<const Offer*> all;
     for (const Offer& o : usable) all.push_back(&o);

@@ -5,11 +5,12 @@ tw_offer(Offers, A, Pr, 0) :- .member([A, Pr], Offers).
 tw_offer(Offers, A, Pr, C) :- .member([A, Pr, C], Offers).
 +!tw_cover_asl(M0, Offers, Pol, Team) <-
     .union(M0, [], M);
+    ?tw_names(M, Mn);
     .findall(A, tw_offer(Offers, A, _, _), As0);
     .union(As0, [], As);
     .findall([A, P],
              .member(A, As) &
-             .findall(R, tw_offer(Offers, A, Pr, _) & .member(R, Pr) & .member(R, M), P0) &
+             .findall(R, tw_offer(Offers, A, Pr, _) & .member(R, Pr) & .member(R, Mn), P0) &
              .union(P0, [], P) & P \== [],
              Norm);
     if (M == []) { Team = [] }
@@ -34,4 +35,5 @@ tw_sum([X | Xs], S) :- tw_sum(Xs, S0) & S = S0 + X.
 tw_combination(0, _, []).
 tw_combination(K, [H | T], [H | C]) :- K > 0 & K1 = K - 1 & tw_combination(K1, T, C).
 tw_combination(K, [_ | T], C) :- K > 0 & tw_combination(K, T, C).
-tw_covers(M, Team) :- not (.member(R, M) & not (.member([_, P], Team) & .member(R, P))).
+// Every need has its count of distinct members (tw_short in teamwork.asl).
+tw_covers(M, Team) :- tw_short(M, Team, []).

@@ -124,8 +124,7 @@
         !tw_say([A, " on ", I, " returns to the pool"])
     };
     .abolish(tw_misses(T, X, _));
-    ?tw_plan_reqs(P, Rs); ?tw_covered(Kept, Cov);
-    .difference(Rs, Cov, Missing);
+    ?tw_plan_needs(P, Rs); ?tw_short(Rs, Kept, Missing);
     if (Missing == []) {
         !tw_say(["team for ", T, " still covers ", Rs, ": going on with ", Kept])
     } else {

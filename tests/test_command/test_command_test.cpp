@@ -193,7 +193,7 @@ TEST(TeamdTest, JUnitReportKeepsAMessageOfSeveralLines) {
 TEST(TeamdTest, TeamworkCoverTests) {
   auto r = teamd_test({std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/asl"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_line(r.out, "6 passed, 0 failed")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "8 passed, 0 failed")) << r.out;
 }
 
 TEST(TeamdTest, RescueTests) {

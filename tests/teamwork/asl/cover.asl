@@ -47,3 +47,25 @@
     !assert_equals([], M2);
     !tw_missing([r3, r1], [], M3);
     !assert_equals([r1, r3], M3).
+
+// Counts: count(R, K) needs K distinct members providing R.
+@[test]
++!test_counted_requirements_need_distinct_members <-
+    !same_cover([count(arm, 2)], [[c, [arm]], [a, [arm]], [b, [arm]]], minimal, [[a, [arm]], [b, [arm]]]);
+    !same_cover([count(arm, 2), eye], [[z, [arm, eye]], [a, [arm]]], minimal, [[a, [arm]], [z, [arm, eye]]]);
+    // one member counts once, however many offers it makes
+    !same_cover([count(arm, 2)], [[a, [arm]], [a, [arm]]], minimal, none);
+    !same_cover([count(arm, 3)], [[a, [arm]], [b, [arm]]], all, none);
+    !same_cover([count(arm, 2)], [[a, [arm]], [b, [arm]], [c, [eye]]], all, [[a, [arm]], [b, [arm]]]);
+    !same_cover([count(arm, 2)], [[a, [arm], 5], [b, [arm], 1], [c, [arm], 2]], cheapest, [[b, [arm]], [c, [arm]]]).
+
+@[test]
++!test_missing_counts_the_agents_own_requirement_as_one <-
+    teamwork.missing([count(arm, 2), eye], [arm], M1);
+    !assert_equals([arm, eye], M1);
+    teamwork.missing([eye, count(arm, 3)], [], M2);
+    !assert_equals([count(arm, 3), eye], M2);
+    !tw_missing([count(arm, 2), eye], [arm], M3);
+    !assert_equals([arm, eye], M3);
+    !tw_missing([eye, count(arm, 3)], [], M4);
+    !assert_equals([count(arm, 3), eye], M4).

@@ -1,0 +1,5 @@
+// A lifter of the counts' tests: one arm.
+{ include("teamwork.asl") }
+{ include("box_plans.asl") }
+available_requirements([arm]).
++!perform(move, lift, B, lifted(Me)) <- .my_name(Me); .wait(100).
