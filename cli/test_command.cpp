@@ -34,7 +34,8 @@ namespace test_command {
 namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
-    "usage: teamd test FILE.asl|DIR ... [--timeout MS] [--junit FILE] [--speed X] [--verbose]\n";
+    "usage: teamd test FILE.asl|DIR ... [--timeout MS] [--junit FILE] [--speed X] [--message-faults SPEC]\n"
+    "                  [--verbose]\n";
 constexpr double kDefaultTimeoutMs = 5000;
 
 struct Options {
@@ -42,6 +43,7 @@ struct Options {
   double timeout_ms = kDefaultTimeoutMs;
   double speed = 1;
   std::string junit;
+  std::string message_faults;  // for every test without its own @[test, message_faults("...")]
   bool verbose = false;
 };
 
@@ -78,6 +80,14 @@ std::optional<Options> parse_options(const std::vector<std::string>& args) {
         return std::nullopt;
       }
       (a == "--timeout" ? o.timeout_ms : o.speed) = *n;
+    } else if (a == "--message-faults") {
+      auto v = value();
+      if (!v) return std::nullopt;
+      if (auto faults = parse_message_faults(*v); !faults) {
+        std::fprintf(stderr, "teamd test: %s\n", faults.error().message.c_str());
+        return std::nullopt;
+      }
+      o.message_faults = *v;
     } else if (a == "--junit") {
       auto v = value();
       if (!v) return std::nullopt;
@@ -120,6 +130,7 @@ struct TestCase {
   std::string name;
   double timeout_ms = 0;
   bool initial_goals = false;
+  std::string message_faults;  // @[test, message_faults("delay=0-50,seed=3")]
 };
 
 // @[test] and @name[test] plans for achievement goals, once per goal.
@@ -128,13 +139,15 @@ std::vector<TestCase> find_tests(const AgentProgram& program, double default_tim
   const AtomId test = intern("test");
   for (const PlanPtr& plan : program.plans) {
     if (plan->trigger.op != TriggerOp::add || plan->trigger.type != TriggerType::achieve) continue;
-    TestCase c{plan, to_string(plan->trigger.literal), default_timeout, false};
+    TestCase c{plan, to_string(plan->trigger.literal), default_timeout, false, {}};
     bool is_test = false;
     for (const Term& a : list_items(plan->label.annots())) {
       if (a.is_atom() && a.atom_id() == test) is_test = true;
       if (a.is_atom() && atom_name(a.atom_id()) == "initial_goals") c.initial_goals = true;
       if (a.is_structure() && atom_name(a.functor()) == "timeout" && a.arity() == 1 && a.arg(0).is_number())
         c.timeout_ms = a.arg(0).number_value();
+      if (a.is_structure() && atom_name(a.functor()) == "message_faults" && a.arity() == 1 && a.arg(0).is_string())
+        c.message_faults = std::string(a.arg(0).string_value());
     }
     if (!is_test) continue;
     if (std::any_of(tests.begin(), tests.end(), [&](const TestCase& t) { return t.name == c.name; })) continue;
@@ -204,6 +217,14 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
       if (!line.ends_with('\n')) captured += '\n';
     };
   }
+  std::string faults_error;
+  if (const std::string& spec = test.message_faults.empty() ? options.message_faults : test.message_faults;
+      !spec.empty()) {
+    if (auto faults = parse_message_faults(spec))
+      ro.message_faults = *faults;
+    else
+      faults_error = "message_faults: " + faults.error().message;
+  }
   Runtime runtime(ro);
   record.stop = [&runtime] { runtime.stop(0); };
   register_teamwork_actions(runtime.internal_actions());
@@ -227,7 +248,9 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   std::error_code ec;
   project.file = fs::absolute(path, ec).string();
   if (ec) project.file = file;
-  if (auto loaded = runtime.load(project); !loaded) {
+  if (!faults_error.empty()) {
+    load_error = faults_error;
+  } else if (auto loaded = runtime.load(project); !loaded) {
     load_error = loaded.error().message;
   } else if (auto added = runtime.add_agent(path.stem().string(), program, "file:" + path.filename().string());
              !added) {

@@ -1,0 +1,66 @@
+// The teamwork library's tests written in `teamd test` form (tests/teamwork/asl: cover and
+// missing; tests/teamwork/projects/boxes: counts and item deadlines; the rescue's formation,
+// recognition and scenarios with faults at mission times and message faults), run through
+// the real binary: every test passes.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "interpreter/agent_fixture.h"
+
+namespace teamd {
+namespace {
+
+using testing::run_teamd;
+
+testing::ProcessResult teamwork_teamd_test(std::vector<std::string> args) {
+  args.insert(args.begin(), "test");
+  return run_teamd(args, -1, SIGTERM, 240000);
+}
+
+std::string source(const char* path) { return std::string(TEAMD_SOURCE_DIR) + "/" + path; }
+
+bool has_total(const std::string& out, const std::string& totals) {
+  return std::regex_search(out, std::regex("(^|\n)" + totals + "\n"));
+}
+
+TEST(TeamworkTeamdTests, CoverMissingCountsAndItemDeadlines) {
+  auto r = teamwork_teamd_test({source("tests/teamwork/asl"), source("tests/teamwork/projects/boxes")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_total(r.out, "15 passed, 0 failed")) << r.out;
+}
+
+TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {
+  auto r = teamwork_teamd_test({source("tests/teamwork/projects/rescue/scenario_test.asl")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_total(r.out, "8 passed, 0 failed")) << r.out;
+}
+
+// --message-faults for every test of the run: formation and recognition still pass.
+TEST(TeamworkTeamdTests, RescueFormationUnderMessageFaults) {
+  auto r = teamwork_teamd_test({source("tests/teamwork/projects/rescue/formation_test.asl"),
+                                source("tests/teamwork/projects/rescue/alone_test.asl"), "--message-faults",
+                                "delay=0-40,reorder=0.2,dup=0.1,seed=4"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_total(r.out, "3 passed, 0 failed")) << r.out;
+}
+
+// A test's message_faults annotation is read: a bad one fails that test, not the others.
+TEST(TeamworkTeamdTests, ABadMessageFaultsAnnotationFailsItsTest) {
+  testing::TempDir dir;
+  const std::string file = dir.write("faults.asl",
+                                     "@[test, message_faults(\"delay=oops\")] +!test_bad <- true.\n"
+                                     "@[test, message_faults(\"delay=0-5\")] +!test_good <- true.\n");
+  auto r = teamwork_teamd_test({file});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("FAIL [^\n]*test_bad: message_faults: "))) << r.out;
+  EXPECT_TRUE(has_total(r.out, "1 passed, 1 failed")) << r.out;
+  auto bad = teamwork_teamd_test({file, "--message-faults", "drop=2"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.out << bad.err;
+}
+
+}  // namespace
+}  // namespace teamd
