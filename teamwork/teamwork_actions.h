@@ -2,7 +2,9 @@
 //
 //   teamwork.missing(Required, Available, Missing)
 //       Missing = the requirements of Required not in Available, as a set (sorted in
-//       Jason's standard order, no duplicates): the same result as .difference.
+//       Jason's standard order, no duplicates): the same result as .difference. A counted
+//       requirement count(R, K) (K members with R) in Required counts Available's R as one:
+//       count(R, K-1) remains (R when K-1 is 1).
 //   teamwork.cover(Missing, Offers, Team [, Policy])
 //       Offers = [[Agent, Provides], ...] (the volunteers' proposals). Team = the members
 //       chosen to cover every requirement of Missing, as [[Agent, Assigned], ...] sorted by
@@ -11,8 +13,9 @@
 //       compared in Jason's order, then combinations in index order). Policy `all`: every
 //       volunteer that provides something missing, when together they cover it. Policy
 //       `cheapest`: offers may be [Agent, Provides, Cost] (a number; 0 when absent); the
-//       cover of least total cost, ties by fewer members, then name order. Fails when no
-//       cover exists. Missing = [] gives Team = [].
+//       cover of least total cost, ties by fewer members, then name order. An entry
+//       count(R, K) of Missing needs K distinct members providing R (an agent counts once).
+//       Fails when no cover exists. Missing = [] gives Team = [].
 //   teamwork.mission_ms(RealMs, MissionMs)
 //       MissionMs = the mission time that RealMs of real time takes at the MAS's --speed
 //       (the library's real-time floors on its timeouts).

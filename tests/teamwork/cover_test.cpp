@@ -74,29 +74,29 @@ TEST(TeamworkCover, ManyVolunteersAreCoveredGreedily) {
 }
 
 // An agent compares the internal actions with the library's AgentSpeak fallbacks.
-Term counted(const char* name, double k) { return Term::structure(intern("count"), {a(name), Term::number(k)}); }
+Term counted_need(const char* name, double k) { return Term::structure(intern("count"), {a(name), Term::number(k)}); }
 
 // count(R, K): K distinct members providing R; an agent's own R counts as one.
 TEST(TeamworkCover, CountedRequirementsNeedThatManyDistinctMembers) {
   std::vector<teamwork::Offer> offers{{a("c"), atoms({"arm"})}, {a("a"), atoms({"arm"})}, {a("b"), atoms({"arm", "eye"})}};
-  EXPECT_EQ(show(teamwork::cover({counted("arm", 2)}, offers)), "[[a,[arm]],[b,[arm]]]");
-  EXPECT_EQ(show(teamwork::cover({counted("arm", 2), a("eye")}, offers)), "[[a,[arm]],[b,[arm,eye]]]");
-  EXPECT_EQ(show(teamwork::cover({counted("arm", 4)}, offers)), "none");
-  EXPECT_EQ(show(teamwork::cover({counted("arm", 3)}, offers, teamwork::CoverPolicy::all)),
+  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 2)}, offers)), "[[a,[arm]],[b,[arm]]]");
+  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 2), a("eye")}, offers)), "[[a,[arm]],[b,[arm,eye]]]");
+  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 4)}, offers)), "none");
+  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 3)}, offers, teamwork::CoverPolicy::all)),
             "[[a,[arm]],[b,[arm]],[c,[arm]]]");
   std::vector<teamwork::Offer> same{{a("a"), atoms({"arm"})}, {a("a"), atoms({"arm"})}};
-  EXPECT_EQ(show(teamwork::cover({counted("arm", 2)}, same)), "none");
-  EXPECT_EQ(to_string(Term::list(teamwork::missing({counted("arm", 2), a("eye")}, atoms({"arm"})))), "[arm,eye]");
-  EXPECT_EQ(to_string(Term::list(teamwork::missing({a("eye"), counted("arm", 3)}, {}))), "[count(arm,3),eye]");
+  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 2)}, same)), "none");
+  EXPECT_EQ(to_string(Term::list(teamwork::missing({counted_need("arm", 2), a("eye")}, atoms({"arm"})))), "[arm,eye]");
+  EXPECT_EQ(to_string(Term::list(teamwork::missing({a("eye"), counted_need("arm", 3)}, {}))), "[count(arm,3),eye]");
 }
 
 TEST(TeamworkCover, CountedRequirementsAreCoveredGreedilyToo) {
   std::vector<teamwork::Offer> offers;
   for (int i = 0; i < 30; ++i) offers.push_back({a(("v" + std::to_string(10 + i)).c_str()), atoms({"arm"})});
-  auto team = teamwork::cover({counted("arm", 3)}, offers);
+  auto team = teamwork::cover({counted_need("arm", 3)}, offers);
   ASSERT_TRUE(team);
   EXPECT_EQ(team->size(), 3u);
-  EXPECT_EQ(show(teamwork::cover({counted("arm", 31)}, offers)), "none");
+  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 31)}, offers)), "none");
 }
 
 TEST(TeamworkCover, InternalActionsAgreeWithTheAgentSpeakFallbacks) {

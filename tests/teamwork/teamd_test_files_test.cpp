@@ -21,31 +21,31 @@ testing::ProcessResult teamwork_teamd_test(std::vector<std::string> args) {
   return run_teamd(args, -1, SIGTERM, 240000);
 }
 
-std::string source(const char* path) { return std::string(TEAMD_SOURCE_DIR) + "/" + path; }
+std::string teamwork_source(const char* path) { return std::string(TEAMD_SOURCE_DIR) + "/" + path; }
 
-bool has_total(const std::string& out, const std::string& totals) {
+bool has_teamd_totals(const std::string& out, const std::string& totals) {
   return std::regex_search(out, std::regex("(^|\n)" + totals + "\n"));
 }
 
 TEST(TeamworkTeamdTests, CoverMissingCountsAndItemDeadlines) {
-  auto r = teamwork_teamd_test({source("tests/teamwork/asl"), source("tests/teamwork/projects/boxes")});
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/asl"), teamwork_source("tests/teamwork/projects/boxes")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_total(r.out, "15 passed, 0 failed")) << r.out;
+  EXPECT_TRUE(has_teamd_totals(r.out, "15 passed, 0 failed")) << r.out;
 }
 
 TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {
-  auto r = teamwork_teamd_test({source("tests/teamwork/projects/rescue/scenario_test.asl")});
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/scenario_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_total(r.out, "8 passed, 0 failed")) << r.out;
+  EXPECT_TRUE(has_teamd_totals(r.out, "8 passed, 0 failed")) << r.out;
 }
 
 // --message-faults for every test of the run: formation and recognition still pass.
 TEST(TeamworkTeamdTests, RescueFormationUnderMessageFaults) {
-  auto r = teamwork_teamd_test({source("tests/teamwork/projects/rescue/formation_test.asl"),
-                                source("tests/teamwork/projects/rescue/alone_test.asl"), "--message-faults",
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/formation_test.asl"),
+                                teamwork_source("tests/teamwork/projects/rescue/alone_test.asl"), "--message-faults",
                                 "delay=0-40,reorder=0.2,dup=0.1,seed=4"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_total(r.out, "3 passed, 0 failed")) << r.out;
+  EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
 }
 
 // A test's message_faults annotation is read: a bad one fails that test, not the others.
@@ -57,7 +57,7 @@ TEST(TeamworkTeamdTests, ABadMessageFaultsAnnotationFailsItsTest) {
   auto r = teamwork_teamd_test({file});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("FAIL [^\n]*test_bad: message_faults: "))) << r.out;
-  EXPECT_TRUE(has_total(r.out, "1 passed, 1 failed")) << r.out;
+  EXPECT_TRUE(has_teamd_totals(r.out, "1 passed, 1 failed")) << r.out;
   auto bad = teamwork_teamd_test({file, "--message-faults", "drop=2"});
   EXPECT_EQ(bad.exit_code, 2) << bad.out << bad.err;
 }
