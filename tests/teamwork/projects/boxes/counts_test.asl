@@ -36,7 +36,7 @@
     .create_agent(lifter1, "lifter.asl");
     // one arm offered, one more lacking
     !expect_failure([arm]).
-+!expect_failure(Rs) <- !check_requirements(move); !force_failure("a team with one lifter").
++!expect_failure(_Rs) <- !check_requirements(move); !force_failure("a team with one lifter").
 -!expect_failure(Rs)[error(task_impossible), reason(no_plan_left([boxes-no_team_cover(Missing)]))] <-
     !assert_equals(Rs, Missing).
 

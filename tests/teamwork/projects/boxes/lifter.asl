@@ -2,4 +2,4 @@
 { include("teamwork.asl") }
 { include("box_plans.asl") }
 available_requirements([arm]).
-+!perform(move, lift, B, lifted(Me)) <- .my_name(Me); .wait(100).
++!perform(move, lift, _Box, lifted(Me)) <- .my_name(Me); .wait(100).

@@ -11,4 +11,4 @@ real_time_floor(500).
 
 +!perform(move, spot, box(K), at(K)) : boxes([K | Rest]) <- .wait(50); -+boxes(Rest).
 +!perform(move, spot, none, _) : boxes([]).
-+!perform(move, lift, B, lifted(Me)) <- .my_name(Me); .wait(100).
++!perform(move, lift, _Box, lifted(Me)) <- .my_name(Me); .wait(100).

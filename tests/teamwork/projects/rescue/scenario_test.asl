@@ -30,7 +30,7 @@ heartbeat(200, 600).
 // The mission, expected to be achieved.
 +!mission_achieved <- !check_requirements(rescue); !assert_every_patient_once.
 // The mission, expected to end impossible with reason R.
-+!mission_impossible(R) <- !check_requirements(rescue); !force_failure("the task was achieved").
++!mission_impossible(_R) <- !check_requirements(rescue); !force_failure("the task was achieved").
 -!mission_impossible(R)[error(task_impossible), reason(Why)] <- !assert_equals(R, Why).
 +!create_doctors(Ds) <- for (.member(D, Ds)) { .create_agent(D, "doctor.asl") }.
 
