@@ -1,6 +1,7 @@
 // The teamwork library's tests written in `teamd test` form (tests/teamwork/asl: cover and
 // missing; tests/teamwork/projects/boxes: counts and item deadlines; the rescue's formation,
-// recognition and scenarios with faults at mission times and message faults), run through
+// recognition and scenarios with faults at mission times and message faults; the three-role
+// chain's scenarios), run through
 // the real binary: every test passes.
 #include <gtest/gtest.h>
 
@@ -37,6 +38,13 @@ TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {
   auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/scenario_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "8 passed, 0 failed")) << r.out;
+}
+
+// The three-role team of the property tests: message faults, a fixer lost, the checker lost.
+TEST(TeamworkTeamdTests, ChainScenarios) {
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_test.asl")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
 }
 
 // --message-faults for every test of the run: formation and recognition still pass.
