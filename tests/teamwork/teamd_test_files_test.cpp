@@ -1,11 +1,12 @@
 // The teamwork library's tests written in `teamd test` form (tests/teamwork/asl: cover and
 // missing; tests/teamwork/projects/boxes: counts and item deadlines; the rescue's formation,
 // recognition and scenarios with faults at mission times and message faults; the three-role
-// chain's scenarios), run through
+// chain's and the minesweepers' scenarios), run through
 // the real binary: every test passes.
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <regex>
 #include <string>
 #include <vector>
@@ -43,6 +44,20 @@ TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {
 // The three-role team of the property tests: message faults, a fixer lost, the checker lost.
 TEST(TeamworkTeamdTests, ChainScenarios) {
   auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_test.asl")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
+}
+
+// The minesweepers example: its folder on the library path (TEAMD_PATH), as its test says.
+TEST(TeamworkTeamdTests, MinesweepersScenarios) {
+  const char* before = std::getenv("TEAMD_PATH");
+  const std::string saved = before ? before : "";
+  ::setenv("TEAMD_PATH", teamwork_source("examples/minesweepers").c_str(), 1);
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/minesweepers")});
+  if (before)
+    ::setenv("TEAMD_PATH", saved.c_str(), 1);
+  else
+    ::unsetenv("TEAMD_PATH");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
 }
