@@ -116,14 +116,26 @@ tw_conflict(T, A) :-
 // producing new ones (Kind 1), later actions of the plan first, items in term order.
 tw_candidate(T, c(NP, 0, NIdx, I, A)) :-
     .my_name(Me) & team(T, P, _) & plan(P, As) & .nth(Idx, As, A) &
-    prerequisite(A, Pre1) & tw_can(T, Me, A) & tw_free(T, A) &
+    prerequisite(A, Pre1) & not tw_joint(A, _) & tw_can(T, Me, A) & tw_free(T, A) &
     outcome(T, Pre1, I, _) & not outcome(T, A, I, _) & not claimed(T, A, I, _) &
     not (prerequisite(A, Pre) & not outcome(T, Pre, I, _)) &
+    tw_prio(T, A, I, Pr) & NP = -Pr & NIdx = -Idx.
+// A joint action (count(A, R, K), K > 1): each item is done by K distinct members, one
+// share(Item, J) each (J = 1..K), claimed like an item; a member takes one share of an item.
+tw_candidate(T, c(NP, 0, NIdx, share(I, J), A)) :-
+    .my_name(Me) & team(T, P, _) & plan(P, As) & .nth(Idx, As, A) &
+    tw_joint(A, K) & prerequisite(A, Pre1) & tw_can(T, Me, A) & tw_free(T, A) &
+    outcome(T, Pre1, I, _) & not outcome(T, A, I, _) &
+    not (prerequisite(A, Pre) & not outcome(T, Pre, I, _)) &
+    not tw_my_share(T, A, I, Me) &
+    .range(J, 1, K) & not claimed(T, A, share(I, J), _) & not outcome(T, A, share(I, J), _) &
     tw_prio(T, A, I, Pr) & NP = -Pr & NIdx = -Idx.
 tw_candidate(T, c(NP, 1, NIdx, new, A)) :-
     .my_name(Me) & team(T, P, _) & plan(P, As) & .nth(Idx, As, A) &
     tw_source(A) & tw_can(T, Me, A) & not exhausted(T, A, Me) & tw_free(T, A) &
     tw_prio(T, A, new, Pr) & NP = -Pr & NIdx = -Idx.
+tw_joint(A, K) :- .findall(C, count(A, _, C) & .number(C), Cs) & Cs \== [] & .max(Cs, K) & K > 1.
+tw_my_share(T, A, I, M) :- claimed(T, A, share(I, _), M) | outcome(T, A, share(I, _), by(M, _)).
 tw_choice(T, A, I) :- .findall(C, tw_candidate(T, C), L) & L \== [] & .sort(L, [c(_, _, _, I, A) | _]).
 
 // Every source action exhausted by someone and by every member able to do it, and every
@@ -512,6 +524,16 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     } else {
         !tw_release(T, A, new, S)
     }.
+// A share of a joint action's item: claimed like an item; the application performs the item
+// itself; the share's outcome is by(Me, Outcome), and the initiator records the item's
+// outcome (the list of the shares') when every share is done.
++!tw_do(T, A, share(I, J)) <-
+    !tw_claim(T, A, share(I, J), G);
+    if (G == yes) {
+        !tw_perform(T, A, I, V, S);
+        .my_name(Me);
+        if (S == ok) { !tw_inform(T, A, share(I, J), by(Me, V)) } else { !tw_release(T, A, share(I, J), S) }
+    }.
 // An action on an item: claimed from the initiator first (each is done once).
 +!tw_do(T, A, I) <-
     !tw_claim(T, A, I, G);
@@ -554,11 +576,24 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     +exhausted(T, A, Me).
 
 // Outcomes reach every member; the producer and the initiator look for the end.
++outcome(T, A, share(I, J), _V)[source(_S)] <-
+    .abolish(claimed(T, A, share(I, J), _)); .abolish(tw_claim_no(T, A, share(I, J), _, _));
+    if (tw_is_initiator(T)) { !tw_joint_done(T, A, I) }.
 +outcome(T, A, I, V)[source(S)] <-
     .abolish(claimed(T, A, I, _)); .abolish(tw_claim_no(T, A, I, _, _));
     !tw_hook(outcome_received(T, A, I, V));
     if (tw_is_initiator(T)) { !tw_item_deadlines(T, I) };
     if (S == self | tw_is_initiator(T)) { !tw_check_end(T) }.
+
+// At the initiator: every share of a joint action's item done -> the item's outcome, the
+// shares' by(Member, Outcome) sorted.
+@tw_joint_done[atomic]
++!tw_joint_done(T, A, I) :
+        tw_joint(A, K) & not outcome(T, A, I, _) &
+        .findall(B, outcome(T, A, share(I, _), B), Bs) & .length(Bs, N) & N >= K <-
+    .sort(Bs, Sorted);
+    !tw_inform(T, A, I, Sorted).
++!tw_joint_done(_, _, _).
 
 // Per-item deadlines, item_deadline(T, A, Ms) at the initiator: mission ms from the moment
 // every prerequisite of A has an outcome for the item; A's outcome not there by then: the
@@ -571,11 +606,15 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     }.
 +!tw_watch_item(T, A, I, D) <-
     .wait(outcome(T, A, I, _) | tw_ended(T), D, _);
-    if (not outcome(T, A, I, _) & not tw_ended(T) & tw_is_initiator(T)) {
-        !tw_say(["item ", I, " of ", A, " for ", T, " passed its deadline (", D, " ms)"]);
-        .abolish(impossible_reason(T, _)); +impossible_reason(T, deadline(A, I));
-        !end_task(T, impossible)
-    }.
+    !tw_item_late(T, A, I, D).
+// Atomic: of two items late at once, the first decides the reason the team is told.
+@tw_item_late[atomic]
++!tw_item_late(T, A, I, D) :
+        not outcome(T, A, I, _) & not tw_ended(T) & tw_is_initiator(T) & not impossible_reason(T, _) <-
+    !tw_say(["item ", I, " of ", A, " for ", T, " passed its deadline (", D, " ms)"]);
+    +impossible_reason(T, deadline(A, I));
+    !end_task(T, impossible).
++!tw_item_late(_, _, _, _).
 +exhausted(T, _A, _M)[source(S)] : S == self | tw_is_initiator(T) <- !tw_check_end(T).
 +exhausted(_, _, _).
 

@@ -96,7 +96,9 @@ tw_claim_window(W) :- tw_window0(W0) & tw_floor_ms(F) & W = math.max(W0, F / 20)
 tw_claim_window(W) :- tw_window0(W) & not tw_floor_ms(_).
 tw_window0(W) :- claim_window(W).
 tw_window0(100) :- not claim_window(_).
-tw_grantable(T, A, I, M) :- tw_member(T, M) & not tw_ended(T) & not outcome(T, A, I, _).
+tw_grantable(T, A, I, M) :- tw_member(T, M) & not tw_ended(T) & not outcome(T, A, I, _) & not tw_other_share(T, A, I, M).
+// A member takes one share of a joint action's item (teamwork.asl, tw_candidate).
+tw_other_share(T, A, share(I, _), M) :- tw_my_share(T, A, I, M) | outcome(T, A, I, _).
 
 // A request older than one already seen from M for this item is stale: no. The same one
 // again (a duplicate, or asked again): the same answer.

@@ -32,7 +32,7 @@ bool has_teamd_totals(const std::string& out, const std::string& totals) {
 TEST(TeamworkTeamdTests, CoverMissingCountsAndItemDeadlines) {
   auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/asl"), teamwork_source("tests/teamwork/projects/boxes")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_teamd_totals(r.out, "15 passed, 0 failed")) << r.out;
+  EXPECT_TRUE(has_teamd_totals(r.out, "16 passed, 0 failed")) << r.out;
 }
 
 TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {

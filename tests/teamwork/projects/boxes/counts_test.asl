@@ -5,10 +5,12 @@
 { include("spotter.asl") }
 { include("test_assert.asl") }
 
-// lifted(Member) for every box.
+// Every box lifted by two distinct members: its outcome is the shares' [by(M1, lifted(M1)),
+// by(M2, lifted(M2))].
 +!check_lifted(N) <-
-    .findall(B, outcome(move, lift, B, lifted(_)), Bs);
-    !assert_equals(N, .length(Bs)).
+    .findall(K-L, outcome(move, lift, box(K), L), Bs);
+    !assert_equals(N, .length(Bs));
+    for (.member(_-L, Bs)) { !assert_true(L = [by(M1, lifted(M1)), by(M2, lifted(M2))] & M1 \== M2) }.
 
 @[test, timeout(20000)]
 +!test_two_lifters_are_missing_and_both_join <-
@@ -65,3 +67,16 @@
 +!lose_when(Agent, N) <-
     .wait(.count(outcome(move, spot, _, _), K) & K >= N);
     .kill_agent(Agent).
+
+// Three lifters in the team (policy all): each box by two of them, never one lifter twice,
+// each share once, under delayed, overtaken and duplicated messages.
+@[test, timeout(30000), message_faults("delay=0-40,reorder=0.2,dup=0.2,seed=9")]
++!test_three_lifters_each_box_by_two_distinct_under_faults <-
+    +team_policy(all);
+    .create_agent(lifter1, "lifter.asl"); .create_agent(lifter2, "lifter.asl"); .create_agent(lifter3, "lifter.asl");
+    !check_requirements(move);
+    ?team(move, boxes, Team);
+    !assert_equals(4, .length(Team));
+    !check_lifted(3);
+    .findall(S, outcome(move, lift, share(_, S), _), Shares);
+    !assert_equals(6, .length(Shares)).

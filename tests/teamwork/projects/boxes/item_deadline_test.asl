@@ -1,5 +1,5 @@
 // Per-item deadlines in `teamd test` form: item_deadline(move, lift, Ms) at the spotter (the
-// initiator), from the moment a box is spotted; lifting takes 100 mission ms.
+// initiator), from the moment a box is spotted; lifting takes each lifter 100 mission ms.
 // Run: teamd test tests/teamwork/projects/boxes
 { include("spotter.asl") }
 { include("test_assert.asl") }
@@ -22,5 +22,5 @@
     +item_deadline(move, lift, 5000);
     .create_agent(lifter1, "lifter.asl"); .create_agent(lifter2, "lifter.asl");
     !check_requirements(move);
-    .findall(B, outcome(move, lift, B, _), Bs);
+    .findall(K, outcome(move, lift, box(K), _), Bs);
     !assert_equals(3, .length(Bs)).
