@@ -31,7 +31,8 @@ struct Loaded {
 };
 Loaded load_and_run(const std::string& name, const std::string& source) {
   Loaded out;
-  RuntimeOptions options = test_options({}, 60);
+  // 40,000 run-time adds take 1 s of CPU plain, over 60 s under TSan on a loaded machine.
+  RuntimeOptions options = test_options({}, budget(60));
   std::mutex mutex;
   options.output = [&](std::string_view line) {
     std::lock_guard lock(mutex);
