@@ -1,8 +1,11 @@
 // Belief base storage, annotation merging and removal.
 #include "logic/belief_base.h"
 
+#include <algorithm>
+
 #include "logic/bindings.h"
 #include "logic/unify.h"
+#include "terms/namespace.h"
 #include "terms/term_order.h"
 
 namespace teamd {
@@ -115,8 +118,59 @@ bool BeliefBase::build_first_index(const Entry& e) const {
 
 BeliefBase::Entry& BeliefBase::entry(const Key& key) {
   Entry& e = index_[key];
-  if (!e.all) e.all = std::make_shared<std::vector<BeliefPtr>>();
+  if (!e.all) {  // a new key: maybe of a new namespace
+    e.all = std::make_shared<std::vector<BeliefPtr>>();
+    if (teamd::has_namespace(key.functor)) [[unlikely]] {
+      const AtomId ns = namespace_of(key.functor);
+      if (!has_namespace(ns)) namespaces_.push_back(ns);
+    }
+  }
   return e;
+}
+
+std::vector<AtomId> BeliefBase::namespaces() const { return java_hash_order(namespaces_); }
+
+bool BeliefBase::has_namespace(AtomId ns) const {
+  return std::find(namespaces_.begin(), namespaces_.end(), ns) != namespaces_.end();
+}
+
+BeliefSnapshot BeliefBase::candidates_in_any_namespace(const Term& local, AtomId only) const {
+  auto out = std::make_shared<std::vector<BeliefPtr>>();
+  for (const AtomId ns : namespaces()) {
+    if (only != atoms::nil && ns != only) continue;
+    if (local.is_literal()) {
+      const Key key{qualified(ns, local.functor()), static_cast<std::uint32_t>(local.arity()), local.negated()};
+      if (auto it = index_.find(key); it != index_.end())
+        out->insert(out->end(), it->second.all->begin(), it->second.all->end());
+      continue;
+    }
+    for (const auto& [key, e] : index_)
+      if (namespace_of(key.functor) == ns) out->insert(out->end(), e.all->begin(), e.all->end());
+  }
+  return out;
+}
+
+void BeliefBase::set_namespace_prop(AtomId ns, AtomId key, Term value) {
+  for (NamespaceProp& prop : namespace_props_) {
+    if (prop.ns == ns && prop.key == key) {
+      prop.value = std::move(value);
+      return;
+    }
+  }
+  namespace_props_.push_back({ns, key, std::move(value)});
+}
+
+const Term* BeliefBase::namespace_prop(AtomId ns, AtomId key) const {
+  for (const NamespaceProp& prop : namespace_props_)
+    if (prop.ns == ns && prop.key == key) return &prop.value;
+  return nullptr;
+}
+
+std::vector<AtomId> BeliefBase::namespace_prop_keys(AtomId ns) const {
+  std::vector<AtomId> out;
+  for (const NamespaceProp& prop : namespace_props_)
+    if (prop.ns == ns) out.push_back(prop.key);
+  return out;
 }
 
 std::vector<BeliefPtr>& BeliefBase::writable(Entry& e) {

@@ -51,6 +51,20 @@ class BeliefBase {
   // Deletes every belief (not rule) that unifies with `pattern`; returns them.
   std::vector<Term> abolish(const Term& pattern);
 
+  // Namespaces (Jason's modules): the beliefs and rules of `local` (a literal of the
+  // default namespace) in every namespace, or every one for a variable; for NS::b with NS
+  // still free. Namespace by namespace, in the order of namespaces().
+  // `only`: that namespace alone (ns::X, every belief of ns).
+  BeliefSnapshot candidates_in_any_namespace(const Term& local, AtomId only = atoms::nil) const;
+  // `default` and every namespace a belief or rule was put in, in the order Jason's
+  // belief base lists them (see java_hash_order).
+  std::vector<AtomId> namespaces() const;
+  bool has_namespace(AtomId ns) const;
+  // Properties of namespaces (.namespace_set_prop): set replaces; get gives null if none.
+  void set_namespace_prop(AtomId ns, AtomId key, Term value);
+  const Term* namespace_prop(AtomId ns, AtomId key) const;
+  std::vector<AtomId> namespace_prop_keys(AtomId ns) const;
+
   // Every belief and rule, key by key, for listing and .findall over everything.
   std::vector<BeliefPtr> all() const;
   std::size_t size() const { return size_; }
@@ -109,6 +123,14 @@ class BeliefBase {
 
   std::unordered_map<Key, Entry, KeyHash> index_;
   std::size_t size_ = 0;
+  // `kqml` holds Jason's kqml rules (teamd's KQML handling is built in): listed as Jason does.
+  std::vector<AtomId> namespaces_{atoms::default_ns, atoms::kqml};
+  struct NamespaceProp {
+    AtomId ns;
+    AtomId key;
+    Term value;
+  };
+  std::vector<NamespaceProp> namespace_props_;
 };
 
 // True when a literal's annotations hold a source(...) term.

@@ -7,6 +7,7 @@
 
 #include "logic/arith.h"
 #include "terms/annotated_var.h"
+#include "terms/namespace.h"
 
 namespace teamd {
 
@@ -74,6 +75,9 @@ class Resolver {
         Args args;
         for (const Term& a : literal.args()) args.push_back(run(a, offset));
         Term annots = literal.has_annots() ? run(literal.annots(), offset) : Term();
+        if (literal.functor() == atoms::ns_functor) [[unlikely]]  // NS::b with NS bound: ns::b
+          return normalise_ns_term(Term::structure_moving(literal.functor(), {args.data(), args.size()},
+                                                          std::move(annots), literal.negated()));
         return Term::structure_moving(literal.functor(), {args.data(), args.size()}, std::move(annots), literal.negated());
       }
       case TermKind::cons:

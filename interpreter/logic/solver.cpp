@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "logic/unify.h"
+#include "terms/namespace.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
 
@@ -347,12 +348,12 @@ namespace {
 // the namespace when the other side is a list of three (Literal.getAsListOfTerms). A
 // negated literal's functor is the negated atom (~f).
 Term univ_list(const Term& literal, bool with_namespace) {
-  static const Term default_namespace = Term::atom("default");
   std::vector<Term> args(literal.args().begin(), literal.args().end());
-  Term functor = literal.negated() ? Term::structure(literal.functor(), std::vector<Term>{}, Term(), true)
-                                   : Term::atom(literal.functor());
+  const AtomId local = local_name(literal.functor());  // ns::b: the namespace apart
+  Term functor = literal.negated() ? Term::structure(local, std::vector<Term>{}, Term(), true)
+                                   : Term::atom(local);
   if (!with_namespace) return Term::list({std::move(functor), Term::list(args), literal.annots()});
-  return Term::list({default_namespace, std::move(functor), Term::list(args), literal.annots()});
+  return Term::list({literal_namespace(literal), std::move(functor), Term::list(args), literal.annots()});
 }
 
 // The literal a =.. list describes: [Namespace,] Functor, Args, Annots (the namespace,
@@ -374,6 +375,10 @@ std::optional<Term> literal_of_univ(const Term& list) {
     negated = true;
   } else {
     return std::nullopt;
+  }
+  if (at == 1) {  // [ns, f, ...]: f in namespace ns
+    if (!parts[0].is_atom()) return std::nullopt;
+    name = qualified(parts[0].atom_id(), name);
   }
   std::vector<Term> args = parts.size() > at + 1 ? list_items(parts[at + 1]) : std::vector<Term>{};
   Term annots = parts.size() > at + 2 ? parts[at + 2] : Term();
@@ -429,11 +434,39 @@ bool Query::solve_relation(const Term& expr, std::uint32_t offset) {
   }
 }
 
+namespace {
+
+// NS::b with a part bound or not: the beliefs of ns::b once both are known, else those of
+// b in every namespace (or all, for NS::X). Nothing for a term that is not a literal.
+std::optional<BeliefSnapshot> ns_candidates(const BeliefBase& beliefs, const Term& literal,
+                                            std::uint32_t offset, const Bindings& env) {
+  if (!is_ns_term(literal)) return std::nullopt;
+  const auto ns = env.deref(literal.arg(0), offset);
+  const auto inner = env.deref(literal.arg(1), offset);
+  if (!inner.term->is_var() && !inner.term->is_literal()) return std::nullopt;
+  if (ns.term->is_atom() && inner.term->is_literal()) {
+    const Term key = in_namespace(*ns.term, *inner.term);
+    const Term* first_arg = key.arity() > 0 ? env.deref(key.arg(0), inner.offset).term : nullptr;
+    return beliefs.candidates(key, first_arg);
+  }
+  if (ns.term->is_atom()) return beliefs.candidates_in_any_namespace(*inner.term, ns.term->atom_id());
+  if (!ns.term->is_var()) return BeliefSnapshot(std::make_shared<const std::vector<BeliefPtr>>());
+  return beliefs.candidates_in_any_namespace(*inner.term);
+}
+
+}  // namespace
+
 bool Query::solve_literal(const Term& literal, std::uint32_t offset) {
   if (is_internal_action_name(literal.functor())) {
     auto source = host_.formula_action(literal, offset, env_);
     if (!source) return fail_with(source.error().message);
     return push_choice(std::make_unique<ActionAlternatives>(std::move(*source)));
+  }
+  if (literal.functor() == atoms::ns_functor) [[unlikely]] {
+    if (auto candidates = ns_candidates(host_.belief_base(), literal, offset, env_)) {
+      if ((*candidates)->empty()) return false;
+      return push_choice(std::make_unique<ClauseAlternatives>(literal, offset, std::move(*candidates)));
+    }
   }
   const Term* first_arg = nullptr;
   if (literal.arity() > 0) first_arg = env_.deref(literal.arg(0), offset).term;

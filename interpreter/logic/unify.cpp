@@ -8,6 +8,7 @@
 
 #include "logic/arith.h"
 #include "terms/annotated_var.h"
+#include "terms/namespace.h"
 
 namespace teamd {
 namespace {
@@ -67,6 +68,32 @@ bool unify_annotated_var(const Term& a, std::uint32_t ao, const Term& b, std::ui
       Term::structure(other.functor(), other.args(), Term(), other.negated() && !avar.negated()),
       oo);
   return true;
+}
+
+// A plain variable is in the default namespace: it takes no literal of another (Jason's
+// Unifier.bind; NS::X takes it without its namespace).
+inline bool in_other_namespace(const Term& value) {
+  return value.is_literal() && has_namespace(value.functor());
+}
+
+// NS::L (a namespace or literal part still a variable) against a literal: NS takes the
+// literal's namespace (`default` for none) and L the literal in the default namespace, as
+// Jason's unifier unifies namespaces and then the literals.
+bool unify_ns_term(const Term& a, std::uint32_t ao, const Term& b, std::uint32_t bo, Bindings& env,
+                   bool with_annots) {
+  const bool a_is_ns = is_ns_term(a);
+  const Term& ns_term = a_is_ns ? a : b;
+  const std::uint32_t no = a_is_ns ? ao : bo;
+  const Term& other = a_is_ns ? b : a;
+  const std::uint32_t oo = a_is_ns ? bo : ao;
+  if (is_ns_term(other) || !other.is_literal()) return false;
+  const Term ns = literal_namespace(other);
+  // A local namespace (#Nname) is no variable's value (Jason's Unifier.bind).
+  if (atom_name(ns.atom_id())[0] == '#' && env.deref(ns_term.arg(0), no).term->is_var()) return false;
+  if (!unify_loop(ns_term.arg(0), no, ns, 0, env, false)) return false;
+  const Term local = in_namespace(Term::atom(atoms::default_ns), other);
+  return a_is_ns ? unify_loop(ns_term.arg(1), no, local, oo, env, with_annots)
+                 : unify_loop(local, oo, ns_term.arg(1), no, env, with_annots);
 }
 
 // Beyond this nesting plain_match gives up, and the general loop (its own work stack)
@@ -144,8 +171,14 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
     bool matched = true;
     if (a.is_var()) {
       const std::uint32_t sa = da.offset + a.var_index();
-      if (!(b.is_var() && db.offset + b.var_index() == sa)) env.bind(sa, b, db.offset);
+      if (b.is_var()) {
+        if (db.offset + b.var_index() != sa) env.bind(sa, b, db.offset);
+      } else {
+        if (in_other_namespace(b)) [[unlikely]] return false;
+        env.bind(sa, b, db.offset);
+      }
     } else if (b.is_var()) {
+      if (in_other_namespace(a)) [[unlikely]] return false;
       env.bind(db.offset + b.var_index(), a, da.offset);
     } else if (!deep && a.is_plain() && b.is_plain()) {
       const Plain r = plain_match(a, b, env, with_annots, 0);
@@ -157,8 +190,12 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
       }
     } else if (a.is_literal() && b.is_literal()) {
       if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated()) {
-        if (!is_annotated_var(a) && !is_annotated_var(b)) return false;
-        if (!unify_annotated_var(a, da.offset, b, db.offset, env, with_annots)) return false;
+        if (!is_annotated_var(a) && !is_annotated_var(b)) {
+          if (!is_ns_term(a) && !is_ns_term(b)) return false;
+          if (!unify_ns_term(a, da.offset, b, db.offset, env, with_annots)) return false;
+        } else if (!unify_annotated_var(a, da.offset, b, db.offset, env, with_annots)) {
+          return false;
+        }
         if (work.empty()) return true;
         w = work.back();
         work.pop_back();

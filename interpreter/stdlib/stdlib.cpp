@@ -18,6 +18,7 @@ void register_standard_library(IaRegistry& registry) {
   register_goals(registry);
   register_plans(registry);
   register_mas(registry);
+  register_namespaces(registry);
 }
 
 }  // namespace teamd

@@ -209,6 +209,14 @@ inline auto const set_var = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::var;
   _val(ctx).text = _attr(ctx);
 };
+// ns::b, NS::b: what was read as the functor (or variable) is the namespace.
+inline auto const functor_to_ns = [](auto& ctx) {
+  _val(ctx).ns_var = _val(ctx).kind == ast::NodeKind::var;
+  _val(ctx).ns = _val(ctx).text;
+  _val(ctx).has_ns = true;
+};
+// ::X: a variable only after the `::` of the module's namespace.
+inline auto const after_abstract_ns = x3::eps[([](auto& ctx) { x3::_pass(ctx) = _val(ctx).has_ns; })];
 inline auto const push_item = [](auto& ctx) { append(arena_of(ctx), _val(ctx), _attr(ctx)); };
 inline auto const set_args = [](auto& ctx) {
   for (const ast::Node& arg : _attr(ctx)) raise_depth(_val(ctx), arg);
@@ -327,6 +335,12 @@ inline auto const set_context = [](auto& ctx) { _val(ctx).context = std::move(_a
 inline auto const set_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ctx)); };
 inline auto const set_goal = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
 inline auto const set_directive = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
+inline auto const set_begin = [](auto& ctx) { _val(ctx).block = 'b'; };
+inline auto const set_end = [](auto& ctx) {
+  _val(ctx).block = 'e';
+  _val(ctx).literal.kind = ast::NodeKind::literal;
+  _val(ctx).literal.text = "end";
+};
 inline auto const push_component = [](auto& ctx) {
   const auto& tracker = x3::get<x3::error_handler_tag>(ctx).get();
   if (tracker.sink) {

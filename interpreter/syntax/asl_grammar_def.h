@@ -107,7 +107,11 @@ auto const number_def = mark >> number_chars[actions::make_number];
 auto const string_body_def = string_token("an escape sequence (\\n \\t \\\" \\\\ ...)");
 auto const string_lit_def = mark >> (string_body[actions::make_string]);
 
-auto const ns_guard = -(&lit("::") >> reject("namespaces (ns::name) are not supported"));
+// After `ns::` or `NS::`: the literal (maybe ~negated) or a variable.
+auto const ns_rest = (lit('~')[actions::set_negated] > functor_name[actions::set_functor]) |
+                     functor_name[actions::set_functor] | var_name[actions::set_var] |
+                     expected("a literal or a variable after '::'");
+auto const ns_suffix = lexeme[lit("::") >> !lit(':')][actions::functor_to_ns] > ns_rest;
 auto const clause_end_def = lexeme['.' >> !idchar];
 auto const plan_end_def = clause_end;
 
@@ -135,14 +139,15 @@ auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_"
 
 auto const args_def = term[actions::push_item] >> *(',' > term[actions::push_item]);
 auto const literal_def =
-mark >> literal_start >> functor_name[actions::set_functor] >> ns_guard >>
+mark >> literal_start >> ((functor_name[actions::set_functor] >> -ns_suffix) | (actions::after_abstract_ns >> var_name[actions::set_var])) >>
     -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots]);
 // ~X, ~X[a]: tried after literal and variable, so that neither pays for it.
 auto const negated_variable_def =
-mark >> (lit('~')[actions::set_negated] >> var_name[actions::set_var] >> ns_guard >>
+mark >> (lit('~')[actions::set_negated] >> var_name[actions::set_var] >>
          -(&lit('[') >> list[actions::set_annots]));
 auto const variable_def =
-mark >> (    var_name[actions::set_var] >> ns_guard >> -(&lit('[') >> list[actions::set_annots]));
+mark >> (    var_name[actions::set_var] >> -(ns_suffix >> -(lit('(') > args[actions::set_args] > ')')) >>
+         -(&lit('[') >> list[actions::set_annots]));
 auto const goal_literal_def = literal | variable | negated_variable;
 auto const list_def = mark >> (lit('[')[actions::set_list] >> -(arith[actions::push_arg] % ',') >>
                       -(lit('|') > list_tail[actions::set_tail]) > ']');
@@ -209,9 +214,8 @@ auto const plan_def = plan_parts > plan_end;
 auto const clause_def = goal_literal >> -(lit(":-") > term) > clause_end;
 auto const initial_goal_def = mark >> (lit('!') > goal_literal[actions::set_goal] > clause_end);
 auto const directive_def =
-mark >> (    lit('{') > ((kw("begin") >> reject("block directives ({ begin ... } ... { end }) are not supported")) |
-                (kw("end") >> reject("block directives ({ begin ... } ... { end }) are not supported")) |
-                literal[actions::set_directive] | expected("a directive")) > '}');
+mark >> (    lit('{') > ((kw("begin")[actions::set_begin] > literal[actions::set_directive]) |
+                kw("end")[actions::set_end] | literal[actions::set_directive] | expected("a directive")) > '}');
 auto const end_of_agent_def = x3::eoi;
 auto const end_of_text_def = x3::eoi;
 auto const agent_rule_def = *((&lit('{') >> directive[actions::push_component]) |

@@ -92,9 +92,12 @@ struct Node : x3::position_tagged {
   bool has_annots = false;  // literal/var: an annotation list was written
   bool has_tail = false;    // list: the last element of args is the tail after '|'
   bool has_annot_tail = false;  // literal/var: the last of annots is the tail after '|'
+  bool has_ns = false;      // literal/var: written ns::b, NS::b or ::b (ns empty)
+  bool ns_var = false;      // the namespace is a variable (NS::b)
   std::uint32_t depth = 0;  // height of the tree below (0 for a leaf), bounded while parsing
   double number = 0;
   std::string_view text;
+  std::string_view ns;  // the namespace written before '::' (empty for ::b)
   NodeList args;
   NodeList annots;  // annotation items (the last is the tail when has_annot_tail)
   Node* next = nullptr;  // the following node of the NodeList this node is in
@@ -149,6 +152,7 @@ struct Goal : x3::position_tagged {
 
 struct Directive : x3::position_tagged {
   Node literal;
+  char block = ' ';  // 'b' for { begin d }, 'e' for { end }
 };
 
 using Component = std::variant<Clause, Goal, Plan, Directive>;

@@ -2,12 +2,14 @@
 #include "syntax/lower.h"
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 
 #include <boost/container/small_vector.hpp>
 
 #include "logic/arith_functions.h"
 #include "terms/annotated_var.h"
+#include "terms/namespace.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
 
@@ -96,11 +98,20 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
     case ast::NodeKind::var:
       if (node.has_annots || node.negated) [[unlikely]]
         return annotated_var(node, scope);
+      if (node.has_ns) [[unlikely]]
+        return namespaced(node, scope.variable(node.text, ast::offset_of(node)), scope);
       return scope.variable(node.text, ast::offset_of(node));
     case ast::NodeKind::literal:
       return literal(node, scope);
-    case ast::NodeKind::list:
-      return list(node, scope);
+    case ast::NodeKind::list: {
+      if (ns_context_ == atoms::default_ns) [[likely]]
+        return list(node, scope);
+      const AtomId outer = ns_context_;  // list items are terms: no namespace of the module
+      ns_context_ = atoms::default_ns;
+      Term out = list(node, scope);
+      ns_context_ = outer;
+      return out;
+    }
     case ast::NodeKind::plan_term: {
       static const AtomId plan_functor = intern("$plan");
       return Term::structure(plan_functor, {Term::string(node.text)});
@@ -111,6 +122,8 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
     }
     case ast::NodeKind::unary:
     case ast::NodeKind::binary: {
+      if (ns_ != atoms::default_ns && is_relational(node.op)) [[unlikely]]
+        return relation(node, scope);
       Term operands[2];  // a unary node has one, a binary node two
       std::size_t count = 0;
       for (const ast::Node& operand : node.args) operands[count++] = term(operand, scope);
@@ -157,11 +170,25 @@ Term Lowering::lower_annots(const ast::Node& node, VarScope& scope) {
 }
 
 Term Lowering::literal(const ast::Node& node, VarScope& scope) {
+  // Arguments and annotations are terms: the module's namespace is not theirs (Jason).
+  const AtomId context = ns_context_;
+  ns_context_ = atoms::default_ns;
   TermBuffer args;
   for (const ast::Node& arg : node.args) args.push_back(term(arg, scope));
   Term annots;
   if (!node.annots.empty()) annots = lower_annots(node, scope);
-  const AtomId functor = atoms_.get(node.text);
+  ns_context_ = context;
+  AtomId functor = atoms_.get(node.text);
+  if (!node.text.empty() && node.text[0] == 't' && args.empty() && !node.negated &&
+      !node.has_annots && node.text == "this_ns") [[unlikely]]
+    return Term::atom(ns_);  // the namespace of the module (Jason's thisnamespace)
+  if ((node.has_ns || context != atoms::default_ns) && !is_internal_action_text(node.text)) [[unlikely]] {
+    Term plain = Term::structure_moving(functor, std::span<Term>(args.data(), args.size()),
+                                        std::move(annots), node.negated);
+    return namespaced(node, std::move(plain), scope);
+  }
+  if (context != atoms::default_ns && node.text == ".include" && args.size() == 1) [[unlikely]]
+    args.push_back(Term::atom(context));  // .include("f") in a module: into its namespace
   // Only math.*, system.time and .length/.count are functions: test the first character
   // before the table.
   if (!node.negated && !node.has_annots && !node.text.empty() &&
@@ -173,6 +200,79 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
     if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");
   }
   return Term::structure_moving(functor, std::span<Term>(args.data(), args.size()), std::move(annots), node.negated);
+}
+
+// ---- Namespaces -------------------------------------------------------------------------
+
+unsigned next_namespace_id() {
+  static std::atomic<unsigned> counter{0};  // process-wide, as Jason's (NameSpace.nsCounter)
+  return ++counter;
+}
+
+AtomId Lowering::declare_local(AtomId ns) {
+  for (const auto& [name, local] : local_)
+    if (name == ns) return local;
+  const AtomId local = intern("#" + std::to_string(next_namespace_id()) + std::string(atom_name(ns)));
+  local_.emplace_back(ns, local);
+  return local;
+}
+
+void Lowering::declare_global(AtomId ns) {
+  std::erase_if(local_, [&](const auto& entry) { return entry.first == ns; });
+}
+
+AtomId Lowering::map_local(AtomId ns) const {
+  for (const auto& [name, local] : local_)
+    if (name == ns) return local;
+  return ns;
+}
+
+// The namespace a literal's `ns::`, `::` or none gives it (an atom; not for NS::).
+AtomId Lowering::written_namespace(const ast::Node& node) {
+  if (!node.has_ns) return map_local(ns_context_);
+  if (node.ns.empty() || node.ns == "this_ns") return map_local(ns_);
+  if (node.ns == "default") return atoms::default_ns;
+  return map_local(atoms_.get(node.ns));
+}
+
+// `plain` (the literal or variable as written, unqualified) in its namespace: the
+// qualified literal, or "::"(NS, L) while a part is a variable. Jason's keywords (source,
+// self, tell, ...) stay in the default namespace.
+Term Lowering::namespaced(const ast::Node& node, Term plain, VarScope& scope) {
+  if (node.ns_var) {
+    Term ns = scope.variable(node.ns, ast::offset_of(node));
+    return Term::structure(atoms::ns_functor, {std::move(ns), std::move(plain)});
+  }
+  const AtomId ns = written_namespace(node);
+  if (plain.is_var()) {
+    if (ns == atoms::default_ns && node.ns == "default") return plain;
+    return Term::structure(atoms::ns_functor, {Term::atom(ns), std::move(plain)});
+  }
+  static const std::pair<std::string_view, std::size_t> keywords[] = {
+      {"atomic", 0}, {"breakpoint", 0}, {"all_unifs", 0}, {"default", 0}, {"source", 1},
+      {"self", 0},   {"percept", 0},    {"tell", 0},      {"untell", 0},  {"achieve", 0},
+      {"unachieve", 0}, {"askOne", 0},  {"askAll", 0},    {"askHow", 0},  {"tellHow", 0},
+      {"untellHow", 0}};
+  for (const auto& [name, arity] : keywords)
+    if (node.text == name && plain.arity() == arity) return plain;
+  return in_namespace(Term::atom(ns), plain);
+}
+
+// A relation's operands are terms, not literals: the module's namespace is not theirs,
+// and one written in it loses it (Jason's parser strips it).
+Term Lowering::relation(const ast::Node& node, VarScope& scope) {
+  const AtomId context = ns_context_;
+  ns_context_ = atoms::default_ns;
+  Term operands[2];
+  std::size_t count = 0;
+  for (const ast::Node& operand : node.args) {
+    Term t = term(operand, scope);
+    if (t.is_literal() && namespace_of(t.functor()) == map_local(ns_))
+      t = in_namespace(Term::atom(atoms::default_ns), t);
+    operands[count++] = std::move(t);
+  }
+  ns_context_ = context;
+  return Term::expr_moving(node.op, std::span<Term>(operands, count));
 }
 
 // X[a], ~X: "$avar"(X)[a], negated for ~X (see is_annotated_var in term.h).

@@ -61,6 +61,10 @@ class VarScope {
   boost::container::small_vector<AtomId, 8> names_;
 };
 
+// A number for a fresh namespace name (#Nname of a local one, nsN of include(F, Var)),
+// process-wide as Jason's.
+unsigned next_namespace_id();
+
 class Lowering {
  public:
   Lowering(const SourceText& source, std::vector<Diagnostic>& diagnostics);
@@ -69,6 +73,27 @@ class Lowering {
   Clause clause(const ast::Clause& clause);
   InitialGoal goal(const ast::Goal& goal);
   PlanPtr plan(const ast::Plan& plan, bool warn_singletons);
+
+  // Namespaces (Jason's modules): the namespace of this file's literals (an include's
+  // `ns`, a { begin namespace(ns) } block's), which `::b` and `this_ns` name too.
+  AtomId current_namespace() const { return ns_; }
+  void set_namespace(AtomId ns) { ns_ = ns_context_ = ns; }
+  // Declares `ns` local to this file (a fresh name #Nns, as Jason's) or global again, and
+  // gives the name a namespace written `ns` stands for here.
+  AtomId declare_local(AtomId ns);
+  void declare_global(AtomId ns);
+  AtomId map_local(AtomId ns) const;
+  // { begin namespace(ns) } ... { end }: the namespace inside the block.
+  void begin_namespace(AtomId ns) {
+    saved_ns_.push_back(ns_);
+    set_namespace(ns);
+  }
+  bool end_namespace() {
+    if (saved_ns_.empty()) return false;
+    set_namespace(saved_ns_.back());
+    saved_ns_.pop_back();
+    return true;
+  }
 
   SourcePos pos(std::uint32_t offset);
   void error(std::uint32_t offset, std::string message);
@@ -81,6 +106,9 @@ class Lowering {
   [[gnu::noinline]] Term list(const ast::Node& node, VarScope& scope);
   [[gnu::noinline]] Term annotated_var(const ast::Node& node, VarScope& scope);
   [[gnu::noinline]] Term lower_annots(const ast::Node& node, VarScope& scope);
+  [[gnu::noinline]] Term namespaced(const ast::Node& node, Term plain, VarScope& scope);
+  [[gnu::noinline]] Term relation(const ast::Node& node, VarScope& scope);
+  AtomId written_namespace(const ast::Node& node);
   // A literal (or variable) where a belief, goal or trigger is required.
   Term required_literal(const ast::Node& node, VarScope& scope, const char* what);
   BodyPtr body(const ast::Body& steps, VarScope& scope);
@@ -94,7 +122,11 @@ class Lowering {
   std::vector<Diagnostic>& diagnostics_;
   AtomId file_;
   AtomCache atoms_;
-  std::uint32_t last_line_ = 1;  // the line of the last pos(), where the next is looked for first
+  std::uint32_t last_line_ = 1;
+  AtomId ns_ = atoms::default_ns;          // this file's (or block's) namespace
+  AtomId ns_context_ = atoms::default_ns;  // what an unqualified literal here gets
+  std::vector<std::pair<AtomId, AtomId>> local_;  // local namespace -> its #N name
+  std::vector<AtomId> saved_ns_;                   // outside the open begin blocks  // the line of the last pos(), where the next is looked for first
 };
 
 }  // namespace teamd::syntax

@@ -46,12 +46,15 @@ class AgentLoader {
   AgentLoader(const ParseOptions& options, AgentProgram& program, std::vector<Diagnostic>& diagnostics)
       : options_(options), program_(program), diagnostics_(diagnostics) {}
 
-  void load_file(const std::string& path, const SourceText* from, std::uint32_t at);
-  void load_text(std::string_view text, const std::string& file);
+  void load_file(const std::string& path, const SourceText* from, std::uint32_t at,
+                 AtomId ns = atoms::default_ns);
+  void load_text(std::string_view text, const std::string& file, AtomId ns = atoms::default_ns);
 
  private:
   void lower_component(const ast::Component& component, Lowering& lower, const SourceText& source);
   void directive(const ast::Directive& directive, Lowering& lower, const SourceText& source);
+  void include(const ast::Node& literal, Lowering& lower, const SourceText& source);
+  void namespace_directive(const ast::Directive& directive, Lowering& lower);
 
   const ParseOptions& options_;
   AgentProgram& program_;
@@ -60,7 +63,8 @@ class AgentLoader {
   std::vector<std::string> chain_names_;  // the same, as written
 };
 
-void AgentLoader::load_file(const std::string& path, const SourceText* from, std::uint32_t at) {
+void AgentLoader::load_file(const std::string& path, const SourceText* from, std::uint32_t at,
+                            AtomId ns) {
   const std::string canonical = canonical_path(path);
   for (std::size_t i = 0; i < chain_.size(); ++i) {
     if (chain_[i] != canonical) continue;
@@ -86,12 +90,12 @@ void AgentLoader::load_file(const std::string& path, const SourceText* from, std
   program_.files.push_back(path);
   chain_.push_back(canonical);
   chain_names_.push_back(path);
-  load_text(text, path);
+  load_text(text, path, ns);
   chain_.pop_back();
   chain_names_.pop_back();
 }
 
-void AgentLoader::load_text(std::string_view text, const std::string& file) {
+void AgentLoader::load_text(std::string_view text, const std::string& file, AtomId ns) {
   SourceText source(text, file);
   const ScanResult scan = prescan(text, options_.max_nesting);
   if (scan.problem) {
@@ -101,6 +105,7 @@ void AgentLoader::load_text(std::string_view text, const std::string& file) {
   run_parse(text, scan.max_depth, [&] {
     guarded(source, diagnostics_, [&] {
       Lowering lower(source, diagnostics_);
+      lower.set_namespace(ns);
       const std::function<void(ast::Component&&)> sink = [&](ast::Component&& component) {
         lower_component(component, lower, source);
       };
@@ -128,21 +133,79 @@ void AgentLoader::lower_component(const ast::Component& component, Lowering& low
   }
 }
 
-// { include("file.asl") }: the only directive teamd runs.
+// { include("file.asl"[, ns]) }, { namespace(ns[, local|global]) } and
+// { begin namespace(ns[, local|global]) } ... { end }: the directives teamd runs.
 void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, const SourceText& source) {
   const ast::Node& literal = directive.literal;
   const std::uint32_t at = ast::offset_of(literal);
+  if (directive.block == 'e') {
+    if (!lower.end_namespace()) lower.error(at, "{ end } without a { begin ... }");
+    return;
+  }
+  if (literal.text == "namespace") {
+    namespace_directive(directive, lower);
+    return;
+  }
+  if (directive.block == 'b') {
+    lower.error(at, "unsupported block directive '" + std::string(literal.text) +
+                        "' (only { begin namespace(ns) } ... { end } is supported)");
+    return;
+  }
   if (literal.text != "include") {
-    lower.error(at, "unsupported directive '" + std::string(literal.text) + "' (only include is supported)");
+    lower.error(at, "unsupported directive '" + std::string(literal.text) +
+                        "' (only include and namespace are supported)");
     return;
   }
+  include(literal, lower, source);
+}
+
+// namespace(ns, local) makes ns, in this file, a name of its own that no other file sees
+// (#Nns, as Jason names it); global makes it shared again. With begin, the components up
+// to { end } are in ns.
+void AgentLoader::namespace_directive(const ast::Directive& directive, Lowering& lower) {
+  const ast::Node& literal = directive.literal;
+  const std::uint32_t at = ast::offset_of(literal);
+  const auto arg = literal.args.begin();
+  if (literal.args.empty() || literal.args.size() > 2 || arg->kind != ast::NodeKind::literal ||
+      !arg->args.empty() || arg->has_ns) {
+    lower.error(at, "namespace expects an atom and optionally local or global: { begin namespace(ns, local) }");
+    return;
+  }
+  AtomId ns = intern(arg->text);
   if (literal.args.size() == 2) {
-    lower.error(at, "include with a namespace (include(file, ns)) is not supported");
+    const ast::Node& type = literal.args.back();
+    if (type.kind != ast::NodeKind::literal || (type.text != "local" && type.text != "global")) {
+      lower.error(ast::offset_of(type), "the second argument of namespace must be local or global");
+      return;
+    }
+    if (type.text == "local") {
+      ns = lower.declare_local(ns);
+    } else {
+      lower.declare_global(ns);
+    }
+  }
+  if (directive.block == 'b') lower.begin_namespace(ns);
+}
+
+void AgentLoader::include(const ast::Node& literal, Lowering& lower, const SourceText& source) {
+  const std::uint32_t at = ast::offset_of(literal);
+  if (literal.args.empty() || literal.args.size() > 2 || literal.args.front().kind != ast::NodeKind::string) {
+    lower.error(at, "include expects a string and optionally a namespace: { include(\"file.asl\", ns) }");
     return;
   }
-  if (literal.args.size() != 1 || literal.args.front().kind != ast::NodeKind::string) {
-    lower.error(at, "include expects one string argument: { include(\"file.asl\") }");
-    return;
+  // The including file's namespace, or the one given (a variable: a fresh one, nsN).
+  AtomId ns = lower.current_namespace();
+  if (literal.args.size() == 2) {
+    const ast::Node& given = literal.args.back();
+    if (given.kind == ast::NodeKind::var && !given.has_ns) {
+      ns = intern("ns" + std::to_string(next_namespace_id()));
+    } else if (given.kind == ast::NodeKind::literal && given.args.empty() && !given.has_ns &&
+               !given.negated && !given.has_annots) {
+      ns = intern(given.text);
+    } else {
+      lower.error(ast::offset_of(given), "the namespace of include must be an atom or a variable");
+      return;
+    }
   }
   const std::string name(literal.args.front().text);
   std::vector<fs::path> candidates;
@@ -166,7 +229,7 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
   for (const fs::path& candidate : candidates) {
     std::error_code ec;
     if (fs::is_regular_file(candidate, ec)) {
-      load_file(candidate.lexically_normal().string(), &source, at);
+      load_file(candidate.lexically_normal().string(), &source, at, ns);
       return;
     }
   }
@@ -174,6 +237,10 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
   for (const fs::path& candidate : candidates)
     searched += (searched.empty() ? "" : ", ") + candidate.lexically_normal().string();
   lower.error(ast::offset_of(literal.args.front()), "included file '" + name + "' not found (searched " + searched + ")");
+}
+
+AtomId module_namespace(const ParseOptions& options) {
+  return options.module_namespace.empty() ? atoms::default_ns : intern(options.module_namespace);
 }
 
 template <class T, class Parse>
@@ -220,7 +287,7 @@ ParseResult<AgentProgram> parse_agent_file(const std::string& path, const ParseO
   ParseResult<AgentProgram> result;
   AgentProgram program;
   syntax::AgentLoader loader(options, program, result.diagnostics);
-  loader.load_file(path, nullptr, 0);
+  loader.load_file(path, nullptr, 0, syntax::module_namespace(options));
   if (!program.files.empty()) result.value = std::move(program);
   return result;
 }
@@ -231,7 +298,7 @@ ParseResult<AgentProgram> parse_agent_text(std::string_view text, const std::str
   AgentProgram program;
   if (!file_name.empty()) program.files.push_back(file_name);
   syntax::AgentLoader loader(options, program, result.diagnostics);
-  loader.load_text(text, file_name);
+  loader.load_text(text, file_name, syntax::module_namespace(options));
   result.value = std::move(program);
   return result;
 }

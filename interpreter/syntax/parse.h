@@ -40,6 +40,9 @@ struct ParseOptions {
   // When not empty, every file read (the agent file and its includes) must resolve, symbolic
   // links followed, inside one of these folders; any other is refused unread (.create_agent).
   std::vector<std::string> allowed_roots;
+  // The namespace the file's components go into (Jason's include(F, ns) and .include/2);
+  // empty for the default namespace.
+  std::string module_namespace;
 };
 
 // Whether `path` resolves (symbolic links followed) inside one of `roots`.

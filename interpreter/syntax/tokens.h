@@ -304,8 +304,9 @@ struct operator_token : x3::parser<operator_token<arithmetic_only>> {
   }
 };
 
-// The start of a literal, before its functor: refuses `::name` and `~Var` with their
-// messages, and takes a strong negation `~` (setting the literal's flag). Never fails.
+// The start of a literal, before its functor: takes `::` (the module's namespace: sets the
+// literal's has_ns) and a strong negation `~` (setting the literal's flag); refuses `~Var`
+// (the negated_variable rule's). Fails only there.
 struct literal_start_token : x3::parser<literal_start_token> {
   using attribute_type = x3::unused_type;
   static bool const has_attribute = false;
@@ -314,8 +315,10 @@ struct literal_start_token : x3::parser<literal_start_token> {
   bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext& rcontext,
              Attribute&) const {
     x3::skip_over(first, last, context);
-    if (last - first >= 2 && first[0] == ':' && first[1] == ':')
-      reject_at(first, "namespaces (ns::name) are not supported");
+    if (last - first >= 2 && first[0] == ':' && first[1] == ':') {
+      first += 2;
+      if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>) rcontext.has_ns = true;
+    }
     if (first == last || *first != '~') return true;
     // ~X: not a literal, the negated_variable rule's (see asl_grammar_def.h).
     const char* after = skip_blanks(first + 1, last);

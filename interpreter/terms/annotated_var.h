@@ -16,7 +16,12 @@ inline constexpr AtomId avar_functor = 16;
 inline bool is_annotated_var(const Term& t) noexcept {
   return t.is_structure() && t.functor() == avar_functor;
 }
-// A plain or annotated variable: what a variable trigger (`+!X`, `-!P[error(E)]`) holds.
-inline bool is_var_literal(const Term& t) noexcept { return t.is_var() || is_annotated_var(t); }
+// A plain or annotated variable: what a variable trigger (`+!X`, `-!P[error(E)]`) holds;
+// also NS::b and ns::X (a namespace or literal still a variable), which Jason's plan library
+// keeps with the variable triggers.
+inline bool is_var_literal(const Term& t) noexcept {
+  return t.is_var() || is_annotated_var(t) ||
+         (t.is_structure() && t.functor() == atoms::ns_functor && t.arity() == 2);
+}
 
 }  // namespace teamd

@@ -16,6 +16,10 @@ namespace {
 struct AtomEntry {
   std::string text;
   bool internal_action = false;
+  // "ns::name": the ids of ns and of name (a namespace-qualified functor, see atom.h).
+  bool qualified = false;
+  AtomId ns = 0;
+  AtomId local = 0;
 };
 
 // Chunk k holds kFirstChunk << k entries, so a program with a few hundred atoms touches
@@ -42,24 +46,43 @@ class AtomTable {
  public:
   AtomTable() {
     ids_.reserve(kFirstChunk);
-    static constexpr std::array<std::string_view, 18> fixed = {
+    static constexpr std::array<std::string_view, 20> fixed = {
         "[]",   "true",   "false",  "source",  "self",      "percept",  "_",         "url",
         "atomic", "error", "error_msg", "code", "code_src", "code_line", "kqml", "count",
         "$avar",  // id 16: avar_functor in terms/annotated_var.h
-        ":-"};    // id 17: rule_functor in terms/rule_term.h
+        ":-",     // id 17: rule_functor in terms/rule_term.h
+        "::",     // id 18: atoms::ns_functor
+        "default"};  // id 19: atoms::default_ns
     for (auto name : fixed) intern(name);
   }
 
   AtomId intern(std::string_view name) {
-    std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
     if (auto it = ids_.find(name); it != ids_.end()) return it->second;
+    // "ns::name" (not "::" itself, nor a quoted atom): its parts are interned first, so
+    // that qualified() and the namespace views are lock-free reads.
+    AtomId ns = 0, local = 0;
+    bool qualified = false;
+    if (const auto sep = name.find("::"); sep != std::string_view::npos && sep > 0 &&
+                                          sep + 2 < name.size() && name[0] != '\'' &&
+                                          name[0] != '"') {
+      lock.unlock();
+      ns = intern(name.substr(0, sep));
+      local = intern(name.substr(sep + 2));
+      qualified = true;
+      lock.lock();
+      if (auto it = ids_.find(name); it != ids_.end()) return it->second;
+    }
     const auto id = static_cast<AtomId>(size_.load(std::memory_order_relaxed));
     const Slot at = slot_of(id);
     if (at.chunk >= kMaxChunks) throw std::length_error("atom table full");
     if (!chunks_[at.chunk]) chunks_[at.chunk] = std::make_unique<AtomEntry[]>(kFirstChunk << at.chunk);
     AtomEntry& entry = chunks_[at.chunk][at.index];
     entry.text = std::string(name);
-    entry.internal_action = !name.empty() && name.find('.') != std::string_view::npos;
+    entry.internal_action = !qualified && !name.empty() && name.find('.') != std::string_view::npos;
+    entry.qualified = qualified;
+    entry.ns = ns;
+    entry.local = local;
     ids_.emplace(std::string_view(entry.text), id);
     size_.store(id + 1, std::memory_order_release);
     return id;
@@ -87,5 +110,26 @@ AtomTable& table() {
 AtomId intern(std::string_view name) { return table().intern(name); }
 std::string_view atom_name(AtomId id) { return table().entry(id).text; }
 bool is_internal_action_name(AtomId id) { return table().entry(id).internal_action; }
+
+bool has_namespace(AtomId id) { return table().entry(id).qualified; }
+
+AtomId namespace_of(AtomId id) {
+  const AtomEntry& entry = table().entry(id);
+  return entry.qualified ? entry.ns : atoms::default_ns;
+}
+
+AtomId local_name(AtomId id) {
+  const AtomEntry& entry = table().entry(id);
+  return entry.qualified ? entry.local : id;
+}
+
+AtomId qualified(AtomId ns, AtomId functor) {
+  const AtomId local = local_name(functor);
+  if (ns == atoms::default_ns) return local;
+  std::string name(atom_name(ns));
+  name += "::";
+  name += atom_name(local);
+  return intern(name);
+}
 
 }  // namespace teamd

@@ -28,6 +28,8 @@ inline constexpr AtomId code_src = 12;
 inline constexpr AtomId code_line = 13;
 inline constexpr AtomId kqml = 14;
 inline constexpr AtomId count = 15;
+inline constexpr AtomId ns_functor = 18;  // "::", of NS::b with a variable part
+inline constexpr AtomId default_ns = 19;  // "default", the namespace of unqualified names
 }  // namespace atoms
 
 // Interns `name` and returns its id; the same text always yields the same id.
@@ -39,5 +41,14 @@ std::string_view atom_name(AtomId id);
 // True when the atom names an internal action or a library function:
 // it starts with '.' or holds a '.' (as `.print`, `math.abs`, `lib.act`).
 bool is_internal_action_name(AtomId id);
+
+// Namespaces (Jason 2+): `ns::b` is the functor atom "ns::b", so that beliefs, plans and
+// unification tell namespaces apart at no cost; the default namespace is the unqualified
+// name. These views are lock-free (the parts are interned with the qualified name).
+bool has_namespace(AtomId id);
+AtomId namespace_of(AtomId id);  // atoms::default_ns when unqualified
+AtomId local_name(AtomId id);    // "b" of "ns::b"; the id itself when unqualified
+// The functor `functor` (its local name) placed in namespace `ns` (default: unqualified).
+AtomId qualified(AtomId ns, AtomId functor);
 
 }  // namespace teamd

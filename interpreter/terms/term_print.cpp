@@ -138,6 +138,25 @@ void print_expr(std::string& out, const Term& t) {
   out += ')';
 }
 
+void print_args_annots(std::string& out, const Term& t) {
+  if (t.arity() > 0) {
+    out += '(';
+    bool first = true;
+    for (const Term& a : t.args()) {
+      if (!first) out += ',';
+      first = false;
+      print_term(out, a);
+    }
+    out += ')';
+  }
+  print_annots(out, t.annots());
+}
+
+void print_local(std::string& out, const Term& t) {
+  out += atom_name(local_name(t.functor()));
+  print_args_annots(out, t);
+}
+
 }  // namespace
 
 std::string format_number(double value) {
@@ -200,6 +219,19 @@ void print_term(std::string& out, const Term& t) {
         out += " }";
         return;
       }
+      if (has_namespace(t.functor())) [[unlikely]] {  // ns::~b(X), as Jason prints it
+        out += atom_name(namespace_of(t.functor()));
+        out += "::";
+        if (t.negated()) out += '~';
+        print_local(out, t);
+        return;
+      }
+      if (t.functor() == atoms::ns_functor && t.arity() == 2 && !t.negated() && !t.has_annots()) {
+        print_term(out, t.arg(0));  // NS::b, ns::X: a part still a variable
+        out += "::";
+        print_term(out, t.arg(1));
+        return;
+      }
       if (t.negated()) out += '~';
       if (t.functor() == avar_functor) {  // X[a], ~X: the variable and its annotations
         print_term(out, t.arg(0));
@@ -207,17 +239,7 @@ void print_term(std::string& out, const Term& t) {
         return;
       }
       out += atom_name(t.functor());
-      if (t.arity() > 0) {
-        out += '(';
-        bool first = true;
-        for (const Term& a : t.args()) {
-          if (!first) out += ',';
-          first = false;
-          print_term(out, a);
-        }
-        out += ')';
-      }
-      print_annots(out, t.annots());
+      print_args_annots(out, t);
       return;
     }
   }
