@@ -2,6 +2,7 @@
 #include "logic/belief_base.h"
 
 #include <algorithm>
+#include <string>
 
 #include "logic/bindings.h"
 #include "logic/unify.h"
@@ -128,6 +129,26 @@ BeliefBase::Entry& BeliefBase::entry(const Key& key) {
   return e;
 }
 
+namespace {
+
+std::uint32_t java_hash(std::string_view text) {
+  std::uint32_t h = 0;
+  for (const unsigned char c : text) h = 31 * h + c;
+  return h;
+}
+
+std::uint32_t java_predicate_bucket(AtomId ns, AtomId qualified_functor, std::uint32_t arity, bool negated) {
+  std::uint32_t ns_hash = java_hash("default");
+  if (ns != atoms::default_ns) ns_hash += java_hash(atom_name(ns));
+  std::string functor = negated ? "~" : "";
+  functor += atom_name(local_name(qualified_functor));
+  std::uint32_t t = 31u * arity * ns_hash;
+  t = 31u * t + java_hash(functor);
+  return ((t ^ (t >> 16)) & 0x7fffffffu) & 15u;
+}
+
+}  // namespace
+
 std::vector<AtomId> BeliefBase::namespaces() const { return java_hash_order(namespaces_); }
 
 bool BeliefBase::has_namespace(AtomId ns) const {
@@ -144,8 +165,13 @@ BeliefSnapshot BeliefBase::candidates_in_any_namespace(const Term& local, AtomId
         out->insert(out->end(), it->second.all->begin(), it->second.all->end());
       continue;
     }
+    // ns::X: the namespace's keys in the order Jason's map of predicate indicators gives
+    // (PredicateIndicator.hashCode, spread over a 16-slot ConcurrentHashMap).
+    std::vector<std::pair<std::uint32_t, const Entry*>> keys;
     for (const auto& [key, e] : index_)
-      if (namespace_of(key.functor) == ns) out->insert(out->end(), e.all->begin(), e.all->end());
+      if (namespace_of(key.functor) == ns) keys.emplace_back(java_predicate_bucket(ns, key.functor, key.arity, key.negated), &e);
+    std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [bucket, e] : keys) out->insert(out->end(), e->all->begin(), e->all->end());
   }
   return out;
 }
@@ -382,7 +408,15 @@ std::optional<Term> BeliefBase::remove(const Term& literal) {
 std::vector<Term> BeliefBase::abolish(const Term& pattern) {
   std::vector<Term> removed;
   auto it_key = index_.find(key_of(pattern));
-  if (it_key == index_.end()) return removed;
+  if (it_key == index_.end()) {
+    if (is_ns_term(pattern) && pattern.arg(0).is_var() && pattern.arg(1).is_literal()) [[unlikely]] {
+      for (const AtomId ns : namespaces()) {  // _::b(X): in every namespace but the local ones
+        if (atom_name(ns)[0] == '#') continue;
+        for (Term& gone : abolish(in_namespace(Term::atom(ns), pattern.arg(1)))) removed.push_back(std::move(gone));
+      }
+    }
+    return removed;
+  }
   Entry& e = it_key->second;
   e.indexed = false;  // rebuilt on the next look-up
   e.by_first.clear();

@@ -196,6 +196,13 @@ Term resolve_with_annots(const Term& literal_in, std::uint32_t offset_in, const 
                          const Term& annots) {
   auto [literal, offset] = env.deref(literal_in, offset_in);
   if (!literal->is_literal()) return resolve(*literal, offset, env);
+  if (literal->functor() == atoms::ns_functor) [[unlikely]] {  // NS::g: ns::g, then the annotations
+    Term resolved = resolve(*literal, offset, env);
+    if (!resolved.is_literal() || is_ns_term(resolved)) return resolved;
+    Term merged = resolved.annots();
+    for (const Term& a : list_items(annots)) merged = add_annot(merged, a);
+    return Term::structure(resolved.functor(), resolved.args(), std::move(merged), resolved.negated());
+  }
   Resolver r(env, true);
   Args args;
   for (const Term& a : literal->args()) args.push_back(r.run(a, offset));

@@ -52,16 +52,16 @@ TEST(NamespaceTerms, parse_and_print_as_jason) {
 }
 
 TEST(NamespaceUnify, a_variable_namespace_takes_the_literal_namespace) {
-  const Term pattern = term("NS::b(X)");  // NS slot 0, X slot 1
+  const Term pattern = term("NS::b(X)");  // X slot 0, NS slot 1 (the literal is lowered first)
   Bindings env;
   env.allocate(2);
   ASSERT_TRUE(unify(pattern, 0, term("fam::b(3)"), 2, env));
   EXPECT_EQ(to_string(resolve(pattern, 0, env)), "fam::b(3)");
-  EXPECT_EQ(to_string(resolve(Term::var(0, intern("NS")), 0, env)), "fam");
+  EXPECT_EQ(to_string(resolve(Term::var(1, intern("NS")), 0, env)), "fam");
   Bindings env2;
   env2.allocate(2);
   ASSERT_TRUE(unify(pattern, 0, term("b(3)"), 2, env2));
-  EXPECT_EQ(to_string(resolve(Term::var(0, intern("NS")), 0, env2)), "default");
+  EXPECT_EQ(to_string(resolve(Term::var(1, intern("NS")), 0, env2)), "default");
   Bindings env3;
   env3.allocate(2);
   EXPECT_FALSE(unify(term("fam::b(X)"), 0, term("other::b(3)"), 2, env3));
@@ -96,6 +96,8 @@ TEST(NamespaceBeliefs, beliefs_of_namespaces_are_apart_and_listed_in_jason_order
   EXPECT_FALSE(beliefs.has_namespace(intern("zzz")));
   EXPECT_EQ(beliefs.abolish(term("a::count(_)")).size(), 1u);
   EXPECT_EQ(beliefs.candidates(term("count(_)"))->size(), 1u);
+  EXPECT_EQ(beliefs.abolish(term("_::count(_)")).size(), 2u);  // b's and the default one
+  EXPECT_EQ(beliefs.size(), 0u);
 }
 
 TEST(NamespaceFiles, a_module_puts_its_components_into_its_namespace) {

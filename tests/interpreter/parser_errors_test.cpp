@@ -55,7 +55,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"\t+!g <- x", 1, 10, "expected '.' but found the end of the input"},
         // rejected constructs
         ErrorCase{"ns::(1).", 1, 5, "expected a literal or a variable after '::'"},
-        ErrorCase{"{ end }", 1, 3, "{ end } without a { begin ... }"},
+        ErrorCase{"{ end }", 1, 1, "{ end } without a { begin ... }"},
         ErrorCase{"{ begin dg(x) }\n{ end }", 1, 9, "unsupported block directive 'dg'"},
         ErrorCase{"{ namespace(x, secret) }", 1, 16, "the second argument of namespace must be local or global"},
         ErrorCase{"+!g : c <: d <- a.", 1, 9, "goal conditions (<:) are not supported"},

@@ -115,7 +115,7 @@ TEST(ParseTerm, braced_plans_and_triggers_become_plan_structures_with_their_text
 }
 
 TEST(ParseTerm, bad_terms_are_diagnostics_not_exceptions) {
-  for (const char* bad : {"", "f(", "f(a,)", "[1,2", "a b", "1 +", "\"open", "X[", "ns::b", "~X(1)", ")"}) {
+  for (const char* bad : {"", "f(", "f(a,)", "[1,2", "a b", "1 +", "\"open", "X[", "ns::(1)", "~X(1)", ")"}) {
     const ParseResult<Term> result = parse_term(bad);
     EXPECT_FALSE(result.ok()) << bad;
     EXPECT_FALSE(result.diagnostics.empty()) << bad;
