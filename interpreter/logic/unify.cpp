@@ -2,6 +2,7 @@
 // cost no C++ stack), bindings trailed so that a failed attempt is undone to its mark.
 #include "logic/unify.h"
 
+#include <atomic>
 #include <vector>
 
 #include <boost/container/small_vector.hpp>
@@ -11,6 +12,11 @@
 #include "terms/namespace.h"
 
 namespace teamd {
+
+// Set by the atom table (terms/atom.cpp) once a qualified atom exists: a program without
+// namespaces pays one load per binding, not an atom-table look-up.
+extern std::atomic<bool> qualified_atoms_exist;
+
 namespace {
 
 struct Pair {
@@ -73,7 +79,8 @@ bool unify_annotated_var(const Term& a, std::uint32_t ao, const Term& b, std::ui
 // A plain variable is in the default namespace: it takes no literal of another (Jason's
 // Unifier.bind; NS::X takes it without its namespace).
 inline bool in_other_namespace(const Term& value) {
-  return value.is_literal() && has_namespace(value.functor());
+  return qualified_atoms_exist.load(std::memory_order_relaxed) && value.is_literal() &&
+         has_namespace(value.functor());
 }
 
 // NS::L (a namespace or literal part still a variable) against a literal: NS takes the

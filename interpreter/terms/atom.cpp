@@ -11,6 +11,11 @@
 #include <unordered_map>
 
 namespace teamd {
+
+// Whether any "ns::name" atom was interned: until one is, no literal has a namespace and
+// unification skips the check (declared where it is read, logic/unify.cpp).
+std::atomic<bool> qualified_atoms_exist{false};
+
 namespace {
 
 struct AtomEntry {
@@ -70,6 +75,7 @@ class AtomTable {
       ns = intern(name.substr(0, sep));
       local = intern(name.substr(sep + 2));
       qualified = true;
+      qualified_atoms_exist.store(true, std::memory_order_relaxed);
       lock.lock();
       if (auto it = ids_.find(name); it != ids_.end()) return it->second;
     }
