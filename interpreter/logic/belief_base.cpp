@@ -1,8 +1,12 @@
 // Belief base storage, annotation merging and removal.
 #include "logic/belief_base.h"
 
+#include <algorithm>
+#include <string>
+
 #include "logic/bindings.h"
 #include "logic/unify.h"
+#include "terms/namespace.h"
 #include "terms/term_order.h"
 
 namespace teamd {
@@ -115,8 +119,84 @@ bool BeliefBase::build_first_index(const Entry& e) const {
 
 BeliefBase::Entry& BeliefBase::entry(const Key& key) {
   Entry& e = index_[key];
-  if (!e.all) e.all = std::make_shared<std::vector<BeliefPtr>>();
+  if (!e.all) {  // a new key: maybe of a new namespace
+    e.all = std::make_shared<std::vector<BeliefPtr>>();
+    if (teamd::has_namespace(key.functor)) [[unlikely]] {
+      const AtomId ns = namespace_of(key.functor);
+      if (!has_namespace(ns)) namespaces_.push_back(ns);
+    }
+  }
   return e;
+}
+
+namespace {
+
+std::uint32_t java_hash(std::string_view text) {
+  std::uint32_t h = 0;
+  for (const unsigned char c : text) h = 31 * h + c;
+  return h;
+}
+
+std::uint32_t java_predicate_bucket(AtomId ns, AtomId qualified_functor, std::uint32_t arity, bool negated) {
+  std::uint32_t ns_hash = java_hash("default");
+  if (ns != atoms::default_ns) ns_hash += java_hash(atom_name(ns));
+  std::string functor = negated ? "~" : "";
+  functor += atom_name(local_name(qualified_functor));
+  std::uint32_t t = 31u * arity * ns_hash;
+  t = 31u * t + java_hash(functor);
+  return ((t ^ (t >> 16)) & 0x7fffffffu) & 15u;
+}
+
+}  // namespace
+
+std::vector<AtomId> BeliefBase::namespaces() const { return java_hash_order(namespaces_); }
+
+bool BeliefBase::has_namespace(AtomId ns) const {
+  return std::find(namespaces_.begin(), namespaces_.end(), ns) != namespaces_.end();
+}
+
+BeliefSnapshot BeliefBase::candidates_in_any_namespace(const Term& local, AtomId only) const {
+  auto out = std::make_shared<std::vector<BeliefPtr>>();
+  for (const AtomId ns : namespaces()) {
+    if (only != atoms::nil && ns != only) continue;
+    if (local.is_literal()) {
+      const Key key{qualified(ns, local.functor()), static_cast<std::uint32_t>(local.arity()), local.negated()};
+      if (auto it = index_.find(key); it != index_.end())
+        out->insert(out->end(), it->second.all->begin(), it->second.all->end());
+      continue;
+    }
+    // ns::X: the namespace's keys in the order Jason's map of predicate indicators gives
+    // (PredicateIndicator.hashCode, spread over a 16-slot ConcurrentHashMap).
+    std::vector<std::pair<std::uint32_t, const Entry*>> keys;
+    for (const auto& [key, e] : index_)
+      if (namespace_of(key.functor) == ns) keys.emplace_back(java_predicate_bucket(ns, key.functor, key.arity, key.negated), &e);
+    std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [bucket, e] : keys) out->insert(out->end(), e->all->begin(), e->all->end());
+  }
+  return out;
+}
+
+void BeliefBase::set_namespace_prop(AtomId ns, AtomId key, Term value) {
+  for (NamespaceProp& prop : namespace_props_) {
+    if (prop.ns == ns && prop.key == key) {
+      prop.value = std::move(value);
+      return;
+    }
+  }
+  namespace_props_.push_back({ns, key, std::move(value)});
+}
+
+const Term* BeliefBase::namespace_prop(AtomId ns, AtomId key) const {
+  for (const NamespaceProp& prop : namespace_props_)
+    if (prop.ns == ns && prop.key == key) return &prop.value;
+  return nullptr;
+}
+
+std::vector<AtomId> BeliefBase::namespace_prop_keys(AtomId ns) const {
+  std::vector<AtomId> out;
+  for (const NamespaceProp& prop : namespace_props_)
+    if (prop.ns == ns) out.push_back(prop.key);
+  return out;
 }
 
 std::vector<BeliefPtr>& BeliefBase::writable(Entry& e) {
@@ -328,7 +408,15 @@ std::optional<Term> BeliefBase::remove(const Term& literal) {
 std::vector<Term> BeliefBase::abolish(const Term& pattern) {
   std::vector<Term> removed;
   auto it_key = index_.find(key_of(pattern));
-  if (it_key == index_.end()) return removed;
+  if (it_key == index_.end()) {
+    if (is_ns_term(pattern) && pattern.arg(0).is_var() && pattern.arg(1).is_literal()) [[unlikely]] {
+      for (const AtomId ns : namespaces()) {  // _::b(X): in every namespace but the local ones
+        if (atom_name(ns)[0] == '#') continue;
+        for (Term& gone : abolish(in_namespace(Term::atom(ns), pattern.arg(1)))) removed.push_back(std::move(gone));
+      }
+    }
+    return removed;
+  }
   Entry& e = it_key->second;
   e.indexed = false;  // rebuilt on the next look-up
   e.by_first.clear();
