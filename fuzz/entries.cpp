@@ -9,6 +9,7 @@
 
 #include "agent/agent.h"
 #include "agent/plan_text.h"
+#include "program/plan_as_term.h"
 #include "stdlib/stdlib.h"
 #include "syntax/parse.h"
 #include "terms/term_print.h"
@@ -199,7 +200,7 @@ void legacy_profile(const std::uint8_t* data, std::size_t size) {
 
 // Records separated by 00 bytes, at most 4: [performative][content kind][content text].
 // Content kind: even = the text parsed as a term (as .send contents arrive), odd = the text
-// as a string (tellHow plan text), 3 mod 4 = a "$plan"(text) term.
+// as a string (tellHow plan text), 3 mod 4 = the text parsed as a plan, sent as a plan term.
 void message(const std::uint8_t* data, std::size_t size) {
   NullHost host;
   AgentSettings settings;
@@ -232,7 +233,9 @@ void message(const std::uint8_t* data, std::size_t size) {
     } else if (kind % 4 == 1) {
       content = Term::string(std::string(text));
     } else {
-      content = Term::structure(intern("$plan"), {Term::string(std::string(text))});
+      auto parsed = parse_plan(text);
+      if (!parsed.ok()) continue;
+      content = plan_to_term(**parsed.value);
     }
     if (auto plan = plan_from_term(content); plan) {
       const std::string printed = plan_to_string(**plan);

@@ -2,6 +2,8 @@
 // natively), and the answers to synchronous asks.
 #include "agent/communication.h"
 
+#include "terms/plan_term.h"
+
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
 #include "terms/term_print.h"
@@ -16,6 +18,12 @@ Term add_nested_source(const Term& literal, AtomId sender) {
     std::vector<Term> items;
     for (const Term& t : list_items(literal)) items.push_back(add_nested_source(t, sender));
     return Term::list(items);
+  }
+  if (is_plan_term(literal)) {  // a plan's source goes on its label (Jason's Plan.addAnnot)
+    std::vector<Term> parts(literal.args().begin(), literal.args().end());
+    if (!(parts[0].is_atom() && parts[0].atom_id() == nolabel_atom()))
+      parts[0] = add_nested_source(parts[0], sender);
+    return Term::structure(literal.functor(), std::move(parts));
   }
   if (!literal.is_literal()) return literal;
   Term nested;

@@ -4,6 +4,8 @@
 #include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
+#include "program/plan_as_term.h"
+#include "terms/plan_term.h"
 #include "terms/rule_term.h"
 #include "terms/term_print.h"
 
@@ -115,6 +117,25 @@ bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMe
                                               where + ": Variable '" + to_string(step.term) +
                                                   "' must be ground."));
     return false;
+  }
+  // Bound to a formula taken from a plan term ({H; R} = Body; H): !g, ?g, +b ... run as written.
+  if (is_step_term(value) && value.arg(0).is_atom()) {
+    Step formula = step;
+    formula.kind = step_kind_of_prefix(atom_name(value.arg(0).atom_id()));
+    formula.term = instantiate(value.arg(1), offset, means.env);
+    switch (formula.kind) {
+      case StepKind::achieve: return run_achieve(intention, means, formula);
+      case StepKind::achieve_new_focus: return run_achieve_new_focus(intention, means, formula);
+      case StepKind::test: return run_test(intention, means, formula);
+      case StepKind::add_belief:
+      case StepKind::add_belief_front:
+      case StepKind::add_belief_end:
+      case StepKind::add_belief_new_focus: return run_add_belief(intention, means, formula);
+      case StepKind::remove_belief:
+      case StepKind::remove_belief_new_focus: return run_remove_belief(intention, means, formula);
+      case StepKind::replace_belief: return run_replace_belief(intention, means, formula);
+      default: break;
+    }
   }
   if (!value.is_literal()) {
     generate_goal_deletion(intention, failure("body_var_not_literal",

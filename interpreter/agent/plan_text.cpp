@@ -1,7 +1,10 @@
 // Conversions between plans and their text.
 #include "agent/plan_text.h"
 
+#include <optional>
+
 #include "syntax/parse.h"
+#include "terms/plan_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -82,19 +85,65 @@ std::string step_to_string(const Step& step) {
 
 }  // namespace
 
+namespace {
+
+// Name__7 back to Name, Anon__7 to an unnamed variable (the names SourceForm(true) wrote).
+AtomId plain_var_name(AtomId name) {
+  const std::string_view text = atom_name(name);
+  const std::size_t cut = text.rfind("__");
+  if (cut == std::string_view::npos || cut + 2 >= text.size() ||
+      text.find_first_not_of("0123456789", cut + 2) != std::string_view::npos)
+    return name;
+  if (text.substr(0, cut) == "Anon") return atoms::anonymous;
+  return intern(text.substr(0, cut));
+}
+
+std::optional<Trigger> trigger_of_term(const Term& t) {
+  if (!is_trigger_term(t) || !t.arg(0).is_atom() || !(t.arg(1).is_literal() || t.arg(1).is_var()))
+    return std::nullopt;
+  const std::string_view kind = atom_name(t.arg(0).atom_id());
+  if (kind.empty() || kind.size() > 2) return std::nullopt;
+  Trigger out;
+  switch (kind[0]) {
+    case '+': out.op = TriggerOp::add; break;
+    case '-': out.op = TriggerOp::remove; break;
+    case '^': out.op = TriggerOp::goal_state; break;
+    default: return std::nullopt;
+  }
+  out.type = kind.size() == 1    ? TriggerType::belief
+             : kind[1] == '!'    ? TriggerType::achieve
+             : kind[1] == '?'    ? TriggerType::test
+                                 : TriggerType::belief;
+  if (kind.size() == 2 && kind[1] != '!' && kind[1] != '?') return std::nullopt;
+  out.literal = t.arg(1);
+  return out;
+}
+
+}  // namespace
+
 Expected<PlanPtr> plan_from_term(const Term& term) {
   std::string text;
+  bool numbered = false;
   if (term.is_string()) {
     text = std::string(term.string_value());
-  } else if (term.is_structure() && atom_name(term.functor()) == "$plan" && term.arity() == 1 &&
-             term.arg(0).is_string()) {
-    text = std::string(term.arg(0).string_value());
+  } else if (is_plan_term(term) || is_trigger_term(term)) {
+    const SourceForm source_form(true);
+    numbered = true;
+    if (is_plan_term(term)) {
+      print_plan_parts(text, term);
+    } else {
+      print_plan_parts(text, Term::structure(plan_term_functor(), {Term::atom(nolabel_atom()), term,
+                                                                   Term::atom(atoms::true_), empty_body_term()}));
+    }
   } else {
     return Error{prefixed("not a plan: ", term)};
   }
   auto parsed = parse_plan(text);
   if (!parsed.ok()) return Error{first_error(parsed.diagnostics)};
-  return *parsed.value;
+  if (!numbered) return *parsed.value;
+  auto plan = std::make_shared<Plan>(**parsed.value);
+  for (AtomId& name : plan->var_names) name = plain_var_name(name);
+  return PlanPtr(std::move(plan));
 }
 
 Term label_from_term(const Term& term) {
@@ -105,13 +154,19 @@ Term label_from_term(const Term& term) {
     if (auto plan = plan_from_term(term)) return (*plan)->label;
     return term;
   }
-  if (term.is_structure() && atom_name(term.functor()) == "$plan") {
-    if (auto plan = plan_from_term(term)) return (*plan)->label;
-  }
+  if (is_plan_term(term)) return term.arg(0);
   return term;
 }
 
 Expected<Trigger> trigger_from_term(const Term& term) {
+  if (is_trigger_term(term)) {
+    if (auto trigger = trigger_of_term(term)) return *trigger;
+    return Error{prefixed("not a trigger: ", term)};
+  }
+  if (is_plan_term(term)) {
+    if (auto trigger = trigger_of_term(term.arg(1))) return *trigger;
+    return Error{prefixed("not a trigger: ", term.arg(1))};
+  }
   auto plan = plan_from_term(term);
   if (!plan) return plan.error();
   return (*plan)->trigger;

@@ -1,5 +1,5 @@
 // Plans as data: from the terms agents pass around (strings, `{ ... }` plan terms) to
-// plans, and plans back to Jason's text (for askHow, .relevant_plans, listings).
+// plans, and plans back to Jason's text (for listings and error reports).
 #pragma once
 
 #include <string>
@@ -10,7 +10,8 @@
 
 namespace teamd {
 
-// A plan from a string or a "$plan"(Text) term (what `{ @l +!g <- b }` lowers to).
+// A plan from a string, a plan term or a trigger term (terms/plan_term.h: what
+// `{ @l +!g <- b }` and `{+!g}` lower to), which must be resolved (standalone).
 Expected<PlanPtr> plan_from_term(const Term& term);
 // A plan's label as .remove_plan and untellHow take it: a label term, a string "@lbl"
 // (or "lbl"), or a plan (its label).

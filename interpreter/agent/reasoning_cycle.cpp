@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "logic/unify.h"
+#include "program/plan_as_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -108,8 +109,29 @@ std::optional<Event> ReasoningCycle::select_event() {
   return e;
 }
 
+// Jason's selectOptionBB: with a rule select__option(Event, IntentionId, Plan, Unifier) in
+// the belief base, an applicable plan is chosen only when the rule holds for it.
+bool ReasoningCycle::select_option_rule_holds(const Event& event, const Plan& plan, const Bindings& env) {
+  static const AtomId functor = intern("select__option");
+  const Term event_term = trigger_to_term(event.trigger);
+  const Term plan_term = resolve(plan_to_term(plan, PlanForm::part), 0, env);
+  const double id = event.intention ? static_cast<double>(event.intention->id) : -1.0;
+  // One renaming for the whole query, so that the plan's free variables stay distinct.
+  const Term query_term = resolve(Term::structure(functor, {event_term, Term::number(id), plan_term, Term::nil()}), 0,
+                                  Bindings());
+  Bindings query_env;
+  query_env.allocate(var_span(query_term));
+  Query query(agent_, query_env, query_term, 0, agent_.settings_.query_limits);
+  return query.next();
+}
+
 std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event& event,
                                                                     bool& relevant) {
+  static const Term select_rule =
+      Term::structure(intern("select__option"), {Term::var(0, atoms::anonymous), Term::var(1, atoms::anonymous),
+                                                 Term::var(2, atoms::anonymous), Term::var(3, atoms::anonymous)});
+  const BeliefSnapshot select_rules = agent_.beliefs_.candidates(select_rule);
+  const bool selecting = select_rules && !select_rules->empty();
   const Term& literal = event.trigger.literal;
   const std::uint32_t event_vars = literal.is_ground() ? 0 : var_span(literal);
   std::unique_ptr<IntendedMeans> means;
@@ -126,7 +148,10 @@ std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event&
     const bool no_context = plan->context.is_atom() && plan->context.atom_id() == atoms::true_;
     if (!no_context) {
       Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
-      if (!context.next()) {
+      // With a select__option rule, each solution of the context is an option of its own.
+      bool found = context.next();
+      while (found && selecting && !select_option_rule_holds(event, *plan, means->env)) found = context.next();
+      if (!found) {
         if (context.error())
           agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
                                            " (" + to_string(plan->pos) +
@@ -134,6 +159,7 @@ std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event&
         continue;
       }
     }
+    if (selecting && no_context && !select_option_rule_holds(event, *plan, means->env)) continue;
     means->env.clear_trail();
     means->plan = plan;
     means->trigger = event.trigger;

@@ -64,6 +64,7 @@ class ReasoningCycle {
   // (back in the queue) now.
   bool run_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool run_internal_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
+  bool select_option_rule_holds(const Event& event, const Plan& plan, const Bindings& env);
   bool run_variable_step(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
   bool finish_internal_action(const IntentionPtr& intention, IntendedMeans& means, IaResult result);
   bool run_achieve(const IntentionPtr& intention, IntendedMeans& means, const Step& step);

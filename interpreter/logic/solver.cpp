@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "logic/unify.h"
+#include "terms/plan_term.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
 
@@ -400,6 +401,13 @@ bool Query::solve_relation(const Term& expr, std::uint32_t offset) {
     case Op::univ: {
       const Term left = instantiate(lhs, offset, env_);
       const Term right = instantiate(rhs, offset, env_);
+      // {@l +!g : c <- b} =.. [Label, Trigger, Context, Body] (Jason's Plan terms).
+      if (is_plan_term(left)) return unify(Term::list(left.args()), 0, right, 0, env_);
+      if (left.is_var()) {
+        std::vector<Term> parts = list_items(right);
+        if (parts.size() == 4 && is_trigger_term(parts[1]))
+          return unify(left, 0, Term::structure(plan_term_functor(PlanForm::part), std::move(parts)), 0, env_);
+      }
       if (left.is_literal()) {
         Term tail;
         const bool three = right.is_cons() && list_items(right, &tail).size() == 3 && tail.is_nil();

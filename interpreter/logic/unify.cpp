@@ -8,6 +8,7 @@
 
 #include "logic/arith.h"
 #include "terms/annotated_var.h"
+#include "terms/plan_term.h"
 
 namespace teamd {
 namespace {
@@ -82,7 +83,8 @@ Plain plain_match(const Term& a, const Term& b, Bindings& env, bool with_annots,
     if (depth > plain_depth_limit) return Plain::too_deep;
     if (x->same_as(*y) && !x->is_number()) return Plain::equal;  // a node equals itself
     if (x->is_literal() && y->is_literal()) {
-      if (x->functor() != y->functor() || x->arity() != y->arity() || x->negated() != y->negated())
+      if ((x->functor() != y->functor() && !plan_functors_alias(x->functor(), y->functor())) ||
+          x->arity() != y->arity() || x->negated() != y->negated())
         return Plain::differ;
       if (with_annots && x->has_annots() && !unify_annots(x->annots(), 0, y->annots(), 0, env))
         return Plain::differ;
@@ -156,7 +158,8 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
         continue;
       }
     } else if (a.is_literal() && b.is_literal()) {
-      if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated()) {
+      if ((a.functor() != b.functor() && !plan_functors_alias(a.functor(), b.functor())) ||
+          a.arity() != b.arity() || a.negated() != b.negated()) {
         if (!is_annotated_var(a) && !is_annotated_var(b)) return false;
         if (!unify_annotated_var(a, da.offset, b, db.offset, env, with_annots)) return false;
         if (work.empty()) return true;
@@ -282,7 +285,8 @@ bool equal_under(const Term& a_in, std::uint32_t ao_in, const Term& b_in, std::u
       return a.is_var() && b.is_var() && da.offset + a.var_index() == db.offset + b.var_index();
     }
     if (a.is_literal() && b.is_literal()) {
-      if (a.functor() != b.functor() || a.arity() != b.arity() || a.negated() != b.negated())
+      if ((a.functor() != b.functor() && !plan_functors_alias(a.functor(), b.functor())) ||
+          a.arity() != b.arity() || a.negated() != b.negated())
         return false;
       for (std::size_t i = 0; i < a.arity(); ++i)
         if (!equal_under(a.args()[i], da.offset, b.args()[i], db.offset, env)) return false;

@@ -192,7 +192,8 @@ mark >> (    ((kw("if")[actions::set_kind(StepKind::if_)] > cond_block[actions::
     (kw("for")[actions::set_kind(StepKind::for_)] > cond_block[actions::push_branch]));
 
 // ---- Plans, clauses, directives, agents ---------------------------------------------------
-auto const plan_label_def = mark >> (lit('@') > ((variable >> reject("a variable plan label is not supported")) |
+// A variable label (@L, @L[a]) is for plan terms ({@L +!T : C <- B}); lowering refuses it elsewhere.
+auto const plan_label_def = mark >> (lit('@') > (variable[actions::assign] |
                                         literal[actions::assign] | list[actions::make_unnamed_label] |
                                         expected("a plan label")));
 auto const trigger_def =

@@ -7,7 +7,10 @@
 #include <boost/container/small_vector.hpp>
 
 #include "logic/arith_functions.h"
+#include "program/plan_as_term.h"
+#include "syntax/grammar_entry.h"
 #include "terms/annotated_var.h"
+#include "terms/plan_term.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
 
@@ -101,14 +104,10 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
       return literal(node, scope);
     case ast::NodeKind::list:
       return list(node, scope);
-    case ast::NodeKind::plan_term: {
-      static const AtomId plan_functor = intern("$plan");
-      return Term::structure(plan_functor, {Term::string(node.text)});
-    }
-    case ast::NodeKind::body_term: {
-      static const AtomId body_functor = intern("$body");
-      return Term::structure(body_functor, {Term::string(node.text)});
-    }
+    case ast::NodeKind::plan_term:
+      return plan_term(node, scope, false);
+    case ast::NodeKind::body_term:
+      return plan_term(node, scope, true);
     case ast::NodeKind::unary:
     case ast::NodeKind::binary: {
       Term operands[2];  // a unary node has one, a binary node two
@@ -220,28 +219,68 @@ InitialGoal Lowering::goal(const ast::Goal& goal) {
   return out;
 }
 
+void Lowering::plan_parts(Plan& out, const ast::Plan& plan, VarScope& scope) {
+  if (plan.label) {
+    Term label = term(*plan.label, scope);
+    for (const Term& annot : list_items(label.annots()))
+      if (annot.is_atom() && annot.atom_id() == atoms::atomic) out.atomic = true;
+    // `@[atomic, test]` has annotations but no name: the name is generated on load, the
+    // annotations stay (Jason's tester finds its test plans by them).
+    if (!plan.label->text.empty() || label.has_annots()) out.label = std::move(label);
+  }
+  const ast::Trigger& trigger = plan.trigger;
+  out.trigger.op = trigger.op == '-'   ? TriggerOp::remove
+                   : trigger.op == '^' ? TriggerOp::goal_state
+                                       : TriggerOp::add;
+  out.trigger.type = trigger.type == '!'   ? TriggerType::achieve
+                     : trigger.type == '?' ? TriggerType::test
+                                           : TriggerType::belief;
+  out.trigger.literal = required_literal(trigger.literal, scope, "a triggering event");
+  out.context = plan.context ? term(*plan.context, scope) : Term::atom(atoms::true_);
+  out.body = body(plan.body, scope);
+}
+
+Term Lowering::plan_term(const ast::Node& node, VarScope& scope, bool body_only) {
+  // Parsed again from the text between the braces, padded so that offsets (and so lines
+  // of diagnostics) are those of the whole source.
+  const std::string_view whole = source_.text();
+  std::size_t at = 0;
+  if (!node.text.empty() && node.text.data() >= whole.data() && node.text.data() <= whole.data() + whole.size())
+    at = static_cast<std::size_t>(node.text.data() - whole.data());
+  static constexpr std::string_view body_prefix = "+!b <- ";
+  std::string text;
+  if (body_only) {
+    if (node.text.empty()) return empty_body_term(PlanForm::term);  // { }
+    const std::size_t pad = at >= body_prefix.size() ? at - body_prefix.size() : 0;
+    text.assign(pad, ' ');
+    text.append(body_prefix);
+  } else {
+    text.assign(at, ' ');
+  }
+  text.append(node.text);
+  Arena arena;
+  ast::Plan parsed;
+  SyntaxError syntax_error;
+  if (!parse_plan_syntax(text, arena, parsed, syntax_error, 2000)) {
+    error(static_cast<std::uint32_t>(std::min<std::size_t>(syntax_error.offset, whole.size())),
+          syntax_error.message);
+    return Term();
+  }
+  Plan plan;
+  plan_parts(plan, parsed, scope);
+  if (body_only) return plan.body ? body_to_term(*plan.body, PlanForm::term) : empty_body_term(PlanForm::term);
+  // {+!g}: a trigger (Jason's Trigger as a term).
+  if (!parsed.label && !parsed.context && parsed.body.empty()) return trigger_to_term(plan.trigger, PlanForm::term);
+  return plan_to_term(plan);
+}
+
 PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
   VarScope scope(&atoms_);
   auto out = std::make_shared<Plan>();
   out->pos = pos(ast::offset_of(plan));
-  if (plan.label) {
-    Term label = term(*plan.label, scope);
-    for (const Term& annot : list_items(label.annots()))
-      if (annot.is_atom() && annot.atom_id() == atoms::atomic) out->atomic = true;
-    // `@[atomic, test]` has annotations but no name: the name is generated on load, the
-    // annotations stay (Jason's tester finds its test plans by them).
-    if (!plan.label->text.empty() || label.has_annots()) out->label = std::move(label);
-  }
-  const ast::Trigger& trigger = plan.trigger;
-  out->trigger.op = trigger.op == '-'   ? TriggerOp::remove
-                    : trigger.op == '^' ? TriggerOp::goal_state
-                                        : TriggerOp::add;
-  out->trigger.type = trigger.type == '!'   ? TriggerType::achieve
-                      : trigger.type == '?' ? TriggerType::test
-                                            : TriggerType::belief;
-  out->trigger.literal = required_literal(trigger.literal, scope, "a triggering event");
-  out->context = plan.context ? term(*plan.context, scope) : Term::atom(atoms::true_);
-  out->body = body(plan.body, scope);
+  if (plan.label && plan.label->kind == ast::NodeKind::var)
+    error(ast::offset_of(*plan.label), "a variable plan label is only allowed in a plan term ({@L +!g <- ...})");
+  plan_parts(*out, plan, scope);
   out->var_count = scope.count();
   out->var_names = scope.names();
   if (warn) warn_singletons(scope, "the plan for '" + to_string(out->trigger) + "'");

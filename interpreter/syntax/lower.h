@@ -88,6 +88,11 @@ class Lowering {
   void append_formula(Body& out, const ast::Step& step, VarScope& scope);
   void reject_control_action(const ast::Node& node);
   void warn_singletons(const VarScope& scope, const std::string& where);
+  // The label, trigger, context and body of a plan, in `scope`'s variables.
+  void plan_parts(Plan& out, const ast::Plan& plan, VarScope& scope);
+  // {@l +!g : c <- b}, {+!g} and { a; b } as terms (terms/plan_term.h), in the enclosing
+  // plan's variables: the text between the braces is parsed again as a plan.
+  [[gnu::noinline]] Term plan_term(const ast::Node& node, VarScope& scope, bool body_only);
 
 
   const SourceText& source_;

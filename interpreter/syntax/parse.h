@@ -4,11 +4,9 @@
 // Errors and warnings come back as Diagnostics (`file:line:column: error: message`, the
 // source line, a caret). A result is ok() when it has a value and no error.
 //
-// Braced plan terms in a program, `.add_plan({ @l +!g : c <- b })` and `{+!g}`, lower to
-// the structure `"$plan"("<source text between the braces>")`; the runtime re-parses that
-// text with parse_plan (a trigger alone gives a plan with an empty body). A braced body
-// `{ !a; !b }` lowers to `"$body"("<text>")`. The text keeps the variable names of the
-// source but not their bindings.
+// Braced plan terms in a program, `.add_plan({ @l +!g : c <- b })`, `{+!g}` and `{ a; b }`,
+// lower to plan, trigger and body terms (terms/plan_term.h) in the variables of the
+// enclosing plan: they unify by structure and take the bindings of those variables.
 #pragma once
 
 #include <cstddef>

@@ -6,12 +6,14 @@
 #include <cstdlib>
 
 #include "terms/annotated_var.h"
+#include "terms/plan_term.h"
 #include "terms/rule_term.h"
 
 namespace teamd {
 namespace {
 
 thread_local bool source_form = false;
+thread_local bool numbered_vars = false;
 
 // Deepest nesting of structures, lists and expressions printed; deeper parts print as "...".
 constexpr std::size_t max_print_depth = 10'000;
@@ -138,7 +140,175 @@ void print_expr(std::string& out, const Term& t) {
   out += ')';
 }
 
+
+// ---- Plan, trigger and body terms ----
+
+AtomId control_functor(int which) {
+  static const AtomId ids[] = {intern(".if_then_else"), intern(".loop"), intern(".foreach"), intern(".fork")};
+  return ids[which];
+}
+
+void print_body_inner(std::string& out, const Term& body);
+
+bool is_control_formula(const Term& t) {
+  if (!t.is_structure()) return false;
+  for (int i = 0; i < 4; ++i)
+    if (t.functor() == control_functor(i)) return true;
+  return false;
+}
+
+// A body argument of a control formula: without braces (Jason's PlanBody inside a plan).
+void print_body_arg(std::string& out, const Term& t) {
+  if (is_body_term(t)) {
+    print_body_inner(out, t);
+  } else {
+    print_term(out, t);
+  }
+}
+
+// In source form, if/while/for/forks as the statements they come from.
+bool print_control_source(std::string& out, const Term& t) {
+  if (!t.is_structure() || t.has_annots() || t.negated()) return false;
+  const AtomId f = t.functor();
+  auto block = [&](const Term& b) {
+    out += " { ";
+    print_body_arg(out, b);
+    out += " }";
+  };
+  if (f == control_functor(0) && (t.arity() == 2 || t.arity() == 3)) {
+    out += "if (";
+    print_term(out, t.arg(0));
+    out += ')';
+    block(t.arg(1));
+    if (t.arity() == 3) {
+      out += " else";
+      block(t.arg(2));
+    }
+    return true;
+  }
+  if ((f == control_functor(1) || f == control_functor(2)) && t.arity() == 2) {
+    out += f == control_functor(1) ? "while (" : "for (";
+    print_term(out, t.arg(0));
+    out += ')';
+    block(t.arg(1));
+    return true;
+  }
+  if (f == control_functor(3) && t.arity() >= 3 && t.arg(0).is_atom()) {
+    const bool all = atom_name(t.arg(0).atom_id()) == "and";
+    for (std::size_t i = 1; i < t.arity(); ++i) {
+      if (i > 1) out += all ? " |&| " : " ||| ";
+      const Term& branch = t.arg(i);
+      const bool bare = is_body_term(branch) && !is_empty_body_term(branch) &&
+                        is_empty_body_term(branch.arg(1)) && !is_control_formula(branch.arg(0));
+      if (!bare) out += '(';
+      print_body_arg(out, branch);
+      if (!bare) out += ')';
+    }
+    return true;
+  }
+  return false;
+}
+
+void print_formula(std::string& out, const Term& t) {
+  if (is_step_term(t) && t.arg(0).is_atom()) {
+    out += atom_name(t.arg(0).atom_id());
+    print_term(out, t.arg(1));
+    return;
+  }
+  if (source_form && print_control_source(out, t)) return;
+  if (t.is_structure() && !t.has_annots() && !t.negated() && t.arity() >= 2 &&
+      (t.functor() == control_functor(0) || t.functor() == control_functor(1) ||
+       t.functor() == control_functor(2) || t.functor() == control_functor(3))) {
+    out += atom_name(t.functor());
+    out += '(';
+    for (std::size_t i = 0; i < t.arity(); ++i) {
+      if (i) out += ',';
+      print_body_arg(out, t.arg(i));
+    }
+    out += ')';
+    return;
+  }
+  print_term(out, t);
+}
+
+void print_body_inner(std::string& out, const Term& body) {
+  const Term* cursor = &body;
+  bool first = true;
+  while (cursor->is_structure() && is_body_term(*cursor)) {
+    if (!first) out += "; ";
+    first = false;
+    print_formula(out, cursor->arg(0));
+    cursor = &cursor->arg(1);
+  }
+  if (!is_empty_body_term(*cursor)) {  // a variable as the rest: {H; R}
+    if (!first) out += "; ";
+    print_term(out, *cursor);
+  }
+}
+
+void print_trigger_inner(std::string& out, const Term& trigger) {
+  if (is_trigger_term(trigger) && trigger.arg(0).is_atom()) {
+    out += atom_name(trigger.arg(0).atom_id());
+    print_term(out, trigger.arg(1));
+  } else {
+    print_term(out, trigger);
+  }
+}
+
+bool print_plan_like(std::string& out, const Term& t) {
+  if (t.has_annots() || t.negated()) return false;
+  // Read back as a term, a nested one always has its braces.
+  const bool braces = source_form || form_of(t) == PlanForm::term;
+  if (is_plan_term(t)) {
+    if (braces) out += "{ ";
+    print_plan_parts(out, t);
+    out += braces ? " }" : ".";
+    return true;
+  }
+  if (is_trigger_term(t)) {
+    if (braces) out += "{ ";
+    print_trigger_inner(out, t);
+    if (braces) out += " }";
+    return true;
+  }
+  if (is_body_term(t)) {
+    if (is_empty_body_term(t)) {
+      if (braces) out += "{ }";
+      return true;
+    }
+    if (braces) out += "{ ";
+    print_body_inner(out, t);
+    if (braces) out += " }";
+    return true;
+  }
+  if (is_step_term(t) && t.arg(0).is_atom()) {
+    print_formula(out, t);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+void print_plan_parts(std::string& out, const Term& plan) {
+  const Term& label = plan.arg(0);
+  if (!(label.is_atom() && label.atom_id() == nolabel_atom())) {
+    out += '@';
+    print_term(out, label);
+    out += ' ';
+  }
+  print_trigger_inner(out, plan.arg(1));
+  const Term& context = plan.arg(2);
+  if (!(context.is_atom() && context.atom_id() == atoms::true_)) {
+    out += " : ";
+    print_term(out, context);
+  }
+  const Term& body = plan.arg(3);
+  if (!is_empty_body_term(body)) {
+    out += " <- ";
+    print_body_arg(out, body);
+  }
+}
 
 std::string format_number(double value) {
   if (std::fabs(value) < 9.2e18 && value == std::trunc(value)) {
@@ -161,9 +331,20 @@ void print_term(std::string& out, const Term& t) {
   } nest;
   switch (t.kind()) {
     case TermKind::atom:
+      if (is_body_functor(t.atom_id())) [[unlikely]] {  // the empty body
+        if (source_form || form_of(t) == PlanForm::term) out += "{ }";
+        return;
+      }
       out += atom_name(t.atom_id());
       return;
     case TermKind::var:
+      if (numbered_vars) {  // Name__7, Anon__7: distinct variables stay distinct when read back
+        out += t.var_name() == atoms::anonymous || t.var_name() == atoms::nil ? std::string_view("Anon")
+                                                                              : atom_name(t.var_name());
+        out += "__";
+        out += std::to_string(t.var_index());
+        return;
+      }
       if (t.var_name() == atoms::anonymous || t.var_name() == atoms::nil) {
         out += '_';
         out += std::to_string(t.var_index());
@@ -185,13 +366,7 @@ void print_term(std::string& out, const Term& t) {
       return;
     case TermKind::structure: {
       // Plan, trigger and body terms print as Jason prints them (and as they parse back).
-      if (t.arity() == 1 && t.arg(0).is_string() && !t.negated() &&
-          (atom_name(t.functor()) == "$plan" || atom_name(t.functor()) == "$body")) {
-        out += "{ ";
-        out += t.arg(0).string_value();
-        out += " }";
-        return;
-      }
+      if (print_plan_like(out, t)) return;
       if (is_rule_term(t) && !t.has_annots()) {  // {a :- b}, as Jason prints rules
         out += "{ ";
         print_term(out, t.arg(0));
@@ -223,8 +398,14 @@ void print_term(std::string& out, const Term& t) {
   }
 }
 
-SourceForm::SourceForm() : previous_(source_form) { source_form = true; }
-SourceForm::~SourceForm() { source_form = previous_; }
+SourceForm::SourceForm(bool numbered) : previous_(source_form), previous_numbered_(numbered_vars) {
+  source_form = true;
+  numbered_vars = numbered;
+}
+SourceForm::~SourceForm() {
+  source_form = previous_;
+  numbered_vars = previous_numbered_;
+}
 
 std::string to_string(const Term& t) {
   std::string out;

@@ -15,18 +15,23 @@ std::string to_string(const Term& t);
 // As `.print` shows an argument: strings without quotes, everything else as to_string.
 std::string to_display_string(const Term& t);
 
+// The inside of a plan term (terms/plan_term.h) without its braces: "@l +!g : c <- a; b".
+void print_plan_parts(std::string& out, const Term& plan);
+
 // While one of these lives (on this thread), printing writes text the parser reads back:
-// strings escaped (\" \\ \n \t \r \b \f) and plan/body terms ("$plan"(Text), "$body"(Text))
-// as `{ Text }`. Plans sent as text (askHow answers, .relevant_plans) are printed so.
+// strings escaped (\" \\ \n \t \r \b \f), if/while/for of plan bodies as statements.
+// With `numbered_vars`, variables print as Name__N (Anon__N for unnamed ones), so that two
+// variables of the same name stay apart when the text is parsed back (plan_from_term).
 class SourceForm {
  public:
-  SourceForm();
+  explicit SourceForm(bool numbered_vars = false);
   ~SourceForm();
   SourceForm(const SourceForm&) = delete;
   SourceForm& operator=(const SourceForm&) = delete;
 
  private:
   bool previous_;
+  bool previous_numbered_;
 };
 
 // Java's Double.toString, except that integral values print as longs (Jason's rule).

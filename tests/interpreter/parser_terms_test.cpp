@@ -2,7 +2,9 @@
 // rules (negative numbers, arithmetic functions, plan terms), variable numbering.
 #include <gtest/gtest.h>
 
+#include "agent/plan_text.h"
 #include "syntax/parse.h"
+#include "terms/plan_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -97,21 +99,20 @@ TEST(ParseTerm, variables_are_numbered_in_order_and_each_underscore_is_fresh) {
   EXPECT_EQ(atom_name(t.arg(0).var_name()), "X");
 }
 
-TEST(ParseTerm, braced_plans_and_triggers_become_plan_structures_with_their_text) {
+TEST(ParseTerm, braced_plans_triggers_and_bodies_become_plan_terms) {
   const Term t = *parse_term(".add_plan({ @p +!g(X) : X > 1 <- .print(X) }, self, begin)").value;
   const Term& plan = t.arg(0);
-  ASSERT_TRUE(plan.is_structure());
-  EXPECT_EQ(atom_name(plan.functor()), "$plan");
-  EXPECT_EQ(plan.arg(0).string_value(), "@p +!g(X) : X > 1 <- .print(X)");
+  ASSERT_TRUE(is_plan_term(plan));
+  EXPECT_EQ(to_string(plan), "{ @p +!g(X) : (X > 1) <- .print(X) }");
   const Term trigger = *parse_term("{+!act(_)}").value;
-  EXPECT_EQ(trigger.arg(0).string_value(), "+!act(_)");
+  EXPECT_TRUE(is_trigger_term(trigger));
   const Term body = *parse_term("{ !a; !b }").value;
-  EXPECT_EQ(atom_name(body.functor()), "$body");
+  EXPECT_TRUE(is_body_term(body));
 
-  // The runtime re-parses the text.
-  const ParseResult<PlanPtr> reparsed = parse_plan(plan.arg(0).string_value());
-  ASSERT_TRUE(reparsed.ok());
-  EXPECT_EQ(to_string((*reparsed.value)->trigger), "+!g(X)");
+  // The runtime turns the term back into a plan.
+  auto reparsed = plan_from_term(plan);
+  ASSERT_TRUE(reparsed);
+  EXPECT_EQ(to_string((*reparsed)->trigger), "+!g(X)");
 }
 
 TEST(ParseTerm, bad_terms_are_diagnostics_not_exceptions) {

@@ -5,6 +5,7 @@
 #include "agent/agent.h"
 #include "agent/plan_text.h"
 #include "logic/unify.h"
+#include "program/plan_as_term.h"
 #include "stdlib/goals/goals.h"
 #include "terms/term_print.h"
 
@@ -78,8 +79,7 @@ IaResult desire(IaCall& call) {
 // Jason's IntendedMeans.getAsTerm: im(Label, {Trigger}, {RemainingBody}, Unifier), the label
 // with the plan's code_src and code_line, the unifier as [map(_, Value), ...] of bound variables.
 Term describe_intended_means(const IntendedMeans& im) {
-  static const AtomId im_functor = intern("im"), plan_term = intern("$plan"),
-                      body_term = intern("$body"), map_functor = intern("map");
+  static const AtomId im_functor = intern("im"), map_functor = intern("map");
   Term label;
   Body remaining;
   Term unifier = Term::list({});
@@ -112,9 +112,8 @@ Term describe_intended_means(const IntendedMeans& im) {
     }
     unifier = resolve(Term::list(pairs), 0, env);
   }
-  return Term::structure(im_functor, {label,
-                                      Term::structure(plan_term, {Term::string(to_string(im.trigger))}),
-                                      Term::structure(body_term, {Term::string(body_to_string(remaining))}),
+  return Term::structure(im_functor, {label, trigger_to_term(im.trigger, PlanForm::term),
+                                      with_unnamed_vars(resolve(body_to_term(remaining, PlanForm::term), 0, im.env)),
                                       unifier});
 }
 

@@ -3,7 +3,9 @@
 // .plan_label(Plan, Label), .list_plans.
 #include "agent/agent.h"
 #include "agent/plan_text.h"
+#include "agent/relevant_plans.h"
 #include "logic/unify.h"
+#include "program/plan_as_term.h"
 #include "stdlib/plans/plans.h"
 #include "stdlib/support/ia_support.h"
 #include "terms/term_print.h"
@@ -40,23 +42,13 @@ IaResult add_plan(IaCall& call) {
   return IaResult::success();
 }
 
-// A plan as a plan term, printed as Jason prints one: { @label +!g : c <- b } (no final dot).
-Term plan_as_term(const Plan& plan) {
-  static const AtomId plan_functor = intern("$plan");
-  std::string text = plan_to_string(plan);
-  if (!text.empty() && text.back() == '.') text.pop_back();
-  return Term::structure(plan_functor, {Term::string(text)});
-}
+// A plan as a plan term, printed as Jason prints one: { @label +!g(_5) : c <- b } (fresh
+// unnamed variables, as Jason's copies of plans have).
+Term plan_as_term(const Plan& plan) { return with_unnamed_vars(plan_to_term(plan)); }
 
 // The plans whose trigger unifies with `trigger`, in library order.
 std::vector<PlanPtr> relevant_to(Agent& agent, const Trigger& trigger) {
-  std::vector<PlanPtr> out;
-  for (const PlanPtr& plan : agent.plans().candidates(trigger)) {
-    Bindings env;
-    env.allocate(plan->var_count + var_span(trigger.literal));
-    if (unify(plan->trigger.literal, 0, trigger.literal, plan->var_count, env)) out.push_back(plan);
-  }
-  return out;
+  return relevant_plans_of(agent.plans(), trigger);
 }
 
 IaResult remove_plan(IaCall& call) {
@@ -124,8 +116,7 @@ IaResult relevant_plan(IaCall& call) {
   if (trigger_arg.is_var() && !call.arg(1).is_var()) {
     auto plan = plan_from_term(call.arg(1));
     if (!plan) return IaResult::fail();
-    static const AtomId plan_functor = intern("$plan");
-    return stdlib::truth(call.unify_arg(0, Term::structure(plan_functor, {Term::string(to_string((*plan)->trigger))})));
+    return stdlib::truth(call.unify_arg(0, trigger_to_term((*plan)->trigger)));
   }
   auto trigger = trigger_from_term(trigger_arg);
   if (!trigger)

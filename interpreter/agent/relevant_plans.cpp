@@ -1,0 +1,22 @@
+// Relevant plans for .relevant_plans, .relevant_plan, .list_plans and askHow.
+#include "agent/relevant_plans.h"
+
+#include "logic/unify.h"
+#include "terms/annotated_var.h"
+
+namespace teamd {
+
+std::vector<PlanPtr> relevant_plans_of(const PlanLibrary& plans, const Trigger& trigger) {
+  std::vector<PlanPtr> out;
+  const bool any = is_var_literal(trigger.literal);
+  const std::vector<PlanPtr>& candidates = any ? plans.all() : plans.candidates(trigger);
+  for (const PlanPtr& plan : candidates) {
+    if (plan->trigger.op != trigger.op || plan->trigger.type != trigger.type) continue;
+    Bindings env;
+    env.allocate(plan->var_count + var_span(trigger.literal));
+    if (unify(plan->trigger.literal, 0, trigger.literal, plan->var_count, env)) out.push_back(plan);
+  }
+  return out;
+}
+
+}  // namespace teamd

@@ -1,0 +1,1 @@
+-!bye(N)[error(E)] <- .print("cannot say bye: ", E).
