@@ -256,9 +256,10 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
                                     const Step& step) {
   if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
-  if (!literal.is_literal() || (!literal.is_ground() && !is_rule_term(literal))) {
+  // A belief with free variables is added as it is (Jason: +t(X, 1) adds t(_, 1)).
+  if (!literal.is_literal()) {
     generate_goal_deletion(intention, failure("body_var_without_value",
-                                              "the belief " + to_string(literal) + " is not ground"));
+                                              "the belief " + to_string(literal) + " is not a literal"));
     return false;
   }
   const auto where = step.kind == StepKind::add_belief_end ? BeliefBase::Where::back
@@ -288,9 +289,10 @@ bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedM
                                         const Step& step) {
   if (event_queue_full(intention)) return false;
   const Term literal = prepare_literal(step.term, means.env);
-  if (!literal.is_literal() || (!literal.is_ground() && !is_rule_term(literal))) {
+  // A belief with free variables is added as it is (Jason: +t(X, 1) adds t(_, 1)).
+  if (!literal.is_literal()) {
     generate_goal_deletion(intention, failure("body_var_without_value",
-                                              "the belief " + to_string(literal) + " is not ground"));
+                                              "the belief " + to_string(literal) + " is not a literal"));
     return false;
   }
   // -+b(1): remove b(_)[source(self)] (an external event), then add b(1) as +b does.

@@ -98,6 +98,43 @@ AtomId plain_var_name(AtomId name) {
   return intern(text.substr(0, cut));
 }
 
+// The term with each variable named as `names` says (by index).
+Term renamed_vars(const Term& t, const std::vector<AtomId>& names) {
+  switch (t.kind()) {
+    case TermKind::var:
+      return t.var_index() < names.size() ? Term::var(t.var_index(), names[t.var_index()]) : t;
+    case TermKind::structure: {
+      if (t.is_ground()) return t;
+      std::vector<Term> args;
+      for (const Term& a : t.args()) args.push_back(renamed_vars(a, names));
+      return Term::structure(t.functor(), std::move(args), renamed_vars(t.annots(), names), t.negated());
+    }
+    case TermKind::cons:
+      if (t.is_ground()) return t;
+      return Term::cons(renamed_vars(t.head(), names), renamed_vars(t.tail(), names));
+    case TermKind::expr: {
+      if (t.is_ground()) return t;
+      std::vector<Term> operands;
+      for (const Term& o : t.operands()) operands.push_back(renamed_vars(o, names));
+      return Term::expr(t.op(), std::move(operands), t.function());
+    }
+    default: return t;
+  }
+}
+
+BodyPtr renamed_body(const Body& body, const std::vector<AtomId>& names) {
+  auto out = std::make_shared<Body>(body);
+  for (Step& step : *out) {
+    step.term = renamed_vars(step.term, names);
+    for (Branch& branch : step.branches) {
+      branch.condition = renamed_vars(branch.condition, names);
+      if (branch.body) branch.body = renamed_body(*branch.body, names);
+    }
+    if (step.else_body) step.else_body = renamed_body(*step.else_body, names);
+  }
+  return out;
+}
+
 std::optional<Trigger> trigger_of_term(const Term& t) {
   if (!is_trigger_term(t) || !t.arg(0).is_atom() || !(t.arg(1).is_literal() || t.arg(1).is_var()))
     return std::nullopt;
@@ -143,6 +180,11 @@ Expected<PlanPtr> plan_from_term(const Term& term) {
   if (!numbered) return *parsed.value;
   auto plan = std::make_shared<Plan>(**parsed.value);
   for (AtomId& name : plan->var_names) name = plain_var_name(name);
+  const std::vector<AtomId>& names = plan->var_names;
+  plan->label = renamed_vars(plan->label, names);
+  plan->trigger.literal = renamed_vars(plan->trigger.literal, names);
+  plan->context = renamed_vars(plan->context, names);
+  plan->body = renamed_body(*plan->body, names);
   return PlanPtr(std::move(plan));
 }
 

@@ -532,7 +532,16 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
                                    ? fs::current_path(ec)
                                    : fs::absolute(project_folder, ec);
   fs::path path(source);
-  if (path.is_relative()) path = project_dir / path;
+  if (path.is_relative()) {
+    path = project_dir / path;
+    // Not in the project's folder: along the aslSourcePath, as Jason finds sources
+    // (its test suite creates "mock_agent.asl" of src/test/jason/inc).
+    for (const std::string& dir : project_.asl_source_paths) {
+      if (fs::exists(path, ec)) break;
+      const fs::path candidate = fs::path(dir).is_absolute() ? fs::path(dir) / source : project_dir / dir / source;
+      if (fs::exists(candidate, ec)) path = candidate;
+    }
+  }
   // The source a message may have chosen is read only from the project's folder (the
   // current directory when there is no project file) or a library path.
   const fs::path wanted = fs::weakly_canonical(path, ec);

@@ -182,7 +182,7 @@ TEST(ParseAgent, plan_terms_in_bodies_and_belief_style_plan_updates) {
       "+!g <- .relevant_plans({+!act(_)}, _, L); +{ +!h <- x }; -{ +!h <- x }.\n");
   const Body& body = *only_plan(program).body;
   ASSERT_EQ(body.size(), 3u);
-  EXPECT_EQ(to_string(body[0].term.arg(0)), "{ +!act(_) }");
+  EXPECT_EQ(to_string(body[0].term.arg(0)), "{ +!act(_0) }");
   EXPECT_EQ(body[1].kind, StepKind::internal_action);
   EXPECT_EQ(to_string(body[1].term), ".add_plan({ +!h <- x },self,begin)");
   EXPECT_EQ(to_string(body[2].term), ".remove_plan({ +!h <- x })");

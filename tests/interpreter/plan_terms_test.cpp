@@ -94,7 +94,7 @@ TEST(PlanTerms, ABodyUnifiesAsAChainOfFormulas) {
   // The rest of a one-formula body is the empty body, which Jason prints as nothing.
   EXPECT_EQ(to_string(resolve(Term::var(1, intern("R")), 0, one)), "");
   // A plan's body (the part form) unifies with a braced one.
-  const Term library = plan_to_term(**parse_plan("+!g <- .print(x); !h."));
+  const Term library = plan_to_term(**parse_plan("+!g <- .print(x); !h.").value);
   Bindings parts;
   parts.allocate(var_span(pattern));
   ASSERT_TRUE(unify(pattern, 0, library.arg(3), 0, parts));
@@ -127,9 +127,9 @@ TEST(PlanTerms, InAnAgent) {
       {"P =.. [lx, {+!zz}, true, {.print(zz)}]; .print(P)", {"@lx +!zz <- .print(zz)."}},
       {"Z = 5; Q = {+!q(Z) <- .print(Z)}; .print(Q); .add_plan(Q); !q(5)", {"{ +!q(5) <- .print(5) }", "5"}},
       // A formula taken from a body runs as written.
-      {"{!g(1); +b(2); ?b(Y)} = {H1; R1}; H1; R1 = {H2; R3}; H2; R3 = {H3; _}; H3; .print(Y)",
-       {"g 1", "2"}},
-      {".relevant_plans({+!g(_)}, [P]); P = {@L +!T : C <- B}; .print(T, \" \", B)", {"g(_0) .print(g,\" \",_0)"}},
+      {"{!g(1); +b(2); .print(b)} = {H1; R1}; H1; R1 = {H2; R3}; H2; R3 = {H3; _}; H3; ?b(Y); .print(Y)",
+       {"g 1", "b", "2"}},
+      {".relevant_plans({+!g(_)}, [P]); P = {@L +!T : C <- B}; .print(T, \" \", B)", {"g(_6) .print(g,\" \",_6)"}},
   }, "+!g(N) <- .print(g, \" \", N)."), "");
 }
 

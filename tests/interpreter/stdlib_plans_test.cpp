@@ -49,7 +49,7 @@ TEST(StdlibPlans, ADifferentPlanUnderAnExistingLabelIsAnError) {
 TEST(StdlibPlans, PlanLabelGivesThePlanAsATerm) {
   EXPECT_EQ(mismatched_cases({
       {".add_plan({ @lbl +!g(X) <- .print(X) }); .plan_label(P, lbl); .print(P)",
-       {"{ @lbl[source(self)] +!g(_0) <- .print(_0) }"}},
+       {"{ @lbl[source(self)] +!g(_2) <- .print(_2) }"}},
       {".plan_label(P, nothing_here)", {"error ia_failed: "}},
   }), "");
 }

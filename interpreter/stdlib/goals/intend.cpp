@@ -93,10 +93,12 @@ Term describe_intended_means(const IntendedMeans& im) {
     annots = add_annot(annots, Term::structure(intern("code_line"),
                                                {Term::number(static_cast<double>(plan.pos.line))}));
     label = with_annots(plan.label, annots);
-    if (!im.cursors.empty() && im.cursors.front().body) {
-      const Body& body = *im.cursors.front().body;
-      const std::size_t from = std::min(im.cursors.front().index, body.size());
-      remaining.assign(body.begin() + static_cast<std::ptrdiff_t>(from), body.end());
+    // What is left to run, as Jason's body holds it: the rest of the innermost block (an
+    // if's branch, a loop's body) first, then the rest of each enclosing block.
+    for (auto c = im.cursors.rbegin(); c != im.cursors.rend(); ++c) {
+      if (!c->body) continue;
+      const std::size_t from = std::min(c->index, c->body->size());
+      remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
     }
     // Fresh slots for the keys, so that each key is a distinct free variable after resolve.
     std::vector<std::uint32_t> bound;

@@ -67,6 +67,8 @@ IaResult list_files(IaCall& call) {
   fs::path wanted(std::string(folder.string_value()));
   if (wanted.is_relative()) wanted = root / wanted;
   wanted = fs::weakly_canonical(wanted, ec);
+  // A folder that does not exist has no files (Jason; its list_files test lists /non/existing/folder).
+  if (!ec && !fs::exists(wanted, ec)) return truth(unify_value(call, Term::list({}), call.arity() - 1));
   if (ec || !inside(root, wanted))
     return jason_exception("list_files: the folder '" + std::string(folder.string_value()) +
                            "' is outside the project folder");

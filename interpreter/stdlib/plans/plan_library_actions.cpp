@@ -8,6 +8,7 @@
 #include "program/plan_as_term.h"
 #include "stdlib/plans/plans.h"
 #include "stdlib/support/ia_support.h"
+#include "terms/plan_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -82,6 +83,8 @@ IaResult plan_label(IaCall& call) {
   const Term plan_arg = call.arg(0);
   const Term label = call.arg(1);
   if (!plan_arg.is_var() && label.is_var()) {
+    // A plan term's label as written, even a variable ({ @_ +!g <- b }).
+    if (is_plan_term(plan_arg)) return stdlib::truth(call.unify_arg(1, plan_arg.arg(0)));
     auto plan = plan_from_term(plan_arg);
     if (!plan) return IaResult::fail();
     return stdlib::truth(call.unify_arg(1, (*plan)->label));
