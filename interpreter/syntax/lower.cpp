@@ -59,7 +59,8 @@ Term VarScope::variable(std::string_view name, std::uint32_t offset) {
     }
   }
   names_.push_back(intern_name(name));
-  named_.push_back(Named{name, index, 1, offset});
+  // The name as the atom table keeps it: a plan term's text, parsed again, does not last.
+  named_.push_back(Named{atom_name(names_.back()), index, 1, offset});
   return Term::var(index, names_.back());
 }
 

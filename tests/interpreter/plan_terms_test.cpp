@@ -129,8 +129,10 @@ TEST(PlanTerms, InAnAgent) {
       // A formula taken from a body runs as written.
       {"{!g(1); +b(2); .print(b)} = {H1; R1}; H1; R1 = {H2; R3}; H2; R3 = {H3; _}; H3; ?b(Y); .print(Y)",
        {"g 1", "b", "2"}},
+      // A variable first met inside braces is the plan's own (?b(Y) binds the Y printed).
+      {"{?b(Y)} = {H; _}; H; .print(H, \" \", Y)", {"?b(7) 7"}},
       {".relevant_plans({+!g(_)}, [P]); P = {@L +!T : C <- B}; .print(T, \" \", B)", {"g(_6) .print(g,\" \",_6)"}},
-  }, "+!g(N) <- .print(g, \" \", N)."), "");
+  }, "b(7).\n+!g(N) <- .print(g, \" \", N)."), "");
 }
 
 }  // namespace
