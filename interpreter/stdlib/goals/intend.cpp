@@ -5,6 +5,7 @@
 #include "agent/agent.h"
 #include "agent/plan_text.h"
 #include "logic/unify.h"
+#include "program/plan_as_term.h"
 #include "stdlib/goals/goals.h"
 #include "terms/term_print.h"
 
@@ -78,8 +79,7 @@ IaResult desire(IaCall& call) {
 // Jason's IntendedMeans.getAsTerm: im(Label, {Trigger}, {RemainingBody}, Unifier), the label
 // with the plan's code_src and code_line, the unifier as [map(_, Value), ...] of bound variables.
 Term describe_intended_means(const IntendedMeans& im) {
-  static const AtomId im_functor = intern("im"), plan_term = intern("$plan"),
-                      body_term = intern("$body"), map_functor = intern("map");
+  static const AtomId im_functor = intern("im"), map_functor = intern("map");
   Term label;
   Body remaining;
   Term unifier = Term::list({});
@@ -93,10 +93,12 @@ Term describe_intended_means(const IntendedMeans& im) {
     annots = add_annot(annots, Term::structure(intern("code_line"),
                                                {Term::number(static_cast<double>(plan.pos.line))}));
     label = with_annots(plan.label, annots);
-    if (!im.cursors.empty() && im.cursors.front().body) {
-      const Body& body = *im.cursors.front().body;
-      const std::size_t from = std::min(im.cursors.front().index, body.size());
-      remaining.assign(body.begin() + static_cast<std::ptrdiff_t>(from), body.end());
+    // What is left to run, as Jason's body holds it: the rest of the innermost block (an
+    // if's branch, a loop's body) first, then the rest of each enclosing block.
+    for (auto c = im.cursors.rbegin(); c != im.cursors.rend(); ++c) {
+      if (!c->body) continue;
+      const std::size_t from = std::min(c->index, c->body->size());
+      remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
     }
     // Fresh slots for the keys, so that each key is a distinct free variable after resolve.
     std::vector<std::uint32_t> bound;
@@ -112,9 +114,8 @@ Term describe_intended_means(const IntendedMeans& im) {
     }
     unifier = resolve(Term::list(pairs), 0, env);
   }
-  return Term::structure(im_functor, {label,
-                                      Term::structure(plan_term, {Term::string(to_string(im.trigger))}),
-                                      Term::structure(body_term, {Term::string(body_to_string(remaining))}),
+  return Term::structure(im_functor, {label, trigger_to_term(im.trigger, PlanForm::term),
+                                      with_unnamed_vars(resolve(body_to_term(remaining, PlanForm::term), 0, im.env)),
                                       unifier});
 }
 
