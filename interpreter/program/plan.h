@@ -73,6 +73,14 @@ struct Plan {
   std::vector<AtomId> var_names;  // by index, for diagnostics
   SourcePos pos;
   bool atomic = false;  // label annotated [atomic]
+  // Jason 3's goal condition `<: C`: nil when the plan has none. The goal is achieved as
+  // soon as C holds (with the bindings the plan had when it was chosen); a body that ends
+  // first leaves the intention waiting for C.
+  Term goal_condition;
+  // Jason 3's sub-plans `+!g <- b. { plans }`: relevant only while this plan runs. Their
+  // variables continue this plan's numbering (a name shared with it is the same variable,
+  // bound as this plan was when it was chosen).
+  std::vector<std::shared_ptr<const Plan>> subplans;
 };
 
 using PlanPtr = std::shared_ptr<const Plan>;

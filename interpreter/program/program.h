@@ -29,6 +29,14 @@ struct AgentProgram {
   std::vector<InitialGoal> goals;
   std::vector<PlanPtr> plans;
   std::vector<std::string> files;  // the agent file and every file it included
+  // { register_function("name", Arity, "rule") }: `name(A1..An)` in an expression is the
+  // R of the first solution of rule(A1, ..., An, R) (Jason's RuleToFunction).
+  struct Function {
+    AtomId name;
+    std::uint32_t arity;
+    AtomId rule;
+  };
+  std::vector<Function> functions;
 };
 
 }  // namespace teamd

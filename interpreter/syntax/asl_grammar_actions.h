@@ -325,6 +325,8 @@ inline auto const set_label = [](auto& ctx) { _val(ctx).label = std::move(_attr(
 inline auto const set_trigger = [](auto& ctx) { _val(ctx).trigger = std::move(_attr(ctx)); };
 inline auto const set_context = [](auto& ctx) { _val(ctx).context = std::move(_attr(ctx)); };
 inline auto const set_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ctx)); };
+inline auto const set_goal_condition = [](auto& ctx) { _val(ctx).goal_condition = std::move(_attr(ctx)); };
+inline auto const push_subplan = [](auto& ctx) { _val(ctx).subplans.push_back(std::move(_attr(ctx))); };
 inline auto const set_goal = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
 inline auto const set_directive = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
 inline auto const push_component = [](auto& ctx) {

@@ -203,9 +203,13 @@ mark >> (    (x3::char_('^')[actions::set_trigger_op] > goal_state_type[actions:
 auto const goal_state_type_def = x3::char_("!?");
 auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >>
                         -(lit(':') > term[actions::set_context]) >>
-                        -(&lit("<:") >> reject("goal conditions (<:) are not supported")) >>
+                        -(lit("<:") > term[actions::set_goal_condition]) >>
                         -(lit("<-") > body[actions::set_body]);
-auto const plan_def = plan_parts > plan_end;
+// Sub-plans: `{` plans `}` right after the plan's '.', told from a directive (`{ include(..) }`,
+// `{ begin .. }`) by what follows the brace, as Jason's LOOKAHEAD does.
+auto const subplans = &(lit('{') >> (x3::char_("@+^-") | '}')) >> lit('{') >>
+                      *(&x3::char_("@+^-") >> plan[actions::push_subplan]) > '}';
+auto const plan_def = (plan_parts > plan_end) >> -subplans;
 auto const clause_def = goal_literal >> -(lit(":-") > term) > clause_end;
 auto const initial_goal_def = mark >> (lit('!') > goal_literal[actions::set_goal] > clause_end);
 auto const directive_def =

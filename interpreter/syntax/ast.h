@@ -135,7 +135,9 @@ struct Plan : x3::position_tagged {
   boost::optional<Node> label;
   Trigger trigger;
   boost::optional<Node> context;
+  boost::optional<Node> goal_condition;  // `<: C` (Jason 3's goal condition)
   Body body;
+  std::vector<Plan> subplans;  // `{ plans }` after the plan's '.' (Jason 3's sub-plans)
 };
 
 struct Clause : x3::position_tagged {

@@ -67,6 +67,14 @@ std::vector<std::pair<std::string, std::uint32_t>> VarScope::singletons() const 
   return out;
 }
 
+void VarScope::count_uses_in(const VarScope& inner) {
+  for (Named& named : named_)
+    for (const Named& other : inner.named_)
+      if (other.index == named.index && other.occurrences > named.occurrences) {
+        named.occurrences = other.occurrences;
+      }
+}
+
 // ---- Terms ------------------------------------------------------------------------------
 
 Lowering::Lowering(const SourceText& source, std::vector<Diagnostic>& diagnostics)
@@ -168,6 +176,11 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
       (node.text[0] == 'm' || node.text[0] == '.' || node.text[0] == 's') &&
       is_arithmetic_function(node.text, args.size()))
     return Term::expr_moving(Op::call, std::span<Term>(args.data(), args.size()), functor);
+  if (!functions_.empty() && !node.negated && !node.has_annots) [[unlikely]] {
+    for (const auto& [name, arity] : functions_)
+      if (name == functor && arity == args.size())
+        return Term::expr_moving(Op::call, std::span<Term>(args.data(), args.size()), functor);
+  }
   if (is_internal_action_text(node.text)) {
     if (node.has_annots) error(ast::offset_of(node), "internal actions cannot have annotations");
     if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");
@@ -222,6 +235,10 @@ InitialGoal Lowering::goal(const ast::Goal& goal) {
 
 PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
   VarScope scope(&atoms_);
+  return plan_in(plan, warn, scope);
+}
+
+PlanPtr Lowering::plan_in(const ast::Plan& plan, bool warn, VarScope& scope) {
   auto out = std::make_shared<Plan>();
   out->pos = pos(ast::offset_of(plan));
   if (plan.label) {
@@ -241,9 +258,17 @@ PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
                                             : TriggerType::belief;
   out->trigger.literal = required_literal(trigger.literal, scope, "a triggering event");
   out->context = plan.context ? term(*plan.context, scope) : Term::atom(atoms::true_);
+  if (plan.goal_condition) out->goal_condition = term(*plan.goal_condition, scope);
   out->body = body(plan.body, scope);
   out->var_count = scope.count();
   out->var_names = scope.names();
+  for (const ast::Plan& inner : plan.subplans) {
+    // Each sub-plan sees this plan's variables; a variable this plan names once and a
+    // sub-plan uses again is no singleton. The sub-plan warns of its own singletons.
+    VarScope inner_scope = scope;
+    out->subplans.push_back(plan_in(inner, warn, inner_scope));
+    scope.count_uses_in(inner_scope);
+  }
   if (warn) warn_singletons(scope, "the plan for '" + to_string(out->trigger) + "'");
   return out;
 }

@@ -45,6 +45,9 @@ class VarScope {
   std::vector<AtomId> names() const { return {names_.begin(), names_.end()}; }
   // Named variables (not `_...`) that occur once, with the offset of that occurrence.
   std::vector<std::pair<std::string, std::uint32_t>> singletons() const;
+  // Counts one more occurrence of every named variable of `inner` (a sub-plan's scope)
+  // that is also this scope's.
+  void count_uses_in(const VarScope& inner);
 
  private:
   struct Named {
@@ -69,6 +72,16 @@ class Lowering {
   Clause clause(const ast::Clause& clause);
   InitialGoal goal(const ast::Goal& goal);
   PlanPtr plan(const ast::Plan& plan, bool warn_singletons);
+  // A plan in `scope`: empty for a plan of the file, a copy of the enclosing plan's for a
+  // sub-plan (whose variables continue the enclosing plan's numbering).
+  PlanPtr plan_in(const ast::Plan& plan, bool warn_singletons, VarScope& scope);
+
+  // { register_function("name", Arity, "rule") }: from now on `name(...)` of that arity
+  // is an arithmetic function call.
+  void add_function(AtomId name, std::uint32_t arity) {
+    std::erase_if(functions_, [&](const auto& f) { return f.first == name; });
+    functions_.emplace_back(name, arity);
+  }
 
   SourcePos pos(std::uint32_t offset);
   void error(std::uint32_t offset, std::string message);
@@ -94,6 +107,7 @@ class Lowering {
   std::vector<Diagnostic>& diagnostics_;
   AtomId file_;
   AtomCache atoms_;
+  std::vector<std::pair<AtomId, std::uint32_t>> functions_;
   std::uint32_t last_line_ = 1;  // the line of the last pos(), where the next is looked for first
 };
 

@@ -3,6 +3,7 @@
 // library paths; cycles and missing files are errors).
 #include "syntax/parse.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -52,6 +53,7 @@ class AgentLoader {
  private:
   void lower_component(const ast::Component& component, Lowering& lower, const SourceText& source);
   void directive(const ast::Directive& directive, Lowering& lower, const SourceText& source);
+  void register_function(const ast::Node& literal, Lowering& lower);
 
   const ParseOptions& options_;
   AgentProgram& program_;
@@ -101,6 +103,7 @@ void AgentLoader::load_text(std::string_view text, const std::string& file) {
   run_parse(text, scan.max_depth, [&] {
     guarded(source, diagnostics_, [&] {
       Lowering lower(source, diagnostics_);
+      for (const AgentProgram::Function& f : program_.functions) lower.add_function(f.name, f.arity);
       const std::function<void(ast::Component&&)> sink = [&](ast::Component&& component) {
         lower_component(component, lower, source);
       };
@@ -132,6 +135,10 @@ void AgentLoader::lower_component(const ast::Component& component, Lowering& low
 void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, const SourceText& source) {
   const ast::Node& literal = directive.literal;
   const std::uint32_t at = ast::offset_of(literal);
+  if (literal.text == "register_function") {
+    register_function(literal, lower);
+    return;
+  }
   if (literal.text != "include") {
     lower.error(at, "unsupported directive '" + std::string(literal.text) + "' (only include is supported)");
     return;
@@ -166,7 +173,11 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
   for (const fs::path& candidate : candidates) {
     std::error_code ec;
     if (fs::is_regular_file(candidate, ec)) {
+      const std::size_t known = program_.functions.size();
       load_file(candidate.lexically_normal().string(), &source, at);
+      // Functions the included file registered are the agent's: known here from now on.
+      for (std::size_t i = known; i < program_.functions.size(); ++i)
+        lower.add_function(program_.functions[i].name, program_.functions[i].arity);
       return;
     }
   }
@@ -174,6 +185,45 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
   for (const fs::path& candidate : candidates)
     searched += (searched.empty() ? "" : ", ") + candidate.lexically_normal().string();
   lower.error(ast::offset_of(literal.args.front()), "included file '" + name + "' not found (searched " + searched + ")");
+}
+
+// { register_function("name", Arity, "rule") }: Jason's RuleToFunction. The one-argument
+// form names a Java class, which teamd cannot load.
+void AgentLoader::register_function(const ast::Node& literal, Lowering& lower) {
+  const std::uint32_t at = ast::offset_of(literal);
+  const auto& args = literal.args;
+  if (args.size() == 1) {
+    lower.error(at, "register_function of a Java class is not supported: register a rule, "
+                    "{ register_function(\"name\", Arity, \"rule\") }");
+    return;
+  }
+  auto it = args.begin();
+  const ast::Node& name = *it;
+  const ast::Node& arity = *++it;
+  const ast::Node& rule = *++it;
+  if (args.size() != 3 || name.kind != ast::NodeKind::string || arity.kind != ast::NodeKind::number ||
+      rule.kind != ast::NodeKind::string || arity.number < 0) {
+    lower.error(at, "register_function expects a name, an arity and a rule: "
+                    "{ register_function(\"name\", Arity, \"rule\") }");
+    return;
+  }
+  // Jason's FunctionRegister.checkFunctionName: a warning, and the function is not registered.
+  const std::string fname(name.text);
+  if (fname.find('.') == std::string::npos || fname.front() == '.') {
+    lower.warning(at, "The function " + fname + " was not registered! " +
+                          (fname.front() == '.' ? "An user function name can not start with '.'."
+                                                : "A function must have a '.' in its name."));
+    return;
+  }
+  const AtomId id = intern(name.text);
+  const auto n = static_cast<std::uint32_t>(arity.number);
+  // One function per name (Jason's map): a second registration replaces the first.
+  auto& functions = program_.functions;
+  functions.erase(std::remove_if(functions.begin(), functions.end(),
+                                 [&](const AgentProgram::Function& f) { return f.name == id; }),
+                  functions.end());
+  functions.push_back(AgentProgram::Function{id, n, intern(rule.text)});
+  lower.add_function(id, n);
 }
 
 template <class T, class Parse>

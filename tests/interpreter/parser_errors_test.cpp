@@ -56,9 +56,10 @@ INSTANTIATE_TEST_SUITE_P(
         // rejected constructs
         ErrorCase{"ns::b(1).", 1, 3, "namespaces (ns::name) are not supported"},
         ErrorCase{"+!g <- ns::act.", 1, 10, "namespaces (ns::name) are not supported"},
-        ErrorCase{"+!g : c <: d <- a.", 1, 9, "goal conditions (<:) are not supported"},
+        ErrorCase{"+!g : c <: <- a.", 1, 12, "expected a term"},
         ErrorCase{"{ begin namespace(x) }\n{ end }", 1, 9, "block directives"},
-        ErrorCase{"{ register_function(f) }", 1, 3, "unsupported directive 'register_function'"},
+        ErrorCase{"{ register_function(f) }", 1, 3, "register_function of a Java class is not supported"},
+        ErrorCase{"{ set(x) }", 1, 3, "unsupported directive 'set'"},
         ErrorCase{"^g <- a.", 1, 2, "expected '!' or '?' (^!g, ^?g) but found 'g'"},
         ErrorCase{"+!g <- X = {a :- }.", 1, 18, "expected a term but found '}'"},
         ErrorCase{"+!g <- .print(x)[a].", 1, 8, "internal actions cannot have annotations"},
