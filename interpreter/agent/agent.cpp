@@ -49,6 +49,7 @@ Expected<bool> Agent::load(const AgentProgram& program, const std::string& url) 
 Expected<bool> Agent::load(const AgentProgram& program, const std::string& url,
                            const std::vector<PlanPtr>& labelled_plans) {
   (void)url;
+  functions_ = program.functions;
   std::vector<Term> initial_events;
   for (const Clause& clause : program.beliefs) {
     if (clause.is_rule() || clause.var_count > 0) {
@@ -157,6 +158,7 @@ void Agent::recycle(std::unique_ptr<IntendedMeans> means) {
   means->returns_bindings = false;
   means->return_literal.reset();
   means->handles_failure_at.reset();
+  means->chosen = Term();
   means_pool_.push_back(std::move(means));
 }
 

@@ -163,6 +163,9 @@ class Agent final : public QueryHost, public ArithContext {
   // `fail_annots` (a list) are added to the literal of the failure event (DropMode::fail).
   int drop_goal(const Term& goal, DropMode mode, const Term& fail_annots = Term());
   void drop_intention(const IntentionPtr& intention);
+  // Jason's succeed_goal for the intended means at `depth` of `intention` (a goal condition
+  // that holds, `.done`): it and those above it go, the intention goes on after the goal.
+  void succeed_means(const IntentionPtr& intention, std::size_t depth);
   void fail_intention(const IntentionPtr& intention, Failure failure);
 
   // Generates the failure event of the intention's current step (Jason's goal deletion).
@@ -186,6 +189,7 @@ class Agent final : public QueryHost, public ArithContext {
   ArithContext* arith_context() override { return this; }
   Expected<double> count_solutions(const Term& query) override;
   double random_unit() override;
+  Expected<double> user_function(AtomId name, const std::vector<Term>& args) override;
 
   // The unique intention id source (per agent; Jason's are global but never printed).
   std::uint64_t next_intention_id() { return ++last_intention_id_; }
@@ -232,6 +236,8 @@ class Agent final : public QueryHost, public ArithContext {
   bool stopped_ = false;
   bool kqml_overridden_ = false;       // the agent has its own +!kqml_received plans
   bool sleeping_ = false;              // +jag_sleeping was posted, no +jag_awaking yet
+  bool goal_conditions_ = false;       // an intended means may have a goal condition (<:)
+  std::vector<AgentProgram::Function> functions_;  // register_function (user_functions.cpp)
 
   std::mutex inbox_mutex_;
   std::vector<Message> inbox_messages_;

@@ -90,7 +90,9 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     }
     // Jason's findEventForFailure: the -!g of an achieve goal, the -?g of a test goal.
     if (t.op != TriggerOp::add || t.type == TriggerType::belief) continue;
-    if (!agent_.plans_.has_candidates(TriggerOp::remove, t.type, t.literal)) continue;
+    if (!agent_.plans_.has_candidates(TriggerOp::remove, t.type, t.literal) &&
+        !(agent_.plans_.has_subplans() &&
+          has_scoped_plan(*intention, Trigger{TriggerOp::remove, t.type, t.literal}))) continue;
     Event event{Trigger{TriggerOp::remove, t.type,
                         add_failure_annots(t.literal, failure, code, pos)},
                 intention, false, static_cast<std::size_t>(d)};

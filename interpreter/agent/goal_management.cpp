@@ -35,6 +35,33 @@ void Agent::drop_intention(const IntentionPtr& intention) {
   }
 }
 
+void Agent::succeed_means(const IntentionPtr& intention, std::size_t depth) {
+  auto& stack = intention->stack;
+  if (depth >= stack.size()) return;
+  if (plans_.has_goal_state_plans()) [[unlikely]] {
+    goal_state(stack[depth]->trigger, "achieved");
+    goal_state(stack[depth]->trigger, "finished");
+  }
+  while (stack.size() > depth) {
+    recycle(std::move(stack.back()));
+    stack.pop_back();
+  }
+  ++intention->wait_token;  // a timer or answer it waited for no longer resumes it
+  running_.erase(std::remove(running_.begin(), running_.end(), intention), running_.end());
+  events_.erase(std::remove_if(events_.begin(), events_.end(),
+                               [&](const Event& e) { return e.intention == intention; }),
+                events_.end());
+  if (stack.empty()) {
+    drop_intention(intention);
+    return;
+  }
+  if (intention == current_) return;  // the step running now is done on its return
+  stack.back()->advance();  // the caller's !g
+  intention->state = IntentionState::running;
+  ReasoningCycle(*this).clear_intention(intention);
+  if (intention->state == IntentionState::running) requeue(intention);
+}
+
 void Agent::fail_intention(const IntentionPtr& intention, Failure failure) {
   fail_step(intention, std::move(failure));
 }
@@ -152,8 +179,9 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
       // The caller's !g step is done; the current intention's own step does it on return.
       if (!is_current) {
         stack.back()->advance();
+        intention->state = IntentionState::running;
         ReasoningCycle(*this).clear_intention(intention);
-        if (intention->state != IntentionState::done) requeue(intention);
+        if (intention->state == IntentionState::running) requeue(intention);
       }
       continue;
     }

@@ -37,6 +37,10 @@ struct IntendedMeans {
   // A -!g plan: the stack depth of the +!g intended means whose failure it handles
   // (everything from there up is dropped when it ends).
   std::optional<std::size_t> handles_failure_at;
+  // Jason's triggerUnif: the plan's variables as they were when the plan was chosen (after
+  // its context), for a plan with sub-plans or a goal condition; nil otherwise. Sub-plans
+  // start from these bindings, and the goal condition is tested in them.
+  Term chosen;
 
   // The step to run next: in the innermost open block; a loop whose body is done answers
   // with its own step (to test its condition again); nullptr when the plan is done.
@@ -61,6 +65,7 @@ enum class IntentionState : std::uint8_t {
   waiting_message,  // a synchronous ask
   waiting_condition,  // .wait(Formula) / .wait(+Event)
   waiting_join,     // fork: waiting for its branches
+  waiting_goal_condition,  // its top plan's body is done, its goal condition `<: C` not yet
   suspended,        // .suspend
   done,
 };
@@ -73,6 +78,12 @@ struct Intention {
   std::shared_ptr<ForkJoin> fork;  // set on the intentions of fork branches
   std::size_t fork_depth = 0;      // stack size at the fork point (branches share the IMs below)
   bool suspended_by_user = false;
+  // A branch made for a sub-plan of an external belief event (Jason 3's e-plan): the
+  // intention whose plan has that sub-plan, the depth of that plan's intended means there,
+  // and the goal the intention pursued then (what `.done` achieves).
+  std::weak_ptr<Intention> g_intention;
+  std::size_t g_depth = 0;
+  std::optional<Trigger> g_goal;
 
   IntendedMeans* top() { return stack.empty() ? nullptr : stack.back().get(); }
   bool atomic() const;

@@ -112,6 +112,7 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
     if (!equal_terms(annots, existing->label.annots())) replace(existing, with_label(*existing, annots));
     return existing;
   }
+  if (!plan->subplans.empty()) plan = with_labelled_subplans(plan);
   if (plan->label.is_nil() || !label_annots.empty()) {
     Term label = plan->label;
     // No label, or annotations without a name (`@[atomic]`): a generated name.
@@ -231,6 +232,21 @@ bool PlanLibrary::remove(const Term& label, const Term& source) {
   return true;
 }
 
+// Sub-plans get p__N labels as Jason's inner plan libraries give them (from the same counter).
+PlanPtr PlanLibrary::with_labelled_subplans(const PlanPtr& plan) {
+  auto copy = std::make_shared<Plan>(*plan);
+  for (PlanPtr& inner : copy->subplans) {
+    if (!inner->subplans.empty()) inner = with_labelled_subplans(inner);
+    if (inner->label.is_nil() || atom_name(inner->label.functor()).empty()) {
+      auto labelled = std::make_shared<Plan>(*inner);
+      labelled->label = with_annots(Term::atom("p__" + std::to_string(next_label.fetch_add(1))),
+                                    inner->label.annots());
+      inner = std::move(labelled);
+    }
+  }
+  return copy;
+}
+
 PlanPtr PlanLibrary::with_label(const Plan& plan, const Term& annots) {
   auto relabelled = std::make_shared<Plan>(plan);
   relabelled->label = with_annots(plan.label, annots);
@@ -253,6 +269,7 @@ void PlanLibrary::replace(PlanPtr& slot, PlanPtr plan) {
 }
 
 void PlanLibrary::count(const Plan& plan) {
+  if (!plan.subplans.empty()) ++subplan_plans_;
   if (is_var_literal(plan.trigger.literal)) ++var_plans_;
   if (plan.trigger.op == TriggerOp::goal_state) ++goal_state_plans_;
 }

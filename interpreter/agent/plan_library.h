@@ -35,6 +35,8 @@ class PlanLibrary {
   // Whether some plan has a goal-state trigger (`^!g[state(S)]`): only then does the agent
   // generate goal-state events.
   bool has_goal_state_plans() const { return goal_state_plans_ > 0; }
+  // Whether some plan added has sub-plans (Jason 3): only then are scopes searched.
+  bool has_subplans() const { return subplan_plans_ > 0; }
 
  private:
   struct Key {
@@ -57,6 +59,7 @@ class PlanLibrary {
             literal.negated()};
   }
   static PlanPtr with_label(const Plan& plan, const Term& annots);
+  static PlanPtr with_labelled_subplans(const PlanPtr& plan);
   void replace(PlanPtr& slot, PlanPtr plan);
   // Plans by a hash of their content (trigger, context, body) and of their label.
   static std::size_t content_hash(const Plan& plan);
@@ -73,6 +76,7 @@ class PlanLibrary {
   std::unordered_map<Key, std::vector<PlanPtr>, KeyHash> index_;
   std::uint32_t var_plans_ = 0;
   std::uint32_t goal_state_plans_ = 0;
+  std::uint32_t subplan_plans_ = 0;
   std::unordered_multimap<std::size_t, const Plan*> by_content_, by_label_;
 };
 

@@ -134,6 +134,7 @@ std::string plan_to_string(const Plan& plan) {
   out.append(to_string(plan.trigger));
   if (!(plan.context.is_atom() && plan.context.atom_id() == atoms::true_))
     out.append(" : ").append(to_string(plan.context));
+  if (!plan.goal_condition.is_nil()) out.append(" <: ").append(to_string(plan.goal_condition));
   if (plan.body && !plan.body->empty()) out.append(" <- ").append(body_to_string(*plan.body));
   out.append(".");
   return out;

@@ -27,6 +27,9 @@ void ReasoningCycle::run_once() {
   for (;;) {
     std::optional<Event> event = select_event();
     if (!event) break;
+    if (!event->intention && event->trigger.type == TriggerType::belief &&
+        agent_.plans_.has_subplans()) [[unlikely]]
+      branch_for_update_event(*event);
     bool relevant = false;
     agent_.current_ = event->intention;
     std::optional<Option> option = select_option(*event, relevant);
@@ -39,7 +42,13 @@ void ReasoningCycle::run_once() {
     if (!discarded) break;  // an irrelevant external event costs no cycle: select another
   }
   agent_.current_ = nullptr;
-  // act
+  if (!branches_.empty()) [[unlikely]] {
+    for (const IntentionPtr& branch : branches_) agent_.requeue(branch);
+    branches_.clear();
+  }
+  // act: ClrSatInt (Jason 3's goal conditions) first, as Jason's ProcAct does
+  if (agent_.goal_conditions_) [[unlikely]]
+    clear_satisfied_intentions();
   IntentionPtr intention = select_intention();
   if (!intention) {
     agent_.check_conditional_waits();
@@ -49,7 +58,7 @@ void ReasoningCycle::run_once() {
   const bool requeue = execute_step(intention);
   if (requeue && intention->state == IntentionState::running) {
     clear_intention(intention);
-    if (intention->state != IntentionState::done) agent_.running_.push_back(intention);
+    if (intention->state == IntentionState::running) agent_.running_.push_back(intention);
   }
   agent_.current_ = nullptr;
   if (agent_.atomic_ && !agent_.atomic_->atomic()) agent_.atomic_ = nullptr;
@@ -110,38 +119,50 @@ std::optional<Event> ReasoningCycle::select_event() {
 
 std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event& event,
                                                                     bool& relevant) {
-  const Term& literal = event.trigger.literal;
-  const std::uint32_t event_vars = literal.is_ground() ? 0 : var_span(literal);
   std::unique_ptr<IntendedMeans> means;
-  for (const PlanPtr& plan : agent_.plans_.candidates(event.trigger)) {
-    if (!means) {
-      means = agent_.take_means();
-    } else {
-      means->env.undo({});
-    }
-    means->env.allocate(plan->var_count);
-    const std::uint32_t event_offset = means->env.allocate(event_vars);
-    if (!unify(plan->trigger.literal, 0, literal, event_offset, means->env)) continue;
-    relevant = true;
-    const bool no_context = plan->context.is_atom() && plan->context.atom_id() == atoms::true_;
-    if (!no_context) {
-      Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
-      if (!context.next()) {
-        if (context.error())
-          agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
-                                           " (" + to_string(plan->pos) +
-                                           "): " + context.error()->message);
-        continue;
-      }
-    }
-    means->env.clear_trail();
-    means->plan = plan;
-    means->trigger = event.trigger;
-    means->cursors.push_back(Cursor{Cursor::Kind::plan, plan->body, 0, nullptr, {}, nullptr});
-    return Option{plan, std::move(means)};
+  // Jason 3's sub-plans: the plans inside the running plans come first, innermost first.
+  if (event.intention && agent_.plans_.has_subplans()) [[unlikely]] {
+    if (std::optional<Option> scoped = select_scoped_option(event, relevant, means)) return scoped;
   }
+  for (const PlanPtr& plan : agent_.plans_.candidates(event.trigger))
+    if (try_plan(plan, event, nullptr, means, relevant)) return Option{plan, std::move(means)};
   agent_.recycle(std::move(means));
   return std::nullopt;
+}
+
+// RelPl and ApplPl for one plan: its trigger unifies with the event's and its context
+// holds (in `chosen`, the bindings of the plan it is a sub-plan of, when given). On
+// success `means` is ready to run the plan.
+bool ReasoningCycle::try_plan(const PlanPtr& plan, const Event& event, const Term* chosen,
+                              std::unique_ptr<IntendedMeans>& means, bool& relevant) {
+  const Term& literal = event.trigger.literal;
+  if (!means) {
+    means = agent_.take_means();
+  } else {
+    means->env.undo({});
+  }
+  means->env.allocate(plan->var_count);
+  const std::uint32_t event_offset = literal.is_ground() ? 0 : means->env.allocate(var_span(literal));
+  if (!unify(plan->trigger.literal, 0, literal, event_offset, means->env)) return false;
+  if (chosen && !chosen->is_nil() && !inherit_bindings(*chosen, means->env)) return false;
+  relevant = true;
+  const bool no_context = plan->context.is_atom() && plan->context.atom_id() == atoms::true_;
+  if (!no_context) {
+    Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
+    if (!context.next()) {
+      if (context.error())
+        agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
+                                         " (" + to_string(plan->pos) +
+                                         "): " + context.error()->message);
+      return false;
+    }
+  }
+  means->env.clear_trail();
+  means->plan = plan;
+  means->trigger = event.trigger;
+  means->chosen = remembers_bindings(*plan) ? plan_variables(*plan, means->env) : Term();
+  means->cursors.push_back(Cursor{Cursor::Kind::plan, plan->body, 0, nullptr, {}, nullptr});
+  return true;
 }
 
 namespace {
@@ -156,6 +177,8 @@ bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, co
   if (caller.op != TriggerOp::add || caller.type != TriggerType::achieve) return false;
   if (event.trigger.op != TriggerOp::add || event.trigger.type != TriggerType::achieve) return false;
   if (top->handles_failure_at) return false;
+  // A goal condition or sub-plans of the caller must outlive its last step.
+  if (!top->plan->goal_condition.is_nil() || !top->plan->subplans.empty()) return false;
   const Term& a = top->trigger.literal;
   const Term& b = event.trigger.literal;
   if (a.functor() != b.functor() || a.arity() != b.arity()) return false;
@@ -184,6 +207,7 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
   means->returns_bindings = event.returns_bindings;
   means->handles_failure_at = event.failure_depth;
   const bool atomic = option.plan->atomic;
+  if (!option.plan->goal_condition.is_nil()) agent_.goal_conditions_ = true;
   if (agent_.plans_.has_goal_state_plans() && event.trigger.op == TriggerOp::add &&
       event.trigger.type == TriggerType::achieve) [[unlikely]]
     agent_.goal_state(event.trigger, "executing");
@@ -263,6 +287,12 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
       return;
     }
     if (!stack.back()->finished()) return;
+    if (stack.back()->plan && !stack.back()->plan->goal_condition.is_nil()) [[unlikely]] {
+      // Jason 3: a body that ends before its goal condition holds leaves the intention
+      // waiting for the condition (clear_satisfied_intentions ends the goal).
+      intention->state = IntentionState::waiting_goal_condition;
+      return;
+    }
     std::unique_ptr<IntendedMeans> done = std::move(stack.back());
     stack.pop_back();
     if (agent_.plans_.has_goal_state_plans()) [[unlikely]] {

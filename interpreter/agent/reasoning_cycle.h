@@ -37,6 +37,19 @@ class ReasoningCycle {
   // RelPl + ApplPl + SelAppl: the first applicable plan in library order; `relevant`
   // tells whether any plan had a unifying trigger.
   std::optional<Option> select_option(const Event& event, bool& relevant);
+  // Jason 3's sub-plans for an event of an intention: those of the plans running in it,
+  // innermost first (see subplans.cpp).
+  std::optional<Option> select_scoped_option(const Event& event, bool& relevant,
+                                             std::unique_ptr<IntendedMeans>& means);
+  // Whether a sub-plan in the intention's scopes has a trigger like this one (Jason's
+  // findEventForFailure asks the top plan's library and its fathers).
+  bool has_scoped_plan(const Intention& intention, const Trigger& trigger);
+  // Jason 3's e-plans: an external belief event that a sub-plan of a running plan is
+  // applicable for runs that sub-plan in a new branch of the plan's intention.
+  void branch_for_update_event(const Event& event);
+  // ClrSatInt (Jason 3): every goal whose plan's goal condition `<: C` now holds is
+  // achieved (the lowest of an intention, with what is above it).
+  void clear_satisfied_intentions();
   // AddIM: pushes the option on the event's intention (or a new one).
   void add_intended_means(Event& event, Option option);
   // No plan for the event: goal failure, or discard.
@@ -60,6 +73,8 @@ class ReasoningCycle {
   void fail_fork_branch(const IntentionPtr& branch, Failure failure);
 
  private:
+  bool try_plan(const PlanPtr& plan, const Event& event, const Term* chosen,
+                std::unique_ptr<IntendedMeans>& means, bool& relevant);
   // One function per kind of body step; each returns whether the intention goes on
   // (back in the queue) now.
   bool run_action(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
@@ -81,7 +96,16 @@ class ReasoningCycle {
   bool run_fork(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
 
   Agent& agent_;
+  std::vector<IntentionPtr> branches_;  // e-plan branches made this cycle, queued after AddIM
 };
+
+// The first `plan.var_count` variables of `env` as one standalone term, and their
+// unification into a fresh plan's bindings (Jason's triggerUnif for sub-plans).
+Term plan_variables(const Plan& plan, const Bindings& env);
+bool inherit_bindings(const Term& chosen, Bindings& env);
+inline bool remembers_bindings(const Plan& plan) {
+  return !plan.subplans.empty() || !plan.goal_condition.is_nil();
+}
 
 // source(self), and a literal with it added unless it names a source already: what an
 // agent's own beliefs and goals carry (agent.cpp).

@@ -175,6 +175,12 @@ class Evaluator {
       if (!context_) return Error{".count needs an agent"};
       return context_->count_solutions(resolve(ops[0], offset, env_));
     }
+    if (context_) {
+      std::vector<Term> args;
+      args.reserve(ops.size());
+      for (const Term& op : ops) args.push_back(resolve(op, offset, env_));
+      return context_->user_function(expr.function(), args);
+    }
     return Error{"unknown arithmetic function " + std::string(name)};
   }
 

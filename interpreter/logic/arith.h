@@ -17,6 +17,12 @@ class ArithContext {
   // The number of solutions of a resolved (standalone) query, for .count(Query).
   virtual Expected<double> count_solutions(const Term& query) = 0;
   virtual double random_unit() = 0;  // uniform in [0, 1)
+  // A function the agent's program defines ({ register_function(...) }), with its
+  // arguments resolved; an error when there is none of that name and arity.
+  virtual Expected<double> user_function(AtomId name, const std::vector<Term>& args) {
+    (void)args;
+    return Error{"unknown arithmetic function " + std::string(atom_name(name))};
+  }
 };
 
 // The context functions use when evaluate() gets none (resolve() evaluating `.count(b(_))`

@@ -168,6 +168,9 @@ Term intention_state(const Intention& intention) {
       const AtomId key = intention.state == IntentionState::waiting_action ? action : reason;
       return with_annots(Term::atom(waiting), Term::list({Term::structure(key, {why})}));
     }
+    case IntentionState::waiting_goal_condition:
+      return with_annots(Term::atom(waiting),
+                         Term::list({Term::structure(reason, {Term::atom("wait_goal_condition")})}));
     default: return Term::atom(running);
   }
 }

@@ -9,6 +9,7 @@ void register_goals(IaRegistry& registry) {
   register_drop_goal(registry);
   register_suspend(registry);
   register_signal(registry);
+  register_done(registry);
 }
 
 }  // namespace teamd
