@@ -14,6 +14,7 @@ void register_add_annot(IaRegistry& registry);
 void register_remove_source_annot(IaRegistry& registry);
 void register_add_nested_source(IaRegistry& registry);
 void register_perceive(IaRegistry& registry);
+void register_rules(IaRegistry& registry);  // .relevant_rules .list_rules (rules.cpp)
 
 // Jason's Literal.addAnnots / delSources on terms, shared with the agent runtime's
 // message handling (add_nested_source is what received tell/achieve contents get).

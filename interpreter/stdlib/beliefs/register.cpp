@@ -12,6 +12,7 @@ void register_beliefs(IaRegistry& registry) {
   stdlib::register_remove_source_annot(registry);
   stdlib::register_add_nested_source(registry);
   stdlib::register_perceive(registry);
+  stdlib::register_rules(registry);
 }
 
 }  // namespace teamd
