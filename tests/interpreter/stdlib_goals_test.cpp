@@ -51,15 +51,16 @@ TEST(StdlibGoals, DropIntentionRemovesTheIntentionWithoutAFailureEvent) {
   EXPECT_EQ(run.lines_of("ag"), (Lines{"dropped"}));
 }
 
-TEST(StdlibGoals, DropAllIntentionsDropsEveryIntentionTheCallingOneToo) {
+// As Jason 3.3.2: the calling intention is in none of the queues Jason empties.
+TEST(StdlibGoals, DropAllIntentionsDropsEveryOtherIntention) {
   auto run = run_program(R"(
     !start.
     +!start <- !!a; !!b.
     +!a <- ++in(a); .wait(60); .print(a_went_on).
     +!b <- ++in(b); .wait(60); .print(b_went_on).
-    +in(b) <- .wait(in(a)); .print(dropping); .drop_all_intentions; .print(not_printed).
+    +in(b) <- .wait(in(a)); .print(dropping); .drop_all_intentions; .print(goes_on).
   )");
-  EXPECT_EQ(run.lines_of("ag"), (Lines{"dropping"}));
+  EXPECT_EQ(run.lines_of("ag"), (Lines{"dropping", "goes_on"}));
 }
 
 TEST(StdlibGoals, DropEventAndDropAllEventsEmptyTheQueue) {
@@ -81,10 +82,10 @@ TEST(StdlibGoals, DropAllDesiresDropsEventsAndIntentions) {
     !start.
     +!start <- !!a.
     +!a <- ++in(a); .wait(60); .print(a_went_on).
-    @c[atomic] +in(a) <- !!b; .print(dropping); .drop_all_desires; .print(not_printed).
+    @c[atomic] +in(a) <- !!b; .print(dropping); .drop_all_desires; .print(goes_on).
     +!b <- .print(b_ran).
   )");
-  EXPECT_EQ(run.lines_of("ag"), (Lines{"dropping"}));
+  EXPECT_EQ(run.lines_of("ag"), (Lines{"dropping", "goes_on"}));
 }
 
 TEST(StdlibGoals, SucceedGoalEndsTheGoalAsIfItsPlanHadFinished) {

@@ -17,15 +17,14 @@ IaResult drop_with(IaCall& call, Agent::DropMode mode) {
   return IaResult::success();
 }
 
+// Jason empties its queues of intentions (running, pending, waiting for actions) and the
+// events of intentions; the intention running the action is in none of them and goes on.
 IaResult drop_all_intentions(IaCall& call) {
   Agent& agent = call.agent();
   std::vector<IntentionPtr> all;
   for (const auto& [id, i] : agent.intentions()) all.push_back(i);
   for (const IntentionPtr& i : all)
     if (i.get() != call.intention()) agent.drop_intention(i);
-  if (call.intention()) {
-    if (IntentionPtr self = agent.find_intention(call.intention()->id)) agent.drop_intention(self);
-  }
   return IaResult::success();
 }
 
