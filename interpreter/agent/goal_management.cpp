@@ -130,6 +130,11 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
       continue;
     }
     IntentionPtr waiting = it->intention;
+    if (mode == DropMode::succeed && plans_.has_goal_state_plans()) [[unlikely]] {
+      // Jason's dropInEvent: the goal is achieved and finished.
+      goal_state(it->trigger, "achieved");
+      goal_state(it->trigger, "finished");
+    }
     it = events_.erase(it);
     if (waiting && mode == DropMode::succeed) {
       if (IntendedMeans* top = waiting->top()) top->advance();
@@ -161,6 +166,10 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
           }
       drop_intention(intention);
       continue;
+    }
+    if (mode == DropMode::succeed && plans_.has_goal_state_plans()) [[unlikely]] {
+      goal_state(stack[lowest]->trigger, "achieved");  // Jason's dropIntention: goalFinished
+      goal_state(stack[lowest]->trigger, "finished");
     }
     while (stack.size() > lowest) stack.pop_back();
     ++intention->wait_token;
