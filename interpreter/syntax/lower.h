@@ -45,6 +45,9 @@ class VarScope {
   std::vector<AtomId> names() const { return {names_.begin(), names_.end()}; }
   // Named variables (not `_...`) that occur once, with the offset of that occurrence.
   std::vector<std::pair<std::string, std::uint32_t>> singletons() const;
+  // Counts one more occurrence of every named variable of `inner` (a sub-plan's scope)
+  // that is also this scope's.
+  void count_uses_in(const VarScope& inner);
 
  private:
   struct Named {
@@ -73,6 +76,16 @@ class Lowering {
   Clause clause(const ast::Clause& clause);
   InitialGoal goal(const ast::Goal& goal);
   PlanPtr plan(const ast::Plan& plan, bool warn_singletons);
+  // A plan in `scope`: empty for a plan of the file, a copy of the enclosing plan's for a
+  // sub-plan (whose variables continue the enclosing plan's numbering).
+  PlanPtr plan_in(const ast::Plan& plan, bool warn_singletons, VarScope& scope);
+
+  // { register_function("name", Arity, "rule") }: from now on `name(...)` of that arity
+  // is an arithmetic function call.
+  void add_function(AtomId name, std::uint32_t arity) {
+    std::erase_if(functions_, [&](const auto& f) { return f.first == name; });
+    functions_.emplace_back(name, arity);
+  }
 
   // Namespaces (Jason's modules): the namespace of this file's literals (an include's
   // `ns`, a { begin namespace(ns) } block's), which `::b` and `this_ns` name too.
@@ -127,11 +140,12 @@ class Lowering {
   std::vector<Diagnostic>& diagnostics_;
   AtomId file_;
   AtomCache atoms_;
-  std::uint32_t last_line_ = 1;
+  std::vector<std::pair<AtomId, std::uint32_t>> functions_;
+  std::uint32_t last_line_ = 1;  // the line of the last pos(), where the next is looked for first
   AtomId ns_ = atoms::default_ns;          // this file's (or block's) namespace
   AtomId ns_context_ = atoms::default_ns;  // what an unqualified literal here gets
   std::vector<std::pair<AtomId, AtomId>> local_;  // local namespace -> its #N name
-  std::vector<AtomId> saved_ns_;                   // outside the open begin blocks  // the line of the last pos(), where the next is looked for first
+  std::vector<AtomId> saved_ns_;                   // outside the open begin blocks
 };
 
 }  // namespace teamd::syntax
