@@ -28,6 +28,14 @@ using teamd::nxt::testing::ChildProcess;
 inline constexpr int kStartMs = 10000;
 inline constexpr int kMissionMs = 90000;
 inline constexpr const char* kSpeed = "20";
+// The mission's --speed: kSpeed, or $TEAMD_SOAK_SPEED (scripts/soak --speed N). Faults and
+// timeouts are in mission time, so a slower speed keeps the mission and multiplies only the
+// real-time margins (link_grace 8 s is 400 ms of real time at 20, under a load of 20 about
+// what a handshake between two starved processes takes).
+inline std::string mission_speed() {
+  const char* speed = std::getenv("TEAMD_SOAK_SPEED");
+  return speed && *speed ? speed : kSpeed;
+}
 
 inline std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> out;
@@ -60,6 +68,18 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// The fake-nxt and teamd binaries: the build's, or $TEAMD_FAKE_NXT and $TEAMD_TEAMD
+// (scripts/soak --fake-nxt: e.g. an AddressSanitizer build of fake-nxt under the harsh
+// faults, issue 14's defect 4; both: a long soak of copies while the build changes).
+inline std::string fake_nxt_binary() {
+  const char* other = std::getenv("TEAMD_FAKE_NXT");
+  return other && *other ? other : FAKE_NXT_BINARY;
+}
+inline std::string teamd_binary() {
+  const char* other = std::getenv("TEAMD_TEAMD");
+  return other && *other ? other : TEAMD_BINARY;
+}
+
 // One fake-nxt process: started on a port (0: any), its URL read from its first line.
 class FakeRobot {
  public:
@@ -70,9 +90,9 @@ class FakeRobot {
 
   // Starts (or restarts after kill()) the process on the same port.
   bool start() {
-    std::vector<std::string> argv = {FAKE_NXT_BINARY, "--listen", "tcp://127.0.0.1:" + std::to_string(port_),
+    std::vector<std::string> argv = {fake_nxt_binary(), "--listen", "tcp://127.0.0.1:" + std::to_string(port_),
                                      "--robot", role_, "--name", name_, "--seed", std::to_string(seed_),
-                                     "--speed", kSpeed, "--profile", profile_};
+                                     "--speed", mission_speed(), "--profile", profile_};
     if (!faults_.empty()) argv.insert(argv.end(), {"--faults", faults_});
     if (!svg_.empty()) argv.insert(argv.end(), {"--svg", svg_});
     process_ = std::make_unique<ChildProcess>(argv);
@@ -177,7 +197,7 @@ inline std::string write_project(const TempDir& dir, Lab& lab, const std::string
 }
 
 inline std::unique_ptr<ChildProcess> start_teamd(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {TEAMD_BINARY, "--threads", "1", "--speed", kSpeed, "--max-time", "120"};
+  std::vector<std::string> argv = {teamd_binary(), "--threads", "1", "--speed", mission_speed(), "--max-time", "120"};
   argv.insert(argv.end(), args.begin(), args.end());
   return std::make_unique<ChildProcess>(argv);
 }
