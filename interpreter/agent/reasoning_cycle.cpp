@@ -184,6 +184,16 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
   means->returns_bindings = event.returns_bindings;
   means->handles_failure_at = event.failure_depth;
   const bool atomic = option.plan->atomic;
+  if (!event.intention && agent_.intentions_.size() >= agent_.settings_.max_intentions) [[unlikely]] {
+    // Checked again where the intention is made (issue 14): events queued while the agent
+    // was under the limit (`!!g` behind an atomic intention, achieve messages) each became
+    // one more intention, 200 of a limit of 50.
+    agent_.print("Error: event " + to_string(event.trigger) + " dropped, plan " + to_string(option.plan->label) +
+                 " (" + to_string(option.plan->pos) + ") not started: more than " +
+                 std::to_string(agent_.settings_.max_intentions) + " intentions (max_intentions)");
+    agent_.recycle(std::move(means));
+    return;
+  }
   if (agent_.plans_.has_goal_state_plans() && event.trigger.op == TriggerOp::add &&
       event.trigger.type == TriggerType::achieve) [[unlikely]]
     agent_.goal_state(event.trigger, "executing");

@@ -56,8 +56,9 @@ TEST(Budgets, string_doubling_ends_with_an_error_naming_agent_plan_and_line) {
   MissionDir dir;
   const std::string asl = dir.write("doubler.asl", "!d(\"ab\").\n+!d(S) <- .concat(S, S, T); !d(T).\n");
   const Ran run = run_teamd({asl, "--max-time", "60"});
-  EXPECT_NE(run.status, -1) << text(run);
-  EXPECT_NE(run.status, 124) << text(run);
+  // No failure plan handled it: the run ends by itself, and (as every unhandled step error,
+  // as in Jason) with status 0; the agent's output names the agent, the plan and the line.
+  EXPECT_EQ(run.status, 0) << text(run);
   EXPECT_NE(run.out.find("[doubler] No failure event was generated for +!d("), std::string::npos) << text(run);
   EXPECT_NE(run.out.find("(file:doubler.asl:2): .concat: the string would be longer than 67108864 bytes (max_string_bytes)"),
             std::string::npos)
@@ -73,6 +74,18 @@ TEST(Budgets, list_doubling_by_concat_ends_at_max_list_length) {
   EXPECT_NE(run.out.find("(file:lists.asl:2): .concat: the list would have more than 1000 elements (max_list_length)"),
             std::string::npos)
       << text(run);
+}
+
+TEST(Budgets, a_budget_a_failure_plan_handles_keeps_status_0) {
+  MissionDir dir;
+  dir.write("lists.asl",
+            "!g([1]).\n+!g(L) <- .concat(L, L, M); !g(M).\n"
+            "-!g(_)[error(E), code_line(Line)] <- .print(\"handled \", E, \" at line \", Line).\n");
+  const std::string mas2j = dir.write("lists.mas2j", "MAS lists { agents: lists [max_list_length=1000]; }\n");
+  const Ran run = run_teamd({mas2j, "--max-time", "30"});
+  EXPECT_EQ(run.status, 0) << text(run);
+  EXPECT_NE(run.out.find("[lists] handled list_too_long at line 2"), std::string::npos) << text(run);
+  EXPECT_EQ(run.out.find("No failure event was generated"), std::string::npos) << text(run);
 }
 
 TEST(Budgets, an_intention_bomb_hits_max_events_or_max_intentions_and_teamd_stays_up) {
