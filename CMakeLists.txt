@@ -45,6 +45,8 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
+find_package(CLI11 2.1 REQUIRED)  # the command lines of teamd and fake-nxt (Debian: libcli11-dev)
+include(GNUInstallDirs)
 
 # spdlog and fmt compiled into the programs, not loaded as shared libraries: their loading
 # and relocation were most of a 3-agent MAS's start-up, and with them gone libstdc++ can be

@@ -1,125 +1,22 @@
-// Option parsing and start-up for running a MAS from the command line.
+// Start-up for running a MAS from the command line (the options: cli/command_line.cpp).
 #include "run.h"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <cerrno>
-#include <charconv>
 #include <csignal>
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 
-#include "cli/environments.h"
 #include "cli/library_path.h"
 #include "cli/watchdog.h"
-#include "mas/runtime.h"
 #include "syntax/parse.h"
 #include "teamwork_actions.h"
 
 namespace teamd {
 namespace {
-
-struct Options {
-  std::string file;
-  RuntimeOptions runtime;
-  EnvironmentOptions environments;
-  std::size_t max_memory_mib = default_max_memory_mib();
-};
-
-constexpr const char* kUsage =
-    "usage: teamd FILE.mas2j|FILE.asl [--threads N] [--speed X] [--log-level LEVEL]\n"
-    "             [--max-time SECONDS] [--fake-nxt] [--seed N] [--svg FILE] [--arena FILE]\n"
-    "             [--message-faults delay=MIN-MAX,reorder=P,dup=P,drop=P,seed=N]\n"
-    "             [--max-agents N] [--max-memory MIB]\n"
-    "       teamd check FILE.asl|FILE.mas2j ...\n"
-    "       teamd test FILE.asl|DIR ... [--timeout MS] [--junit FILE]\n";
-
-std::optional<double> number(const std::string& text) {
-  double value = 0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-std::optional<Options> parse_options(const std::vector<std::string>& args) {
-  Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "teamd: %s needs a value\n", a.c_str());
-        return std::nullopt;
-      }
-      return args[++i];
-    };
-    if (a == "--threads" || a == "--speed" || a == "--max-time") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      auto n = number(*v);
-      if (!n || *n < 0) {
-        std::fprintf(stderr, "teamd: %s needs a non-negative number, got '%s'\n", a.c_str(), v->c_str());
-        return std::nullopt;
-      }
-      if (a == "--threads") o.runtime.threads = static_cast<unsigned>(*n);
-      if (a == "--speed") o.runtime.speed = *n > 0 ? *n : 1;
-      if (a == "--max-time") o.runtime.max_time_s = *n;
-    } else if (a == "--max-agents" || a == "--max-memory") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      auto n = number(*v);
-      if (!n || *n < 1 || *n > 1e12 || *n != static_cast<double>(static_cast<std::size_t>(*n))) {
-        std::fprintf(stderr, "teamd: %s needs a positive integer, got '%s'\n", a.c_str(), v->c_str());
-        return std::nullopt;
-      }
-      (a == "--max-agents" ? o.runtime.max_agents : o.max_memory_mib) = static_cast<std::size_t>(*n);
-    } else if (a == "--log-level") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      spdlog::set_level(spdlog::level::from_str(*v));
-    } else if (a == "--fake-nxt") {
-      o.environments.fake_nxt = true;
-    } else if (a == "--seed") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      std::uint64_t seed = 0;
-      auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), seed);
-      if (ec != std::errc() || ptr != v->data() + v->size()) {
-        std::fprintf(stderr, "teamd: --seed needs a non-negative integer, got '%s'\n", v->c_str());
-        return std::nullopt;
-      }
-      o.environments.seed = seed;
-    } else if (a == "--message-faults") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      auto faults = parse_message_faults(*v);
-      if (!faults) {
-        std::fprintf(stderr, "teamd: %s\n", faults.error().message.c_str());
-        return std::nullopt;
-      }
-      o.runtime.message_faults = *faults;
-    } else if (a == "--svg" || a == "--arena") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      (a == "--svg" ? o.environments.svg_path : o.environments.arena_path) = *v;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "teamd: unknown option %s\n%s", a.c_str(), kUsage);
-      return std::nullopt;
-    } else if (o.file.empty()) {
-      o.file = a;
-    } else {
-      std::fprintf(stderr, "teamd: only one project file may be given (%s)\n", a.c_str());
-      return std::nullopt;
-    }
-  }
-  if (o.file.empty()) {
-    std::fputs(kUsage, stderr);
-    return std::nullopt;
-  }
-  return o;
-}
 
 void print_errors(const std::vector<Diagnostic>& diagnostics) {
   for (const Diagnostic& d : diagnostics)
@@ -128,9 +25,9 @@ void print_errors(const std::vector<Diagnostic>& diagnostics) {
 
 }  // namespace
 
-int run_mas(const std::vector<std::string>& args) {
-  auto options = parse_options(args);
-  if (!options) return 2;
+int run_mas(RunOptions run) {
+  RunOptions* options = &run;
+  if (options->max_memory_mib == 0) options->max_memory_mib = default_max_memory_mib();
   // A closed stdout (`teamd ... | head -1`) is a write error the runtime reports, not death
   // by SIGPIPE (status 141, no message, robots not halted).
   std::signal(SIGPIPE, SIG_IGN);

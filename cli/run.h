@@ -1,13 +1,24 @@
-// `teamd FILE.mas2j|FILE.asl [options]`: loads and runs a multi-agent system.
+// `teamd [run] FILE.mas2j|FILE.asl [options]`: loads and runs a multi-agent system.
 #pragma once
 
+#include <cstddef>
 #include <string>
-#include <vector>
+
+#include "cli/environments.h"
+#include "mas/runtime.h"
 
 namespace teamd {
 
+// What the command line asks of a run (cli/command_line.cpp parses and validates it).
+struct RunOptions {
+  std::string file;
+  RuntimeOptions runtime;
+  EnvironmentOptions environments;
+  std::size_t max_memory_mib = 0;  // 0: the watchdog's default (default_max_memory_mib)
+};
+
 // Returns the process exit status: 0 after .stopMAS (or idleness), 2 on bad input,
 // 124 when --max-time ends the run, 130/143 on SIGINT/SIGTERM.
-int run_mas(const std::vector<std::string>& args);
+int run_mas(RunOptions options);
 
 }  // namespace teamd

@@ -7,12 +7,10 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <regex>
 
 #include "cli/junit_report.h"
@@ -23,80 +21,17 @@
 #include "teamwork_actions.h"
 #include "terms/term_print.h"
 
-#ifndef TEAMD_TESTING_DIR
-#define TEAMD_TESTING_DIR ""
-#endif
-
 namespace teamd {
-// Named, so that a unity batch with run.cpp (its own Options, kUsage, number) keeps them apart.
+// Named, so that a unity batch with run.cpp keeps the two files' helpers apart.
 namespace test_command {
 
 namespace fs = std::filesystem;
-
-constexpr const char* kUsage =
-    "usage: teamd test FILE.asl|DIR ... [--timeout MS] [--junit FILE] [--speed X] [--verbose]\n";
-constexpr double kDefaultTimeoutMs = 5000;
-
-struct Options {
-  std::vector<std::string> inputs;
-  double timeout_ms = kDefaultTimeoutMs;
-  double speed = 1;
-  std::string junit;
-  bool verbose = false;
-};
 
 // The driver: posts the test's goal and reports how it ended.
 constexpr const char* kDriverPlans[] = {
     "@teamd__run_test +!teamd__run_test(G) <- !G; teamd_test.finished.",
     "@teamd__run_test_failed -!teamd__run_test(G)[error(E)|Annots] <- teamd_test.plan_failed(E, Annots).",
 };
-
-std::optional<double> number(const std::string& text) {
-  double value = 0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-std::optional<Options> parse_options(const std::vector<std::string>& args) {
-  Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "teamd test: %s needs a value\n", a.c_str());
-        return std::nullopt;
-      }
-      return args[++i];
-    };
-    if (a == "--timeout" || a == "--speed") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      auto n = number(*v);
-      if (!n || *n <= 0) {
-        std::fprintf(stderr, "teamd test: %s needs a positive number, got '%s'\n", a.c_str(), v->c_str());
-        return std::nullopt;
-      }
-      (a == "--timeout" ? o.timeout_ms : o.speed) = *n;
-    } else if (a == "--junit") {
-      auto v = value();
-      if (!v) return std::nullopt;
-      o.junit = *v;
-    } else if (a == "--verbose" || a == "-v") {
-      o.verbose = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "teamd test: unknown option %s\n%s", a.c_str(), kUsage);
-      return std::nullopt;
-    } else {
-      o.inputs.push_back(a);
-    }
-  }
-  if (o.inputs.empty()) {
-    std::fputs(kUsage, stderr);
-    return std::nullopt;
-  }
-  return o;
-}
 
 // A failure's code_src as Jason writes it ("file:a.asl", relative to the project folder,
 // which for a test is the test file's) as a path the user can open.
@@ -111,7 +46,7 @@ std::string source_path(std::string src, const fs::path& test_file) {
 std::vector<std::string> search_path() {
   std::vector<std::string> paths = library_paths();
   // Last: teamd's harness stands in for Jason's only when that is not found first.
-  if (std::string(TEAMD_TESTING_DIR).size()) paths.push_back(TEAMD_TESTING_DIR);
+  if (std::string dir = testing_dir(); !dir.empty()) paths.push_back(std::move(dir));
   return paths;
 }
 
@@ -188,7 +123,7 @@ JasonResults jason_results(Runtime& runtime, const std::string& agent_name) {
 }
 
 TestCaseResult run_test(const std::string& file, const AgentProgram& base, const TestCase& test,
-                        const Options& options, const std::vector<PlanPtr>& driver, int& interrupted) {
+                        const TestOptions& options, const std::vector<PlanPtr>& driver, int& interrupted) {
   TestRecord record;
   std::string captured;
   std::mutex captured_mutex;
@@ -283,7 +218,7 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   return result;
 }
 
-void run_file(const std::string& file, bool named, const Options& options, const std::vector<PlanPtr>& driver,
+void run_file(const std::string& file, bool named, const TestOptions& options, const std::vector<PlanPtr>& driver,
               Totals& totals, std::vector<TestSuiteResult>& suites) {
   ParseOptions parse_options;
   parse_options.library_paths = search_path();
@@ -327,9 +262,7 @@ void run_file(const std::string& file, bool named, const Options& options, const
   suites.push_back(std::move(suite));
 }
 
-int run(const std::vector<std::string>& args) {
-  auto options = parse_options(args);
-  if (!options) return 2;
+int run(const TestOptions& options) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   spdlog::set_default_logger(spdlog::stderr_color_mt("teamd"));
   std::vector<PlanPtr> driver;
@@ -344,7 +277,7 @@ int run(const std::vector<std::string>& args) {
   }
   Totals totals;
   std::vector<TestSuiteResult> suites;
-  for (const std::string& input : options->inputs) {
+  for (const std::string& input : options.inputs) {
     std::error_code ec;
     if (fs::is_directory(input, ec)) {
       std::vector<std::string> files;
@@ -354,7 +287,7 @@ int run(const std::vector<std::string>& args) {
       std::sort(files.begin(), files.end());
       const int before = totals.passed + totals.failed;
       for (const std::string& f : files) {
-        run_file(f, false, *options, driver, totals, suites);
+        run_file(f, false, options, driver, totals, suites);
         if (totals.interrupted) break;
       }
       if (totals.passed + totals.failed == before && !totals.interrupted) {
@@ -362,7 +295,7 @@ int run(const std::vector<std::string>& args) {
         totals.bad_input = true;
       }
     } else if (fs::is_regular_file(input, ec)) {
-      run_file(input, true, *options, driver, totals, suites);
+      run_file(input, true, options, driver, totals, suites);
     } else {
       std::fprintf(stderr, "teamd test: %s: no such file or folder\n", input.c_str());
       totals.bad_input = true;
@@ -371,9 +304,9 @@ int run(const std::vector<std::string>& args) {
   }
   std::printf("%d passed, %d failed\n", totals.passed, totals.failed);
   std::fflush(stdout);
-  if (!options->junit.empty()) {
+  if (!options.junit.empty()) {
     std::string problem;
-    if (!write_junit(options->junit, suites, problem)) {
+    if (!write_junit(options.junit, suites, problem)) {
       std::fprintf(stderr, "teamd test: %s\n", problem.c_str());
       totals.bad_input = true;
     }
@@ -385,6 +318,6 @@ int run(const std::vector<std::string>& args) {
 
 }  // namespace test_command
 
-int run_tests(const std::vector<std::string>& args) { return test_command::run(args); }
+int run_tests(const TestOptions& options) { return test_command::run(options); }
 
 }  // namespace teamd

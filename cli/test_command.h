@@ -7,9 +7,18 @@
 
 namespace teamd {
 
+// What the command line asks of a test run (cli/command_line.cpp parses and validates it).
+struct TestOptions {
+  std::vector<std::string> inputs;  // .asl files and folders searched for them
+  double timeout_ms = 5000;         // per test, unless its plan says @[test, timeout(MS)]
+  double speed = 1;
+  std::string junit;                // a JUnit XML report to write, when not empty
+  bool verbose = false;             // the agents' log on stderr
+};
+
 // Prints one line per test and `N passed, N failed`; returns 0 when every test passed,
-// 1 when one failed, 2 on bad input (usage, unreadable or unparseable files, no tests),
+// 1 when one failed, 2 on bad input (unreadable or unparseable files, no tests),
 // 130/143 when interrupted.
-int run_tests(const std::vector<std::string>& args);
+int run_tests(const TestOptions& options);
 
 }  // namespace teamd

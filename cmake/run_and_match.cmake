@@ -1,6 +1,7 @@
-# Runs COMMAND (a ;-list) and fails unless it exits with EXPECTED_RC (default 0) and its
-# stdout matches EXPECTED_REGEX. CTest's PASS_REGULAR_EXPRESSION alone ignores the exit
-# status. Usage: cmake -DCOMMAND=... -DEXPECTED_REGEX=... [-DEXPECTED_RC=N] -P run_and_match.cmake
+# Runs COMMAND (a ;-list) and fails unless it exits with EXPECTED_RC (default 0), its
+# stdout matches EXPECTED_REGEX and, when given, its stderr EXPECTED_STDERR_REGEX. CTest's
+# PASS_REGULAR_EXPRESSION alone ignores the exit status. Usage:
+#   cmake -DCOMMAND=... -DEXPECTED_REGEX=... [-DEXPECTED_RC=N] [-DEXPECTED_STDERR_REGEX=...] -P run_and_match.cmake
 if(NOT DEFINED EXPECTED_RC)
   set(EXPECTED_RC 0)
 endif()
@@ -10,4 +11,7 @@ if(NOT "${rc}" STREQUAL "${EXPECTED_RC}")
 endif()
 if(NOT out MATCHES "${EXPECTED_REGEX}")
   message(FATAL_ERROR "stdout does not match '${EXPECTED_REGEX}':\n${out}\nstderr:\n${err}")
+endif()
+if(DEFINED EXPECTED_STDERR_REGEX AND NOT err MATCHES "${EXPECTED_STDERR_REGEX}")
+  message(FATAL_ERROR "stderr does not match '${EXPECTED_STDERR_REGEX}':\n${err}\nstdout:\n${out}")
 endif()

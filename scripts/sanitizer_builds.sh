@@ -16,4 +16,4 @@ teamd_clang_configure() {
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DTEAMD_BENCH=OFF "$@" >/dev/null
 }
 configure_asan_build() { teamd_clang_configure "$asan_dir" -DTEAMD_FUZZ=ON -DTEAMD_TESTS=ON; }
-configure_tsan_build() { teamd_clang_configure "$tsan_dir" -DTEAMD_TSAN=ON -DTEAMD_TESTS=ON; }
+configure_tsan_build() { teamd_clang_configure "$tsan_dir" -DTEAMD_TSAN=ON -DTEAMD_TESTS=ON -DTEAMD_WERROR=ON; }

@@ -42,6 +42,7 @@ if(TEAMD_TSAN)
   gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/rescue.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
 
 # The whole programs bench/ times, run to completion with the real binary (the ring with
 # 50,000 hops instead of 500,000 to keep CI short): exit status 0 and the final line.

@@ -31,7 +31,9 @@ namespace {
 
 void add_test(IaRegistry& registry, std::string_view name) {
   const AtomId type = intern(name);
-  registry.add("." + std::string(name), [name, type](IaCall& call) {
+  std::string dotted = ".";  // not `"." + std::string(name)`: gcc 12's -Wrestrict false positive in Release
+  dotted += name;
+  registry.add(dotted, [name, type](IaCall& call) {
     if (auto error = check_arity(call, name, 1, 1)) return std::move(*error);
     const auto types = jason_types(arg_value(call, 0));
     return truth(std::find(types.begin(), types.end(), type) != types.end());
