@@ -68,6 +68,8 @@ add_subdirectory(interpreter)
 add_subdirectory(nxt_bridge)
 add_subdirectory(teamwork)
 add_subdirectory(cli)
+# The names find_package(teamd) gives the libraries (cmake/install.cmake), in the build tree too.
+add_library(teamd::interpreter ALIAS teamd_interpreter)
 
 if(TEAMD_FUZZ)
   add_subdirectory(fuzz)
@@ -86,3 +88,6 @@ if(TEAMD_BENCH)
   find_package(benchmark QUIET)
   add_subdirectory(bench)  # the micro-benchmarks only with Google Benchmark
 endif()
+
+include(cmake/install.cmake)  # cmake --install, find_package(teamd), the man pages
+include(cmake/package.cmake)  # cpack: the Debian package

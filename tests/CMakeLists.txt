@@ -88,6 +88,18 @@ if(TARGET teamd_nxt_bridge AND TEAMD_RELIABILITY_TESTS)
   endif()
 endif()
 
+# The staged install (cmake/install_test.cmake): cmake --install into a DESTDIR, the installed
+# teamd on the rescue mission with its installed library, examples/embedding built against
+# the installed package with find_package(teamd). Not in sanitizer builds (the example is
+# built without the sanitizer runtime).
+if(NOT TEAMD_ASAN AND NOT TEAMD_TSAN AND NOT TEAMD_FUZZ AND TARGET fake-nxt)
+  add_test(NAME install_staged_and_find_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_BINARY_DIR}/install-test "-DGENERATOR=${CMAKE_GENERATOR}"
+                   -DCXX=${CMAKE_CXX_COMPILER} -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
+  set_tests_properties(install_staged_and_find_package PROPERTIES TIMEOUT 300)
+endif()
+
 # The Jason conformance corpus (../shared/conformance beside the checkout), one CTest test
 # per program: same stdout and exit status as Jason 3.3.
 set(conformance_dir ${PROJECT_SOURCE_DIR}/../shared/conformance)

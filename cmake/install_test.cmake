@@ -1,0 +1,54 @@
+# The staged install, end to end (CTest: install_staged_and_find_package): installs the build
+# tree for PREFIX=/usr into DESTDIR=WORK/stage, then
+#   1. the staged teamd names its staged library folder (--version), not the source tree's;
+#   2. the staged teamd runs the installed rescue mission on fake NXTs with the staged teamwork.asl;
+#   3. the staged fake-nxt and the man pages are there;
+#   4. examples/embedding builds against the staged package with find_package(teamd) and runs.
+# Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK=... -DGENERATOR=... -DCXX=... -P install_test.cmake
+function(step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what}: exit status ${rc}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+set(stage ${WORK}/stage)
+set(ENV{DESTDIR} ${stage})
+step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix /usr)
+unset(ENV{DESTDIR})
+set(prefix ${stage}/usr)
+foreach(file bin/teamd bin/fake-nxt share/teamd/teamwork.asl share/teamd/testing/test_assert.asl
+             include/teamd/teamd.h include/teamd/internal/mas/runtime.h lib/libteamd_interpreter.a
+             share/man/man1/teamd.1.gz share/doc/teamd/copyright
+             lib/cmake/teamd/teamdConfig.cmake lib/cmake/teamd/teamdConfigVersion.cmake)
+  if(NOT EXISTS ${prefix}/${file})
+    message(FATAL_ERROR "not installed: ${file}")
+  endif()
+endforeach()
+
+step("teamd --version" ${prefix}/bin/teamd --version)
+if(NOT out MATCHES "^teamd [0-9]+\\.[0-9]+\\.[0-9]+ \\(AgentSpeak library: ${prefix}/share/teamd\\)")
+  message(FATAL_ERROR "the staged teamd does not use its staged library:\n${out}")
+endif()
+
+# The installed copy of the mission, so nothing but the staged library supplies teamwork.asl.
+step("the staged teamd on the rescue mission"
+     ${prefix}/bin/teamd --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
+     ${prefix}/share/doc/teamd/examples/rescue/rescue.mas2j)
+if(NOT out MATCHES "RESCUE SUMMARY: 4 found, 4 attended, 4 discharged")
+  message(FATAL_ERROR "the rescue mission did not complete:\n${out}")
+endif()
+step("fake-nxt --help" ${prefix}/bin/fake-nxt --help)
+
+step("configure examples/embedding against the staged package"
+     ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/embedding -B ${WORK}/embedding -G ${GENERATOR}
+     -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
+     -DCMAKE_FIND_PACKAGE_PREFER_CONFIG=ON)
+step("build examples/embedding" ${CMAKE_COMMAND} --build ${WORK}/embedding)
+step("run examples/embedding" ${WORK}/embedding/teamd_embedding_example)
+if(NOT out MATCHES "\\[lamp_user\\] the lamp is on")
+  message(FATAL_ERROR "the embedding example's output:\n${out}")
+endif()
+message(STATUS "staged install at ${prefix}: teamd, the mission and find_package(teamd) work")
