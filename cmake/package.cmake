@@ -6,19 +6,23 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME teamd)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "the teamd authors")
-set(CPACK_PACKAGE_CONTACT "teamd maintainers <teamd@localhost.localdomain>")
+# The project has no maintainer address yet: the placeholder's lintian errors are overridden
+# (cmake/debian/lintian-overrides); a real one given here needs no override.
+set(TEAMD_MAINTAINER "teamd maintainers <teamd@localhost.localdomain>" CACHE STRING
+    "The Debian package's Maintainer (and its changelog's signature)")
+set(CPACK_PACKAGE_CONTACT "${TEAMD_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "AgentSpeak BDI runtime for robot teams, with a LEGO NXT bridge")
+# The extended description: CPack indents each line and writes an empty line as " .".
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "AgentSpeak BDI runtime for robot teams, with a LEGO NXT bridge
- teamd runs multi-agent systems written in AgentSpeak (the Jason 3.x dialect):
- an interpreter with the teamwork primitives of cooperative problem solving
- (recognition, team formation, joint plan execution, repair) and a bridge to
- LEGO NXT robots running LeJOS NXJ.
- .
- The package has the teamd command (run, check and test agents), fake-nxt (a
- simulated NXT for tests and demos), the teamwork AgentSpeak library, and the
- headers, static libraries and CMake files to embed the runtime in a C++
- program (find_package(teamd)).")
+    "teamd runs multi-agent systems written in AgentSpeak (the Jason 3.x dialect):
+an interpreter with the teamwork primitives of cooperative problem solving
+(recognition, team formation, joint plan execution, repair) and a bridge to
+LEGO NXT robots running LeJOS NXJ.
+
+The package has the teamd command (run, check and test agents), fake-nxt (a
+simulated NXT for tests and demos), the teamwork AgentSpeak library, and the
+headers, static libraries and CMake files to embed the runtime in a C++
+program (find_package(teamd)).")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # teamd_0.1.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
