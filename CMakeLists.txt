@@ -45,6 +45,8 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
+find_package(CLI11 2.1 REQUIRED)  # the command lines of teamd and fake-nxt (Debian: libcli11-dev)
+include(GNUInstallDirs)
 
 # spdlog and fmt compiled into the programs, not loaded as shared libraries: their loading
 # and relocation were most of a 3-agent MAS's start-up, and with them gone libstdc++ can be
@@ -66,6 +68,8 @@ add_subdirectory(interpreter)
 add_subdirectory(nxt_bridge)
 add_subdirectory(teamwork)
 add_subdirectory(cli)
+# The names find_package(teamd) gives the libraries (cmake/install.cmake), in the build tree too.
+add_library(teamd::interpreter ALIAS teamd_interpreter)
 
 if(TEAMD_FUZZ)
   add_subdirectory(fuzz)
@@ -84,3 +88,6 @@ if(TEAMD_BENCH)
   find_package(benchmark QUIET)
   add_subdirectory(bench)  # the micro-benchmarks only with Google Benchmark
 endif()
+
+include(cmake/install.cmake)  # cmake --install, find_package(teamd), the man pages
+include(cmake/package.cmake)  # cpack: the Debian package

@@ -42,6 +42,7 @@ if(TEAMD_TSAN)
   gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/rescue.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)
 
 # The whole programs bench/ times, run to completion with the real binary (the ring with
 # 50,000 hops instead of 500,000 to keep CI short): exit status 0 and the final line.
@@ -85,6 +86,18 @@ if(TARGET teamd_nxt_bridge AND TEAMD_RELIABILITY_TESTS)
       add_dependencies(reliability_tests fake-nxt)
     endif()
   endif()
+endif()
+
+# The staged install (cmake/install_test.cmake): cmake --install into a DESTDIR, the installed
+# teamd on the rescue mission with its installed library, examples/embedding built against
+# the installed package with find_package(teamd). Not in sanitizer builds (the example is
+# built without the sanitizer runtime).
+if(NOT TEAMD_ASAN AND NOT TEAMD_TSAN AND NOT TEAMD_FUZZ AND TARGET fake-nxt)
+  add_test(NAME install_staged_and_find_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_BINARY_DIR}/install-test "-DGENERATOR=${CMAKE_GENERATOR}"
+                   -DCXX=${CMAKE_CXX_COMPILER} -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
+  set_tests_properties(install_staged_and_find_package PROPERTIES TIMEOUT 300)
 endif()
 
 # The Jason conformance corpus (../shared/conformance beside the checkout), one CTest test
