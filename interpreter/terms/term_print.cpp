@@ -16,7 +16,7 @@ thread_local bool source_form = false;
 thread_local bool numbered_vars = false;
 
 // Deepest nesting of structures, lists and expressions printed; deeper parts print as "...".
-constexpr std::size_t max_print_depth = 10'000;
+constexpr std::size_t max_print_depth = 2'000;  // the parser's nesting limit: deeper cannot be read back
 
 void print_string(std::string& out, std::string_view text) {
   out += '"';
