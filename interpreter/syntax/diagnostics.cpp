@@ -40,6 +40,16 @@ bool has_errors(const std::vector<Diagnostic>& diagnostics) {
   });
 }
 
+std::string format_errors(const std::vector<Diagnostic>& diagnostics) {
+  std::string out;
+  for (const Diagnostic& d : diagnostics) {
+    if (d.severity != Diagnostic::Severity::error) continue;
+    if (!out.empty()) out += '\n';
+    out += format_diagnostic(d);
+  }
+  return out;
+}
+
 namespace syntax {
 
 SourceText::SourceText(std::string_view text, std::string file)

@@ -24,6 +24,9 @@ std::string format_diagnostic(const Diagnostic& diagnostic);
 
 bool has_errors(const std::vector<Diagnostic>& diagnostics);
 
+// The errors (not the warnings), each in format_diagnostic's form, one after the other.
+std::string format_errors(const std::vector<Diagnostic>& diagnostics);
+
 namespace syntax {
 
 // A text with its line starts, turning byte offsets into lines and columns.
