@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "agent/message.h"
-#include "mas/clock.h"
+#include "util/clock.h"
 #include "program/mas_project.h"
 #include "util/expected.h"
 

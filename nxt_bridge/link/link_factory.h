@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "link/robot_link.h"
-#include "mas/clock.h"
+#include "util/clock.h"
 
 namespace teamd::nxt {
 

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "link/robot_link.h"
-#include "mas/clock.h"
+#include "util/clock.h"
 
 namespace teamd::nxt {
 

@@ -14,7 +14,7 @@
 #include <memory>
 
 #include "link/robot_link.h"
-#include "mas/clock.h"
+#include "util/clock.h"
 
 namespace teamd::nxt::detail {
 

@@ -14,7 +14,7 @@
 #include <functional>
 #include <memory>
 
-#include "mas/clock.h"
+#include "util/clock.h"
 #include "session/session_types.h"
 
 namespace boost::asio {

@@ -1,5 +1,5 @@
 // The one clock of a MAS: mission time, real or scaled by --speed.
-#include "mas/clock.h"
+#include "util/clock.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "mas/clock.h"
+#include "util/clock.h"
 #include "mas_fixture.h"
 
 namespace teamd::reliability {
