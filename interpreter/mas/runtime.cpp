@@ -48,6 +48,10 @@ struct Runtime::Impl {
 
 Runtime::Runtime(RuntimeOptions options)
     : options_(std::move(options)), clock_(options_.speed),
+      percepts_(options_.max_events_for_percepts,
+                [this](const std::string& agent, std::function<void(Agent&)> task) {
+                  return post_to_agent(agent, std::move(task));
+                }),
       impl_(std::make_unique<Impl>(*this, options_.threads)) {
   register_standard_library(actions_);
   if (options_.message_faults.enabled) impl_->faults = std::make_unique<MessageFaults>(options_.message_faults);
@@ -79,7 +83,7 @@ void Runtime::set_environment(std::unique_ptr<Environment> environment) {
   environment_ = std::move(environment);
 }
 
-void* Runtime::executor_context() { return &impl_->io; }
+asio::io_context& Runtime::io_context() { return impl_->io; }
 
 const MessageFaults* Runtime::message_faults() const { return impl_->faults.get(); }
 
@@ -311,6 +315,7 @@ void Runtime::stdout_failed() {
 void Runtime::stop(int exit_code) {
   if (stopping_.exchange(true)) return;
   exit_code_ = exit_code;
+  percepts_.close();
   impl_->work.reset();
   impl_->io.stop();
   impl_->scheduler.stop();
@@ -330,17 +335,13 @@ bool Runtime::post_to_agent(const std::string& name, std::function<void(Agent&)>
   return true;
 }
 
-void Runtime::add_percept(const std::string& agent, const Term& literal) {
-  Term percept = with_annots(literal, add_annot(literal.annots(),
-                                                Term::structure(atoms::source, {Term::atom(atoms::percept)})));
-  post_to_agent(agent, [percept](Agent& a) { a.add_belief(percept, BeliefBase::Where::back, nullptr); });
+void Runtime::add_percept(const std::string& agent, const Term& literal) { percepts_.add(agent, literal); }
+void Runtime::remove_percept(const std::string& agent, const Term& literal) { percepts_.remove(agent, literal); }
+void Runtime::set_percept(const std::string& agent, const std::string& key, const Term& literal) {
+  percepts_.set(agent, key, literal);
 }
-
-void Runtime::remove_percept(const std::string& agent, const Term& literal) {
-  Term percept = with_annots(literal, add_annot(literal.annots(),
-                                                Term::structure(atoms::source, {Term::atom(atoms::percept)})));
-  post_to_agent(agent, [percept](Agent& a) { a.remove_belief(percept, nullptr); });
-}
+void Runtime::clear_percept(const std::string& agent, const std::string& key) { percepts_.clear(agent, key); }
+std::size_t Runtime::pending_percepts(const std::string& agent) const { return percepts_.pending(agent); }
 
 void Runtime::schedule_at(double mission_ms, std::function<void()> task) {
   activity_started();

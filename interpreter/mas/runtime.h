@@ -19,7 +19,12 @@
 #include "mas/environment.h"
 #include "mas/directory_facilitator.h"
 #include "mas/message_faults.h"
+#include "mas/percept_queues.h"
 #include "program/mas_project.h"
+
+namespace boost::asio {
+class io_context;
+}
 
 namespace teamd {
 
@@ -38,6 +43,9 @@ struct RuntimeOptions {
   MessageFaultOptions message_faults;  // --message-faults (tests: set enabled and the mix)
   // Where raw text goes (.print of a verbose=0 agent, no newline added); default: stdout.
   std::function<void(std::string_view)> raw_output;
+  // Back-pressure on percepts: an agent with more events than this pending takes its
+  // queued percept changes a cycle later (mas/percept_queues.h).
+  std::size_t max_events_for_percepts = 1000;
 };
 
 class Runtime final : public AgentHost {
@@ -66,15 +74,24 @@ class Runtime final : public AgentHost {
   bool stopping() const { return stopping_.load(); }
 
   // Percepts for an agent (from an environment, any thread): a belief with
-  // source(percept) added or removed, with its event.
+  // source(percept) added or removed, with its event. Changes reach the agent in order,
+  // batched and back-pressured (mas/percept_queues.h), for every environment alike.
   void add_percept(const std::string& agent, const Term& literal);
   void remove_percept(const std::string& agent, const Term& literal);
+  // The percept under `key` ("pose") becomes `literal`, replacing the previous one; a value
+  // the agent has not taken yet is overwritten, so a flood of reports costs no backlog.
+  void set_percept(const std::string& agent, const std::string& key, const Term& literal);
+  void clear_percept(const std::string& agent, const std::string& key);
+  // Percept changes queued for the agent, not yet taken.
+  std::size_t pending_percepts(const std::string& agent) const;
   // Runs `task` on the agent's thread (any thread may call).
   bool post_to_agent(const std::string& agent, std::function<void(Agent&)> task);
   Agent* find_agent(const std::string& name);
   // Mission milliseconds, and a timer on the runtime's executor (any thread).
   void schedule_at(double mission_ms, std::function<void()> task);
-  void* executor_context();  // the boost::asio::io_context, for components that need it
+  // The executor that runs timers, robot links and signals (run by run()'s thread), for
+  // environments' asynchronous work.
+  boost::asio::io_context& io_context();
   const MessageFaults* message_faults() const;  // null without --message-faults
 
   // ---- AgentHost ----
@@ -126,6 +143,7 @@ class Runtime final : public AgentHost {
   std::atomic<std::int64_t> activity_{0};   // timers + actions in flight (queued agents: the scheduler's)
   std::mutex output_mutex_;
   DirectoryFacilitator directory_;          // .df_register and the others
+  PerceptQueues percepts_;                  // every environment's percepts, batched
   std::unique_ptr<Impl> impl_;
 };
 

@@ -36,13 +36,6 @@ struct Robot {
   bool search_ended = false;
   std::set<int> found_keys;        // distinct FOUND keys so far, at most b.max_found
   bool found_cap_reported = false;
-  std::optional<Term> pose, obstacle, battery, bump, disconnected, error;
-  std::optional<Term> body_down;  // the environment-neutral body_down(Name, Why) beside nxt_disconnected
-  // Percept changes not yet taken by the agent, in order (true: add), and where the pending
-  // add of each replaced slot's value is: a newer value overwrites it there (see deliver()).
-  std::vector<std::pair<bool, Term>> outbox;
-  std::map<const std::optional<Term>*, std::size_t> pending_slot_add;
-  bool delivery_posted = false;
   std::set<std::string> notes;  // "does without" notes, said once each
   std::vector<ActionCallback> legacy_search_waiters;
   // Robot commands the agent's actions sent, and how they ended (the exit report).
@@ -68,21 +61,21 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
 
   // nxt_environment.cpp
   void start(Runtime& runtime);
+  void make_other_environment();
+  SessionOptions session_options(const Robot& r) const;
+  bool make_fake(Robot& r, std::size_t index, const std::optional<Arena>& arena, SessionOptions& so);
+  void connect(Robot& r);
   bool busy() const;
   void stop();
   void write_svg();
   void report();
 
-  // robot_percepts.cpp. Percept changes are made under mutex_ and reach the agent through
-  // the robot's outbox (queue_percept, deliver).
-  static constexpr std::size_t max_agent_events_for_percepts = 1000;
+  // robot_percepts.cpp. Percept changes go through the runtime's percept API (batched and
+  // back-pressured there); keyed ones ("pose") have one value at a time.
   void add(Robot& r, const Term& t);
   void remove(Robot& r, const Term& t);
-  void replace(Robot& r, std::optional<Term>& slot, const Term& t);
-  void clear(Robot& r, std::optional<Term>& slot);
-  void queue_percept(Robot& r, bool add, const Term& t);
-  void post_delivery(Robot& r);
-  void deliver(Robot& r, Agent& agent);
+  void replace(Robot& r, const char* key, const Term& t);
+  void clear(Robot& r, const char* key);
   void note(Robot& r, const std::string& key, const std::string& text);
   void on_event(Robot& r, const RobotEvent& e);
   void on_link(Robot& r, const LinkEvent& e);

@@ -17,37 +17,23 @@ namespace teamd::nxt {
 
 namespace asio = boost::asio;
 
+// start(): the project's other environment, one Robot per binding (a session, and a fake
+// NXT with --fake-nxt), then every session's callbacks and connection.
 void NxtEnvironment::Impl::start(Runtime& runtime) {
   runtime_ = &runtime;
   started_ = true;
-  const MasProject& project = runtime.project();
-  if (!project.environment.is_nil()) {
-    const std::string env(atom_name(project.environment.functor()));
-    auto it = o_.other_environments.find(env);
-    if (it != o_.other_environments.end()) {
-      other_ = it->second(project.environment, runtime);
-    } else {
-      std::fprintf(stderr,
-                   "teamd: no C++ environment named %s; agents without a robot act without one\n",
-                   env.c_str());
-    }
-  }
-  auto bindings = bindings_from_project(project);
+  make_other_environment();
+  auto bindings = bindings_from_project(runtime.project());
   if (!bindings) {
     std::fprintf(stderr, "teamd: %s\n", bindings.error().message.c_str());
-    runtime.stop(2);
-    return;
+    return runtime.stop(2);
   }
-  auto& io = *static_cast<asio::io_context*>(runtime.executor_context());
-  const Clock& clock = runtime.clock();
-  const double speed = clock.speed();
   std::optional<Arena> arena;
   if (o_.fake_nxt && !o_.arena_path.empty()) {
     auto a = load_arena(o_.arena_path);
     if (!a) {
       std::fprintf(stderr, "teamd: --arena: %s\n", a.error().message.c_str());
-      runtime.stop(2);
-      return;
+      return runtime.stop(2);
     }
     arena = *a;
   }
@@ -56,64 +42,90 @@ void NxtEnvironment::Impl::start(Runtime& runtime) {
     auto r = std::make_unique<Robot>();
     r->role = binding_role(b);
     r->b = std::move(b);
-    SessionOptions so;
-    so.name = r->b.name;
-    so.url = r->b.url;
-    so.profile = r->b.profile;
-    so.max_connect_attempts = r->b.retry;
-    // Mission-ms timeouts with a floor in real time, so a fast --speed does not turn a
-    // busy machine's scheduling hiccup into a dead link.
-    so.connect_timeout_ms = std::max(5000.0, 2000.0 * speed);
-    so.heartbeat_timeout_ms = std::max(4000.0, 1500.0 * speed);
-    if (o_.fake_nxt) {
-      if (!r->role) {
-        std::fprintf(stderr,
-                     "teamd: agent %s: --fake-nxt cannot tell whether robot %s is a rescuer or a "
-                     "doctor; add nxt_role=\"rescuer\" or nxt_role=\"doctor\"\n",
-                     r->b.agent.c_str(), r->b.name.c_str());
-        runtime.stop(2);
-        return;
-      }
-      FakeOptions fo;
-      fo.role = *r->role;
-      fo.name = r->b.name;
-      fo.profile = r->b.profile;
-      if (arena) fo.arena = *arena;
-      fo.seed = o_.seed + index;
-      r->fake = std::make_unique<FakeNxt>(io, clock, fo);
-      auto url = r->fake->listen("mem://" + r->b.name);
-      if (!url) {
-        std::fprintf(stderr, "teamd: fake NXT %s: %s\n", r->b.name.c_str(), url.error().message.c_str());
-        runtime.stop(2);
-        return;
-      }
-      spdlog::info("nxt {}: in-process fake {} ({} profile) on {} for agent {} (was {})", r->b.name,
-                   role_name(*r->role), profile_name(r->b.profile), *url, r->b.agent, r->b.url);
-      so.url = *url;
-      so.seed = o_.seed * 7919 + index + 1;
-    }
-    r->session = std::make_unique<RobotSession>(io, clock, so);
+    SessionOptions so = session_options(*r);
+    if (o_.fake_nxt && !make_fake(*r, index, arena, so)) return runtime.stop(2);
+    r->session = std::make_unique<RobotSession>(runtime.io_context(), runtime.clock(), so);
     by_agent_[r->b.agent] = r.get();
     robots_.push_back(std::move(r));
     ++index;
   }
-  std::weak_ptr<Impl> weak = weak_from_this();
-  for (auto& r : robots_) {
-    Robot* robot = r.get();
-    robot->session->on_event([weak, robot](const std::string&, const RobotEvent& e) {
-      if (auto self = weak.lock()) self->on_event(*robot, e);
-    });
-    robot->session->on_link([weak, robot](const LinkEvent& e) {
-      if (auto self = weak.lock()) self->on_link(*robot, e);
-    });
-    if (robot->b.profile == ProfileKind::legacy) {
-      spdlog::info("nxt {}: legacy robot: no pose/obstacle/bump/battery percepts, no heartbeat, "
-                   "no command ids; beep, stop and stop_search do nothing",
-                   robot->b.name);
-    }
-    robot->session->start();
-  }
+  for (auto& r : robots_) connect(*r);
   if (other_) other_->start(runtime);
+}
+
+// The project's `environment:`, for the agents without a robot.
+void NxtEnvironment::Impl::make_other_environment() {
+  const MasProject& project = runtime_->project();
+  if (project.environment.is_nil()) return;
+  const std::string env(atom_name(project.environment.functor()));
+  auto it = o_.other_environments.find(env);
+  if (it != o_.other_environments.end()) {
+    other_ = it->second(project.environment, *runtime_);
+  } else {
+    std::fprintf(stderr, "teamd: no C++ environment named %s; agents without a robot act without one\n",
+                 env.c_str());
+  }
+}
+
+SessionOptions NxtEnvironment::Impl::session_options(const Robot& r) const {
+  const double speed = runtime_->clock().speed();
+  SessionOptions so;
+  so.name = r.b.name;
+  so.url = r.b.url;
+  so.profile = r.b.profile;
+  so.max_connect_attempts = r.b.retry;
+  // Mission-ms timeouts with a floor in real time, so a fast --speed does not turn a
+  // busy machine's scheduling hiccup into a dead link.
+  so.connect_timeout_ms = std::max(5000.0, 2000.0 * speed);
+  so.heartbeat_timeout_ms = std::max(4000.0, 1500.0 * speed);
+  return so;
+}
+
+// --fake-nxt: the robot becomes an in-process FakeNxt on mem://NAME, the session's url.
+bool NxtEnvironment::Impl::make_fake(Robot& r, std::size_t index, const std::optional<Arena>& arena,
+                                     SessionOptions& so) {
+  if (!r.role) {
+    std::fprintf(stderr,
+                 "teamd: agent %s: --fake-nxt cannot tell whether robot %s is a rescuer or a "
+                 "doctor; add nxt_role=\"rescuer\" or nxt_role=\"doctor\"\n",
+                 r.b.agent.c_str(), r.b.name.c_str());
+    return false;
+  }
+  FakeOptions fo;
+  fo.role = *r.role;
+  fo.name = r.b.name;
+  fo.profile = r.b.profile;
+  if (arena) fo.arena = *arena;
+  fo.seed = o_.seed + index;
+  r.fake = std::make_unique<FakeNxt>(runtime_->io_context(), runtime_->clock(), fo);
+  auto url = r.fake->listen("mem://" + r.b.name);
+  if (!url) {
+    std::fprintf(stderr, "teamd: fake NXT %s: %s\n", r.b.name.c_str(), url.error().message.c_str());
+    return false;
+  }
+  spdlog::info("nxt {}: in-process fake {} ({} profile) on {} for agent {} (was {})", r.b.name,
+               role_name(*r.role), profile_name(r.b.profile), *url, r.b.agent, r.b.url);
+  so.url = *url;
+  so.seed = o_.seed * 7919 + index + 1;
+  return true;
+}
+
+// The session's events and link changes become percepts (robot_percepts.cpp); it connects.
+void NxtEnvironment::Impl::connect(Robot& r) {
+  std::weak_ptr<Impl> weak = weak_from_this();
+  Robot* robot = &r;
+  r.session->on_event([weak, robot](const std::string&, const RobotEvent& e) {
+    if (auto self = weak.lock()) self->on_event(*robot, e);
+  });
+  r.session->on_link([weak, robot](const LinkEvent& e) {
+    if (auto self = weak.lock()) self->on_link(*robot, e);
+  });
+  if (r.b.profile == ProfileKind::legacy) {
+    spdlog::info("nxt {}: legacy robot: no pose/obstacle/bump/battery percepts, no heartbeat, "
+                 "no command ids; beep, stop and stop_search do nothing",
+                 r.b.name);
+  }
+  r.session->start();
 }
 
 bool NxtEnvironment::Impl::busy() const {
@@ -130,7 +142,7 @@ bool NxtEnvironment::Impl::busy() const {
 void NxtEnvironment::Impl::stop() {
   if (!started_ || stopped_.exchange(true)) return;
   stopping_ = true;
-  auto& io = *static_cast<asio::io_context*>(runtime_->executor_context());
+  auto& io = runtime_->io_context();
   const bool run_here = io.stopped();
   auto closed = std::make_shared<std::atomic<std::size_t>>(0);
   std::size_t expected = 0;

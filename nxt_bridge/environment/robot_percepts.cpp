@@ -7,7 +7,6 @@
 #include <utility>
 #include <variant>
 
-#include "agent/agent.h"
 #include "environment/environment_impl.h"
 #include "mas/runtime.h"
 
@@ -17,74 +16,23 @@ using percept::lit;
 using percept::num;
 using percept::str;
 
-// Percept changes go to the robot's outbox (under mutex_) and reach the agent in order, in
-// one task at a time, taken only while the agent's event queue is short. A value replacing
-// one the agent has not taken yet (a pose after a pose) overwrites it in the outbox. So a
-// robot flooding its link costs a bounded outbox and one task per agent cycle, and its
-// agent sees the latest reports at its own pace, as Jason perceives the current state
-// each cycle; the agent's turns stay short and no other agent waits behind them.
-void NxtEnvironment::Impl::add(Robot& r, const Term& t) { queue_percept(r, true, t); }
-void NxtEnvironment::Impl::remove(Robot& r, const Term& t) { queue_percept(r, false, t); }
-
-void NxtEnvironment::Impl::replace(Robot& r, std::optional<Term>& slot, const Term& t) {
-  auto pending = r.pending_slot_add.find(&slot);
-  if (pending != r.pending_slot_add.end()) {
-    r.outbox[pending->second].second = t;  // the agent never saw the previous value
-    slot = t;
-    return;
-  }
-  if (slot) remove(r, *slot);
-  slot = t;
-  add(r, t);
-  if (!r.outbox.empty()) r.pending_slot_add[&slot] = r.outbox.size() - 1;
+// Percept changes go through the runtime (Runtime::add_percept, set_percept): it batches
+// them per agent and hands them over at the agent's pace, so a robot flooding its link
+// costs a bounded queue and one task per agent cycle. Pose, obstacle, battery, bump, error
+// and the link's state are keyed: a newer value replaces the one the agent has not taken.
+void NxtEnvironment::Impl::add(Robot& r, const Term& t) {
+  if (!stopping_) runtime_->add_percept(r.b.agent, t);
+}
+void NxtEnvironment::Impl::remove(Robot& r, const Term& t) {
+  if (!stopping_) runtime_->remove_percept(r.b.agent, t);
+}
+void NxtEnvironment::Impl::replace(Robot& r, const char* key, const Term& t) {
+  if (!stopping_) runtime_->set_percept(r.b.agent, key, t);
+}
+void NxtEnvironment::Impl::clear(Robot& r, const char* key) {
+  if (!stopping_) runtime_->clear_percept(r.b.agent, key);
 }
 
-void NxtEnvironment::Impl::clear(Robot& r, std::optional<Term>& slot) {
-  if (!slot) return;
-  remove(r, *slot);
-  slot.reset();
-  r.pending_slot_add.erase(&slot);
-}
-
-void NxtEnvironment::Impl::queue_percept(Robot& r, bool add, const Term& t) {
-  if (stopping_) return;
-  r.outbox.emplace_back(add, t);
-  if (r.delivery_posted) return;
-  r.delivery_posted = true;
-  post_delivery(r);
-}
-
-void NxtEnvironment::Impl::post_delivery(Robot& r) {
-  runtime_->post_to_agent(r.b.agent, [weak = weak_from_this(), robot = &r](Agent& a) {
-    if (auto self = weak.lock()) self->deliver(*robot, a);
-  });
-}
-
-// On the agent's thread.
-void NxtEnvironment::Impl::deliver(Robot& r, Agent& a) {
-  if (a.events().size() > max_agent_events_for_percepts) {
-    a.post_task([weak = weak_from_this(), robot = &r](Agent& again) {  // next cycle
-      if (auto self = weak.lock()) self->deliver(*robot, again);
-    });
-    return;
-  }
-  std::vector<std::pair<bool, Term>> changes;
-  {
-    std::lock_guard lock(mutex_);
-    changes.swap(r.outbox);
-    r.pending_slot_add.clear();
-    r.delivery_posted = false;
-  }
-  const Term source = Term::structure(atoms::source, {Term::atom(atoms::percept)});
-  for (const auto& [adding, literal] : changes) {
-    const Term percept = with_annots(literal, add_annot(literal.annots(), source));
-    if (adding) {
-      a.add_belief(percept, BeliefBase::Where::back, nullptr);
-    } else {
-      a.remove_belief(percept, nullptr);
-    }
-  }
-}
 // Says once per robot what a legacy robot cannot do.
 void NxtEnvironment::Impl::note(Robot& r, const std::string& key, const std::string& text) {
   std::lock_guard lock(mutex_);
@@ -123,16 +71,16 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
                                Term::atom(colour_atom_name(ev.colour))}));
         } else if constexpr (std::is_same_v<T, Pose>) {
           std::lock_guard lock(mutex_);
-          replace(r, r.pose, lit("pose", {num(ev.x), num(ev.y), num(ev.heading)}));
+          replace(r, "pose", lit("pose", {num(ev.x), num(ev.y), num(ev.heading)}));
         } else if constexpr (std::is_same_v<T, Obstacle>) {
           std::lock_guard lock(mutex_);
-          replace(r, r.obstacle, lit("obstacle", {num(ev.distance_cm)}));
+          replace(r, "obstacle", lit("obstacle", {num(ev.distance_cm)}));
         } else if constexpr (std::is_same_v<T, Bump>) {
           std::lock_guard lock(mutex_);
-          replace(r, r.bump, Term::atom("bump"));
+          replace(r, "bump", Term::atom("bump"));
         } else if constexpr (std::is_same_v<T, Battery>) {
           std::lock_guard lock(mutex_);
-          replace(r, r.battery, lit("battery", {Term::number(ev.millivolts)}));
+          replace(r, "battery", lit("battery", {Term::number(ev.millivolts)}));
         } else if constexpr (std::is_same_v<T, SearchEnd>) {
           std::vector<ActionCallback> waiters;
           {
@@ -144,7 +92,7 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
           for (auto& w : waiters) w(ActionOutcome{true, "", Term()});
         } else if constexpr (std::is_same_v<T, RobotError>) {
           std::lock_guard lock(mutex_);
-          replace(r, r.error, lit("nxt_error", {str(r.b.name), str(ev.text)}));
+          replace(r, "nxt_error", lit("nxt_error", {str(r.b.name), str(ev.text)}));
         }
       },
       e);
@@ -159,8 +107,8 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
     switch (e.state) {
       case LinkState::connected:
         r.state = RobotState::connected;
-        clear(r, r.disconnected);
-        clear(r, r.body_down);
+        clear(r, "nxt_disconnected");
+        clear(r, "body_down");
         r.failure_reported = false;
         r.connected_percept = true;
         add(r, lit("nxt_connected", {str(r.b.name)}));
@@ -172,8 +120,8 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
         r.connected_percept = false;
         r.failure_reported = true;
-        replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-        replace(r, r.body_down, lit("body_down", {str(r.b.name), str(e.reason)}));
+        replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
+        replace(r, "body_down", lit("body_down", {str(r.b.name), str(e.reason)}));
         if (r.b.profile == ProfileKind::legacy) fail_waiters.swap(r.legacy_search_waiters);
         break;
       case LinkState::connect_failed:
@@ -188,8 +136,8 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         }
         if (!r.failure_reported) {
           r.failure_reported = true;
-          replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-          replace(r, r.body_down, lit("body_down", {str(r.b.name), str(e.reason)}));
+          replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
+          replace(r, "body_down", lit("body_down", {str(r.b.name), str(e.reason)}));
         }
         break;
       case LinkState::gave_up: {
@@ -199,8 +147,8 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
         if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
         r.connected_percept = false;
-        replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(why)}));
-        replace(r, r.body_down, lit("body_down", {str(r.b.name), str(why)}));
+        replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(why)}));
+        replace(r, "body_down", lit("body_down", {str(r.b.name), str(why)}));
         fail_waiters.swap(r.legacy_search_waiters);
         give_up_exit = r.b.exit_on_give_up;
         poke = true;
