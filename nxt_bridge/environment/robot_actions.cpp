@@ -1,19 +1,191 @@
-// Agent actions -> robot commands (docs/robots.md, "Actions"): argument checks, what a legacy
-// robot does without, remove_sheet on the fakes' table, outcomes back to the intention.
+// Agent actions -> robot commands (docs/robots.md, "Actions"): one table of actions per
+// robot profile (teamd, the 2012 legacy protocol, the in-process fake's table), each row
+// an action's name, arity and what it does; outcomes go back to the intention.
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <cstdio>
+#include <span>
+#include <string_view>
 
 #include "environment/environment_impl.h"
 #include "mas/runtime.h"
 #include "terms/term_print.h"
 
 namespace teamd::nxt {
+namespace {
+
+using EnvImpl = NxtEnvironment::Impl;
+
+struct RobotAction {
+  std::string_view name;
+  std::size_t arity;
+  void (*run)(EnvImpl& env, Robot& r, const Term& action, ActionCallback done);
+};
+using RobotActions = std::span<const RobotAction>;
+
+void fail_action(ActionCallback& done, const std::string& why) { done(ActionOutcome{false, why, Term()}); }
+void succeed_action(ActionCallback& done) { done(ActionOutcome{true, "", Term()}); }
+
+std::optional<double> robot_number_arg(const Term& action, std::size_t i) {
+  const Term& a = action.arg(i);
+  if (!a.is_number()) return std::nullopt;
+  return a.number_value();
+}
+
+// ---- what every profile does alike ----
+
+void act_go_to(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) {
+  auto x = robot_number_arg(action, 0), y = robot_number_arg(action, 1);
+  if (!x || !y) return fail_action(done, "goto(X, Y) needs numbers, got " + to_string(action));
+  int key = 0;
+  std::string colour;
+  if (action.arity() == 4) {
+    auto k = robot_number_arg(action, 2);
+    const Term& c = action.arg(3);
+    if (!k || !(c.is_atom() || c.is_string())) {
+      return fail_action(done, "goto(X, Y, Key, Colour) needs numbers and a colour atom, got " + to_string(action));
+    }
+    key = static_cast<int>(*k);
+    colour = c.is_string() ? std::string(c.string_value()) : lejos_colour_name(std::string(atom_name(c.functor())));
+  }
+  env.send(r, Command::go_to(*x, *y, key, colour), std::move(done));
+}
+
+std::optional<std::int64_t> attend_ms(const Term& action, ActionCallback& done) {
+  auto ms = robot_number_arg(action, 0);
+  if (!ms || *ms < 0 || *ms > 86400000) {
+    fail_action(done, "attend(Ms) needs 0..86400000 ms, got " + to_string(action));
+    return std::nullopt;
+  }
+  return static_cast<std::int64_t>(*ms);
+}
+
+std::optional<int> sheet_key(const Term& action, ActionCallback& done) {
+  auto k = robot_number_arg(action, 0);
+  if (!k) {
+    fail_action(done, "remove_sheet(Key) needs a number, got " + to_string(action));
+    return std::nullopt;
+  }
+  return static_cast<int>(*k);
+}
+
+// ---- the teamd profile ----
+
+void act_attend(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) {
+  if (auto ms = attend_ms(action, done)) env.send(r, Command::attend(*ms), std::move(done));
+}
+
+template <CommandKind kind>
+void act_simple(EnvImpl& env, Robot& r, const Term&, ActionCallback done) {
+  env.send(r, Command::simple(kind), std::move(done));
+}
+
+void act_start_search(EnvImpl& env, Robot& r, const Term&, ActionCallback done) {
+  {
+    std::lock_guard lock(env.mutex_);
+    if (r.search_ended) env.remove(r, Term::atom("search_ended"));
+    r.search_ended = false;
+  }
+  env.send(r, Command::simple(CommandKind::start_search), std::move(done));
+}
+
+void act_remove_sheet(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) {
+  auto key = sheet_key(action, done);
+  if (!key) return;
+  env.send(r, Command::remove_sheet(*key), [done = std::move(done)](ActionOutcome o) mutable {
+    // A real robot: "real sheets are removed by the operator": nothing to do.
+    if (!o.succeeded && o.reason.find("removed by the operator") != std::string::npos) {
+      o = ActionOutcome{true, "", Term()};
+    }
+    done(std::move(o));
+  });
+}
+
+// ---- the 2012 legacy profile: what its robots do without ----
+
+void act_legacy_attend(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) {
+  auto ms = attend_ms(action, done);
+  if (!ms) return;
+  env.note(r, "attend", "attend(Ms) completes at once: a 2012 doctor attends 8 s by itself on "
+                        "arrival, before its goto completes");
+  env.send(r, Command::attend(*ms), std::move(done));
+}
+
+void act_legacy_nothing(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) {
+  const std::string f(atom_name(action.functor()));
+  env.note(r, f, f + " is not in the 2012 protocol: it succeeds and does nothing");
+  succeed_action(done);
+}
+
+void act_legacy_start_search(EnvImpl& env, Robot& r, const Term&, ActionCallback done) {
+  env.note(r, "start_search",
+           "start_search cannot be sent: a 2012 rescuer tours once connected; the action "
+           "completes when it reports the end of its tour");
+  std::unique_lock lock(env.mutex_);
+  if (r.search_ended) {
+    lock.unlock();
+    return succeed_action(done);
+  }
+  r.legacy_search_waiters.push_back(std::move(done));
+}
+
+void act_legacy_remove_sheet(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) {
+  if (!sheet_key(action, done)) return;
+  env.note(r, "remove_sheet", "remove_sheet(K) does nothing: the operator removes real sheets");
+  succeed_action(done);
+}
+
+// ---- in-process fakes (either profile): the operator's one table ----
+
+void act_fake_remove_sheet(EnvImpl& env, Robot&, const Term& action, ActionCallback done) {
+  auto key = sheet_key(action, done);
+  if (!key) return;
+  // The operator takes the paper off the one table: every fake rescuer forgets it.
+  bool removed = false;
+  for (auto& other : env.robots_) {
+    if (other->fake && other->role == RobotRole::rescuer) removed |= other->fake->remove_sheet(*key);
+  }
+  if (removed) return succeed_action(done);
+  fail_action(done, "no sheet with key " + std::to_string(*key) + " on the table");
+}
+
+constexpr std::array teamd_actions{
+    RobotAction{"goto", 2, act_go_to},          RobotAction{"goto", 4, act_go_to},
+    RobotAction{"attend", 1, act_attend},       RobotAction{"stop", 0, act_simple<CommandKind::stop>},
+    RobotAction{"beep", 0, act_simple<CommandKind::beep>},
+    RobotAction{"start_search", 0, act_start_search},
+    RobotAction{"stop_search", 0, act_simple<CommandKind::stop_search>},
+    RobotAction{"remove_sheet", 1, act_remove_sheet}};
+constexpr std::array legacy_actions{
+    RobotAction{"goto", 2, act_go_to},           RobotAction{"goto", 4, act_go_to},
+    RobotAction{"attend", 1, act_legacy_attend}, RobotAction{"stop", 0, act_legacy_nothing},
+    RobotAction{"beep", 0, act_legacy_nothing},  RobotAction{"start_search", 0, act_legacy_start_search},
+    RobotAction{"stop_search", 0, act_legacy_nothing},
+    RobotAction{"remove_sheet", 1, act_legacy_remove_sheet}};
+
+constexpr auto with_fake_table(std::array<RobotAction, 8> actions) {
+  for (RobotAction& a : actions)
+    if (a.name == "remove_sheet") a.run = act_fake_remove_sheet;
+  return actions;
+}
+constexpr auto fake_teamd_actions = with_fake_table(teamd_actions);
+constexpr auto fake_legacy_actions = with_fake_table(legacy_actions);
+
+RobotActions actions_for(const Robot& r) {
+  const bool legacy = r.b.profile == ProfileKind::legacy;
+  if (r.fake) return legacy ? RobotActions(fake_legacy_actions) : RobotActions(fake_teamd_actions);
+  return legacy ? RobotActions(legacy_actions) : RobotActions(teamd_actions);
+}
+
+}  // namespace
 
 const std::vector<std::string>& NxtEnvironment::action_names() {
-  static const std::vector<std::string> names = {
-      "goto/2", "goto/4", "attend/1", "stop/0", "beep/0", "start_search/0", "stop_search/0",
-      "remove_sheet/1"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const RobotAction& a : teamd_actions) out.push_back(std::string(a.name) + "/" + std::to_string(a.arity));
+    return out;
+  }();
   return names;
 }
 
@@ -21,111 +193,25 @@ void NxtEnvironment::Impl::execute(const std::string& agent, const Term& action,
   auto it = by_agent_.find(agent);
   if (it == by_agent_.end()) {
     if (other_) return other_->execute(agent, action, std::move(done));
-    return done(ActionOutcome{false, "no environment to execute " + to_string(action), Term()});
+    return fail_action(done, "no environment to execute " + to_string(action));
   }
   Robot& r = *it->second;
-  const std::string f(atom_name(action.functor()));
-  const std::size_t n = action.arity();
-  auto fail = [&](const std::string& why) { done(ActionOutcome{false, why, Term()}); };
-  auto number_arg = [&](std::size_t i) -> std::optional<double> {
-    const Term& a = action.arg(i);
-    if (!a.is_number()) return std::nullopt;
-    return a.number_value();
-  };
-  if (stopping_) return fail("the MAS is stopping");
+  if (stopping_) return fail_action(done, "the MAS is stopping");
   {
     std::lock_guard lock(mutex_);
     if (r.state == RobotState::gave_up) {
-      return fail("robot " + r.b.name + " is unreachable (given up: nxt_retry=" +
-                  std::to_string(r.b.retry) + ")");
+      return fail_action(done, "robot " + r.b.name + " is unreachable (given up: nxt_retry=" +
+                                   std::to_string(r.b.retry) + ")");
     }
   }
-  const bool legacy = r.b.profile == ProfileKind::legacy;
-  if (f == "goto" && (n == 2 || n == 4)) {
-    auto x = number_arg(0), y = number_arg(1);
-    if (!x || !y) return fail("goto(X, Y) needs numbers, got " + to_string(action));
-    int key = 0;
-    std::string colour;
-    if (n == 4) {
-      auto k = number_arg(2);
-      const Term& c = action.arg(3);
-      if (!k || !(c.is_atom() || c.is_string())) {
-        return fail("goto(X, Y, Key, Colour) needs numbers and a colour atom, got " + to_string(action));
-      }
-      key = static_cast<int>(*k);
-      colour = c.is_string() ? std::string(c.string_value())
-                             : lejos_colour_name(std::string(atom_name(c.functor())));
-    }
-    return send(r, Command::go_to(*x, *y, key, colour), std::move(done));
-  }
-  if (f == "attend" && n == 1) {
-    auto ms = number_arg(0);
-    if (!ms || *ms < 0 || *ms > 86400000) return fail("attend(Ms) needs 0..86400000 ms, got " + to_string(action));
-    if (legacy) {
-      note(r, "attend", "attend(Ms) completes at once: a 2012 doctor attends 8 s by itself on "
-                        "arrival, before its goto completes");
-    }
-    return send(r, Command::attend(static_cast<std::int64_t>(*ms)), std::move(done));
-  }
-  if (n == 0 && (f == "stop" || f == "beep" || f == "stop_search")) {
-    const CommandKind kind = f == "stop" ? CommandKind::stop
-                             : f == "beep" ? CommandKind::beep
-                                           : CommandKind::stop_search;
-    if (legacy) {
-      note(r, f, f + " is not in the 2012 protocol: it succeeds and does nothing");
-      return done(ActionOutcome{true, "", Term()});
-    }
-    return send(r, Command::simple(kind), std::move(done));
-  }
-  if (f == "start_search" && n == 0) {
-    if (legacy) {
-      note(r, "start_search",
-           "start_search cannot be sent: a 2012 rescuer tours once connected; the action "
-           "completes when it reports the end of its tour");
-      std::unique_lock lock(mutex_);
-      if (r.search_ended) {
-        lock.unlock();
-        return done(ActionOutcome{true, "", Term()});
-      }
-      r.legacy_search_waiters.push_back(std::move(done));
-      return;
-    }
-    {
-      std::lock_guard lock(mutex_);
-      if (r.search_ended) remove(r, Term::atom("search_ended"));
-      r.search_ended = false;
-    }
-    return send(r, Command::simple(CommandKind::start_search), std::move(done));
-  }
-  if (f == "remove_sheet" && n == 1) {
-    auto k = number_arg(0);
-    if (!k) return fail("remove_sheet(Key) needs a number, got " + to_string(action));
-    const int key = static_cast<int>(*k);
-    if (r.fake) {
-      // The operator takes the paper off the one table: every fake rescuer forgets it.
-      bool removed = false;
-      for (auto& other : robots_) {
-        if (other->fake && other->role == RobotRole::rescuer) removed |= other->fake->remove_sheet(key);
-      }
-      if (removed) return done(ActionOutcome{true, "", Term()});
-      return fail("no sheet with key " + std::to_string(key) + " on the table");
-    }
-    if (legacy) {
-      note(r, "remove_sheet", "remove_sheet(K) does nothing: the operator removes real sheets");
-      return done(ActionOutcome{true, "", Term()});
-    }
-    return send(r, Command::remove_sheet(key), [done = std::move(done)](ActionOutcome o) mutable {
-      // A real robot: "real sheets are removed by the operator" — nothing to do.
-      if (!o.succeeded && o.reason.find("removed by the operator") != std::string::npos) {
-        o = ActionOutcome{true, "", Term()};
-      }
-      done(std::move(o));
-    });
+  const std::string_view f = atom_name(action.functor());
+  for (const RobotAction& a : actions_for(r)) {
+    if (a.name == f && a.arity == action.arity()) return a.run(*this, r, action, std::move(done));
   }
   std::string known;
   for (const auto& a : NxtEnvironment::action_names()) known += (known.empty() ? "" : ", ") + a;
-  return fail("robot " + r.b.name + " has no action " + f + "/" + std::to_string(n) +
-              " (robot actions: " + known + ")");
+  fail_action(done, "robot " + r.b.name + " has no action " + std::string(f) + "/" +
+                        std::to_string(action.arity()) + " (robot actions: " + known + ")");
 }
 
 void NxtEnvironment::Impl::send(Robot& r, Command c, ActionCallback done) {
