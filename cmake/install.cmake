@@ -14,14 +14,16 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/agents/ DESTINATION ${CMAKE_INSTALL_DOCD
 file(GLOB teamd_asl_testing ${PROJECT_SOURCE_DIR}/testing/*.asl)
 install(FILES ${teamd_asl_testing} DESTINATION ${CMAKE_INSTALL_DATADIR}/teamd/testing)
 
-# The headers: <teamd/teamd.h> is the API; what it includes today (the libraries' own
-# headers, by folder) goes under include/teamd/internal, not to be included directly.
+# The headers: include/teamd/ is the API (<teamd/teamd.h> and what it includes); the
+# libraries' own headers, by folder, go under include/teamd/internal for what the public
+# ones still include (terms/, until Term moves to include/teamd) and for the libraries'
+# exported targets, not to be included directly.
 set(teamd_internal_includes ${CMAKE_INSTALL_INCLUDEDIR}/teamd/internal)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/interpreter/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 foreach(folder interpreter nxt_bridge teamwork)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${teamd_internal_includes}
-          FILES_MATCHING PATTERN "*.h" PATTERN "include" EXCLUDE PATTERN "robot" EXCLUDE PATTERN "tools" EXCLUDE)
+          FILES_MATCHING PATTERN "*.h" PATTERN "robot" EXCLUDE PATTERN "tools" EXCLUDE)
 endforeach()
 
 # The libraries' include folders are source folders in the build tree and the installed

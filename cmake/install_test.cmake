@@ -20,7 +20,7 @@ step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix /usr)
 unset(ENV{DESTDIR})
 set(prefix ${stage}/usr)
 foreach(file bin/teamd bin/fake-nxt share/teamd/teamwork.asl share/teamd/testing/test_assert.asl
-             include/teamd/teamd.h include/teamd/internal/mas/runtime.h lib/libteamd_interpreter.a
+             include/teamd/teamd.h include/teamd/mas.h include/teamd/environment.h lib/libteamd_interpreter.a
              share/man/man1/teamd.1.gz share/doc/teamd/copyright
              lib/cmake/teamd/teamdConfig.cmake lib/cmake/teamd/teamdConfigVersion.cmake)
   if(NOT EXISTS ${prefix}/${file})

@@ -4,11 +4,7 @@
 #include <algorithm>
 #include <string>
 
-#include "agent/agent.h"
-#include "agent/agent_host.h"
-#include "stdlib/support/ia_support.h"
 #include "stdlib/support/jason_order.h"
-#include "terms/term_print.h"
 
 namespace teamd {
 namespace teamwork {
@@ -209,68 +205,65 @@ std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs, s
 
 }  // namespace teamwork
 
+// The actions, on the public internal-action API (<teamd/internal_actions.h>).
 namespace {
 
-using stdlib::arg_value;
-using stdlib::unify_arg;
-using stdlib::wrong_argument;
-
-IaResult missing_action(IaCall& call) {
-  if (auto error = stdlib::check_arity(call, "teamwork.missing", 3, 3)) return std::move(*error);
-  const Term required = arg_value(call, 0);
-  const Term available = arg_value(call, 1);
-  if (!required.is_list()) return wrong_argument("teamwork.missing", "the required requirements must be a list");
-  if (!available.is_list()) return wrong_argument("teamwork.missing", "the available requirements must be a list");
-  return stdlib::truth(
-      unify_arg(call, 2, Term::list(teamwork::missing(list_items(required), list_items(available)))));
+ActionResult missing_action(ActionCall& call) {
+  if (auto error = ActionResult::check_arity(call, "teamwork.missing", 3, 3)) return std::move(*error);
+  const Term required = call.arg(0);
+  const Term available = call.arg(1);
+  if (!required.is_list()) return ActionResult::wrong_argument("teamwork.missing", "the required requirements must be a list");
+  if (!available.is_list()) return ActionResult::wrong_argument("teamwork.missing", "the available requirements must be a list");
+  return ActionResult::truth(
+      call.unify_arg(2, Term::list(teamwork::missing(list_items(required), list_items(available)))));
 }
 
-IaResult cover_action(IaCall& call) {
-  if (auto error = stdlib::check_arity(call, "teamwork.cover", 3, 4)) return std::move(*error);
-  const Term missing = arg_value(call, 0);
-  const Term offers = arg_value(call, 1);
-  if (!missing.is_list()) return wrong_argument("teamwork.cover", "the missing requirements must be a list");
-  if (!offers.is_list()) return wrong_argument("teamwork.cover", "the offers must be a list of [Agent, Provides]");
+ActionResult cover_action(ActionCall& call) {
+  if (auto error = ActionResult::check_arity(call, "teamwork.cover", 3, 4)) return std::move(*error);
+  const Term missing = call.arg(0);
+  const Term offers = call.arg(1);
+  if (!missing.is_list()) return ActionResult::wrong_argument("teamwork.cover", "the missing requirements must be a list");
+  if (!offers.is_list()) return ActionResult::wrong_argument("teamwork.cover", "the offers must be a list of [Agent, Provides]");
   teamwork::CoverPolicy policy = teamwork::CoverPolicy::minimal;
   if (call.arity() == 4) {
-    const Term p = arg_value(call, 3);
+    const Term p = call.arg(3);
     if (p.is_atom() && atom_name(p.atom_id()) == "all") {
       policy = teamwork::CoverPolicy::all;
     } else if (p.is_atom() && atom_name(p.atom_id()) == "cheapest") {
       policy = teamwork::CoverPolicy::cheapest;
     } else if (!(p.is_atom() && atom_name(p.atom_id()) == "minimal")) {
-      return wrong_argument("teamwork.cover", "the policy must be minimal, all or cheapest, got " + to_string(p));
+      return ActionResult::wrong_argument("teamwork.cover", "the policy must be minimal, all or cheapest, got " + to_string(p));
     }
   }
   std::vector<teamwork::Offer> list;
   for (const Term& o : list_items(offers)) {
     std::vector<Term> pair = o.is_list() ? list_items(o) : std::vector<Term>{};
     if (pair.size() < 2 || pair.size() > 3 || !pair[1].is_list() || (pair.size() == 3 && !pair[2].is_number()))
-      return wrong_argument("teamwork.cover", "an offer must be [Agent, Provides] or [Agent, Provides, Cost], got " +
-                                                  to_string(o));
+      return ActionResult::wrong_argument(
+          "teamwork.cover", "an offer must be [Agent, Provides] or [Agent, Provides, Cost], got " + to_string(o));
     list.push_back({pair[0], list_items(pair[1]), pair.size() == 3 ? pair[2].number_value() : 0.0});
   }
   auto team = teamwork::cover(list_items(missing), std::move(list), policy);
-  if (!team) return IaResult::fail();
+  if (!team) return ActionResult::fail();
   std::vector<Term> members;
   for (const teamwork::Offer& m : *team) members.push_back(Term::list({m.agent, Term::list(m.provides)}));
-  return stdlib::truth(unify_arg(call, 2, Term::list(members)));
+  return ActionResult::truth(call.unify_arg(2, Term::list(members)));
 }
 
-IaResult mission_ms_action(IaCall& call) {
-  if (auto error = stdlib::check_arity(call, "teamwork.mission_ms", 2, 2)) return std::move(*error);
-  const Term real = arg_value(call, 0);
-  if (!real.is_number()) return wrong_argument("teamwork.mission_ms", "the real time must be a number of ms");
-  const double mission = real.number_value() * call.agent().host().clock().speed();
-  return stdlib::truth(unify_arg(call, 1, Term::number(mission)));
+ActionResult mission_ms_action(ActionCall& call) {
+  if (auto error = ActionResult::check_arity(call, "teamwork.mission_ms", 2, 2)) return std::move(*error);
+  const Term real = call.arg(0);
+  if (!real.is_number()) return ActionResult::wrong_argument("teamwork.mission_ms", "the real time must be a number of ms");
+  const double mission = real.number_value() * call.clock().speed();
+  return ActionResult::truth(call.unify_arg(1, Term::number(mission)));
 }
 
 }  // namespace
 
-void register_teamwork_actions(IaRegistry& registry) {
-  registry.add("teamwork.missing", missing_action);
-  registry.add("teamwork.cover", cover_action);
-  registry.add("teamwork.mission_ms", mission_ms_action);
+void register_teamwork_actions(ActionRegistry& registry) {
+  registry.add("teamwork.missing", CppAction(missing_action));
+  registry.add("teamwork.cover", CppAction(cover_action));
+  registry.add("teamwork.mission_ms", CppAction(mission_ms_action));
 }
 
 }  // namespace teamd

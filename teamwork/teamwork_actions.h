@@ -27,14 +27,14 @@
 #include <optional>
 #include <vector>
 
-#include "agent/internal_action.h"
-#include "terms/term.h"
+#include <teamd/internal_actions.h>
+#include <teamd/term.h>
 
 namespace teamd {
 
 // Registers teamwork.missing, teamwork.cover and teamwork.mission_ms. Call once, before agents run, e.g.
 // `register_teamwork_actions(runtime.internal_actions());`.
-void register_teamwork_actions(IaRegistry& registry);
+void register_teamwork_actions(ActionRegistry& registry);
 
 namespace teamwork {
 

@@ -131,3 +131,20 @@ foreach(program_dir ${jason_programs})
     set_tests_properties(jason_${program} PROPERTIES TIMEOUT 60)
   endif()
 endforeach()
+
+# The public API (include/teamd/): every header compiles on its own, and the include rules
+# of the seams hold (scripts/check-includes: nothing outside interpreter/ includes agent/,
+# logic/ or mas/; public headers and examples/embedding include only <teamd/...>).
+file(GLOB teamd_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/teamd/*.h)
+set(teamd_public_header_sources "")
+foreach(header ${teamd_public_headers})
+  get_filename_component(name ${header} NAME_WE)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/public_headers/${name}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <teamd/${name}.h>  // alone, nothing before it\n")
+  list(APPEND teamd_public_header_sources ${source})
+endforeach()
+add_library(public_headers_compile_alone OBJECT ${teamd_public_header_sources})
+set_target_properties(public_headers_compile_alone PROPERTIES UNITY_BUILD OFF)
+target_link_libraries(public_headers_compile_alone PRIVATE teamd_interpreter)
+teamd_warnings(public_headers_compile_alone)
+add_test(NAME include_rules COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-includes)

@@ -12,17 +12,13 @@
 #include "util/clock.h"
 #include "program/mas_project.h"
 #include "util/expected.h"
+#include <teamd/action_outcome.h>
 
 namespace teamd {
 
 class Agent;
 
-struct ActionOutcome {
-  bool succeeded = true;
-  std::string reason;  // error_msg on failure
-  Term failure_term;   // extra annotation on failure, nil when none
-};
-using ActionCallback = std::function<void(ActionOutcome)>;
+// ActionOutcome, ActionCallback: <teamd/action_outcome.h>.
 
 class AgentHost {
  public:

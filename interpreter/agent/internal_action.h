@@ -14,6 +14,7 @@
 #include "logic/bindings.h"
 #include "logic/solver.h"
 #include "program/source_pos.h"
+#include <teamd/internal_actions.h>
 
 namespace teamd {
 
@@ -93,9 +94,11 @@ using InternalAction = std::function<IaResult(IaCall&)>;
 
 // Internal actions by name. Filled once before agents run; read-only afterwards, so it
 // may be shared by all agents of a MAS.
-class IaRegistry {
+class IaRegistry final : public ActionRegistry {
  public:
   void add(std::string_view name, InternalAction action);
+  // An action on the public API (<teamd/internal_actions.h>; agent/cpp_actions.cpp).
+  void add(std::string_view name, CppAction action) override;
   const InternalAction* find(AtomId name) const;
 
  private:

@@ -2,4 +2,4 @@
 // link layer that use it. Kept so that branches still including "mas/clock.h" merge.
 #pragma once
 
-#include "util/clock.h"
+#include <teamd/clock.h>

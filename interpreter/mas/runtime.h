@@ -22,10 +22,6 @@
 #include "mas/percept_queues.h"
 #include "program/mas_project.h"
 
-namespace boost::asio {
-class io_context;
-}
-
 namespace teamd {
 
 struct RuntimeOptions {
@@ -48,7 +44,7 @@ struct RuntimeOptions {
   std::size_t max_events_for_percepts = 1000;
 };
 
-class Runtime final : public AgentHost {
+class Runtime final : public AgentHost, public EnvironmentHost {
  public:
   explicit Runtime(RuntimeOptions options = {});
   ~Runtime() override;
@@ -66,32 +62,32 @@ class Runtime final : public AgentHost {
   // `settings` overrides RuntimeOptions::agent_settings for this agent.
   Expected<Agent*> add_agent(const std::string& name, const AgentProgram& program,
                              const std::string& url = "", const AgentSettings* settings = nullptr);
-  const MasProject& project() const { return project_; }
+  const MasProject& project() const override { return project_; }
 
   // Runs until .stopMAS, stop(), idleness, --max-time or a signal; returns the exit status.
   int run();
-  void stop(int exit_code);
+  void stop(int exit_code) override;
   bool stopping() const { return stopping_.load(); }
 
   // Percepts for an agent (from an environment, any thread): a belief with
   // source(percept) added or removed, with its event. Changes reach the agent in order,
   // batched and back-pressured (mas/percept_queues.h), for every environment alike.
-  void add_percept(const std::string& agent, const Term& literal);
-  void remove_percept(const std::string& agent, const Term& literal);
+  void add_percept(const std::string& agent, const Term& literal) override;
+  void remove_percept(const std::string& agent, const Term& literal) override;
   // The percept under `key` ("pose") becomes `literal`, replacing the previous one; a value
   // the agent has not taken yet is overwritten, so a flood of reports costs no backlog.
-  void set_percept(const std::string& agent, const std::string& key, const Term& literal);
-  void clear_percept(const std::string& agent, const std::string& key);
+  void set_percept(const std::string& agent, const std::string& key, const Term& literal) override;
+  void clear_percept(const std::string& agent, const std::string& key) override;
   // Percept changes queued for the agent, not yet taken.
-  std::size_t pending_percepts(const std::string& agent) const;
+  std::size_t pending_percepts(const std::string& agent) const override;
   // Runs `task` on the agent's thread (any thread may call).
   bool post_to_agent(const std::string& agent, std::function<void(Agent&)> task);
   Agent* find_agent(const std::string& name);
   // Mission milliseconds, and a timer on the runtime's executor (any thread).
-  void schedule_at(double mission_ms, std::function<void()> task);
+  void schedule_at(double mission_ms, std::function<void()> task) override;
   // The executor that runs timers, robot links and signals (run by run()'s thread), for
   // environments' asynchronous work.
-  boost::asio::io_context& io_context();
+  boost::asio::io_context& io_context() override;
   const MessageFaults* message_faults() const;  // null without --message-faults
 
   // ---- AgentHost ----

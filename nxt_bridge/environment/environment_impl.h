@@ -52,7 +52,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   explicit Impl(NxtEnvironmentOptions o) : o_(std::move(o)) {}
 
   NxtEnvironmentOptions o_;
-  Runtime* runtime_ = nullptr;
+  EnvironmentHost* host_ = nullptr;
   std::unique_ptr<Environment> other_;
   std::vector<std::unique_ptr<Robot>> robots_;
   std::map<std::string, Robot*> by_agent_;
@@ -60,7 +60,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   std::atomic<bool> stopping_{false}, stopped_{false}, started_{false};
 
   // nxt_environment.cpp
-  void start(Runtime& runtime);
+  void start(EnvironmentHost& host);
   void make_other_environment();
   SessionOptions session_options(const Robot& r) const;
   bool make_fake(Robot& r, std::size_t index, const std::optional<Arena>& arena, SessionOptions& so);

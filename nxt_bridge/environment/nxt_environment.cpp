@@ -11,7 +11,7 @@
 
 #include "environment/environment_impl.h"
 #include "fake/svg.h"
-#include "mas/runtime.h"
+#include "program/mas_project.h"
 
 namespace teamd::nxt {
 
@@ -19,8 +19,8 @@ namespace asio = boost::asio;
 
 // start(): the project's other environment, one Robot per binding (a session, and a fake
 // NXT with --fake-nxt), then every session's callbacks and connection.
-void NxtEnvironment::Impl::start(Runtime& runtime) {
-  runtime_ = &runtime;
+void NxtEnvironment::Impl::start(EnvironmentHost& runtime) {
+  host_ = &runtime;
   started_ = true;
   make_other_environment();
   auto bindings = bindings_from_project(runtime.project());
@@ -55,12 +55,12 @@ void NxtEnvironment::Impl::start(Runtime& runtime) {
 
 // The project's `environment:`, for the agents without a robot.
 void NxtEnvironment::Impl::make_other_environment() {
-  const MasProject& project = runtime_->project();
+  const MasProject& project = host_->project();
   if (project.environment.is_nil()) return;
   const std::string env(atom_name(project.environment.functor()));
   auto it = o_.other_environments.find(env);
   if (it != o_.other_environments.end()) {
-    other_ = it->second(project.environment, *runtime_);
+    other_ = it->second(project.environment, *host_);
   } else {
     std::fprintf(stderr, "teamd: no C++ environment named %s; agents without a robot act without one\n",
                  env.c_str());
@@ -68,7 +68,7 @@ void NxtEnvironment::Impl::make_other_environment() {
 }
 
 SessionOptions NxtEnvironment::Impl::session_options(const Robot& r) const {
-  const double speed = runtime_->clock().speed();
+  const double speed = host_->clock().speed();
   SessionOptions so;
   so.name = r.b.name;
   so.url = r.b.url;
@@ -97,7 +97,7 @@ bool NxtEnvironment::Impl::make_fake(Robot& r, std::size_t index, const std::opt
   fo.profile = r.b.profile;
   if (arena) fo.arena = *arena;
   fo.seed = o_.seed + index;
-  r.fake = std::make_unique<FakeNxt>(runtime_->io_context(), runtime_->clock(), fo);
+  r.fake = std::make_unique<FakeNxt>(host_->io_context(), host_->clock(), fo);
   auto url = r.fake->listen("mem://" + r.b.name);
   if (!url) {
     std::fprintf(stderr, "teamd: fake NXT %s: %s\n", r.b.name.c_str(), url.error().message.c_str());
@@ -142,7 +142,7 @@ bool NxtEnvironment::Impl::busy() const {
 void NxtEnvironment::Impl::stop() {
   if (!started_ || stopped_.exchange(true)) return;
   stopping_ = true;
-  auto& io = runtime_->io_context();
+  auto& io = host_->io_context();
   const bool run_here = io.stopped();
   auto closed = std::make_shared<std::atomic<std::size_t>>(0);
   std::size_t expected = 0;
@@ -222,7 +222,7 @@ void NxtEnvironment::Impl::write_svg() {
     return;
   }
   std::ofstream out(o_.svg_path);
-  out << render_team_svg(worlds, runtime_->project().name + ": " + std::to_string(worlds.size()) +
+  out << render_team_svg(worlds, host_->project().name + ": " + std::to_string(worlds.size()) +
                                      " fake NXTs");
   if (!out) std::fprintf(stderr, "teamd: cannot write %s\n", o_.svg_path.c_str());
 }
@@ -230,7 +230,7 @@ void NxtEnvironment::Impl::write_svg() {
 NxtEnvironment::NxtEnvironment(NxtEnvironmentOptions options)
     : impl_(std::make_shared<Impl>(std::move(options))) {}
 NxtEnvironment::~NxtEnvironment() { impl_->stop(); }
-void NxtEnvironment::start(Runtime& runtime) { impl_->start(runtime); }
+void NxtEnvironment::start(EnvironmentHost& host) { impl_->start(host); }
 void NxtEnvironment::execute(const std::string& agent, const Term& action, ActionCallback done) {
   impl_->execute(agent, action, std::move(done));
 }

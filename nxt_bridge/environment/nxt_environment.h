@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "environment/robot_binding.h"
-#include "mas/environment.h"
+#include <teamd/environment.h>
 
 namespace teamd::nxt {
 
@@ -38,7 +38,7 @@ class NxtEnvironment final : public Environment {
   explicit NxtEnvironment(NxtEnvironmentOptions options = {});
   ~NxtEnvironment() override;
 
-  void start(Runtime& runtime) override;
+  void start(EnvironmentHost& host) override;
   void execute(const std::string& agent, const Term& action, ActionCallback done) override;
   void stop() override;
   bool busy() const override;

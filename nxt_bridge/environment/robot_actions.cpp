@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "environment/environment_impl.h"
-#include "mas/runtime.h"
+#include "program/mas_project.h"
 #include "terms/term_print.h"
 
 namespace teamd::nxt {

@@ -8,7 +8,7 @@
 #include <variant>
 
 #include "environment/environment_impl.h"
-#include "mas/runtime.h"
+#include "program/mas_project.h"
 
 namespace teamd::nxt {
 
@@ -21,16 +21,16 @@ using percept::str;
 // costs a bounded queue and one task per agent cycle. Pose, obstacle, battery, bump, error
 // and the link's state are keyed: a newer value replaces the one the agent has not taken.
 void NxtEnvironment::Impl::add(Robot& r, const Term& t) {
-  if (!stopping_) runtime_->add_percept(r.b.agent, t);
+  if (!stopping_) host_->add_percept(r.b.agent, t);
 }
 void NxtEnvironment::Impl::remove(Robot& r, const Term& t) {
-  if (!stopping_) runtime_->remove_percept(r.b.agent, t);
+  if (!stopping_) host_->remove_percept(r.b.agent, t);
 }
 void NxtEnvironment::Impl::replace(Robot& r, const char* key, const Term& t) {
-  if (!stopping_) runtime_->set_percept(r.b.agent, key, t);
+  if (!stopping_) host_->set_percept(r.b.agent, key, t);
 }
 void NxtEnvironment::Impl::clear(Robot& r, const char* key) {
-  if (!stopping_) runtime_->clear_percept(r.b.agent, key);
+  if (!stopping_) host_->clear_percept(r.b.agent, key);
 }
 
 // Says once per robot what a legacy robot cannot do.
@@ -166,12 +166,12 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
   if (give_up_exit) {
     // A moment (200 ms real) for the agents to see their failed actions, then exit.
     const int code = o_.give_up_exit_code;
-    Runtime* runtime = runtime_;
-    runtime_->schedule_at(runtime_->clock().now_ms() + 200 * runtime_->clock().speed(),
-                          [runtime, code] { runtime->stop(code); });
+    EnvironmentHost* host = host_;
+    host_->schedule_at(host_->clock().now_ms() + 200 * host_->clock().speed(),
+                          [host, code] { host->stop(code); });
   } else if (poke) {
     // busy() may have become false: let the runtime look at idleness again.
-    runtime_->schedule_at(runtime_->clock().now_ms(), [] {});
+    host_->schedule_at(host_->clock().now_ms(), [] {});
   }
 }
 

@@ -21,7 +21,7 @@ class DelayedEnvironment final : public Environment {
  public:
   explicit DelayedEnvironment(double delay_ms, std::shared_ptr<std::vector<std::string>> log)
       : delay_ms_(delay_ms), log_(std::move(log)) {}
-  void start(Runtime& runtime) override { runtime_ = &runtime; }
+  void start(EnvironmentHost& host) override { runtime_ = &host; }
   void execute(const std::string& agent, const Term& action, ActionCallback done) override {
     log_->push_back(agent + ":" + to_string(action));
     const bool fails = atom_name(action.functor()).rfind("fail_", 0) == 0;
@@ -37,7 +37,7 @@ class DelayedEnvironment final : public Environment {
  private:
   double delay_ms_;
   std::shared_ptr<std::vector<std::string>> log_;
-  Runtime* runtime_ = nullptr;
+  EnvironmentHost* runtime_ = nullptr;
 };
 
 RunOptions with_environment(double delay_ms, std::shared_ptr<std::vector<std::string>> log) {

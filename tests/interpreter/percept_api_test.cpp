@@ -64,18 +64,18 @@ TEST(PerceptApi, AKeyedPerceptNotYetTakenIsOverwritten) {
 // An environment whose action move(N) sets the keyed percept pose(N).
 class PoseEnvironment final : public Environment {
  public:
-  void start(Runtime& runtime) override { runtime_ = &runtime; }
+  void start(EnvironmentHost& host) override { host_ = &host; }
   void execute(const std::string& agent, const Term& action, ActionCallback done) override {
     if (action.functor() == intern("move")) {
-      runtime_->set_percept(agent, "pose", percept_pose(action.arg(0).number_value()));
+      host_->set_percept(agent, "pose", percept_pose(action.arg(0).number_value()));
     } else if (action.functor() == intern("vanish")) {
-      runtime_->clear_percept(agent, "pose");
+      host_->clear_percept(agent, "pose");
     }
     done(ActionOutcome{});
   }
 
  private:
-  Runtime* runtime_ = nullptr;
+  EnvironmentHost* host_ = nullptr;
 };
 
 TEST(PerceptApi, AKeyedPerceptReplacesTheValueTheAgentHasAndClears) {
