@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "fake/arena.h"
+#include "fake/arena_layout.h"
 #include "fake/fault_plan.h"
 #include "fake/world.h"
 #include "util/clock.h"

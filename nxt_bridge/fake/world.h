@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "fake/arena.h"
+#include "fake/arena_layout.h"
 
 namespace teamd::nxt {
 

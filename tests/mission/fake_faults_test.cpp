@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "fake/arena.h"
+#include "fake/arena_layout.h"
 #include "fake/fault_plan.h"
 #include "fake/robot_brain.h"
 

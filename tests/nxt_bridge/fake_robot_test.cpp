@@ -3,7 +3,7 @@
 // remembered across resends, determinism.
 #include <gtest/gtest.h>
 
-#include "fake/arena.h"
+#include "fake/arena_layout.h"
 #include "fake/fault_plan.h"
 #include "fake/robot_brain.h"
 #include "protocol/teamd_profile.h"

@@ -1,5 +1,5 @@
 // Arena text format.
-#include "fake/arena.h"
+#include "fake/arena_layout.h"
 
 #include <fstream>
 #include <sstream>
