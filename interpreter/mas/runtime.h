@@ -19,6 +19,7 @@
 #include "mas/environment.h"
 #include "mas/directory_facilitator.h"
 #include "mas/message_faults.h"
+#include "mas/percept_queues.h"
 #include "program/mas_project.h"
 
 namespace teamd {
@@ -38,9 +39,12 @@ struct RuntimeOptions {
   MessageFaultOptions message_faults;  // --message-faults (tests: set enabled and the mix)
   // Where raw text goes (.print of a verbose=0 agent, no newline added); default: stdout.
   std::function<void(std::string_view)> raw_output;
+  // Back-pressure on percepts: an agent with more events than this pending takes its
+  // queued percept changes a cycle later (mas/percept_queues.h).
+  std::size_t max_events_for_percepts = 1000;
 };
 
-class Runtime final : public AgentHost {
+class Runtime final : public AgentHost, public EnvironmentHost {
  public:
   explicit Runtime(RuntimeOptions options = {});
   ~Runtime() override;
@@ -58,23 +62,32 @@ class Runtime final : public AgentHost {
   // `settings` overrides RuntimeOptions::agent_settings for this agent.
   Expected<Agent*> add_agent(const std::string& name, const AgentProgram& program,
                              const std::string& url = "", const AgentSettings* settings = nullptr);
-  const MasProject& project() const { return project_; }
+  const MasProject& project() const override { return project_; }
 
   // Runs until .stopMAS, stop(), idleness, --max-time or a signal; returns the exit status.
   int run();
-  void stop(int exit_code);
+  void stop(int exit_code) override;
   bool stopping() const { return stopping_.load(); }
 
   // Percepts for an agent (from an environment, any thread): a belief with
-  // source(percept) added or removed, with its event.
-  void add_percept(const std::string& agent, const Term& literal);
-  void remove_percept(const std::string& agent, const Term& literal);
+  // source(percept) added or removed, with its event. Changes reach the agent in order,
+  // batched and back-pressured (mas/percept_queues.h), for every environment alike.
+  void add_percept(const std::string& agent, const Term& literal) override;
+  void remove_percept(const std::string& agent, const Term& literal) override;
+  // The percept under `key` ("pose") becomes `literal`, replacing the previous one; a value
+  // the agent has not taken yet is overwritten, so a flood of reports costs no backlog.
+  void set_percept(const std::string& agent, const std::string& key, const Term& literal) override;
+  void clear_percept(const std::string& agent, const std::string& key) override;
+  // Percept changes queued for the agent, not yet taken.
+  std::size_t pending_percepts(const std::string& agent) const override;
   // Runs `task` on the agent's thread (any thread may call).
   bool post_to_agent(const std::string& agent, std::function<void(Agent&)> task);
   Agent* find_agent(const std::string& name);
   // Mission milliseconds, and a timer on the runtime's executor (any thread).
-  void schedule_at(double mission_ms, std::function<void()> task);
-  void* executor_context();  // the boost::asio::io_context, for components that need it
+  void schedule_at(double mission_ms, std::function<void()> task) override;
+  // The executor that runs timers, robot links and signals (run by run()'s thread), for
+  // environments' asynchronous work.
+  boost::asio::io_context& io_context() override;
   const MessageFaults* message_faults() const;  // null without --message-faults
 
   // ---- AgentHost ----
@@ -126,6 +139,7 @@ class Runtime final : public AgentHost {
   std::atomic<std::int64_t> activity_{0};   // timers + actions in flight (queued agents: the scheduler's)
   std::mutex output_mutex_;
   DirectoryFacilitator directory_;          // .df_register and the others
+  PerceptQueues percepts_;                  // every environment's percepts, batched
   std::unique_ptr<Impl> impl_;
 };
 

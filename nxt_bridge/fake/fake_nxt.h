@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "fake/arena.h"
+#include "fake/arena_layout.h"
 #include "fake/fault_plan.h"
 #include "fake/world.h"
-#include "mas/clock.h"
+#include "util/clock.h"
 #include "protocol/messages.h"
 #include "protocol/profile.h"
 #include "wire/result.h"

@@ -1,0 +1,4 @@
+// Forwarding header: Clock is public API, <teamd/clock.h>.
+#pragma once
+
+#include <teamd/clock.h>
