@@ -58,6 +58,12 @@ bool unhashable(const Belief& b) { return b.literal.arity() > 0 && !first_arg_ha
 
 const Term* first_arg_of(const Term& literal) { return literal.arity() > 0 ? &literal.arg(0) : nullptr; }
 
+bool literal_args_ground(const Term& literal) {
+  for (const Term& a : literal.args())
+    if (!a.is_ground()) return false;
+  return true;
+}
+
 const BeliefSnapshot& empty_snapshot() {
   static const BeliefSnapshot empty = std::make_shared<const std::vector<BeliefPtr>>();
   return empty;
@@ -254,7 +260,9 @@ void BeliefBase::index_erase(Entry& e, const BeliefPtr& belief) {
 
 std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
   Entry& e = entry(key_of(literal));
-  if (BeliefPtr existing = find_equal(e, literal)) {
+  // A literal with free variables is always a new belief: Jason renames them apart
+  // (makeVarsAnnon) when it adds it, so it equals no belief there is.
+  if (BeliefPtr existing = literal_args_ground(literal) ? find_equal(e, literal) : nullptr) {
     Term merged = existing->literal.annots();
     std::vector<Term> added;
     for (const Term* c = &literal.annots(); c->is_cons(); c = &c->tail()) {

@@ -39,8 +39,9 @@ class BeliefBase {
   // literal's first argument as bound; null or a variable: no narrowing).
   BeliefSnapshot candidates(const Term& literal, const Term* first_arg) const;
 
-  // Adds a ground literal (merging annotations into an existing equal belief). Returns
-  // the literal with the annotations that were new, or nothing when nothing changed.
+  // Adds a literal, merging annotations into an existing equal belief when its arguments
+  // are ground (with free variables it is always a new belief, as in Jason). Returns the
+  // literal with the annotations that were new, or nothing when nothing changed.
   std::optional<Term> add(const Term& literal, Where where = Where::front);
   void add_rule(const Clause& rule);
 

@@ -218,5 +218,23 @@ TEST(BeliefBaseIndex, RandomAddsAndRemovesMatchAPlainModel) {
   EXPECT_GT(model.size(), 16u);  // the key was large enough to be indexed
 }
 
+
+// Jason renames a belief's free variables apart when it adds it: a literal with free
+// variables never merges with a belief there is (two +b(X, 1) are two beliefs); a ground
+// one merges its annotations.
+TEST(BeliefBase, ALiteralWithFreeVariablesIsAlwaysANewBelief) {
+  BeliefBase bb;
+  const Term open = s("b", {v(0, "X"), num(1)}, Term::list({src("self")}));
+  EXPECT_TRUE(bb.add(open));
+  EXPECT_TRUE(bb.add(open));
+  EXPECT_EQ(bb.size(), 2u);
+  const Term ground = s("k", {num(1)}, Term::list({src("self")}));
+  EXPECT_TRUE(bb.add(ground));
+  EXPECT_FALSE(bb.add(ground));  // nothing new
+  EXPECT_TRUE(bb.add(s("k", {num(1)}, Term::list({src("bob")}))));
+  EXPECT_EQ(bb.size(), 3u);
+  EXPECT_EQ(listing(bb, s("k", {num(1)})), (std::vector<std::string>{"k(1)[source(bob),source(self)]"}));
+}
+
 }  // namespace
 }  // namespace teamd
