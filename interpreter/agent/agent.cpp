@@ -204,11 +204,20 @@ bool Agent::remove_belief(const Term& literal, const IntentionPtr& intention) {
   return true;
 }
 
-std::uint64_t Agent::suspend(Intention& intention, IntentionState why) {
+std::uint64_t Agent::suspend(Intention& intention, IntentionState why, const Term& reason) {
   intention.state = why;
   if (IntendedMeans* top = intention.top();
-      plans_.has_goal_state_plans() && top && why != IntentionState::waiting_event) [[unlikely]]
-    goal_state(top->trigger, why == IntentionState::suspended ? "suspended" : "waiting");
+      plans_.has_goal_state_plans() && top && why != IntentionState::waiting_event) [[unlikely]] {
+    if (why == IntentionState::suspended) {
+      goal_state(top->trigger, "suspended", reason);
+    } else {
+      // Jason's reason of a wait: wait(Id)[time(Ms)], the .send, action(Act) ...
+      Term what = reason.is_nil() ? wait_reason(intention) : reason;
+      if (why == IntentionState::waiting_action && reason.is_nil() && !what.is_nil())
+        what = Term::structure(intern("action"), {what});
+      goal_state(top->trigger, "waiting", what);
+    }
+  }
   return ++intention.wait_token;
 }
 
@@ -336,11 +345,11 @@ Expected<double> Agent::count_solutions(const Term& query) {
   return n;
 }
 
-std::mt19937_64& Agent::rng() {
-  if (!rng_) rng_ = std::make_unique<std::mt19937_64>(std::hash<std::string>{}(name_));
+JavaRandom& Agent::rng() {
+  if (!rng_) rng_.emplace(static_cast<std::int64_t>(std::hash<std::string>{}(name_)));
   return *rng_;
 }
 
-double Agent::random_unit() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng()); }
+double Agent::random_unit() { return rng().next_double(); }
 
 }  // namespace teamd

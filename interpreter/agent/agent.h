@@ -11,7 +11,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <random>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -26,6 +25,7 @@
 #include "agent/plan_library.h"
 #include "logic/belief_base.h"
 #include "program/program.h"
+#include "util/java_random.h"
 
 namespace teamd {
 
@@ -108,7 +108,9 @@ class Agent final : public QueryHost, public ArithContext {
   IntentionPtr find_intention(std::uint64_t id);
   const std::map<std::uint64_t, IntentionPtr>& intentions() const { return intentions_; }
   LazyDeque<Event>& events() { return events_; }
-  std::mt19937_64& rng();
+  // Events put aside by .suspend(G) until .resume(G) (Jason's pending events).
+  std::vector<Event>& suspended_events() { return suspended_events_; }
+  JavaRandom& rng();  // .random and math.random: java.util.Random's sequence
 
   // Queues an event (every event goes through here).
   void push_event(Event event);
@@ -136,8 +138,8 @@ class Agent final : public QueryHost, public ArithContext {
   bool remove_belief(const Term& literal, const IntentionPtr& intention);
 
   // Suspends the current intention (the caller's step stays current) and returns a
-  // token for resume()/fail_suspended().
-  std::uint64_t suspend(Intention& intention, IntentionState why);
+  // token for resume()/fail_suspended(). `reason`: of its ^!g[state(waiting|suspended)] event.
+  std::uint64_t suspend(Intention& intention, IntentionState why, const Term& reason = Term());
   // Resumes a suspended intention: `on_resume` (may be null) runs first on its top intended
   // means; then its step is done and the intention runs again. Stale tokens are ignored.
   void resume(std::uint64_t intention_id, std::uint64_t token,
@@ -227,12 +229,13 @@ class Agent final : public QueryHost, public ArithContext {
   std::vector<ConditionalWait> conditional_waits_;
   std::vector<std::unique_ptr<IntendedMeans>> means_pool_;
   std::vector<Event> goal_state_events_;  // queued for the beginning of the next cycle
+  std::vector<Event> suspended_events_;
   std::uint64_t event_sequence_ = 0;
   IntentionPtr current_;               // the intention whose step is executing
   IntentionPtr atomic_;                // an intention running an atomic plan
   std::uint64_t atomic_since_ = 0;     // the event sequence when it turned atomic
   std::uint64_t last_intention_id_ = 0;
-  std::unique_ptr<std::mt19937_64> rng_;  // made on first use: 2.5 KB an idle agent does not need
+  std::optional<JavaRandom> rng_;  // seeded on first use from the name (Jason: from the clock)
   bool stopped_ = false;
   bool kqml_overridden_ = false;       // the agent has its own +!kqml_received plans
   bool sleeping_ = false;              // +jag_sleeping was posted, no +jag_awaking yet

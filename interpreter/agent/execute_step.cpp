@@ -3,6 +3,7 @@
 
 #include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
+#include "logic/arith.h"
 #include "logic/unify.h"
 #include "program/plan_as_term.h"
 #include "terms/plan_term.h"
@@ -85,7 +86,28 @@ bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
 bool ReasoningCycle::run_action(const IntentionPtr& intention, IntendedMeans& means,
                                 const Step& step) {
   if (step.term.is_var()) return run_variable_step(intention, means, step);
-  const Term action = resolve(step.term, 0, means.env);
+  Term action;
+  if (step.term.is_expr()) [[unlikely]] {
+    // An arithmetic function as a body formula (`math.median(L);`), which Jason accepts:
+    // when it cannot be evaluated Jason reports the error and runs it as an environment
+    // action; when it can, its value is no formula (Jason 3.3.2 throws there and resets
+    // the agent): the goal fails.
+    const std::string where = std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
+    auto value = evaluate(step.term, 0, means.env, &agent_);
+    if (value.ok()) {
+      generate_goal_deletion(intention, failure("body_formula_not_literal",
+                                                where + ": '" + to_string(step.term) + "' is the number " +
+                                                    to_string(Term::number(*value)) + ", not a body formula"));
+      return false;
+    }
+    std::vector<Term> args;
+    for (const Term& operand : step.term.operands()) args.push_back(resolve(operand, 0, means.env));
+    action = Term::structure(step.term.function(), std::move(args));
+    agent_.host().output(agent_, "Error in '" + to_string(action) + "' (" + where + ") -- " +
+                                     value.error().message);
+  } else {
+    action = resolve(step.term, 0, means.env);
+  }
   const std::uint64_t token = agent_.suspend(*intention, IntentionState::waiting_action);
   const std::uint64_t id = intention->id;
   Agent& agent = agent_;

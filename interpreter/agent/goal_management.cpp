@@ -27,6 +27,7 @@ void Agent::drop_intention(const IntentionPtr& intention) {
   events_.erase(std::remove_if(events_.begin(), events_.end(),
                                [&](const Event& e) { return e.intention == intention; }),
                 events_.end());
+  std::erase_if(suspended_events_, [&](const Event& e) { return e.intention == intention; });
   if (atomic_ == intention) atomic_ = nullptr;
   if (intention->fork) {
     // A dropped branch no longer counts for its fork point.
@@ -124,6 +125,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
     }
     ++matched;
     if (mode == DropMode::fail) {
+      goal_state(it->trigger, "failed", Term::atom("drop_by_fail_goal"));  // Jason's dropInEvent
       it->trigger.op = TriggerOp::remove;
       it->trigger.literal = failed_goal;
       ++it;
@@ -171,6 +173,8 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
       goal_state(stack[lowest]->trigger, "achieved");  // Jason's dropIntention: goalFinished
       goal_state(stack[lowest]->trigger, "finished");
     }
+    const Trigger dropped_goal = stack[lowest]->trigger;
+    if (mode == DropMode::fail) goal_state(dropped_goal, "failed", Term::atom("drop_by_fail_goal"));
     while (stack.size() > lowest) stack.pop_back();
     ++intention->wait_token;
     running_.erase(std::remove(running_.begin(), running_.end(), intention), running_.end());
@@ -181,6 +185,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
     // (Jason), e.g. !!g[hard_deadline(Ms)].
     if (stack.empty() && !(mode == DropMode::fail &&
                            plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal))) {
+      if (mode == DropMode::fail) goal_state(dropped_goal, "finished");
       drop_intention(intention);
       continue;
     }
@@ -218,6 +223,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
     if (handled) {
       intention->state = IntentionState::waiting_event;
     } else {
+      goal_state(dropped_goal, "finished");
       drop_intention(intention);
     }
   }

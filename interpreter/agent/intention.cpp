@@ -1,5 +1,7 @@
-// Cursor movement in intended means.
+// Cursor movement in intended means; what a waiting intention waits on.
 #include "agent/intention.h"
+
+#include "logic/bindings.h"
 
 namespace teamd {
 
@@ -46,6 +48,19 @@ bool Intention::atomic() const {
   for (const auto& im : stack)
     if (im->plan && im->plan->atomic) return true;
   return false;
+}
+
+Term wait_reason(const Intention& intention) {
+  if (intention.stack.empty()) return Term();
+  IntendedMeans& top = *intention.stack.back();
+  const Step* step = top.current_step();
+  if (!step) return Term();
+  Term why = resolve(step->term, 0, top.env);
+  // Jason names a timed .wait wait(IntentionId)[time(Ms)].
+  if (intention.state == IntentionState::waiting_timer && why.arity() == 1 && why.arg(0).is_number())
+    why = with_annots(Term::structure(intern("wait"), {Term::number(static_cast<double>(intention.id))}),
+                      Term::list({Term::structure(intern("time"), {why.arg(0)})}));
+  return why;
 }
 
 }  // namespace teamd

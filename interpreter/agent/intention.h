@@ -91,6 +91,10 @@ struct Intention {
 
 using IntentionPtr = std::shared_ptr<Intention>;
 
+// What a waiting intention waits on, as Jason names it (wait(Id)[time(Ms)] for a timed
+// .wait, else its current step); nil when it has no step.
+Term wait_reason(const Intention& intention);
+
 // A fork point: the parent intention waits until all (|&|) or the first (|||) branch ends.
 struct ForkJoin {
   bool wait_all = true;

@@ -134,7 +134,14 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
         return relation(node, scope);
       Term operands[2];  // a unary node has one, a binary node two
       std::size_t count = 0;
-      for (const ast::Node& operand : node.args) operands[count++] = term(operand, scope);
+      for (const ast::Node& operand : node.args) {
+        Term t = term(operand, scope);
+        // Jason keeps an atom operand of `=`, `==` ... a literal (.structure(Z) after Z = a).
+        if (is_relational(node.op) && t.is_atom() && !t.is_nil() && t.atom_id() != atoms::true_ &&
+            t.atom_id() != atoms::false_)
+          t = Term::literal_atom(t.atom_id());
+        operands[count++] = std::move(t);
+      }
       return Term::expr_moving(node.op, std::span<Term>(operands, count));
     }
   }
@@ -486,7 +493,10 @@ void Lowering::append_formula(Body& out, const ast::Step& step, VarScope& scope)
       if (node.kind == ast::NodeKind::literal) {
         s.term = term(node, scope);
         if (s.term.is_expr()) {
-          error(at, "'" + std::string(node.text) + "' is an arithmetic function, not a body formula");
+          // An arithmetic function as a formula (`math.median(L);`): Jason accepts it; it
+          // runs as an action (ReasoningCycle::run_action says what it does).
+          if (s.term.op() != Op::call)
+            error(at, "'" + std::string(node.text) + "' is an arithmetic expression, not a body formula");
         } else if (s.term.is_atom() && s.term.atom_id() == atoms::true_) {
           return;  // `<- true` and `; true;` do nothing
         } else if (is_internal_action_text(node.text)) {

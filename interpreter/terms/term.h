@@ -84,6 +84,11 @@ class Term {
 
   static Term atom(AtomId id) noexcept { return Term(TermKind::atom, 0, id); }
   static Term atom(std::string_view name) { return atom(intern(name)); }
+  // The same atom as Jason holds an atom written as an operand of a relational operator
+  // (`Z = a`): a literal object, which .structure accepts (an argument `f(a)` is not).
+  // Equal to the plain atom in every other respect.
+  static Term literal_atom(AtomId id) noexcept { return Term(TermKind::atom, 1, id); }
+  bool is_literal_atom() const noexcept { return kind_ == TermKind::atom && aux_ == 1; }
   static Term number(double value) noexcept;
   static Term var(std::uint32_t index, AtomId name) noexcept {
     return Term(TermKind::var, name, index);

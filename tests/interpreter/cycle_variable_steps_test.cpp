@@ -33,5 +33,23 @@ TEST(VariableSteps, AnUnboundOrNonLiteralVariableFailsTheGoal) {
                    "used in 'D'."}));
 }
 
+// An arithmetic function as a body formula loads (Jason accepts it). One that cannot be
+// evaluated is reported and run as an environment action (Jason's way; without an
+// environment the goal fails with action_failed); one whose value is a number fails the goal.
+TEST(VariableSteps, AnArithmeticFunctionAsAFormula) {
+  auto run = run_program(R"(
+    !u. !w.
+    +!u <- math.median([1,a]); .print(not_here).
+    -!u[error(E), code(C)] <- .print(E, " ", C).
+    +!w <- math.median([1,3]); .print(not_here).
+    -!w[error(E), error_msg(M)] <- .print(E, " ", M).
+  )");
+  EXPECT_EQ(run.lines_of("ag"),
+            (Lines{"Error in 'math.median([1,a])' (ag.asl:3) -- math.median needs '[1,a]' made of numeric elements.",
+                   "action_failed math.median([1,a])",
+                   "body_formula_not_literal ag.asl:5: 'math.median([1,3])' is the number 2, not a body formula"}))
+      << run.output();
+}
+
 }  // namespace
 }  // namespace teamd

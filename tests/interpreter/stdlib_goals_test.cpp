@@ -107,7 +107,7 @@ TEST(StdlibGoals, SuspendedAndResume) {
              if (.suspended(g, R)) { .print(suspended(R)) };
              .resume(g).
   )");
-  EXPECT_EQ(run.lines_of("ag"), (Lines{"suspended(suspended)", "resumed"}));
+  EXPECT_EQ(run.lines_of("ag"), (Lines{"suspended(suspend_ia)", "resumed"}));  // Jason's .suspend reason
 }
 
 TEST(StdlibGoals, CurrentIntentionDescribesTheStackTopFirst) {

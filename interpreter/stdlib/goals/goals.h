@@ -5,9 +5,6 @@
 #include "agent/internal_action.h"
 
 namespace teamd {
-// What a waiting intention waits on, as Jason names it (wait(Id)[time(Ms)] for a timed
-// .wait, else its current step); nil when it has no step (intend.cpp).
-Term wait_reason(const Intention& intention);
 void register_intend(IaRegistry& registry);      // .intend .desire .intention .current_intention
 void register_drop_goal(IaRegistry& registry);   // .succeed_goal .fail_goal .drop_desire ...
 void register_suspend(IaRegistry& registry);     // .suspend .resume .suspended

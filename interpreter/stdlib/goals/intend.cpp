@@ -72,57 +72,108 @@ IaResult desire(IaCall& call) {
   for (const Event& e : call.agent().events())
     if (e.trigger.op == TriggerOp::add && e.trigger.type == TriggerType::achieve)
       goals.push_back(e.trigger.literal);
+  for (const Event& e : call.agent().suspended_events())  // Jason's pending events
+    if (e.trigger.op == TriggerOp::add && e.trigger.type == TriggerType::achieve)
+      goals.push_back(e.trigger.literal);
   for (Term& g : intended_goals(call.agent(), true)) goals.push_back(std::move(g));
   return IaResult::solutions(std::make_unique<Candidates>(call, 0, std::move(goals)));
 }
 
+// The free variables of a standalone term numbered from `base` up (to join terms made apart).
+Term intend_shift_vars(const Term& t, std::uint32_t base) {
+  if (base == 0 || t.is_ground()) return t;
+  switch (t.kind()) {
+    case TermKind::var: return Term::var(t.var_index() + base, t.var_name());
+    case TermKind::structure: {
+      std::vector<Term> args;
+      args.reserve(t.arity());
+      for (const Term& a : t.args()) args.push_back(intend_shift_vars(a, base));
+      return Term::structure(t.functor(), std::move(args), intend_shift_vars(t.annots(), base), t.negated());
+    }
+    case TermKind::cons: {
+      std::vector<Term> heads;
+      const Term* c = &t;
+      for (; c->is_cons(); c = &c->tail()) heads.push_back(intend_shift_vars(c->head(), base));
+      return Term::list(heads, intend_shift_vars(*c, base));
+    }
+    case TermKind::expr: {
+      std::vector<Term> operands;
+      for (const Term& o : t.operands()) operands.push_back(intend_shift_vars(o, base));
+      return Term::expr(t.op(), std::move(operands), t.function());
+    }
+    default: return t;
+  }
+}
+
 // Jason's IntendedMeans.getAsTerm: im(Label, {Trigger}, {RemainingBody}, Unifier), the label
 // with the plan's code_src and code_line, the unifier as [map(_, Value), ...] of bound variables.
-Term describe_intended_means(const IntendedMeans& im) {
+// The body is the plan's text, not its instance: its variables are fresh unnamed ones, not
+// the values they have (Jason's makeVarsAnnon), so two steps that read alike in different
+// places are different terms. The free variables are numbered from `base`, which is moved past them.
+Term describe_intended_means(const IntendedMeans& im, std::uint32_t& base) {
   static const AtomId im_functor = intern("im"), map_functor = intern("map");
-  Term label;
-  Body remaining;
-  Term unifier = Term::list({});
-  if (im.plan) {
-    const Plan& plan = *im.plan;
-    Term annots = plan.label.annots();
-    annots = add_annot(annots, Term::structure(intern("code_src"),
-                                               {Term::string(plan.pos.file == atoms::nil
-                                                                 ? std::string("no_code")
-                                                                 : jason_source_url(plan, plan.pos.file))}));
-    annots = add_annot(annots, Term::structure(intern("code_line"),
-                                               {Term::number(static_cast<double>(plan.pos.line))}));
-    label = with_annots(plan.label, annots);
-    // What is left to run, as Jason's body holds it: the rest of the innermost block (an
-    // if's branch, a loop's body) first, then the rest of each enclosing block.
-    for (auto c = im.cursors.rbegin(); c != im.cursors.rend(); ++c) {
-      if (!c->body) continue;
-      const std::size_t from = std::min(c->index, c->body->size());
-      remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
-    }
-    // Fresh slots for the keys, so that each key is a distinct free variable after resolve.
-    std::vector<std::uint32_t> bound;
-    for (std::uint32_t slot = 0; slot < plan.var_count && slot < im.env.size(); ++slot)
-      if (im.env.is_bound(slot)) bound.push_back(slot);
-    Bindings env = im.env;
-    const std::uint32_t keys = env.allocate(static_cast<std::uint32_t>(bound.size()));
-    std::vector<Term> pairs;
-    for (std::size_t k = 0; k < bound.size(); ++k) {
-      const AtomId name = bound[k] < plan.var_names.size() ? plan.var_names[bound[k]] : atoms::nil;
-      pairs.push_back(Term::structure(map_functor, {Term::var(keys + static_cast<std::uint32_t>(k), name),
-                                                    Term::var(bound[k], name)}));
-    }
-    unifier = resolve(Term::list(pairs), 0, env);
+  if (!im.plan) {
+    const Term trigger = intend_shift_vars(trigger_to_term(im.trigger, PlanForm::term), base);
+    base += var_span(trigger);
+    return Term::structure(im_functor, {Term(), trigger, body_to_term({}, PlanForm::term), Term::list({})});
   }
-  return Term::structure(im_functor, {label, trigger_to_term(im.trigger, PlanForm::term),
-                                      with_unnamed_vars(resolve(body_to_term(remaining, PlanForm::term), 0, im.env)),
-                                      unifier});
+  const Plan& plan = *im.plan;
+  Term annots = plan.label.annots();
+  annots = add_annot(annots, Term::structure(intern("code_src"),
+                                             {Term::string(plan.pos.file == atoms::nil
+                                                               ? std::string("no_code")
+                                                               : jason_source_url(plan, plan.pos.file))}));
+  annots = add_annot(annots, Term::structure(intern("code_line"),
+                                             {Term::number(static_cast<double>(plan.pos.line))}));
+  const Term label = with_annots(plan.label, annots);
+  // What is left to run, as Jason's body holds it: the rest of the innermost block (an
+  // if's branch, a loop's body) first, then the rest of each enclosing block.
+  Body remaining;
+  for (auto c = im.cursors.rbegin(); c != im.cursors.rend(); ++c) {
+    if (!c->body) continue;
+    const std::size_t from = std::min(c->index, c->body->size());
+    remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
+  }
+  // One resolution for the four parts, so that their variables stay apart: the unifier's
+  // keys are fresh slots, the body's variables are the plan's in fresh (unbound) slots, the
+  // trigger's its own. Expressions stay as written (math.random is drawn when the step runs,
+  // not when the intention is looked at), as Jason's body term keeps them.
+  std::vector<std::uint32_t> bound;
+  for (std::uint32_t slot = 0; slot < plan.var_count && slot < im.env.size(); ++slot)
+    if (im.env.is_bound(slot)) bound.push_back(slot);
+  Bindings env = im.env;
+  const std::uint32_t keys = env.allocate(static_cast<std::uint32_t>(bound.size()));
+  std::vector<Term> pairs;
+  for (std::size_t k = 0; k < bound.size(); ++k) {
+    const AtomId name = bound[k] < plan.var_names.size() ? plan.var_names[bound[k]] : atoms::nil;
+    pairs.push_back(Term::structure(map_functor, {Term::var(keys + static_cast<std::uint32_t>(k), name),
+                                                  Term::var(bound[k], name)}));
+  }
+  const Term trigger = trigger_to_term(im.trigger, PlanForm::term);
+  const Term body = body_to_term(remaining, PlanForm::term);
+  const std::uint32_t trigger_at = env.allocate(var_span(trigger));
+  const std::uint32_t body_at = env.allocate(std::max(plan.var_count, var_span(body)));
+  const std::uint32_t holes = env.allocate(3);
+  env.bind(holes, trigger, trigger_at);
+  env.bind(holes + 1, body, body_at);
+  env.bind(holes + 2, Term::list(pairs), 0);
+  std::uint32_t free = 0;
+  const Term parts = resolve_keep_exprs(
+      Term::structure(im_functor, {label, Term::var(holes, atoms::nil), Term::var(holes + 1, atoms::nil),
+                                   Term::var(holes + 2, atoms::nil)}),
+      0, env, &free);
+  const Term described = intend_shift_vars(
+      Term::structure(im_functor, {parts.arg(0), parts.arg(1), with_unnamed_vars(parts.arg(2)), parts.arg(3)}),
+      base);
+  base += free;
+  return described;
 }
 
 Term describe_intention(const Intention& intention) {
   std::vector<Term> stack;
+  std::uint32_t base = 0;
   for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
-    stack.push_back(describe_intended_means(**it));
+    stack.push_back(describe_intended_means(**it, base));
   return Term::structure(intern("intention"),
                          {Term::number(static_cast<double>(intention.id)), Term::list(stack)});
 }
@@ -133,23 +184,6 @@ IaResult current_intention(IaCall& call) {
   if (!current || call.arity() < 1) return IaResult::fail();
   return call.unify_arg(0, describe_intention(*current)) ? IaResult::success() : IaResult::fail();
 }
-
-}  // namespace
-
-Term wait_reason(const Intention& intention) {
-  if (intention.stack.empty()) return Term();
-  IntendedMeans& top = *intention.stack.back();
-  const Step* step = top.current_step();
-  if (!step) return Term();
-  Term why = resolve(step->term, 0, top.env);
-  // Jason names a timed .wait wait(IntentionId)[time(Ms)].
-  if (intention.state == IntentionState::waiting_timer && why.arity() == 1 && why.arg(0).is_number())
-    why = with_annots(Term::structure(intern("wait"), {Term::number(static_cast<double>(intention.id))}),
-                      Term::list({Term::structure(intern("time"), {why.arg(0)})}));
-  return why;
-}
-
-namespace {
 
 // Jason's Intention.getStateBasedOnPlace, with the reason of a wait as an annotation:
 // running, waiting[reason(wait(Id)[time(100)])], waiting[reason(.send(...))],

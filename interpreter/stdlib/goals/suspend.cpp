@@ -1,4 +1,7 @@
-// .suspend(G), .resume(G), .suspended(G, R): intentions put aside by the program.
+// .suspend(G), .resume(G), .suspended(G, R): intentions and goal events put aside by the
+// program, with the goal-state events Jason's meta-event listener gives for them
+// (^!g[state(suspended)[reason(suspend_ia)]], resumed[reason(resume_ia)], then executing
+// or, for an intention still in a .wait, waiting again).
 #include "agent/agent.h"
 #include "logic/unify.h"
 #include "stdlib/goals/goals.h"
@@ -6,14 +9,46 @@
 namespace teamd {
 namespace {
 
+bool unifies_goal(const Term& goal, const Term& literal) {
+  Bindings env;
+  env.allocate(var_span(goal) + var_span(literal));
+  return unify(goal, 0, literal, var_span(goal), env);
+}
+
 bool contains_goal(const Intention& intention, const Term& goal) {
-  for (const auto& im : intention.stack) {
-    if (im->trigger.type != TriggerType::achieve) continue;
-    Bindings env;
-    env.allocate(var_span(goal) + var_span(im->trigger.literal));
-    if (unify(goal, 0, im->trigger.literal, var_span(goal), env)) return true;
-  }
+  for (const auto& im : intention.stack)
+    if (im->trigger.type == TriggerType::achieve && unifies_goal(goal, im->trigger.literal)) return true;
   return false;
+}
+
+// Jason's suspend: an event of the goal itself (a !!g not started yet) or of an intention
+// that has it.
+bool event_has_goal(const Event& e, const Term& goal) {
+  if (e.trigger.op == TriggerOp::add && e.trigger.type == TriggerType::achieve &&
+      unifies_goal(goal, e.trigger.literal))
+    return true;
+  return e.intention && contains_goal(*e.intention, goal);
+}
+
+bool waits(IntentionState state) {
+  switch (state) {
+    case IntentionState::waiting_timer:
+    case IntentionState::waiting_condition:
+    case IntentionState::waiting_message:
+    case IntentionState::waiting_join:
+    case IntentionState::waiting_goal_condition: return true;
+    default: return false;
+  }
+}
+
+const Term& suspend_reason() {
+  static const Term reason = Term::atom("suspend_ia");
+  return reason;
+}
+
+const Term& resume_reason() {
+  static const Term reason = Term::atom("resume_ia");
+  return reason;
 }
 
 IaResult suspend(IaCall& call) {
@@ -21,22 +56,41 @@ IaResult suspend(IaCall& call) {
   if (call.arity() == 0) {
     if (!call.intention()) return IaResult::fail();
     call.intention()->suspended_by_user = true;
-    agent.suspend(*call.intention(), IntentionState::suspended);
+    agent.suspend(*call.intention(), IntentionState::suspended, suspend_reason());
     return IaResult::suspend();
   }
   const Term goal = call.arg(0);
+  const Trigger goal_trigger{TriggerOp::add, TriggerType::achieve, goal};
   bool suspended_self = false;
   for (const auto& [id, intention] : agent.intentions()) {
     if (!contains_goal(*intention, goal)) continue;
     intention->suspended_by_user = true;
+    const IntendedMeans* top = intention->top();
     if (intention.get() == call.intention()) {
       suspended_self = true;
-    } else if (intention->state == IntentionState::running) {
-      intention->state = IntentionState::suspended;
+    } else if (waits(intention->state)) {
+      // Jason: already pending (a .wait): the goal as given is suspended, the wait goes on.
+      agent.goal_state(goal_trigger, "suspended", suspend_reason());
+    } else if (intention->state == IntentionState::running ||
+               intention->state == IntentionState::waiting_action) {
+      if (intention->state == IntentionState::running) intention->state = IntentionState::suspended;
+      if (top) agent.goal_state(top->trigger, "suspended", suspend_reason());
     }
   }
+  // Goals not started yet, and the events intentions wait on, go aside until .resume.
+  auto& events = agent.events();
+  for (auto it = events.begin(); it != events.end();) {
+    if (!event_has_goal(*it, goal)) {
+      ++it;
+      continue;
+    }
+    if (it->intention) it->intention->suspended_by_user = true;
+    agent.goal_state(it->trigger, "suspended", suspend_reason());
+    agent.suspended_events().push_back(std::move(*it));
+    it = events.erase(it);
+  }
   if (suspended_self) {
-    agent.suspend(*call.intention(), IntentionState::suspended);
+    agent.suspend(*call.intention(), IntentionState::suspended, suspend_reason());
     return IaResult::suspend();
   }
   return IaResult::success();
@@ -48,38 +102,72 @@ IaResult resume(IaCall& call) {
   const Term goal = call.arg(0);
   std::vector<IntentionPtr> to_resume;
   for (const auto& [id, intention] : agent.intentions())
-    if (intention->suspended_by_user && contains_goal(*intention, goal)) to_resume.push_back(intention);
+    if (intention->suspended_by_user && contains_goal(*intention, goal) &&
+        intention->state != IntentionState::waiting_event)
+      to_resume.push_back(intention);
   for (const IntentionPtr& intention : to_resume) {
     intention->suspended_by_user = false;
-    if (intention->state != IntentionState::suspended) continue;
-    // A .suspend step of its own is done; a suspension from outside just ends.
     IntendedMeans* top = intention->top();
+    if (top) agent.goal_state(top->trigger, "resumed", resume_reason());
+    if (intention->state != IntentionState::suspended) {
+      // Still in its .wait (or action): it waits on, as Jason says again.
+      if (top && waits(intention->state)) agent.goal_state(top->trigger, "waiting", wait_reason(*intention));
+      continue;
+    }
+    // A .suspend step of its own is done; a suspension from outside just ends.
     const Step* step = top ? top->current_step() : nullptr;
     if (step && step->kind == StepKind::internal_action &&
         atom_name(step->term.functor()) == ".suspend") {
-      agent.resume(intention->id, intention->wait_token);
+      agent.resume(intention->id, intention->wait_token);  // says executing
     } else {
+      if (top) agent.goal_state(top->trigger, "executing");
       agent.requeue(intention);
     }
   }
+  // Suspended events go back in the queue (their goals pending again).
+  auto& aside = agent.suspended_events();
+  std::vector<Event> back;
+  for (auto it = aside.begin(); it != aside.end();) {
+    if (!event_has_goal(*it, goal)) {
+      ++it;
+      continue;
+    }
+    if (it->intention) {
+      it->intention->suspended_by_user = false;
+      if (const IntendedMeans* top = it->intention->top())
+        agent.goal_state(top->trigger, "resumed", resume_reason());
+    } else {
+      agent.goal_state(it->trigger, "resumed", resume_reason());
+    }
+    back.push_back(std::move(*it));
+    it = aside.erase(it);
+  }
+  for (Event& e : back) agent.push_event(std::move(e));
   return IaResult::success();
 }
 
+// Jason's .suspended: an intention that has the goal and is not running: the reason it
+// waits (`act` for an action, its .wait, suspend_ia when .suspend stopped it).
 IaResult suspended(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".suspended needs a goal", "wrong_arguments");
   for (const auto& [id, intention] : call.agent().intentions()) {
-    if (!intention->suspended_by_user) continue;
-    for (const auto& im : intention->stack)
-      if (call.unify_arg(0, im->trigger.literal)) {
-        if (call.arity() >= 2) {
-          // Jason's reason: what the intention was waiting on when suspended (a .wait).
-          const bool waiting = intention->state != IntentionState::suspended &&
-                               intention->state != IntentionState::running;
-          const Term why = waiting ? wait_reason(*intention) : Term();
-          call.unify_arg(1, why.is_nil() ? Term::atom("suspended") : why);
-        }
-        return IaResult::success();
-      }
+    Term why;
+    if (intention->state == IntentionState::waiting_action) {
+      why = Term::atom("act");
+    } else if (intention->state == IntentionState::suspended) {
+      why = suspend_reason();
+    } else if (intention->state == IntentionState::waiting_goal_condition) {
+      why = Term::atom("wait_goal_condition");
+    } else if (waits(intention->state)) {
+      why = wait_reason(*intention);
+    } else {
+      continue;
+    }
+    for (const auto& im : intention->stack) {
+      if (im->trigger.type != TriggerType::achieve || !call.unify_arg(0, im->trigger.literal)) continue;
+      if (call.arity() < 2) return IaResult::success();
+      return call.unify_arg(1, why.is_nil() ? suspend_reason() : why) ? IaResult::success() : IaResult::fail();
+    }
   }
   return IaResult::fail();
 }

@@ -1,13 +1,24 @@
-// .shuffle(List, Shuffled) (Jason's shuffle.java): the elements in a random order (Jason
-// uses an unseeded generator, so the order is never reproducible; teamd draws from the
-// agent's generator).
-#include <cmath>
+// .shuffle(List, Shuffled) (Jason's shuffle.java): the elements in a random order, as
+// Collections.shuffle makes it, from a generator of its own (Jason's is unseeded, so the order
+// is never reproducible), not the agent's: a .shuffle leaves the numbers .random and
+// math.random draw after .set_random_seed as they are in Jason.
+#include <random>
 
 #include "agent/agent.h"
 #include "stdlib/lists/lists.h"
 #include "stdlib/support/ia_support.h"
+#include "util/java_random.h"
 
 namespace teamd::stdlib {
+namespace {
+
+JavaRandom& shuffle_generator() {
+  thread_local JavaRandom generator(static_cast<std::int64_t>(std::random_device{}()) << 32 ^
+                                    static_cast<std::int64_t>(std::random_device{}()));
+  return generator;
+}
+
+}  // namespace
 
 void register_shuffle(IaRegistry& registry) {
   registry.add(".shuffle", [](IaCall& call) {
@@ -15,11 +26,9 @@ void register_shuffle(IaRegistry& registry) {
     const Term list = arg_value(call, 0);
     if (!list.is_list()) return wrong_argument("shuffle", "first argument must be a list");
     std::vector<Term> items = list_items(list);
-    for (std::size_t i = items.size(); i > 1; --i) {
-      auto j = static_cast<std::size_t>(std::floor(call.agent().random_unit() * static_cast<double>(i)));
-      if (j >= i) j = i - 1;
-      std::swap(items[i - 1], items[j]);
-    }
+    JavaRandom& random = shuffle_generator();
+    for (std::size_t i = items.size(); i > 1; --i)
+      std::swap(items[i - 1], items[static_cast<std::size_t>(random.next_int(static_cast<std::int32_t>(i)))]);
     return truth(unify_arg(call, 1, Term::list(items)));
   });
 }

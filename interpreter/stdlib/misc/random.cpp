@@ -2,14 +2,27 @@
 // random.java, set_random_seed.java). X = a number in [0, 1); with N, backtracks over N
 // such numbers (N = 0: endlessly); with a list, X = a random element (N picks when given;
 // an empty list fails). All draws come from the agent's generator, the one math.random
-// uses, which .set_random_seed reseeds (Jason: the .random action's java.util.Random).
+// uses, which .set_random_seed reseeds (Jason: the .random action's java.util.Random, whose
+// sequence JavaRandom gives: the same seed draws the same numbers as in Jason).
 #include <cmath>
+#include <cstdint>
 
 #include "agent/agent.h"
 #include "stdlib/misc/misc.h"
 #include "stdlib/support/ia_support.h"
 
 namespace teamd::stdlib {
+namespace {
+
+// Java's (long) cast of a double: towards zero, saturating, NaN to 0.
+std::int64_t java_long(double d) {
+  if (std::isnan(d)) return 0;
+  if (d >= 9223372036854775807.0) return INT64_MAX;
+  if (d <= -9223372036854775808.0) return INT64_MIN;
+  return static_cast<std::int64_t>(d);
+}
+
+}  // namespace
 
 void register_random(IaRegistry& registry) {
   registry.add(".random", [](IaCall& call) {
@@ -48,8 +61,7 @@ void register_random(IaRegistry& registry) {
       if (items.empty()) {
         value = Term::number(owner->random_unit());
       } else {
-        auto i = static_cast<std::size_t>(std::floor(owner->random_unit() * static_cast<double>(items.size())));
-        value = items[std::min(i, items.size() - 1)];
+        value = items[static_cast<std::size_t>(owner->rng().next_int(static_cast<std::int32_t>(items.size())))];
       }
       unify_ref(env, target, value);
       return true;
@@ -59,7 +71,7 @@ void register_random(IaRegistry& registry) {
     if (call.arity() == 0) return java_exception();
     const Term seed = arg_value(call, 0);
     if (!seed.is_number()) return java_exception();  // a cast to NumberTerm in Jason
-    call.agent().rng().seed(static_cast<std::uint64_t>(static_cast<long long>(seed.number_value())));
+    call.agent().rng().set_seed(java_long(seed.number_value()));
     return IaResult::success();
   });
 }

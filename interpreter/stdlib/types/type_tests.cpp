@@ -1,7 +1,9 @@
 // .ground(T) .atom(T) .number(T) .structure(T) .literal(T) .list(T) (Jason's ground.java,
 // atom.java ...): one-argument tests of the bound value of T, each true when jason_types()
 // of T holds its name. Jason quirk kept: .structure(b) is false for an atom written as an
-// argument (Jason's parser makes it an Atom; its own test suite notes the manual says true).
+// argument (Jason's parser makes it an Atom; its own test suite notes the manual says true),
+// but true for one written as an operand of a relational operator (`Z = b; .structure(Z)`:
+// a LiteralImpl in Jason, Term::literal_atom here).
 #include <algorithm>
 
 #include "logic/arith.h"
@@ -14,7 +16,8 @@ std::vector<AtomId> jason_types(const Term& t) {
   const bool arithmetic = is_arithmetic_expr(t);
   const bool atom = t.is_atom() && !t.is_nil();
   const bool literal = atom || t.is_structure() || (t.is_expr() && !arithmetic);
-  const bool structure = t.is_structure() || t.is_list() || (t.is_expr() && !arithmetic);
+  const bool structure =
+      t.is_structure() || t.is_list() || t.is_literal_atom() || (t.is_expr() && !arithmetic);
   std::vector<AtomId> types;
   if (is_numeric(t)) types.push_back(intern("number"));
   if (atom) types.push_back(intern("atom"));
