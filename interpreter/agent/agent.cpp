@@ -5,6 +5,7 @@
 
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
+#include "program/plan_as_term.h"
 #include "terms/rule_term.h"
 #include "terms/term_print.h"
 
@@ -182,11 +183,14 @@ void Agent::add_external_event(Trigger trigger) {
 
 bool Agent::add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention) {
   if (is_rule_term(literal)) [[unlikely]] {  // +{a :- b}, a told rule: the rule, no event
+    // As Jason: at the front of its key for `+` (`+>` at the end), its variables fresh
+    // (printed _N, not the sender's names).
+    const Term fresh = with_unnamed_vars(literal);
     Clause rule;
-    rule.head = with_annots(literal.arg(0), literal.annots());
-    rule.body = literal.arg(1);
-    rule.var_count = var_span(literal);
-    beliefs_.add_rule(rule);
+    rule.head = with_annots(fresh.arg(0), fresh.annots());
+    rule.body = fresh.arg(1);
+    rule.var_count = var_span(fresh);
+    beliefs_.add_rule(rule, where);
     return false;  // no event: the adding intention goes on
   }
   auto delta = beliefs_.add(literal, where);

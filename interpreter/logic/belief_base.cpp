@@ -284,12 +284,17 @@ std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
   return literal;
 }
 
-void BeliefBase::add_rule(const Clause& rule) {
+void BeliefBase::add_rule(const Clause& rule, Where where) {
   Entry& e = entry(key_of(rule.head));
   auto belief = std::make_shared<const Belief>(Belief{rule.head, rule.body, rule.var_count});
   if (unhashable(*belief)) ++e.unhashable;
-  index_insert(e, belief, false);
-  writable(e).push_back(std::move(belief));
+  index_insert(e, belief, where == Where::front);
+  auto& beliefs = writable(e);
+  if (where == Where::front) {
+    beliefs.insert(beliefs.begin(), std::move(belief));
+  } else {
+    beliefs.push_back(std::move(belief));
+  }
   ++size_;
 }
 

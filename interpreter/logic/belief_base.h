@@ -42,7 +42,9 @@ class BeliefBase {
   // Adds a ground literal (merging annotations into an existing equal belief). Returns
   // the literal with the annotations that were new, or nothing when nothing changed.
   std::optional<Term> add(const Term& literal, Where where = Where::front);
-  void add_rule(const Clause& rule);
+  // A rule: after the others of its key (a program's, in source order), or before them
+  // (a rule added by `+R` at run time, as Jason's `+`).
+  void add_rule(const Clause& rule, Where where = Where::back);
 
   // Removes `literal`'s annotations from the first belief it matches (by unification;
   // its annotations must be a subset). A belief left without a source is deleted.

@@ -54,6 +54,8 @@ class Bindings {
     }
     return {term, offset};
   }
+  // What a bound slot holds, one step (not followed): Jason's unifier as .intention lists it.
+  Deref bound_value(std::uint32_t slot) const { return {&slots_[slot].value, slots_[slot].offset}; }
 
  private:
   struct Slot {

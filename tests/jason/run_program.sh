@@ -6,6 +6,8 @@
 # The comparison is NAME/compare's first line (default exact), as in ../shared/conformance:
 #   exact | sorted | filter:REGEX | filter-sorted:REGEX | count:REGEX=N (one per line)
 #   | unnamed-vars (exact, with Jason's fresh variable names _23 and teamd's _0 read as _)
+#   | fresh-vars (exact, with the fresh variables of each line renamed _V1, _V2 ... in order of
+#     appearance, as scripts/jason-compare does: which of them are the same variable counts)
 # Several expected*.txt files mean Jason prints one of them (it is not deterministic there).
 set -u
 case $1 in */*) teamd=$(cd "$(dirname "$1")" && pwd)/$(basename "$1");; *) teamd=$1;; esac
@@ -19,12 +21,14 @@ rc=$?
 want_rc=$(cat "$dir/expected.rc" 2>/dev/null || echo 0)
 mode=exact; [ -f "$dir/compare" ] && mode=$(head -1 "$dir/compare")
 ok=0
+fresh_vars() { perl -pe 'my %n; my $i = 0; s/(?<![A-Za-z0-9_])_[0-9]+\b/$n{$&} \/\/= "_V" . ++$i/ge' "$1"; }
 for e in "$dir"/expected*.txt; do
   case "$mode" in
     exact)  cmp -s "$tmp/out" "$e" && ok=1;;
     sorted) cmp -s <(sort "$tmp/out") <(sort "$e") && ok=1;;
     unnamed-vars) cmp -s <(sed -E 's/(^|[^A-Za-z0-9_])_[0-9]+/\1_/g' "$tmp/out") \
                          <(sed -E 's/(^|[^A-Za-z0-9_])_[0-9]+/\1_/g' "$e") && ok=1;;
+    fresh-vars) cmp -s <(fresh_vars "$tmp/out") <(fresh_vars "$e") && ok=1;;
     filter:*) re="${mode#filter:}"; cmp -s <(grep -E "$re" "$tmp/out") <(grep -E "$re" "$e") && ok=1;;
     filter-sorted:*) re="${mode#filter-sorted:}"
       cmp -s <(grep -E "$re" "$tmp/out" | sort) <(grep -E "$re" "$e" | sort) && ok=1;;

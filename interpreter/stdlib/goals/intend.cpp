@@ -1,6 +1,7 @@
 // .intend(G), .desire(G), .intention(Id, State[, Stack[, current]]), .current_intention(I): what the
 // agent is committed to, as backtracking internal actions.
 #include <algorithm>
+#include <cmath>
 
 #include "agent/agent.h"
 #include "agent/plan_text.h"
@@ -76,53 +77,159 @@ IaResult desire(IaCall& call) {
   return IaResult::solutions(std::make_unique<Candidates>(call, 0, std::move(goals)));
 }
 
-// Jason's IntendedMeans.getAsTerm: im(Label, {Trigger}, {RemainingBody}, Unifier), the label
-// with the plan's code_src and code_line, the unifier as [map(_, Value), ...] of bound variables.
-Term describe_intended_means(const IntendedMeans& im) {
-  static const AtomId im_functor = intern("im"), map_functor = intern("map");
-  Term label;
-  Body remaining;
-  Term unifier = Term::list({});
-  if (im.plan) {
-    const Plan& plan = *im.plan;
-    Term annots = plan.label.annots();
-    annots = add_annot(annots, Term::structure(intern("code_src"),
-                                               {Term::string(plan.pos.file == atoms::nil
-                                                                 ? std::string("no_code")
-                                                                 : jason_source_url(plan, plan.pos.file))}));
-    annots = add_annot(annots, Term::structure(intern("code_line"),
-                                               {Term::number(static_cast<double>(plan.pos.line))}));
-    label = with_annots(plan.label, annots);
-    // What is left to run, as Jason's body holds it: the rest of the innermost block (an
-    // if's branch, a loop's body) first, then the rest of each enclosing block.
-    for (auto c = im.cursors.rbegin(); c != im.cursors.rend(); ++c) {
-      if (!c->body) continue;
-      const std::size_t from = std::min(c->index, c->body->size());
-      remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
+// Java's String.hashCode of a variable's name (over UTF-16 code units, as Jason's VarTerm
+// hashes), to list a unifier in the order of Jason's HashMap.
+std::uint32_t intend_java_hash(std::string_view name) {
+  std::uint32_t h = 0;
+  for (std::size_t i = 0; i < name.size();) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    std::uint32_t cp = c;
+    std::size_t n = 1;
+    if (c >= 0xF0 && i + 3 < name.size() + 0) { cp = c & 0x07u; n = 4; }
+    else if (c >= 0xE0) { cp = c & 0x0Fu; n = 3; }
+    else if (c >= 0xC0) { cp = c & 0x1Fu; n = 2; }
+    for (std::size_t k = 1; k < n && i + k < name.size(); ++k)
+      cp = (cp << 6) | (static_cast<unsigned char>(name[i + k]) & 0x3Fu);
+    i += n;
+    if (cp >= 0x10000) {
+      cp -= 0x10000;
+      h = 31 * h + (0xD800u + (cp >> 10));
+      h = 31 * h + (0xDC00u + (cp & 0x3FFu));
+    } else {
+      h = 31 * h + cp;
     }
-    // Fresh slots for the keys, so that each key is a distinct free variable after resolve.
-    std::vector<std::uint32_t> bound;
-    for (std::uint32_t slot = 0; slot < plan.var_count && slot < im.env.size(); ++slot)
-      if (im.env.is_bound(slot)) bound.push_back(slot);
-    Bindings env = im.env;
-    const std::uint32_t keys = env.allocate(static_cast<std::uint32_t>(bound.size()));
-    std::vector<Term> pairs;
-    for (std::size_t k = 0; k < bound.size(); ++k) {
-      const AtomId name = bound[k] < plan.var_names.size() ? plan.var_names[bound[k]] : atoms::nil;
-      pairs.push_back(Term::structure(map_functor, {Term::var(keys + static_cast<std::uint32_t>(k), name),
-                                                    Term::var(bound[k], name)}));
-    }
-    unifier = resolve(Term::list(pairs), 0, env);
   }
-  return Term::structure(im_functor, {label, trigger_to_term(im.trigger, PlanForm::term),
-                                      with_unnamed_vars(resolve(body_to_term(remaining, PlanForm::term), 0, im.env)),
-                                      unifier});
+  return h;
+}
+
+// Adds `delta` to the index of every variable of `t`.
+Term intend_shift_vars(const Term& t, std::uint32_t delta) {
+  switch (t.kind()) {
+    case TermKind::var: return Term::var(t.var_index() + delta, t.var_name());
+    case TermKind::structure: {
+      if (t.is_ground()) return t;
+      std::vector<Term> args;
+      args.reserve(t.arity());
+      for (const Term& a : t.args()) args.push_back(intend_shift_vars(a, delta));
+      return Term::structure(t.functor(), std::move(args), intend_shift_vars(t.annots(), delta), t.negated());
+    }
+    case TermKind::cons:
+      if (t.is_ground()) return t;
+      return Term::cons(intend_shift_vars(t.head(), delta), intend_shift_vars(t.tail(), delta));
+    case TermKind::expr: {
+      if (t.is_ground()) return t;
+      std::vector<Term> operands;
+      for (const Term& o : t.operands()) operands.push_back(intend_shift_vars(o, delta));
+      return Term::expr(t.op(), std::move(operands), t.function());
+    }
+    default: return t;
+  }
+}
+
+// The bindings an intended means shows: its own, and, for a +!g whose failure a -!g plan
+// above it handles, what that plan's trigger has bound (Jason's failure event shares the
+// goal's variables: `-!g(failure)` shows g(failure) in the +!g intended means too).
+Bindings intend_view(const Intention& intention, std::size_t depth) {
+  const IntendedMeans& im = *intention.stack[depth];
+  Bindings view = im.env;
+  if (!im.plan) return view;
+  for (std::size_t d = depth + 1; d < intention.stack.size(); ++d) {
+    const IntendedMeans& handler = *intention.stack[d];
+    if (!handler.handles_failure_at || *handler.handles_failure_at != depth || !handler.plan) continue;
+    const Term shown = resolve(handler.trigger.literal, handler.plan->var_count, handler.env);
+    const std::uint32_t span = var_span(shown);
+    const std::uint32_t offset = span ? view.allocate(span) : 0;
+    unify_no_annots(im.trigger.literal, im.plan->var_count, shown, offset, view);
+    break;
+  }
+  return view;
+}
+
+// Jason's IntendedMeans.getAsTerm: im(Label, {Trigger}, {RemainingBody}, Unifier), the label
+// with the plan's code_src and code_line; the trigger in the current bindings; the body as
+// written, its variables renamed apart (Jason does not apply the unifier to it); the unifier
+// as [map(_, Value), ...]: each bound variable of the plan (named ones in the order of
+// Jason's HashMap, then the unnamed), then each variable of the event bound to a value no
+// variable of the plan holds, each key a fresh variable.
+Term describe_intended_means(const Intention& intention, std::size_t depth) {
+  static const AtomId im_functor = intern("im"), map_functor = intern("map");
+  const IntendedMeans& im = *intention.stack[depth];
+  if (!im.plan)
+    return Term::structure(im_functor, {Term(), trigger_to_term(im.trigger, PlanForm::term),
+                                        body_to_term({}, PlanForm::term), Term::list({})});
+  const Plan& plan = *im.plan;
+  Term annots = plan.label.annots();
+  annots = add_annot(annots, Term::structure(intern("code_src"),
+                                             {Term::string(plan.pos.file == atoms::nil
+                                                               ? std::string("no_code")
+                                                               : jason_source_url(plan, plan.pos.file))}));
+  annots = add_annot(annots, Term::structure(intern("code_line"),
+                                             {Term::number(static_cast<double>(plan.pos.line))}));
+  const Term label = with_annots(plan.label, annots);
+  // What is left to run, as Jason's body holds it: the rest of the innermost block (an
+  // if's branch, a loop's body) first, then the rest of each enclosing block.
+  Body remaining;
+  for (auto c = im.cursors.rbegin(); c != im.cursors.rend(); ++c) {
+    if (!c->body) continue;
+    const std::size_t from = std::min(c->index, c->body->size());
+    remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
+  }
+  const Bindings view = intend_view(intention, depth);
+  const std::uint32_t vars = plan.var_count;
+  const std::uint32_t event_end =
+      std::min(view.size(), im.trigger.literal.is_ground() ? vars : vars + var_span(im.trigger.literal));
+  // The body's variables and the keys in slots past the view: free, distinct from all.
+  const std::uint32_t body_base = view.size();
+  std::uint32_t next_key = body_base + vars;
+  struct Entry {
+    bool unnamed;
+    std::uint32_t bucket;
+    Term pair;
+  };
+  std::vector<Entry> entries;
+  std::vector<bool> held(event_end > vars ? event_end - vars : 0, false);
+  for (std::uint32_t slot = 0; slot < vars && slot < view.size(); ++slot) {
+    if (!view.is_bound(slot)) continue;
+    const Bindings::Deref one = view.bound_value(slot);
+    if (one.term->is_var()) {
+      const std::uint32_t to = one.offset + one.term->var_index();
+      if (to >= vars && to < event_end) held[to - vars] = true;
+    }
+    const AtomId name = slot < plan.var_names.size() ? plan.var_names[slot] : atoms::anonymous;
+    const std::string_view text = atom_name(name);
+    entries.push_back({text.empty() || text[0] == '_', intend_java_hash(text),
+                       Term::structure(map_functor, {Term::var(next_key++, atoms::anonymous),
+                                                     Term::var(slot, name)})});
+  }
+  // Java's HashMap: buckets of (h ^ h >>> 16) & (capacity - 1), capacity 16 doubled past 3/4.
+  std::uint32_t capacity = 16;
+  std::size_t total = entries.size();
+  for (std::uint32_t e = vars; e < event_end; ++e)
+    if (view.is_bound(e) && !held[e - vars] && !view.deref(Term::var(e, atoms::anonymous), 0).term->is_var()) ++total;
+  while (total > capacity / 4 * 3) capacity *= 2;
+  for (Entry& e : entries) e.bucket = (e.bucket ^ (e.bucket >> 16)) & (capacity - 1);
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.unnamed != b.unnamed ? b.unnamed : (!a.unnamed && a.bucket < b.bucket);
+  });
+  std::vector<Term> pairs;
+  for (Entry& e : entries) pairs.push_back(std::move(e.pair));
+  for (std::uint32_t e = vars; e < event_end; ++e) {
+    if (!view.is_bound(e) || held[e - vars]) continue;
+    if (view.deref(Term::var(e, atoms::anonymous), 0).term->is_var()) continue;
+    pairs.push_back(Term::structure(map_functor, {Term::var(next_key++, atoms::anonymous),
+                                                  Term::var(e, atoms::anonymous)}));
+  }
+  const Term whole = Term::structure(
+      im_functor, {label, trigger_to_term(Trigger{im.trigger.op, im.trigger.type,
+                                                  intend_shift_vars(im.trigger.literal, vars)},
+                                          PlanForm::term),
+                   intend_shift_vars(body_to_term(remaining, PlanForm::term), body_base), Term::list(pairs)});
+  return with_unnamed_vars(resolve_keep_exprs(whole, 0, view));
 }
 
 Term describe_intention(const Intention& intention) {
   std::vector<Term> stack;
-  for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
-    stack.push_back(describe_intended_means(**it));
+  for (std::size_t d = intention.stack.size(); d-- > 0;) stack.push_back(describe_intended_means(intention, d));
   return Term::structure(intern("intention"),
                          {Term::number(static_cast<double>(intention.id)), Term::list(stack)});
 }
@@ -143,9 +250,11 @@ Term wait_reason(const Intention& intention) {
   if (!step) return Term();
   Term why = resolve(step->term, 0, top.env);
   // Jason names a timed .wait wait(IntentionId)[time(Ms)].
+  // Jason names a timed .wait wait(IntentionId)[time(Ms)], Ms as the whole milliseconds it
+  // waits (a long).
   if (intention.state == IntentionState::waiting_timer && why.arity() == 1 && why.arg(0).is_number())
     why = with_annots(Term::structure(intern("wait"), {Term::number(static_cast<double>(intention.id))}),
-                      Term::list({Term::structure(intern("time"), {why.arg(0)})}));
+                      Term::list({Term::structure(intern("time"), {Term::number(std::trunc(why.arg(0).number_value()))})}));
   return why;
 }
 
