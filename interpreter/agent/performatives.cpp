@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "agent/communication.h"
+#include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
 #include "terms/rule_term.h"
@@ -113,7 +114,51 @@ void ask_all(Agent& agent, const Message& m) {
   send_reply(agent, make_reply(agent, m, "tell", Term::list(found)));
 }
 
+// Jason's kqmlPlans.asl for a list told, or asked to be achieved: one intention of its own
+// adds the items one at a time (each belief with a new focus, `++`, each goal as `!!`), so
+// the agent's other intentions take their steps in between, as in Jason (tell [w(1), w(2)]
+// then prints `w 1` after the steps another intention takes in those cycles).
+const std::vector<PlanPtr>& kqml_list_plans() {
+  static const std::vector<PlanPtr> plans = [] {
+    static constexpr const char* texts[] = {
+        "@kqmlReceivedTellList +!kqml_received(Sender, tell, Content, _) : .list(Content) "
+        "<- !add_all_kqml_received(Sender, Content).",
+        "@kqmlReceivedTellList1 +!add_all_kqml_received(_, []).",
+        "@kqmlReceivedTellList2 +!add_all_kqml_received(Sender, [H | T]) : .literal(H) & .ground(H) "
+        "<- .add_nested_source(H, Sender, CA); ++CA; !add_all_kqml_received(Sender, T).",
+        "@kqmlReceivedTellList3 +!add_all_kqml_received(Sender, [_ | T]) <- !add_all_kqml_received(Sender, T).",
+        "@kqmlReceivedAchieveList +!kqml_received(Sender, achieve, Content, _) : .list(Content) "
+        "<- !add_all_kqml_achieve(Sender, Content).",
+        "@kqmlReceivedAchieveList1 +!add_all_kqml_achieve(_, []).",
+        "@kqmlReceivedAchieveList2 +!add_all_kqml_achieve(Sender, [H | T]) "
+        "<- .add_nested_source(H, Sender, CA); !!CA; !add_all_kqml_achieve(Sender, T).",
+    };
+    std::vector<PlanPtr> out;
+    for (const char* text : texts)
+      if (auto plan = plan_from_term(Term::string(text))) out.push_back(*plan);
+    return out;
+  }();
+  return plans;
+}
+
+// Adds those plans once, after the agent's own (as Jason's kqmlPlans.asl comes after the
+// agent's source), and queues the message's +!kqml_received event for them.
+void handle_list_by_kqml_plans(Agent& agent, const Message& m) {
+  const std::vector<PlanPtr>& plans = kqml_list_plans();
+  if (plans.empty()) return;
+  bool installed = false;
+  for (const PlanPtr& p : agent.plans().candidates(plans.front()->trigger))
+    installed = installed || p->label.functor() == plans.front()->label.functor();
+  if (!installed)
+    for (const PlanPtr& p : plans) agent.plans().add(p);
+  agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(agent, m)});
+}
+
 void tell(Agent& agent, const Message& m) {
+  if (m.content.is_cons()) {
+    handle_list_by_kqml_plans(agent, m);
+    return;
+  }
   std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
   for (const Term& item : items) {
     if (!item.is_literal() || (!item.is_ground() && !is_rule_term(item))) continue;  // {h :- b}: a rule
@@ -142,6 +187,8 @@ void handle_performative(Agent& agent, const Message& m) {
     std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items)
       if (item.is_literal()) agent.remove_belief(with_source(item, sender_of(agent, m)), nullptr);
+  } else if (performative == "achieve" && m.content.is_cons()) {
+    handle_list_by_kqml_plans(agent, m);
   } else if (performative == "achieve") {
     std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items)

@@ -85,7 +85,7 @@ std::uint32_t intend_java_hash(std::string_view name) {
     const auto c = static_cast<unsigned char>(name[i]);
     std::uint32_t cp = c;
     std::size_t n = 1;
-    if (c >= 0xF0 && i + 3 < name.size() + 0) { cp = c & 0x07u; n = 4; }
+    if (c >= 0xF0) { cp = c & 0x07u; n = 4; }
     else if (c >= 0xE0) { cp = c & 0x0Fu; n = 3; }
     else if (c >= 0xC0) { cp = c & 0x1Fu; n = 2; }
     for (std::size_t k = 1; k < n && i + k < name.size(); ++k)
