@@ -13,16 +13,20 @@ namespace teamd {
 namespace {
 
 // The step's literal as an event or belief: resolved, with source(self) unless it names
-// a source.
+// a source, its free variables fresh and unnamed (Jason's prepareBodyForEvent: `!p(X)`
+// with X free gives the event +!p(_23), which the plan receiving it prints so).
 Term prepare_literal(const Term& term, const Bindings& env) {
   static const Term self_only = Term::list({source_self()});
   auto d = env.deref(term, 0);
   // The common case: a literal written without annotations gets [source(self)] directly.
-  if ((d.term->is_structure() && !d.term->has_annots()) || (d.term->is_atom() && !d.term->is_nil()))
-    return resolve_with_annots(*d.term, d.offset, env, self_only);
+  if ((d.term->is_structure() && !d.term->has_annots()) || (d.term->is_atom() && !d.term->is_nil())) {
+    Term literal = resolve_with_annots(*d.term, d.offset, env, self_only);
+    return literal.is_ground() ? literal : with_unnamed_vars(literal);
+  }
   Term literal = resolve(term, 0, env);
   if (!literal.is_literal()) return literal;
-  return with_source_self(literal);
+  literal = with_source_self(literal);
+  return literal.is_ground() ? literal : with_unnamed_vars(literal);
 }
 
 // Jason's findBel before -b: the first belief the pattern (with source(self) when it names
