@@ -1,6 +1,8 @@
 // Cursor movement in intended means; what a waiting intention waits on.
 #include "agent/intention.h"
 
+#include <cmath>
+
 #include "logic/bindings.h"
 
 namespace teamd {
@@ -56,10 +58,11 @@ Term wait_reason(const Intention& intention) {
   const Step* step = top.current_step();
   if (!step) return Term();
   Term why = resolve(step->term, 0, top.env);
-  // Jason names a timed .wait wait(IntentionId)[time(Ms)].
+  // Jason names a timed .wait wait(IntentionId)[time(Ms)], Ms as the whole milliseconds it
+  // waits (a long).
   if (intention.state == IntentionState::waiting_timer && why.arity() == 1 && why.arg(0).is_number())
     why = with_annots(Term::structure(intern("wait"), {Term::number(static_cast<double>(intention.id))}),
-                      Term::list({Term::structure(intern("time"), {why.arg(0)})}));
+                      Term::list({Term::structure(intern("time"), {Term::number(std::trunc(why.arg(0).number_value()))})}));
   return why;
 }
 

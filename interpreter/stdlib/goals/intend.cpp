@@ -1,6 +1,7 @@
 // .intend(G), .desire(G), .intention(Id, State[, Stack[, current]]), .current_intention(I): what the
 // agent is committed to, as backtracking internal actions.
 #include <algorithm>
+#include <cmath>
 
 #include "agent/agent.h"
 #include "agent/plan_text.h"
@@ -79,6 +80,31 @@ IaResult desire(IaCall& call) {
   return IaResult::solutions(std::make_unique<Candidates>(call, 0, std::move(goals)));
 }
 
+// Java's String.hashCode of a variable's name (over UTF-16 code units, as Jason's VarTerm
+// hashes), to list a unifier in the order of Jason's HashMap.
+std::uint32_t intend_java_hash(std::string_view name) {
+  std::uint32_t h = 0;
+  for (std::size_t i = 0; i < name.size();) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    std::uint32_t cp = c;
+    std::size_t n = 1;
+    if (c >= 0xF0) { cp = c & 0x07u; n = 4; }
+    else if (c >= 0xE0) { cp = c & 0x0Fu; n = 3; }
+    else if (c >= 0xC0) { cp = c & 0x1Fu; n = 2; }
+    for (std::size_t k = 1; k < n && i + k < name.size(); ++k)
+      cp = (cp << 6) | (static_cast<unsigned char>(name[i + k]) & 0x3Fu);
+    i += n;
+    if (cp >= 0x10000) {
+      cp -= 0x10000;
+      h = 31 * h + (0xD800u + (cp >> 10));
+      h = 31 * h + (0xDC00u + (cp & 0x3FFu));
+    } else {
+      h = 31 * h + cp;
+    }
+  }
+  return h;
+}
+
 // The free variables of a standalone term numbered from `base` up (to join terms made apart).
 Term intend_shift_vars(const Term& t, std::uint32_t base) {
   if (base == 0 || t.is_ground()) return t;
@@ -105,13 +131,36 @@ Term intend_shift_vars(const Term& t, std::uint32_t base) {
   }
 }
 
+// The bindings an intended means shows: its own, and, for a +!g whose failure a -!g plan
+// above it handles, what that plan's trigger has bound (Jason's failure event shares the
+// goal's variables: `-!g(failure)` shows g(failure) in the +!g intended means too).
+Bindings intend_view(const Intention& intention, std::size_t depth) {
+  const IntendedMeans& im = *intention.stack[depth];
+  Bindings view = im.env;
+  if (!im.plan) return view;
+  for (std::size_t d = depth + 1; d < intention.stack.size(); ++d) {
+    const IntendedMeans& handler = *intention.stack[d];
+    if (!handler.handles_failure_at || *handler.handles_failure_at != depth || !handler.plan) continue;
+    const Term shown = resolve(handler.trigger.literal, handler.plan->var_count, handler.env);
+    const std::uint32_t span = var_span(shown);
+    const std::uint32_t offset = span ? view.allocate(span) : 0;
+    unify_no_annots(im.trigger.literal, im.plan->var_count, shown, offset, view);
+    break;
+  }
+  return view;
+}
+
 // Jason's IntendedMeans.getAsTerm: im(Label, {Trigger}, {RemainingBody}, Unifier), the label
-// with the plan's code_src and code_line, the unifier as [map(_, Value), ...] of bound variables.
-// The body is the plan's text, not its instance: its variables are fresh unnamed ones, not
-// the values they have (Jason's makeVarsAnnon), so two steps that read alike in different
-// places are different terms. The free variables are numbered from `base`, which is moved past them.
-Term describe_intended_means(const IntendedMeans& im, std::uint32_t& base) {
+// with the plan's code_src and code_line; the trigger in the current bindings; the body as
+// written, its variables renamed apart (Jason does not apply the unifier to it); the unifier
+// as [map(_, Value), ...]: each bound variable of the plan (named ones in the order of
+// Jason's HashMap, then the unnamed), then each variable of the event bound to a value no
+// variable of the plan holds, each key a fresh variable.
+// The free variables are numbered from `base`, which is moved past them, so that the entries of
+// one stack keep their variables apart.
+Term describe_intended_means(const Intention& intention, std::size_t depth, std::uint32_t& base) {
   static const AtomId im_functor = intern("im"), map_functor = intern("map");
+  const IntendedMeans& im = *intention.stack[depth];
   if (!im.plan) {
     const Term trigger = intend_shift_vars(trigger_to_term(im.trigger, PlanForm::term), base);
     base += var_span(trigger);
@@ -134,37 +183,58 @@ Term describe_intended_means(const IntendedMeans& im, std::uint32_t& base) {
     const std::size_t from = std::min(c->index, c->body->size());
     remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
   }
-  // One resolution for the four parts, so that their variables stay apart: the unifier's
-  // keys are fresh slots, the body's variables are the plan's in fresh (unbound) slots, the
-  // trigger's its own. Expressions stay as written (math.random is drawn when the step runs,
-  // not when the intention is looked at), as Jason's body term keeps them.
-  std::vector<std::uint32_t> bound;
-  for (std::uint32_t slot = 0; slot < plan.var_count && slot < im.env.size(); ++slot)
-    if (im.env.is_bound(slot)) bound.push_back(slot);
-  Bindings env = im.env;
-  const std::uint32_t keys = env.allocate(static_cast<std::uint32_t>(bound.size()));
-  std::vector<Term> pairs;
-  for (std::size_t k = 0; k < bound.size(); ++k) {
-    const AtomId name = bound[k] < plan.var_names.size() ? plan.var_names[bound[k]] : atoms::nil;
-    pairs.push_back(Term::structure(map_functor, {Term::var(keys + static_cast<std::uint32_t>(k), name),
-                                                  Term::var(bound[k], name)}));
+  const Bindings view = intend_view(intention, depth);
+  const std::uint32_t vars = plan.var_count;
+  const std::uint32_t event_end =
+      std::min(view.size(), im.trigger.literal.is_ground() ? vars : vars + var_span(im.trigger.literal));
+  // The body's variables and the keys in slots past the view: free, distinct from all.
+  const std::uint32_t body_base = view.size();
+  std::uint32_t next_key = body_base + vars;
+  struct Entry {
+    bool unnamed;
+    std::uint32_t bucket;
+    Term pair;
+  };
+  std::vector<Entry> entries;
+  std::vector<bool> held(event_end > vars ? event_end - vars : 0, false);
+  for (std::uint32_t slot = 0; slot < vars && slot < view.size(); ++slot) {
+    if (!view.is_bound(slot)) continue;
+    const Bindings::Deref one = view.bound_value(slot);
+    if (one.term->is_var()) {
+      const std::uint32_t to = one.offset + one.term->var_index();
+      if (to >= vars && to < event_end) held[to - vars] = true;
+    }
+    const AtomId name = slot < plan.var_names.size() ? plan.var_names[slot] : atoms::anonymous;
+    const std::string_view text = atom_name(name);
+    entries.push_back({text.empty() || text[0] == '_', intend_java_hash(text),
+                       Term::structure(map_functor, {Term::var(next_key++, atoms::anonymous),
+                                                     Term::var(slot, name)})});
   }
-  const Term trigger = trigger_to_term(im.trigger, PlanForm::term);
-  const Term body = body_to_term(remaining, PlanForm::term);
-  const std::uint32_t trigger_at = env.allocate(var_span(trigger));
-  const std::uint32_t body_at = env.allocate(std::max(plan.var_count, var_span(body)));
-  const std::uint32_t holes = env.allocate(3);
-  env.bind(holes, trigger, trigger_at);
-  env.bind(holes + 1, body, body_at);
-  env.bind(holes + 2, Term::list(pairs), 0);
+  // Java's HashMap: buckets of (h ^ h >>> 16) & (capacity - 1), capacity 16 doubled past 3/4.
+  std::uint32_t capacity = 16;
+  std::size_t total = entries.size();
+  for (std::uint32_t e = vars; e < event_end; ++e)
+    if (view.is_bound(e) && !held[e - vars] && !view.deref(Term::var(e, atoms::anonymous), 0).term->is_var()) ++total;
+  while (total > capacity / 4 * 3) capacity *= 2;
+  for (Entry& e : entries) e.bucket = (e.bucket ^ (e.bucket >> 16)) & (capacity - 1);
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.unnamed != b.unnamed ? b.unnamed : (!a.unnamed && a.bucket < b.bucket);
+  });
+  std::vector<Term> pairs;
+  for (Entry& e : entries) pairs.push_back(std::move(e.pair));
+  for (std::uint32_t e = vars; e < event_end; ++e) {
+    if (!view.is_bound(e) || held[e - vars]) continue;
+    if (view.deref(Term::var(e, atoms::anonymous), 0).term->is_var()) continue;
+    pairs.push_back(Term::structure(map_functor, {Term::var(next_key++, atoms::anonymous),
+                                                  Term::var(e, atoms::anonymous)}));
+  }
+  const Term whole = Term::structure(
+      im_functor, {label, trigger_to_term(Trigger{im.trigger.op, im.trigger.type,
+                                                  intend_shift_vars(im.trigger.literal, vars)},
+                                          PlanForm::term),
+                   intend_shift_vars(body_to_term(remaining, PlanForm::term), body_base), Term::list(pairs)});
   std::uint32_t free = 0;
-  const Term parts = resolve_keep_exprs(
-      Term::structure(im_functor, {label, Term::var(holes, atoms::nil), Term::var(holes + 1, atoms::nil),
-                                   Term::var(holes + 2, atoms::nil)}),
-      0, env, &free);
-  const Term described = intend_shift_vars(
-      Term::structure(im_functor, {parts.arg(0), parts.arg(1), with_unnamed_vars(parts.arg(2)), parts.arg(3)}),
-      base);
+  const Term described = intend_shift_vars(with_unnamed_vars(resolve_keep_exprs(whole, 0, view, &free)), base);
   base += free;
   return described;
 }
@@ -172,8 +242,7 @@ Term describe_intended_means(const IntendedMeans& im, std::uint32_t& base) {
 Term describe_intention(const Intention& intention) {
   std::vector<Term> stack;
   std::uint32_t base = 0;
-  for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
-    stack.push_back(describe_intended_means(**it, base));
+  for (std::size_t d = intention.stack.size(); d-- > 0;) stack.push_back(describe_intended_means(intention, d, base));
   return Term::structure(intern("intention"),
                          {Term::number(static_cast<double>(intention.id)), Term::list(stack)});
 }
