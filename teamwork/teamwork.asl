@@ -127,7 +127,7 @@ tw_candidate(T, c(NP, 0, NIdx, share(I, J), A)) :-
     tw_joint(A, K) & prerequisite(A, Pre1) & tw_can(T, Me, A) & tw_free(T, A) &
     outcome(T, Pre1, I, _) & not outcome(T, A, I, _) &
     not (prerequisite(A, Pre) & not outcome(T, Pre, I, _)) &
-    not tw_my_share(T, A, I, Me) &
+    not tw_my_share(T, A, I, Me) & tw_gather_ok(T, A, I) &
     .range(J, 1, K) & not claimed(T, A, share(I, J), _) & not outcome(T, A, share(I, J), _) &
     tw_prio(T, A, I, Pr) & NP = -Pr & NIdx = -Idx.
 tw_candidate(T, c(NP, 1, NIdx, new, A)) :-
@@ -227,7 +227,9 @@ tw_all_done(T) :-
     .abolish(tw_claiming(T, _, _, _)); .abolish(tw_holding(T, _, _, _)); .abolish(tw_claim_no(T, _, _, _, _));
     .abolish(tw_taken(T, _, _, _, _)); .abolish(tw_news_seq(T, _, _, _)); .abolish(tw_team_v(T, _, _));
     .abolish(tw_misses(T, _, _)); .abolish(tw_bids(T, _, _, _)); .abolish(tw_seen(T, _, _, _, _));
-    .abolish(tw_exhausted_items(T, _, _, _)); .abolish(tw_team_sent(T, _)); .abolish(tw_item_watch(T, _, _)).
+    .abolish(tw_exhausted_items(T, _, _, _)); .abolish(tw_team_sent(T, _)); .abolish(tw_item_watch(T, _, _));
+    .abolish(tw_going(T, _, _)); .abolish(tw_ready_got(T, _, _, _, _)); .abolish(tw_share_result(T, _, _, _, _));
+    .abolish(tw_go(T, _, _, _)); .abolish(tw_joint_aborted(T, _, _, _)); .abolish(tw_performing(T, _, _, _)).
 
 // ================================================================ 1. recognition
 
@@ -524,16 +526,9 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     } else {
         !tw_release(T, A, new, S)
     }.
-// A share of a joint action's item: claimed like an item; the application performs the item
-// itself; the share's outcome is by(Me, Outcome), and the initiator records the item's
-// outcome (the list of the shares') when every share is done.
-+!tw_do(T, A, share(I, J)) <-
-    !tw_claim(T, A, share(I, J), G);
-    if (G == yes) {
-        !tw_perform(T, A, I, V, S);
-        .my_name(Me);
-        if (S == ok) { !tw_inform(T, A, share(I, J), by(Me, V)) } else { !tw_release(T, A, share(I, J), S) }
-    }.
+// Shares of a joint action's items (count(A, R, K), K > 1; synchronised(A)).
+{ include("teamwork_joint.asl") }
+
 // An action on an item: claimed from the initiator first (each is done once).
 +!tw_do(T, A, I) <-
     !tw_claim(T, A, I, G);
@@ -576,24 +571,11 @@ tw_all_answered(R) :- .my_name(Me) & .all_names(Ns) & not (.member(N, Ns) & N \=
     +exhausted(T, A, Me).
 
 // Outcomes reach every member; the producer and the initiator look for the end.
-+outcome(T, A, share(I, J), _V)[source(_S)] <-
-    .abolish(claimed(T, A, share(I, J), _)); .abolish(tw_claim_no(T, A, share(I, J), _, _));
-    if (tw_is_initiator(T)) { !tw_joint_done(T, A, I) }.
 +outcome(T, A, I, V)[source(S)] <-
     .abolish(claimed(T, A, I, _)); .abolish(tw_claim_no(T, A, I, _, _));
     !tw_hook(outcome_received(T, A, I, V));
     if (tw_is_initiator(T)) { !tw_item_deadlines(T, I) };
     if (S == self | tw_is_initiator(T)) { !tw_check_end(T) }.
-
-// At the initiator: every share of a joint action's item done -> the item's outcome, the
-// shares' by(Member, Outcome) sorted.
-@tw_joint_done[atomic]
-+!tw_joint_done(T, A, I) :
-        tw_joint(A, K) & not outcome(T, A, I, _) &
-        .findall(B, outcome(T, A, share(I, _), B), Bs) & .length(Bs, N) & N >= K <-
-    .sort(Bs, Sorted);
-    !tw_inform(T, A, I, Sorted).
-+!tw_joint_done(_, _, _).
 
 // Per-item deadlines, item_deadline(T, A, Ms) at the initiator: mission ms from the moment
 // every prerequisite of A has an outcome for the item; A's outcome not there by then: the

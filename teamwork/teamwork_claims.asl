@@ -96,7 +96,12 @@ tw_claim_window(W) :- tw_window0(W0) & tw_floor_ms(F) & W = math.max(W0, F / 20)
 tw_claim_window(W) :- tw_window0(W) & not tw_floor_ms(_).
 tw_window0(W) :- claim_window(W).
 tw_window0(100) :- not claim_window(_).
-tw_grantable(T, A, I, M) :- tw_member(T, M) & not tw_ended(T) & not outcome(T, A, I, _) & not tw_other_share(T, A, I, M).
+tw_grantable(T, A, I, M) :-
+    tw_member(T, M) & not tw_ended(T) & not outcome(T, A, I, _) & not tw_other_share(T, A, I, M) &
+    tw_share_gather_ok(T, A, I).
+// A share of a synchronised action's item only while no other item of it gathers (teamwork_joint.asl).
+tw_share_gather_ok(T, A, share(I, _)) :- tw_gather_ok(T, A, I).
+tw_share_gather_ok(_, _, I) :- not (I = share(_, _)).
 // A member takes one share of a joint action's item (teamwork.asl, tw_candidate).
 tw_other_share(T, A, share(I, _), M) :- tw_my_share(T, A, I, M) | outcome(T, A, I, _).
 
@@ -192,6 +197,8 @@ tw_all_bid(T, A, I) :- tw_bids(T, A, I, Bs) & not (tw_member(T, M) & tw_can(T, M
             !tw_news(T, A, I, none)
         };
         if (Why \== gave_up) { !tw_say([M, " released ", A, " on ", I, " (", Why, ")"]) };
+        // a share of a synchronised action after the go: the partners stop, all shares return
+        if (I = share(Ii, _) & tw_going(T, A, Ii)) { !tw_abort_joint(T, A, Ii, released(M, Why)) };
         if (Why \== abandoned & Why \== gave_up) {
             if (tw_failures(T, A, I, N0)) { F = N0 + 1 } else { F = 1 };
             .abolish(tw_failures(T, A, I, _)); +tw_failures(T, A, I, F);

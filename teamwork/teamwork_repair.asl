@@ -118,11 +118,14 @@
     if (X == Me) { Kept = [[Me, []] | Rest] } else { Kept = Rest };
     !tw_set_team(T, P, Kept);
     .findall(c(A, I), claimed(T, A, I, X), Cs);
+    // a synchronised joint item X was doing with others: they stop, every share returns
+    .findall(j(A, I), .member(c(A, share(I, _)), Cs) & tw_going(T, A, I), Js);
     for (.member(c(A, I), Cs)) {
         .abolish(claimed(T, A, I, X)); .abolish(tw_claim_no(T, A, I, X, _)); .abolish(tw_taken(T, A, I, _, _));
         !tw_news(T, A, I, none);
         !tw_say([A, " on ", I, " returns to the pool"])
     };
+    for (.member(j(A, I), Js)) { !tw_abort_joint(T, A, I, lost(X)) };
     .abolish(tw_misses(T, X, _));
     ?tw_plan_needs(P, Rs); ?tw_short(Rs, Kept, Missing);
     if (Missing == []) {

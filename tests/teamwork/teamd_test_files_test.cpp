@@ -1,5 +1,5 @@
 // The teamwork library's tests written in `teamd test` form (tests/teamwork/asl: cover and
-// missing; tests/teamwork/projects/boxes: counts and item deadlines; the rescue's formation,
+// missing; tests/teamwork/projects/boxes: counts and item deadlines; heavy: synchronised joint performs; the rescue's formation,
 // recognition and scenarios with faults at mission times and message faults; the three-role
 // chain's and the minesweepers' scenarios), run through
 // the real binary: every test passes.
@@ -39,6 +39,14 @@ TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {
   auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/scenario_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "8 passed, 0 failed")) << r.out;
+}
+
+// Synchronised joint performs: the two lifters of a box lift it together, the carry waits for
+// both, a share failed or a lifter lost halfway stops the partner and both lift again.
+TEST(TeamworkTeamdTests, SynchronisedJointPerforms) {
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/heavy")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "4 passed, 0 failed")) << r.out;
 }
 
 // The three-role team of the property tests: message faults, a fixer lost, the checker lost.
