@@ -229,7 +229,7 @@ tw_all_done(T) :-
     .abolish(tw_misses(T, _, _)); .abolish(tw_bids(T, _, _, _)); .abolish(tw_seen(T, _, _, _, _));
     .abolish(tw_exhausted_items(T, _, _, _)); .abolish(tw_team_sent(T, _)); .abolish(tw_item_watch(T, _, _));
     .abolish(tw_going(T, _, _)); .abolish(tw_ready_got(T, _, _, _, _)); .abolish(tw_share_result(T, _, _, _, _));
-    .abolish(tw_go(T, _, _, _)); .abolish(tw_joint_aborted(T, _, _, _)); .abolish(tw_performing(T, _, _, _)).
+    .abolish(tw_go(T, _, _, _, _)); .abolish(tw_go_at(T, _, _, _)); .abolish(tw_joint_aborted(T, _, _, _)); .abolish(tw_performing(T, _, _, _)).
 
 // ================================================================ 1. recognition
 

@@ -5,7 +5,9 @@
 //
 //   member M (holds share J of item I, claim N)   initiator L
 //   tw_ready(T, A, share(I, J), N)       ---->    when every share of I is held and ready:
-//                                        <----    tw_go(T, A, share(I, J), N) to each holder
+//                                        <----    tw_go(T, A, share(I, J), N, At) to each holder
+//   waits until mission time At (sync_margin after the go: the shares start at one moment
+//   however the go messages were delayed), then performs
 //   performs; done: tw_share_done(..., N, V) -->  every share done: the shares' outcomes and
 //                                                 the item's outcome told to the team
 //   a holder fails, gives up or is lost after the go: every share of I returns to the pool
@@ -17,6 +19,12 @@
 // per item would wait forever when every free member waits for a different item).
 
 tw_synchronised(A) :- synchronised(A) & tw_joint(A, _).
+// How long after the go the shares start (mission ms, at least a fortieth of the real-time
+// floor): longer than the go messages take, so that they start at one moment.
+tw_sync_margin(M) :- sync_margin(M0) & tw_floor_ms(F) & M = math.max(M0, F / 40).
+tw_sync_margin(M) :- sync_margin(M) & not tw_floor_ms(_).
+tw_sync_margin(M) :- not sync_margin(_) & tw_floor_ms(F) & M = math.max(50, F / 40).
+tw_sync_margin(50) :- not sync_margin(_) & not tw_floor_ms(_).
 // Item I of A has holders waiting for the others: no other item of A gathers meanwhile.
 tw_gathering(T, A, I) :-
     tw_synchronised(A) & tw_joint(A, K) & claimed(T, A, share(I, _), _) & not outcome(T, A, I, _) &
@@ -40,14 +48,15 @@ tw_all_shares_done(T, A, I) :-
     if (G == yes) {
         if (tw_holding(T, A, share(I, J), N0)) { N = N0 } else { N = 0 };
         !tw_rendezvous(T, A, share(I, J), N, Go);
-        if (Go == go) {
+        if (Go == go) { !tw_start_at(T, A, share(I, J), N) };
+        if (Go == go & not tw_joint_aborted(T, A, share(I, J), N) & not tw_ended(T)) {
             +tw_performing(T, A, share(I, J), N);
             !tw_perform(T, A, I, V, S);
             .abolish(tw_performing(T, A, share(I, J), N));
             if (S == ok) { .my_name(Me); !tw_report_done(T, A, share(I, J), N, by(Me, V)) }
             elif (not tw_joint_aborted(T, A, share(I, J), N)) { !tw_release(T, A, share(I, J), S) }
         };
-        .abolish(tw_holding(T, A, share(I, J), N)); .abolish(tw_go(T, A, share(I, J), N));
+        .abolish(tw_holding(T, A, share(I, J), N)); .abolish(tw_go(T, A, share(I, J), N, _));
         .abolish(tw_joint_aborted(T, A, share(I, J), N))
     }.
 +!tw_do(T, A, share(I, J)) <-
@@ -62,10 +71,16 @@ tw_all_shares_done(T, A, I) :-
 +!tw_rendezvous(T, A, S, N, Go) <- ?tw_answer_wait(W); !tw_ready_loop(T, A, S, N, W, Go).
 +!tw_ready_loop(T, A, S, N, W, Go) <-
     !tw_to_initiator(T, tw_ready(T, A, S, N));
-    .wait(tw_go(T, A, S, N) | tw_joint_aborted(T, A, S, N) | tw_ended(T), W, _);
-    if (tw_go(T, A, S, N) & not tw_joint_aborted(T, A, S, N) & not tw_ended(T)) { Go = go }
+    .wait(tw_go(T, A, S, N, _) | tw_joint_aborted(T, A, S, N) | tw_ended(T), W, _);
+    if (tw_go(T, A, S, N, _) & not tw_joint_aborted(T, A, S, N) & not tw_ended(T)) { Go = go }
     elif (tw_joint_aborted(T, A, S, N) | tw_ended(T)) { Go = no }
     else { !tw_ready_loop(T, A, S, N, W, Go) }.
+
+// The go's moment (mission ms): the shares start together.
++!tw_start_at(T, A, S, N) : tw_go(T, A, S, N, At) <-
+    .nano_time(Now); D = At - Now / 1000000;
+    if (D > 0) { .wait(D) }.
++!tw_start_at(_, _, _, _).
 
 // Done, told again every answer wait, until the item's outcome, an abort or the end (the
 // member keeps its lane meanwhile: the item is not done before all its shares are).
@@ -87,6 +102,7 @@ tw_all_shares_done(T, A, I) :-
 // is dropped as abandoned, and the lane ends without a release (the initiator released it).
 +!tw_joint_abort(T, A, S, N)[source(L)] : initiator(T, L) <- !tw_aborted(T, A, S, N).
 +!tw_joint_abort(_, _, _, _).
+@tw_aborted[atomic]
 +!tw_aborted(T, A, share(I, J), N) <-
     +tw_joint_aborted(T, A, share(I, J), N);
     if (tw_performing(T, A, share(I, J), N)) { +tw_abandoning(T, A, I); .fail_goal(perform(T, A, I, _)) }.
@@ -99,15 +115,17 @@ tw_all_shares_done(T, A, I) :-
 @tw_got_ready[atomic]
 +!tw_got_ready(T, A, share(I, J), M, N) : claimed(T, A, share(I, J), M) & tw_claim_no(T, A, share(I, J), M, N) <-
     if (not tw_ready_got(T, A, share(I, J), M, N)) { +tw_ready_got(T, A, share(I, J), M, N) };
-    if (tw_going(T, A, I)) {
-        !tw_tell_one(M, tw_go(T, A, share(I, J), N))
+    if (tw_going(T, A, I) & tw_go_at(T, A, I, At)) {
+        !tw_tell_one(M, tw_go(T, A, share(I, J), N, At))
     } elif (tw_all_ready(T, A, I)) {
         +tw_going(T, A, I);
+        ?tw_sync_margin(Margin); .nano_time(Now); At = Now / 1000000 + Margin;
+        .abolish(tw_go_at(T, A, I, _)); +tw_go_at(T, A, I, At);
         ?tw_joint(A, K);
         .findall(g(M2, J2, N2), .range(J2, 1, K) & claimed(T, A, share(I, J2), M2) &
                  tw_claim_no(T, A, share(I, J2), M2, N2), Gs);
         !tw_say(["joint ", A, " on ", I, ": every share ready, go"]);
-        for (.member(g(M2, J2, N2), Gs)) { !tw_tell_one(M2, tw_go(T, A, share(I, J2), N2)) }
+        for (.member(g(M2, J2, N2), Gs)) { !tw_tell_one(M2, tw_go(T, A, share(I, J2), N2, At)) }
     }.
 +!tw_got_ready(T, A, S, M, N) <- !tw_tell_abort(T, A, S, M, N).
 
@@ -120,7 +138,7 @@ tw_all_shares_done(T, A, I) :-
     .abolish(tw_share_result(T, A, share(I, J), _, _)); +tw_share_result(T, A, share(I, J), M, V);
     if (tw_all_shares_done(T, A, I)) {
         .findall(r(J2, B), tw_share_result(T, A, share(I, J2), _, B), Rs);
-        .abolish(tw_going(T, A, I)); .abolish(tw_share_result(T, A, share(I, _), _, _));
+        .abolish(tw_going(T, A, I)); .abolish(tw_go_at(T, A, I, _)); .abolish(tw_share_result(T, A, share(I, _), _, _));
         .abolish(tw_ready_got(T, A, share(I, _), _, _));
         // the shares' outcomes (their event records the item's, tw_joint_done)
         for (.member(r(J2, B), Rs)) { !tw_inform(T, A, share(I, J2), B) }
@@ -129,7 +147,7 @@ tw_all_shares_done(T, A, I) :-
 
 // Every share of item I returns to the pool; the holders are told to stop.
 +!tw_abort_joint(T, A, I, Why) <-
-    .abolish(tw_going(T, A, I));
+    .abolish(tw_going(T, A, I)); .abolish(tw_go_at(T, A, I, _));
     .abolish(tw_share_result(T, A, share(I, _), _, _)); .abolish(tw_ready_got(T, A, share(I, _), _, _));
     .findall(h(J, M, N), claimed(T, A, share(I, J), M) & tw_claim_no(T, A, share(I, J), M, N), Hs);
     for (.member(h(J, M, N), Hs)) {

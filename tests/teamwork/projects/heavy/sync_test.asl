@@ -32,6 +32,10 @@ real_time_floor(500).
     ?outcome(move, lift, B, [by(M1, lifted(M1)), by(M2, lifted(M2))]);
     !assert_true(M1 \== M2);
     !assert_true(lift_span(B, M1, S1, E1) & lift_span(B, M2, S2, E2) & S1 < E2 & S2 < E1);
+    // and they started at one moment (the go's: sync_margin after it)
+    .findall(D, lift_span(B, M1, S1, _) & lift_span(B, M2, S2, _) & D = math.abs(S1 - S2) / 1000000, Ds);
+    .min(Ds, Skew);
+    !assert_between(Skew, 0, 80);
     .findall(E, lift_span(B, _, _, E), Es); .max(Es, Last);
     ?carry_start(B, C);
     !assert_greater_than(C, Last).
@@ -64,10 +68,12 @@ real_time_floor(500).
     !assert_false(outcome(move, lift, _, L) & .member(by(lifter2, _), L)).
 +!kill_when_lifting(A) <- .wait(lift_start(_, A, _)); .wait(150); .kill_agent(A).
 
-// Three lifters under delayed, overtaken and duplicated messages: still two together per box.
+// Three lifters under delayed, overtaken and duplicated messages: still two together per box,
+// starting at one moment (the go's start moment is further ahead than the messages' delays).
 @[test, timeout(30000), message_faults("delay=0-40,reorder=0.2,dup=0.2,seed=3")]
 +!test_three_lifters_together_under_message_faults <-
     +team_policy(all);
+    +sync_margin(150);    // more than a go message takes here (up to 80 ms)
     !lifters([lifter1, lifter2, lifter3]);
     !check_requirements(move);
     !check_boxes(3).
