@@ -16,6 +16,7 @@
 #include "cli/junit_report.h"
 #include "cli/library_path.h"
 #include "cli/test_actions.h"
+#include "cli/test_scenario.h"
 #include "mas/runtime.h"
 #include "syntax/parse.h"
 #include "teamwork_actions.h"
@@ -38,7 +39,8 @@ constexpr const char* kDriverPlans[] = {
 std::string source_path(std::string src, const fs::path& test_file) {
   if (src.starts_with("file:")) src.erase(0, 5);
   fs::path p(src);
-  if (p == test_file.filename()) return test_file.string();
+  // The file itself: its name (the agent's url) or the path it was given by (a plan's source).
+  if (p == test_file.filename() || p.lexically_normal() == test_file.lexically_normal()) return test_file.string();
   if (p.is_relative()) p = test_file.parent_path() / p;
   return p.lexically_normal().string();
 }
@@ -56,6 +58,8 @@ struct TestCase {
   double timeout_ms = 0;
   bool initial_goals = false;
   std::string message_faults;  // @[test, message_faults("delay=0-50,seed=3")]
+  ScenarioOptions scenario;    // @[test, mas2j("team.mas2j")] (and fake_nxt): a whole project's run
+  double speed = 0;            // @[test, speed(X)]: wins over --speed
 };
 
 // @[test] and @name[test] plans for achievement goals, once per goal.
@@ -64,7 +68,7 @@ std::vector<TestCase> find_tests(const AgentProgram& program, double default_tim
   const AtomId test = intern("test");
   for (const PlanPtr& plan : program.plans) {
     if (plan->trigger.op != TriggerOp::add || plan->trigger.type != TriggerType::achieve) continue;
-    TestCase c{plan, to_string(plan->trigger.literal), default_timeout, false, {}};
+    TestCase c{plan, to_string(plan->trigger.literal), default_timeout, false, {}, {}, 0};
     bool is_test = false;
     for (const Term& a : list_items(plan->label.annots())) {
       if (a.is_atom() && a.atom_id() == test) is_test = true;
@@ -73,6 +77,12 @@ std::vector<TestCase> find_tests(const AgentProgram& program, double default_tim
         c.timeout_ms = a.arg(0).number_value();
       if (a.is_structure() && atom_name(a.functor()) == "message_faults" && a.arity() == 1 && a.arg(0).is_string())
         c.message_faults = std::string(a.arg(0).string_value());
+      if (a.is_structure() && atom_name(a.functor()) == "mas2j" && a.arity() == 1 && a.arg(0).is_string())
+        c.scenario.mas2j = std::string(a.arg(0).string_value());
+      if (a.is_atom() && atom_name(a.atom_id()) == "fake_nxt") c.scenario.fake_nxt = true;
+      if (a.is_structure() && atom_name(a.functor()) == "speed" && a.arity() == 1 && a.arg(0).is_number() &&
+          a.arg(0).number_value() > 0)
+        c.speed = a.arg(0).number_value();
     }
     if (!is_test) continue;
     if (std::any_of(tests.begin(), tests.end(), [&](const TestCase& t) { return t.name == c.name; })) continue;
@@ -132,7 +142,7 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   std::mutex captured_mutex;
   RuntimeOptions ro;
   ro.threads = 1;
-  ro.speed = options.speed;
+  ro.speed = test.speed > 0 ? test.speed : options.speed;
   ro.max_time_s = test.timeout_ms / 1000.0;
   ro.library_paths = search_path();
   if (!options.verbose) {
@@ -142,18 +152,19 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
       if (!line.ends_with('\n')) captured += '\n';
     };
   }
-  std::string faults_error;
+  std::string setup_error;
   if (const std::string& spec = test.message_faults.empty() ? options.message_faults : test.message_faults;
       !spec.empty()) {
     if (auto faults = parse_message_faults(spec))
       ro.message_faults = *faults;
     else
-      faults_error = "message_faults: " + faults.error().message;
+      setup_error = "message_faults: " + faults.error().message;
   }
   Runtime runtime(ro);
   record.stop = [&runtime] { runtime.stop(0); };
   register_teamwork_actions(runtime.internal_actions());
   register_test_actions(runtime.internal_actions(), record);
+  if (!test.scenario.mas2j.empty()) report_stop_mas_to(runtime, fs::path(file).stem().string());
 
   AgentProgram program = base;
   if (!test.initial_goals) program.goals.clear();
@@ -167,14 +178,17 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   const fs::path path(file);
   int status = 0;
   std::string load_error;
-  // A project of no agents named after the file: .create_agent finds sources beside it.
+  // A project of no agents named after the file: .create_agent finds sources beside it. A
+  // scenario's project: its agents, beside the test agent.
   MasProject project;
   project.name = path.stem().string();
   std::error_code ec;
   project.file = fs::absolute(path, ec).string();
   if (ec) project.file = file;
-  if (!faults_error.empty()) {
-    load_error = faults_error;
+  if (!test.scenario.mas2j.empty() && setup_error.empty())
+    setup_error = prepare_scenario(runtime, file, test.scenario, project);
+  if (!setup_error.empty()) {
+    load_error = setup_error;
   } else if (auto loaded = runtime.load(project); !loaded) {
     load_error = loaded.error().message;
   } else if (auto added = runtime.add_agent(path.stem().string(), program, "file:" + path.filename().string());

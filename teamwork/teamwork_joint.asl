@@ -48,9 +48,9 @@ tw_all_shares_done(T, A, I) :-
     if (G == yes) {
         if (tw_holding(T, A, share(I, J), N0)) { N = N0 } else { N = 0 };
         !tw_rendezvous(T, A, share(I, J), N, Go);
-        if (Go == go) { !tw_start_at(T, A, share(I, J), N) };
-        if (Go == go & not tw_joint_aborted(T, A, share(I, J), N) & not tw_ended(T)) {
-            +tw_performing(T, A, share(I, J), N);
+        if (Go == go) { !tw_start_at(T, A, share(I, J), N); !tw_begin_share(T, A, share(I, J), N, Begun) }
+        else { Begun = no };
+        if (Begun == yes) {
             !tw_perform(T, A, I, V, S);
             .abolish(tw_performing(T, A, share(I, J), N));
             if (S == ok) { .my_name(Me); !tw_report_done(T, A, share(I, J), N, by(Me, V)) }
@@ -75,6 +75,12 @@ tw_all_shares_done(T, A, I) :-
     if (tw_go(T, A, S, N, _) & not tw_joint_aborted(T, A, S, N) & not tw_ended(T)) { Go = go }
     elif (tw_joint_aborted(T, A, S, N) | tw_ended(T)) { Go = no }
     else { !tw_ready_loop(T, A, S, N, W, Go) }.
+
+// Not stopped meanwhile: performing (atomic with the abort's check of tw_performing, so an
+// abort either finds the perform running or is seen here).
+@tw_begin_share[atomic]
++!tw_begin_share(T, A, S, N, yes) : not tw_joint_aborted(T, A, S, N) & not tw_ended(T) <- +tw_performing(T, A, S, N).
++!tw_begin_share(_, _, _, _, no).
 
 // The go's moment (mission ms): the shares start together.
 +!tw_start_at(T, A, S, N) : tw_go(T, A, S, N, At) <-

@@ -56,6 +56,20 @@ TEST(TeamworkTeamdTests, ChainScenarios) {
   EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
 }
 
+// Scenarios of the projects themselves (@[test, mas2j(...)]): chain.mas2j as `teamd chain.mas2j`
+// runs it, with faults at mission times; agents/rescue.mas2j on fake NXTs, a doctor lost.
+TEST(TeamworkTeamdTests, ChainProjectScenarios) {
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_project_test.asl")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "4 passed, 0 failed")) << r.out;
+}
+
+TEST(TeamworkTeamdTests, RescueProjectScenariosOnFakeNxts) {
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/rescue_project_test.asl")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "2 passed, 0 failed")) << r.out;
+}
+
 // The minesweepers example: its folder on the library path (TEAMD_PATH), as its test says.
 TEST(TeamworkTeamdTests, MinesweepersScenarios) {
   const char* before = std::getenv("TEAMD_PATH");
