@@ -1,11 +1,11 @@
 // A lifter of the synchronised tests: one arm; a lift takes lift_ms(Ms) (told by the test,
-// default 100 mission ms); fail_first(Box) makes its first lift of Box fail halfway. It tells
+// default 200 mission ms); fail_first(Box) makes its first lift of Box fail halfway. It tells
 // the initiator when each lift starts and the span of each lift that ends.
 { include("teamwork.asl") }
 { include("heavy_plans.asl") }
 available_requirements([arm]).
 lift_time(D) :- lift_ms(D).
-lift_time(100) :- not lift_ms(_).
+lift_time(200) :- not lift_ms(_).
 
 +!perform(T, lift, Box, lifted(Me)) <-
     .my_name(Me); ?initiator(T, L);

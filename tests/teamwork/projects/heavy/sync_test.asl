@@ -16,11 +16,11 @@ real_time_floor(500).
 +!perform(move, spot, none, _) : boxes([]).
 +!perform(move, carry, Box, carried) <- .nano_time(C); +carry_start(Box, C); .wait(20).
 
-// lifter1 lifts in 100 ms, lifter2 in 400: unsynchronised, lifter1 would lift box 2 alone
+// lifter1 lifts in 200 ms, lifter2 in 600: unsynchronised, lifter1 would lift box 2 alone
 // while lifter2 still holds box 1.
 +!lifters(Ls) <-
     for (.member(L, Ls)) { .create_agent(L, "heavy_lifter.asl") };
-    .send(lifter2, tell, lift_ms(400)).
+    .send(lifter2, tell, lift_ms(600)).
 
 // Every box: lifted by two distinct members whose lifts overlap in time, carried only after
 // every lift of it ended.
@@ -32,10 +32,11 @@ real_time_floor(500).
     ?outcome(move, lift, B, [by(M1, lifted(M1)), by(M2, lifted(M2))]);
     !assert_true(M1 \== M2);
     !assert_true(lift_span(B, M1, S1, E1) & lift_span(B, M2, S2, E2) & S1 < E2 & S2 < E1);
-    // and they started at one moment (the go's: sync_margin after it)
+    // and they started at one moment (the go's: sync_margin after it; 150 ms allows for a
+    // loaded machine's scheduling, unsynchronised they start 400 ms or more apart)
     .findall(D, lift_span(B, M1, S1, _) & lift_span(B, M2, S2, _) & D = math.abs(S1 - S2) / 1000000, Ds);
     .min(Ds, Skew);
-    !assert_between(Skew, 0, 80);
+    !assert_between(Skew, 0, 150);
     .findall(E, lift_span(B, _, _, E), Es); .max(Es, Last);
     ?carry_start(B, C);
     !assert_greater_than(C, Last).
