@@ -1,14 +1,14 @@
 // teamwork_joint.asl: joint actions (count(A, R, K), K > 1), part of teamwork.asl (included
 // by it). Each item of a joint action is done by K distinct members, one share(Item, J)
 // each (J = 1..K), claimed like an item. With synchronised(A) the K performs of an item
-// happen together: docs/teamwork.md, "Counts".
+// happen together: docs/teamwork.md, "Counts" and "Synchronised joint performs".
 //
 //   member M (holds share J of item I, claim N)   initiator L
 //   tw_ready(T, A, share(I, J), N)       ---->    when every share of I is held and ready:
 //                                        <----    tw_go(T, A, share(I, J), N, At) to each holder
 //   waits until mission time At (sync_margin after the go: the shares start at one moment
-//   however the go messages were delayed), then performs
-//   performs; done: tw_share_done(..., N, V) -->  every share done: the shares' outcomes and
+//   however the go messages were delayed), then performs;
+//   done: tw_share_done(..., N, V)       ---->    every share done: the shares' outcomes and
 //                                                 the item's outcome told to the team
 //   a holder fails, gives up or is lost after the go: every share of I returns to the pool
 //                                        <----    tw_joint_abort(T, A, share(I, J), N): a perform
@@ -29,7 +29,7 @@ tw_sync_margin(50) :- not sync_margin(_) & not tw_floor_ms(_).
 tw_gathering(T, A, I) :-
     tw_synchronised(A) & tw_joint(A, K) & claimed(T, A, share(I, _), _) & not outcome(T, A, I, _) &
     not tw_going(T, A, I) & .count(claimed(T, A, share(I, _), _), C) & C < K.
-tw_gather_ok(T, A, I) :- not tw_synchronised(A).
+tw_gather_ok(_T, A, _I) :- not tw_synchronised(A).
 tw_gather_ok(T, A, I) :- tw_synchronised(A) & not (tw_gathering(T, A, I2) & I2 \== I).
 tw_all_ready(T, A, I) :-
     tw_joint(A, K) &
@@ -40,9 +40,9 @@ tw_all_shares_done(T, A, I) :-
 
 // ---- at the member
 
-// A share of a joint action's item: claimed like an item; the application performs the item
-// itself; the share's outcome is by(Me, Outcome), and the initiator records the item's
-// outcome (the list of the shares') when every share is done.
+// A share of a synchronised action's item: claimed like an item; ready, then the go; performed
+// (the application's perform of the item itself) from the go's moment unless stopped
+// meanwhile; done is told to the initiator, which tells the shares' and the item's outcomes.
 +!tw_do(T, A, share(I, J)) : tw_synchronised(A) <-
     !tw_claim(T, A, share(I, J), G);
     if (G == yes) {
@@ -59,6 +59,9 @@ tw_all_shares_done(T, A, I) :-
         .abolish(tw_holding(T, A, share(I, J), N)); .abolish(tw_go(T, A, share(I, J), N, _));
         .abolish(tw_joint_aborted(T, A, share(I, J), N))
     }.
+// A share of a joint action's item (not synchronised): claimed like an item and performed at
+// once; the share's outcome is by(Me, Outcome), and the initiator records the item's outcome
+// (the list of the shares') when every share is done.
 +!tw_do(T, A, share(I, J)) <-
     !tw_claim(T, A, share(I, J), G);
     if (G == yes) {
