@@ -17,8 +17,8 @@ struct ScenarioOptions {
 
 // Parses the project and installs its environments into `runtime` (before load()). Returns
 // an error text ("" when all is well); `project` is the parsed project.
-std::string prepare_scenario(Runtime& runtime, const std::string& test_file, const ScenarioOptions& options,
-                             MasProject& project);
+std::string prepare_scenario(Runtime& runtime, const std::string& test_file,
+                             const ScenarioOptions& options, MasProject& project);
 
 // .stopMAS from an agent other than `test_agent` does not end the run: the test agent gets
 // the percept mas_stopped(Agent, ExitStatus) (after the call's delay), and every agent goes

@@ -17,7 +17,8 @@ namespace {
 using testing::run_teamd;
 using testing::TempDir;
 
-testing::ProcessResult scenario_teamd_test(std::vector<std::string> args, const std::string& cwd = "") {
+testing::ProcessResult scenario_teamd_test(std::vector<std::string> args,
+                                           const std::string& cwd = "") {
   args.insert(args.begin(), "test");
   return run_teamd(args, -1, SIGTERM, 60000, cwd);
 }
@@ -28,24 +29,25 @@ bool scenario_has_line(const std::string& out, const std::string& pattern) {
 
 TEST(TeamdTestScenario, TheProjectRunsAndItsStopMasReachesTheTest) {
   TempDir dir;
-  dir.write("proj.mas2j", "MAS proj { agents: worker; helper worker.asl [beliefs=\"extra(7)\"]; }\n");
+  dir.write("proj.mas2j",
+            "MAS proj { agents: worker; helper worker.asl [beliefs=\"extra(7)\"]; }\n");
   dir.write("worker.asl",
             "!go.\n"
             "+!go : .my_name(worker) <- .wait(100); +done(42); .stopMAS(50, 3).\n"
             "+!go.\n");
-  const std::string test = dir.write(
-      "scen_test.asl",
-      "{ include(\"test_assert.asl\") }\n"
-      "@[test, mas2j(\"proj.mas2j\"), timeout(10000)]\n"
-      "+!test_final_beliefs <-\n"
-      "    .wait(mas_stopped(worker, S));\n"
-      "    !assert_equals(3, S);\n"
-      "    .send(worker, askOne, done(X), done(X));\n"
-      "    !assert_equals(42, X);\n"
-      "    .send(helper, askOne, extra(E), extra(E));\n"
-      "    !assert_equals(7, E).\n"
-      "@[test, timeout(3000)]\n"
-      "+!test_without_the_project <- .all_names(Ns); !assert_equals([scen_test], Ns).\n");
+  const std::string test =
+      dir.write("scen_test.asl",
+                "{ include(\"test_assert.asl\") }\n"
+                "@[test, mas2j(\"proj.mas2j\"), timeout(10000)]\n"
+                "+!test_final_beliefs <-\n"
+                "    .wait(mas_stopped(worker, S));\n"
+                "    !assert_equals(3, S);\n"
+                "    .send(worker, askOne, done(X), done(X));\n"
+                "    !assert_equals(42, X);\n"
+                "    .send(helper, askOne, extra(E), extra(E));\n"
+                "    !assert_equals(7, E).\n"
+                "@[test, timeout(3000)]\n"
+                "+!test_without_the_project <- .all_names(Ns); !assert_equals([scen_test], Ns).\n");
   auto r = scenario_teamd_test({test});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(scenario_has_line(r.out, "2 passed, 0 failed")) << r.out;
@@ -74,7 +76,9 @@ TEST(TeamdTestScenario, AFailureInAHelperPlanNamesTheFileOnce) {
             "@[test] +!test_helper <- !check(2).\n");
   auto r = scenario_teamd_test({"sub/t.asl"}, dir.path().string());
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_TRUE(scenario_has_line(r.out, "FAIL sub/t.asl:3 test_helper: assert_equals: expected 1 but got 2")) << r.out;
+  EXPECT_TRUE(
+      scenario_has_line(r.out, "FAIL sub/t.asl:3 test_helper: assert_equals: expected 1 but got 2"))
+      << r.out;
 }
 
 }  // namespace
