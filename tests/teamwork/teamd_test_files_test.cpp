@@ -1,5 +1,5 @@
 // The teamwork library's tests written in `teamd test` form (tests/teamwork/asl: cover and
-// missing; tests/teamwork/projects/boxes: counts and item deadlines; the rescue's formation,
+// missing; tests/teamwork/projects/boxes: counts and item deadlines; heavy: synchronised joint performs; the rescue's formation,
 // recognition and scenarios with faults at mission times and message faults; the three-role
 // chain's and the minesweepers' scenarios), run through
 // the real binary: every test passes.
@@ -41,11 +41,33 @@ TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {
   EXPECT_TRUE(has_teamd_totals(r.out, "8 passed, 0 failed")) << r.out;
 }
 
+// Synchronised joint performs: the two lifters of a box lift it together, the carry waits for
+// both, a share failed or a lifter lost halfway stops the partner and both lift again.
+TEST(TeamworkTeamdTests, SynchronisedJointPerforms) {
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/heavy")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "4 passed, 0 failed")) << r.out;
+}
+
 // The three-role team of the property tests: message faults, a fixer lost, the checker lost.
 TEST(TeamworkTeamdTests, ChainScenarios) {
   auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
+}
+
+// Scenarios of the projects themselves (@[test, mas2j(...)]): chain.mas2j as `teamd chain.mas2j`
+// runs it, with faults at mission times; agents/rescue.mas2j on fake NXTs, a doctor lost.
+TEST(TeamworkTeamdTests, ChainProjectScenarios) {
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_project_test.asl")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "4 passed, 0 failed")) << r.out;
+}
+
+TEST(TeamworkTeamdTests, RescueProjectScenariosOnFakeNxts) {
+  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/rescue_project_test.asl")});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(has_teamd_totals(r.out, "2 passed, 0 failed")) << r.out;
 }
 
 // The minesweepers example: its folder on the library path (TEAMD_PATH), as its test says.
