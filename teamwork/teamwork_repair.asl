@@ -31,11 +31,25 @@
 // The percepts are environment-neutral: body_down(Name, Why) when the agent's body (robot,
 // link, simulator) is gone, body_up(Name) when it is back; the NXT bridge adds them beside
 // its own nxt_disconnected / nxt_connected, any other environment may.
+// An environment that stamps the percept with since(Ms), the mission time it saw the body
+// go (the NXT bridge does), is believed over the agent's own timing: the member is lost only
+// if that same outage is still on when the grace ends and began at least the grace before
+// (.nano_time is the same mission clock). A busy agent may perceive a link that came back
+// and dropped again as one change, with no body_up in between; the stamp tells them apart
+// (issue 14: false losses under load).
++body_down(_, Why)[since(T0)] : tw_link_grace(G) & G > 0 <-
+    .wait(body_up(_), G, _);
+    !tw_confirm_lost(T0, G, Why).
 +body_down(_, Why) : tw_link_grace(G) & G > 0 <-
     .wait(body_up(_), G, Waited);
     if (Waited >= G - 1 & not body_up(_) & body_down(_, _)) { !tw_link_lost(Why) }.
 +body_down(_, Why) <-
     if (not body_up(_)) { !tw_link_lost(Why) }.
++!tw_confirm_lost(T0, G, Why) : body_down(_, _)[since(T0)] & not body_up(_) <-
+    .nano_time(Ns);
+    Down = Ns / 1000000 - T0;
+    if (Down >= G) { !tw_link_lost(Why) } else { .wait(G - Down); !tw_confirm_lost(T0, G, Why) }.
++!tw_confirm_lost(_, _, _).
 +!tw_link_lost(Why) <-
     .findall(T, initiator(T, _) & not task_status(T, _) & not tw_left(T), Ts);
     for (.member(T, Ts)) { !leave_team(T, body_down(Why)) }.

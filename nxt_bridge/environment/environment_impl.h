@@ -86,6 +86,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void note(Robot& r, const std::string& key, const std::string& text);
   void on_event(Robot& r, const RobotEvent& e);
   void on_link(Robot& r, const LinkEvent& e);
+  Term body_down_percept(const Robot& r, const std::string& why) const;  // with since(Ms)
 
   // robot_actions.cpp
   void execute(const std::string& agent, const Term& action, ActionCallback done);

@@ -60,17 +60,33 @@ void NxtEnvironment::Impl::post_delivery(Robot& r) {
   });
 }
 
-// On the agent's thread.
+namespace {
+
+// A change of the link's state (nxt_connected, body_down ...), as opposed to a report.
+bool link_change_in(const std::vector<std::pair<bool, Term>>& outbox) {
+  static const AtomId names[] = {intern("nxt_connected"), intern("nxt_disconnected"), intern("body_up"),
+                                 intern("body_down")};
+  for (const auto& change : outbox)
+    for (AtomId name : names)
+      if (change.second.functor() == name) return true;
+  return false;
+}
+
+}  // namespace
+
+// On the agent's thread. Held back while the agent has many events queued, except a link
+// change: the agent's timers (the teamwork library's link_grace) must not overtake it, or a
+// link already back would still look down to the agent when its grace ends.
 void NxtEnvironment::Impl::deliver(Robot& r, Agent& a) {
-  if (a.events().size() > max_agent_events_for_percepts) {
-    a.post_task([weak = weak_from_this(), robot = &r](Agent& again) {  // next cycle
-      if (auto self = weak.lock()) self->deliver(*robot, again);
-    });
-    return;
-  }
   std::vector<std::pair<bool, Term>> changes;
   {
     std::lock_guard lock(mutex_);
+    if (a.events().size() > max_agent_events_for_percepts && !link_change_in(r.outbox)) {
+      a.post_task([weak = weak_from_this(), robot = &r](Agent& again) {  // next cycle
+        if (auto self = weak.lock()) self->deliver(*robot, again);
+      });
+      return;
+    }
     changes.swap(r.outbox);
     r.pending_slot_add.clear();
     r.delivery_posted = false;
@@ -150,6 +166,22 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
       e);
 }
 
+// body_down(Name, Why)[since(Ms)]: Ms is the mission time (the runtime's clock, real time
+// times --speed) at which the bridge saw the link go down; the same for the whole outage
+// (a failed attempt or giving up keeps it). The teamwork library's grace check counts the
+// member lost only if this same outage is still on when the grace ends and began at least
+// the grace before: a link that came back and dropped again meanwhile is a new outage with
+// its own time, even when a busy agent perceives both changes at once (issue 14).
+Term NxtEnvironment::Impl::body_down_percept(const Robot& r, const std::string& why) const {
+  static const AtomId since = intern("since");
+  double at = runtime_->clock().now_ms();
+  if (r.body_down)
+    for (const Term& annot : list_items(r.body_down->annots()))
+      if (annot.functor() == since && annot.arity() == 1 && annot.arg(0).is_number()) at = annot.arg(0).number_value();
+  return with_annots(lit("body_down", {str(r.b.name), str(why)}),
+                     Term::list({Term::structure(since, {Term::number(std::floor(at))})}));
+}
+
 void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
   if (stopping_) return;
   std::vector<ActionCallback> fail_waiters;
@@ -173,7 +205,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         r.connected_percept = false;
         r.failure_reported = true;
         replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-        replace(r, r.body_down, lit("body_down", {str(r.b.name), str(e.reason)}));
+        replace(r, r.body_down, body_down_percept(r, e.reason));
         if (r.b.profile == ProfileKind::legacy) fail_waiters.swap(r.legacy_search_waiters);
         break;
       case LinkState::connect_failed:
@@ -189,7 +221,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         if (!r.failure_reported) {
           r.failure_reported = true;
           replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-          replace(r, r.body_down, lit("body_down", {str(r.b.name), str(e.reason)}));
+          replace(r, r.body_down, body_down_percept(r, e.reason));
         }
         break;
       case LinkState::gave_up: {
@@ -200,7 +232,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
         r.connected_percept = false;
         replace(r, r.disconnected, lit("nxt_disconnected", {str(r.b.name), str(why)}));
-        replace(r, r.body_down, lit("body_down", {str(r.b.name), str(why)}));
+        replace(r, r.body_down, body_down_percept(r, why));
         fail_waiters.swap(r.legacy_search_waiters);
         give_up_exit = r.b.exit_on_give_up;
         poke = true;

@@ -1,6 +1,7 @@
 // Test helpers: misbehaving robots written with raw sockets on 127.0.0.1 (teamd profile), for
 // the mission and soak tests. OneShotRobot comes back on a killed fake's port only to say
-// HELLO and one bad frame, then never again; PingFlooder floods PINGs and reads nothing.
+// HELLO and one bad frame, then never again; PingFlooder floods PINGs and reads nothing;
+// ScriptedRobot follows a timetable of connections (when to say HELLO, when to hang up).
 #pragma once
 
 #include <arpa/inet.h>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <string>
 #include <thread>
 #include <utility>
@@ -121,6 +123,99 @@ class PingFlooder {
   std::thread thread_;
   std::atomic<bool> quit_{false};
   std::atomic<long> connections_{0};
+};
+
+// Accepts connections one after another and plays one Visit per connection: HELLO at
+// `hello_ms` after the first hang-up (or at once, before it), then keeps the link (reading
+// what teamd writes, a PING every 300 ms so teamd's heartbeat hears it) until `close_ms` after
+// the first hang-up, then closes. The first visit's close_ms counts from its HELLO; that
+// close is the first hang-up (t0). A negative close_ms keeps the link until the end. After
+// the last visit the listener closes: connections are refused from then on.
+class ScriptedRobot {
+ public:
+  struct Visit {
+    double hello_ms = 0, close_ms = -1;
+  };
+  ScriptedRobot(std::string name, std::vector<Visit> visits) : name_(std::move(name)), visits_(std::move(visits)) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(fd_, 4) != 0 ||
+        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len) != 0)
+      return;
+    url_ = "tcp://127.0.0.1:" + std::to_string(ntohs(a.sin_port));
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~ScriptedRobot() {
+    quit_ = true;
+    if (thread_.joinable()) thread_.join();
+    if (fd_ >= 0) ::close(fd_);
+  }
+  const std::string& url() const { return url_; }
+  int visits_played() const { return played_.load(); }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double since_t0_ms() const {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0_).count();
+  }
+  void serve() {
+    for (std::size_t i = 0; i < visits_.size() && !quit_; ++i) {
+      pollfd l{fd_, POLLIN, 0};
+      while (!quit_ && ::poll(&l, 1, 20) == 0) {
+      }
+      if (quit_) return;
+      const int link = ::accept(fd_, nullptr, nullptr);
+      if (link < 0) return;
+      if (i + 1 == visits_.size()) ::close(std::exchange(fd_, -1));  // never again after this one
+      const Visit v = visits_[i];
+      const auto due = [&](double ms) { return i == 0 ? false : since_t0_ms() >= ms; };
+      while (!quit_ && i > 0 && !due(v.hello_ms)) drain(link, 10);
+      send(link, "HELLO " + name_ + " doctor 1 7");
+      ++played_;
+      const auto hello = Clock::now();
+      auto ping = Clock::now();
+      int n = 0;
+      for (;;) {
+        if (quit_) break;
+        if (i == 0 && v.close_ms >= 0 &&
+            std::chrono::duration<double, std::milli>(Clock::now() - hello).count() >= v.close_ms) {
+          t0_ = Clock::now();
+          break;
+        }
+        if (i > 0 && v.close_ms >= 0 && due(v.close_ms)) break;
+        if (Clock::now() - ping >= std::chrono::milliseconds(300)) {
+          send(link, "PING " + std::to_string(++n));
+          ping = Clock::now();
+        }
+        if (!drain(link, 10)) break;
+      }
+      ::close(link);
+    }
+  }
+  // Reads and drops what teamd wrote, waiting up to `ms`; false when teamd closed the link.
+  static bool drain(int link, int ms) {
+    pollfd p{link, POLLIN, 0};
+    if (::poll(&p, 1, ms) <= 0) return true;
+    char buf[512];
+    return ::recv(link, buf, sizeof buf, 0) > 0;
+  }
+  static void send(int link, const std::string& text) {
+    std::vector<std::uint8_t> out;
+    nxt::encode_message(text, nxt::robot_max_payload, out);
+    (void)::send(link, out.data(), out.size(), MSG_NOSIGNAL);
+  }
+
+  std::string name_;
+  std::vector<Visit> visits_;
+  int fd_ = -1;
+  std::string url_;
+  std::thread thread_;
+  std::atomic<bool> quit_{false};
+  std::atomic<int> played_{0};
+  Clock::time_point t0_ = Clock::now();
 };
 
 }  // namespace teamd::mission_testing
