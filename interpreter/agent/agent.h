@@ -41,6 +41,9 @@ struct AgentSettings {
   // Longest string and longest list `.concat` may build (string doubling, list growth).
   std::size_t max_string_bytes = std::size_t{64} << 20;
   std::size_t max_list_length = 10'000'000;
+  // Largest term a step may build, as a walk sees it (Term::size(): shared parts counted
+  // each time): f(T, T) doubled 64 times is 64 nodes in memory, 2^64 to print or compare.
+  std::size_t max_term_size = 50'000'000;
   // Largest message content a .send or .broadcast may carry, in approximate bytes (16 per
   // term node plus the bytes of strings and atom names); the sender's step fails beyond it.
   std::size_t max_message_bytes = std::size_t{16} << 20;

@@ -46,6 +46,9 @@ class AgentHost {
   // Starts an environment action; `done` is called (from any thread) when it ends.
   virtual void execute_action(Agent& agent, const Term& action, ActionCallback done) = 0;
   virtual void stop_mas(int exit_code) = 0;
+  // An intention of `agent` was dropped by a per-agent budget (`error`, e.g. loop_limit)
+  // that no failure plan handled: the runtime ends such a run with status 6.
+  virtual void budget_exceeded(const Agent& agent, AtomId error) { (void)agent, (void)error; }
   // .stopMAS(Deadline) as Jason's stopAgs: every agent gets the event
   // +jag_shutting_down(Deadline), and the MAS stops `deadline_ms` later. Default: at once.
   virtual void stop_mas_after(int exit_code, double deadline_ms) {

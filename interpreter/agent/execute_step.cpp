@@ -3,6 +3,7 @@
 
 #include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
+#include "agent/budgets.h"
 #include "logic/unify.h"
 #include "program/plan_as_term.h"
 #include "terms/plan_term.h"
@@ -59,6 +60,10 @@ bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
   if (!means) return true;
   const Step* step = means->current_step();
   if (!step) return true;  // finished plan: ClrInt pops it
+  if (auto too_big = step_term_too_big(*step, means->env, agent_.settings_.max_term_size)) [[unlikely]] {
+    generate_goal_deletion(intention, std::move(*too_big));
+    return false;
+  }
   switch (step->kind) {
     case StepKind::action: return run_action(intention, *means, *step);
     case StepKind::internal_action: return run_internal_action(intention, *means, *step);

@@ -2,6 +2,7 @@
 // plan, with error annotations; otherwise the intention is dropped with Jason's warning.
 #include <algorithm>
 
+#include "agent/budgets.h"
 #include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
 #include "terms/term_print.h"
@@ -21,18 +22,36 @@ bool has_annot_functor(const Term& annots, AtomId functor) {
 
 // At most 2,000 bytes of a term's text in an error report (cut at a character boundary): a
 // runaway's 64 MiB string printed whole took longer than the runaway (issue 14).
-std::string shown(std::string text) {
-  constexpr std::size_t max_shown = 2000;
-  if (text.size() <= max_shown) return text;
-  std::size_t cut = max_shown;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+constexpr std::size_t max_shown = 2000;
+std::string shown(std::string text, const char* more = nullptr) {
+  if (text.size() <= max_shown && !more) return text;
+  std::size_t cut = std::min(max_shown, text.size());
+  while (cut > 0 && cut < text.size() && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
   const std::size_t size = text.size();
   text.resize(cut);
-  return text + "... (" + std::to_string(size) + " bytes)";
+  return text + "... (" + (more ? std::string(more) : std::to_string(size) + " bytes") + ")";
+}
+
+// A term's text for a report: printing stops soon after 2,000 bytes, so a term that shares
+// its parts (2^64 nodes to walk in 64 in memory) is reported in time too.
+template <typename Printed>
+std::string shown_term(const Printed& t, std::uint32_t nodes) {
+  std::string text;
+  bool cut = false;
+  {
+    PrintCap cap(max_shown + 1);
+    text = to_string(t);
+    cut = cap.cut();
+  }
+  if (!cut) return shown(std::move(text));
+  const std::string n = nodes == Term::max_size ? "more than " + std::to_string(Term::max_size)
+                                                : std::to_string(nodes);
+  return shown(std::move(text), ("a term of " + n + " nodes").c_str());
 }
 
 // Jason's Intention.toString: "intention N: " and one line per intended means, top first.
 std::string describe(Intention& intention) {
+  PrintCap cap(max_shown + 1);  // each term's text (trigger, unifier) cut there
   std::string out = "intention " + std::to_string(intention.id) + ": ";
   for (auto it = intention.stack.rbegin(); it != intention.stack.rend(); ++it)
     out += "\n    " + shown(jason_means_text(**it));
@@ -118,13 +137,14 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
   }
   Trigger reported = top.trigger;
   reported.literal = add_failure_annots(reported.literal, failure, code, pos);
-  agent_.print("No failure event was generated for " + shown(to_string(reported)) + "\n" +
+  agent_.print("No failure event was generated for " + shown_term(reported, reported.literal.size()) + "\n" +
                describe(*intention));
   if (!failure.message.empty() && failure.error != intern("test_goal_failed") &&
       failure.error != intern("constraint_failed"))
     agent_.print((code.is_literal() && is_internal_action_name(code.functor()) ? "Error in internal action '" : "Error in '") +
-                 shown(to_string(code)) + "'" + (top.plan ? " (" + jason_position(*top.plan, pos) + ")" : std::string()) +
+                 shown_term(code, code.size()) + "'" + (top.plan ? " (" + jason_position(*top.plan, pos) + ")" : std::string()) +
                  ": " + shown(failure.message));
+  if (auto budget = budget_of(failure)) agent_.host().budget_exceeded(agent_, *budget);
   agent_.drop_intention(intention);
 }
 

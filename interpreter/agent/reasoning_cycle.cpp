@@ -240,6 +240,7 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     agent_.print("Error: event " + to_string(event.trigger) + " dropped, plan " + to_string(option.plan->label) +
                  " (" + to_string(option.plan->pos) + ") not started: more than " +
                  std::to_string(agent_.settings_.max_intentions) + " intentions (max_intentions)");
+    agent_.host().budget_exceeded(agent_, intern("intention_limit"));
     agent_.recycle(std::move(means));
     return;
   }

@@ -17,6 +17,7 @@
 
 #include "mas/message_faults.h"
 #include "mas/project_check.h"
+#include "mas/budget_report.h"
 #include "mas/scheduler.h"
 #include "mas/stall_report.h"
 #include "stdlib/stdlib.h"
@@ -44,6 +45,7 @@ struct Runtime::Impl {
   asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
   Scheduler<Agent*> scheduler;
   std::unique_ptr<MessageFaults> faults;  // --message-faults: delay, reorder, duplicate, drop
+  BudgetReport budgets;                   // intentions dropped by a per-agent budget, unhandled
 };
 
 Runtime::Runtime(RuntimeOptions options)
@@ -141,6 +143,7 @@ Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings sett
                          : key == "max_intentions"    ? &settings.max_intentions
                          : key == "max_string_bytes"  ? &settings.max_string_bytes
                          : key == "max_list_length"   ? &settings.max_list_length
+                         : key == "max_term_size"     ? &settings.max_term_size
                                                         : nullptr;
     const bool query = key == "max_query_steps" || key == "max_query_size";
     if (!limit && !query) continue;  // Jason's own options, and free ones
@@ -298,8 +301,14 @@ int Runtime::run() {
   signals.cancel();
   if (environment_) environment_->stop();
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) stdout_failed();
-  return exit_code_.load() == 0 && stdout_failed_ ? 1 : exit_code_.load();
+  const int status = exit_code_.load() == 0 && stdout_failed_ ? 1 : exit_code_.load();
+  // A budget that ended an intention unhandled: one line per agent, and status 6 for a run
+  // that would end 0 (a MAS budget's or a signal's status stays).
+  for (const std::string& line : impl_->budgets.lines()) std::fprintf(stderr, "%s\n", line.c_str());
+  return status == 0 && !impl_->budgets.empty() ? budget_exit_status : status;
 }
+
+void Runtime::budget_exceeded(const Agent& agent, AtomId error) { impl_->budgets.record(agent.name(), error); }
 
 void Runtime::stdout_failed() {
   if (stdout_failed_.exchange(true)) return;

@@ -88,6 +88,7 @@ class Runtime final : public AgentHost {
   void execute_action(Agent& agent, const Term& action, ActionCallback done) override;
   void stop_mas(int exit_code) override { stop(exit_code); }
   void stop_mas_after(int exit_code, double deadline_ms) override;
+  void budget_exceeded(const Agent& agent, AtomId error) override;  // the run ends 6 (budget_report.cpp)
   std::string project_folder() const override;
   void df_register(const std::string& agent, const std::string& service) override;
   void df_deregister(const std::string& agent, const std::string& service) override;

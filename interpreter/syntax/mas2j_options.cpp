@@ -19,10 +19,11 @@ std::string text_of(const Term& v) {
 // teamd's own options, read by the runtime (interpreter/mas/runtime.cpp), and the NXT
 // bridge's, all named nxt or nxt_* (nxt_bridge/environment/robot_binding.cpp checks those).
 bool teamd_option(std::string_view key) {
-  static constexpr std::array<std::string_view, 12> keys{
+  static constexpr std::array<std::string_view, 13> keys{
       "plans_from",     "trusted_plan_sources", "max_loop_iterations", "max_mailbox",
       "max_events",     "max_message_bytes",    "max_intention_depth", "max_query_steps",
-      "max_query_size", "max_intentions",       "max_string_bytes",    "max_list_length"};
+      "max_query_size", "max_intentions",       "max_string_bytes",    "max_list_length",
+      "max_term_size"};
   if (key == "nxt" || key.starts_with("nxt_")) return true;
   for (std::string_view k : keys)
     if (k == key) return true;

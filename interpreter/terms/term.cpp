@@ -113,10 +113,19 @@ bool all_ground(std::span<const Term> terms) {
   return true;
 }
 
+// The walk size of a node with these parts: 1 + their sizes, saturating (Term::size()).
+// `annots` (a structure's) count unless empty.
+std::uint32_t walk_size(std::span<const Term> parts, const Term* annots = nullptr) {
+  std::uint64_t n = 1;
+  for (const Term& t : parts) n += t.size();
+  if (annots && !annots->is_nil()) n += annots->size();
+  return n >= Term::max_size ? Term::max_size : static_cast<std::uint32_t>(n);
+}
+
 }  // namespace
 
-Term::Term(TermKind kind, const Node* node) noexcept
-    : kind_(kind), aux_(0), bits_(reinterpret_cast<std::uint64_t>(node)) {}
+Term::Term(const Node* node, TermKind kind, std::uint32_t size) noexcept
+    : kind_(kind), aux_(size), bits_(reinterpret_cast<std::uint64_t>(node)) {}
 
 // Freeing a node frees its children, whose destructors would recurse: a million-element
 // list would overflow the stack. Nodes freed while one is being freed are queued instead
@@ -150,11 +159,12 @@ Term Term::number(double value) noexcept {
 Term Term::string(std::string_view text) {
   auto node = new_node<StringNode>();
   node->text = std::string(text);
-  return Term(TermKind::string, node.release());
+  return Term(node.release(), TermKind::string, 1);
 }
 
 Term Term::structure_moving(AtomId functor, std::span<Term> args, Term annots, bool negated) {
   if (args.empty() && annots.is_nil() && !negated) return atom(functor);
+  const std::uint32_t size = walk_size(args, &annots);
   auto [node, slots] = new_struct_node(static_cast<std::uint32_t>(args.size()));
   node->functor = functor;
   node->negated = negated;
@@ -162,11 +172,12 @@ Term Term::structure_moving(AtomId functor, std::span<Term> args, Term annots, b
   node->has_expr = any_expr(args) || annots.has_expr();
   for (std::size_t i = 0; i < args.size(); ++i) new (&slots[i]) Term(std::move(args[i]));
   node->annots = std::move(annots);
-  return Term(TermKind::structure, node);
+  return Term(node, TermKind::structure, size);
 }
 
 Term Term::structure(AtomId functor, std::span<const Term> args, Term annots, bool negated) {
   if (args.empty() && annots.is_nil() && !negated) return atom(functor);
+  const std::uint32_t size = walk_size(args, &annots);
   auto [node, slots] = new_struct_node(static_cast<std::uint32_t>(args.size()));
   node->functor = functor;
   node->negated = negated;
@@ -174,7 +185,7 @@ Term Term::structure(AtomId functor, std::span<const Term> args, Term annots, bo
   node->has_expr = any_expr(args) || annots.has_expr();
   for (std::size_t i = 0; i < args.size(); ++i) new (&slots[i]) Term(args[i]);
   node->annots = std::move(annots);
-  return Term(TermKind::structure, node);
+  return Term(node, TermKind::structure, size);
 }
 
 Term Term::structure(AtomId functor, std::vector<Term> args, Term annots, bool negated) {
@@ -182,12 +193,14 @@ Term Term::structure(AtomId functor, std::vector<Term> args, Term annots, bool n
 }
 
 Term Term::cons(Term head, Term tail) {
+  const std::uint64_t n = std::uint64_t{1} + head.size() + tail.size();
+  const std::uint32_t size = n >= Term::max_size ? Term::max_size : static_cast<std::uint32_t>(n);
   auto node = new_node<ConsNode>();
   node->ground = head.is_ground() && tail.is_ground();
   node->has_expr = head.has_expr() || tail.has_expr();
   node->head = std::move(head);
   node->tail = std::move(tail);
-  return Term(TermKind::cons, node.release());
+  return Term(node.release(), TermKind::cons, size);
 }
 
 Term Term::list(std::span<const Term> items, Term tail) {
@@ -201,6 +214,7 @@ Term Term::expr(Op op, std::vector<Term> operands, AtomId function) {
 }
 
 Term Term::expr_moving(Op op, std::span<Term> operands, AtomId function) {
+  const std::uint32_t size = walk_size(operands);
   ExprNode* node = new_expr_node(static_cast<std::uint32_t>(operands.size()));
   node->op = op;
   node->function = function;
@@ -208,7 +222,7 @@ Term Term::expr_moving(Op op, std::span<Term> operands, AtomId function) {
   node->has_expr = true;
   Term* slots = node->operands();
   for (std::size_t i = 0; i < operands.size(); ++i) new (&slots[i]) Term(std::move(operands[i]));
-  return Term(TermKind::expr, node);
+  return Term(node, TermKind::expr, size);
 }
 
 std::vector<Term> list_items(const Term& list, Term* tail) {

@@ -1,5 +1,6 @@
 // Immutable AgentSpeak terms: a 16-byte value (kind, small payload, or a pointer to a
 // shared, reference-counted node). Copying a term copies a pointer; sub-terms are shared.
+// Each term knows its size as a walk sees it (size()): shared sub-terms count every time.
 // Thread-safe to share across threads (atomic reference counts, nodes never change).
 // The accessors and reference counting are inline: unification and resolution call them
 // for every sub-term.
@@ -148,6 +149,12 @@ class Term {
   inline AtomId function() const noexcept;  // for Op::call
   inline std::span<const Term> operands() const noexcept;
 
+  // Nodes a walk (print, unify, copy, compare, hash) visits: 1 for an atom, number or
+  // variable, 1 + the sizes of the parts for the others, shared parts counted each time
+  // they are reached, so f(T, T) is 2 * size(T) + 1. Saturates at max_size; O(1).
+  static constexpr std::uint32_t max_size = 0xffffffffu;
+  std::uint32_t size() const noexcept { return has_node() ? aux_ : 1; }
+
   // Identity of the representation: same node or same payload (no deep compare).
   bool same_as(const Term& other) const noexcept {
     return kind_ == other.kind_ && bits_ == other.bits_ && aux_ == other.aux_;
@@ -156,7 +163,9 @@ class Term {
  private:
   Term(TermKind kind, std::uint32_t aux, std::uint64_t bits) noexcept
       : kind_(kind), aux_(aux), bits_(bits) {}
-  explicit Term(TermKind kind, const Node* node) noexcept;
+  // A node-kind term; `size` is its walk size (kept in aux_, which only variables use). The
+  // node comes first: Term(kind, 0, id) must stay the payload constructor.
+  Term(const Node* node, TermKind kind, std::uint32_t size) noexcept;
   bool has_node() const noexcept { return kind_ >= TermKind::string; }
   const Node* node() const noexcept { return reinterpret_cast<const Node*>(bits_); }
   inline const StructNode& as_struct() const noexcept;
@@ -166,7 +175,7 @@ class Term {
   static void destroy(const Node* node, TermKind kind) noexcept;
 
   TermKind kind_;
-  std::uint32_t aux_;
+  std::uint32_t aux_;    // a variable's name; a node's walk size (size())
   std::uint64_t bits_;  // AtomId, var index, double bits, or node pointer
 };
 

@@ -335,7 +335,21 @@ std::string format_number(double value) {
   return java_double(value);
 }
 
+static thread_local std::size_t term_print_cap = static_cast<std::size_t>(-1);  // PrintCap
+static thread_local bool term_print_cut = false;
+
+PrintCap::PrintCap(std::size_t max_bytes) : previous_(term_print_cap) {
+  term_print_cap = max_bytes;
+  term_print_cut = false;
+}
+PrintCap::~PrintCap() { term_print_cap = previous_; }
+bool PrintCap::cut() const { return term_print_cut; }
+
 void print_term(std::string& out, const Term& t) {
+  if (out.size() >= term_print_cap) [[unlikely]] {
+    term_print_cut = true;
+    return;
+  }
   // Structures nest one C++ frame per level: past max_print_depth the rest prints as "...",
   // so a term built a million levels deep at run time prints instead of overflowing the stack.
   thread_local std::size_t depth = 0;

@@ -2,6 +2,7 @@
 // Jason's line by line: `f(a,"s",2.5,[1,2])[source(self)]`, integral numbers as longs.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "terms/term.h"
@@ -32,6 +33,21 @@ class SourceForm {
  private:
   bool previous_;
   bool previous_numbered_;
+};
+
+// While one of these lives (on this thread), print_term stops adding to a string that holds
+// `max_bytes` already: a term that shares its parts (f(T, T) doubled 64 times) prints in time
+// proportional to the text kept, not to its size (Term::size()). Error reports use it.
+class PrintCap {
+ public:
+  explicit PrintCap(std::size_t max_bytes);
+  ~PrintCap();
+  PrintCap(const PrintCap&) = delete;
+  PrintCap& operator=(const PrintCap&) = delete;
+  bool cut() const;  // something was left out since this cap began
+
+ private:
+  std::size_t previous_;
 };
 
 // Java's Double.toString, except that integral values print as longs (Jason's rule).

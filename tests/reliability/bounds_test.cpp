@@ -29,7 +29,7 @@ TEST(RuleRecursion, p_implies_p_is_an_error_of_the_querying_intention) {
   const auto start = WallClock::now();
   const MasRun run = run_agents({{"bob", std::string("p :- p.\n!t.\n+!t <- ?p.\n") + ticker}},
                                 test_options(settings));
-  EXPECT_EQ(run.status, 0) << run.text();
+  EXPECT_EQ(run.status, 6) << run.text();  // a budget dropped an intention, unhandled
   EXPECT_LT(seconds_since(start), 30);
   // The agent (the output's [bob] prefix), the plan (+!t) and the line (3) are named.
   EXPECT_TRUE(run.has("No failure event was generated for +!t")) << run.text();
@@ -104,7 +104,7 @@ TEST(RunawayLoop, while_true_fails_after_max_loop_iterations_and_others_keep_run
   const MasRun run = run_agents(
       {{"bob", std::string("!spin.\n+!spin <- while (true) { X = 1 }.\n") + ticker}},
       test_options(settings));
-  EXPECT_EQ(run.status, 0) << run.text();
+  EXPECT_EQ(run.status, 6) << run.text();  // a budget dropped an intention, unhandled
   const long error = run.find("while loop at bob.asl:2:11 exceeded 10000 iterations");
   EXPECT_GE(error, 0) << run.text();
   EXPECT_TRUE(run.has("No failure event was generated for +!spin")) << run.text();

@@ -56,9 +56,13 @@ TEST(Budgets, string_doubling_ends_with_an_error_naming_agent_plan_and_line) {
   MissionDir dir;
   const std::string asl = dir.write("doubler.asl", "!d(\"ab\").\n+!d(S) <- .concat(S, S, T); !d(T).\n");
   const Ran run = run_teamd({asl, "--max-time", "60"});
-  // No failure plan handled it: the run ends by itself, and (as every unhandled step error,
-  // as in Jason) with status 0; the agent's output names the agent, the plan and the line.
-  EXPECT_EQ(run.status, 0) << text(run);
+  // No failure plan handled it: the intention is dropped as Jason drops a failed one, the
+  // run ends by itself with status 6 (a budget hit, unhandled) and a line naming the agent;
+  // the agent's output names the agent, the plan and the line.
+  EXPECT_EQ(run.status, 6) << text(run);
+  EXPECT_NE(run.err.find("teamd: agent doubler: 1 intention dropped by a budget, no failure plan (string_too_long 1)"),
+            std::string::npos)
+      << text(run);
   EXPECT_NE(run.out.find("[doubler] No failure event was generated for +!d("), std::string::npos) << text(run);
   EXPECT_NE(run.out.find("(file:doubler.asl:2): .concat: the string would be longer than 67108864 bytes (max_string_bytes)"),
             std::string::npos)
@@ -70,7 +74,7 @@ TEST(Budgets, list_doubling_by_concat_ends_at_max_list_length) {
   dir.write("lists.asl", "!g([1]).\n+!g(L) <- .concat(L, L, M); !g(M).\n");
   const std::string mas2j = dir.write("lists.mas2j", "MAS lists { agents: lists [max_list_length=1000]; }\n");
   const Ran run = run_teamd({mas2j, "--max-time", "30"});
-  EXPECT_EQ(run.status, 0) << text(run);
+  EXPECT_EQ(run.status, 6) << text(run);
   EXPECT_NE(run.out.find("(file:lists.asl:2): .concat: the list would have more than 1000 elements (max_list_length)"),
             std::string::npos)
       << text(run);
@@ -86,6 +90,38 @@ TEST(Budgets, a_budget_a_failure_plan_handles_keeps_status_0) {
   EXPECT_EQ(run.status, 0) << text(run);
   EXPECT_NE(run.out.find("[lists] handled list_too_long at line 2"), std::string::npos) << text(run);
   EXPECT_EQ(run.out.find("No failure event was generated"), std::string::npos) << text(run);
+  EXPECT_EQ(run.err.find("dropped by a budget"), std::string::npos) << text(run);
+}
+
+// Status 6 is for budgets only: an ordinary unhandled failure (Jason's behaviour) keeps 0;
+// each agent that hit budgets gets one line, its budgets counted; a MAS budget's status
+// (--max-time 124) is not replaced.
+TEST(Budgets, an_unhandled_budget_ends_the_run_with_status_6_and_a_line_per_agent) {
+  MissionDir dir;
+  dir.write("loops.asl", "!w(1). !w(2). !w(3).\n+!w(_) <- while (true) { .print(x) }.\n");
+  dir.write("deep.asl", "!r(0).\n+!r(N) <- ?p(N).\np(N) :- p(N + 1).\n");
+  dir.write("plain.asl", "!f.\n+!f <- .fail.\n");
+  const std::string mas2j = dir.write("six.mas2j",
+                                      "MAS six { agents: loops [max_loop_iterations=100, verbose=0]; "
+                                      "deep [max_query_size=10000]; plain; }\n");
+  const Ran run = run_teamd({mas2j, "--max-time", "30"});
+  EXPECT_EQ(run.status, 6) << text(run);
+  EXPECT_NE(run.err.find("teamd: agent loops: 3 intentions dropped by a budget, no failure plan (loop_limit 3)"),
+            std::string::npos)
+      << text(run);
+  EXPECT_NE(run.err.find("teamd: agent deep: 1 intention dropped by a budget, no failure plan (query_limit 1)"),
+            std::string::npos)
+      << text(run);
+  EXPECT_EQ(run.err.find("teamd: agent plain:"), std::string::npos) << text(run);
+  MissionDir plain_dir;
+  const Ran plain = run_teamd({plain_dir.write("plain.asl", "!f.\n+!f <- .fail.\n"), "--max-time", "30"});
+  EXPECT_EQ(plain.status, 0) << text(plain);
+  MissionDir timed;
+  timed.write("late.asl", "!w. !s.\n+!w <- while (true) { .print(x) }.\n+!s <- .wait(100000).\n");
+  const Ran late = run_teamd(
+      {timed.write("late.mas2j", "MAS late { agents: late [max_loop_iterations=10, verbose=0]; }\n"), "--max-time", "2"});
+  EXPECT_EQ(late.status, 124) << text(late);
+  EXPECT_NE(late.err.find("(loop_limit 1)"), std::string::npos) << text(late);
 }
 
 TEST(Budgets, an_intention_bomb_hits_max_events_or_max_intentions_and_teamd_stays_up) {
