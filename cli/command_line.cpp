@@ -34,7 +34,8 @@ constexpr const char* kFooter =
     "teamd FILE [options] is teamd run FILE [options]. `teamd --help-all` lists every subcommand's options.\n"
     "Exit status of a run: 0 after .stopMAS (or its ExitValue) or when nothing can happen any more, 1 when\n"
     "stdout cannot be written, 2 on bad input, 4 when --max-memory is exceeded, 5 when intentions wait\n"
-    "for what nothing can bring, 124 at --max-time, 129/130/143 on SIGHUP/SIGINT/SIGTERM.\n"
+    "for what nothing can bring, 6 when an agent's budget (max_term_size, max_loop_iterations ...) dropped\n"
+    "an intention no failure plan handled, 124 at --max-time, 129/130/143 on SIGHUP/SIGINT/SIGTERM.\n"
     "TEAMD_PATH (colon-separated folders) is searched for include()d files before teamd's own library.";
 
 std::optional<double> whole_number(const std::string& text) {
