@@ -37,6 +37,10 @@ class EnvironmentHost {
   virtual void clear_percept(const std::string& agent, const std::string& key) = 0;
   // Changes queued for `agent` and not yet taken.
   virtual std::size_t pending_percepts(const std::string& agent) const = 0;
+  // The changes queued for `agent` so far reach it even while it has many events pending:
+  // a change of state its timers must not overtake (a body or link going down or coming
+  // back, whose grace the agent times).
+  virtual void deliver_promptly(const std::string& agent) = 0;
 
   // `task` at mission time `mission_ms` on the runtime's executor, which also runs the
   // environment's own asynchronous work (sockets, timers).

@@ -53,20 +53,26 @@ void PerceptQueues::post_delivery(const std::string& agent) {
   queues_.erase(agent);
 }
 
+void PerceptQueues::deliver_promptly(const std::string& agent) {
+  std::lock_guard lock(mutex_);
+  if (auto q = queues_.find(agent); q != queues_.end() && !q->second.changes.empty()) q->second.prompt = true;
+}
+
 // On the agent's thread.
 void PerceptQueues::deliver(const std::string& agent, Agent& a) {
-  if (a.events().size() > max_events_) {
-    a.post_task([this, agent](Agent& again) { deliver(agent, again); });  // next cycle
-    return;
-  }
   std::vector<std::pair<bool, Term>> changes;
   {
     std::lock_guard lock(mutex_);
     auto q = queues_.find(agent);
     if (q == queues_.end()) return;
+    if (a.events().size() > max_events_ && !q->second.prompt) {
+      a.post_task([this, agent](Agent& again) { deliver(agent, again); });  // next cycle
+      return;
+    }
     changes.swap(q->second.changes);
     q->second.pending_set.clear();
     q->second.posted = false;
+    q->second.prompt = false;
   }
   const Term source = Term::structure(atoms::source, {Term::atom(atoms::percept)});
   for (const auto& [adding, literal] : changes) {

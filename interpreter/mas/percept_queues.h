@@ -38,6 +38,8 @@ class PerceptQueues {
   void clear(const std::string& agent, const std::string& key);
   // Changes queued for the agent and not yet taken.
   std::size_t pending(const std::string& agent) const;
+  // What is queued for the agent now is delivered at its next cycle whatever its events.
+  void deliver_promptly(const std::string& agent);
   // Drops everything queued (the MAS stops: no more deliveries).
   void close();
 
@@ -47,6 +49,7 @@ class PerceptQueues {
     std::map<std::string, Term> values;          // the keyed percepts, as the agent will see them
     std::map<std::string, std::size_t> pending_set;  // key -> its add in `changes`
     bool posted = false;
+    bool prompt = false;  // deliver_promptly: past the back-pressure
   };
   void change(const std::string& agent, bool add, const Term& literal, const std::string* key);
   void post_delivery(const std::string& agent);

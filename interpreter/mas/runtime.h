@@ -80,6 +80,7 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   void clear_percept(const std::string& agent, const std::string& key) override;
   // Percept changes queued for the agent, not yet taken.
   std::size_t pending_percepts(const std::string& agent) const override;
+  void deliver_promptly(const std::string& agent) override;
   // Runs `task` on the agent's thread (any thread may call).
   bool post_to_agent(const std::string& agent, std::function<void(Agent&)> task);
   Agent* find_agent(const std::string& name);
@@ -101,6 +102,7 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   void execute_action(Agent& agent, const Term& action, ActionCallback done) override;
   void stop_mas(int exit_code) override { stop(exit_code); }
   void stop_mas_after(int exit_code, double deadline_ms) override;
+  void budget_exceeded(const Agent& agent, AtomId error) override;  // the run ends 6 (budget_report.cpp)
   std::string project_folder() const override;
   void df_register(const std::string& agent, const std::string& service) override;
   void df_deregister(const std::string& agent, const std::string& service) override;

@@ -32,6 +32,7 @@ struct Robot {
   RobotState state = RobotState::connecting;
   bool connected_percept = false;
   bool failure_reported = false;  // nxt_disconnected told since the last connect
+  double down_since_ms = -1;       // mission time the current outage began (body_down's since), -1 while up
   bool first_failure_logged = false;
   bool search_ended = false;
   std::set<int> found_keys;        // distinct FOUND keys so far, at most b.max_found
@@ -79,6 +80,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void note(Robot& r, const std::string& key, const std::string& text);
   void on_event(Robot& r, const RobotEvent& e);
   void on_link(Robot& r, const LinkEvent& e);
+  Term body_down_percept(Robot& r, const std::string& why) const;  // with since(Ms)
 
   // robot_actions.cpp
   void execute(const std::string& agent, const Term& action, ActionCallback done);

@@ -98,6 +98,19 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
       e);
 }
 
+// body_down(Name, Why)[since(Ms)]: Ms is the mission time (the runtime's clock, real time
+// times --speed) at which the bridge saw the link go down; the same for the whole outage
+// (a failed attempt or giving up keeps it). The teamwork library's grace check counts the
+// member lost only if this same outage is still on when the grace ends and began at least
+// the grace before: a link that came back and dropped again meanwhile is a new outage with
+// its own time, even when a busy agent perceives both changes at once (issue 14).
+Term NxtEnvironment::Impl::body_down_percept(Robot& r, const std::string& why) const {
+  static const AtomId since = intern("since");
+  if (r.down_since_ms < 0) r.down_since_ms = std::floor(host_->clock().now_ms());
+  return with_annots(lit("body_down", {str(r.b.name), str(why)}),
+                     Term::list({Term::structure(since, {Term::number(r.down_since_ms)})}));
+}
+
 void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
   if (stopping_) return;
   std::vector<ActionCallback> fail_waiters;
@@ -109,6 +122,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         r.state = RobotState::connected;
         clear(r, "nxt_disconnected");
         clear(r, "body_down");
+        r.down_since_ms = -1;  // the outage is over: the next one gets its own time
         r.failure_reported = false;
         r.connected_percept = true;
         add(r, lit("nxt_connected", {str(r.b.name)}));
@@ -121,7 +135,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         r.connected_percept = false;
         r.failure_reported = true;
         replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-        replace(r, "body_down", lit("body_down", {str(r.b.name), str(e.reason)}));
+        replace(r, "body_down", body_down_percept(r, e.reason));
         if (r.b.profile == ProfileKind::legacy) fail_waiters.swap(r.legacy_search_waiters);
         break;
       case LinkState::connect_failed:
@@ -137,7 +151,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         if (!r.failure_reported) {
           r.failure_reported = true;
           replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-          replace(r, "body_down", lit("body_down", {str(r.b.name), str(e.reason)}));
+          replace(r, "body_down", body_down_percept(r, e.reason));
         }
         break;
       case LinkState::gave_up: {
@@ -148,7 +162,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
         r.connected_percept = false;
         replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(why)}));
-        replace(r, "body_down", lit("body_down", {str(r.b.name), str(why)}));
+        replace(r, "body_down", body_down_percept(r, why));
         fail_waiters.swap(r.legacy_search_waiters);
         give_up_exit = r.b.exit_on_give_up;
         poke = true;
@@ -160,6 +174,8 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
       }
     }
   }
+  // The agent times a grace on these: a change it took late would look like a longer outage.
+  if (!stopping_) host_->deliver_promptly(r.b.agent);
   for (auto& w : fail_waiters) {
     w(ActionOutcome{false, "robot " + r.b.name + " disconnected: " + e.reason, Term()});
   }
