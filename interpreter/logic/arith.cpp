@@ -1,5 +1,6 @@
 // Evaluation of arithmetic expressions and of Jason's math.* and list functions.
 #include "logic/arith.h"
+#include "terms/collection.h"
 
 #include <algorithm>
 #include <chrono>
@@ -204,6 +205,7 @@ class Evaluator {
   Expected<double> length(const Term& t, std::uint32_t offset) {
     auto d = env_.deref(t, offset);
     if (d.term->is_string()) return static_cast<double>(d.term->string_value().size());
+    if (d.term->is_object()) return static_cast<double>(collection_of(*d.term).size());
     double n = 0;
     auto c = d;
     for (; c.term->is_cons(); c = env_.deref(c.term->tail(), c.offset)) ++n;

@@ -66,6 +66,7 @@ class Resolver {
       case TermKind::atom:
       case TermKind::number:
       case TermKind::string:
+      case TermKind::object:  // a collection is itself (Jason's capply returns it)
         return *t;
       case TermKind::structure: {
         if (t->is_plain() || (!evaluate_ && t->is_ground())) return *t;

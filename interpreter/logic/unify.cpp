@@ -9,6 +9,7 @@
 
 #include "logic/arith.h"
 #include "terms/annotated_var.h"
+#include "terms/collection.h"
 #include "terms/namespace.h"
 #include "terms/plan_term.h"
 
@@ -139,6 +140,8 @@ Plain plain_match(const Term& a, const Term& b, Bindings& env, bool with_annots,
         return x->number_value() == y->number_value() ? Plain::equal : Plain::differ;
       case TermKind::string:
         return x->string_value() == y->string_value() ? Plain::equal : Plain::differ;
+      case TermKind::object:
+        return collections_equal(*x, *y) ? Plain::equal : Plain::differ;
       case TermKind::cons:
         if (Plain r = plain_match(x->head(), y->head(), env, with_annots, depth + 1); r != Plain::equal)
           return r;
@@ -231,6 +234,9 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
           break;
         case TermKind::string:
           matched = a.string_value() == b.string_value();
+          break;
+        case TermKind::object:
+          matched = collections_equal(a, b);
           break;
         case TermKind::cons:
           work.push_back({&a.tail(), da.offset, &b.tail(), db.offset});
@@ -355,6 +361,8 @@ bool equal_under(const Term& a_in, std::uint32_t ao_in, const Term& b_in, std::u
         return a.number_value() == b.number_value();
       case TermKind::string:
         return a.string_value() == b.string_value();
+      case TermKind::object:
+        return collections_equal(a, b);
       case TermKind::cons:
         if (!equal_under(a.head(), da.offset, b.head(), db.offset, env)) return false;
         da = env.deref(a.tail(), da.offset);

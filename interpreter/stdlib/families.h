@@ -19,5 +19,6 @@ void register_goals(IaRegistry& registry);          // .intend .desire .drop_* .
 void register_plans(IaRegistry& registry);          // .add_plan .remove_plan .relevant_plans ...
 void register_mas(IaRegistry& registry);            // .stopMAS .create_agent .kill_agent .df_*
 void register_namespaces(IaRegistry& registry);     // .namespace .namespace_*_prop .include
+void register_collections(IaRegistry& registry);    // .set.* .queue.* .map.*
 
 }  // namespace teamd

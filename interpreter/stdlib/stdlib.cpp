@@ -19,6 +19,7 @@ void register_standard_library(IaRegistry& registry) {
   register_plans(registry);
   register_mas(registry);
   register_namespaces(registry);
+  register_collections(registry);
 }
 
 }  // namespace teamd

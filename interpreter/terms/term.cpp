@@ -1,5 +1,6 @@
 // Term construction, reference counting and the views over the node kinds.
 #include "terms/term.h"
+#include "terms/collection.h"
 
 #include <bit>
 #include <cstring>
@@ -95,6 +96,9 @@ void delete_node(const Node* node, TermKind kind) {
       break;
     case TermKind::expr:
       delete_expr_node(static_cast<const ExprNode*>(node));
+      break;
+    case TermKind::object:
+      std::unique_ptr<const ObjectNode>(static_cast<const ObjectNode*>(node)).reset();
       break;
     default:
       break;

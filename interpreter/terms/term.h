@@ -1,6 +1,7 @@
 // Immutable AgentSpeak terms: a 16-byte value (kind, small payload, or a pointer to a
 // shared, reference-counted node). Copying a term copies a pointer; sub-terms are shared.
-// Thread-safe to share across threads (atomic reference counts, nodes never change).
+// Thread-safe to share across threads (atomic reference counts, nodes never change, but for
+// the collections of .set/.queue/.map, terms/collection.h, which guard their contents).
 // The accessors and reference counting are inline: unification and resolution call them
 // for every sub-term.
 #pragma once
@@ -26,6 +27,7 @@ enum class TermKind : std::uint8_t {
   structure,  // node: StructNode (also literals with annotations or strong negation)
   cons,    // node: ConsNode, a list cell [head|tail]
   expr,    // node: ExprNode, an arithmetic, relational or logical expression
+  object,  // node: ObjectNode, a set, queue or map (terms/collection.h)
 };
 
 // Operators of expression nodes. `call` applies an arithmetic function (math.abs, .length).
@@ -45,6 +47,8 @@ struct StructNode;
 struct ConsNode;
 struct StringNode;
 struct ExprNode;
+struct ObjectNode;
+enum class CollectionKind : std::uint8_t;
 
 class Term {
  public:
@@ -114,6 +118,7 @@ class Term {
   bool is_structure() const noexcept { return kind_ == TermKind::structure; }
   bool is_cons() const noexcept { return kind_ == TermKind::cons; }
   bool is_expr() const noexcept { return kind_ == TermKind::expr; }
+  bool is_object() const noexcept { return kind_ == TermKind::object; }
   bool is_nil() const noexcept { return kind_ == TermKind::atom && bits_ == atoms::nil; }
   bool is_list() const noexcept { return is_nil() || is_cons(); }
   // Atoms and structures: the things that can be beliefs, goals and triggers.
@@ -148,6 +153,9 @@ class Term {
   inline AtomId function() const noexcept;  // for Op::call
   inline std::span<const Term> operands() const noexcept;
 
+  // Object view (terms/collection.h).
+  const ObjectNode& object_node() const noexcept { return *reinterpret_cast<const ObjectNode*>(bits_); }
+
   // Identity of the representation: same node or same payload (no deep compare).
   bool same_as(const Term& other) const noexcept {
     return kind_ == other.kind_ && bits_ == other.bits_ && aux_ == other.aux_;
@@ -157,6 +165,7 @@ class Term {
   Term(TermKind kind, std::uint32_t aux, std::uint64_t bits) noexcept
       : kind_(kind), aux_(aux), bits_(bits) {}
   explicit Term(TermKind kind, const Node* node) noexcept;
+  friend Term make_collection(CollectionKind kind);
   bool has_node() const noexcept { return kind_ >= TermKind::string; }
   const Node* node() const noexcept { return reinterpret_cast<const Node*>(bits_); }
   inline const StructNode& as_struct() const noexcept;

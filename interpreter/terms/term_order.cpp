@@ -2,6 +2,8 @@
 // long lists cost no C++ stack.
 #include "terms/term_order.h"
 
+#include "terms/collection.h"
+
 #include <functional>
 #include <span>
 #include <string>
@@ -24,7 +26,8 @@ bool annots_subset(const Term& a, const Term& b) {
 // Jason 3's compareTo, class by class (NumberTermImpl, StringTermImpl, ListTermImpl,
 // Atom, VarTerm, UnnamedVar), flattened over teamd's term kinds: numbers < strings <
 // lists < literals < named variables < unnamed variables.
-enum Rank { number = 0, string = 1, list = 2, literal = 3, named_var = 4, unnamed_var = 5 };
+// Sets, queues and maps (Jason: after numbers, strings and literals) come after literals.
+enum Rank { number = 0, string = 1, list = 2, literal = 3, collection = 4, named_var = 5, unnamed_var = 6 };
 
 bool is_unnamed(const Term& v) {
   return v.var_name() == atoms::anonymous || v.var_name() == atoms::nil;
@@ -37,6 +40,7 @@ Rank rank(const Term& t) {
     case TermKind::cons: return list;
     case TermKind::var: return is_unnamed(t) ? unnamed_var : named_var;
     case TermKind::atom: return t.is_nil() ? list : literal;
+    case TermKind::object: return collection;
     default: return literal;  // structures and unevaluated expressions
   }
 }
@@ -90,6 +94,8 @@ int compare_terms(const Term& a_in, const Term& b_in) {
         return three_way(a->var_index(), b->var_index());
       case literal:
         return compare_literals(*a, *b);
+      case collection:
+        return compare_collections(*a, *b);
       case list:
         // '.'/2 cells and '[]'/0: arguments pairwise, then arity.
         if (a->is_nil() || b->is_nil()) return a->is_nil() == b->is_nil() ? 0 : (a->is_nil() ? -1 : 1);
@@ -117,6 +123,8 @@ bool equal_terms(const Term& a_in, const Term& b_in) {
         return a->number_value() == b->number_value();
       case TermKind::string:
         return a->string_value() == b->string_value();
+      case TermKind::object:
+        return collections_equal(*a, *b);
       case TermKind::cons:
         if (!equal_terms(a->head(), b->head())) return false;
         a = &a->tail();
@@ -154,6 +162,7 @@ std::size_t hash_term(const Term& t) {
       return mix(3, std::hash<double>{}(d == 0 ? 0.0 : d));
     }
     case TermKind::string: return mix(4, std::hash<std::string_view>{}(t.string_value()));
+    case TermKind::object: return mix(9, 0);  // equal sets hash alike
     case TermKind::cons: {
       std::size_t h = 5;
       const Term* c = &t;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "terms/annotated_var.h"
+#include "terms/collection.h"
 #include "terms/plan_term.h"
 #include "terms/rule_term.h"
 
@@ -82,6 +83,34 @@ void print_list(std::string& out, const Term& list);
 void print_annots(std::string& out, const Term& annots) {
   if (annots.is_nil()) return;
   print_list(out, annots);
+}
+
+// As Jason prints them: a set {a,b}, a map {k->v,k2->v2}, a queue [a, b] (Java's
+// collection text, ", " between the elements).
+void print_collection(std::string& out, const Term& t) {
+  const Collection& c = collection_of(t);
+  if (c.kind() == CollectionKind::map) {
+    out += '{';
+    const char* sep = "";
+    for (const auto& [k, v] : c.entries()) {
+      out += sep;
+      print_term(out, k);
+      out += "->";
+      print_term(out, v);
+      sep = ",";
+    }
+    out += '}';
+    return;
+  }
+  const bool set = c.kind() == CollectionKind::set;
+  out += set ? '{' : '[';
+  const char* sep = "";
+  for (const Term& item : c.items()) {
+    out += sep;
+    print_term(out, item);
+    sep = set ? "," : ", ";
+  }
+  out += set ? '}' : ']';
 }
 
 void print_list(std::string& out, const Term& list) {
@@ -381,6 +410,9 @@ void print_term(std::string& out, const Term& t) {
       return;
     case TermKind::expr:
       print_expr(out, t);
+      return;
+    case TermKind::object:
+      print_collection(out, t);
       return;
     case TermKind::structure: {
       // Plan, trigger and body terms print as Jason prints them (and as they parse back).

@@ -43,6 +43,7 @@ Term SolutionCollector::copy(const Term& t_in, std::uint32_t offset_in) {
     case TermKind::atom:
     case TermKind::number:
     case TermKind::string:
+    case TermKind::object:
       return t;
     case TermKind::structure: {
       if (t.is_plain()) return t;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "logic/arith.h"
+#include "terms/collection.h"
 #include "stdlib/support/ia_support.h"
 #include "stdlib/types/types.h"
 
@@ -21,7 +22,9 @@ std::vector<AtomId> jason_types(const Term& t) {
   if (literal) types.push_back(intern("literal"));
   if (t.is_string()) types.push_back(intern("string"));
   if (t.is_list()) types.push_back(intern("list"));
+  if (t.is_object() && collection_type_name(t) != "queue") types.push_back(intern(collection_type_name(t)));
   if (structure) types.push_back(intern("structure"));
+  if (t.is_object() && collection_type_name(t) == "queue") types.push_back(intern("queue"));
   if (t.is_ground()) types.push_back(intern("ground"));
   if (t.is_var()) types.push_back(intern("free"));
   return types;
