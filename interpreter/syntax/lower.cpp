@@ -110,7 +110,9 @@ Term Lowering::term(const ast::Node& node, VarScope& scope) {
     case ast::NodeKind::var:
       if (node.has_annots || node.negated) [[unlikely]]
         return annotated_var(node, scope);
-      if (node.has_ns) [[unlikely]]
+      // A variable at the top of a formula in a module is in the module's namespace, as
+      // if written `::X` (Jason's var(NS)): the literal it is bound to goes into it.
+      if (node.has_ns || ns_context_ != atoms::default_ns) [[unlikely]]
         return namespaced(node, scope.variable(node.text, ast::offset_of(node)), scope);
       return scope.variable(node.text, ast::offset_of(node));
     case ast::NodeKind::literal:

@@ -16,6 +16,8 @@ Term literal_namespace(const Term& literal) {
 Term in_namespace(const Term& ns, const Term& literal) {
   if (!ns.is_atom() || !literal.is_literal() || is_annotated_var(literal) || is_ns_term(literal))
     return literal;
+  const std::string_view name = atom_name(local_name(literal.functor()));
+  if (!name.empty() && (name[0] == '.' || name[0] == '$')) return literal;  // actions, plan terms
   const AtomId functor = qualified(ns.atom_id(), literal.functor());
   if (functor == literal.functor()) return literal;
   if (literal.is_atom()) return Term::atom(functor);
