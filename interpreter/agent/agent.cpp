@@ -2,6 +2,7 @@
 #include "agent/agent.h"
 
 #include <exception>
+#include <filesystem>
 
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
@@ -25,6 +26,34 @@ Agent::Agent(std::string name, AgentHost& host, const IaRegistry& actions, Agent
 
 Agent::~Agent() = default;
 
+namespace {
+
+std::string_view agent_path_base(std::string_view path) {
+  const std::size_t slash = path.find_last_of("/:");
+  return slash == std::string_view::npos ? path : path.substr(slash + 1);
+}
+
+// Jason's url(...) of a plan from an included file is that file's path as opened (relative to
+// the project, as the agent's own url is): the agent's url folder and the file's path relative
+// to the agent file's folder.
+std::string included_plan_url(const AgentProgram& program, const std::string& url, AtomId file) {
+  const std::string_view path = atom_name(file);
+  const std::string_view url_base = agent_path_base(url);
+  if (agent_path_base(path) == url_base) return url;
+  for (const PlanPtr& other : program.plans) {
+    const std::string_view main = atom_name(other->pos.file);
+    if (other->pos.file == atoms::nil || agent_path_base(main) != url_base) continue;
+    const std::string rel = std::filesystem::path(path)
+                                .lexically_relative(std::filesystem::path(main).parent_path())
+                                .generic_string();
+    if (rel.empty()) break;
+    return url.substr(0, url.size() - url_base.size()) + rel;
+  }
+  return url.substr(0, url.size() - url_base.size()) + std::string(agent_path_base(path));
+}
+
+}  // namespace
+
 Expected<std::vector<PlanPtr>> Agent::labelled_plans(const AgentProgram& program, const std::string& url) {
   const std::vector<Term> label_annots =
       url.empty() ? std::vector<Term>{source_self()}
@@ -33,6 +62,15 @@ Expected<std::vector<PlanPtr>> Agent::labelled_plans(const AgentProgram& program
   std::vector<PlanPtr> plans;
   plans.reserve(program.plans.size());
   for (const PlanPtr& plan : program.plans) {
+    if (!url.empty() && plan->pos.file != atoms::nil &&
+        agent_path_base(atom_name(plan->pos.file)) != agent_path_base(url)) [[unlikely]] {
+      const std::vector<Term> included = {
+          source_self(), Term::structure(atoms::url, {Term::string(included_plan_url(program, url, plan->pos.file))})};
+      auto added = scratch.add(plan, false, included);
+      if (!added) return added.error();
+      plans.push_back(*added);
+      continue;
+    }
     auto added = scratch.add(plan, false, label_annots);
     if (!added) return added.error();
     plans.push_back(*added);
