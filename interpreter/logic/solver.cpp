@@ -473,6 +473,13 @@ bool Query::solve_literal(const Term& literal, std::uint32_t offset) {
   if (literal.functor() == atoms::ns_functor) [[unlikely]] {
     if (auto candidates = ns_candidates(host_.belief_base(), literal, offset, env_)) {
       if ((*candidates)->empty()) return false;
+      // NS bound, the literal written: the qualified literal, so that its annotations are
+      // enumerated as for any literal (N::p(X)[source(A)] gives every source).
+      const auto ns = env_.deref(literal.arg(0), offset);
+      const auto inner = env_.deref(literal.arg(1), offset);
+      if (ns.term->is_atom() && inner.term->is_literal() && inner.term->has_annots())
+        return push_choice(std::make_unique<ClauseAlternatives>(in_namespace(*ns.term, *inner.term), inner.offset,
+                                                                std::move(*candidates)));
       return push_choice(std::make_unique<ClauseAlternatives>(literal, offset, std::move(*candidates)));
     }
   }
