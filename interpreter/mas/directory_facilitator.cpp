@@ -2,8 +2,32 @@
 #include "mas/directory_facilitator.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace teamd {
+
+namespace {
+
+// Jason's dfSearch answers a java.util.HashSet<String>: it iterates by bucket of
+// String.hashCode (spread as HashMap does, the table doubling from 16 when three-quarters
+// full). Within a bucket Jason's order is that of insertion, which follows its DF agent's
+// belief base and so the agents' start-up race; teamd orders them by name, which is what
+// Jason's runs of its cnp examples show (p2 before pr, company_A2 before company_B3).
+void df_java_hash_set_order(std::vector<std::string>& names) {
+  std::size_t capacity = 16;
+  while (names.size() > capacity * 3 / 4) capacity *= 2;
+  auto bucket = [capacity](const std::string& name) {
+    std::uint32_t h = 0;
+    for (const unsigned char c : name) h = 31 * h + c;  // agent names are ASCII
+    return (h ^ (h >> 16)) & (capacity - 1);
+  };
+  std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    const auto ba = bucket(a), bb = bucket(b);
+    return ba != bb ? ba < bb : a < b;
+  });
+}
+
+}  // namespace
 
 std::vector<std::string> DirectoryFacilitator::add(const std::string& agent, const std::string& service) {
   std::lock_guard lock(mutex_);
@@ -26,6 +50,7 @@ std::vector<std::string> DirectoryFacilitator::providers(const std::string& serv
   std::vector<std::string> out;
   for (const auto& [agent, offered] : providers_)
     if (offered == service) out.push_back(agent);
+  df_java_hash_set_order(out);
   return out;
 }
 
@@ -37,6 +62,7 @@ std::vector<std::string> DirectoryFacilitator::subscribe(const std::string& agen
   std::vector<std::string> out;
   for (const auto& [provider, offered] : providers_)
     if (offered == service) out.push_back(provider);
+  df_java_hash_set_order(out);  // Jason tells them in its dfSearch order
   return out;
 }
 

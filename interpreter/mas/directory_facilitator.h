@@ -16,7 +16,8 @@ class DirectoryFacilitator {
   // (Jason sends each provider(Agent, "Service") from the agent "df").
   std::vector<std::string> add(const std::string& agent, const std::string& service);
   void remove(const std::string& agent, const std::string& service);
-  // The providers of `service`, in registration order (Jason's is a hash set's).
+  // The providers of `service` in the order Jason's hash set gives them (by String.hashCode
+  // bucket, by name within one).
   std::vector<std::string> providers(const std::string& service) const;
   // Subscribes `agent` to `service`; returns the current providers to tell it about.
   std::vector<std::string> subscribe(const std::string& agent, const std::string& service);
