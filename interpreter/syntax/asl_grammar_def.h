@@ -132,7 +132,7 @@ auto const signed_primary_def = x3::char_("+-")[actions::set_sign] > primary[act
 auto const unary_def = signed_primary | primary;
 // Each alternative is guarded by its first character, so a failing one leaves the node
 // untouched for the next.
-auto const primary_def = (&x3::char_("a-z.':~") >> literal) | (&x3::char_("A-Z_") >> variable) |
+auto const primary_def = (&x3::char_("a-z.':~#") >> literal) | (&x3::char_("A-Z_") >> variable) |
                          (&x3::char_('0', '9') >> number) | (&lit('"') >> string_lit) |
                          (&lit('[') >> list) | (&lit('{') >> plan_term) | (lit('(') >> term > ')') |
                          (&lit('~') >> negated_variable);

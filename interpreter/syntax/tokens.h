@@ -80,6 +80,15 @@ struct functor_token : x3::parser<functor_token> {
     }
     if (is_lower(*p)) {
       ++p;
+    } else if (*p == '#' && last - p >= 2 && p[1] >= '0' && p[1] <= '9') [[unlikely]] {
+      // A local namespace's name as teamd prints it (#3supp::b): read back only in front of
+      // "::", so that a plan term holding one (plan terms are source text) parses again.
+      ++p;
+      while (p != last && is_idchar(*p)) ++p;
+      if (last - p < 2 || p[0] != ':' || p[1] != ':') return false;
+      assign_text(first, p, attr);
+      first = p;
+      return true;
     } else if (*p == '.' && last - p >= 2 && is_idchar(p[1])) {
       p += 2;
     } else {
