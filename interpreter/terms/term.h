@@ -1,7 +1,8 @@
 // Immutable AgentSpeak terms: a 16-byte value (kind, small payload, or a pointer to a
 // shared, reference-counted node). Copying a term copies a pointer; sub-terms are shared.
 // Each term knows its size as a walk sees it (size()): shared sub-terms count every time.
-// Thread-safe to share across threads (atomic reference counts, nodes never change).
+// Thread-safe to share across threads (atomic reference counts, nodes never change, but for
+// the collections of .set/.queue/.map, terms/collection.h, which guard their contents).
 // The accessors and reference counting are inline: unification and resolution call them
 // for every sub-term.
 #pragma once
@@ -27,6 +28,7 @@ enum class TermKind : std::uint8_t {
   structure,  // node: StructNode (also literals with annotations or strong negation)
   cons,    // node: ConsNode, a list cell [head|tail]
   expr,    // node: ExprNode, an arithmetic, relational or logical expression
+  object,  // node: ObjectNode, a set, queue or map (terms/collection.h)
 };
 
 // Operators of expression nodes. `call` applies an arithmetic function (math.abs, .length).
@@ -46,6 +48,8 @@ struct StructNode;
 struct ConsNode;
 struct StringNode;
 struct ExprNode;
+struct ObjectNode;
+enum class CollectionKind : std::uint8_t;
 
 class Term {
  public:
@@ -120,6 +124,7 @@ class Term {
   bool is_structure() const noexcept { return kind_ == TermKind::structure; }
   bool is_cons() const noexcept { return kind_ == TermKind::cons; }
   bool is_expr() const noexcept { return kind_ == TermKind::expr; }
+  bool is_object() const noexcept { return kind_ == TermKind::object; }
   bool is_nil() const noexcept { return kind_ == TermKind::atom && bits_ == atoms::nil; }
   bool is_list() const noexcept { return is_nil() || is_cons(); }
   // Atoms and structures: the things that can be beliefs, goals and triggers.
@@ -159,6 +164,8 @@ class Term {
   // they are reached, so f(T, T) is 2 * size(T) + 1. Saturates at max_size; O(1).
   static constexpr std::uint32_t max_size = 0xffffffffu;
   std::uint32_t size() const noexcept { return has_node() ? aux_ : 1; }
+  // Object view (terms/collection.h).
+  const ObjectNode& object_node() const noexcept { return *reinterpret_cast<const ObjectNode*>(bits_); }
 
   // Identity of the representation: same node or same payload (no deep compare).
   bool same_as(const Term& other) const noexcept {
@@ -171,6 +178,7 @@ class Term {
   // A node-kind term; `size` is its walk size (kept in aux_, which only variables use). The
   // node comes first: Term(kind, 0, id) must stay the payload constructor.
   Term(const Node* node, TermKind kind, std::uint32_t size) noexcept;
+  friend Term make_collection(CollectionKind kind);
   bool has_node() const noexcept { return kind_ >= TermKind::string; }
   const Node* node() const noexcept { return reinterpret_cast<const Node*>(bits_); }
   inline const StructNode& as_struct() const noexcept;
