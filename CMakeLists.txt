@@ -42,9 +42,29 @@ if(TEAMD_FUZZ)
 endif()
 
 find_package(Threads REQUIRED)
+# 64-bit atomics are library calls on ARMv5 (armel: the EV3 brick), answered by libatomic.
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("#include <atomic>
+#include <cstdint>
+std::atomic<std::uint64_t> counter;
+int main() { return static_cast<int>(counter.fetch_add(1)); }" TEAMD_ATOMICS_WITHOUT_LIBATOMIC)
 find_package(Boost 1.74 REQUIRED)
-find_package(spdlog REQUIRED)
-find_package(fmt REQUIRED)
+# spdlog and fmt are used header-only (below): where their CMake packages are not there for
+# the target (a cross build for armel, cmake/toolchains/armel.cmake), their headers do.
+find_package(spdlog QUIET)
+find_package(fmt QUIET)
+if(NOT spdlog_FOUND)
+  find_path(TEAMD_SPDLOG_INCLUDE_DIR spdlog/spdlog.h REQUIRED)
+  add_library(spdlog::spdlog_header_only INTERFACE IMPORTED)
+  set_target_properties(spdlog::spdlog_header_only PROPERTIES
+                        INTERFACE_INCLUDE_DIRECTORIES ${TEAMD_SPDLOG_INCLUDE_DIR})
+endif()
+if(NOT fmt_FOUND)
+  find_path(TEAMD_FMT_INCLUDE_DIR fmt/format.h REQUIRED)
+  add_library(fmt::fmt-header-only INTERFACE IMPORTED)
+  set_target_properties(fmt::fmt-header-only PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${TEAMD_FMT_INCLUDE_DIR}
+                        INTERFACE_COMPILE_DEFINITIONS FMT_HEADER_ONLY=1)
+endif()
 find_package(CLI11 2.1 REQUIRED)  # the command lines of teamd and fake-nxt (Debian: libcli11-dev)
 include(GNUInstallDirs)
 
@@ -55,7 +75,8 @@ add_library(teamd_logging INTERFACE)
 target_compile_definitions(teamd_logging INTERFACE SPDLOG_FMT_EXTERNAL)
 target_include_directories(teamd_logging SYSTEM INTERFACE
   $<TARGET_PROPERTY:spdlog::spdlog_header_only,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(teamd_logging INTERFACE fmt::fmt-header-only Threads::Threads)
+target_link_libraries(teamd_logging INTERFACE fmt::fmt-header-only Threads::Threads
+                      $<$<NOT:$<BOOL:${TEAMD_ATOMICS_WITHOUT_LIBATOMIC}>>:atomic>)
 
 # The programs users run: the C++ runtime linked in when TEAMD_STATIC_RUNTIME allows it.
 function(teamd_program target)
@@ -68,6 +89,7 @@ add_subdirectory(interpreter)
 add_subdirectory(nxt_bridge)
 add_subdirectory(teamwork)
 add_subdirectory(cli)
+include(cmake/emulated_programs.cmake)  # teamd_command, fake_nxt_command (qemu-user when cross-built)
 # The names find_package(teamd) gives the libraries (cmake/install.cmake), in the build tree too.
 add_library(teamd::interpreter ALIAS teamd_interpreter)
 
@@ -77,7 +99,20 @@ endif()
 
 if(TEAMD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
+  find_package(GTest QUIET)
+  if(NOT GTest_FOUND AND TEAMD_GTEST_SOURCE_DIR)
+    # A target without Debian's GoogleTest libraries (armel: cmake/toolchains/armel.cmake)
+    # builds them from Debian's googletest sources.
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    add_subdirectory(${TEAMD_GTEST_SOURCE_DIR} ${PROJECT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+    foreach(library gtest gtest_main gmock)  # googletest 1.11 on names them itself
+      if(NOT TARGET GTest::${library})
+        add_library(GTest::${library} ALIAS ${library})
+      endif()
+    endforeach()
+  elseif(NOT GTest_FOUND)
+    message(FATAL_ERROR "GoogleTest not found (Debian: libgtest-dev libgmock-dev), or -DTEAMD_TESTS=OFF")
+  endif()
   include(GoogleTest)
   add_subdirectory(tests)
 endif()

@@ -16,6 +16,7 @@ import re
 import shutil
 import signal
 import statistics
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -59,6 +60,9 @@ class Program:
     timeout_s: float = 900
     full_only: bool = False  # not run by --quick (which already runs it under another key)
 
+
+# A cross build's emulator (--emulator), put before every program this script runs.
+EMULATOR: list[str] = []
 
 def programs() -> list[Program]:
     return [
@@ -158,8 +162,8 @@ def latency_benchmark(build: Path, workdir: Path, quick: bool, runs: int, log) -
             ports = {}
             for key, role, name in (("RESCUER", "rescuer", "Rescuer"), ("DOCTOR1", "doctor", "Doctor1"),
                                     ("DOCTOR2", "doctor", "Doctor2")):
-                _, ports[key] = listen([str(fake), "--listen", "tcp://127.0.0.1:0", "--robot", role, "--name", name])
-            timer, ports["REFLEX"] = listen([str(tool), "--listen", "tcp://127.0.0.1:0", "--events", str(events)])
+                _, ports[key] = listen(EMULATOR + [str(fake), "--listen", "tcp://127.0.0.1:0", "--robot", role, "--name", name])
+            timer, ports["REFLEX"] = listen(EMULATOR + [str(tool), "--listen", "tcp://127.0.0.1:0", "--events", str(events)])
             run_dir = workdir / f"latency{i}"
             run_dir.mkdir(exist_ok=True)
             mas = (src / "latency.mas2j").read_text()
@@ -169,7 +173,7 @@ def latency_benchmark(build: Path, workdir: Path, quick: bool, runs: int, log) -
             (run_dir / "latency.mas2j").write_text(mas)
             (run_dir / "reflex.asl").write_text(
                 re.sub(r"events\(\d+\)", f"events({events})", (src / "reflex.asl").read_text()))
-            done = subprocess.run([str(teamd), "--threads", "1", "--max-time", "300", str(run_dir / "latency.mas2j")],
+            done = subprocess.run(EMULATOR + [str(teamd), "--threads", "1", "--max-time", "300", str(run_dir / "latency.mas2j")],
                                   stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, timeout=400)
             out, _ = timer.communicate(timeout=30)
             m = re.search(r"latency events (\d+) p50_us ([\d.]+) p99_us ([\d.]+) max_us ([\d.]+)", line_all(out))
@@ -236,7 +240,7 @@ def run_once(binary: Path, mas2j: Path, threads: int, expect: str | None, timeou
     """Runs one MAS. Wall time from fork to exit; CPU time (user + system) from wait4;
     peak RSS from GNU time's %M. (The wait4 rusage of a child forked from Python carries
     Python's own RSS over the exec, about 18 MB; GNU time's floor is about 1 MB.)"""
-    cmd = [str(binary), "--threads", str(threads), "--max-time", str(int(timeout_s)), str(mas2j)]
+    cmd = EMULATOR + [str(binary), "--threads", str(threads), "--max-time", str(int(timeout_s)), str(mas2j)]
     rss_file = tempfile.NamedTemporaryFile(suffix=".rss", delete=False)
     rss_file.close()
     if GNU_TIME.exists():
@@ -365,7 +369,7 @@ def run_micro(binary: Path, quick: bool, log) -> tuple[bool, list[dict], str, st
     before = load_avg()
     with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as f:
         out = Path(f.name)
-    cmd = [str(binary), f"--benchmark_out={out}", "--benchmark_out_format=json"]
+    cmd = EMULATOR + [str(binary), f"--benchmark_out={out}", "--benchmark_out_format=json"]
     if quick:
         cmd += ["--benchmark_min_time=0.01", "--benchmark_filter=-BM_ParseAgentText/4194304"]
     else:
@@ -424,7 +428,7 @@ def long_run(binary: Path, workdir: Path, minutes: float, threads: int, log) -> 
     # Tokens that never run out: the MAS runs until --max-time stops it (status 124).
     mas2j = prepare(prog, False, workdir, [("ring.asl", r"hops\(500000\)", "hops(1000000000000)")], "_long")
     seconds = int(minutes * 60)
-    cmd = [str(binary), "--threads", str(threads), "--max-time", str(seconds), str(mas2j)]
+    cmd = EMULATOR + [str(binary), "--threads", str(threads), "--max-time", str(seconds), str(mas2j)]
     log("  " + " ".join(cmd))
     before = load_avg()
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=mas2j.parent)
@@ -773,6 +777,8 @@ def write_doc(doc: Path, body: str | None, long_body: str | None) -> None:
 def main() -> int:
     ap = argparse.ArgumentParser(prog="scripts/bench", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--emulator", default="", metavar="CMD",
+                    help="run every program through CMD (a cross build's qemu-user, e.g. 'qemu-arm')")
     ap.add_argument("--quick", action="store_true", help="smoke run: smaller sizes, 1 run, short micro run")
     ap.add_argument("--runs", type=int, help="runs per program (default 5, quick 1)")
     ap.add_argument("--runs-for", default="", metavar="KEY=N,...",
@@ -790,6 +796,7 @@ def main() -> int:
     ap.add_argument("--no-doc", action="store_true", help="write no report")
     args = ap.parse_args()
 
+    EMULATOR[:] = shlex.split(args.emulator)
     build = (ROOT / args.build_dir) if not os.path.isabs(args.build_dir) else Path(args.build_dir)
     binary = build / "cli" / "teamd"
     micro_bin = build / "bench" / "teamd_micro_bench"

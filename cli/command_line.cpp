@@ -138,6 +138,8 @@ void add_run(CLI::App& app, Parsed& p) {
   run->add_option("--max-agents", p.run.runtime.max_agents, "at most N agents in the MAS (.create_agent included)")
       ->type_name("N")
       ->check(count_at_least_one());
+  run->add_flag("--stats", p.run.stats,
+                "at exit, print the peak heap and resident size, agents, reasoning cycles and messages on stderr");
   run->add_option("--max-memory", p.run.max_memory_mib,
                   "stop with status 4 above this resident memory (default: 3/4 of the machine's, at most 8 GiB)")
       ->type_name("MIB")

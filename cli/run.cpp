@@ -9,8 +9,10 @@
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "cli/library_path.h"
+#include "cli/run_stats.h"
 #include "cli/watchdog.h"
 #include "syntax/parse.h"
 #include "teamwork_actions.h"
@@ -27,6 +29,8 @@ void print_errors(const std::vector<Diagnostic>& diagnostics) {
 
 int run_mas(RunOptions run) {
   RunOptions* options = &run;
+  std::optional<RunStats> stats;  // from the start: loading counts towards the peaks
+  if (options->stats) stats.emplace();
   if (options->max_memory_mib == 0) options->max_memory_mib = default_max_memory_mib();
   // A closed stdout (`teamd ... | head -1`) is a write error the runtime reports, not death
   // by SIGPIPE (status 141, no message, robots not halted).
@@ -85,6 +89,7 @@ int run_mas(RunOptions run) {
                  static_cast<unsigned long long>(c.delayed), static_cast<unsigned long long>(c.reordered),
                  static_cast<unsigned long long>(c.duplicated), static_cast<unsigned long long>(c.dropped));
   }
+  if (stats) stats->print(runtime, stderr);
   return status;
 }
 

@@ -15,6 +15,7 @@ struct RunOptions {
   RuntimeOptions runtime;
   EnvironmentOptions environments;
   std::size_t max_memory_mib = 0;  // 0: the watchdog's default (default_max_memory_mib)
+  bool stats = false;              // --stats: one line of figures on stderr at exit (cli/run_stats.h)
 };
 
 // Returns the process exit status: 0 after .stopMAS (or idleness), 2 on bad input,

@@ -75,12 +75,13 @@ if(HELP2MAN AND NOT TEAMD_FUZZ)
       set(summary "a simulated LEGO NXT robot for teamd")
       set(help_option --help)
     endif()
+    string(REPLACE "-" "_" program_command ${program}_command)  # teamd_command, fake_nxt_command
     set(page ${PROJECT_BINARY_DIR}/man/${program}.1.gz)
     add_custom_command(OUTPUT ${page}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
       COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section 1 --help-option=${help_option}
               --version-string=${PROJECT_VERSION}
-              --name=${summary} --output=${PROJECT_BINARY_DIR}/man/${program}.1 $<TARGET_FILE:${program}>
+              --name=${summary} --output=${PROJECT_BINARY_DIR}/man/${program}.1 ${${program_command}}
       COMMAND gzip -9nf ${PROJECT_BINARY_DIR}/man/${program}.1
       DEPENDS ${program}
       COMMENT "Generating the man page of ${program} from its --help")

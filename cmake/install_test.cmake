@@ -4,7 +4,10 @@
 #   2. the staged teamd runs the installed rescue mission on fake NXTs with the staged teamwork.asl;
 #   3. the staged fake-nxt and the man pages are there;
 #   4. examples/embedding builds against the staged package with find_package(teamd) and runs.
-# Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK=... -DGENERATOR=... -DCXX=... -P install_test.cmake
+# Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK=... -DGENERATOR=... -DCXX=...
+#              [-DTOOLCHAIN_FILE=... -DEMULATOR=...] -P install_test.cmake
+# In a cross build (scripts/cross) the staged programs run under EMULATOR (qemu-user) and the
+# example is cross-built with TOOLCHAIN_FILE.
 function(step what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -13,6 +16,10 @@ function(step what)
   set(out "${out}" PARENT_SCOPE)
 endfunction()
 
+set(toolchain_option "")
+if(TOOLCHAIN_FILE)
+  set(toolchain_option -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN_FILE})
+endif()
 file(REMOVE_RECURSE ${WORK})
 set(stage ${WORK}/stage)
 set(ENV{DESTDIR} ${stage})
@@ -28,26 +35,26 @@ foreach(file bin/teamd bin/fake-nxt share/teamd/teamwork.asl share/teamd/testing
   endif()
 endforeach()
 
-step("teamd --version" ${prefix}/bin/teamd --version)
+step("teamd --version" ${EMULATOR} ${prefix}/bin/teamd --version)
 if(NOT out MATCHES "^teamd [0-9]+\\.[0-9]+\\.[0-9]+ \\(AgentSpeak library: ${prefix}/share/teamd\\)")
   message(FATAL_ERROR "the staged teamd does not use its staged library:\n${out}")
 endif()
 
 # The installed copy of the mission, so nothing but the staged library supplies teamwork.asl.
 step("the staged teamd on the rescue mission"
-     ${prefix}/bin/teamd --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
+     ${EMULATOR} ${prefix}/bin/teamd --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
      ${prefix}/share/doc/teamd/examples/rescue/rescue.mas2j)
 if(NOT out MATCHES "RESCUE SUMMARY: 4 found, 4 attended, 4 discharged")
   message(FATAL_ERROR "the rescue mission did not complete:\n${out}")
 endif()
-step("fake-nxt --help" ${prefix}/bin/fake-nxt --help)
+step("fake-nxt --help" ${EMULATOR} ${prefix}/bin/fake-nxt --help)
 
 step("configure examples/embedding against the staged package"
      ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/embedding -B ${WORK}/embedding -G ${GENERATOR}
      -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
-     -DCMAKE_FIND_PACKAGE_PREFER_CONFIG=ON)
+     -DCMAKE_FIND_PACKAGE_PREFER_CONFIG=ON ${toolchain_option})
 step("build examples/embedding" ${CMAKE_COMMAND} --build ${WORK}/embedding)
-step("run examples/embedding" ${WORK}/embedding/teamd_embedding_example)
+step("run examples/embedding" ${EMULATOR} ${WORK}/embedding/teamd_embedding_example)
 if(NOT out MATCHES "\\[lamp_user\\] the lamp is on")
   message(FATAL_ERROR "the embedding example's output:\n${out}")
 endif()

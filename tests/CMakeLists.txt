@@ -9,8 +9,9 @@ function(teamd_test_suite name dir)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # sanitizer_pace.h
   target_compile_definitions(${name} PRIVATE
-    TEAMD_BINARY="$<TARGET_FILE:teamd>"
-    TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    TEAMD_BINARY="${teamd_command}"
+    TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    $<$<BOOL:${teamd_emulator}>:TEAMD_UNDER_EMULATOR=1>)  # sanitizer_pace.h
   add_dependencies(${name} teamd)
   teamd_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -21,7 +22,7 @@ teamd_test_suite(test_command_tests test_command teamd_interpreter)  # `teamd te
 if(TARGET teamd_nxt_bridge)
   teamd_test_suite(nxt_bridge_tests nxt_bridge teamd_nxt_bridge)
   if(TARGET nxt_bridge_tests AND TARGET fake-nxt)
-    target_compile_definitions(nxt_bridge_tests PRIVATE FAKE_NXT_BINARY="$<TARGET_FILE:fake-nxt>")
+    target_compile_definitions(nxt_bridge_tests PRIVATE FAKE_NXT_BINARY="${fake_nxt_command}")
     add_dependencies(nxt_bridge_tests fake-nxt)
   endif()
 endif()
@@ -36,7 +37,7 @@ if(TEAMD_TSAN)
   target_link_libraries(runtime_tests PRIVATE teamd_interpreter GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(runtime_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(runtime_tests PRIVATE
-    TEAMD_BINARY="$<TARGET_FILE:teamd>" TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    TEAMD_BINARY="${teamd_command}" TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(runtime_tests teamd)
   teamd_warnings(runtime_tests)
   gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -54,14 +55,14 @@ endfunction()
 # The shipped missions pass `teamd check` without a warning (their agent options are all
 # teamd's or the NXT bridge's).
 add_test(NAME rescue_checks_without_warnings
-         COMMAND $<TARGET_FILE:teamd> check ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
+         COMMAND ${teamd_command} check ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
 set_tests_properties(rescue_checks_without_warnings PROPERTIES
   FAIL_REGULAR_EXPRESSION "warning|error")
 teamd_program_test(bench_counter_runs_to_completion "\\[counter\\] counted to 1000000\n$"
-  $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/counter/counter.mas2j --threads 1 --max-time 60)
+  ${teamd_command} ${CMAKE_CURRENT_SOURCE_DIR}/programs/counter/counter.mas2j --threads 1 --max-time 60)
 teamd_program_test(bench_ring_500_agents_runs_to_completion
   "^\\[ring1\\] all 500 agents ready, sending token\\(50000\\) to ring2\n\\[ring[0-9]+\\] token reached 0\n$"
-  $<TARGET_FILE:teamd> ${CMAKE_CURRENT_SOURCE_DIR}/programs/ring/ring.mas2j --threads 2 --max-time 60)
+  ${teamd_command} ${CMAKE_CURRENT_SOURCE_DIR}/programs/ring/ring.mas2j --threads 2 --max-time 60)
 # The benchmark suite in its small size (issue 5: correctness only, no timing asserted):
 # every bench/programs program, the reaction-latency run included, must exit 0 and print
 # its completion line. A crash at exit (the heap corruption session 1's bench runs hit)
@@ -70,7 +71,7 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND TEAMD_BENCH AND TARGET fake-nxt)  # nxt_latency: bench/
   add_test(NAME bench_suite_quick_runs_every_program
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/run_bench.py --quick --skip micro
-                   --no-doc --build-dir ${CMAKE_BINARY_DIR})
+                   --no-doc --build-dir ${CMAKE_BINARY_DIR} "--emulator=${teamd_emulator_text}")
   set_tests_properties(bench_suite_quick_runs_every_program PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 option(TEAMD_RELIABILITY_TESTS "Build and run tests/reliability (bounds, faults, security, fuzz regressions)" ON)
@@ -82,7 +83,7 @@ if(TARGET teamd_nxt_bridge AND TEAMD_RELIABILITY_TESTS)
     target_sources(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/entries.cpp)
     target_include_directories(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
     if(TARGET fake-nxt)
-      target_compile_definitions(reliability_tests PRIVATE FAKE_NXT_BINARY="$<TARGET_FILE:fake-nxt>")
+      target_compile_definitions(reliability_tests PRIVATE FAKE_NXT_BINARY="${fake_nxt_command}")
       add_dependencies(reliability_tests fake-nxt)
     endif()
   endif()
@@ -96,7 +97,8 @@ if(NOT TEAMD_ASAN AND NOT TEAMD_TSAN AND NOT TEAMD_FUZZ AND TARGET fake-nxt)
   add_test(NAME install_staged_and_find_package
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK=${CMAKE_BINARY_DIR}/install-test "-DGENERATOR=${CMAKE_GENERATOR}"
-                   -DCXX=${CMAKE_CXX_COMPILER} -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
+                   -DCXX=${CMAKE_CXX_COMPILER} "-DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}"
+                   "-DEMULATOR=${teamd_emulator}" -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
   set_tests_properties(install_staged_and_find_package PROPERTIES TIMEOUT 300)
 endif()
 
@@ -108,13 +110,13 @@ if(EXISTS ${conformance_dir}/check)
   foreach(program_dir ${conformance_programs})
     get_filename_component(program ${program_dir} NAME)
     add_test(NAME conformance_${program}
-             COMMAND bash ${conformance_dir}/check -r "$<TARGET_FILE:teamd> --threads 1" ${program})
+             COMMAND bash ${conformance_dir}/check -r "${teamd_command} --threads 1" ${program})
     set_tests_properties(conformance_${program} PROPERTIES
       PASS_REGULAR_EXPRESSION "^PASS ${program}\n1 passed, 0 failed" TIMEOUT 90)
     # And `teamd check` accepts the project and the agents it reaches (status 0; warnings,
     # such as the corpus's deliberate singleton variables, are allowed).
     add_test(NAME conformance_check_${program}
-             COMMAND $<TARGET_FILE:teamd> check ${program_dir}/${program}.mas2j)
+             COMMAND ${teamd_command} check ${program_dir}/${program}.mas2j)
     set_tests_properties(conformance_check_${program} PROPERTIES TIMEOUT 30)
   endforeach()
 endif()
@@ -127,7 +129,7 @@ foreach(program_dir ${jason_programs})
   if(IS_DIRECTORY ${program_dir} AND EXISTS ${program_dir}/expected.txt)
     get_filename_component(program ${program_dir} NAME)
     add_test(NAME jason_${program}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jason/run_program.sh $<TARGET_FILE:teamd> ${program_dir})
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jason/run_program.sh ${teamd_command} ${program_dir})
     set_tests_properties(jason_${program} PROPERTIES TIMEOUT 60)
   endif()
 endforeach()

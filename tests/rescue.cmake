@@ -2,7 +2,7 @@
 # in-process fake NXTs. Plain CTest tests, nothing to compile: include(rescue.cmake) from
 # tests/CMakeLists.txt (the teamd target must exist).
 add_test(NAME rescue_fake_nxt
-         COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
+         COMMAND ${teamd_command} --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
                  ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
 set_tests_properties(rescue_fake_nxt PROPERTIES
     PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 4 found, 4 attended, 4 discharged"
@@ -13,14 +13,14 @@ set_tests_properties(rescue_fake_nxt PROPERTIES
 # patient to the nearer free doctor by bid: the only patient lies by Doctor2's start.
 foreach(speed 10 100)
   add_test(NAME rescue_fake_nxt_speed_${speed}
-           COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed ${speed} --threads 1 --seed 1 --max-time 90
+           COMMAND ${teamd_command} --fake-nxt --speed ${speed} --threads 1 --seed 1 --max-time 90
                    ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
   set_tests_properties(rescue_fake_nxt_speed_${speed} PROPERTIES
       PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 4 found, 4 attended, 4 discharged"
       FAIL_REGULAR_EXPRESSION "MISSION IMPOSSIBLE|MISSION FAILED|LOST"
       TIMEOUT 120)
   add_test(NAME rescue_fake_nxt_nearest_doctor_speed_${speed}
-           COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed ${speed} --threads 1 --seed 1 --max-time 90
+           COMMAND ${teamd_command} --fake-nxt --speed ${speed} --threads 1 --seed 1 --max-time 90
                    --arena ${PROJECT_SOURCE_DIR}/tests/teamwork/projects/rescue/near_doctor2.arena
                    ${PROJECT_SOURCE_DIR}/agents/rescue.mas2j)
   set_tests_properties(rescue_fake_nxt_nearest_doctor_speed_${speed} PROPERTIES
@@ -34,7 +34,7 @@ endforeach()
 # is the robot's behaviour, not one of its listed defects), and the fake legacy rescuer is
 # faithful to it, so the mission is the 3 people it can see, and it completes.
 add_test(NAME rescue_fake_nxt_legacy
-         COMMAND $<TARGET_FILE:teamd> --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
+         COMMAND ${teamd_command} --fake-nxt --speed 20 --threads 1 --seed 1 --max-time 90
                  ${PROJECT_SOURCE_DIR}/agents/rescue_legacy.mas2j)
 set_tests_properties(rescue_fake_nxt_legacy PROPERTIES
     PASS_REGULAR_EXPRESSION "RESCUE SUMMARY: 3 found, 3 attended, 3 discharged"
@@ -47,7 +47,7 @@ set_tests_properties(rescue_fake_nxt_legacy PROPERTIES
 if(TARGET teamd_nxt_bridge AND TARGET fake-nxt)
   teamd_test_suite(mission_tests mission teamd_nxt_bridge)
   if(TARGET mission_tests)
-    target_compile_definitions(mission_tests PRIVATE FAKE_NXT_BINARY="$<TARGET_FILE:fake-nxt>")
+    target_compile_definitions(mission_tests PRIVATE FAKE_NXT_BINARY="${fake_nxt_command}")
     add_dependencies(mission_tests fake-nxt)
   endif()
 endif()

@@ -1,7 +1,7 @@
-// Which sanitizer this test binary (and the teamd it runs, built alongside) carries, and how
-// much slower that makes it: tests that run mission time faster than real time divide their
-// speed-up by the slowdown, so that what they assert keeps the real-time margins it has in
-// the ordinary build.
+// Which sanitizer this test binary (and the teamd it runs, built alongside) carries, or
+// whether it runs under an emulator, and how much slower that makes it: tests that run mission
+// time faster than real time divide their speed-up by the slowdown, so that what they assert
+// keeps the real-time margins it has in the ordinary build.
 #pragma once
 
 #include <algorithm>
@@ -29,6 +29,8 @@ namespace teamd::testing {
 inline constexpr double sanitizer_slowdown = 8;  // TSan: 5-15x on these suites
 #elif defined(TEAMD_UNDER_ASAN)
 inline constexpr double sanitizer_slowdown = 2;
+#elif defined(TEAMD_UNDER_EMULATOR)
+inline constexpr double sanitizer_slowdown = 4;  // a cross build's tests under qemu-user (scripts/cross)
 #else
 inline constexpr double sanitizer_slowdown = 1;
 #endif

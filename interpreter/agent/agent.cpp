@@ -88,6 +88,7 @@ std::size_t Agent::run(std::size_t budget) {
     ++cycles;
   }
   if (!sleeping_ && !stopped_ && !has_work()) check_sleeping();
+  cycles_run_ += cycles;
   return cycles;
 }
 

@@ -88,6 +88,7 @@ class Agent final : public QueryHost, public ArithContext {
   void reasoning_cycle();
   // Runs cycles while there is work, at most `budget`; returns how many ran.
   std::size_t run(std::size_t budget);
+  std::uint64_t cycles_run() const { return cycles_run_; }  // in all (`teamd --stats`); its thread
   bool has_work();
   bool stopped() const { return stopped_; }
   void stop() { stopped_ = true; }
@@ -233,6 +234,7 @@ class Agent final : public QueryHost, public ArithContext {
   std::uint64_t atomic_since_ = 0;     // the event sequence when it turned atomic
   std::uint64_t last_intention_id_ = 0;
   std::unique_ptr<std::mt19937_64> rng_;  // made on first use: 2.5 KB an idle agent does not need
+  std::uint64_t cycles_run_ = 0;
   bool stopped_ = false;
   bool kqml_overridden_ = false;       // the agent has its own +!kqml_received plans
   bool sleeping_ = false;              // +jag_sleeping was posted, no +jag_awaking yet

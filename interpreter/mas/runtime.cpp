@@ -427,6 +427,15 @@ Expected<bool> Runtime::send(const Message& message) {
   return true;
 }
 
+Runtime::Totals Runtime::totals() const {
+  Totals totals;
+  std::shared_lock lock(agents_mutex_);
+  totals.agents = agents_.size();
+  for (const auto& agent : agents_) totals.cycles += agent->cycles_run();
+  totals.messages = message_number_.load(std::memory_order_relaxed);  // one number per message
+  return totals;
+}
+
 std::vector<AtomId> Runtime::agent_atoms() const {
   std::shared_lock lock(agents_mutex_);
   std::vector<AtomId> atoms;

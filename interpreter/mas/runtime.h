@@ -76,6 +76,13 @@ class Runtime final : public AgentHost {
   void schedule_at(double mission_ms, std::function<void()> task);
   void* executor_context();  // the boost::asio::io_context, for components that need it
   const MessageFaults* message_faults() const;  // null without --message-faults
+  // What ran, for `teamd --stats` (exact once run() has returned): the agents there are, the
+  // reasoning cycles they ran, the messages sent (one per .send, .broadcast or answer).
+  struct Totals {
+    std::size_t agents = 0;
+    std::uint64_t cycles = 0, messages = 0;
+  };
+  Totals totals() const;
 
   // ---- AgentHost ----
   void output(const Agent& agent, std::string_view line) override;

@@ -297,8 +297,8 @@ TEST(Command, MaxTimeEndsWithStatus124AndSaysSo) {
 }
 
 TEST(Command, SigtermStopsTheMasWithStatus143WithinTwoSeconds) {
-#if defined(TEAMD_UNDER_ASAN) || defined(TEAMD_UNDER_TSAN)
-  // The signal goes at a fixed 400 ms, before a sanitized teamd has started its agent; the
+#if defined(TEAMD_UNDER_ASAN) || defined(TEAMD_UNDER_TSAN) || defined(TEAMD_UNDER_EMULATOR)
+  // The signal goes at a fixed 400 ms, before a sanitized or emulated teamd has started its agent; the
   // reliability suite's Signals/ShutdownDuringAMission.* waits for the agents instead.
   GTEST_SKIP() << "fixed 400 ms start-up assumption";
 #endif

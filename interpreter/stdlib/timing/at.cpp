@@ -1,6 +1,7 @@
 // .at(When, Event) (Jason's at.java): posts Event ({+!g}, {+b}, a trigger string) as an
 // external event after the time When gives: "now +N" (milliseconds), "now +N ms|s|m|h|d"
 // (or second(s), minute(s), hour(s), day(s)), on the MAS clock.
+#include <cstdint>
 #include <charconv>
 #include <string>
 
@@ -23,10 +24,10 @@ std::string trim(std::string s) {
 std::optional<double> java_int_text(const std::string& text) {
   std::string digits = text;
   if (!digits.empty() && digits[0] == '+') digits.erase(0, 1);
-  long value = 0;
+  std::int64_t value = 0;  // wider than Java's int on every target (long is 32 bits on ARM32)
   auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size() ||
-      value > 2147483647L || value < -2147483648L)
+      value > 2147483647LL || value < -2147483648LL)
     return std::nullopt;
   return static_cast<double>(value);
 }

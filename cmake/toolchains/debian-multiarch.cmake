@@ -1,0 +1,22 @@
+# Shared part of the cross toolchain files: Debian's cross gcc for TRIPLET, the libraries of
+# the multiarch packages in /usr/lib/TRIPLET, and tests run under qemu-user (no binfmt).
+macro(teamd_debian_cross processor triplet emulator) # [emulator options...]
+  set(CMAKE_SYSTEM_NAME Linux)
+  set(CMAKE_SYSTEM_PROCESSOR ${processor})
+  set(CMAKE_C_COMPILER ${triplet}-gcc)
+  set(CMAKE_CXX_COMPILER ${triplet}-g++)
+  set(CMAKE_LIBRARY_ARCHITECTURE ${triplet})
+  # gcc notes on every std::vector<T> passed by value that the ARM ABI changed in gcc 7.1: all
+  # of this build is one compiler, so nothing mixes the two ABIs.
+  set(CMAKE_CXX_FLAGS_INIT "-Wno-psabi")
+  # Only the target's libraries and packages: the build machine's would link but not run.
+  set(CMAKE_FIND_ROOT_PATH /usr/${triplet} /)
+  set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+  set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+  set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
+  set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
+  # The target's dynamic loader and libraries come from the :ARCH packages under / (libc6:ARCH):
+  # no -L, which would take the cross toolchain's loader with the packages' libc, two glibc
+  # builds that crash together. armel.cmake, with no :armel packages, points -L at the toolchain.
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${emulator} ${ARGN})
+endmacro()
