@@ -90,6 +90,13 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   // environments' asynchronous work.
   boost::asio::io_context& io_context() override;
   const MessageFaults* message_faults() const;  // null without --message-faults
+  // What ran, for `teamd --stats` (exact once run() has returned): the agents there are, the
+  // reasoning cycles they ran, the messages sent (one per .send, .broadcast or answer).
+  struct Totals {
+    std::size_t agents = 0;
+    std::uint64_t cycles = 0, messages = 0;
+  };
+  Totals totals() const;
 
   // ---- AgentHost ----
   void output(const Agent& agent, std::string_view line) override;
