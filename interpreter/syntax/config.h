@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "syntax/arena.h"
+#include "syntax/node_arena.h"
 #include "syntax/ast.h"
 
 #include <boost/spirit/home/x3.hpp>

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "syntax/arena.h"
+#include "syntax/node_arena.h"
 #include "syntax/ast.h"
 
 namespace teamd::syntax {

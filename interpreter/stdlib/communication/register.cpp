@@ -1,5 +1,5 @@
 // Registration of the communication family.
-#include "stdlib/communication/communication.h"
+#include "stdlib/communication/send_family.h"
 #include "stdlib/families.h"
 
 namespace teamd {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "agent/agent.h"
-#include "stdlib/communication/communication.h"
+#include "stdlib/communication/send_family.h"
 #include "terms/term_print.h"
 
 namespace teamd {

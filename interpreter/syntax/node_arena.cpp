@@ -1,5 +1,5 @@
 // Block management of the syntax tree arena (see arena.h).
-#include "syntax/arena.h"
+#include "syntax/node_arena.h"
 
 #include <algorithm>
 #include <cstring>
