@@ -153,7 +153,9 @@ bool equal_terms(const Term& a_in, const Term& b_in) {
 }
 
 std::size_t hash_term(const Term& t) {
-  auto mix = [](std::size_t h, std::size_t v) { return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2)); };
+  // The golden-ratio constant of the size_t in use (32 bits on armhf and armel).
+  constexpr std::size_t golden = sizeof(std::size_t) == 8 ? std::size_t(0x9e3779b97f4a7c15ULL) : 0x9e3779b9U;
+  auto mix = [](std::size_t h, std::size_t v) { return h ^ (v + golden + (h << 6) + (h >> 2)); };
   switch (t.kind()) {
     case TermKind::atom: return mix(1, t.atom_id());
     case TermKind::var: return mix(2, t.var_index());
