@@ -46,10 +46,13 @@ void RunStats::print(const Runtime& runtime, std::FILE* out) {
   const Runtime::Totals totals = runtime.totals();
   std::fprintf(out,
                "teamd stats: peak heap %.1f MiB, peak RSS %.1f MiB, %zu agents, %llu reasoning cycles, "
-               "%llu messages\n",
+               "%llu messages",
                static_cast<double>(peak_heap_.load()) / mib, static_cast<double>(usage.ru_maxrss) * 1024.0 / mib,
                totals.agents, static_cast<unsigned long long>(totals.cycles),
                static_cast<unsigned long long>(totals.messages));
+  for (const auto& [name, value] : totals.environment)
+    std::fprintf(out, ", %llu %s", static_cast<unsigned long long>(value), name.c_str());
+  std::fputc('\n', out);
 }
 
 }  // namespace teamd

@@ -51,3 +51,21 @@ if(TARGET teamd_nxt_bridge AND TARGET fake-nxt)
     add_dependencies(mission_tests fake-nxt)
   endif()
 endif()
+
+# The footprint budget of issue 19 (docs/embedded.md): the rescue with its three in-process
+# fake NXTs peaks at no more than 5 MB (4.7 MiB) of heap, on every target (the armel board
+# has 64 MB of RAM); --stats also counts the robot frames of the links.
+add_test(NAME rescue_fake_nxt_stats_within_budget
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${teamd_command};--fake-nxt;--speed;20;--threads;1;--seed;1;--max-time;90;--stats;${PROJECT_SOURCE_DIR}/agents/rescue.mas2j"
+                 "-DEXPECTED_REGEX=RESCUE SUMMARY: 4 found, 4 attended, 4 discharged"
+                 "-DEXPECTED_STDERR_REGEX=teamd stats: peak heap ([0-3]\\.[0-9]|4\\.[0-7]) MiB, peak RSS [0-9.]+ MiB, 3 agents, [1-9][0-9]* reasoning cycles, [1-9][0-9]* messages, [1-9][0-9]* robot frames received, [1-9][0-9]* robot frames sent\n"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/run_and_match.cmake)
+set_tests_properties(rescue_fake_nxt_stats_within_budget PROPERTIES TIMEOUT 120)
+
+# The stripped teamd of a 32-bit ARM board (armhf, armel) is at most 4 MB.
+if(TEAMD_DEBIAN_ARCH STREQUAL "armel" OR TEAMD_DEBIAN_ARCH STREQUAL "armhf")
+  add_test(NAME teamd_stripped_size_within_budget
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:teamd> -DSTRIP=${CMAKE_STRIP}
+                   -DMAX_BYTES=4000000 -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/teamd.stripped
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_stripped_size.cmake)
+endif()

@@ -8,9 +8,12 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <teamd/action_outcome.h>
 #include <teamd/clock.h>
@@ -67,6 +70,9 @@ class Environment {
   // True while the environment may still produce percepts on its own (keeps an
   // otherwise idle MAS running).
   virtual bool busy() const { return false; }
+  // Named figures of what the environment did, final once stop() has returned, printed by
+  // `teamd --stats` (the NXT bridge: robot frames received and sent).
+  virtual std::vector<std::pair<std::string, std::uint64_t>> counters() const { return {}; }
 };
 
 // Makes an environment from the .mas2j's `environment: Name(args)` term.

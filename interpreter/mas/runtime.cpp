@@ -444,6 +444,7 @@ Runtime::Totals Runtime::totals() const {
   totals.agents = agents_.size();
   for (const auto& agent : agents_) totals.cycles += agent->cycles_run();
   totals.messages = message_number_.load(std::memory_order_relaxed);  // one number per message
+  if (environment_) totals.environment = environment_->counters();
   return totals;
 }
 

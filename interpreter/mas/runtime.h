@@ -92,9 +92,11 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   const MessageFaults* message_faults() const;  // null without --message-faults
   // What ran, for `teamd --stats` (exact once run() has returned): the agents there are, the
   // reasoning cycles they ran, the messages sent (one per .send, .broadcast or answer).
+  // and the environment's own counters (Environment::counters).
   struct Totals {
     std::size_t agents = 0;
     std::uint64_t cycles = 0, messages = 0;
+    std::vector<std::pair<std::string, std::uint64_t>> environment;
   };
   Totals totals() const;
 

@@ -70,6 +70,9 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void stop();
   void write_svg();
   void report();
+  // Robot frames received and sent over every link; kept when stop() ends the sessions.
+  std::pair<std::uint64_t, std::uint64_t> frame_totals() const;
+  std::pair<std::uint64_t, std::uint64_t> final_frames_{0, 0};
 
   // robot_percepts.cpp. Percept changes go through the runtime's percept API (batched and
   // back-pressured there); keyed ones ("pose") have one value at a time.

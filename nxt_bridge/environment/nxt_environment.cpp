@@ -188,6 +188,7 @@ void NxtEnvironment::Impl::stop() {
     io.run_for(std::chrono::milliseconds(20));  // let the fakes' closes leave
     io.stop();
   }
+  final_frames_ = frame_totals();
   // Destroyed while the io_context still exists (their destructors post to it).
   for (auto& r : robots_) {
     r->session.reset();
@@ -209,6 +210,17 @@ void NxtEnvironment::Impl::report() {
                  r->commands > ended ? r->commands - ended : 0, s.connects, s.disconnects, s.bad_inputs,
                  s.resends);
   }
+}
+
+std::pair<std::uint64_t, std::uint64_t> NxtEnvironment::Impl::frame_totals() const {
+  std::pair<std::uint64_t, std::uint64_t> totals = final_frames_;
+  for (const auto& r : robots_) {
+    if (!r->session) continue;
+    const SessionStats s = r->session->stats();
+    totals.first += s.frames_received;
+    totals.second += s.frames_sent;
+  }
+  return totals;
 }
 
 void NxtEnvironment::Impl::write_svg() {
@@ -236,5 +248,10 @@ void NxtEnvironment::execute(const std::string& agent, const Term& action, Actio
 }
 void NxtEnvironment::stop() { impl_->stop(); }
 bool NxtEnvironment::busy() const { return impl_->busy(); }
+
+std::vector<std::pair<std::string, std::uint64_t>> NxtEnvironment::counters() const {
+  const auto [received, sent] = impl_->frame_totals();
+  return {{"robot frames received", received}, {"robot frames sent", sent}};
+}
 
 }  // namespace teamd::nxt

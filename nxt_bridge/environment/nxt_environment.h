@@ -42,6 +42,7 @@ class NxtEnvironment final : public Environment {
   void execute(const std::string& agent, const Term& action, ActionCallback done) override;
   void stop() override;
   bool busy() const override;
+  std::vector<std::pair<std::string, std::uint64_t>> counters() const override;
 
   // The actions and percepts, for docs and error messages.
   static const std::vector<std::string>& action_names();

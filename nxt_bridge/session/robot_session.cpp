@@ -279,6 +279,10 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
 
   void handle_text(const std::string& text) {
     last_rx_ms_ = clock_.now_ms();
+    {
+      std::lock_guard lock(stats_mutex_);
+      ++stats_.frames_received;
+    }
     auto parsed = o_.profile == ProfileKind::teamd ? parse_robot_message(text)
                                                    : parse_legacy_robot_message(text);
     if (!parsed) return bad_input(parsed.error());
@@ -370,6 +374,10 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
     if (auto st = encode_message(text, pc_max_payload, bytes); !st) {
       spdlog::error("nxt {}: cannot encode '{}': {}", o_.name, text, st.error().describe());
       return;
+    }
+    {
+      std::lock_guard lock(stats_mutex_);
+      ++stats_.frames_sent;
     }
     link_->async_write(std::move(bytes), [self = shared_from_this(), gen = gen_](Status st) {
       if (gen != self->gen_ || st) return;

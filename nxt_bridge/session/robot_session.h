@@ -26,6 +26,7 @@ namespace teamd::nxt {
 struct SessionStats {
   std::size_t connects = 0, disconnects = 0, failed_attempts = 0, bad_inputs = 0;
   std::size_t commands_sent = 0, resends = 0, outstanding = 0;
+  std::size_t frames_received = 0, frames_sent = 0;  // LeJOS packets, whole messages
   bool connected = false;
 };
 
