@@ -24,6 +24,11 @@ simulated NXT for tests and demos), the teamwork AgentSpeak library, and the
 headers, static libraries and CMake files to embed the runtime in a C++
 program (find_package(teamd)).")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # teamd_0.1.0_amd64.deb
+# A cross build packages for its target (the toolchain files set TEAMD_DEBIAN_ARCH); CPack's
+# default asks dpkg for the build machine's architecture.
+if(CMAKE_CROSSCOMPILING AND TEAMD_DEBIAN_ARCH)
+  set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE ${TEAMD_DEBIAN_ARCH})
+endif()
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -8,5 +8,5 @@
 # where a package's CMake files are for another architecture), and GoogleTest is built from
 # Debian's googletest sources.
 include(${CMAKE_CURRENT_LIST_DIR}/debian-multiarch.cmake)
-teamd_debian_cross(arm arm-linux-gnueabi qemu-arm -L /usr/arm-linux-gnueabi)
+teamd_debian_cross(armel arm arm-linux-gnueabi qemu-arm -L /usr/arm-linux-gnueabi)
 set(TEAMD_GTEST_SOURCE_DIR /usr/src/googletest CACHE PATH "GoogleTest built from source")

@@ -1,7 +1,8 @@
-# Shared part of the cross toolchain files: Debian's cross gcc for TRIPLET, the libraries of
+# Shared part of the cross toolchain files: Debian's cross gcc for TRIPLET (Debian ARCH), the libraries of
 # the multiarch packages in /usr/lib/TRIPLET, and tests run under qemu-user (no binfmt).
-macro(teamd_debian_cross processor triplet emulator) # [emulator options...]
+macro(teamd_debian_cross debian_arch processor triplet emulator) # [emulator options...]
   set(CMAKE_SYSTEM_NAME Linux)
+  set(TEAMD_DEBIAN_ARCH ${debian_arch})  # the .deb's Architecture (cmake/package.cmake)
   set(CMAKE_SYSTEM_PROCESSOR ${processor})
   set(CMAKE_C_COMPILER ${triplet}-gcc)
   set(CMAKE_CXX_COMPILER ${triplet}-g++)
