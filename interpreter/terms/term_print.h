@@ -1,5 +1,6 @@
-// Printing terms exactly as Jason prints them, since agents' output is compared with
-// Jason's line by line: `f(a,"s",2.5,[1,2])[source(self)]`, integral numbers as longs.
+// Printing terms for the interpreter: plan terms, text the parser reads back (SourceForm),
+// capped error reports (PrintCap). to_string and the rest of Jason's printing are public
+// (<teamd/term.h>).
 #pragma once
 
 #include <cstddef>
@@ -8,13 +9,6 @@
 #include "terms/term.h"
 
 namespace teamd {
-
-// Appends the Jason text of `t` to `out`.
-void print_term(std::string& out, const Term& t);
-std::string to_string(const Term& t);
-
-// As `.print` shows an argument: strings without quotes, everything else as to_string.
-std::string to_display_string(const Term& t);
 
 // The inside of a plan term (terms/plan_term.h) without its braces: "@l +!g : c <- a; b".
 void print_plan_parts(std::string& out, const Term& plan);
@@ -49,8 +43,5 @@ class PrintCap {
  private:
   std::size_t previous_;
 };
-
-// Java's Double.toString, except that integral values print as longs (Jason's rule).
-std::string format_number(double value);
 
 }  // namespace teamd
