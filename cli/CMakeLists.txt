@@ -1,9 +1,10 @@
 # The `teamd` command (its command line on CLI11: cli/command_line.cpp).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(teamd ${cli_sources})
-target_link_libraries(teamd PRIVATE teamd_interpreter teamd_nxt_bridge CLI11::CLI11)
+# The teamd program is white-box: it links the libraries' private headers too.
+target_link_libraries(teamd PRIVATE teamd_interpreter_internals teamd_nxt_bridge_internals CLI11::CLI11)
 if(TARGET teamd_teamwork)
-  target_link_libraries(teamd PRIVATE teamd_teamwork)
+  target_link_libraries(teamd PRIVATE teamd_teamwork_internals)
 endif()
 teamd_warnings(teamd)
 teamd_program(teamd)

@@ -3,7 +3,8 @@
 
 #include <cstdio>
 
-#include "environment/nxt_environment.h"
+#include <teamd/nxt_environment.h>
+#include "environment/robot_binding.h"
 #include "mas/runtime.h"
 
 namespace teamd {

@@ -14,20 +14,15 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/agents/ DESTINATION ${CMAKE_INSTALL_DOCD
 file(GLOB teamd_asl_testing ${PROJECT_SOURCE_DIR}/testing/*.asl)
 install(FILES ${teamd_asl_testing} DESTINATION ${CMAKE_INSTALL_DATADIR}/teamd/testing)
 
-# The headers: include/teamd/ is the API (<teamd/teamd.h> and what it includes); the
-# libraries' own headers, by folder, go under include/teamd/internal for what the public
-# ones still include (terms/, until Term moves to include/teamd) and for the libraries'
-# exported targets, not to be included directly.
-set(teamd_internal_includes ${CMAKE_INSTALL_INCLUDEDIR}/teamd/internal)
+# The headers: include/teamd/ is the whole API (<teamd/teamd.h> and what it includes, plus
+# <teamd/teamwork.h> and <teamd/nxt_environment.h> of those libraries); the libraries' own
+# headers are private to them (their *_internals targets) and not installed.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
-foreach(folder interpreter nxt_bridge teamwork)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${teamd_internal_includes}
-          FILES_MATCHING PATTERN "*.h" PATTERN "robot" EXCLUDE PATTERN "tools" EXCLUDE)
-endforeach()
 
-# The libraries' include folders are source folders in the build tree and the installed
-# ones in an installed package.
+# The libraries' one public include folder is include/ in the build tree and the installed
+# one in an installed package (teamd_nxt_bridge and teamd_teamwork get it from
+# teamd_interpreter).
 set(teamd_exported teamd_interpreter teamd_logging)
 foreach(target teamd_nxt_bridge teamd_teamwork)
   if(TARGET ${target})
@@ -37,15 +32,17 @@ endforeach()
 foreach(target ${teamd_exported})
   get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
   set(both "")
-  foreach(dir ${dirs})
-    if(dir MATCHES "^\\$<")
-      list(APPEND both "${dir}")  # spdlog's headers, wherever they are
-    else()
-      list(APPEND both "$<BUILD_INTERFACE:${dir}>")
-    endif()
-  endforeach()
-  if(NOT target STREQUAL teamd_logging)
-    list(APPEND both "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>" "$<INSTALL_INTERFACE:${teamd_internal_includes}>")
+  if(dirs)
+    foreach(dir ${dirs})
+      if(dir MATCHES "^\\$<")
+        list(APPEND both "${dir}")  # spdlog's headers, wherever they are
+      else()
+        list(APPEND both "$<BUILD_INTERFACE:${dir}>")
+      endif()
+    endforeach()
+  endif()
+  if(target STREQUAL teamd_interpreter)
+    list(APPEND both "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
   endif()
   set_property(TARGET ${target} PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${both}")
   string(REPLACE "teamd_" "" export_name ${target})

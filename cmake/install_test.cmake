@@ -2,7 +2,7 @@
 # tree for PREFIX=/usr into DESTDIR=WORK/stage, then
 #   1. the staged teamd names its staged library folder (--version), not the source tree's;
 #   2. the staged teamd runs the installed rescue mission on fake NXTs with the staged teamwork.asl;
-#   3. the staged fake-nxt and the man pages are there;
+#   3. the staged fake-nxt and the man pages are there, and no header but include/teamd/*.h;
 #   4. examples/embedding builds against the staged package with find_package(teamd) and runs.
 # Usage: cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK=... -DGENERATOR=... -DCXX=...
 #              [-DTOOLCHAIN_FILE=... -DEMULATOR=...] -P install_test.cmake
@@ -27,11 +27,20 @@ step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix /usr)
 unset(ENV{DESTDIR})
 set(prefix ${stage}/usr)
 foreach(file bin/teamd bin/fake-nxt share/teamd/teamwork.asl share/teamd/testing/test_assert.asl
-             include/teamd/teamd.h include/teamd/mas.h include/teamd/environment.h lib/libteamd_interpreter.a
+             include/teamd/teamd.h include/teamd/mas.h include/teamd/environment.h include/teamd/term.h
+             include/teamd/teamwork.h include/teamd/nxt_environment.h lib/libteamd_interpreter.a
              share/man/man1/teamd.1.gz share/doc/teamd/copyright
              lib/cmake/teamd/teamdConfig.cmake lib/cmake/teamd/teamdConfigVersion.cmake)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${file}")
+  endif()
+endforeach()
+
+# Only the public API is installed: no private headers beside it.
+file(GLOB_RECURSE installed_headers RELATIVE ${prefix}/include ${prefix}/include/*)
+foreach(header ${installed_headers})
+  if(NOT header MATCHES "^teamd/[a-z_]+\\.h$")
+    message(FATAL_ERROR "installed beside the public headers: include/${header}")
   endif()
 endforeach()
 

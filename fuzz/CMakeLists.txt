@@ -6,7 +6,7 @@ set(teamd_fuzz_targets asl mas2j packet mutf8 teamd_profile legacy_profile messa
 
 add_library(teamd_fuzz_entries STATIC entries.cpp)
 target_include_directories(teamd_fuzz_entries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(teamd_fuzz_entries PUBLIC teamd_interpreter teamd_nxt_bridge)
+target_link_libraries(teamd_fuzz_entries PUBLIC teamd_interpreter_internals teamd_nxt_bridge_internals)
 teamd_warnings(teamd_fuzz_entries)
 
 foreach(target IN LISTS teamd_fuzz_targets)

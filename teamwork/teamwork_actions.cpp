@@ -4,14 +4,20 @@
 #include <algorithm>
 #include <string>
 
-#include "stdlib/support/jason_order.h"
-
 namespace teamd {
 namespace teamwork {
 namespace {
 
-using stdlib::jason_compare;
-using stdlib::jason_set;
+int jason_compare(const Term& a, const Term& b) { return compare_in_jason_order(a, b); }
+
+// Java's TreeSet of the items: sorted in Jason's order, the first of each equal run kept.
+std::vector<Term> jason_set(const std::vector<Term>& items) {
+  std::vector<Term> out = items;
+  std::stable_sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return jason_compare(a, b) < 0; });
+  out.erase(std::unique(out.begin(), out.end(), [](const Term& a, const Term& b) { return jason_compare(a, b) == 0; }),
+            out.end());
+  return out;
+}
 
 bool contains(const std::vector<Term>& set, const Term& t) {
   return std::any_of(set.begin(), set.end(), [&](const Term& x) { return jason_compare(x, t) == 0; });

@@ -28,14 +28,10 @@
 #include <vector>
 
 #include <teamd/internal_actions.h>
+#include <teamd/teamwork.h>  // register_teamwork_actions
 #include <teamd/term.h>
 
 namespace teamd {
-
-// Registers teamwork.missing, teamwork.cover and teamwork.mission_ms. Call once, before agents run, e.g.
-// `register_teamwork_actions(runtime.internal_actions());`.
-void register_teamwork_actions(ActionRegistry& registry);
-
 namespace teamwork {
 
 struct Offer {

@@ -17,24 +17,25 @@ function(teamd_test_suite name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
 
-teamd_test_suite(interpreter_tests interpreter teamd_interpreter)
-teamd_test_suite(test_command_tests test_command teamd_interpreter)  # `teamd test`
+# The tests are white-box: they link the libraries' private headers (*_internals) too.
+teamd_test_suite(interpreter_tests interpreter teamd_interpreter_internals)
+teamd_test_suite(test_command_tests test_command teamd_interpreter_internals)  # `teamd test`
 if(TARGET teamd_nxt_bridge)
-  teamd_test_suite(nxt_bridge_tests nxt_bridge teamd_nxt_bridge)
+  teamd_test_suite(nxt_bridge_tests nxt_bridge teamd_nxt_bridge_internals teamd_interpreter_internals)
   if(TARGET nxt_bridge_tests AND TARGET fake-nxt)
     target_compile_definitions(nxt_bridge_tests PRIVATE FAKE_NXT_BINARY="${fake_nxt_command}")
     add_dependencies(nxt_bridge_tests fake-nxt)
   endif()
 endif()
 if(TARGET teamd_teamwork)
-  teamd_test_suite(teamwork_tests teamwork teamd_teamwork)
+  teamd_test_suite(teamwork_tests teamwork teamd_teamwork_internals teamd_interpreter_internals)
 endif()
 if(TEAMD_TSAN)
   # ThreadSanitizer (scripts/sanitize tsan): the runtime's tests (multi-threaded runs, the
   # teamd command) and the scheduler's as a binary of their own; the rest of interpreter_tests
   # runs on one thread.
   add_executable(runtime_tests interpreter/runtime_test.cpp interpreter/scheduler_test.cpp)
-  target_link_libraries(runtime_tests PRIVATE teamd_interpreter GTest::gtest GTest::gtest_main GTest::gmock)
+  target_link_libraries(runtime_tests PRIVATE teamd_interpreter_internals GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(runtime_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(runtime_tests PRIVATE
     TEAMD_BINARY="${teamd_command}" TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -78,7 +79,7 @@ option(TEAMD_RELIABILITY_TESTS "Build and run tests/reliability (bounds, faults,
 if(TARGET teamd_nxt_bridge AND TEAMD_RELIABILITY_TESTS)
   # Reliability: fuzz regressions (fuzz/entries.cpp, the fuzzers' entry functions), resource
   # bounds and security checks through the real runtime and the teamd binary.
-  teamd_test_suite(reliability_tests reliability teamd_interpreter teamd_nxt_bridge)
+  teamd_test_suite(reliability_tests reliability teamd_interpreter_internals teamd_nxt_bridge_internals)
   if(TARGET reliability_tests)
     target_sources(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/entries.cpp)
     target_include_directories(reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)

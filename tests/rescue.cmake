@@ -45,7 +45,7 @@ set_tests_properties(rescue_fake_nxt_legacy PROPERTIES
 # processes over loopback TCP (teamd and legacy profiles), repair with robots killed and
 # restarted, fake-nxt --svg, and the robot soak (short form; scripts/soak MINUTES runs it long).
 if(TARGET teamd_nxt_bridge AND TARGET fake-nxt)
-  teamd_test_suite(mission_tests mission teamd_nxt_bridge)
+  teamd_test_suite(mission_tests mission teamd_nxt_bridge_internals teamd_interpreter_internals)
   if(TARGET mission_tests)
     target_compile_definitions(mission_tests PRIVATE FAKE_NXT_BINARY="${fake_nxt_command}")
     add_dependencies(mission_tests fake-nxt)

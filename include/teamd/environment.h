@@ -14,6 +14,7 @@
 
 #include <teamd/action_outcome.h>
 #include <teamd/clock.h>
+#include <teamd/project.h>
 #include <teamd/term.h>
 
 namespace boost::asio {
@@ -21,8 +22,6 @@ class io_context;
 }
 
 namespace teamd {
-
-struct MasProject;
 
 // What an environment may do to the MAS. Thread-safe: any thread may call it.
 class EnvironmentHost {
@@ -47,7 +46,7 @@ class EnvironmentHost {
   virtual void schedule_at(double mission_ms, std::function<void()> task) = 0;
   virtual boost::asio::io_context& io_context() = 0;
   virtual const Clock& clock() const = 0;
-  // The project being run (program/mas_project.h): agents and their options.
+  // The project being run (<teamd/project.h>): agents and their options.
   virtual const MasProject& project() const = 0;
   // Ends the run with `exit_code`.
   virtual void stop(int exit_code) = 0;

@@ -16,14 +16,19 @@
 //
 // Mas (teamd/mas.h) is thread-safe; internal actions (teamd/internal_actions.h) run on
 // their agent's thread; an Environment (teamd/environment.h) reports each action's outcome
-// exactly once, from any thread, and gives percepts through its EnvironmentHost.
-// These headers are the whole API: the libraries' other headers are private to them.
+// exactly once, from any thread, and gives percepts through its EnvironmentHost. Terms
+// (teamd/term.h) are built, read and printed through Term and its free functions.
+// These headers are the whole API of teamd::interpreter, with <teamd/teamwork.h> and
+// <teamd/nxt_environment.h> for the two other libraries: their other headers are private.
 #pragma once
 
 #include <teamd/action_outcome.h>
+#include <teamd/atom.h>
 #include <teamd/clock.h>
 #include <teamd/environment.h>
 #include <teamd/expected.h>
 #include <teamd/internal_actions.h>
 #include <teamd/mas.h>
+#include <teamd/project.h>
+#include <teamd/source_pos.h>
 #include <teamd/term.h>

@@ -304,6 +304,11 @@ Term with_annots(const Term& literal, Term annots);
 // The list's items (stops at a non-list tail, which is returned through `tail` if given).
 std::vector<Term> list_items(const Term& list, Term* tail = nullptr);
 
+// Jason's standard order of terms (.sort, .min, .setof): numbers < strings < lists < atoms
+// and structures < variables; literals by functor, negation, arguments, arity, then
+// annotations. Negative, zero or positive as `a` sorts before, with or after `b`.
+int compare_in_jason_order(const Term& a, const Term& b);
+
 // Printing exactly as Jason prints terms (agents' output is compared with Jason's line by
 // line): `f(a,"s",2.5,[1,2])[source(self)]`, integral numbers as longs.
 

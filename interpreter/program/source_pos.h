@@ -1,21 +1,6 @@
-// Where something came from in the source: file (interned path), line and column,
-// both 1-based. Carried by plans and body steps for error reports and Jason's code_line.
+// Forwarding header: SourcePos is public API, <teamd/source_pos.h>.
 #pragma once
 
-#include <cstdint>
-#include <string>
+#include <teamd/source_pos.h>
 
 #include "terms/atom.h"
-
-namespace teamd {
-
-struct SourcePos {
-  AtomId file = atoms::nil;  // atoms::nil when the text had no file (a message, a string)
-  std::uint32_t line = 0;
-  std::uint32_t column = 0;
-};
-
-// "file:line:column" (or "line:column" without a file).
-std::string to_string(const SourcePos& pos);
-
-}  // namespace teamd

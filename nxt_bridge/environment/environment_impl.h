@@ -15,7 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "environment/nxt_environment.h"
+#include <teamd/nxt_environment.h>
+#include "environment/robot_binding.h"
 #include "fake/fake_nxt.h"
 #include "session/robot_session.h"
 

@@ -11,7 +11,7 @@
 
 #include "environment/environment_impl.h"
 #include "fake/svg.h"
-#include "program/mas_project.h"
+#include <teamd/project.h>
 
 namespace teamd::nxt {
 

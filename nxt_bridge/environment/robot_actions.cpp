@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "environment/environment_impl.h"
-#include "program/mas_project.h"
-#include "terms/term_print.h"
+#include <teamd/project.h>
+#include <teamd/term.h>
 
 namespace teamd::nxt {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "link/link_address.h"
 #include "protocol/text_fields.h"
-#include "terms/term_print.h"
+#include <teamd/term.h>
 
 namespace teamd::nxt {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "program/mas_project.h"
+#include <teamd/project.h>
 #include "protocol/profile.h"
 #include "wire/result.h"
 

@@ -8,7 +8,7 @@
 #include <variant>
 
 #include "environment/environment_impl.h"
-#include "program/mas_project.h"
+#include <teamd/project.h>
 
 namespace teamd::nxt {
 

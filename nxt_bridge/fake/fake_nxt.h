@@ -17,7 +17,7 @@
 #include "fake/arena_layout.h"
 #include "fake/fault_plan.h"
 #include "fake/world.h"
-#include "util/clock.h"
+#include <teamd/clock.h>
 #include "protocol/messages.h"
 #include "protocol/profile.h"
 #include "wire/result.h"

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "link/robot_link.h"
-#include "util/clock.h"
+#include <teamd/clock.h>
 
 namespace teamd::nxt {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "link/robot_link.h"
-#include "util/clock.h"
+#include <teamd/clock.h>
 
 namespace teamd::nxt {
 

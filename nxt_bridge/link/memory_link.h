@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "link/robot_link.h"
-#include "util/clock.h"
+#include <teamd/clock.h>
 
 namespace teamd::nxt {
 

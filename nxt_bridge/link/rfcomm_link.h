@@ -9,7 +9,7 @@
 
 #include "link/link_address.h"
 #include "link/robot_link.h"
-#include "util/clock.h"
+#include <teamd/clock.h>
 
 namespace teamd::nxt {
 

@@ -14,7 +14,7 @@
 #include <functional>
 #include <memory>
 
-#include "util/clock.h"
+#include <teamd/clock.h>
 #include "session/session_types.h"
 
 namespace boost::asio {

@@ -12,7 +12,8 @@
 #include <sstream>
 
 #include "child_process.h"
-#include "environment/nxt_environment.h"
+#include <teamd/nxt_environment.h>
+#include "environment/robot_binding.h"
 
 #ifndef FAKE_NXT_BINARY
 #define FAKE_NXT_BINARY ""

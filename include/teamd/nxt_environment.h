@@ -1,8 +1,9 @@
-// NxtEnvironment: the agent runtime's environment over the NXT bridge. Every agent whose
-// .mas2j options carry `nxt="bt://..|tcp://..|mem://.."` owns one RobotSession (on the
-// runtime's io_context and clock): its robot commands are the agent's environment actions,
-// completing when the robot reports done or failed (the intention waits, the agent goes on
-// handling messages), and the robot's events and link state become the agent's percepts.
+// NxtEnvironment (library teamd::nxt_bridge): the agent runtime's environment over the NXT
+// bridge. Every agent whose .mas2j options carry `nxt="bt://..|tcp://..|mem://.."` owns one
+// robot session (on the runtime's io_context and clock): its robot commands are the agent's
+// environment actions, completing when the robot reports done or failed (the intention
+// waits, the agent goes on handling messages), and the robot's events and link state become
+// the agent's percepts.
 // With `fake_nxt` every bound robot is an in-process FakeNxt on mem://NAME instead.
 // Agents without a robot use the project's other C++ environment when one is given, else
 // their actions fail with "no environment". Options, actions and percepts: docs/robots.md.
@@ -17,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "environment/robot_binding.h"
 #include <teamd/environment.h>
 
 namespace teamd::nxt {
