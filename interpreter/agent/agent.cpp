@@ -107,7 +107,7 @@ Expected<bool> Agent::load(const AgentProgram& program, const std::string& url,
     plans_.add_labelled(plan);
     if (plan->trigger.type == TriggerType::achieve &&
         atom_name(plan->trigger.literal.functor()) == "kqml_received")
-      kqml_overridden_ = true;
+      state_.kqml_overridden = true;
   }
   for (const InitialGoal& goal : program.goals) {
     Term literal = with_source_self(resolve(goal.literal, 0, Bindings()));
@@ -122,99 +122,37 @@ std::size_t Agent::run(std::size_t budget) {
   const ArithContextScope arith(this);  // .count and math.random in resolve() see this agent
   std::size_t cycles = 0;
   while (cycles < budget && !stopped_ && has_work()) {
-    if (sleeping_) check_awaking();
+    if (state_.sleeping) ReasoningCycle(*this).check_awaking();
     reasoning_cycle();
     ++cycles;
   }
-  if (!sleeping_ && !stopped_ && !has_work()) check_sleeping();
-  cycles_run_ += cycles;
+  if (!state_.sleeping && !stopped_ && !has_work()) ReasoningCycle(*this).check_sleeping();
+  state_.cycles_run += cycles;
   return cycles;
 }
 
-// Jason's agent-state events, for agents with plans for them: +jag_sleeping when nothing is
-// left to do (no event, message or running intention, none waiting for a timer or an
-// action), +jag_awaking when a message or another event comes.
-void Agent::check_sleeping() {
-  static const Term sleeping = Term::atom(intern("jag_sleeping"));
-  if (!plans_.has_candidates(TriggerOp::add, TriggerType::belief, sleeping)) return;
-  for (const auto& [id, intention] : intentions_)
-    if (intention->state == IntentionState::waiting_timer || intention->state == IntentionState::waiting_action)
-      return;
-  sleeping_ = true;
-  add_external_event(Trigger{TriggerOp::add, TriggerType::belief, sleeping});
-}
-
-void Agent::check_awaking() {
-  static const AtomId sleeping = intern("jag_sleeping");
-  static const Term awaking = Term::atom(intern("jag_awaking"));
-  bool woken = queued_messages_.load(std::memory_order_relaxed) > 0;
-  for (const Event& e : events_) {
-    if (woken) break;
-    woken = !(e.trigger.type == TriggerType::belief && e.trigger.literal.is_atom() &&
-              e.trigger.literal.atom_id() == sleeping);
-  }
-  if (!woken) return;
-  sleeping_ = false;
-  if (plans_.has_candidates(TriggerOp::add, TriggerType::belief, awaking))
-    add_external_event(Trigger{TriggerOp::add, TriggerType::belief, awaking});
-}
-
 bool Agent::has_work() {
-  return inbox_size_.load(std::memory_order_acquire) > 0 || !mailbox_.empty() || !events_.empty() ||
-         !running_.empty() || !goal_state_events_.empty();
+  return state_.inbox_size.load(std::memory_order_acquire) > 0 || !state_.mailbox.empty() || !state_.events.empty() ||
+         !state_.running.empty() || !state_.goal_state_events.empty();
 }
 
 bool Agent::post_message(Message message) {
-  std::lock_guard lock(inbox_mutex_);
-  // mailbox_ belongs to the agent's thread: the sender counts with queued_messages_.
-  if (queued_messages_.load(std::memory_order_relaxed) >= settings_.max_mailbox) return false;
-  queued_messages_.fetch_add(1, std::memory_order_relaxed);
-  inbox_messages_.push_back(std::move(message));
-  inbox_size_.fetch_add(1, std::memory_order_release);
+  std::lock_guard lock(state_.inbox_mutex);
+  // The mailbox belongs to the agent's thread: the sender counts with queued_messages.
+  if (state_.queued_messages.load(std::memory_order_relaxed) >= settings_.max_mailbox) return false;
+  state_.queued_messages.fetch_add(1, std::memory_order_relaxed);
+  state_.inbox_messages.push_back(std::move(message));
+  state_.inbox_size.fetch_add(1, std::memory_order_release);
   return true;
 }
 
 void Agent::post_task(std::function<void(Agent&)> task) {
-  std::lock_guard lock(inbox_mutex_);
-  inbox_tasks_.push_back(std::move(task));
-  inbox_size_.fetch_add(1, std::memory_order_release);
-}
-
-std::unique_ptr<IntendedMeans> Agent::take_means() {
-  if (means_pool_.empty()) return std::make_unique<IntendedMeans>();
-  std::unique_ptr<IntendedMeans> means = std::move(means_pool_.back());
-  means_pool_.pop_back();
-  return means;
-}
-
-void Agent::recycle(std::unique_ptr<IntendedMeans> means) {
-  constexpr std::size_t kPoolSize = 64;
-  if (!means || means_pool_.size() >= kPoolSize) return;
-  means->plan.reset();
-  means->trigger = Trigger{};
-  means->env.undo({});
-  means->env.clear_trail();
-  means->cursors.clear();
-  means->returns_bindings = false;
-  means->return_literal.reset();
-  means->handles_failure_at.reset();
-  means->chosen = Term();
-  means_pool_.push_back(std::move(means));
+  std::lock_guard lock(state_.inbox_mutex);
+  state_.inbox_tasks.push_back(std::move(task));
+  state_.inbox_size.fetch_add(1, std::memory_order_release);
 }
 
 void Agent::print(std::string_view line) { host_.output(*this, line); }
-
-IntentionPtr Agent::find_intention(std::uint64_t id) {
-  auto it = intentions_.find(id);
-  return it == intentions_.end() ? nullptr : it->second;
-}
-
-IntentionPtr Agent::new_intention() {
-  auto intention = std::make_shared<Intention>();
-  intention->id = next_intention_id();
-  intentions_.emplace(intention->id, intention);
-  return intention;
-}
 
 void Agent::add_external_event(Trigger trigger) {
   push_event(Event{std::move(trigger), nullptr, false});
@@ -300,27 +238,27 @@ void Agent::fail_suspended(std::uint64_t intention_id, std::uint64_t token, Fail
 
 void Agent::requeue(const IntentionPtr& intention) {
   intention->state = IntentionState::running;
-  running_.push_back(intention);
+  state_.running.push_back(intention);
 }
 
 void Agent::fail_step(const IntentionPtr& intention, Failure failure) {
   ReasoningCycle(*this).generate_goal_deletion(intention, std::move(failure));
 }
 
-IaResult Agent::call_action(const Term& literal, std::uint32_t offset, Bindings& env,
-                            Intention* intention, SourcePos pos) {
-  const InternalAction* action = actions_.find(literal.functor());
+IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t offset, Bindings& env,
+                              Intention* intention, SourcePos pos) {
+  const InternalAction* action = agent.actions().find(literal.functor());
   if (!action) {
     return IaResult::error("The internal action '" + std::string(atom_name(literal.functor())) +
                            "' was not found!");
   }
-  IaCall call(*this, intention, env, offset, literal, pos);
+  IaCall call(agent, intention, env, offset, literal, pos);
   try {
     return (*action)(call);
   } catch (const std::exception& e) {
     // As Jason does for an exception that is not a JasonException: report it, and the
     // step fails with error(unknown) (the agent and its other intentions go on).
-    print("Error in internal action '" + to_string(literal) + "' (" + to_string(pos) + "): " + e.what());
+    agent.print("Error in internal action '" + to_string(literal) + "' (" + to_string(pos) + "): " + e.what());
     return IaResult::fail(Failure{intern("unknown"), "", {}});
   }
 }
@@ -337,7 +275,7 @@ class FormulaAction final : public SolutionSource {
   bool next(Bindings& env) override {
     if (!started_) {
       started_ = true;
-      IaResult result = agent_.call_action(literal_, offset_, env, agent_.current_intention(), {});
+      IaResult result = call_internal_action(agent_, literal_, offset_, env, agent_.current_intention(), {});
       switch (result.kind()) {
         case IaResult::Kind::succeeded:
           return true;

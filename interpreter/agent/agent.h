@@ -1,22 +1,24 @@
-// A BDI agent: belief base, plan library and circumstance (events, intentions, mailbox),
-// run by Jason's reasoning cycle (reasoning_cycle.cpp). All methods run on the agent's
-// own thread except post_message() and post_task(), which are thread-safe.
+// A BDI agent: belief base, plan library and circumstance (events, intentions, mailbox:
+// agent/cycle_state.h), run by Jason's reasoning cycle (reasoning_cycle.cpp), the one
+// other writer of that state (it gets it by reference, CycleKey). Its surface by user: the
+// runtime (mas/) makes, loads, runs and feeds it; internal actions and the cycle use the
+// services; environments see none of it (they have the runtime's percept API,
+// <teamd/environment.h>). All methods run on the agent's own thread except post_message()
+// and post_task(), which are thread-safe.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "agent/agent_host.h"
+#include "agent/cycle_state.h"
 #include "agent/event.h"
 #include "agent/intention.h"
 #include "agent/lazy_deque.h"
@@ -86,12 +88,12 @@ class Agent final : public QueryHost, public ArithContext {
   PlanLibrary& plans() { return plans_; }
   const IaRegistry& actions() const { return actions_; }
 
-  // ---- running ----
+  // ---- running (the runtime) ----
   // One reasoning cycle: sense, deliberate, act.
   void reasoning_cycle();
   // Runs cycles while there is work, at most `budget`; returns how many ran.
   std::size_t run(std::size_t budget);
-  std::uint64_t cycles_run() const { return cycles_run_; }  // in all (`teamd --stats`); its thread
+  std::uint64_t cycles_run() const { return state_.cycles_run; }  // in all (`teamd --stats`); its thread
   bool has_work();
   bool stopped() const { return stopped_; }
   void stop() { stopped_ = true; }
@@ -104,33 +106,27 @@ class Agent final : public QueryHost, public ArithContext {
   // The runtime's wake-up flag: true while the agent is queued to run.
   std::atomic<bool>& scheduled() { return scheduled_; }
   // Any thread: a message or task has arrived since the last cycle took the inbox.
-  bool inbox_pending() const { return inbox_size_.load(std::memory_order_acquire) > 0; }
+  bool inbox_pending() const { return state_.inbox_size.load(std::memory_order_acquire) > 0; }
 
-  // ---- services for internal actions and the environment ----
+  // ---- the reasoning cycle's state, for ReasoningCycle only ----
+  CycleState& cycle_state(CycleKey) { return state_; }
+
+  // ---- services for internal actions and the cycle ----
   void print(std::string_view line);
-  Intention* current_intention() { return current_.get(); }
-  IntentionPtr find_intention(std::uint64_t id);
-  const std::map<std::uint64_t, IntentionPtr>& intentions() const { return intentions_; }
-  LazyDeque<Event>& events() { return events_; }
+  Intention* current_intention() { return state_.current.get(); }
+  IntentionPtr find_intention(std::uint64_t id) { return state_.find_intention(id); }
+  const std::map<std::uint64_t, IntentionPtr>& intentions() const { return state_.intentions; }
+  LazyDeque<Event>& events() { return state_.events; }
   // Events put aside by .suspend(G) until .resume(G) (Jason's pending events).
-  std::vector<Event>& suspended_events() { return suspended_events_; }
+  std::vector<Event>& suspended_events() { return state_.suspended_events; }
   JavaRandom& rng();  // .random and math.random: java.util.Random's sequence
 
   // Queues an event (every event goes through here).
   void push_event(Event event);
-  std::uint64_t event_sequence() const { return event_sequence_; }
+  std::uint64_t event_sequence() const { return state_.event_sequence; }
 
-  // .wait(+Event) and .wait(Formula): re-checked after every cycle until met or timed out.
-  struct ConditionalWait {
-    std::uint64_t intention_id = 0;
-    std::uint64_t token = 0;
-    std::optional<Trigger> trigger;  // wait for an event like this...
-    Term formula;                    // ...or for this formula (in the top means' bindings)
-    std::uint64_t after_sequence = 0;
-    double started_ms = 0;
-    bool elapsed_arg = false;
-  };
-  void add_conditional_wait(ConditionalWait wait) { conditional_waits_.push_back(std::move(wait)); }
+  using ConditionalWait = teamd::ConditionalWait;  // agent/cycle_state.h
+  void add_conditional_wait(ConditionalWait wait) { state_.conditional_waits.push_back(std::move(wait)); }
   // Ends a conditional wait on timeout: fails it (or resumes, with an Elapsed argument).
   void time_out_wait(std::uint64_t intention_id, std::uint64_t token);
 
@@ -154,12 +150,8 @@ class Agent final : public QueryHost, public ArithContext {
   void requeue(const IntentionPtr& intention);
 
   // Synchronous asks waiting for their answer, by message id.
-  struct PendingAsk {
-    std::uint64_t intention_id = 0;
-    std::uint64_t token = 0;
-    AtomId performative = atoms::nil;
-  };
-  void register_ask(const std::string& message_id, PendingAsk ask) { pending_asks_[message_id] = ask; }
+  using PendingAsk = teamd::PendingAsk;  // agent/cycle_state.h
+  void register_ask(const std::string& message_id, PendingAsk ask) { state_.pending_asks[message_id] = ask; }
   // Ends a pending ask with `answer` (e.g. on timeout); false when it was not pending.
   bool answer_ask(const std::string& message_id, const Term& answer);
 
@@ -197,25 +189,8 @@ class Agent final : public QueryHost, public ArithContext {
   double random_unit() override;
   Expected<double> user_function(AtomId name, const std::vector<Term>& args) override;
 
-  // The unique intention id source (per agent; Jason's are global but never printed).
-  std::uint64_t next_intention_id() { return ++last_intention_id_; }
-  IntentionPtr new_intention();
-
-  // Intended means are recycled: a finished one keeps its buffers for the next plan, so
-  // the reasoning cycle allocates nothing for them in the steady state.
-  std::unique_ptr<IntendedMeans> take_means();
-  void recycle(std::unique_ptr<IntendedMeans> means);
-
-  // Runs the internal action named by `literal` (public for the cycle's step functions).
-  IaResult call_action(const Term& literal, std::uint32_t offset, Bindings& env,
-                       Intention* intention, SourcePos pos);
-
  private:
-  friend class ReasoningCycle;
-  void check_conditional_waits();
   void queue_goal_state(const Trigger& goal, std::string_view state, const Term& reason);
-  void check_sleeping();  // +jag_sleeping / +jag_awaking (agent.cpp)
-  void check_awaking();
 
   std::string name_;
   AtomId name_atom_;
@@ -224,34 +199,11 @@ class Agent final : public QueryHost, public ArithContext {
   AgentSettings settings_;
   BeliefBase beliefs_;
   PlanLibrary plans_;
+  CycleState state_;  // what the reasoning cycle owns (agent/cycle_state.h)
 
-  LazyDeque<Event> events_;
-  LazyDeque<IntentionPtr> running_;   // round-robin queue
-  std::map<std::uint64_t, IntentionPtr> intentions_;  // every live intention
-  LazyDeque<Message> mailbox_;
-  std::unordered_map<std::string, PendingAsk> pending_asks_;
-  std::vector<ConditionalWait> conditional_waits_;
-  std::vector<std::unique_ptr<IntendedMeans>> means_pool_;
-  std::vector<Event> goal_state_events_;  // queued for the beginning of the next cycle
-  std::vector<Event> suspended_events_;
-  std::uint64_t event_sequence_ = 0;
-  IntentionPtr current_;               // the intention whose step is executing
-  IntentionPtr atomic_;                // an intention running an atomic plan
-  std::uint64_t atomic_since_ = 0;     // the event sequence when it turned atomic
-  std::uint64_t last_intention_id_ = 0;
   std::optional<JavaRandom> rng_;  // seeded on first use from the name (Jason: from the clock)
-  std::uint64_t cycles_run_ = 0;
   bool stopped_ = false;
-  bool kqml_overridden_ = false;       // the agent has its own +!kqml_received plans
-  bool sleeping_ = false;              // +jag_sleeping was posted, no +jag_awaking yet
-  bool goal_conditions_ = false;       // an intended means may have a goal condition (<:)
   std::vector<AgentProgram::Function> functions_;  // register_function (user_functions.cpp)
-
-  std::mutex inbox_mutex_;
-  std::vector<Message> inbox_messages_;
-  std::vector<std::function<void(Agent&)>> inbox_tasks_;
-  std::atomic<std::size_t> inbox_size_{0};
-  std::atomic<std::size_t> queued_messages_{0};  // in the inbox or the mailbox
   std::atomic<bool> scheduled_{false};
 };
 

@@ -62,10 +62,10 @@ void send_reply(Agent& agent, const Message& reply) {
 }
 
 bool Agent::answer_ask(const std::string& message_id, const Term& answer) {
-  auto it = pending_asks_.find(message_id);
-  if (it == pending_asks_.end()) return false;
+  auto it = state_.pending_asks.find(message_id);
+  if (it == state_.pending_asks.end()) return false;
   PendingAsk ask = it->second;
-  pending_asks_.erase(it);
+  state_.pending_asks.erase(it);
   resume(ask.intention_id, ask.token, [answer](IntendedMeans& means) {
     const Step* step = means.current_step();
     if (!step || step->term.arity() < 4) return true;
@@ -77,14 +77,14 @@ bool Agent::answer_ask(const std::string& message_id, const Term& answer) {
 }
 
 void ReasoningCycle::process_message() {
-  if (agent_.mailbox_.empty()) return;
-  Message m = std::move(agent_.mailbox_.front());
-  agent_.mailbox_.pop_front();
-  agent_.queued_messages_.fetch_sub(1, std::memory_order_relaxed);
+  if (state_.mailbox.empty()) return;
+  Message m = std::move(state_.mailbox.front());
+  state_.mailbox.pop_front();
+  state_.queued_messages.fetch_sub(1, std::memory_order_relaxed);
   const std::string_view performative = atom_name(m.performative);
   if (!m.in_reply_to.empty()) {
-    auto it = agent_.pending_asks_.find(m.in_reply_to);
-    if (it != agent_.pending_asks_.end()) {
+    auto it = state_.pending_asks.find(m.in_reply_to);
+    if (it != state_.pending_asks.end()) {
       const std::string_view asked = atom_name(it->second.performative);
       Term answer = m.content;
       if (performative == "untell" && asked == "askOne") {

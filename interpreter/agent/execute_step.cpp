@@ -65,7 +65,7 @@ bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
   if (!means) return true;
   const Step* step = means->current_step();
   if (!step) return true;  // finished plan: ClrInt pops it
-  if (auto too_big = step_term_too_big(*step, means->env, agent_.settings_.max_term_size)) [[unlikely]] {
+  if (auto too_big = step_term_too_big(*step, means->env, agent_.settings().max_term_size)) [[unlikely]] {
     generate_goal_deletion(intention, std::move(*too_big));
     return false;
   }
@@ -177,7 +177,7 @@ bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMe
   }
   if (is_internal_action_name(value.functor()))
     return finish_internal_action(
-        intention, means, agent_.call_action(value, offset, means.env, intention.get(), step.pos));
+        intention, means, call_internal_action(agent_, value, offset, means.env, intention.get(), step.pos));
   Step action = step;
   action.term = resolve(value, offset, means.env);
   return run_action(intention, means, action);
@@ -186,7 +186,7 @@ bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMe
 bool ReasoningCycle::run_internal_action(const IntentionPtr& intention, IntendedMeans& means,
                                          const Step& step) {
   return finish_internal_action(
-      intention, means, agent_.call_action(step.term, 0, means.env, intention.get(), step.pos));
+      intention, means, call_internal_action(agent_, step.term, 0, means.env, intention.get(), step.pos));
 }
 
 bool ReasoningCycle::finish_internal_action(const IntentionPtr& intention, IntendedMeans& means,
@@ -235,9 +235,9 @@ bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& m
 }
 
 bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
-  if (agent_.events_.size() < agent_.settings_.max_events) return false;
+  if (state_.events.size() < agent_.settings().max_events) return false;
   generate_goal_deletion(intention, failure("event_queue_full",
-                                            "more than " + std::to_string(agent_.settings_.max_events) +
+                                            "more than " + std::to_string(agent_.settings().max_events) +
                                                 " pending events (max_events)"));
   return true;
 }
@@ -245,9 +245,9 @@ bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
 bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, IntendedMeans& means,
                                            const Step& step) {
   if (event_queue_full(intention)) return false;
-  if (agent_.intentions_.size() >= agent_.settings_.max_intentions) {  // an `!!` bomb
+  if (state_.intentions.size() >= agent_.settings().max_intentions) {  // an `!!` bomb
     generate_goal_deletion(intention, failure("intention_limit",
-                                              "more than " + std::to_string(agent_.settings_.max_intentions) +
+                                              "more than " + std::to_string(agent_.settings().max_intentions) +
                                                   " intentions (max_intentions)"));
     return false;
   }
@@ -261,7 +261,7 @@ bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, Intend
 
 bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& means,
                               const Step& step) {
-  Query query(agent_, means.env, step.term, 0, agent_.settings_.query_limits);
+  Query query(agent_, means.env, step.term, 0, agent_.settings().query_limits);
   if (query.next()) {
     means.advance();
     return true;
@@ -272,7 +272,7 @@ bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& mean
   }
   const Term literal = prepare_literal(step.term, means.env);
   if (literal.is_literal() &&
-      agent_.plans_.has_candidates(TriggerOp::add, TriggerType::test, literal)) {
+      agent_.plans().has_candidates(TriggerOp::add, TriggerType::test, literal)) {
     agent_.push_event(
         Event{Trigger{TriggerOp::add, TriggerType::test, literal}, intention, true});
     intention->state = IntentionState::waiting_event;
@@ -307,7 +307,7 @@ bool ReasoningCycle::run_remove_belief(const IntentionPtr& intention, IntendedMe
   if (event_queue_full(intention)) return false;
   Term literal = prepare_literal(step.term, means.env);
   if (!literal.is_ground()) {  // only a pattern with free variables binds them first
-    bind_from_belief(agent_.beliefs_, step.term, means.env);
+    bind_from_belief(agent_.beliefs(), step.term, means.env);
     literal = prepare_literal(step.term, means.env);
   }
   means.advance();
@@ -339,7 +339,7 @@ bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedM
 
 bool ReasoningCycle::run_constraint(const IntentionPtr& intention, IntendedMeans& means,
                                     const Step& step) {
-  Query query(agent_, means.env, step.term, 0, agent_.settings_.query_limits);
+  Query query(agent_, means.env, step.term, 0, agent_.settings().query_limits);
   if (query.next()) {
     means.advance();
     return true;
@@ -358,7 +358,7 @@ bool ReasoningCycle::run_constraint(const IntentionPtr& intention, IntendedMeans
 bool ReasoningCycle::run_if(IntendedMeans& means, const Step& step) {
   means.advance();
   for (const Branch& branch : step.branches) {
-    Query query(agent_, means.env, branch.condition, 0, agent_.settings_.query_limits);
+    Query query(agent_, means.env, branch.condition, 0, agent_.settings().query_limits);
     if (query.next()) {
       if (branch.body && !branch.body->empty())
         means.cursors.push_back(Cursor{Cursor::Kind::branch, branch.body, 0, nullptr, {}, nullptr});
@@ -381,11 +381,11 @@ bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& mea
   }
   Cursor& loop = means.cursors.back();
   means.env.undo(loop.mark);
-  Query query(agent_, means.env, step.branches[0].condition, 0, agent_.settings_.query_limits);
+  Query query(agent_, means.env, step.branches[0].condition, 0, agent_.settings().query_limits);
   if (query.next()) {
-    if (++loop.iterations > agent_.settings_.max_loop_iterations) {
+    if (++loop.iterations > agent_.settings().max_loop_iterations) {
       means.env.undo(loop.mark);
-      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings_.max_loop_iterations));
+      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings().max_loop_iterations));
       return false;
     }
     loop.index = 0;
@@ -409,13 +409,13 @@ bool ReasoningCycle::run_for(const IntentionPtr& intention, IntendedMeans& means
     means.advance();
     Cursor loop{Cursor::Kind::for_loop, step.branches[0].body, 0, &step, means.env.mark(), nullptr};
     loop.for_query = std::make_unique<Query>(agent_, means.env, step.branches[0].condition, 0,
-                                             agent_.settings_.query_limits);
+                                             agent_.settings().query_limits);
     means.cursors.push_back(std::move(loop));
   }
   Cursor& loop = means.cursors.back();
   if (loop.for_query && loop.for_query->next() && !loop.body->empty()) {
-    if (++loop.iterations > agent_.settings_.max_loop_iterations) {
-      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings_.max_loop_iterations));
+    if (++loop.iterations > agent_.settings().max_loop_iterations) {
+      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings().max_loop_iterations));
       return false;
     }
     loop.index = 0;

@@ -109,8 +109,8 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     }
     // Jason's findEventForFailure: the -!g of an achieve goal, the -?g of a test goal.
     if (t.op != TriggerOp::add || t.type == TriggerType::belief) continue;
-    if (!agent_.plans_.has_candidates(TriggerOp::remove, t.type, t.literal) &&
-        !(agent_.plans_.has_subplans() &&
+    if (!agent_.plans().has_candidates(TriggerOp::remove, t.type, t.literal) &&
+        !(agent_.plans().has_subplans() &&
           has_scoped_plan(*intention, Trigger{TriggerOp::remove, t.type, t.literal}))) continue;
     Event event{Trigger{TriggerOp::remove, t.type,
                         add_failure_annots(t.literal, failure, code, pos)},
@@ -121,7 +121,7 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     agent_.goal_state(failed_goal, "executing", Term::atom("has_failure_plan"));
     return;
   }
-  if (agent_.plans_.has_goal_state_plans() && !intention->fork) [[unlikely]] {
+  if (agent_.plans().has_goal_state_plans() && !intention->fork) [[unlikely]] {
     // Jason's goal listener: no failure plan, so the goal finishes and each goal below it
     // in the intention fails and finishes.
     agent_.goal_state(failed_goal, "failed", reason);
@@ -151,12 +151,12 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
 void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
   const Trigger& trigger = event.trigger;
   if (trigger.type == TriggerType::achieve && trigger.op == TriggerOp::add) {
-    if (agent_.plans_.has_goal_state_plans()) [[unlikely]] {
+    if (agent_.plans().has_goal_state_plans()) [[unlikely]] {
       // Jason: the goal failed; it goes on in a failure plan or finishes with its intention.
       const Term reason = Term::atom(relevant ? "no_applicable" : "no_relevant");
       auto has_failure_plan = [&](const Trigger& t) {
         return t.op == TriggerOp::add && t.type == TriggerType::achieve &&
-               agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal);
+               agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal);
       };
       bool handled = has_failure_plan(trigger);
       if (event.intention)
@@ -180,7 +180,7 @@ void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
         "Found a goal for which there is no " + kind + " plan: " + to_string(trigger);
     Failure failure{intern(relevant ? "no_applicable" : "no_relevant"), message, {}};
     // The goal's own failure plan handles it first, then those of the goals below.
-    if (agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, trigger.literal)) {
+    if (agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, trigger.literal)) {
       const std::size_t depth = event.intention ? event.intention->stack.size() : 0;
       Event failure_event{
           Trigger{TriggerOp::remove, TriggerType::achieve,
@@ -191,16 +191,16 @@ void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
       return;
     }
     if (event.intention) {
-      agent_.current_ = event.intention;
+      state_.current = event.intention;
       event.intention->state = IntentionState::running;
-      const std::size_t before = agent_.events_.size();
+      const std::size_t before = state_.events.size();
       // Search the intention below the goal; report as Jason does when none handles it.
       IntentionPtr intention = event.intention;
       bool handled = false;
       for (std::ptrdiff_t d = static_cast<std::ptrdiff_t>(intention->stack.size()) - 1; d >= 0; --d) {
         IntendedMeans& means = *intention->stack[static_cast<std::size_t>(d)];
         if (means.trigger.op != TriggerOp::add || means.trigger.type != TriggerType::achieve) continue;
-        if (!agent_.plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, means.trigger.literal))
+        if (!agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, means.trigger.literal))
           continue;
         agent_.push_event(Event{
             Trigger{TriggerOp::remove, TriggerType::achieve,

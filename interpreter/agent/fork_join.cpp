@@ -11,7 +11,7 @@ bool ReasoningCycle::run_fork(const IntentionPtr& intention, IntendedMeans& mean
   join->parent = intention;
   join->pending = step.branches.size();
   for (const Branch& branch : step.branches) {
-    IntentionPtr child = agent_.new_intention();
+    IntentionPtr child = state_.new_intention();
     auto copy = std::make_unique<IntendedMeans>();
     copy->plan = means.plan;
     copy->trigger = means.trigger;
@@ -42,7 +42,7 @@ void drop_other_branches(Agent& agent, ForkJoin& join, const IntentionPtr& excep
 void ReasoningCycle::finish_fork_branch(const IntentionPtr& branch) {
   std::shared_ptr<ForkJoin> join = branch->fork;
   branch->state = IntentionState::done;
-  agent_.intentions_.erase(branch->id);
+  state_.intentions.erase(branch->id);
   if (!join || join->done) return;
   --join->pending;
   if (join->wait_all && join->pending > 0) return;
@@ -57,7 +57,7 @@ void ReasoningCycle::finish_fork_branch(const IntentionPtr& branch) {
 void ReasoningCycle::fail_fork_branch(const IntentionPtr& branch, Failure failure) {
   std::shared_ptr<ForkJoin> join = branch->fork;
   branch->state = IntentionState::done;
-  agent_.intentions_.erase(branch->id);
+  state_.intentions.erase(branch->id);
   if (!join || join->done) return;
   --join->pending;
   // |||: the others may still succeed; |&| (or the last of |||) fails the fork step.

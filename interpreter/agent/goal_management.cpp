@@ -22,13 +22,13 @@ void Agent::drop_intention(const IntentionPtr& intention) {
   if (!intention) return;
   intention->state = IntentionState::done;
   ++intention->wait_token;
-  intentions_.erase(intention->id);
-  running_.erase(std::remove(running_.begin(), running_.end(), intention), running_.end());
-  events_.erase(std::remove_if(events_.begin(), events_.end(),
+  state_.intentions.erase(intention->id);
+  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
+  state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
                                [&](const Event& e) { return e.intention == intention; }),
-                events_.end());
-  std::erase_if(suspended_events_, [&](const Event& e) { return e.intention == intention; });
-  if (atomic_ == intention) atomic_ = nullptr;
+                state_.events.end());
+  std::erase_if(state_.suspended_events, [&](const Event& e) { return e.intention == intention; });
+  if (state_.atomic == intention) state_.atomic = nullptr;
   if (intention->fork) {
     // A dropped branch no longer counts for its fork point.
     auto join = intention->fork;
@@ -44,19 +44,19 @@ void Agent::succeed_means(const IntentionPtr& intention, std::size_t depth) {
     goal_state(stack[depth]->trigger, "finished");
   }
   while (stack.size() > depth) {
-    recycle(std::move(stack.back()));
+    state_.recycle(std::move(stack.back()));
     stack.pop_back();
   }
   ++intention->wait_token;  // a timer or answer it waited for no longer resumes it
-  running_.erase(std::remove(running_.begin(), running_.end(), intention), running_.end());
-  events_.erase(std::remove_if(events_.begin(), events_.end(),
+  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
+  state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
                                [&](const Event& e) { return e.intention == intention; }),
-                events_.end());
+                state_.events.end());
   if (stack.empty()) {
     drop_intention(intention);
     return;
   }
-  if (intention == current_) return;  // the step running now is done on its return
+  if (intention == state_.current) return;  // the step running now is done on its return
   stack.back()->advance();  // the caller's !g
   intention->state = IntentionState::running;
   ReasoningCycle(*this).clear_intention(intention);
@@ -76,7 +76,7 @@ void Agent::queue_goal_state(const Trigger& goal, std::string_view state, const 
   Trigger trigger{TriggerOp::goal_state, goal.type,
                   with_annots(goal.literal, add_annot(goal.literal.annots(), annot))};
   if (!plans_.has_candidates(trigger.op, trigger.type, trigger.literal)) return;
-  goal_state_events_.push_back(Event{std::move(trigger)});
+  state_.goal_state_events.push_back(Event{std::move(trigger)});
 }
 
 void Agent::schedule_hard_deadline(const IntentionPtr& intention, const Term& goal) {
@@ -94,15 +94,15 @@ void Agent::schedule_hard_deadline(const IntentionPtr& intention, const Term& go
     // for !!g, if the agent still desires it.
     bool pursued = false;
     if (id == 0) {
-      for (const Event& e : agent.events_) pursued = pursued || goal_matches(goal, e.trigger);
-      for (const auto& [other, intention] : agent.intentions_)
+      for (const Event& e : agent.events()) pursued = pursued || goal_matches(goal, e.trigger);
+      for (const auto& [other, intention] : agent.intentions())
         for (const auto& means : intention->stack)
           pursued = pursued || goal_matches(goal, means->trigger);
     } else if (IntentionPtr intention = agent.find_intention(id);
                intention && intention->stack.size() >= depth) {
       for (const auto& means : intention->stack)
         pursued = pursued || goal_matches(goal, means->trigger);
-      for (const Event& e : agent.events_)
+      for (const Event& e : agent.events())
         pursued = pursued || (e.intention == intention && goal_matches(goal, e.trigger));
     }
     if (!pursued) return;
@@ -118,7 +118,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
     failed_goal = with_annots(failed_goal, add_annot(failed_goal.annots(), annot));
   int matched = 0;
   // Goals not started yet: still events.
-  for (auto it = events_.begin(); it != events_.end();) {
+  for (auto it = state_.events.begin(); it != state_.events.end();) {
     if (!goal_matches(goal, it->trigger)) {
       ++it;
       continue;
@@ -137,7 +137,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
       goal_state(it->trigger, "achieved");
       goal_state(it->trigger, "finished");
     }
-    it = events_.erase(it);
+    it = state_.events.erase(it);
     if (waiting && mode == DropMode::succeed) {
       if (IntendedMeans* top = waiting->top()) top->advance();
       ++waiting->wait_token;
@@ -147,7 +147,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
     }
   }
   std::vector<IntentionPtr> all;
-  for (auto& [id, intention] : intentions_) all.push_back(intention);
+  for (auto& [id, intention] : state_.intentions) all.push_back(intention);
   for (const IntentionPtr& intention : all) {
     auto& stack = intention->stack;
     std::size_t lowest = stack.size();
@@ -158,7 +158,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
       }
     if (lowest == stack.size()) continue;
     ++matched;
-    const bool is_current = intention == current_;
+    const bool is_current = intention == state_.current;
     if (mode == DropMode::drop) {
       if (plans_.has_goal_state_plans()) [[unlikely]]
         for (auto it = stack.rbegin(); it != stack.rend(); ++it)
@@ -177,10 +177,10 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
     if (mode == DropMode::fail) goal_state(dropped_goal, "failed", Term::atom("drop_by_fail_goal"));
     while (stack.size() > lowest) stack.pop_back();
     ++intention->wait_token;
-    running_.erase(std::remove(running_.begin(), running_.end(), intention), running_.end());
-    events_.erase(std::remove_if(events_.begin(), events_.end(),
+    state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
+    state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
                                  [&](const Event& e) { return e.intention == intention; }),
-                  events_.end());
+                  state_.events.end());
     // A failed goal at the bottom of its intention is still handled there by its -!g plan
     // (Jason), e.g. !!g[hard_deadline(Ms)].
     if (stack.empty() && !(mode == DropMode::fail &&

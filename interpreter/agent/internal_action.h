@@ -105,6 +105,11 @@ class IaRegistry final : public ActionRegistry {
   std::unordered_map<AtomId, InternalAction> actions_;
 };
 
+// Runs the internal action named by `literal` for `agent` (agent.cpp): its result, or a
+// failure with error(unknown) when the action throws (reported as Jason does).
+IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t offset, Bindings& env,
+                              Intention* intention, SourcePos pos);
+
 // A source that yields a single solution computed by `fn` on its first call.
 std::unique_ptr<SolutionSource> single_solution(std::function<bool(Bindings&)> fn);
 

@@ -15,24 +15,24 @@ void ReasoningCycle::run_once() {
   check_mail();
   // Goal-state events of the last cycle and of the tasks just run (Jason runs both at the
   // beginning of the cycle) go first, behind those already queued.
-  if (!agent_.goal_state_events_.empty()) [[unlikely]]
+  if (!state_.goal_state_events.empty()) [[unlikely]]
     queue_goal_state_events();
   process_message();
   // .wait(+Event) sees the events sense added (a told belief, a percept) before
   // deliberation takes them: an irrelevant belief event is gone by the end of the cycle.
-  agent_.check_conditional_waits();
+  check_conditional_waits();
   // A sleeping agent wakes on an event sense brought (a percept, +jag_shutting_down): the
   // event comes first, +jag_awaking after it, as in Jason (a message wakes it before sense).
-  if (agent_.sleeping_) agent_.check_awaking();
+  if (state_.sleeping) check_awaking();
   // deliberate
   for (;;) {
     std::optional<Event> event = select_event();
     if (!event) break;
     if (!event->intention && event->trigger.type == TriggerType::belief &&
-        agent_.plans_.has_subplans()) [[unlikely]]
+        agent_.plans().has_subplans()) [[unlikely]]
       branch_for_update_event(*event);
     bool relevant = false;
-    agent_.current_ = event->intention;
+    state_.current = event->intention;
     std::optional<Option> option = select_option(*event, relevant);
     if (option) {
       add_intended_means(*event, std::move(*option));
@@ -42,71 +42,71 @@ void ReasoningCycle::run_once() {
     handle_no_option(*event, relevant);
     if (!discarded) break;  // an irrelevant external event costs no cycle: select another
   }
-  agent_.current_ = nullptr;
+  state_.current = nullptr;
   if (!branches_.empty()) [[unlikely]] {
     for (const IntentionPtr& branch : branches_) agent_.requeue(branch);
     branches_.clear();
   }
   // act: ClrSatInt (Jason 3's goal conditions) first, as Jason's ProcAct does
-  if (agent_.goal_conditions_) [[unlikely]]
+  if (state_.goal_conditions) [[unlikely]]
     clear_satisfied_intentions();
   IntentionPtr intention = select_intention();
   if (!intention) {
-    agent_.check_conditional_waits();
+    check_conditional_waits();
     return;
   }
-  agent_.current_ = intention;
+  state_.current = intention;
   const bool requeue = execute_step(intention);
   if (requeue && intention->state == IntentionState::running) {
     clear_intention(intention);
-    if (intention->state == IntentionState::running) agent_.running_.push_back(intention);
+    if (intention->state == IntentionState::running) state_.running.push_back(intention);
   }
-  agent_.current_ = nullptr;
-  if (agent_.atomic_ && !agent_.atomic_->atomic()) agent_.atomic_ = nullptr;
-  agent_.check_conditional_waits();
+  state_.current = nullptr;
+  if (state_.atomic && !state_.atomic->atomic()) state_.atomic = nullptr;
+  check_conditional_waits();
 }
 
 // Jason's insertMetaEvent: at the front of the queue, after the goal-state events there.
 void ReasoningCycle::queue_goal_state_events() {
-  auto& events = agent_.events_;
+  auto& events = state_.events;
   std::vector<Event> earlier;
   while (!events.empty() && events.front().trigger.op == TriggerOp::goal_state) {
     earlier.push_back(std::move(events.front()));
     events.pop_front();
   }
-  auto& queued = agent_.goal_state_events_;
+  auto& queued = state_.goal_state_events;
   for (auto it = queued.rbegin(); it != queued.rend(); ++it) events.push_front(std::move(*it));
   for (auto it = earlier.rbegin(); it != earlier.rend(); ++it) events.push_front(std::move(*it));
   queued.clear();
 }
 
 void ReasoningCycle::check_mail() {
-  if (agent_.inbox_size_.load(std::memory_order_acquire) == 0) return;
+  if (state_.inbox_size.load(std::memory_order_acquire) == 0) return;
   std::vector<Message> messages;
   std::vector<std::function<void(Agent&)>> tasks;
   {
-    std::lock_guard lock(agent_.inbox_mutex_);
-    messages.swap(agent_.inbox_messages_);
-    tasks.swap(agent_.inbox_tasks_);
-    agent_.inbox_size_.store(0, std::memory_order_release);
+    std::lock_guard lock(state_.inbox_mutex);
+    messages.swap(state_.inbox_messages);
+    tasks.swap(state_.inbox_tasks);
+    state_.inbox_size.store(0, std::memory_order_release);
   }
   for (auto& task : tasks) task(agent_);
-  for (auto& m : messages) agent_.mailbox_.push_back(std::move(m));
+  for (auto& m : messages) state_.mailbox.push_back(std::move(m));
 }
 
 std::optional<Event> ReasoningCycle::select_event() {
-  auto& events = agent_.events_;
-  if (agent_.atomic_ && agent_.atomic_->state != IntentionState::done) {
+  auto& events = state_.events;
+  if (state_.atomic && state_.atomic->state != IntentionState::done) {
     // Every event queued for an intention leaves it waiting (waiting_event) until the event
     // is handled: a running atomic intention has none, and the queue need not be scanned.
-    if (agent_.atomic_->state == IntentionState::running) return std::nullopt;
+    if (state_.atomic->state == IntentionState::running) return std::nullopt;
     // Its events came after it turned atomic (events are in sequence order): skip the
     // older ones by bisection, or every cycle scanned a queue that grows by one a cycle.
     auto from = std::partition_point(events.begin(), events.end(), [&](const Event& e) {
-      return e.sequence <= agent_.atomic_since_;
+      return e.sequence <= state_.atomic_since;
     });
     auto it = std::find_if(from, events.end(),
-                           [&](const Event& e) { return e.intention == agent_.atomic_; });
+                           [&](const Event& e) { return e.intention == state_.atomic; });
     if (it == events.end()) return std::nullopt;
     Event e = std::move(*it);
     events.erase(it);
@@ -130,7 +130,7 @@ bool ReasoningCycle::select_option_rule_holds(const Event& event, const Plan& pl
                                   Bindings());
   Bindings query_env;
   query_env.allocate(var_span(query_term));
-  Query query(agent_, query_env, query_term, 0, agent_.settings_.query_limits);
+  Query query(agent_, query_env, query_term, 0, agent_.settings().query_limits);
   return query.next();
 }
 
@@ -139,16 +139,16 @@ std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event&
   static const Term select_rule =
       Term::structure(intern("select__option"), {Term::var(0, atoms::anonymous), Term::var(1, atoms::anonymous),
                                                  Term::var(2, atoms::anonymous), Term::var(3, atoms::anonymous)});
-  const BeliefSnapshot select_rules = agent_.beliefs_.candidates(select_rule);
+  const BeliefSnapshot select_rules = agent_.beliefs().candidates(select_rule);
   selecting_ = select_rules && !select_rules->empty();
   std::unique_ptr<IntendedMeans> means;
   // Jason 3's sub-plans: the plans inside the running plans come first, innermost first.
-  if (event.intention && agent_.plans_.has_subplans()) [[unlikely]] {
+  if (event.intention && agent_.plans().has_subplans()) [[unlikely]] {
     if (std::optional<Option> scoped = select_scoped_option(event, relevant, means)) return scoped;
   }
-  for (const PlanPtr& plan : agent_.plans_.candidates(event.trigger))
+  for (const PlanPtr& plan : agent_.plans().candidates(event.trigger))
     if (try_plan(plan, event, nullptr, means, relevant)) return Option{plan, std::move(means)};
-  agent_.recycle(std::move(means));
+  state_.recycle(std::move(means));
   return std::nullopt;
 }
 
@@ -159,7 +159,7 @@ bool ReasoningCycle::try_plan(const PlanPtr& plan, const Event& event, const Ter
                               std::unique_ptr<IntendedMeans>& means, bool& relevant) {
   const Term& literal = event.trigger.literal;
   if (!means) {
-    means = agent_.take_means();
+    means = state_.take_means();
   } else {
     means->env.undo({});
   }
@@ -170,7 +170,7 @@ bool ReasoningCycle::try_plan(const PlanPtr& plan, const Event& event, const Ter
   relevant = true;
   const bool no_context = plan->context.is_atom() && plan->context.atom_id() == atoms::true_;
   if (!no_context) {
-    Query context(agent_, means->env, plan->context, 0, agent_.settings_.query_limits);
+    Query context(agent_, means->env, plan->context, 0, agent_.settings().query_limits);
     // With a select__option rule, each solution of the context is an option of its own.
     bool found = context.next();
     while (found && selecting_ && !select_option_rule_holds(event, *plan, means->env)) found = context.next();
@@ -195,7 +195,7 @@ namespace {
 
 // Jason's tail-recursion optimisation: `+!g <- ...; !g.` replaces the finished caller
 // instead of growing the stack, when the caller's result can no longer change.
-bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, const Event& event) {
+bool try_tail_call(Agent& agent, CycleState& state, Intention& intention, IntendedMeans& callee, const Event& event) {
   IntendedMeans* top = intention.top();
   if (!top || !top->plan || top->plan->atomic) return false;
   if (intention.fork && intention.stack.size() <= intention.fork_depth) return false;
@@ -221,7 +221,7 @@ bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, co
     agent.goal_state(top->trigger, "achieved");
     agent.goal_state(top->trigger, "finished");
   }
-  agent.recycle(std::move(intention.stack.back()));
+  state.recycle(std::move(intention.stack.back()));
   intention.stack.pop_back();
   return true;
 }
@@ -233,29 +233,29 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
   means->returns_bindings = event.returns_bindings;
   means->handles_failure_at = event.failure_depth;
   const bool atomic = option.plan->atomic;
-  if (!event.intention && agent_.intentions_.size() >= agent_.settings_.max_intentions) [[unlikely]] {
+  if (!event.intention && state_.intentions.size() >= agent_.settings().max_intentions) [[unlikely]] {
     // Checked again where the intention is made (issue 14): events queued while the agent
     // was under the limit (`!!g` behind an atomic intention, achieve messages) each became
     // one more intention, 200 of a limit of 50.
     agent_.print("Error: event " + to_string(event.trigger) + " dropped, plan " + to_string(option.plan->label) +
                  " (" + to_string(option.plan->pos) + ") not started: more than " +
-                 std::to_string(agent_.settings_.max_intentions) + " intentions (max_intentions)");
+                 std::to_string(agent_.settings().max_intentions) + " intentions (max_intentions)");
     agent_.host().budget_exceeded(agent_, intern("intention_limit"));
-    agent_.recycle(std::move(means));
+    state_.recycle(std::move(means));
     return;
   }
-  if (!option.plan->goal_condition.is_nil()) agent_.goal_conditions_ = true;
-  if (agent_.plans_.has_goal_state_plans() && event.trigger.op == TriggerOp::add &&
+  if (!option.plan->goal_condition.is_nil()) state_.goal_conditions = true;
+  if (agent_.plans().has_goal_state_plans() && event.trigger.op == TriggerOp::add &&
       event.trigger.type == TriggerType::achieve) [[unlikely]]
     agent_.goal_state(event.trigger, "executing");
   IntentionPtr intention = event.intention;
   if (!intention) {
-    intention = agent_.new_intention();
+    intention = state_.new_intention();
     intention->stack.push_back(std::move(means));
     agent_.requeue(intention);
   } else {
-    if (agent_.settings_.tail_recursion) try_tail_call(agent_, *intention, *means, event);
-    const std::size_t limit = agent_.settings_.max_intention_depth;
+    if (agent_.settings().tail_recursion) try_tail_call(agent_, state_, *intention, *means, event);
+    const std::size_t limit = agent_.settings().max_intention_depth;
     if (intention->stack.size() >= limit && event.failure_depth &&
         *event.failure_depth < intention->stack.size()) {
       // A -!g plan on a full intention: the goals above g failed and can never resume (they
@@ -263,7 +263,7 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
       // it on the full stack failed with intention_too_deep again, for ever (issue 14).
       auto& stack = intention->stack;
       while (stack.size() > *event.failure_depth + 1) {
-        agent_.recycle(std::move(stack.back()));
+        state_.recycle(std::move(stack.back()));
         stack.pop_back();
       }
       if (stack.size() > limit) {  // g itself is beyond the limit: nothing can run
@@ -276,11 +276,11 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
       agent_.requeue(intention);
     } else if (intention->stack.size() >= limit) {
       intention->state = IntentionState::running;
-      agent_.current_ = intention;
+      state_.current = intention;
       generate_goal_deletion(intention,
                              Failure{intern("intention_too_deep"),
                                      "more than " +
-                                         std::to_string(agent_.settings_.max_intention_depth) +
+                                         std::to_string(agent_.settings().max_intention_depth) +
                                          " nested goals in one intention",
                                      {}});
       return;
@@ -290,22 +290,22 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     }
   }
   if (atomic) {
-    agent_.atomic_ = intention;
-    agent_.atomic_since_ = agent_.event_sequence_;
+    state_.atomic = intention;
+    state_.atomic_since = state_.event_sequence;
   }
 }
 
 IntentionPtr ReasoningCycle::select_intention() {
-  auto& running = agent_.running_;
-  if (agent_.atomic_) {
-    auto it = std::find(running.begin(), running.end(), agent_.atomic_);
+  auto& running = state_.running;
+  if (state_.atomic) {
+    auto it = std::find(running.begin(), running.end(), state_.atomic);
     if (it != running.end()) {
       IntentionPtr intention = *it;
       running.erase(it);
       return intention;
     }
-    if (agent_.atomic_->state != IntentionState::done) return nullptr;
-    agent_.atomic_ = nullptr;
+    if (state_.atomic->state != IntentionState::done) return nullptr;
+    state_.atomic = nullptr;
   }
   while (!running.empty()) {
     IntentionPtr intention = std::move(running.front());
@@ -320,7 +320,7 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
   for (;;) {
     if (stack.empty()) {
       intention->state = IntentionState::done;
-      agent_.intentions_.erase(intention->id);
+      state_.intentions.erase(intention->id);
       return;
     }
     if (!stack.back()->finished()) return;
@@ -332,7 +332,7 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
     }
     std::unique_ptr<IntendedMeans> done = std::move(stack.back());
     stack.pop_back();
-    if (agent_.plans_.has_goal_state_plans()) [[unlikely]] {
+    if (agent_.plans().has_goal_state_plans()) [[unlikely]] {
       if (done->trigger.type != TriggerType::belief) {
         agent_.goal_state(done->trigger, "achieved");
         agent_.goal_state(done->trigger, "finished");
@@ -357,7 +357,7 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
       }
       caller.advance();
     }
-    agent_.recycle(std::move(done));
+    state_.recycle(std::move(done));
   }
 }
 

@@ -1,6 +1,7 @@
 // Jason's reasoning cycle as one function per rule of its operational semantics:
 // sense (ProcMsg), deliberate (SelEv, RelPl, ApplPl, SelAppl, AddIM) and act (SelInt,
-// ExecInt, ClrInt). A short-lived view over one agent; only the agent's thread uses it.
+// ExecInt, ClrInt). A short-lived view over one agent and the state it owns (CycleState,
+// by reference through CycleKey); only the agent's thread uses it.
 #pragma once
 
 #include <memory>
@@ -12,7 +13,7 @@ namespace teamd {
 
 class ReasoningCycle {
  public:
-  explicit ReasoningCycle(Agent& agent) : agent_(agent) {}
+  explicit ReasoningCycle(Agent& agent) : agent_(agent), state_(agent.cycle_state(CycleKey())) {}
 
   // sense(); deliberate(); act();
   void run_once();
@@ -24,6 +25,13 @@ class ReasoningCycle {
   void check_mail();
   // ProcMsg: handles at most one message per cycle.
   void process_message();
+  // .wait(+Event) and .wait(Formula) met since the last check resume their intentions
+  // (wait_conditions.cpp).
+  void check_conditional_waits();
+  // Jason's agent-state events (agent_state_events.cpp): +jag_sleeping when nothing is left
+  // to do, +jag_awaking when something comes (for agents with plans for them).
+  void check_sleeping();
+  void check_awaking();
 
   // ---- deliberate ----
   // SelEv: the first event in the queue (none while an atomic intention runs).
@@ -98,6 +106,7 @@ class ReasoningCycle {
   bool run_fork(const IntentionPtr& intention, IntendedMeans& means, const Step& step);
 
   Agent& agent_;
+  CycleState& state_;
   std::vector<IntentionPtr> branches_;  // e-plan branches made this cycle, queued after AddIM
 };
 

@@ -104,7 +104,7 @@ bool ReasoningCycle::has_scoped_plan(const Intention& intention, const Trigger& 
 // gets a branch running that sub-plan. The event itself goes on to the agent's plans.
 void ReasoningCycle::branch_for_update_event(const Event& event) {
   std::vector<IntentionPtr> interested;
-  for (const auto& [id, intention] : agent_.intentions_)
+  for (const auto& [id, intention] : state_.intentions)
     if (!intention->g_goal && intention->state != IntentionState::done) interested.push_back(intention);
   for (const IntentionPtr& intention : interested) {
     const auto& stack = intention->stack;
@@ -118,10 +118,10 @@ void ReasoningCycle::branch_for_update_event(const Event& event) {
         std::unique_ptr<IntendedMeans> means;
         bool relevant = false;
         if (!try_plan(plan, event, &current, means, relevant)) {
-          agent_.recycle(std::move(means));
+          state_.recycle(std::move(means));
           continue;
         }
-        IntentionPtr branch = agent_.new_intention();
+        IntentionPtr branch = state_.new_intention();
         branch->g_intention = intention;
         branch->g_depth = d;
         branch->g_goal = stack.back()->trigger;
@@ -138,7 +138,7 @@ void ReasoningCycle::branch_for_update_event(const Event& event) {
 void ReasoningCycle::clear_satisfied_intentions() {
   bool conditions = false;
   std::vector<std::pair<IntentionPtr, std::size_t>> satisfied;
-  for (const auto& [id, intention] : agent_.intentions_) {
+  for (const auto& [id, intention] : state_.intentions) {
     const auto& stack = intention->stack;
     for (std::size_t d = 0; d < stack.size(); ++d) {
       const IntendedMeans& means = *stack[d];
@@ -149,14 +149,14 @@ void ReasoningCycle::clear_satisfied_intentions() {
       Bindings env;
       env.allocate(means.plan->var_count);
       if (!means.chosen.is_nil() && !inherit_bindings(means.chosen, env)) continue;
-      Query query(agent_, env, condition, 0, agent_.settings_.query_limits);
+      Query query(agent_, env, condition, 0, agent_.settings().query_limits);
       if (query.next()) {
         satisfied.emplace_back(intention, d);  // the lowest: what is above it goes with it
         break;
       }
     }
   }
-  if (!conditions) agent_.goal_conditions_ = false;  // Jason stops checking until the next
+  if (!conditions) state_.goal_conditions = false;  // Jason stops checking until the next
   for (const auto& [intention, depth] : satisfied) agent_.succeed_means(intention, depth);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "agent/agent.h"
+#include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
 
 namespace teamd {
@@ -40,24 +41,24 @@ void bind_by_name(IntendedMeans& means, const Term& pattern, const Bindings& env
 }  // namespace
 
 void Agent::push_event(Event event) {
-  event.sequence = ++event_sequence_;
+  event.sequence = ++state_.event_sequence;
   if (plans_.has_goal_state_plans() && event.trigger.op == TriggerOp::add &&
       event.trigger.type == TriggerType::achieve) [[unlikely]]
     goal_state(event.trigger, "pending");
-  events_.push_back(std::move(event));
+  state_.events.push_back(std::move(event));
 }
 
-void Agent::check_conditional_waits() {
-  if (conditional_waits_.empty()) return;
+void ReasoningCycle::check_conditional_waits() {
+  if (state_.conditional_waits.empty()) return;
   std::vector<ConditionalWait> waits;
-  waits.swap(conditional_waits_);
+  waits.swap(state_.conditional_waits);
   for (ConditionalWait& wait : waits) {
-    IntentionPtr intention = find_intention(wait.intention_id);
+    IntentionPtr intention = state_.find_intention(wait.intention_id);
     if (!intention || intention->wait_token != wait.token) continue;  // dropped or done
     IntendedMeans* means = intention->top();
     bool met = false;
     if (wait.trigger) {
-      for (const Event& e : events_) {
+      for (const Event& e : state_.events) {
         if (e.sequence <= wait.after_sequence) continue;
         if (e.trigger.op != wait.trigger->op || e.trigger.type != wait.trigger->type) continue;
         Bindings env;
@@ -69,18 +70,18 @@ void Agent::check_conditional_waits() {
           break;
         }
       }
-      if (!met && !events_.empty()) wait.after_sequence = events_.back().sequence;
+      if (!met && !state_.events.empty()) wait.after_sequence = state_.events.back().sequence;
     } else if (means) {
-      Query q(*this, means->env, wait.formula, 0, settings_.query_limits);
+      Query q(agent_, means->env, wait.formula, 0, agent_.settings().query_limits);
       met = q.next();
     }
     if (!met) {
-      conditional_waits_.push_back(std::move(wait));
+      state_.conditional_waits.push_back(std::move(wait));
       continue;
     }
-    const double elapsed = host_.clock().now_ms() - wait.started_ms;
+    const double elapsed = agent_.host().clock().now_ms() - wait.started_ms;
     const bool elapsed_arg = wait.elapsed_arg;
-    resume(wait.intention_id, wait.token, [elapsed, elapsed_arg](IntendedMeans& m) {
+    agent_.resume(wait.intention_id, wait.token, [elapsed, elapsed_arg](IntendedMeans& m) {
       const Step* step = m.current_step();
       if (elapsed_arg && step && step->term.arity() >= 3)
         unify(step->term.arg(2), 0, Term::number(elapsed), 0, m.env);
@@ -90,13 +91,13 @@ void Agent::check_conditional_waits() {
 }
 
 void Agent::time_out_wait(std::uint64_t intention_id, std::uint64_t token) {
-  auto it = std::find_if(conditional_waits_.begin(), conditional_waits_.end(),
+  auto it = std::find_if(state_.conditional_waits.begin(), state_.conditional_waits.end(),
                          [&](const ConditionalWait& w) {
                            return w.intention_id == intention_id && w.token == token;
                          });
-  if (it == conditional_waits_.end()) return;
+  if (it == state_.conditional_waits.end()) return;
   const ConditionalWait wait = *it;
-  conditional_waits_.erase(it);
+  state_.conditional_waits.erase(it);
   if (wait.elapsed_arg) {
     const double elapsed = host_.clock().now_ms() - wait.started_ms;
     resume(intention_id, token, [elapsed](IntendedMeans& m) {
