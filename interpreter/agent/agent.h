@@ -191,6 +191,13 @@ class Agent final : public QueryHost, public ArithContext {
 
  private:
   void queue_goal_state(const Trigger& goal, std::string_view state, const Term& reason);
+  // drop_goal's parts by where the goal is and what is done to it (goal_management.cpp).
+  int drop_goal_in_events(const Term& goal, DropMode mode, const Term& failed_goal);
+  void drop_goal_intention(const IntentionPtr& intention);
+  void cut_to_goal(const IntentionPtr& intention, std::size_t depth);
+  void succeed_goal_in(const IntentionPtr& intention, std::size_t depth);
+  void fail_goal_in(const IntentionPtr& intention, std::size_t depth, const Term& goal,
+                    const Term& failed_goal, const Term& fail_annots);
 
   std::string name_;
   AtomId name_atom_;

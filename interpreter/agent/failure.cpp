@@ -148,78 +148,83 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
   agent_.drop_intention(intention);
 }
 
+// Jason's goal-state events of a goal with no plan: it failed; it goes on in a failure plan
+// or finishes with its intention.
+void ReasoningCycle::goal_states_of_unplanned_goal(const Event& event, bool relevant) {
+  const Trigger& trigger = event.trigger;
+  const Term reason = Term::atom(relevant ? "no_applicable" : "no_relevant");
+  auto has_failure_plan = [&](const Trigger& t) {
+    return t.op == TriggerOp::add && t.type == TriggerType::achieve &&
+           agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal);
+  };
+  bool handled = has_failure_plan(trigger);
+  if (event.intention)
+    for (const auto& means : event.intention->stack)
+      handled = handled || has_failure_plan(means->trigger);
+  agent_.goal_state(trigger, "failed", reason);
+  if (handled) {
+    agent_.goal_state(trigger, "executing", Term::atom("has_failure_plan"));
+  } else {
+    agent_.goal_state(trigger, "finished");
+    if (event.intention)
+      for (auto it = event.intention->stack.rbegin(); it != event.intention->stack.rend(); ++it) {
+        agent_.goal_state((*it)->trigger, "failed");
+        agent_.goal_state((*it)->trigger, "finished");
+      }
+  }
+}
+
+// An achievement goal with no relevant or applicable plan: the goal's own failure plan
+// handles it first, then those of the goals below it; with none, Jason's report, and the
+// intention goes.
+void ReasoningCycle::fail_unplanned_goal(Event& event, bool relevant) {
+  const Trigger& trigger = event.trigger;
+  const std::string kind = relevant ? "applicable" : "relevant";
+  const std::string message =
+      "Found a goal for which there is no " + kind + " plan: " + to_string(trigger);
+  Failure failure{intern(relevant ? "no_applicable" : "no_relevant"), message, {}};
+  if (agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, trigger.literal)) {
+    const std::size_t depth = event.intention ? event.intention->stack.size() : 0;
+    Event failure_event{
+        Trigger{TriggerOp::remove, TriggerType::achieve,
+                add_failure_annots(trigger.literal, failure, trigger.literal, {})},
+        event.intention, false, depth};
+    if (event.intention) event.intention->state = IntentionState::waiting_event;
+    agent_.push_event(std::move(failure_event));
+    return;
+  }
+  if (!event.intention) {
+    agent_.print("No fail event was generated for " + to_string(trigger));
+    agent_.print(message);
+    return;
+  }
+  state_.current = event.intention;
+  event.intention->state = IntentionState::running;
+  // Search the intention below the goal; report as Jason does when none handles it.
+  IntentionPtr intention = event.intention;
+  for (std::ptrdiff_t d = static_cast<std::ptrdiff_t>(intention->stack.size()) - 1; d >= 0; --d) {
+    IntendedMeans& means = *intention->stack[static_cast<std::size_t>(d)];
+    if (means.trigger.op != TriggerOp::add || means.trigger.type != TriggerType::achieve) continue;
+    if (!agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, means.trigger.literal))
+      continue;
+    agent_.push_event(Event{
+        Trigger{TriggerOp::remove, TriggerType::achieve,
+                add_failure_annots(means.trigger.literal, failure, trigger.literal, {})},
+        intention, false, static_cast<std::size_t>(d)});
+    intention->state = IntentionState::waiting_event;
+    return;
+  }
+  agent_.print("No fail event was generated for " + to_string(trigger) + "\n" + describe(*intention));
+  agent_.print(message);
+  agent_.drop_intention(intention);
+}
+
 void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
   const Trigger& trigger = event.trigger;
   if (trigger.type == TriggerType::achieve && trigger.op == TriggerOp::add) {
-    if (agent_.plans().has_goal_state_plans()) [[unlikely]] {
-      // Jason: the goal failed; it goes on in a failure plan or finishes with its intention.
-      const Term reason = Term::atom(relevant ? "no_applicable" : "no_relevant");
-      auto has_failure_plan = [&](const Trigger& t) {
-        return t.op == TriggerOp::add && t.type == TriggerType::achieve &&
-               agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, t.literal);
-      };
-      bool handled = has_failure_plan(trigger);
-      if (event.intention)
-        for (const auto& means : event.intention->stack)
-          handled = handled || has_failure_plan(means->trigger);
-      agent_.goal_state(trigger, "failed", reason);
-      if (handled) {
-        agent_.goal_state(trigger, "executing", Term::atom("has_failure_plan"));
-      } else {
-        agent_.goal_state(trigger, "finished");
-        if (event.intention)
-          for (auto it = event.intention->stack.rbegin(); it != event.intention->stack.rend();
-               ++it) {
-            agent_.goal_state((*it)->trigger, "failed");
-            agent_.goal_state((*it)->trigger, "finished");
-          }
-      }
-    }
-    const std::string kind = relevant ? "applicable" : "relevant";
-    const std::string message =
-        "Found a goal for which there is no " + kind + " plan: " + to_string(trigger);
-    Failure failure{intern(relevant ? "no_applicable" : "no_relevant"), message, {}};
-    // The goal's own failure plan handles it first, then those of the goals below.
-    if (agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, trigger.literal)) {
-      const std::size_t depth = event.intention ? event.intention->stack.size() : 0;
-      Event failure_event{
-          Trigger{TriggerOp::remove, TriggerType::achieve,
-                  add_failure_annots(trigger.literal, failure, trigger.literal, {})},
-          event.intention, false, depth};
-      if (event.intention) event.intention->state = IntentionState::waiting_event;
-      agent_.push_event(std::move(failure_event));
-      return;
-    }
-    if (event.intention) {
-      state_.current = event.intention;
-      event.intention->state = IntentionState::running;
-      const std::size_t before = state_.events.size();
-      // Search the intention below the goal; report as Jason does when none handles it.
-      IntentionPtr intention = event.intention;
-      bool handled = false;
-      for (std::ptrdiff_t d = static_cast<std::ptrdiff_t>(intention->stack.size()) - 1; d >= 0; --d) {
-        IntendedMeans& means = *intention->stack[static_cast<std::size_t>(d)];
-        if (means.trigger.op != TriggerOp::add || means.trigger.type != TriggerType::achieve) continue;
-        if (!agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, means.trigger.literal))
-          continue;
-        agent_.push_event(Event{
-            Trigger{TriggerOp::remove, TriggerType::achieve,
-                    add_failure_annots(means.trigger.literal, failure, trigger.literal, {})},
-            intention, false, static_cast<std::size_t>(d)});
-        intention->state = IntentionState::waiting_event;
-        handled = true;
-        break;
-      }
-      (void)before;
-      if (handled) return;
-      agent_.print("No fail event was generated for " + to_string(trigger) + "\n" +
-                   describe(*intention));
-      agent_.print(message);
-      agent_.drop_intention(intention);
-      return;
-    }
-    agent_.print("No fail event was generated for " + to_string(trigger));
-    agent_.print(message);
+    if (agent_.plans().has_goal_state_plans()) [[unlikely]]
+      goal_states_of_unplanned_goal(event, relevant);
+    fail_unplanned_goal(event, relevant);
     return;
   }
   if (trigger.type == TriggerType::test && event.intention) {

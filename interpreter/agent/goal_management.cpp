@@ -112,12 +112,10 @@ void Agent::schedule_hard_deadline(const IntentionPtr& intention, const Term& go
   });
 }
 
-int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
-  Term failed_goal = goal;
-  for (const Term& annot : list_items(fail_annots))
-    failed_goal = with_annots(failed_goal, add_annot(failed_goal.annots(), annot));
+// Jason's dropInEvent: goals not started yet are still events. `fail` turns each into its
+// -!g event; `succeed` and `drop` remove it (the intention that posted it goes on, or goes).
+int Agent::drop_goal_in_events(const Term& goal, DropMode mode, const Term& failed_goal) {
   int matched = 0;
-  // Goals not started yet: still events.
   for (auto it = state_.events.begin(); it != state_.events.end();) {
     if (!goal_matches(goal, it->trigger)) {
       ++it;
@@ -125,7 +123,7 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
     }
     ++matched;
     if (mode == DropMode::fail) {
-      goal_state(it->trigger, "failed", Term::atom("drop_by_fail_goal"));  // Jason's dropInEvent
+      goal_state(it->trigger, "failed", Term::atom("drop_by_fail_goal"));
       it->trigger.op = TriggerOp::remove;
       it->trigger.literal = failed_goal;
       ++it;
@@ -146,62 +144,68 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
       drop_intention(waiting);
     }
   }
-  std::vector<IntentionPtr> all;
-  for (auto& [id, intention] : state_.intentions) all.push_back(intention);
-  for (const IntentionPtr& intention : all) {
-    auto& stack = intention->stack;
-    std::size_t lowest = stack.size();
-    for (std::size_t d = 0; d < stack.size(); ++d)
-      if (goal_matches(goal, stack[d]->trigger)) {
-        lowest = d;
-        break;
+  return matched;
+}
+
+// .drop_desire: the whole intention goes, each of its goals dropped and finished.
+void Agent::drop_goal_intention(const IntentionPtr& intention) {
+  auto& stack = intention->stack;
+  if (plans_.has_goal_state_plans()) [[unlikely]]
+    for (auto it = stack.rbegin(); it != stack.rend(); ++it)
+      if ((*it)->trigger.op == TriggerOp::add) {
+        goal_state((*it)->trigger, "dropped");
+        goal_state((*it)->trigger, "finished");
       }
-    if (lowest == stack.size()) continue;
-    ++matched;
-    const bool is_current = intention == state_.current;
-    if (mode == DropMode::drop) {
-      if (plans_.has_goal_state_plans()) [[unlikely]]
-        for (auto it = stack.rbegin(); it != stack.rend(); ++it)
-          if ((*it)->trigger.op == TriggerOp::add) {
-            goal_state((*it)->trigger, "dropped");
-            goal_state((*it)->trigger, "finished");
-          }
-      drop_intention(intention);
-      continue;
-    }
-    if (mode == DropMode::succeed && plans_.has_goal_state_plans()) [[unlikely]] {
-      goal_state(stack[lowest]->trigger, "achieved");  // Jason's dropIntention: goalFinished
-      goal_state(stack[lowest]->trigger, "finished");
-    }
-    const Trigger dropped_goal = stack[lowest]->trigger;
-    if (mode == DropMode::fail) goal_state(dropped_goal, "failed", Term::atom("drop_by_fail_goal"));
-    while (stack.size() > lowest) stack.pop_back();
-    ++intention->wait_token;
-    state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
-    state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
-                                 [&](const Event& e) { return e.intention == intention; }),
-                  state_.events.end());
-    // A failed goal at the bottom of its intention is still handled there by its -!g plan
-    // (Jason), e.g. !!g[hard_deadline(Ms)].
-    if (stack.empty() && !(mode == DropMode::fail &&
-                           plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal))) {
-      if (mode == DropMode::fail) goal_state(dropped_goal, "finished");
-      drop_intention(intention);
-      continue;
-    }
-    if (mode == DropMode::succeed) {
-      // The caller's !g step is done; the current intention's own step does it on return.
-      if (!is_current) {
-        stack.back()->advance();
-        intention->state = IntentionState::running;
-        ReasoningCycle(*this).clear_intention(intention);
-        if (intention->state == IntentionState::running) requeue(intention);
-      }
-      continue;
-    }
-    // fail: the -!g event of the goal itself, or of a goal below it.
-    bool handled = false;
-    if (plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal)) {
+  drop_intention(intention);
+}
+
+// The intended means from `depth` up leave the intention, which waits for nothing now.
+void Agent::cut_to_goal(const IntentionPtr& intention, std::size_t depth) {
+  auto& stack = intention->stack;
+  while (stack.size() > depth) stack.pop_back();
+  ++intention->wait_token;
+  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
+  state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
+                                     [&](const Event& e) { return e.intention == intention; }),
+                      state_.events.end());
+}
+
+// .succeed_goal of the goal at `depth`: it and what is above it go; the caller's !g step
+// is done (the current intention's own step does it on return).
+void Agent::succeed_goal_in(const IntentionPtr& intention, std::size_t depth) {
+  auto& stack = intention->stack;
+  const bool is_current = intention == state_.current;
+  if (plans_.has_goal_state_plans()) [[unlikely]] {
+    goal_state(stack[depth]->trigger, "achieved");  // Jason's dropIntention: goalFinished
+    goal_state(stack[depth]->trigger, "finished");
+  }
+  cut_to_goal(intention, depth);
+  if (stack.empty()) {
+    drop_intention(intention);
+    return;
+  }
+  if (!is_current) {
+    stack.back()->advance();
+    intention->state = IntentionState::running;
+    ReasoningCycle(*this).clear_intention(intention);
+    if (intention->state == IntentionState::running) requeue(intention);
+  }
+}
+
+// .fail_goal of the goal at `depth`: it and what is above it go, and the intention handles
+// the -!g event of the goal itself, or of a goal below it with a failure plan; with none,
+// the intention goes. A failed goal at the bottom of its intention is still handled there
+// by its -!g plan (Jason), e.g. !!g[hard_deadline(Ms)].
+void Agent::fail_goal_in(const IntentionPtr& intention, std::size_t depth, const Term& goal,
+                         const Term& failed_goal, const Term& fail_annots) {
+  auto& stack = intention->stack;
+  const Trigger dropped_goal = stack[depth]->trigger;
+  goal_state(dropped_goal, "failed", Term::atom("drop_by_fail_goal"));
+  cut_to_goal(intention, depth);
+  const bool goal_has_failure_plan = plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal);
+  bool handled = false;
+  if (!stack.empty() || goal_has_failure_plan) {
+    if (goal_has_failure_plan) {
       push_event(Event{Trigger{TriggerOp::remove, TriggerType::achieve, failed_goal}, intention,
                        false, stack.size()});
       handled = true;
@@ -220,11 +224,39 @@ int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
         }
       }
     }
-    if (handled) {
-      intention->state = IntentionState::waiting_event;
-    } else {
-      goal_state(dropped_goal, "finished");
-      drop_intention(intention);
+  }
+  if (handled) {
+    intention->state = IntentionState::waiting_event;
+  } else {
+    goal_state(dropped_goal, "finished");
+    drop_intention(intention);
+  }
+}
+
+int Agent::drop_goal(const Term& goal, DropMode mode, const Term& fail_annots) {
+  Term failed_goal = goal;
+  for (const Term& annot : list_items(fail_annots))
+    failed_goal = with_annots(failed_goal, add_annot(failed_goal.annots(), annot));
+  int matched = drop_goal_in_events(goal, mode, failed_goal);
+  std::vector<IntentionPtr> all;
+  for (auto& [id, intention] : state_.intentions) all.push_back(intention);
+  for (const IntentionPtr& intention : all) {
+    // The lowest intended means for the goal.
+    const auto& stack = intention->stack;
+    std::size_t lowest = 0;
+    while (lowest < stack.size() && !goal_matches(goal, stack[lowest]->trigger)) ++lowest;
+    if (lowest == stack.size()) continue;
+    ++matched;
+    switch (mode) {
+      case DropMode::drop:
+        drop_goal_intention(intention);
+        break;
+      case DropMode::succeed:
+        succeed_goal_in(intention, lowest);
+        break;
+      case DropMode::fail:
+        fail_goal_in(intention, lowest, goal, failed_goal, fail_annots);
+        break;
     }
   }
   return matched;

@@ -82,6 +82,9 @@ class ReasoningCycle {
 
  private:
   bool selecting_ = false;  // a select__option rule is in the belief base (this selection)
+  // handle_no_option's parts for an achievement goal (failure.cpp).
+  void goal_states_of_unplanned_goal(const Event& event, bool relevant);
+  void fail_unplanned_goal(Event& event, bool relevant);
   bool try_plan(const PlanPtr& plan, const Event& event, const Term* chosen,
                 std::unique_ptr<IntendedMeans>& means, bool& relevant);
   // One function per kind of body step; each returns whether the intention goes on
