@@ -1,6 +1,7 @@
 // Agent construction, loading, the inbox, and the services internal actions use.
 #include "agent/agent.h"
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 
@@ -60,21 +61,33 @@ Expected<std::vector<PlanPtr>> Agent::labelled_plans(const AgentProgram& program
       url.empty() ? std::vector<Term>{source_self()}
                   : std::vector<Term>{source_self(), Term::structure(atoms::url, {Term::string(url)})};
   PlanLibrary scratch;
-  std::vector<PlanPtr> plans;
-  plans.reserve(program.plans.size());
-  for (const PlanPtr& plan : program.plans) {
+  std::vector<PlanPtr> plans(program.plans.size());
+  // Labels are generated in Jason's order (program.h, label_order), the plans stay in theirs.
+  std::vector<std::size_t> order(program.plans.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (program.label_order.size() == order.size())
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return program.label_order[a] < program.label_order[b]; });
+  for (const std::size_t i : order) {
+    const PlanPtr& plan = program.plans[i];
+    if (plan->pos.file == atoms::nil && !url.empty()) [[unlikely]] {  // made by a directive: no url
+      auto added = scratch.add(plan, false, {source_self()});
+      if (!added) return added.error();
+      plans[i] = *added;
+      continue;
+    }
     if (!url.empty() && plan->pos.file != atoms::nil &&
         agent_path_base(atom_name(plan->pos.file)) != agent_path_base(url)) [[unlikely]] {
       const std::vector<Term> included = {
           source_self(), Term::structure(atoms::url, {Term::string(included_plan_url(program, url, plan->pos.file))})};
       auto added = scratch.add(plan, false, included);
       if (!added) return added.error();
-      plans.push_back(*added);
+      plans[i] = *added;
       continue;
     }
     auto added = scratch.add(plan, false, label_annots);
     if (!added) return added.error();
-    plans.push_back(*added);
+    plans[i] = *added;
   }
   return plans;
 }

@@ -37,6 +37,9 @@ struct AgentProgram {
     AtomId rule;
   };
   std::vector<Function> functions;
+  // When as long as `plans`: the rank of each plan in the order Jason numbers plans without
+  // a label (p__N): a goal-pattern block's own plans before the plans its directive adds.
+  std::vector<std::uint32_t> label_order;
 };
 
 }  // namespace teamd

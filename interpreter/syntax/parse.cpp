@@ -8,12 +8,15 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <utility>
 
+#include "syntax/goal_patterns.h"
 #include "syntax/grammar_entry.h"
 #include "syntax/large_stack.h"
 #include "syntax/lower.h"
 #include "syntax/prescan.h"
 #include "syntax/source_file.h"
+#include "terms/term_print.h"
 
 namespace teamd {
 namespace syntax {
@@ -57,12 +60,33 @@ class AgentLoader {
   void include(const ast::Node& literal, Lowering& lower, const SourceText& source);
   void namespace_directive(const ast::Directive& directive, Lowering& lower);
   void register_function(const ast::Node& literal, Lowering& lower);
+  void end_block(const ast::Directive& directive, Lowering& lower);
+
+ public:
+  // Jason labels plans (p__N) in the order it makes them: a goal-pattern block's own plans
+  // when read, the plans its directive adds at its { end }. The rank of each plan in that order.
+  std::vector<std::uint32_t> take_label_order() { return std::move(ranks_); }
+
+ private:
+  // An open { begin D } ... { end }: a namespace, or a goal pattern with where its block's
+  // components start.
+  struct OpenBlock {
+    Term directive;  // nil for a namespace
+    std::size_t plans_at = 0;
+    std::size_t beliefs_at = 0;
+    std::size_t goals_at = 0;
+    std::uint32_t at = 0;
+  };
 
   const ParseOptions& options_;
   AgentProgram& program_;
   std::vector<Diagnostic>& diagnostics_;
   std::vector<std::string> chain_;        // canonical paths of the files being loaded
   std::vector<std::string> chain_names_;  // the same, as written
+  std::vector<OpenBlock> blocks_;          // innermost last
+  std::vector<std::uint32_t> ranks_;       // parallel to program_.plans
+  std::uint32_t next_rank_ = 0;
+  std::size_t file_blocks_ = 0;            // blocks_ open before the file being read
 };
 
 void AgentLoader::load_file(const std::string& path, const SourceText* from, std::uint32_t at,
@@ -115,8 +139,14 @@ void AgentLoader::load_text(std::string_view text, const std::string& file, Atom
       Arena arena;
       ast::Agent unused;
       SyntaxError error;
+      const std::size_t open = blocks_.size();
+      const std::size_t outer_blocks = std::exchange(file_blocks_, open);
       if (!parse_agent_syntax(text, arena, unused, error, static_cast<std::uint32_t>(options_.max_nesting), &sink))
         diagnostics_.push_back(source.error(error.offset, error.message));
+      for (; blocks_.size() > open; blocks_.pop_back())  // Jason's parser wants the { end } in the same file
+        if (!blocks_.back().directive.is_nil())
+          lower.error(blocks_.back().at, "{ begin " + to_string(blocks_.back().directive) + " } has no { end }");
+      file_blocks_ = outer_blocks;
     });
   });
 }
@@ -131,27 +161,37 @@ void AgentLoader::lower_component(const ast::Component& component, Lowering& low
     program_.goals.push_back(lower.goal(*goal));
   } else if (const auto* plan = std::get_if<ast::Plan>(&component)) {
     program_.plans.push_back(lower.plan(*plan, options_.warn_singletons));
+    ranks_.push_back(next_rank_++);
   } else {
     directive(std::get<ast::Directive>(component), lower, source);
   }
 }
 
-// { include("file.asl"[, ns]) }, { namespace(ns[, local|global]) } and
-// { begin namespace(ns[, local|global]) } ... { end }: the directives teamd runs.
+// { include("file.asl"[, ns]) }, { namespace(ns[, local|global]) },
+// { begin namespace(ns[, local|global]) } ... { end } and Jason's goal patterns
+// { begin dg(g) } ... { end } (syntax/goal_patterns.h): the directives teamd runs.
 void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, const SourceText& source) {
   const ast::Node& literal = directive.literal;
   const std::uint32_t at = ast::offset_of(literal);
   if (directive.block == 'e') {
-    if (!lower.end_namespace()) lower.error(at, "{ end } without a { begin ... }");
+    end_block(directive, lower);
     return;
   }
   if (literal.text == "namespace") {
+    if (directive.block == 'b') blocks_.push_back(OpenBlock{Term(), 0, 0, 0, at});
     namespace_directive(directive, lower);
     return;
   }
   if (directive.block == 'b') {
-    lower.error(at, "unsupported block directive '" + std::string(literal.text) +
-                        "' (only { begin namespace(ns) } ... { end } is supported)");
+    if (!is_goal_pattern(literal.text) || literal.has_ns) {
+      lower.error(at, "unsupported block directive '" + std::string(literal.text) +
+                          "' (Jason's are namespace, dg, bdg, ebdg, bc, smc, rc, omc, mg and sga; "
+                          "any other is a Java class of the project's)");
+      return;
+    }
+    VarScope scope;
+    blocks_.push_back(OpenBlock{lower.term(literal, scope), program_.plans.size(), program_.beliefs.size(),
+                                program_.goals.size(), at});
     return;
   }
   if (literal.text == "register_function") {
@@ -164,6 +204,47 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
     return;
   }
   include(literal, lower, source);
+}
+
+// { end }: closes the innermost block of this file; a goal pattern's block becomes the
+// plans its directive makes of it.
+void AgentLoader::end_block(const ast::Directive& directive, Lowering& lower) {
+  const std::uint32_t at = ast::offset_of(directive);
+  if (blocks_.size() <= file_blocks_) {
+    lower.error(at, "{ end } without a { begin ... }");
+    return;
+  }
+  OpenBlock block = std::move(blocks_.back());
+  blocks_.pop_back();
+  if (block.directive.is_nil()) {
+    lower.end_namespace();  // false only when its { begin } was refused (already reported)
+    return;
+  }
+  if (program_.beliefs.size() > block.beliefs_at || program_.goals.size() > block.goals_at)
+    lower.warning(block.at, "the beliefs and initial goals inside { begin " + to_string(block.directive) +
+                                " } are left out, as Jason leaves them out");
+  program_.beliefs.resize(block.beliefs_at);
+  program_.goals.resize(block.goals_at);
+  const std::vector<PlanPtr> inner(program_.plans.begin() + static_cast<std::ptrdiff_t>(block.plans_at),
+                                   program_.plans.end());
+  const std::vector<std::uint32_t> inner_ranks(ranks_.begin() + static_cast<std::ptrdiff_t>(block.plans_at),
+                                               ranks_.end());
+  program_.plans.resize(block.plans_at);
+  ranks_.resize(block.plans_at);
+  auto expansion = expand_goal_pattern(block.directive, inner);
+  if (!expansion) {
+    lower.error(block.at, expansion.error().message);
+    return;
+  }
+  std::size_t next_inner = 0;
+  for (PatternPlan& made : expansion->plans) {
+    program_.plans.push_back(std::move(made.plan));
+    ranks_.push_back(made.from_block && next_inner < inner_ranks.size() ? inner_ranks[next_inner++] : next_rank_++);
+  }
+  for (Clause& belief : expansion->beliefs) {
+    belief.pos = lower.pos(block.at);
+    program_.beliefs.push_back(std::move(belief));
+  }
 }
 
 // namespace(ns, local) makes ns, in this file, a name of its own that no other file sees
@@ -338,6 +419,7 @@ ParseResult<AgentProgram> parse_agent_file(const std::string& path, const ParseO
   AgentProgram program;
   syntax::AgentLoader loader(options, program, result.diagnostics);
   loader.load_file(path, nullptr, 0, syntax::module_namespace(options));
+  program.label_order = loader.take_label_order();
   if (!program.files.empty()) result.value = std::move(program);
   return result;
 }
@@ -349,6 +431,7 @@ ParseResult<AgentProgram> parse_agent_text(std::string_view text, const std::str
   if (!file_name.empty()) program.files.push_back(file_name);
   syntax::AgentLoader loader(options, program, result.diagnostics);
   loader.load_text(text, file_name, syntax::module_namespace(options));
+  program.label_order = loader.take_label_order();
   result.value = std::move(program);
   return result;
 }

@@ -56,7 +56,12 @@ INSTANTIATE_TEST_SUITE_P(
         // rejected constructs
         ErrorCase{"ns::(1).", 1, 5, "expected a literal or a variable after '::'"},
         ErrorCase{"{ end }", 1, 1, "{ end } without a { begin ... }"},
-        ErrorCase{"{ begin dg(x) }\n{ end }", 1, 9, "unsupported block directive 'dg'"},
+        ErrorCase{"{ begin foo(x) }\n{ end }", 1, 9, "unsupported block directive 'foo'"},
+        ErrorCase{"{ begin dg(x) }\n+!x.", 1, 9, "{ begin dg(x) } has no { end }"},
+        ErrorCase{"{ begin smc(g) } { end }", 1, 9, "smc takes 2 arguments, not 1"},
+        ErrorCase{"{ begin bc(g, foo(g)) } { end }", 1, 9, "the second argument of bc must be a goal-pattern"},
+        ErrorCase{"{ begin dg(1) } { end }", 1, 9, "the argument 1 of dg must be a literal, not 1"},
+        ErrorCase{"{ begin sga(a, \"c\", g) } { end }", 1, 9, "sga expects a trigger and a context as strings"},
         ErrorCase{"{ namespace(x, secret) }", 1, 16, "the second argument of namespace must be local or global"},
         ErrorCase{"+!g : c <: <- a.", 1, 12, "expected a term"},
         ErrorCase{"{ register_function(f) }", 1, 3, "register_function of a Java class is not supported"},

@@ -1,6 +1,8 @@
 // .add_plan(P[, Source[, begin|end]]), .remove_plan(Label[, Source]),
 // .relevant_plans(Trigger, Plans[, Labels]), .relevant_plan(Trigger, Plan) (backtracking),
 // .plan_label(Plan, Label), .list_plans.
+#include <algorithm>
+
 #include "agent/agent.h"
 #include "agent/plan_text.h"
 #include "agent/relevant_plans.h"
@@ -15,6 +17,47 @@ namespace teamd {
 namespace {
 
 Term source_term(const Term& t) { return Term::structure(atoms::source, {t}); }
+
+// Java's String.hashCode (UTF-16 code units; ASCII file names are one unit a byte).
+std::uint32_t list_plans_string_hash(std::string_view s) {
+  std::uint32_t h = 0;
+  for (const unsigned char c : s) h = 31u * h + c;
+  return h;
+}
+
+// Jason's PlanLibrary.getAsTxt(false): the plans grouped by their source file ("// plans
+// from file:a.asl"), the groups in the order of a java.util.HashMap of the file names, the
+// plans without a file (made by directives, added at run time) last; the kqml plans left out.
+std::string plan_listing(const std::vector<PlanPtr>& plans) {
+  std::vector<std::string> files;
+  std::vector<std::string> texts;
+  for (const PlanPtr& plan : plans) {
+    if (atom_name(plan->label.functor()).starts_with("kqml")) continue;
+    std::string file;
+    for (const Term& a : list_items(plan->label.annots()))
+      if (a.is_structure() && a.functor() == atoms::url && a.arity() == 1 && a.arg(0).is_string())
+        file = std::string(a.arg(0).string_value());
+    auto it = std::find(files.begin(), files.end(), file);
+    if (it == files.end()) {
+      files.push_back(file);
+      texts.push_back(file.empty() ? "\n\n// plans without file\n\n" : "\n\n// plans from " + file + "\n\n");
+      it = files.end() - 1;
+    }
+    texts[static_cast<std::size_t>(it - files.begin())] += plan_to_string(*plan) + "\n";
+  }
+  std::size_t capacity = 16;
+  while (files.size() > capacity * 3 / 4) capacity *= 2;
+  std::vector<std::size_t> order(files.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto bucket = [&](std::size_t i) {
+    const std::uint32_t h = list_plans_string_hash(files[i]);
+    return (h ^ (h >> 16)) & (capacity - 1);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bucket(a) < bucket(b); });
+  std::string out, end = "\n";
+  for (const std::size_t i : order) (files[i].empty() ? end : out) += texts[i];
+  return out + end;
+}
 
 IaResult add_plan(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".add_plan needs a plan", "wrong_arguments");
@@ -138,7 +181,7 @@ IaResult relevant_plan(IaCall& call) {
 // .list_plans prints every plan; .list_plans({+!g(_)}) the plans relevant for that trigger.
 IaResult list_plans(IaCall& call) {
   if (call.arity() == 0) {
-    for (const PlanPtr& plan : call.agent().plans().all()) call.agent().print(plan_to_string(*plan));
+    call.agent().print(plan_listing(call.agent().plans().all()));
     return IaResult::success();
   }
   auto trigger = trigger_from_term(call.arg(0));
