@@ -72,6 +72,9 @@ struct Plan {
   std::uint32_t var_count = 0;
   std::vector<AtomId> var_names;  // by index, for diagnostics
   SourcePos pos;
+  // Jason's line of the plan (.intention's code_line): its label's, else that of the ':',
+  // '<:', '<-' or '.' after its trigger; 0 when unknown (then pos.line).
+  std::uint32_t code_line = 0;
   bool atomic = false;  // label annotated [atomic]
   // Jason 3's goal condition `<: C`: nil when the plan has none. The goal is achieved as
   // soon as C holds (with the bindings the plan had when it was chosen); a body that ends

@@ -207,7 +207,7 @@ mark >> (    (x3::char_('^')[actions::set_trigger_op] > goal_state_type[actions:
     (x3::char_("+-")[actions::set_trigger_op] >> -x3::char_("!?")[actions::set_trigger_type] >
      goal_literal[actions::set_trigger_literal]));
 auto const goal_state_type_def = x3::char_("!?");
-auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >>
+auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >> code_mark >>
                         -(lit(':') > term[actions::set_context]) >>
                         -(lit("<:") > term[actions::set_goal_condition]) >>
                         -(lit("<-") > body[actions::set_body]);

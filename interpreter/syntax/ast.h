@@ -141,6 +141,7 @@ struct Plan : x3::position_tagged {
   boost::optional<Node> goal_condition;  // `<: C` (Jason 3's goal condition)
   Body body;
   std::vector<Plan> subplans;  // `{ plans }` after the plan's '.' (Jason 3's sub-plans)
+  std::uint32_t code_at = 0;   // offset of the token after the trigger
 };
 
 struct Clause : x3::position_tagged {

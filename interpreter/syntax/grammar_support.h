@@ -67,6 +67,24 @@ struct mark_parser : x3::parser<mark_parser> {
 };
 inline constexpr mark_parser mark{};
 
+// Records, in a plan's `code_at`, the offset of the token after its trigger (':', '<:', '<-'
+// or '.'): Jason's line of a plan without a label.
+struct code_mark_parser : x3::parser<code_mark_parser> {
+  using attribute_type = x3::unused_type;
+  static bool const has_attribute = false;
+
+  template <class Iterator, class Context, class RContext, class Attribute>
+  bool parse(Iterator& first, Iterator const& last, Context const& context, RContext& rcontext,
+             Attribute&) const {
+    x3::skip_over(first, last, context);
+    if constexpr (requires { rcontext.code_at; }) {
+      rcontext.code_at = static_cast<std::uint32_t>(first - x3::get<x3::error_handler_tag>(context).get().base);
+    }
+    return true;
+  }
+};
+inline constexpr code_mark_parser code_mark{};
+
 inline auto const idchar = x3::char_("a-zA-Z0-9_");
 
 // A keyword: the word not followed by an identifier character ("for" but not "format").

@@ -406,6 +406,7 @@ PlanPtr Lowering::plan(const ast::Plan& plan, bool warn) {
 PlanPtr Lowering::plan_in(const ast::Plan& plan, bool warn, VarScope& scope) {
   auto out = std::make_shared<Plan>();
   out->pos = pos(ast::offset_of(plan));
+  out->code_line = plan.label || plan.code_at == 0 ? out->pos.line : pos(plan.code_at).line;
   if (plan.label && plan.label->kind == ast::NodeKind::var)
     error(ast::offset_of(*plan.label), "a variable plan label is only allowed in a plan term ({@L +!g <- ...})");
   plan_parts(*out, plan, scope);

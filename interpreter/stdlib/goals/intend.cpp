@@ -173,7 +173,7 @@ Term describe_intended_means(const Intention& intention, std::size_t depth, std:
                                                                ? std::string("no_code")
                                                                : jason_source_url(plan, plan.pos.file))}));
   annots = add_annot(annots, Term::structure(intern("code_line"),
-                                             {Term::number(static_cast<double>(plan.pos.line))}));
+                                             {Term::number(static_cast<double>(plan.code_line ? plan.code_line : plan.pos.line))}));
   const Term label = with_annots(plan.label, annots);
   // What is left to run, as Jason's body holds it: the rest of the innermost block (an
   // if's branch, a loop's body) first, then the rest of each enclosing block.
