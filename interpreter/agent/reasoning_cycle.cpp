@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "logic/arith.h"
 #include "logic/unify.h"
 #include "program/plan_as_term.h"
 #include "terms/term_print.h"
@@ -226,6 +227,35 @@ bool try_tail_call(Agent& agent, Intention& intention, IntendedMeans& callee, co
   return true;
 }
 
+// The caller's goal step with each arithmetic expression a fresh variable (slots from
+// `next`): the finished goal's result binds the step's variables without evaluating the
+// expressions again (Jason evaluates `!g(math.random(10))` once, when it posts the goal).
+Term goal_step_without_exprs(const Term& t, std::uint32_t& next) {
+  if (is_arithmetic_expr(t)) return Term::var(next++, atoms::anonymous);
+  if (!t.has_expr()) return t;
+  if (t.is_structure()) {
+    std::vector<Term> args;
+    args.reserve(t.arity());
+    for (const Term& a : t.args()) args.push_back(goal_step_without_exprs(a, next));
+    return Term::structure(t.functor(), std::move(args), goal_step_without_exprs(t.annots(), next), t.negated());
+  }
+  if (t.is_cons()) return Term::cons(goal_step_without_exprs(t.head(), next), goal_step_without_exprs(t.tail(), next));
+  return t;
+}
+
+std::uint32_t count_arithmetic_exprs(const Term& t) {
+  if (is_arithmetic_expr(t)) return 1;
+  if (!t.has_expr()) return 0;
+  std::uint32_t n = 0;
+  if (t.is_structure()) {
+    for (const Term& a : t.args()) n += count_arithmetic_exprs(a);
+    n += count_arithmetic_exprs(t.annots());
+  } else if (t.is_cons()) {
+    n += count_arithmetic_exprs(t.head()) + count_arithmetic_exprs(t.tail());
+  }
+  return n;
+}
+
 }  // namespace
 
 void ReasoningCycle::add_intended_means(Event& event, Option option) {
@@ -353,7 +383,12 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
       if (const Step* step = caller.current_step()) {
         const std::uint32_t span = var_span(result);
         const std::uint32_t offset = span ? caller.env.allocate(span) : 0;
-        unify(step->term, 0, result, offset, caller.env);
+        if (step->term.has_expr()) [[unlikely]] {
+          std::uint32_t next = caller.env.allocate(count_arithmetic_exprs(step->term));
+          unify(goal_step_without_exprs(step->term, next), 0, result, offset, caller.env);
+        } else {
+          unify(step->term, 0, result, offset, caller.env);
+        }
       }
       caller.advance();
     }

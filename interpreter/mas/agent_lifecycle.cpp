@@ -97,9 +97,10 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
   // The free name is taken under the agents' lock only in add_agent: two agents creating
   // at once may pick the same one, and the second tries the next ("there already is an agent
   // named fork8" failed a step of a fork bomb).
+  // Jason's getNewAgentName: bob, then bob_1, bob_2, ...
   std::string unique = name;
-  for (int i = 2;; ++i) {
-    while (find_agent(unique)) unique = name + std::to_string(i++);
+  for (int i = 1;; ++i) {
+    while (find_agent(unique)) unique = name + "_" + std::to_string(i++);
     auto added = add_agent(unique, *parsed.value, "file:" + source);
     if (!added) {
       if (find_agent(unique)) continue;

@@ -1,0 +1,2 @@
+!hello.
++!hello <- .my_name(N); .print("I am ", N).
