@@ -292,7 +292,10 @@ IaResult intention(IaCall& call) {
     }
     chosen.push_back(call.intention());
   } else {
-    for (const auto& [id, i] : call.agent().intentions()) chosen.push_back(i.get());
+    // Jason's Circumstance.getAllIntentions gives the selected (the caller's) intention first.
+    if (call.intention()) chosen.push_back(call.intention());
+    for (const auto& [id, i] : call.agent().intentions())
+      if (i.get() != call.intention()) chosen.push_back(i.get());
   }
   struct Answer {
     Term id, state, stack;

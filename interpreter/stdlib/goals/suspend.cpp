@@ -2,6 +2,9 @@
 // program, with the goal-state events Jason's meta-event listener gives for them
 // (^!g[state(suspended)[reason(suspend_ia)]], resumed[reason(resume_ia)], then executing
 // or, for an intention still in a .wait, waiting again).
+#include <algorithm>
+#include <string>
+
 #include "agent/agent.h"
 #include "logic/unify.h"
 #include "stdlib/goals/goals.h"
@@ -99,12 +102,39 @@ IaResult suspend(IaCall& call) {
 IaResult resume(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".resume needs a goal", "wrong_arguments");
   Agent& agent = call.agent();
-  const Term goal = call.arg(0);
+  // Jason walks its pending intentions, a ConcurrentHashMap keyed "suspended-self-<id>" (a
+  // .suspend of the intention's own) or "suspended-<id>", in that map's order, and matches
+  // the goal in the caller's unifier: the bindings of one match hold for the next, so
+  // `.resume(g(_))` resumes the intentions of the first match's g(1) only (as the queued
+  // singleton pattern of Jason's manual relies on), and G stays bound after the action.
+  std::vector<std::pair<std::uint32_t, IntentionPtr>> pending;
+  for (const auto& [id, intention] : agent.intentions()) {
+    if (!intention->suspended_by_user || intention->state == IntentionState::waiting_event) continue;
+    IntendedMeans* top = intention->top();
+    const Step* step = top ? top->current_step() : nullptr;
+    const bool self = intention->state == IntentionState::suspended && step &&
+                      step->kind == StepKind::internal_action && atom_name(step->term.functor()) == ".suspend";
+    const std::string key = (self ? "suspended-self-" : "suspended-") + std::to_string(id);
+    std::uint32_t h = 0;
+    for (const unsigned char c : key) h = 31u * h + c;
+    pending.emplace_back((h ^ (h >> 16)) & 0x7fffffffu, intention);
+  }
+  std::uint32_t capacity = 16;
+  while (pending.size() > capacity * 3 / 4) capacity *= 2;
+  for (auto& [hash, intention] : pending) hash &= capacity - 1;
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<IntentionPtr> to_resume;
-  for (const auto& [id, intention] : agent.intentions())
-    if (intention->suspended_by_user && contains_goal(*intention, goal) &&
-        intention->state != IntentionState::waiting_event)
-      to_resume.push_back(intention);
+  for (const auto& [bucket, intention] : pending) {
+    for (auto it = intention->stack.rbegin(); it != intention->stack.rend(); ++it) {
+      const Trigger& t = (*it)->trigger;
+      if (t.op == TriggerOp::add && t.type == TriggerType::achieve && call.unify_arg(0, t.literal)) {
+        to_resume.push_back(intention);
+        break;
+      }
+    }
+  }
+  const Term goal = call.arg(0);
   for (const IntentionPtr& intention : to_resume) {
     intention->suspended_by_user = false;
     IntendedMeans* top = intention->top();
