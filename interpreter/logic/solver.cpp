@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "logic/unify.h"
+#include "terms/annotated_var.h"
 #include "terms/namespace.h"
 #include "terms/plan_term.h"
 #include "terms/term_order.h"
@@ -304,6 +305,15 @@ bool Query::step(const Term& formula_in, std::uint32_t offset_in) {
   auto d = env_.deref(formula_in, offset_in);
   const Term formula = *d.term;
   const std::uint32_t offset = d.offset;
+  // An unbound variable (or ~X, X[a]) as a formula: every belief and rule of the default
+  // namespace that unifies, in the belief base's order (Jason's VarTerm.logicalConsequence).
+  if (formula.is_var() || is_annotated_var(formula)) [[unlikely]] {
+    auto all = std::make_shared<std::vector<BeliefPtr>>();
+    for (BeliefPtr& b : host_.belief_base().all())
+      if (literal_namespace(b->literal).atom_id() == atoms::default_ns) all->push_back(std::move(b));
+    if (all->empty()) return false;
+    return push_choice(std::make_unique<ClauseAlternatives>(formula, offset, std::move(all)));
+  }
   switch (formula.kind()) {
     case TermKind::var:
       return fail_with("unbound variable " + to_string(formula) + " used as a formula");

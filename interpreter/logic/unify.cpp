@@ -58,6 +58,10 @@ bool unify_annotated_var(const Term& a, std::uint32_t ao, const Term& b, std::ui
     return true;
   }
   if (avar.negated() && !other.negated()) return false;
+  if (!avar.has_annots()) {  // ~X: Jason's negated variable takes the literal whole, positive
+    env.bind(slot, avar.negated() ? Term::structure(other.functor(), other.args(), other.annots(), false) : other, oo);
+    return true;
+  }
   // `Label = Name[H|T]` (the annotated variable second, with a tail): Jason's subset test
   // puts what the first has beyond H into T, which is the subset test the other way round.
   bool open_tail = false;

@@ -4,7 +4,6 @@
 #include "syntax/goal_patterns.h"
 
 #include <array>
-#include <functional>
 #include <memory>
 #include <string>
 
@@ -73,12 +72,10 @@ bool unify_by_name(const Term& a, const Term& b) {
   return unify(ra, 0, rb, 0, env);
 }
 
-std::string text(const Term& t) {
+std::string pattern_text(const Term& t) {
   SourceForm form;
   return to_string(t);
 }
-
-using Plans = std::vector<PatternPlan>;
 
 class Expander {
  public:
@@ -109,7 +106,7 @@ class Expander {
     const std::string name(atom_name(directive.functor()));
     if (directive.arity() <= i) return fail(name + " needs a goal as its argument " + std::to_string(i + 1));
     goal = directive.arg(i);
-    if (!goal.is_literal()) return fail("the argument " + std::to_string(i + 1) + " of " + name + " must be a literal, not " + text(goal));
+    if (!goal.is_literal()) return fail("the argument " + std::to_string(i + 1) + " of " + name + " must be a literal, not " + pattern_text(goal));
     return true;
   }
 
@@ -126,7 +123,7 @@ class Expander {
       sub = directive.arg(1);
       if (!sub.is_literal() || !is_goal_pattern(atom_name(sub.functor())))
         return fail("the second argument of " + std::string(atom_name(directive.functor())) +
-                    " must be a goal-pattern directive (dg, bdg, ebdg, bc, smc, rc, omc, mg, sga), not " + text(sub));
+                    " must be a goal-pattern directive (dg, bdg, ebdg, bc, smc, rc, omc, mg, sga), not " + pattern_text(sub));
       return true;
     }
     sub = Term::structure(intern(fallback), {goal});
@@ -138,7 +135,7 @@ class Expander {
     Term g;
     if (name == "dg" || name == "bdg") {
       if (!arity(d, 1, 1) || !goal_arg(d, 0, g)) return false;
-      const std::string gs = text(g);
+      const std::string gs = pattern_text(g);
       if (!add(out, "+!" + gs + " : " + gs + ".") || !add(out, "+!" + gs + " : .intend(" + gs + ")."))
         return false;
       for (const PlanPtr& p : block) out.plans.push_back(PatternPlan{with_test_of_goal(p, g), true});
@@ -147,7 +144,7 @@ class Expander {
     }
     if (name == "ebdg") {
       if (!arity(d, 1, 1) || !goal_arg(d, 0, g)) return false;
-      const std::string gs = text(g);
+      const std::string gs = pattern_text(g);
       if (!add(out, "+!" + gs + " : " + gs + ".")) return false;
       int i = 0;
       for (const PlanPtr& p : block) out.plans.push_back(PatternPlan{exclusive(p, g, i), true});
@@ -159,7 +156,7 @@ class Expander {
       if (!arity(d, 1, 2) || !goal_arg(d, 0, g)) return false;
       Term sub;
       if (!sub_directive(d, name == "bc" ? "bdg" : "bc", g, sub) || !expand(sub, block, out)) return false;
-      const std::string gs = text(g);
+      const std::string gs = pattern_text(g);
       if (name == "bc") return add(out, "+!" + gs + " <- !" + gs + ".");
       // Jason adds the goal as an initial belief (without an annotation).
       NameTable table;
@@ -173,14 +170,14 @@ class Expander {
     if (name == "smc" || name == "rc" || name == "omc") {
       if (!arity(d, name == "omc" ? 3 : 2, name == "omc" ? 3 : 2) || !goal_arg(d, 0, g)) return false;
       if (!expand(Term::structure(intern("bc"), {g}), block, out)) return false;
-      const std::string gs = text(g);
-      const std::string a1 = text(d.arg(1));
+      const std::string gs = pattern_text(g);
+      const std::string a1 = pattern_text(d.arg(1));
       if (name == "smc") return add(out, "+" + a1 + " <- .fail_goal(" + gs + ").");
       if (name == "rc") return add(out, "-" + a1 + " <- .succeed_goal(" + gs + ").");
       // Jason 3.3.2's .intend/2 gives an intention's number, so this first plan never applies.
       return add(out, "+" + a1 + " : .intend(" + gs + ",intention(_,[_,im(_,{+!G},_,_)|_])) <- .fail_goal(G).") &&
              add(out, "+" + a1 + " <- .drop_intention(" + gs + ").") &&
-             add(out, "-" + text(d.arg(2)) + " <- .succeed_goal(" + gs + ").");
+             add(out, "-" + pattern_text(d.arg(2)) + " <- .succeed_goal(" + gs + ").");
     }
     if (name == "sga") {
       if (!arity(d, 3, 3)) return false;
@@ -189,7 +186,7 @@ class Expander {
       if (!goal_arg(d, 2, g)) return false;
       const std::string t(d.arg(0).string_value());
       const std::string c(d.arg(1).string_value());
-      const std::string gs = text(g);
+      const std::string gs = pattern_text(g);
       return add(out, t + " : not f__l(_) & (" + c + ") <- !f__g(" + gs + ").") &&
              add(out, t + " : f__l(_) & (" + c + ") <- +f__l(" + gs + ").") &&
              add(out, "+!f__g(" + gs + ") <- +f__l(" + gs + "); !" + gs + "; -f__l(" + gs + ").") &&
