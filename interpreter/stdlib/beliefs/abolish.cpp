@@ -1,10 +1,12 @@
 // .abolish(Pattern) (Jason's abolish.java, Agent.abolish): removes every belief (not rule)
 // that Pattern unifies with (Pattern's annotations a subset of the belief's), with all
-// its annotations, each with an external -b event. A free Pattern matches every belief.
+// its annotations, each with an external -b event. A free Pattern (or _[source(a)]) matches
+// every belief.
 #include "agent/agent.h"
 #include "logic/unify.h"
 #include "stdlib/beliefs/beliefs.h"
 #include "stdlib/support/ia_support.h"
+#include "terms/annotated_var.h"
 
 namespace teamd::stdlib {
 
@@ -18,7 +20,7 @@ void register_abolish(IaRegistry& registry) {
       return wrong_argument("abolish", "first argument must be a literal or variable.");
     Agent& agent = call.agent();
     const std::vector<BeliefPtr> candidates =
-        literal.is_var() ? agent.beliefs().all() : *agent.beliefs().candidates(literal);
+        literal.is_var() || is_annotated_var(literal) ? agent.beliefs().all() : *agent.beliefs().candidates(literal);
     Bindings& env = call.env();
     std::vector<Term> doomed;
     for (const BeliefPtr& belief : candidates) {
