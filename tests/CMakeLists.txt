@@ -150,3 +150,6 @@ set_target_properties(public_headers_compile_alone PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(public_headers_compile_alone PRIVATE teamd_interpreter)
 teamd_warnings(public_headers_compile_alone)
 add_test(NAME include_rules COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-includes)
+
+# tests/transport: agents on several hosts (in-process LocalBus; MQTT against a real broker).
+teamd_test_suite(transport_tests transport teamd_interpreter)

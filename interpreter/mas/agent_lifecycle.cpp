@@ -2,6 +2,7 @@
 // .create_agent (sources only from the project folder and library paths), .clone and .kill_agent.
 #include <filesystem>
 
+#include "mas/remote_agents.h"
 #include "mas/runtime.h"
 #include "syntax/diagnostics.h"
 #include "syntax/parse.h"
@@ -44,6 +45,10 @@ Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram&
 Expected<std::string> Runtime::create_agent(const std::string& name, const std::string& source,
                                             const Agent& creator) {
   (void)creator;
+  return create_agent(name, source);
+}
+
+Expected<std::string> Runtime::create_agent(const std::string& name, const std::string& source) {
   namespace fs = std::filesystem;
   std::error_code ec;
   // `teamd x.mas2j`: the folder of a bare file name is "." (absolute("") is an error).
@@ -108,6 +113,7 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
       return added.error();
     }
     if (!stopping_) schedule(**added);
+    if (remote_) remote_->local_agents_changed();
     return unique;
   }
 }
@@ -131,12 +137,15 @@ Expected<std::string> Runtime::clone_agent(const Agent& source, const std::strin
 
 bool Runtime::kill_agent(const std::string& name) {
   Agent* agent = find_agent(name);
-  if (!agent) return false;
+  if (!agent) return remote_ && remote_->kill(name, "");
   directory_.forget(name);
   agent->post_task([](Agent& a) { a.stop(); });
   schedule(*agent);
-  std::unique_lock lock(agents_mutex_);
-  by_name_.erase(agent->name_atom());
+  {
+    std::unique_lock lock(agents_mutex_);
+    by_name_.erase(agent->name_atom());
+  }
+  if (remote_) remote_->local_agents_changed();
   return true;
 }
 

@@ -17,6 +17,7 @@
 
 #include "mas/message_faults.h"
 #include "mas/project_check.h"
+#include "mas/remote_agents.h"
 #include "mas/budget_report.h"
 #include "mas/scheduler.h"
 #include "mas/stall_report.h"
@@ -69,6 +70,7 @@ Runtime::Runtime(RuntimeOptions options)
 }
 
 Runtime::~Runtime() {
+  if (remote_) remote_->stop(exit_code_.load());  // no message from other hosts from here on
   // The environment's robot sessions and timers live on the io_context: they go first,
   // while it still exists; then the io_context (and the handlers it still holds).
   if (environment_) environment_->stop();
@@ -386,6 +388,7 @@ void Runtime::tell_provider(const std::string& receiver, const std::string& prov
 }
 
 void Runtime::stop_mas_after(int exit_code, double deadline_ms) {
+  if (remote_) remote_->stop_others(exit_code, deadline_ms, "");  // every host ends with it
   if (deadline_ms <= 0) {
     stop(exit_code);
     return;
@@ -419,6 +422,7 @@ Expected<bool> Runtime::send(const Message& message) {
     auto it = by_name_.find(message.receiver);
     if (it != by_name_.end()) receiver = it->second;
   }
+  if (!receiver && remote_) return remote_->send(message);  // an agent on another host
   if (!receiver || receiver->stopped()) return Error{"no agent " + std::string(atom_name(message.receiver))};
   if (impl_->faults) {  // each copy delivered later (or never); the sender is told it was sent
     for (const double real_ms : impl_->faults->deliveries(message)) {
@@ -453,6 +457,9 @@ std::vector<AtomId> Runtime::agent_atoms() const {
   atoms.reserve(agents_.size());
   for (const auto& agent : agents_)
     if (!agent->stopped()) atoms.push_back(agent->name_atom());
+  lock.unlock();
+  if (remote_)
+    for (const AtomId a : remote_->atoms()) atoms.push_back(a);
   return atoms;
 }
 
@@ -461,6 +468,9 @@ std::vector<std::string> Runtime::agent_names() const {
   std::vector<std::string> names;
   for (const auto& agent : agents_)
     if (!agent->stopped()) names.push_back(agent->name());
+  lock.unlock();
+  if (remote_)
+    for (std::string& n : remote_->names()) names.push_back(std::move(n));
   return names;
 }
 

@@ -24,6 +24,9 @@
 
 namespace teamd {
 
+class RemoteAgents;
+class Transport;
+
 struct RuntimeOptions {
   unsigned threads = 0;        // worker threads running agents; 0: one per core
   double speed = 1.0;          // mission time runs this many times faster than real time
@@ -97,6 +100,14 @@ class Runtime final : public AgentHost, public EnvironmentHost {
     std::uint64_t cycles = 0, messages = 0;
   };
   Totals totals() const;
+  // Agents on other hosts (mas/remote_agents.cpp, docs/distributed.md): before run(), this
+  // host joins the MAS as `host` through `transport` (which must outlive the runtime's run);
+  // messages, names, .kill_agent and .stopMAS for remote agents go through it.
+  Expected<bool> attach_transport(Transport& transport, const std::string& host);
+  RemoteAgents* remote_agents() { return remote_.get(); }
+  std::vector<std::string> local_agent_names() const;
+  // .create_agent without a creator (a request from another host).
+  Expected<std::string> create_agent(const std::string& name, const std::string& source);
 
   // ---- AgentHost ----
   void output(const Agent& agent, std::string_view line) override;
@@ -107,7 +118,7 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   const Clock& clock() const override { return clock_; }
   void after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) override;
   void execute_action(Agent& agent, const Term& action, ActionCallback done) override;
-  void stop_mas(int exit_code) override { stop(exit_code); }
+  void stop_mas(int exit_code) override { stop_mas_after(exit_code, 0); }
   void stop_mas_after(int exit_code, double deadline_ms) override;
   void budget_exceeded(const Agent& agent, AtomId error) override;  // the run ends 6 (budget_report.cpp)
   std::string project_folder() const override;
@@ -150,6 +161,7 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   DirectoryFacilitator directory_;          // .df_register and the others
   PerceptQueues percepts_;                  // every environment's percepts, batched
   std::unique_ptr<Impl> impl_;
+  std::unique_ptr<RemoteAgents> remote_;  // null unless attach_transport(); destroyed first
 };
 
 }  // namespace teamd
