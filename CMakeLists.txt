@@ -88,6 +88,7 @@ endfunction()
 add_subdirectory(interpreter)
 add_subdirectory(nxt_bridge)
 add_subdirectory(teamwork)
+add_subdirectory(transport)  # teamd_transport: MQTT between hosts (when libmosquitto is there)
 add_subdirectory(cli)
 include(cmake/emulated_programs.cmake)  # teamd_command, fake_nxt_command (qemu-user when cross-built)
 # The names find_package(teamd) gives the libraries (cmake/install.cmake), in the build tree too.

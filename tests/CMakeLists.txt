@@ -153,3 +153,12 @@ add_test(NAME include_rules COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-inc
 
 # tests/transport: agents on several hosts (in-process LocalBus; MQTT against a real broker).
 teamd_test_suite(transport_tests transport teamd_interpreter)
+if(TARGET transport_tests AND TARGET teamd_transport)
+  find_program(TEAMD_MOSQUITTO mosquitto PATHS /usr/sbin /usr/local/sbin)
+  target_link_libraries(transport_tests PRIVATE teamd_transport)
+  target_compile_definitions(transport_tests PRIVATE TEAMD_HAVE_MQTT=1 MOSQUITTO_BINARY="${TEAMD_MOSQUITTO}")
+  if(TARGET fake-nxt)
+    target_compile_definitions(transport_tests PRIVATE FAKE_NXT_BINARY="${fake_nxt_command}")
+    add_dependencies(transport_tests fake-nxt)
+  endif()
+endif()

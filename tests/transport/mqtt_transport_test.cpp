@@ -1,0 +1,258 @@
+// The MQTT transport against a real Mosquitto broker on a loopback port: presence, exactly
+// once and in order (also across a broker restart), a host gone by its will, runtimes of
+// two hosts talking through it, and the documented security set-up (no anonymous client,
+// each host publishing only as its own agents).
+#ifdef TEAMD_HAVE_MQTT
+#include "mqtt_transport.h"
+
+#include <mosquitto.h>
+
+#include <condition_variable>
+#include <cstdlib>
+#include <map>
+
+#include "broker_fixture.h"
+#include "host_fixture.h"
+#include "reliable_streams.h"
+
+namespace teamd::transport_testing {
+namespace {
+
+using transport::make_mqtt_transport;
+using transport::MqttOptions;
+
+struct Collector final : TransportEvents {
+  void received(const Envelope& e) override {
+    std::lock_guard lock(mutex);
+    envelopes.push_back(e);
+    changed.notify_all();
+  }
+  void presence(const HostPresence& p) override {
+    std::lock_guard lock(mutex);
+    up[p.host] = p.up;
+    if (p.up) agents[p.host] = p.agents;
+    ended[p.host] = p.ended_status;
+    changed.notify_all();
+  }
+  template <typename Pred>
+  bool wait(Pred pred, int ms = 10000) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, std::chrono::milliseconds(ms), pred);
+  }
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<Envelope> envelopes;
+  std::map<std::string, bool> up;
+  std::map<std::string, std::vector<std::string>> agents;
+  std::map<std::string, int> ended;
+};
+
+MqttOptions options_for(const Broker& broker, const std::string& mas = "t") {
+  MqttOptions o;
+  o.broker = broker.url();
+  o.mas = mas;
+  o.keepalive_s = 5;  // libmosquitto's least
+  o.retransmit_ms = 300;
+  return o;
+}
+
+Envelope tell(int i) {
+  Envelope e;
+  e.from_host = "a";
+  e.to_host = "b";
+  e.sender = "alice";
+  e.receiver = "bob";
+  e.performative = "tell";
+  e.content = "n(" + std::to_string(i) + ")";
+  e.message_id = "mid" + std::to_string(i);
+  return e;
+}
+
+// Every envelope once, in the order sent.
+void expect_exactly_once_in_order(Collector& c, int n) {
+  ASSERT_TRUE(c.wait([&] { return c.envelopes.size() >= static_cast<std::size_t>(n); }, 30000))
+      << c.envelopes.size() << " of " << n;
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // what a repeat would take
+  std::lock_guard lock(c.mutex);
+  ASSERT_EQ(c.envelopes.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) EXPECT_EQ(c.envelopes[static_cast<std::size_t>(i)].content, "n(" + std::to_string(i) + ")");
+}
+
+TEST(MqttTransport, BrokerUrls) {
+  auto a = transport::parse_broker_url("mqtt://127.0.0.1:1884");
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->host, "127.0.0.1");
+  EXPECT_EQ(a->port, 1884);
+  EXPECT_FALSE(a->tls);
+  auto s = transport::parse_broker_url("mqtts://laptop.local");
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->tls);
+  EXPECT_EQ(s->port, 8883);
+  EXPECT_FALSE(transport::parse_broker_url("http://x:1"));
+  EXPECT_FALSE(transport::parse_broker_url("mqtt://x:99999"));
+  EXPECT_FALSE(transport::parse_broker_url("mqtt://"));
+}
+
+TEST(MqttTransport, HostsSeeEachOtherAndEnvelopesArriveOnceInOrder) {
+  Broker broker;
+  ASSERT_TRUE(broker.start());
+  Collector ca, cb;
+  auto a = make_mqtt_transport(options_for(broker));
+  auto b = make_mqtt_transport(options_for(broker));
+  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  ASSERT_TRUE(b->start("b", {"bob", "bea"}, cb).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  ASSERT_TRUE(cb.wait([&] { return cb.up["a"]; }));
+  EXPECT_EQ(ca.agents["b"], (std::vector<std::string>{"bob", "bea"}));
+  for (int i = 0; i < 500; ++i) ASSERT_TRUE(a->send(tell(i)).ok());
+  expect_exactly_once_in_order(cb, 500);
+  EXPECT_FALSE(a->send([] { auto e = tell(0); e.to_host = "nowhere"; return e; }()).ok());
+  b->announce({"bob"});
+  EXPECT_TRUE(ca.wait([&] { return ca.agents["b"] == std::vector<std::string>{"bob"}; }));
+  b->stop(3);
+  ASSERT_TRUE(ca.wait([&] { return !ca.up["b"]; }));
+  EXPECT_EQ(ca.ended["b"], 3);  // ended by itself, with its status
+  a->stop(0);
+}
+
+TEST(MqttTransport, ABrokerRestartLosesNothingAndRepeatsNothing) {
+  Broker broker;
+  ASSERT_TRUE(broker.start());
+  Collector ca, cb;
+  auto a = make_mqtt_transport(options_for(broker));
+  auto b = make_mqtt_transport(options_for(broker));
+  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  std::thread sender([&] {
+    for (int i = 0; i < 2000; ++i) {
+      (void)a->send(tell(i));  // b stays known up to a: its status is not "down"
+      if (i % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  broker.stop();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(broker.start());
+  sender.join();
+  expect_exactly_once_in_order(cb, 2000);
+  a->stop(0);
+  b->stop(0);
+}
+
+TEST(MqttTransport, AHostThatDiesIsGoneForTheOthersByItsWill) {
+  Broker broker;
+  ASSERT_TRUE(broker.start());
+  Collector ca;
+  auto a = make_mqtt_transport(options_for(broker));
+  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  // A raw client as host b: announces itself with the same will teamd sets, then its socket
+  // closes without a DISCONNECT (as when its process is killed).
+  mosquitto* raw = mosquitto_new("raw-b", true, nullptr);
+  const std::string will = "down 99", up = "up 99 bob";
+  mosquitto_will_set(raw, "teamd/t/status/b", static_cast<int>(will.size()), will.data(), 1, true);
+  ASSERT_EQ(mosquitto_connect(raw, "127.0.0.1", broker.port(), 5), MOSQ_ERR_SUCCESS);
+  mosquitto_publish(raw, nullptr, "teamd/t/status/b", static_cast<int>(up.size()), up.data(), 1, true);
+  for (int i = 0; i < 20; ++i) mosquitto_loop(raw, 50, 1);
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  ::shutdown(mosquitto_socket(raw), SHUT_RDWR);
+  ASSERT_TRUE(ca.wait([&] { return ca.up.count("b") && !ca.up["b"]; }));
+  EXPECT_EQ(ca.ended["b"], -1);  // died, not ended
+  mosquitto_destroy(raw);
+  a->stop(0);
+}
+
+TEST(MqttTransport, RuntimesOnTwoHostsTalkThroughTheBroker) {
+  Broker broker;
+  ASSERT_TRUE(broker.start());
+  Host a("a", make_mqtt_transport(options_for(broker))), b("b", make_mqtt_transport(options_for(broker)));
+  a.agent("alice",
+          "!go.\n+!go <- .send(bob, askOne, value(X), value(V)); .print(one(V)); .send(bob, tell, bye).\n"
+          "+ok <- .stopMAS(0, 4).\n");
+  b.agent("bob", "value(42).\n+bye[source(S)] <- .print(bye(S)); .send(S, tell, ok).\n");
+  run_hosts({&a, &b});
+  EXPECT_EQ(a.status, 4) << a.dump();
+  EXPECT_EQ(b.status, 4) << b.dump();
+  EXPECT_TRUE(a.printed("[alice] one(42)")) << a.dump();
+  EXPECT_TRUE(b.printed("[bob] bye(alice)")) << b.dump();
+}
+
+// The set-up of docs/distributed.md: users and passwords, and an ACL by which each host
+// writes its own status and acknowledgements and messages only as its own agents.
+std::string secure_config(const Broker& broker) {
+  const std::string passwd = broker.file("passwd"), acl = broker.file("acl");
+  std::ofstream(passwd) << "";
+  for (const char* user : {"a", "b"}) {
+    const std::string cmd = "mosquitto_passwd -b " + passwd + " " + user + " secret-" + user + " 2>/dev/null";
+    if (std::system(cmd.c_str()) != 0) return "";
+  }
+  std::ofstream(acl) << "pattern read teamd/t/status/+\n"
+                        "pattern readwrite teamd/t/status/%u\n"
+                        "pattern read teamd/t/host/%u/#\n"
+                        "pattern write teamd/t/host/+/ack/%u\n"
+                        "pattern write teamd/t/host/+/in/~%u\n"
+                        "user a\ntopic write teamd/t/host/+/in/alice\n"
+                        "user b\ntopic write teamd/t/host/+/in/bob\n";
+  return "allow_anonymous false\npassword_file " + passwd + "\nacl_file " + acl + "\n";
+}
+
+TEST(MqttTransport, WithTheDocumentedAclAHostSpeaksOnlyForItsOwnAgents) {
+  Broker probe;  // its folder holds the files the real one is configured with
+  const std::string config = secure_config(probe);
+  ASSERT_FALSE(config.empty()) << "mosquitto_passwd failed";
+  Broker broker(config);
+  ASSERT_TRUE(broker.start());
+  auto as = [&](const std::string& user) {
+    MqttOptions o = options_for(broker);
+    o.username = user;
+    o.password = "secret-" + user;
+    o.connect_timeout_ms = 3000;
+    return o;
+  };
+  Collector ca, cb, cx;
+  auto anon_options = options_for(broker);
+  anon_options.connect_timeout_ms = 1500;
+  EXPECT_FALSE(make_mqtt_transport(anon_options)->start("x", {"mallory"}, cx).ok());
+  auto a = make_mqtt_transport(as("a"));
+  auto b = make_mqtt_transport(as("b"));
+  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  ASSERT_TRUE(cb.wait([&] { return cb.up["a"]; }));
+  ASSERT_TRUE(a->send(tell(1)).ok());  // as alice: allowed
+  ASSERT_TRUE(cb.wait([&] { return cb.envelopes.size() == 1; }));
+  a->stop(0, 0);
+  b->stop(0, 0);
+  // The broker itself: user a's client publishing as bob (b's agent) reaches no one; as
+  // alice it does.
+  struct Seen {
+    std::mutex mutex;
+    std::vector<std::string> topics;
+  } seen;
+  mosquitto* listener = mosquitto_new("listen-b", true, &seen);
+  mosquitto_username_pw_set(listener, "b", "secret-b");
+  mosquitto_message_callback_set(listener, [](mosquitto*, void* self, const mosquitto_message* m) {
+    auto* s2 = static_cast<Seen*>(self);
+    std::lock_guard lock(s2->mutex);
+    s2->topics.push_back(m->topic);
+  });
+  ASSERT_EQ(mosquitto_connect(listener, "127.0.0.1", broker.port(), 5), MOSQ_ERR_SUCCESS);
+  mosquitto_subscribe(listener, nullptr, "teamd/t/host/b/#", 1);
+  mosquitto* forger = mosquitto_new("forge-a", true, nullptr);
+  mosquitto_username_pw_set(forger, "a", "secret-a");
+  ASSERT_EQ(mosquitto_connect(forger, "127.0.0.1", broker.port(), 5), MOSQ_ERR_SUCCESS);
+  for (int i = 0; i < 10; ++i) mosquitto_loop(listener, 20, 1), mosquitto_loop(forger, 20, 1);
+  mosquitto_publish(forger, nullptr, "teamd/t/host/b/in/bob", 6, "forged", 1, false);
+  mosquitto_publish(forger, nullptr, "teamd/t/host/b/in/alice", 4, "real", 1, false);
+  for (int i = 0; i < 40; ++i) mosquitto_loop(listener, 25, 1), mosquitto_loop(forger, 25, 1);
+  {
+    std::lock_guard lock(seen.mutex);
+    EXPECT_EQ(seen.topics, (std::vector<std::string>{"teamd/t/host/b/in/alice"}));
+  }
+  mosquitto_destroy(forger);
+  mosquitto_destroy(listener);
+}
+
+}  // namespace
+}  // namespace teamd::transport_testing
+#endif

@@ -1,0 +1,15 @@
+# teamd_transport: agents on several hosts through an MQTT broker (libmosquitto; Debian
+# libmosquitto-dev). Without libmosquitto the library is not built and teamd runs one host.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(MOSQUITTO QUIET IMPORTED_TARGET libmosquitto)
+endif()
+if(NOT MOSQUITTO_FOUND)
+  message(STATUS "libmosquitto not found (Debian: libmosquitto-dev): teamd_transport not built")
+  return()
+endif()
+file(GLOB transport_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(teamd_transport STATIC ${transport_sources})
+target_include_directories(teamd_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(teamd_transport PUBLIC teamd_interpreter PRIVATE PkgConfig::MOSQUITTO)
+teamd_warnings(teamd_transport)

@@ -1,0 +1,344 @@
+// MqttTransport: libmosquitto's threaded client (its network thread calls back here), one
+// Outbox per host sent to and one Inbox per host received from, a thread that sends again
+// what is not acknowledged. Presence: "up INC a,b" / "down INC" (the will) / "ended INC STATUS",
+// retained on teamd/MAS/status/HOST.
+#include "mqtt_transport.h"
+
+#include <mosquitto.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "reliable_streams.h"
+
+namespace teamd::transport {
+namespace {
+
+std::once_flag mosquitto_initialised;
+
+std::vector<std::string> split_on(const std::string& text, char by) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, by))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string join_with(const std::vector<std::string>& items, char by) {
+  std::string out;
+  for (const auto& i : items) {
+    if (!out.empty()) out += by;
+    out += i;
+  }
+  return out;
+}
+
+// Grows with each start: microseconds since the epoch, then the process id.
+std::string new_incarnation() {
+  const auto us = std::chrono::duration_cast<std::chrono::microseconds>(
+                      std::chrono::system_clock::now().time_since_epoch()).count();
+  return std::to_string(us) + std::to_string(1000000 + ::getpid() % 1000000);
+}
+
+class MqttTransport final : public Transport {
+ public:
+  explicit MqttTransport(MqttOptions options) : options_(std::move(options)) {
+    std::call_once(mosquitto_initialised, [] { mosquitto_lib_init(); });
+  }
+  ~MqttTransport() override {
+    stop(0, 0);
+    if (mosq_) mosquitto_destroy(mosq_);
+  }
+
+  Expected<bool> start(const std::string& host, const std::vector<std::string>& agents,
+                       TransportEvents& events) override {
+    auto address = parse_broker_url(options_.broker);
+    if (!address) return address.error();
+    host_ = host;
+    incarnation_ = new_incarnation();
+    agents_ = agents;
+    events_ = &events;
+    const std::string client_id = "teamd-" + options_.mas + "-" + host_;
+    mosq_ = mosquitto_new(client_id.c_str(), true, this);
+    if (!mosq_) return Error{"cannot create an MQTT client"};
+    mosquitto_int_option(mosq_, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
+    mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
+    mosquitto_connect_callback_set(mosq_, [](mosquitto*, void* self, int rc) { static_cast<MqttTransport*>(self)->connected(rc); });
+    mosquitto_disconnect_callback_set(mosq_, [](mosquitto*, void* self, int rc) {
+      static_cast<MqttTransport*>(self)->disconnected(rc);
+    });
+    mosquitto_message_callback_set(mosq_, [](mosquitto*, void* self, const mosquitto_message* m) {
+      static_cast<MqttTransport*>(self)->message(m);
+    });
+    mosquitto_publish_callback_set(mosq_, [](mosquitto*, void* self, int mid) {
+      static_cast<MqttTransport*>(self)->published(mid);
+    });
+    const std::string will = "down " + incarnation_;
+    if (mosquitto_will_set(mosq_, status_topic(options_.mas, host_).c_str(), static_cast<int>(will.size()),
+                           will.data(), 1, true) != MOSQ_ERR_SUCCESS)
+      return Error{"cannot set the MQTT will"};
+    if (!options_.username.empty() &&
+        mosquitto_username_pw_set(mosq_, options_.username.c_str(),
+                                  options_.password.empty() ? nullptr : options_.password.c_str()) != MOSQ_ERR_SUCCESS)
+      return Error{"cannot set the MQTT username"};
+    if (address->tls || !options_.cafile.empty() || !options_.capath.empty()) {
+      auto opt = [](const std::string& s) { return s.empty() ? nullptr : s.c_str(); };
+      const int rc = mosquitto_tls_set(mosq_, opt(options_.cafile), opt(options_.capath), opt(options_.certfile),
+                                       opt(options_.keyfile), nullptr);
+      if (rc != MOSQ_ERR_SUCCESS) return Error{std::string("MQTT TLS: ") + mosquitto_strerror(rc)};
+    }
+    mosquitto_reconnect_delay_set(mosq_, 1, 2, false);
+    const int rc = mosquitto_connect_async(mosq_, address->host.c_str(), address->port, std::max(5, options_.keepalive_s));
+    if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO)
+      return Error{"MQTT broker " + options_.broker + ": " + mosquitto_strerror(rc)};
+    if (mosquitto_loop_start(mosq_) != MOSQ_ERR_SUCCESS) return Error{"cannot start the MQTT client's thread"};
+    loop_started_ = true;
+    resender_ = std::thread([this] { resend_loop(); });
+    std::unique_lock lock(mutex_);
+    if (!changed_.wait_for(lock, std::chrono::milliseconds(options_.connect_timeout_ms), [&] { return ever_connected_; }))
+      return Error{"cannot connect to the MQTT broker " + options_.broker + " (" + last_problem_ + ")"};
+    return true;
+  }
+
+  void announce(const std::vector<std::string>& agents) override {
+    std::lock_guard lock(mutex_);
+    agents_ = agents;
+    if (connected_) publish_status_locked("up " + incarnation_ + " " + join_with(agents_, ','));
+  }
+
+  Expected<bool> send(const Envelope& envelope) override {
+    std::lock_guard lock(mutex_);
+    if (closed_) return Error{"the transport is stopped"};
+    auto it = outboxes_.find(envelope.to_host);
+    if (it == outboxes_.end() || !peers_up_.count(envelope.to_host))
+      return Error{"host " + envelope.to_host + " is not up"};
+    const std::string sender = envelope.sender.empty() ? "~" + host_ : envelope.sender;
+    const std::string topic = inbox_topic(options_.mas, envelope.to_host, sender);
+    const std::string payload = it->second.add(host_, incarnation_, topic, encode(envelope), std::chrono::steady_clock::now());
+    if (connected_) publish_locked(topic, payload, 1, false);
+    return true;
+  }
+
+  void stop(int status, int flush_ms) override {
+    {
+      std::unique_lock lock(mutex_);
+      if (closed_ || !mosq_) return;
+      changed_.wait_for(lock, std::chrono::milliseconds(flush_ms), [&] {
+        for (const auto& [h, box] : outboxes_)
+          if (peers_up_.count(h) && box.unacknowledged()) return false;
+        return true;
+      });
+      if (connected_) {
+        const int mid = publish_status_locked("ended " + incarnation_ + " " + std::to_string(status));
+        changed_.wait_for(lock, std::chrono::milliseconds(flush_ms > 0 ? 1000 : 0),
+                          [&] { return !connected_ || acknowledged_mids_.count(mid); });
+      }
+      closed_ = true;
+    }
+    changed_.notify_all();
+    if (resender_.joinable()) resender_.join();
+    mosquitto_disconnect(mosq_);
+    if (loop_started_) mosquitto_loop_stop(mosq_, false);
+    loop_started_ = false;
+  }
+
+ private:
+  int publish_locked(const std::string& topic, const std::string& payload, int qos, bool retain) {
+    int mid = 0;
+    mosquitto_publish(mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()), payload.data(), qos, retain);
+    return mid;
+  }
+  int publish_status_locked(const std::string& status) {
+    return publish_locked(status_topic(options_.mas, host_), status, 1, true);
+  }
+
+  void connected(int rc) {
+    if (rc != 0) {
+      std::lock_guard lock(mutex_);
+      last_problem_ = mosquitto_connack_string(rc);
+      return;
+    }
+    const std::string prefix = "teamd/" + options_.mas + "/";
+    mosquitto_subscribe(mosq_, nullptr, (prefix + "status/+").c_str(), 1);
+    mosquitto_subscribe(mosq_, nullptr, (prefix + "host/" + host_ + "/in/+").c_str(), 1);
+    mosquitto_subscribe(mosq_, nullptr, (prefix + "host/" + host_ + "/ack/+").c_str(), 1);
+    std::lock_guard lock(mutex_);
+    if (closed_) return;
+    connected_ = true;
+    ever_connected_ = true;
+    publish_status_locked("up " + incarnation_ + " " + join_with(agents_, ','));
+    resend_all_ = true;  // what the broker may not have: again, now
+    changed_.notify_all();
+  }
+
+  void disconnected(int rc) {
+    std::lock_guard lock(mutex_);
+    connected_ = false;
+    if (rc != 0) last_problem_ = mosquitto_strerror(rc);
+    changed_.notify_all();
+  }
+
+  void published(int mid) {
+    std::lock_guard lock(mutex_);
+    acknowledged_mids_.insert(mid);
+    if (acknowledged_mids_.size() > 4096) acknowledged_mids_.erase(acknowledged_mids_.begin());
+    changed_.notify_all();
+  }
+
+  void message(const mosquitto_message* m) {
+    const std::string topic = m->topic;
+    const std::string payload(static_cast<const char*>(m->payload), static_cast<std::size_t>(m->payloadlen));
+    const std::string prefix = "teamd/" + options_.mas + "/";
+    if (topic.rfind(prefix, 0) != 0) return;
+    const std::vector<std::string> parts = split_on(topic.substr(prefix.size()), '/');
+    if (parts.size() == 2 && parts[0] == "status") return status(parts[1], payload);
+    if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "in") return inbox(parts[3], payload);
+    if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "ack") return ack(parts[3], payload);
+  }
+
+  void status(const std::string& host, const std::string& payload) {
+    if (host == host_ || payload.empty()) return;
+    const std::vector<std::string> words = split_on(payload, ' ');
+    if (words.size() < 2) return;
+    HostPresence p;
+    p.host = host;
+    {
+      std::lock_guard lock(mutex_);
+      if (closed_) return;
+      auto& known = incarnation_of_[host];
+      if (!known.empty() && older_incarnation(words[1], known)) return;  // a stale retained status
+      known = words[1];
+      if (words[0] == "up") {
+        p.up = true;
+        if (words.size() > 2) p.agents = split_on(words[2], ',');
+        outboxes_[host].peer(words[1]);  // a new process: what its old one missed is gone
+        peers_up_.insert(host);
+        resend_all_ = true;
+      } else {
+        peers_up_.erase(host);
+        if (words[0] == "ended" && words.size() > 2) p.ended_status = std::atoi(words[2].c_str());
+      }
+    }
+    events_->presence(p);
+  }
+
+  void inbox(const std::string& sender, const std::string& payload) {
+    auto s = decode_sequenced(payload);
+    if (!s) return;
+    std::vector<Envelope> deliver;
+    {
+      std::lock_guard lock(mutex_);
+      if (closed_ || s->to_incarnation != incarnation_) return;  // for a process of this host that ended
+      Inbox& in = inboxes_[s->from_host];
+      for (std::string& body : in.accept(*s)) {
+        auto e = decode(body);
+        // The topic names the sender the broker let publish (its ACL); the envelope must agree.
+        const std::string expected = e && e->sender.empty() ? "~" + s->from_host : e ? e->sender : "";
+        if (e && expected == sender && e->from_host == s->from_host && e->to_host == host_) deliver.push_back(std::move(*e));
+      }
+      const std::string ack = incarnation_ + " " + s->from_incarnation + " " + std::to_string(in.delivered());
+      publish_locked(ack_topic(options_.mas, s->from_host, host_), ack, 0, false);
+    }
+    for (const Envelope& e : deliver) events_->received(e);  // this thread only: in order
+  }
+
+  void ack(const std::string& from, const std::string& payload) {
+    const std::vector<std::string> words = split_on(payload, ' ');
+    if (words.size() != 3 || words[1] != incarnation_) return;
+    std::uint64_t n = 0;
+    auto [ptr, ec] = std::from_chars(words[2].data(), words[2].data() + words[2].size(), n);
+    if (ec != std::errc()) return;
+    std::lock_guard lock(mutex_);
+    auto it = outboxes_.find(from);
+    if (it != outboxes_.end()) it->second.acknowledged(words[0], n);
+    changed_.notify_all();
+  }
+
+  void resend_loop() {
+    std::unique_lock lock(mutex_);
+    while (!closed_) {
+      changed_.wait_for(lock, std::chrono::milliseconds(100));
+      if (closed_ || !connected_) continue;
+      const auto now = std::chrono::steady_clock::now();
+      const auto older = resend_all_ ? now : now - std::chrono::milliseconds(options_.retransmit_ms);
+      resend_all_ = false;
+      for (auto& [h, box] : outboxes_) {
+        if (!peers_up_.count(h)) continue;
+        for (const Outbox::Pending* p : box.due(older, now)) publish_locked(p->topic, p->payload, 1, false);
+      }
+    }
+  }
+
+  MqttOptions options_;
+  std::string host_, incarnation_;
+  std::vector<std::string> agents_;
+  TransportEvents* events_ = nullptr;
+  mosquitto* mosq_ = nullptr;
+  bool loop_started_ = false;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool connected_ = false, ever_connected_ = false, closed_ = false, resend_all_ = false;
+  std::string last_problem_ = "no answer";
+  std::map<std::string, Outbox> outboxes_;
+  std::map<std::string, Inbox> inboxes_;
+  std::map<std::string, std::string> incarnation_of_;
+  std::set<std::string> peers_up_;
+  std::set<int> acknowledged_mids_;
+  std::thread resender_;
+};
+
+}  // namespace
+
+Expected<BrokerAddress> parse_broker_url(const std::string& url) {
+  BrokerAddress a;
+  std::string rest = url;
+  if (rest.rfind("mqtts://", 0) == 0) {
+    a.tls = true;
+    a.port = 8883;
+    rest = rest.substr(8);
+  } else if (rest.rfind("mqtt://", 0) == 0) {
+    rest = rest.substr(7);
+  } else if (rest.rfind("tcp://", 0) == 0) {
+    rest = rest.substr(6);
+  } else if (rest.find("://") != std::string::npos) {
+    return Error{"broker " + url + ": the URL is mqtt://HOST[:PORT] or mqtts://HOST[:PORT]"};
+  }
+  if (!rest.empty() && rest.back() == '/') rest.pop_back();
+  const auto colon = rest.rfind(':');
+  if (colon != std::string::npos && rest.find(']') == std::string::npos) {
+    const std::string port = rest.substr(colon + 1);
+    int p = 0;
+    auto [ptr, ec] = std::from_chars(port.data(), port.data() + port.size(), p);
+    if (ec != std::errc() || ptr != port.data() + port.size() || p < 1 || p > 65535)
+      return Error{"broker " + url + ": bad port '" + port + "'"};
+    a.port = p;
+    rest = rest.substr(0, colon);
+  }
+  if (rest.empty()) return Error{"broker " + url + ": no host"};
+  a.host = rest;
+  return a;
+}
+
+std::string status_topic(const std::string& mas, const std::string& host) { return "teamd/" + mas + "/status/" + host; }
+std::string inbox_topic(const std::string& mas, const std::string& to_host, const std::string& sender) {
+  return "teamd/" + mas + "/host/" + to_host + "/in/" + sender;
+}
+std::string ack_topic(const std::string& mas, const std::string& to_host, const std::string& from_host) {
+  return "teamd/" + mas + "/host/" + to_host + "/ack/" + from_host;
+}
+
+std::unique_ptr<Transport> make_mqtt_transport(MqttOptions options) {
+  return std::make_unique<MqttTransport>(std::move(options));
+}
+
+}  // namespace teamd::transport
