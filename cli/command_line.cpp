@@ -141,6 +141,18 @@ void add_run(CLI::App& app, Parsed& p) {
       ->check(count_at_least_one());
   run->add_flag("--stats", p.run.stats,
                 "at exit, print the peak heap and resident size, agents, reasoning cycles and messages on stderr");
+  run->add_option("--host", p.run.distributed.host,
+                  "run this host's agents of a MAS on several hosts (`at \"HOST\"`; default: the first host named)")
+      ->type_name("HOST");
+  run->add_option("--broker", p.run.distributed.broker, "the MQTT broker of a MAS on several hosts, over its MQTT(broker(...))")
+      ->type_name("URL");
+  run->add_option("--mqtt-user", p.run.distributed.username, "the broker's user name (default: the host's name)")
+      ->type_name("NAME");
+  run->add_option("--mqtt-password-file", p.run.distributed.password_file,
+                  "the broker's password, the file's first line (or $TEAMD_MQTT_PASSWORD)")
+      ->type_name("FILE");
+  run->add_option("--mqtt-cafile", p.run.distributed.cafile, "TLS to the broker, trusting this CA certificate")
+      ->type_name("FILE");
   run->add_option("--max-memory", p.run.max_memory_mib,
                   "stop with status 4 above this resident memory (default: 3/4 of the machine's, at most 8 GiB)")
       ->type_name("MIB")

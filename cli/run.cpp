@@ -48,6 +48,7 @@ int run_mas(RunOptions run) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // agents' lines show as they happen, also in pipes
   spdlog::set_default_logger(spdlog::stderr_color_mt("teamd"));
   options->runtime.library_paths = library_paths();
+  std::optional<HostPlan> host_plan;  // a host of a distributed MAS: its transport outlives the runtime
   Runtime runtime(options->runtime);
   Watchdog watchdog(options->runtime.max_time_s, options->max_memory_mib);  // gone before runtime
   register_teamwork_actions(runtime.internal_actions());
@@ -74,14 +75,30 @@ int run_mas(RunOptions run) {
     }
     for (const Diagnostic& d : project.diagnostics)  // options teamd does not honour
       if (d.severity == Diagnostic::Severity::warning) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+    if (is_distributed(*project.value, options->distributed)) {
+      auto plan = plan_host(*project.value, options->distributed);
+      if (!plan) {
+        std::fprintf(stderr, "teamd: %s\n", plan.error().message.c_str());
+        return 2;
+      }
+      host_plan.emplace(std::move(*plan));
+      *project.value = host_plan->part;  // this host's agents only (and robots)
+    }
     if (!install_environments(runtime, *project.value, options->environments)) return 2;
     if (auto loaded = runtime.load(*project.value); !loaded) {
       std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
       return 2;
     }
+    if (host_plan) {
+      if (auto joined = join_hosts(runtime, *host_plan, options->runtime.max_time_s); !joined) {
+        std::fprintf(stderr, "teamd: %s\n", joined.error().message.c_str());
+        return 2;
+      }
+    }
   }
   watchdog.running(runtime);
   const int status = runtime.run();
+  if (host_plan) host_plan->transport->stop(status);  // the others hear how this host ended
   if (const MessageFaults* faults = runtime.message_faults()) {
     const auto c = faults->counts();
     std::fprintf(stderr, "teamd: message faults (%s): %llu messages, %llu delayed, %llu overtaken, %llu duplicated, %llu dropped\n",

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <string>
 
+#include "cli/distributed.h"
 #include "cli/environments.h"
 #include "mas/runtime.h"
 
@@ -16,6 +17,7 @@ struct RunOptions {
   EnvironmentOptions environments;
   std::size_t max_memory_mib = 0;  // 0: the watchdog's default (default_max_memory_mib)
   bool stats = false;              // --stats: one line of figures on stderr at exit (cli/run_stats.h)
+  DistributedOptions distributed;  // --host, --broker ...: one host of a MAS on several
 };
 
 // Returns the process exit status: 0 after .stopMAS (or idleness), 2 on bad input,

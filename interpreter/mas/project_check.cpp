@@ -36,7 +36,9 @@ Diagnostic at(const MasProject& project, const SourcePos& pos, Diagnostic::Sever
 
 std::vector<Diagnostic> check_project(const MasProject& project, std::size_t max_agents) {
   std::vector<Diagnostic> out;
-  if (!project.infrastructure.is_nil() && atom_name(project.infrastructure.functor()) != "Centralised") {
+  // MQTT(...): a MAS on several hosts (docs/distributed.md, cli/distributed.cpp).
+  if (!project.infrastructure.is_nil() && atom_name(project.infrastructure.functor()) != "Centralised" &&
+      atom_name(project.infrastructure.functor()) != "MQTT") {
     out.push_back(at(project, SourcePos{}, Diagnostic::Severity::warning,
                      "infrastructure " + to_string(project.infrastructure) +
                          " is not supported: teamd runs every MAS in one process (Centralised)"));

@@ -2,6 +2,7 @@
 // with each: honoured, or a warning that says how teamd runs instead.
 #include "syntax/mas2j_options.h"
 
+#include <algorithm>
 #include <array>
 #include <string_view>
 
@@ -68,6 +69,38 @@ std::string agent_option_warning(const std::string& key, const Term& value) {
   if (key == "qcache" || key == "qprofiling" || key == "mindinspector")
     return given + " is not honoured: teamd has no query cache, query profiler or mind inspector";
   return given + " is not an option of Jason or teamd: ignored";
+}
+
+std::vector<std::string> project_hosts(const MasProject& project) {
+  std::vector<std::string> hosts;
+  auto add = [&](const std::string& h) {
+    if (!h.empty() && std::find(hosts.begin(), hosts.end(), h) == hosts.end()) hosts.push_back(h);
+  };
+  for (const AgentDecl& decl : project.agents) add(placed_host(decl, ""));
+  add(environment_host(project));
+  return hosts;
+}
+
+std::string placed_host(const AgentDecl& decl, const std::string& default_host) {
+  auto it = decl.options.find("at");
+  return it == decl.options.end() ? default_host : text_of(it->second);
+}
+
+std::string environment_host(const MasProject& project) {
+  if (project.environment.is_nil()) return "";
+  for (const Term& annot : list_items(project.environment.annots()))
+    if (annot.is_string()) return std::string(annot.string_value());
+  return "";
+}
+
+MasProject part_on_host(const MasProject& project, const std::string& host, const std::string& default_host) {
+  MasProject part = project;
+  part.agents.clear();
+  for (const AgentDecl& decl : project.agents)
+    if (placed_host(decl, default_host) == host) part.agents.push_back(decl);
+  const std::string env_host = environment_host(project);
+  if (!env_host.empty() && env_host != host) part.environment = Term();
+  return part;
 }
 
 }  // namespace teamd::syntax
