@@ -24,6 +24,8 @@ namespace teamd::transport {
 namespace {
 
 std::once_flag mosquitto_initialised;
+constexpr int kWillGraceMs = 300;    // a will believed after this (not when the broker went away)
+constexpr int kReannounceMs = 8000;  // after a reconnection, a host silent this long is gone
 
 std::vector<std::string> split_on(const std::string& text, char by) {
   std::vector<std::string> out;
@@ -175,6 +177,9 @@ class MqttTransport final : public Transport {
     std::lock_guard lock(mutex_);
     if (closed_) return;
     connected_ = true;
+    if (ever_connected_)  // a reconnection: every host up must announce itself again
+      for (const std::string& h : peers_up_)
+        unconfirmed_[h] = std::chrono::steady_clock::now() + std::chrono::milliseconds(kReannounceMs);
     ever_connected_ = true;
     publish_status_locked("up " + incarnation_ + " " + join_with(agents_, ','));
     resend_all_ = true;  // what the broker may not have: again, now
@@ -184,6 +189,7 @@ class MqttTransport final : public Transport {
   void disconnected(int rc) {
     std::lock_guard lock(mutex_);
     connected_ = false;
+    pending_down_.clear();  // wills sent as the broker went away say nothing about their hosts
     if (rc != 0) last_problem_ = mosquitto_strerror(rc);
     changed_.notify_all();
   }
@@ -212,24 +218,53 @@ class MqttTransport final : public Transport {
     if (words.size() < 2) return;
     HostPresence p;
     p.host = host;
-    {
-      std::lock_guard lock(mutex_);
-      if (closed_) return;
-      auto& known = incarnation_of_[host];
-      if (!known.empty() && older_incarnation(words[1], known)) return;  // a stale retained status
-      known = words[1];
-      if (words[0] == "up") {
-        p.up = true;
-        if (words.size() > 2) p.agents = split_on(words[2], ',');
-        outboxes_[host].peer(words[1]);  // a new process: what its old one missed is gone
-        peers_up_.insert(host);
-        resend_all_ = true;
-      } else {
-        peers_up_.erase(host);
-        if (words[0] == "ended" && words.size() > 2) p.ended_status = std::atoi(words[2].c_str());
-      }
+    std::lock_guard lock(mutex_);
+    if (closed_) return;
+    auto& known = incarnation_of_[host];
+    if (!known.empty() && older_incarnation(words[1], known)) return;  // a stale retained status
+    known = words[1];
+    unconfirmed_.erase(host);
+    if (words[0] == "up") {
+      p.up = true;
+      if (words.size() > 2) p.agents = split_on(words[2], ',');
+      outboxes_[host].peer(words[1]);  // a new process: what its old one missed is gone
+      peers_up_.insert(host);
+      pending_down_.erase(host);
+      resend_all_ = true;
+    } else if (words[0] == "down") {
+      // A will: believed after a grace, unless this host's own connection drops meanwhile
+      // (a broker that shuts down sends its clients' wills as it closes them).
+      pending_down_[host] = std::chrono::steady_clock::now() + std::chrono::milliseconds(kWillGraceMs);
+      return;
+    } else {
+      peers_up_.erase(host);
+      pending_down_.erase(host);
+      if (words.size() > 2) p.ended_status = std::atoi(words[2].c_str());
     }
     events_->presence(p);
+  }
+
+  // Called with the lock held: `host` is gone (its will, or silent since a reconnection).
+  void gone_locked(const std::string& host) {
+    peers_up_.erase(host);
+    events_->presence(HostPresence{host, false, {}, -1});
+  }
+
+  // Wills past their grace, and hosts that did not announce themselves again after this
+  // host reconnected (they went while the broker was away).
+  void check_presence_locked(std::chrono::steady_clock::time_point now) {
+    for (auto it = pending_down_.begin(); it != pending_down_.end();) {
+      if (it->second > now) { ++it; continue; }
+      const std::string host = it->first;
+      it = pending_down_.erase(it);
+      gone_locked(host);
+    }
+    for (auto it = unconfirmed_.begin(); it != unconfirmed_.end();) {
+      if (it->second > now) { ++it; continue; }
+      const std::string host = it->first;
+      it = unconfirmed_.erase(it);
+      if (peers_up_.count(host)) gone_locked(host);
+    }
   }
 
   void inbox(const std::string& sender, const std::string& payload) {
@@ -270,6 +305,7 @@ class MqttTransport final : public Transport {
       changed_.wait_for(lock, std::chrono::milliseconds(100));
       if (closed_ || !connected_) continue;
       const auto now = std::chrono::steady_clock::now();
+      check_presence_locked(now);
       const auto older = resend_all_ ? now : now - std::chrono::milliseconds(options_.retransmit_ms);
       resend_all_ = false;
       for (auto& [h, box] : outboxes_) {
@@ -293,6 +329,7 @@ class MqttTransport final : public Transport {
   std::map<std::string, Inbox> inboxes_;
   std::map<std::string, std::string> incarnation_of_;
   std::set<std::string> peers_up_;
+  std::map<std::string, std::chrono::steady_clock::time_point> pending_down_, unconfirmed_;
   std::set<int> acknowledged_mids_;
   std::thread resender_;
 };

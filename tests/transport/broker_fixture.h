@@ -65,7 +65,7 @@ class Broker {
     {
       std::ofstream out(conf);
       out << "# teamd's tests: loopback only, no persistence\nlistener " << port_ << " 127.0.0.1\n"
-          << "persistence false\nlog_dest stderr\nlog_type error\nlog_type warning\n" << extra_;
+          << "persistence false\nset_tcp_nodelay true\nlog_dest stderr\nlog_type error\nlog_type warning\n" << extra_;
     }
     pid_ = ::fork();
     if (pid_ == 0) {
