@@ -26,6 +26,8 @@ namespace {
 std::once_flag mosquitto_initialised;
 constexpr int kWillGraceMs = 300;    // a will believed after this (not when the broker went away)
 constexpr int kReannounceMs = 8000;  // after a reconnection, a host silent this long is gone
+constexpr int kTickMs = 50;          // the re-sender's tick: acknowledgements, re-sends, presence
+constexpr int kAckEvery = 64;        // acknowledged at the latest after this many (else each tick)
 
 std::vector<std::string> split_on(const std::string& text, char by) {
   std::vector<std::string> out;
@@ -281,10 +283,24 @@ class MqttTransport final : public Transport {
         const std::string expected = e && e->sender.empty() ? "~" + s->from_host : e ? e->sender : "";
         if (e && expected == sender && e->from_host == s->from_host && e->to_host == host_) deliver.push_back(std::move(*e));
       }
-      const std::string ack = incarnation_ + " " + s->from_incarnation + " " + std::to_string(in.delivered());
-      publish_locked(ack_topic(options_.mas, s->from_host, host_), ack, 0, false);
+      // Acknowledged with the next tick of the re-sender (one acknowledgement for many), or
+      // at once after many.
+      auto& due = acks_due_[s->from_host];
+      due = {s->from_incarnation, in.delivered(), due.unsent + 1};
+      if (due.unsent >= kAckEvery) publish_ack_locked(s->from_host, due);
     }
     for (const Envelope& e : deliver) events_->received(e);  // this thread only: in order
+  }
+
+  struct AckDue {
+    std::string incarnation;
+    std::uint64_t delivered = 0;
+    int unsent = 0;
+  };
+  void publish_ack_locked(const std::string& to, AckDue& due) {
+    const std::string ack = incarnation_ + " " + due.incarnation + " " + std::to_string(due.delivered);
+    publish_locked(ack_topic(options_.mas, to, host_), ack, 0, false);
+    due.unsent = 0;
   }
 
   void ack(const std::string& from, const std::string& payload) {
@@ -302,10 +318,12 @@ class MqttTransport final : public Transport {
   void resend_loop() {
     std::unique_lock lock(mutex_);
     while (!closed_) {
-      changed_.wait_for(lock, std::chrono::milliseconds(100));
+      changed_.wait_for(lock, std::chrono::milliseconds(kTickMs));
       if (closed_ || !connected_) continue;
       const auto now = std::chrono::steady_clock::now();
       check_presence_locked(now);
+      for (auto& [h, due] : acks_due_)
+        if (due.unsent > 0) publish_ack_locked(h, due);
       const auto older = resend_all_ ? now : now - std::chrono::milliseconds(options_.retransmit_ms);
       resend_all_ = false;
       for (auto& [h, box] : outboxes_) {
@@ -327,6 +345,7 @@ class MqttTransport final : public Transport {
   std::string last_problem_ = "no answer";
   std::map<std::string, Outbox> outboxes_;
   std::map<std::string, Inbox> inboxes_;
+  std::map<std::string, AckDue> acks_due_;
   std::map<std::string, std::string> incarnation_of_;
   std::set<std::string> peers_up_;
   std::map<std::string, std::chrono::steady_clock::time_point> pending_down_, unconfirmed_;
