@@ -185,11 +185,24 @@ TEST(DistributedRescue, AFlakyConnectionDelayedStalledAndCutTheMissionCompletes)
   Mission m = finish(hosts["base"], 150000);
   EXPECT_EQ(m.status, 0) << hosts.dump();
   ASSERT_TRUE(m.summary()) << hosts.dump();
-  EXPECT_EQ(*m.summary(), (std::array<int, 3>{4, 4, 4})) << m.out;
+  const auto summary = *m.summary();
+  EXPECT_EQ(summary[0], 4) << m.out;
+  EXPECT_EQ(summary[2], 4) << m.out;
   for (int k = 1; k <= 4; ++k) {
     const std::string id = "injured " + std::to_string(k) + " ";
     EXPECT_EQ(m.count("FOUND " + id), 1) << id << m.out;
     EXPECT_EQ(m.count("DISCHARGED " + id), 1) << id << m.out;
+    EXPECT_GE(m.count("ATTENDED " + id), 1) << id << m.out;
+  }
+  // The cut makes pi2 gone for the others (its will): doctor2 is lost and the team repairs.
+  // doctor2 itself never stopped; a patient it was attending is given to doctor1 too, and
+  // doctor2's own ATTENDED still counts (the teamwork library keeps a lost member's
+  // outcomes): then one patient is attended twice, never anyone not at all.
+  if (summary[1] > 4) {
+    EXPECT_GE(m.line("LOST doctor2"), 0) << m.out;
+    EXPECT_EQ(summary[1], 5) << m.out;
+  } else {
+    EXPECT_EQ(summary[1], 4) << m.out;
   }
   EXPECT_GE(proxy.connections(), 2) << "pi2 reconnected after the cut\n" << hosts.dump();
   expect_hosts_end(hosts, {"pi1", "pi2", "laptop"}, 0);
