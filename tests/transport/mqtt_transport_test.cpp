@@ -9,6 +9,7 @@
 
 #include <condition_variable>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 
 #include "broker_fixture.h"
@@ -175,6 +176,42 @@ TEST(MqttTransport, RuntimesOnTwoHostsTalkThroughTheBroker) {
   EXPECT_EQ(b.status, 4) << b.dump();
   EXPECT_TRUE(a.printed("[alice] one(42)")) << a.dump();
   EXPECT_TRUE(b.printed("[bob] bye(alice)")) << b.dump();
+}
+
+// TLS (mqtts://): a broker certificate signed by a test CA; a host that trusts the CA talks,
+// one in plain text is refused.
+TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
+  Broker probe;  // its folder holds the certificates
+  const std::string d = probe.dir().string();
+  std::ofstream(d + "/san.ext") << "subjectAltName=IP:127.0.0.1\n";
+  const std::string make =
+      "cd " + d + " && openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.crt -days 2 -subj /CN=teamd-test-ca"
+      " && openssl req -newkey rsa:2048 -nodes -keyout server.key -out server.csr -subj /CN=127.0.0.1"
+      " && openssl x509 -req -in server.csr -CA ca.crt -CAkey ca.key -CAcreateserial -out server.crt -days 2"
+      " -extfile san.ext && chmod 644 server.key";  // the broker reads it as its own user
+  if (std::system((make + " >/dev/null 2>&1").c_str()) != 0) GTEST_SKIP() << "openssl could not make the certificates";
+  Broker broker("allow_anonymous true\ncafile " + d + "/ca.crt\ncertfile " + d + "/server.crt\nkeyfile " + d +
+                "/server.key\n");
+  ASSERT_TRUE(broker.start());
+  auto tls = [&] {
+    MqttOptions o = options_for(broker);
+    o.broker = "mqtts://127.0.0.1:" + std::to_string(broker.port());
+    o.cafile = d + "/ca.crt";
+    return o;
+  };
+  Collector ca, cb, cx;
+  auto plain = options_for(broker);
+  plain.connect_timeout_ms = 1500;
+  EXPECT_FALSE(make_mqtt_transport(plain)->start("x", {"mallory"}, cx).ok());
+  auto a = make_mqtt_transport(tls());
+  auto b = make_mqtt_transport(tls());
+  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(a->send(tell(i)).ok());
+  expect_exactly_once_in_order(cb, 50);
+  a->stop(0);
+  b->stop(0);
 }
 
 // The set-up of docs/distributed.md: users and passwords, and an ACL by which each host
