@@ -10,7 +10,9 @@
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
@@ -102,15 +104,27 @@ class MqttTransport final : public Transport {
       if (rc != MOSQ_ERR_SUCCESS) return Error{std::string("MQTT TLS: ") + mosquitto_strerror(rc)};
     }
     mosquitto_reconnect_delay_set(mosq_, 1, 2, false);
-    const int rc = mosquitto_connect_async(mosq_, address->host.c_str(), address->port, std::max(5, options_.keepalive_s));
-    if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO)
-      return Error{"MQTT broker " + options_.broker + ": " + mosquitto_strerror(rc)};
+    // A broker not listening yet: tried again until the timeout (libmosquitto's thread
+    // reconnects only once a first connection was made).
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.connect_timeout_ms);
+    int rc = MOSQ_ERR_ERRNO;
+    for (;;) {
+      rc = mosquitto_connect_async(mosq_, address->host.c_str(), address->port, std::max(5, options_.keepalive_s));
+      if (rc != MOSQ_ERR_ERRNO || std::chrono::steady_clock::now() >= give_up) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    if (rc != MOSQ_ERR_SUCCESS)
+      return Error{"cannot connect to the MQTT broker " + options_.broker + ": " +
+                   (rc == MOSQ_ERR_ERRNO ? std::string(std::strerror(errno)) : mosquitto_strerror(rc))};
     if (mosquitto_loop_start(mosq_) != MOSQ_ERR_SUCCESS) return Error{"cannot start the MQTT client's thread"};
     loop_started_ = true;
     resender_ = std::thread([this] { resend_loop(); });
     std::unique_lock lock(mutex_);
-    if (!changed_.wait_for(lock, std::chrono::milliseconds(options_.connect_timeout_ms), [&] { return ever_connected_; }))
-      return Error{"cannot connect to the MQTT broker " + options_.broker + " (" + last_problem_ + ")"};
+    if (!changed_.wait_for(lock, std::chrono::milliseconds(options_.connect_timeout_ms),
+                           [&] { return ever_connected_ || refused_; }) ||
+        refused_)
+      return Error{"cannot connect to the MQTT broker " + options_.broker + " as host " + host_ + " (" +
+                   last_problem_ + ")"};
     return true;
   }
 
@@ -167,9 +181,11 @@ class MqttTransport final : public Transport {
   }
 
   void connected(int rc) {
-    if (rc != 0) {
+    if (rc != 0) {  // refused (credentials, ACL, protocol): no use waiting
       std::lock_guard lock(mutex_);
       last_problem_ = mosquitto_connack_string(rc);
+      if (!ever_connected_) refused_ = true;
+      changed_.notify_all();
       return;
     }
     const std::string prefix = "teamd/" + options_.mas + "/";
@@ -341,7 +357,7 @@ class MqttTransport final : public Transport {
   bool loop_started_ = false;
   std::mutex mutex_;
   std::condition_variable changed_;
-  bool connected_ = false, ever_connected_ = false, closed_ = false, resend_all_ = false;
+  bool connected_ = false, ever_connected_ = false, closed_ = false, resend_all_ = false, refused_ = false;
   std::string last_problem_ = "no answer";
   std::map<std::string, Outbox> outboxes_;
   std::map<std::string, Inbox> inboxes_;

@@ -163,6 +163,32 @@ TEST(MqttTransport, AHostThatDiesIsGoneForTheOthersByItsWill) {
   a->stop(0);
 }
 
+TEST(MqttTransport, AHostStartedBeforeTheBrokerConnectsWhenItComesUp) {
+  Broker broker;
+  Collector ca;
+  auto a = make_mqtt_transport(options_for(broker));
+  std::thread later([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    broker.start();
+  });
+  auto started = a->start("a", {"alice"}, ca);
+  later.join();
+  EXPECT_TRUE(started.ok()) << started.error().message;
+  a->stop(0);
+}
+
+TEST(MqttTransport, ABrokerThatRefusesTheHostEndsItsStartAtOnce) {
+  Broker broker("allow_anonymous false\n");
+  ASSERT_TRUE(broker.start());
+  Collector ca;
+  auto a = make_mqtt_transport(options_for(broker));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto started = a->start("a", {"alice"}, ca);
+  ASSERT_FALSE(started.ok());
+  EXPECT_NE(started.error().message.find("refused"), std::string::npos) << started.error().message;
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));  // not the 10 s timeout
+}
+
 TEST(MqttTransport, RuntimesOnTwoHostsTalkThroughTheBroker) {
   Broker broker;
   ASSERT_TRUE(broker.start());
