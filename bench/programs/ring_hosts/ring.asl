@@ -19,7 +19,7 @@
       .nano_time(T0); +t0(T0);
       .send(N, tell, token(H)).
 
-+token(0)[source(S)] <- .send(ring1, tell, finished).
++token(0)[source(_)] <- .send(ring1, tell, finished).
 +token(K)[source(S)] : next(N) <- -token(K)[source(S)]; .send(N, tell, token(K-1)).
 
 +finished : t0(T0) & hops(H)
