@@ -25,7 +25,7 @@ bool is_mqtt(const Term& infrastructure) {
 
 // MQTT(broker("mqtt://..."), cafile("..."), certfile("..."), keyfile("..."), username("..."),
 // password_file("...")): the string argument of each.
-std::string infrastructure_setting(const Term& infrastructure, const std::string& key) {
+[[maybe_unused]] std::string infrastructure_setting(const Term& infrastructure, const std::string& key) {
   if (!infrastructure.is_structure()) return "";
   for (const Term& arg : infrastructure.args())
     if (arg.is_structure() && std::string(atom_name(arg.functor())) == key && arg.arity() == 1)
@@ -33,7 +33,7 @@ std::string infrastructure_setting(const Term& infrastructure, const std::string
   return "";
 }
 
-Expected<std::string> read_password(const std::string& file) {
+[[maybe_unused]] Expected<std::string> read_password(const std::string& file) {
   std::ifstream in(file);
   if (!in) return Error{"cannot read the MQTT password file " + file};
   std::string line;
