@@ -105,6 +105,8 @@ class Agent final : public QueryHost, public ArithContext {
   std::atomic<bool>& scheduled() { return scheduled_; }
   // Any thread: a message or task has arrived since the last cycle took the inbox.
   bool inbox_pending() const { return inbox_size_.load(std::memory_order_acquire) > 0; }
+  // Any thread: messages in the inbox or the mailbox, not yet taken (the inspector).
+  std::size_t queued_messages() const { return queued_messages_.load(std::memory_order_relaxed); }
 
   // ---- services for internal actions and the environment ----
   void print(std::string_view line);

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "mas/inspection_hook.h"
 #include "mas/message_faults.h"
 #include "mas/project_check.h"
 #include "mas/budget_report.h"
@@ -46,6 +47,7 @@ struct Runtime::Impl {
   Scheduler<Agent*> scheduler;
   std::unique_ptr<MessageFaults> faults;  // --message-faults: delay, reorder, duplicate, drop
   BudgetReport budgets;                   // intentions dropped by a per-agent budget, unhandled
+  std::atomic<InspectionHook*> inspection{nullptr};  // --inspect (mas/inspection.cpp)
 };
 
 Runtime::Runtime(RuntimeOptions options)
@@ -88,6 +90,8 @@ void Runtime::set_environment(std::unique_ptr<Environment> environment) {
 asio::io_context& Runtime::io_context() { return impl_->io; }
 
 const MessageFaults* Runtime::message_faults() const { return impl_->faults.get(); }
+
+void Runtime::set_inspection_hook(InspectionHook* hook) { impl_->inspection.store(hook, std::memory_order_release); }
 
 namespace {
 
@@ -234,6 +238,7 @@ void Runtime::check_idle() {
   if (!options_.exit_when_idle || activity_.load(std::memory_order_seq_cst) != 0) return;
   if (environment_ && environment_->busy()) return;
   if (stopping_) return;
+  if (InspectionHook* hook = impl_->inspection.load(std::memory_order_acquire); hook && hook->holds_run()) return;
   bool waiting = false;
   {
     std::shared_lock lock(agents_mutex_);
@@ -255,7 +260,16 @@ void Runtime::run_agent(Agent& agent) {
     agent.scheduled().store(false, std::memory_order_release);
     return;
   }
-  agent.run(options_.cycles_per_turn);
+  if (InspectionHook* hook = impl_->inspection.load(std::memory_order_acquire)) [[unlikely]] {
+    if (!hook->run_turn(agent, options_.cycles_per_turn)) {  // paused: no turn until woken
+      agent.scheduled().exchange(false, std::memory_order_acq_rel);
+      if (hook->wants_turn(agent) && !agent.scheduled().exchange(true, std::memory_order_acq_rel))
+        impl_->scheduler.push(&agent);
+      return;
+    }
+  } else {
+    agent.run(options_.cycles_per_turn);
+  }
   // Still its owner: more of its own work (events, intentions, the mailbox) means another
   // turn, at the back of this worker's queue.
   if (!agent.stopped() && agent.has_work()) {
@@ -420,6 +434,8 @@ Expected<bool> Runtime::send(const Message& message) {
     if (it != by_name_.end()) receiver = it->second;
   }
   if (!receiver || receiver->stopped()) return Error{"no agent " + std::string(atom_name(message.receiver))};
+  if (InspectionHook* hook = impl_->inspection.load(std::memory_order_acquire)) [[unlikely]]
+    hook->message_sent(message.sender, message.receiver);
   if (impl_->faults) {  // each copy delivered later (or never); the sender is told it was sent
     for (const double real_ms : impl_->faults->deliveries(message)) {
       schedule_at(clock_.now_ms() + real_ms * clock_.speed(), [this, message] {

@@ -24,6 +24,8 @@
 
 namespace teamd {
 
+class InspectionHook;
+
 struct RuntimeOptions {
   unsigned threads = 0;        // worker threads running agents; 0: one per core
   double speed = 1.0;          // mission time runs this many times faster than real time
@@ -90,6 +92,10 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   // environments' asynchronous work.
   boost::asio::io_context& io_context() override;
   const MessageFaults* message_faults() const;  // null without --message-faults
+  // The inspector (include/teamd/inspection.h, mas/inspection_hook.h): its hook (null: none),
+  // and a turn for an agent it must see or has resumed.
+  void set_inspection_hook(InspectionHook* hook);
+  void wake(Agent& agent) { schedule(agent); }
   // What ran, for `teamd --stats` (exact once run() has returned): the agents there are, the
   // reasoning cycles they ran, the messages sent (one per .send, .broadcast or answer).
   struct Totals {
