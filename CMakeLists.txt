@@ -66,6 +66,7 @@ if(NOT fmt_FOUND)
                         INTERFACE_COMPILE_DEFINITIONS FMT_HEADER_ONLY=1)
 endif()
 find_package(CLI11 2.1 REQUIRED)  # the command lines of teamd and fake-nxt (Debian: libcli11-dev)
+find_package(nlohmann_json 3 REQUIRED)  # the web inspector's JSON (Debian: nlohmann-json3-dev)
 include(GNUInstallDirs)
 
 # spdlog and fmt compiled into the programs, not loaded as shared libraries: their loading
@@ -88,6 +89,7 @@ endfunction()
 add_subdirectory(interpreter)
 add_subdirectory(nxt_bridge)
 add_subdirectory(teamwork)
+add_subdirectory(inspector)  # teamd --inspect
 add_subdirectory(cli)
 include(cmake/emulated_programs.cmake)  # teamd_command, fake_nxt_command (qemu-user when cross-built)
 # The names find_package(teamd) gives the libraries (cmake/install.cmake), in the build tree too.

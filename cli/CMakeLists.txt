@@ -1,7 +1,7 @@
 # The `teamd` command (its command line on CLI11: cli/command_line.cpp).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(teamd ${cli_sources})
-target_link_libraries(teamd PRIVATE teamd_interpreter teamd_nxt_bridge CLI11::CLI11)
+target_link_libraries(teamd PRIVATE teamd_interpreter teamd_nxt_bridge teamd_inspector CLI11::CLI11)
 if(TARGET teamd_teamwork)
   target_link_libraries(teamd PRIVATE teamd_teamwork)
 endif()

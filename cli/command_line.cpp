@@ -111,6 +111,18 @@ struct Parsed {
   std::string message_faults;
 };
 
+// The web inspector (docs/inspector.md): --inspect [[HOST:]PORT], --inspect-token, --inspect-control.
+void add_inspect(CLI::App& run, RunOptions& o) {
+  run.add_option_function<std::string>("--inspect", [&o](const std::string& address) { o.inspect = address; },
+                                       "serve the web inspector on HOST:PORT (default 127.0.0.1:3272)")
+      ->expected(0, 1)
+      ->type_name("[[HOST:]PORT]")
+      ->default_str("");
+  run.add_option("--inspect-token", o.inspect_token, "the inspector's access token (needed off loopback: ?token=T)")
+      ->type_name("T");
+  run.add_flag("--inspect-control", o.inspect_control, "the inspector may pause, step and resume agents");
+}
+
 void add_run(CLI::App& app, Parsed& p) {
   CLI::App* run = app.add_subcommand("run", "run a MAS: a .mas2j project or one .asl agent (the default subcommand)");
   run->add_option("FILE", p.run.file, "the project (.mas2j) or agent (.asl) to run")->required()->type_name("");
@@ -141,6 +153,7 @@ void add_run(CLI::App& app, Parsed& p) {
       ->check(count_at_least_one());
   run->add_flag("--stats", p.run.stats,
                 "at exit, print the peak heap and resident size, agents, reasoning cycles and messages on stderr");
+  add_inspect(*run, p.run);
   run->add_option("--max-memory", p.run.max_memory_mib,
                   "stop with status 4 above this resident memory (default: 3/4 of the machine's, at most 8 GiB)")
       ->type_name("MIB")

@@ -8,7 +8,8 @@
 
 namespace teamd {
 
-bool install_environments(Runtime& runtime, const MasProject& project, const EnvironmentOptions& options) {
+bool install_environments(Runtime& runtime, const MasProject& project, const EnvironmentOptions& options,
+                          nxt::NxtEnvironment** installed) {
   auto bindings = nxt::bindings_from_project(project);
   if (!bindings) {
     std::fprintf(stderr, "teamd: %s\n", bindings.error().message.c_str());
@@ -28,7 +29,9 @@ bool install_environments(Runtime& runtime, const MasProject& project, const Env
   o.seed = options.seed;
   o.svg_path = options.fake_nxt ? options.svg_path : "";
   o.arena_path = options.arena_path;
-  runtime.set_environment(std::make_unique<nxt::NxtEnvironment>(std::move(o)));
+  auto environment = std::make_unique<nxt::NxtEnvironment>(std::move(o));
+  if (installed) *installed = environment.get();
+  runtime.set_environment(std::move(environment));
   return true;
 }
 

@@ -10,6 +10,9 @@ namespace teamd {
 
 class Runtime;
 struct MasProject;
+namespace nxt {
+class NxtEnvironment;
+}
 
 struct EnvironmentOptions {
   bool fake_nxt = false;    // --fake-nxt: every bound robot is an in-process fake NXT
@@ -20,7 +23,9 @@ struct EnvironmentOptions {
 
 // Registers the environments the command knows and, when an agent of `project` has an
 // `nxt` option, installs the NXT bridge's. Returns false (after printing why to stderr)
-// when the project's robot bindings are wrong.
-bool install_environments(Runtime& runtime, const MasProject& project, const EnvironmentOptions& options);
+// when the project's robot bindings are wrong. `installed`, when given, is set to the NXT
+// bridge installed (owned by the runtime), or null.
+bool install_environments(Runtime& runtime, const MasProject& project, const EnvironmentOptions& options,
+                          nxt::NxtEnvironment** installed = nullptr);
 
 }  // namespace teamd

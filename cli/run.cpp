@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "cli/inspect.h"
 #include "cli/library_path.h"
 #include "cli/run_stats.h"
 #include "cli/watchdog.h"
@@ -51,6 +52,7 @@ int run_mas(RunOptions run) {
   Runtime runtime(options->runtime);
   Watchdog watchdog(options->runtime.max_time_s, options->max_memory_mib);  // gone before runtime
   register_teamwork_actions(runtime.internal_actions());
+  nxt::NxtEnvironment* robots = nullptr;  // the NXT bridge, when the project has robots
   const std::filesystem::path path(options->file);
   if (path.extension() == ".asl") {
     ParseOptions parse_options;
@@ -74,14 +76,19 @@ int run_mas(RunOptions run) {
     }
     for (const Diagnostic& d : project.diagnostics)  // options teamd does not honour
       if (d.severity == Diagnostic::Severity::warning) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
-    if (!install_environments(runtime, *project.value, options->environments)) return 2;
+    if (!install_environments(runtime, *project.value, options->environments, &robots)) return 2;
     if (auto loaded = runtime.load(*project.value); !loaded) {
       std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
       return 2;
     }
   }
+  bool inspector_failed = false;  // destroyed before the runtime, after run() returns
+  auto inspector = start_inspector(runtime, *options, robots, inspector_failed);
+  if (inspector_failed) return 2;
   watchdog.running(runtime);
   const int status = runtime.run();
+  if (inspector) inspector->finish(status);  // the pages show how it ended
+  inspector.reset();
   if (const MessageFaults* faults = runtime.message_faults()) {
     const auto c = faults->counts();
     std::fprintf(stderr, "teamd: message faults (%s): %llu messages, %llu delayed, %llu overtaken, %llu duplicated, %llu dropped\n",

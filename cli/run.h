@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "cli/environments.h"
@@ -16,6 +17,9 @@ struct RunOptions {
   EnvironmentOptions environments;
   std::size_t max_memory_mib = 0;  // 0: the watchdog's default (default_max_memory_mib)
   bool stats = false;              // --stats: one line of figures on stderr at exit (cli/run_stats.h)
+  std::optional<std::string> inspect;  // --inspect [[HOST:]PORT] (cli/inspect.h)
+  std::string inspect_token;           // --inspect-token T
+  bool inspect_control = false;        // --inspect-control
 };
 
 // Returns the process exit status: 0 after .stopMAS (or idleness), 2 on bad input,

@@ -41,7 +41,12 @@ struct Robot {
   std::vector<ActionCallback> legacy_search_waiters;
   // Robot commands the agent's actions sent, and how they ended (the exit report).
   std::size_t commands = 0, commands_done = 0, commands_failed = 0;
+  // What the robot reported of its place, for the inspector (environment/robot_status.h).
+  std::optional<Pose> pose;
+  std::vector<Pose> track;  // at most robot_track_points, thinned by half when full
+  std::vector<Found> found;   // first report of each key
 };
+inline constexpr std::size_t robot_track_points = 2000;
 
 namespace percept {
 inline Term str(const std::string& s) { return Term::string(s); }
@@ -81,6 +86,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void on_event(Robot& r, const RobotEvent& e);
   void on_link(Robot& r, const LinkEvent& e);
   Term body_down_percept(Robot& r, const std::string& why) const;  // with since(Ms)
+  static void record_pose(Robot& r, const Pose& pose);  // robot_status.cpp; under mutex_
 
   // robot_actions.cpp
   void execute(const std::string& agent, const Term& action, ActionCallback done);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "environment/robot_binding.h"
+#include "environment/robot_status.h"
 #include <teamd/environment.h>
 
 namespace teamd::nxt {
@@ -42,6 +43,10 @@ class NxtEnvironment final : public Environment {
   void execute(const std::string& agent, const Term& action, ActionCallback done) override;
   void stop() override;
   bool busy() const override;
+
+  // Any thread: each robot's link, counters and what it reported (the inspector's robots
+  // view; environment/robot_status.cpp).
+  std::vector<RobotStatus> status() const;
 
   // The actions and percepts, for docs and error messages.
   static const std::vector<std::string>& action_names();

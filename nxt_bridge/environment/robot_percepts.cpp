@@ -66,11 +66,13 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
               return;
             }
             r.found_keys.insert(ev.key);
+            r.found.push_back(ev);
           }
           add(r, lit("found", {Term::number(ev.key), num(ev.x), num(ev.y),
                                Term::atom(colour_atom_name(ev.colour))}));
         } else if constexpr (std::is_same_v<T, Pose>) {
           std::lock_guard lock(mutex_);
+          record_pose(r, ev);
           replace(r, "pose", lit("pose", {num(ev.x), num(ev.y), num(ev.heading)}));
         } else if constexpr (std::is_same_v<T, Obstacle>) {
           std::lock_guard lock(mutex_);

@@ -299,13 +299,21 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
     if (phase_ == Phase::handshaking) become_ready();
   }
   void handle(const Ack& a) {
+    {
+      std::lock_guard lock(stats_mutex_);
+      ++stats_.commands_acked;
+    }
     queue_.on_ack(a.id);
     pump();
   }
   void handle(const Done& d) { finish(d.id, true, ""); }
   void handle(const Fail& f) { finish(f.id, false, f.reason); }
   void handle(const Ping& p) { send_text(format_pc_message(Pong{p.n})); }
-  void handle(const Pong&) {}
+  void handle(const Pong& p) {  // the heartbeat's round trip (the inspector's robots view)
+    if (p.n != ping_n_) return;
+    std::lock_guard lock(stats_mutex_);
+    stats_.heartbeat_rtt_ms = clock_.now_ms() - ping_sent_ms_;
+  }
   void handle(const RobotError& e) {
     spdlog::warn("nxt {}: the robot reports an error: {}", o_.name, e.text);
     emit_event(e);
@@ -391,6 +399,7 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
         return self->link_lost("heartbeat timeout: nothing from the robot for " +
                                std::to_string(static_cast<long>(silent)) + " ms", true);
       }
+      self->ping_sent_ms_ = self->clock_.now_ms();
       self->send_text(format_pc_message(Ping{++self->ping_n_}));
       if (gen == self->gen_) self->heartbeat();
     });
@@ -431,6 +440,7 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
   std::array<std::uint8_t, 512> buffer_{};
   double last_rx_ms_ = 0;
   std::uint32_t ping_n_ = 0;
+  double ping_sent_ms_ = 0;
   std::optional<std::uint32_t> boot_;
   std::size_t failures_ = 0;  // consecutive failed attempts
   int legacy_key_ = 0;

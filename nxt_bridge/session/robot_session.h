@@ -26,6 +26,8 @@ namespace teamd::nxt {
 struct SessionStats {
   std::size_t connects = 0, disconnects = 0, failed_attempts = 0, bad_inputs = 0;
   std::size_t commands_sent = 0, resends = 0, outstanding = 0;
+  std::size_t commands_acked = 0;  // ACKs received (teamd profile)
+  double heartbeat_rtt_ms = -1;    // the last PING's round trip, mission ms; -1: none yet
   bool connected = false;
 };
 
