@@ -20,6 +20,7 @@ endfunction()
 teamd_test_suite(interpreter_tests interpreter teamd_interpreter)
 teamd_test_suite(test_command_tests test_command teamd_interpreter)  # `teamd test`
 teamd_test_suite(inspector_tests inspector teamd_inspector)  # --inspect (docs/inspector.md)
+include(${CMAKE_CURRENT_SOURCE_DIR}/inspector_browser/browser.cmake)  # the inspector in chromium
 if(TARGET teamd_nxt_bridge)
   teamd_test_suite(nxt_bridge_tests nxt_bridge teamd_nxt_bridge)
   if(TARGET nxt_bridge_tests AND TARGET fake-nxt)
