@@ -12,7 +12,6 @@
 
 #include <teamd/inspection.h>
 
-#include "mas/runtime.h"
 #include "team_view.h"
 #include "web_assets.h"
 #include "ws_client.h"
@@ -90,24 +89,31 @@ bool same_token(std::string_view a, std::string_view b) {  // in time independen
   return diff == 0;
 }
 
+bool holds_team_beliefs(const inspect::MindSnapshot& mind) {
+  for (const auto& b : mind.beliefs)
+    if (b.key == "team/3" || b.key == "initiator/2" || b.key == "mission/2" || b.key == "task_status/2") return true;
+  return false;
+}
+
 }  // namespace
 
 struct InspectorServer::State : std::enable_shared_from_this<State> {
   State(Runtime& r, InspectorOptions o, RobotSource rs)
-      : runtime(r), options(std::move(o)), robots(std::move(rs)), inspection(std::make_unique<Inspection>(r)),
-        acceptor(r.io_context()), tick_timer(r.io_context()) {}
+      : options(std::move(o)), robots(std::move(rs)), inspection(std::make_unique<Inspection>(r)),
+        acceptor(inspection->io_context()), tick_timer(inspection->io_context()), io(inspection->io_context()) {}
 
-  Runtime& runtime;
   InspectorOptions options;
   RobotSource robots;
   std::unique_ptr<Inspection> inspection;
   tcp::acceptor acceptor;
   asio::steady_timer tick_timer;
+  asio::io_context& io;  // the runtime's
   std::uint16_t port = 0;
   mutable std::mutex clients_mutex;  // clients: io thread writes, stats() reads
   std::vector<std::shared_ptr<WsClient>> clients;
   TeamTracker team;
   std::set<std::string> minds_in_flight, watched;
+  std::set<std::string> team_agents;  // those whose minds held teamwork beliefs last time
   bool team_in_flight = false;
   std::uint64_t ticks = 0;
   std::uint64_t team_every = 4;
@@ -124,7 +130,7 @@ struct InspectorServer::State : std::enable_shared_from_this<State> {
   void accept();
   void tick();
   void request_minds();
-  void request_team();
+  void request_team(bool all_agents);
   void on_message(WsClient& client, const std::string& text);
   void reply(WsClient& client, json message) {
     client.send("reply", std::make_shared<const std::string>(message.dump()));
@@ -205,7 +211,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return respond(http::status::ok, "application/json",
                      robots_json(state->robots ? state->robots() : std::vector<nxt::RobotStatus>{}).dump(), keep);
     if (path == "/api/mind") {
-      asio::io_context& io = state->runtime.io_context();
+      asio::io_context& io = state->io;
       const bool plans = query_value(target, "plans") == "1";
       auto self = shared_from_this();
       const bool found = state->inspection->request_mind(
@@ -253,7 +259,7 @@ void InspectorServer::State::on_message(WsClient& client, const std::string& tex
   const std::string get = message.value("get", "");
   if (get == "plans") {
     std::weak_ptr<WsClient> weak = client.shared_from_this();
-    asio::io_context& io = runtime.io_context();
+    asio::io_context& io = this->io;
     const bool found = inspection->request_mind(agent, {.plans = true}, [weak, &io](inspect::MindSnapshot mind) {
       asio::post(io, [weak, mind = std::move(mind)] {
         if (auto c = weak.lock()) c->send("plans", std::make_shared<const std::string>(plans_json(mind).dump()));
@@ -294,7 +300,7 @@ void InspectorServer::State::request_minds() {
     if (!watched.count(agent)) inspection->watch(agent, true);
   watched = wanted;
   std::weak_ptr<State> weak = weak_from_this();
-  asio::io_context& io = runtime.io_context();
+  asio::io_context& io = this->io;
   for (const std::string& agent : wanted) {
     if (minds_in_flight.count(agent)) continue;  // the last one is not back yet: no pile-up
     const bool found = inspection->request_mind(agent, {}, [weak, &io, agent](inspect::MindSnapshot mind) {
@@ -311,9 +317,10 @@ void InspectorServer::State::request_minds() {
   }
 }
 
-void InspectorServer::State::request_team() {
+void InspectorServer::State::request_team(bool all_agents) {
   if (team_in_flight) return;
-  const std::vector<std::string> names = runtime.agent_names();
+  const std::vector<std::string> names =
+      all_agents ? inspection->agent_names() : std::vector<std::string>(team_agents.begin(), team_agents.end());
   struct Gather {
     std::mutex mutex;
     std::vector<inspect::MindSnapshot> minds;
@@ -322,14 +329,17 @@ void InspectorServer::State::request_team() {
   auto gather = std::make_shared<Gather>();
   gather->left = names.size();
   std::weak_ptr<State> weak = weak_from_this();
-  asio::io_context& io = runtime.io_context();
+  asio::io_context& io = this->io;
   auto done = [weak, &io, gather] {
     asio::post(io, [weak, gather] {
       auto self = weak.lock();
       if (!self || !self->inspection) return;
       self->team_in_flight = false;
+      self->team_agents.clear();
+      for (const auto& mind : gather->minds)
+        if (holds_team_beliefs(mind)) self->team_agents.insert(mind.agent);
       auto text = std::make_shared<const std::string>(
-          self->team.update(gather->minds, self->runtime.clock().now_ms()).dump());
+          self->team.update(gather->minds, self->inspection->mission_ms()).dump());
       for (auto& c : self->clients)
         if (c->view == "team") c->send("team", text);
     });
@@ -356,7 +366,7 @@ void InspectorServer::State::tick() {
       std::lock_guard lock(self->clients_mutex);
       std::erase_if(self->clients, [](const auto& c) { return !c->open() && c->stats().pending_bytes == 0 && c.use_count() == 1; });
     }
-    if (!self->clients.empty() && !self->runtime.stopping()) {
+    if (!self->clients.empty() && !self->inspection->stopping()) {
       auto mas = std::make_shared<const std::string>(mas_json(self->inspection->mas()).dump());
       bool team = false, robots = false;
       for (auto& c : self->clients) {
@@ -367,7 +377,11 @@ void InspectorServer::State::tick() {
       self->request_minds();
       // The team's timeline needs every change seen: followed once a second while anyone
       // is connected, every tick while someone looks at it.
-      if (team || ++self->ticks % self->team_every == 0) self->request_team();
+      // Which agents: all while the tab is open, and every 10 s; else those that held
+      // teamwork beliefs last time (a MAS without a team costs a scan every 10 s).
+      ++self->ticks;
+      const bool full = team || self->ticks % (10 * self->team_every) == 1;
+      if (full || (self->ticks % self->team_every == 0 && !self->team_agents.empty())) self->request_team(full);
       if (robots && self->robots) {
         auto text = std::make_shared<const std::string>(robots_json(self->robots()).dump());
         for (auto& c : self->clients)
@@ -408,7 +422,7 @@ std::uint16_t InspectorServer::port() const { return state_->port; }
 
 void InspectorServer::finish(int status, double linger_ms) {
   if (state_->clients.empty() || !state_->inspection) return;
-  asio::io_context& io = state_->runtime.io_context();
+  asio::io_context& io = state_->io;
   io.restart();
   auto ended = std::make_shared<const std::string>(json{{"type", "ended"}, {"status", status}}.dump());
   auto mas = std::make_shared<const std::string>(mas_json(state_->inspection->mas()).dump());
@@ -416,7 +430,15 @@ void InspectorServer::finish(int status, double linger_ms) {
     c->send("mas", mas);
     c->send("zz_ended", ended);  // after the last snapshot: slots are written in key order
   }
-  io.run_for(std::chrono::microseconds(static_cast<long>(linger_ms * 1000)));
+  state_->tick_timer.cancel();
+  // Until every page has taken it (usually at once), at most linger_ms.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::microseconds(static_cast<long>(linger_ms * 1000));
+  auto written = [this] {
+    for (const auto& c : state_->clients)
+      if (c->open() && !c->idle()) return false;
+    return true;
+  };
+  while (!written() && std::chrono::steady_clock::now() < deadline) io.run_one_for(std::chrono::milliseconds(5));
 }
 
 std::string InspectorServer::url() const {

@@ -31,6 +31,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   void send_mind(const std::string& agent, std::shared_ptr<const MindSections> mind);
   void close();
   bool open() const { return open_; }
+  bool idle() const { return !busy_ && pending_.empty(); }  // all written
   ClientStats stats() const;
 
   // What it watches (the page's tab): "mas", "mind" (of `agent`), "team", "robots".

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace boost::asio {
+class io_context;
+}
+
 namespace teamd {
 
 class Runtime;
@@ -101,6 +105,12 @@ class Inspection {
 
   // Any thread: counters only, no agent is stopped or read while it runs.
   inspect::MasSnapshot mas() const;
+  std::vector<std::string> agent_names() const;  // the agents alive
+  double mission_ms() const;
+  bool stopping() const;  // .stopMAS, a signal, idleness or --max-time
+  // The runtime's executor (timers, robot links; run by Runtime::run()'s thread): where
+  // a server answering clients belongs.
+  boost::asio::io_context& io_context();
   // The agent's mind, taken on its own thread between two cycles (paused or not); `done`
   // runs there. False when there is no such agent.
   bool request_mind(const std::string& agent, inspect::MindRequest request,

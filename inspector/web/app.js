@@ -42,7 +42,17 @@ function receive(m) {
       state.control = m.control;
       $("#controls-tab").hidden = !m.control;
       break;
-    case "mas": state.previous = state.mas; state.mas = m; m.at = performance.now(); renderMas(); break;
+    case "mas": {
+      m.at = performance.now();
+      state.mas = m;
+      // Rates against the newest snapshot at least a second old (snapshots can come close together).
+      state.samples = (state.samples || []).filter((x) => m.at - x.at < 3000);
+      state.samples.push(m);
+      const old = state.samples.filter((x) => m.at - x.at >= 1000);
+      state.previous = old.length ? old[old.length - 1] : state.samples[0];
+      renderMas();
+      break;
+    }
     case "mind":
       if (!m.delta || state.mind.agent !== m.agent) state.mind = { agent: m.agent };
       for (const k of ["beliefs", "events", "intentions", "mailbox", "cycle"]) if (k in m) state.mind[k] = m[k];
@@ -79,7 +89,7 @@ function rate(name, field) {
   if (!before) return "";
   const a = before.agents.find((x) => x.name === name), b = now.agents.find((x) => x.name === name);
   const dt = (now.at - before.at) / 1000;
-  if (!a || !b || dt <= 0) return "";
+  if (!a || !b || dt < 0.2) return "";
   return ((b[field] - a[field]) / dt).toFixed(1);
 }
 function renderMas() {

@@ -213,6 +213,11 @@ inspect::MasSnapshot Inspection::mas() const {
   return mas;
 }
 
+std::vector<std::string> Inspection::agent_names() const { return impl_->runtime.agent_names(); }
+double Inspection::mission_ms() const { return impl_->runtime.clock().now_ms(); }
+bool Inspection::stopping() const { return impl_->runtime.stopping(); }
+boost::asio::io_context& Inspection::io_context() { return impl_->runtime.io_context(); }
+
 bool Inspection::request_mind(const std::string& name, inspect::MindRequest request,
                               std::function<void(inspect::MindSnapshot)> done) {
   Agent* agent = impl_->runtime.find_agent(name);

@@ -89,7 +89,9 @@ class DevTools {
     return false;
   }
   void screenshot(const fs::path& file) {
-    json r = call("Page.captureScreenshot", {{"format", "png"}});
+    // 1280 x 800 at three quarters: small enough for docs/images.
+    json clip = {{"x", 0}, {"y", 0}, {"width", 1280}, {"height", 800}, {"scale", 0.75}};
+    json r = call("Page.captureScreenshot", {{"format", "png"}, {"clip", clip}});
     const std::string data = r["result"].value("data", "");
     std::string png(boost::beast::detail::base64::decoded_size(data.size()), '\0');
     auto [written, read] = boost::beast::detail::base64::decode(png.data(), data.data(), data.size());
@@ -154,6 +156,8 @@ TEST(InspectorBrowser, TheRescueSeenInChromium) {
   page.call("Page.navigate", {{"url", "http://127.0.0.1:" + std::to_string(port) + "/#mas"}});
 
   ASSERT_TRUE(page.wait_for("document.querySelectorAll('#agents tbody tr').length === 3", 20)) << "three agents";
+  EXPECT_TRUE(page.wait_for("[...document.querySelectorAll('#agents tbody td:nth-child(4)')].every(td => td.textContent !== '')", 10))
+      << "cycles per second";
   page.screenshot(out / "mas.png");
 
   page.eval("location.hash = '#mind'; const s = document.querySelector('#mind-agent'); s.value = 'rescuer';"
