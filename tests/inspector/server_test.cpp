@@ -231,11 +231,17 @@ TEST(InspectorServer, AClientThatNeverReadsStaysBoundedAndDoesNotSlowTheAgents) 
   };
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const auto at_start = counter_cycles();
+  // At least 1.5 s, and until the client's socket is full and snapshots are being replaced
+  // (a slow build, e.g. under a sanitizer, fills the big agent's beliefs later).
   std::size_t most = 0;
-  for (int i = 0; i < 30; ++i) {
+  const auto started = std::chrono::steady_clock::now();
+  for (int i = 0; i < 600; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     for (const auto& c : served.server->clients()) most = std::max(most, c.pending_bytes);
+    auto now = served.server->clients();
+    if (i >= 30 && !now.empty() && now[0].coalesced > 20) break;
   }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto at_end = counter_cycles();
   auto clients = served.server->clients();
   ASSERT_EQ(clients.size(), 1u);
@@ -243,8 +249,8 @@ TEST(InspectorServer, AClientThatNeverReadsStaysBoundedAndDoesNotSlowTheAgents) 
               most, clients[0].sent, clients[0].coalesced, static_cast<unsigned long long>(at_end - at_start));
   EXPECT_GT(clients[0].coalesced, 20u);  // snapshots replaced, not queued
   EXPECT_LT(most, std::size_t{3} << 20);  // one being written and one of each kind waiting
-  // The counter waits 1 ms a cycle pair: in 1.5 s it runs hundreds of cycles, stuck client or not.
-  EXPECT_GT(at_end - at_start, 300u);
+  // The counter waits 1 ms a cycle pair: hundreds of cycles a second, stuck client or not.
+  EXPECT_GT(static_cast<double>(at_end - at_start), 200 * seconds);
 }
 
 }  // namespace
