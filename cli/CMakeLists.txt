@@ -2,7 +2,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(teamd ${cli_sources})
 # The teamd program is white-box: it links the libraries' private headers too.
-target_link_libraries(teamd PRIVATE teamd_interpreter_internals teamd_nxt_bridge_internals CLI11::CLI11)
+target_link_libraries(teamd PRIVATE teamd_interpreter_internals teamd_nxt_bridge_internals teamd_inspector CLI11::CLI11)
 if(TARGET teamd_teamwork)
   target_link_libraries(teamd PRIVATE teamd_teamwork_internals)
 endif()

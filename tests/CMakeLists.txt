@@ -20,6 +20,8 @@ endfunction()
 # The tests are white-box: they link the libraries' private headers (*_internals) too.
 teamd_test_suite(interpreter_tests interpreter teamd_interpreter_internals)
 teamd_test_suite(test_command_tests test_command teamd_interpreter_internals)  # `teamd test`
+teamd_test_suite(inspector_tests inspector teamd_inspector teamd_interpreter_internals)  # --inspect (docs/inspector.md)
+include(${CMAKE_CURRENT_SOURCE_DIR}/inspector_browser/browser.cmake)  # the inspector in chromium
 if(TARGET teamd_nxt_bridge)
   teamd_test_suite(nxt_bridge_tests nxt_bridge teamd_nxt_bridge_internals teamd_interpreter_internals)
   if(TARGET nxt_bridge_tests AND TARGET fake-nxt)
@@ -156,7 +158,7 @@ add_test(NAME include_rules COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-inc
 teamd_test_suite(transport_tests transport teamd_interpreter)
 if(TARGET transport_tests AND TARGET teamd_transport)
   find_program(TEAMD_MOSQUITTO mosquitto PATHS /usr/sbin /usr/local/sbin)
-  target_link_libraries(transport_tests PRIVATE teamd_transport)
+  target_link_libraries(transport_tests PRIVATE teamd_transport teamd_interpreter_internals)
   target_compile_definitions(transport_tests PRIVATE TEAMD_HAVE_MQTT=1 MOSQUITTO_BINARY="${TEAMD_MOSQUITTO}")
   if(TARGET fake-nxt)
     target_compile_definitions(transport_tests PRIVATE FAKE_NXT_BINARY="${fake_nxt_command}")

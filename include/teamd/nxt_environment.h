@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <teamd/robot_status.h>
 #include <teamd/environment.h>
 
 namespace teamd::nxt {
@@ -43,6 +44,10 @@ class NxtEnvironment final : public Environment {
   void stop() override;
   bool busy() const override;
   std::vector<std::pair<std::string, std::uint64_t>> counters() const override;
+
+  // Any thread: each robot's link, counters and what it reported (the inspector's robots
+  // view; environment/robot_status.cpp).
+  std::vector<RobotStatus> status() const;
 
   // The actions and percepts, for docs and error messages.
   static const std::vector<std::string>& action_names();

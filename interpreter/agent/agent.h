@@ -107,6 +107,8 @@ class Agent final : public QueryHost, public ArithContext {
   std::atomic<bool>& scheduled() { return scheduled_; }
   // Any thread: a message or task has arrived since the last cycle took the inbox.
   bool inbox_pending() const { return state_.inbox_size.load(std::memory_order_acquire) > 0; }
+  // Any thread: messages in the inbox or the mailbox, not yet taken (the inspector).
+  std::size_t queued_messages() const { return state_.queued_messages.load(std::memory_order_relaxed); }
 
   // ---- the reasoning cycle's state, for ReasoningCycle only ----
   CycleState& cycle_state(CycleKey) { return state_; }

@@ -26,6 +26,7 @@ namespace teamd {
 
 class RemoteAgents;
 class Transport;
+class InspectionHook;
 
 struct RuntimeOptions {
   unsigned threads = 0;        // worker threads running agents; 0: one per core
@@ -93,6 +94,10 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   // environments' asynchronous work.
   boost::asio::io_context& io_context() override;
   const MessageFaults* message_faults() const;  // null without --message-faults
+  // The inspector (include/teamd/inspection.h, mas/inspection_hook.h): its hook (null: none),
+  // and a turn for an agent it must see or has resumed.
+  void set_inspection_hook(InspectionHook* hook);
+  void wake(Agent& agent) { schedule(agent); }
   // What ran, for `teamd --stats` (exact once run() has returned): the agents there are, the
   // reasoning cycles they ran, the messages sent (one per .send, .broadcast or answer).
   // and the environment's own counters (Environment::counters).
