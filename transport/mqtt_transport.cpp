@@ -120,9 +120,11 @@ class MqttTransport final : public Transport {
     loop_started_ = true;
     resender_ = std::thread([this] { resend_loop(); });
     std::unique_lock lock(mutex_);
-    if (!changed_.wait_for(lock, std::chrono::milliseconds(options_.connect_timeout_ms),
-                           [&] { return ever_connected_ || refused_; }) ||
-        refused_)
+    const bool answered = changed_.wait_for(lock, std::chrono::milliseconds(options_.connect_timeout_ms),
+                                            [&] { return ever_connected_ || refused_; });
+    if (refused_)  // the broker's CONNACK said no: credentials, ACL or protocol
+      return Error{"the MQTT broker " + options_.broker + " refused host " + host_ + " (" + last_problem_ + ")"};
+    if (!answered)
       return Error{"cannot connect to the MQTT broker " + options_.broker + " as host " + host_ + " (" +
                    last_problem_ + ")"};
     return true;
