@@ -1,12 +1,11 @@
 // The check command: one pass of the real parser over each file and what it reaches.
 #include "check.h"
 
-#include "cli/library_path.h"
-
 #include <cstdio>
 #include <filesystem>
 #include <set>
 
+#include "cli/library_path.h"
 #include "mas/project_check.h"
 #include "mas/runtime.h"
 #include "syntax/parse.h"
@@ -15,7 +14,8 @@ namespace teamd {
 namespace {
 
 bool ends_with(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 struct Tally {
@@ -40,8 +40,10 @@ void check_project(const std::string& path, Tally& tally) {
   if (!project.value) return;
   report(check_project(*project.value, RuntimeOptions{}.max_agents), tally);
   if (!project.value->environment.is_nil()) {
-    std::fprintf(stderr, "%s: warning: environment %s: teamd has no C++ environment of that name (Jason's "
-                 "Java classes are not run); agents without a robot act without one\n", path.c_str(),
+    std::fprintf(stderr,
+                 "%s: warning: environment %s: teamd has no C++ environment of that name (Jason's "
+                 "Java classes are not run); agents without a robot act without one\n",
+                 path.c_str(),
                  std::string(atom_name(project.value->environment.functor())).c_str());
     ++tally.warnings;
   }

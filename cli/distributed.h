@@ -3,9 +3,10 @@
 // between loading and running.
 #pragma once
 
+#include <teamd/transport.h>
+
 #include <memory>
 #include <string>
-#include <teamd/transport.h>
 #include <vector>
 
 #include "program/mas_project.h"
@@ -15,11 +16,11 @@ namespace teamd {
 class Runtime;
 
 struct DistributedOptions {
-  std::string host;             // --host: which host this process is (default: the first named)
-  std::string broker;           // --broker URL, over the project's MQTT(broker("..."))
-  std::string username;         // --mqtt-user (default: the host's name, when a password is given)
-  std::string password_file;    // --mqtt-password-file (or $TEAMD_MQTT_PASSWORD)
-  std::string cafile;           // --mqtt-cafile: TLS with this CA
+  std::string host;           // --host: which host this process is (default: the first named)
+  std::string broker;         // --broker URL, over the project's MQTT(broker("..."))
+  std::string username;       // --mqtt-user (default: the host's name, when a password is given)
+  std::string password_file;  // --mqtt-password-file (or $TEAMD_MQTT_PASSWORD)
+  std::string cafile;         // --mqtt-cafile: TLS with this CA
 };
 
 // What this process runs of a distributed project.

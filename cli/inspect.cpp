@@ -1,14 +1,16 @@
 // `teamd --inspect [[HOST:]PORT] [--inspect-token T] [--inspect-control]`.
 #include "cli/inspect.h"
 
-#include <cstdio>
-
 #include <teamd/nxt_environment.h>
+
+#include <cstdio>
 
 namespace teamd {
 
-std::unique_ptr<inspector::InspectorServer> start_inspector(Runtime& runtime, const RunOptions& options,
-                                                            const nxt::NxtEnvironment* robots, bool& failed) {
+std::unique_ptr<inspector::InspectorServer> start_inspector(Runtime& runtime,
+                                                            const RunOptions& options,
+                                                            const nxt::NxtEnvironment* robots,
+                                                            bool& failed) {
   failed = false;
   if (!options.inspect) return nullptr;
   inspector::InspectorOptions base;

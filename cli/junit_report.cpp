@@ -29,11 +29,21 @@ std::string xml_escape(std::string_view text) {
   for (const char c : text) {
     const auto u = static_cast<unsigned char>(c);
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         if (u < 0x20 && c != '\t' && c != '\n' && c != '\r') {
           char hex[8];
@@ -47,7 +57,8 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
-bool write_junit(const std::string& path, const std::vector<TestSuiteResult>& suites, std::string& problem) {
+bool write_junit(const std::string& path, const std::vector<TestSuiteResult>& suites,
+                 std::string& problem) {
   int tests = 0, failures = 0, errors = 0;
   double total = 0;
   for (const TestSuiteResult& s : suites) {
@@ -60,30 +71,33 @@ bool write_junit(const std::string& path, const std::vector<TestSuiteResult>& su
   }
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   xml += "<testsuites name=\"teamd test\" tests=\"" + std::to_string(tests) + "\" failures=\"" +
-         std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" time=\"" + seconds(total) + "\">\n";
+         std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" time=\"" +
+         seconds(total) + "\">\n";
   for (const TestSuiteResult& s : suites) {
     int f = 0;
     double t = 0;
     for (const TestCaseResult& c : s.cases) f += c.passed ? 0 : 1, t += c.seconds;
     const int n = static_cast<int>(s.cases.size()) + (s.error.empty() ? 0 : 1);
-    xml += "  <testsuite name=\"" + xml_escape(s.file) + "\" tests=\"" + std::to_string(n) + "\" failures=\"" +
-           std::to_string(f) + "\" errors=\"" + (s.error.empty() ? "0" : "1") + "\" skipped=\"0\" time=\"" +
-           seconds(t) + "\">\n";
+    xml += "  <testsuite name=\"" + xml_escape(s.file) + "\" tests=\"" + std::to_string(n) +
+           "\" failures=\"" + std::to_string(f) + "\" errors=\"" + (s.error.empty() ? "0" : "1") +
+           "\" skipped=\"0\" time=\"" + seconds(t) + "\">\n";
     const std::string classname = xml_escape(file_stem(s.file));
     if (!s.error.empty()) {
       xml += "    <testcase name=\"(load)\" classname=\"" + classname + "\" time=\"0.000\">\n";
-      xml += "      <error message=\"" + xml_escape(s.error) + "\" type=\"load\">" + xml_escape(s.error) + "</error>\n";
+      xml += "      <error message=\"" + xml_escape(s.error) + "\" type=\"load\">" +
+             xml_escape(s.error) + "</error>\n";
       xml += "    </testcase>\n";
     }
     for (const TestCaseResult& c : s.cases) {
-      xml += "    <testcase name=\"" + xml_escape(c.name) + "\" classname=\"" + classname + "\" time=\"" +
-             seconds(c.seconds) + "\" assertions=\"" + std::to_string(c.assertions) + "\"";
+      xml += "    <testcase name=\"" + xml_escape(c.name) + "\" classname=\"" + classname +
+             "\" time=\"" + seconds(c.seconds) + "\" assertions=\"" + std::to_string(c.assertions) +
+             "\"";
       if (c.passed) {
         xml += "/>\n";
         continue;
       }
-      xml += ">\n      <failure message=\"" + xml_escape(c.message) + "\" type=\"failure\">" + xml_escape(c.message) +
-             "</failure>\n    </testcase>\n";
+      xml += ">\n      <failure message=\"" + xml_escape(c.message) + "\" type=\"failure\">" +
+             xml_escape(c.message) + "</failure>\n    </testcase>\n";
     }
     xml += "  </testsuite>\n";
   }

@@ -10,14 +10,14 @@ namespace teamd {
 struct TestCaseResult {
   std::string name;
   bool passed = false;
-  std::string message;   // failures: "file:line: why"
+  std::string message;  // failures: "file:line: why"
   double seconds = 0;
   int assertions = 0;
 };
 
 struct TestSuiteResult {
   std::string file;
-  std::string error;     // the file could not be run (parse errors): one <error> case
+  std::string error;  // the file could not be run (parse errors): one <error> case
   std::vector<TestCaseResult> cases;
 };
 
@@ -26,6 +26,7 @@ struct TestSuiteResult {
 std::string xml_escape(std::string_view text);
 
 // The whole document. Returns false (and why) when the file cannot be written.
-bool write_junit(const std::string& path, const std::vector<TestSuiteResult>& suites, std::string& problem);
+bool write_junit(const std::string& path, const std::vector<TestSuiteResult>& suites,
+                 std::string& problem);
 
 }  // namespace teamd

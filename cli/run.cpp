@@ -6,8 +6,8 @@
 
 #include <cerrno>
 #include <csignal>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 
@@ -23,7 +23,8 @@ namespace {
 
 void print_errors(const std::vector<Diagnostic>& diagnostics) {
   for (const Diagnostic& d : diagnostics)
-    if (d.severity == Diagnostic::Severity::error) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+    if (d.severity == Diagnostic::Severity::error)
+      std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
 }
 
 }  // namespace
@@ -40,8 +41,8 @@ int run_mas(RunOptions run) {
     // Checked before the MAS runs: an unwritable --svg file was found only at the end.
     std::FILE* svg = std::fopen(options->environments.svg_path.c_str(), "a");
     if (!svg) {
-      std::fprintf(stderr, "teamd: --svg: cannot write %s: %s\n", options->environments.svg_path.c_str(),
-                   std::strerror(errno));
+      std::fprintf(stderr, "teamd: --svg: cannot write %s: %s\n",
+                   options->environments.svg_path.c_str(), std::strerror(errno));
       return 2;
     }
     std::fclose(svg);
@@ -49,7 +50,8 @@ int run_mas(RunOptions run) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // agents' lines show as they happen, also in pipes
   spdlog::set_default_logger(spdlog::stderr_color_mt("teamd"));
   options->runtime.library_paths = library_paths();
-  std::optional<HostPlan> host_plan;  // a host of a distributed MAS: its transport outlives the runtime
+  std::optional<HostPlan>
+      host_plan;  // a host of a distributed MAS: its transport outlives the runtime
   Runtime runtime(options->runtime);
   Watchdog watchdog(options->runtime.max_time_s, options->max_memory_mib);  // gone before runtime
   register_teamwork_actions(runtime.internal_actions());
@@ -64,7 +66,8 @@ int run_mas(RunOptions run) {
       print_errors(program.diagnostics);
       return 2;
     }
-    auto added = runtime.add_agent(path.stem().string(), *program.value, "file:" + path.filename().string());
+    auto added =
+        runtime.add_agent(path.stem().string(), *program.value, "file:" + path.filename().string());
     if (!added) {
       std::fprintf(stderr, "teamd: %s\n", added.error().message.c_str());
       return 2;
@@ -76,7 +79,8 @@ int run_mas(RunOptions run) {
       return 2;
     }
     for (const Diagnostic& d : project.diagnostics)  // options teamd does not honour
-      if (d.severity == Diagnostic::Severity::warning) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+      if (d.severity == Diagnostic::Severity::warning)
+        std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
     if (is_distributed(*project.value, options->distributed)) {
       auto plan = plan_host(*project.value, options->distributed);
       if (!plan) {
@@ -105,14 +109,17 @@ int run_mas(RunOptions run) {
   watchdog.running(runtime);
   const int status = runtime.run();
   if (host_plan) host_plan->transport->stop(status);  // the others hear how this host ended
-  if (inspector) inspector->finish(status);  // the pages show how it ended
+  if (inspector) inspector->finish(status);           // the pages show how it ended
   inspector.reset();
   if (const MessageFaults* faults = runtime.message_faults()) {
     const auto c = faults->counts();
-    std::fprintf(stderr, "teamd: message faults (%s): %llu messages, %llu delayed, %llu overtaken, %llu duplicated, %llu dropped\n",
-                 describe(faults->options()).c_str(), static_cast<unsigned long long>(c.messages),
-                 static_cast<unsigned long long>(c.delayed), static_cast<unsigned long long>(c.reordered),
-                 static_cast<unsigned long long>(c.duplicated), static_cast<unsigned long long>(c.dropped));
+    std::fprintf(
+        stderr,
+        "teamd: message faults (%s): %llu messages, %llu delayed, %llu overtaken, %llu duplicated, "
+        "%llu dropped\n",
+        describe(faults->options()).c_str(), static_cast<unsigned long long>(c.messages),
+        static_cast<unsigned long long>(c.delayed), static_cast<unsigned long long>(c.reordered),
+        static_cast<unsigned long long>(c.duplicated), static_cast<unsigned long long>(c.dropped));
   }
   if (stats) stats->print(runtime, stderr);
   return status;

@@ -17,8 +17,8 @@ struct RunOptions {
   RuntimeOptions runtime;
   EnvironmentOptions environments;
   std::size_t max_memory_mib = 0;  // 0: the watchdog's default (default_max_memory_mib)
-  bool stats = false;              // --stats: one line of figures on stderr at exit (cli/run_stats.h)
-  DistributedOptions distributed;  // --host, --broker ...: one host of a MAS on several
+  bool stats = false;  // --stats: one line of figures on stderr at exit (cli/run_stats.h)
+  DistributedOptions distributed;      // --host, --broker ...: one host of a MAS on several
   std::optional<std::string> inspect;  // --inspect [[HOST:]PORT] (cli/inspect.h)
   std::string inspect_token;           // --inspect-token T
   bool inspect_control = false;        // --inspect-control

@@ -12,11 +12,12 @@
 
 namespace teamd {
 
-RunStats::RunStats() : thread_([this] {
-  std::unique_lock lock(mutex_);
-  do sample();
-  while (!wake_.wait_for(lock, std::chrono::milliseconds(5), [this] { return quit_; }));
-}) {}
+RunStats::RunStats()
+    : thread_([this] {
+        std::unique_lock lock(mutex_);
+        do sample();
+        while (!wake_.wait_for(lock, std::chrono::milliseconds(5), [this] { return quit_; }));
+      }) {}
 
 RunStats::~RunStats() { stop(); }
 
@@ -44,12 +45,14 @@ void RunStats::print(const Runtime& runtime, std::FILE* out) {
   ::getrusage(RUSAGE_SELF, &usage);
   const double mib = 1024.0 * 1024.0;
   const Runtime::Totals totals = runtime.totals();
-  std::fprintf(out,
-               "teamd stats: peak heap %.1f MiB, peak RSS %.1f MiB, %zu agents, %llu reasoning cycles, "
-               "%llu messages",
-               static_cast<double>(peak_heap_.load()) / mib, static_cast<double>(usage.ru_maxrss) * 1024.0 / mib,
-               totals.agents, static_cast<unsigned long long>(totals.cycles),
-               static_cast<unsigned long long>(totals.messages));
+  std::fprintf(
+      out,
+      "teamd stats: peak heap %.1f MiB, peak RSS %.1f MiB, %zu agents, %llu reasoning cycles, "
+      "%llu messages",
+      static_cast<double>(peak_heap_.load()) / mib,
+      static_cast<double>(usage.ru_maxrss) * 1024.0 / mib, totals.agents,
+      static_cast<unsigned long long>(totals.cycles),
+      static_cast<unsigned long long>(totals.messages));
   for (const auto& [name, value] : totals.environment)
     std::fprintf(out, ", %llu %s", static_cast<unsigned long long>(value), name.c_str());
   std::fputc('\n', out);

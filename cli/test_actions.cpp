@@ -101,14 +101,16 @@ std::string check(const Term& assertion) {
     if (!numbers(3)) return needs_numbers();
     const double e = args[0].number_value(), a = args[1].number_value(), t = args[2].number_value();
     if (a >= e - t && a <= e + t) return "";
-    return "expected " + to_string(args[0]) + " +/- " + to_string(args[2]) + " but got " + to_string(args[1]);
+    return "expected " + to_string(args[0]) + " +/- " + to_string(args[2]) + " but got " +
+           to_string(args[1]);
   }
   if (name == "assert_not_equals") {
     if (!equals(args[0], args[1])) return "";
     return "expected something other than " + to_string(args[0]) + " but got " + to_string(args[1]);
   }
   if (name == "assert_contains" || name == "assert_not_contains") {
-    if (!args[0].is_list()) return "needs a list, got " + to_string(args[0]) + " (" + type_of(args[0]) + ")";
+    if (!args[0].is_list())
+      return "needs a list, got " + to_string(args[0]) + " (" + type_of(args[0]) + ")";
     const bool in = member(assertion, args[0], args[1]);
     if (name == "assert_contains")
       return in ? "" : "expected " + to_string(args[0]) + " to contain " + to_string(args[1]);
@@ -123,9 +125,11 @@ std::string check(const Term& assertion) {
   }
   if (name == "assert_between") {
     if (!numbers(3)) return needs_numbers();
-    const double x = args[0].number_value(), lo = args[1].number_value(), hi = args[2].number_value();
+    const double x = args[0].number_value(), lo = args[1].number_value(),
+                 hi = args[2].number_value();
     if (x >= lo && x <= hi) return "";
-    return "expected " + to_string(args[1]) + " <= " + to_string(args[0]) + " <= " + to_string(args[2]);
+    return "expected " + to_string(args[1]) + " <= " + to_string(args[0]) +
+           " <= " + to_string(args[2]);
   }
   return "unknown assertion " + to_string(assertion);
 }
@@ -141,7 +145,9 @@ SourcePos caller_pos(Intention* intention) {
   auto& stack = intention->stack;
   for (std::size_t i = stack.size(); i-- > 0;) {
     const Trigger& t = stack[i]->trigger;
-    if (t.op != TriggerOp::add || t.type != TriggerType::achieve || !is_assertion(t.literal.functor())) continue;
+    if (t.op != TriggerOp::add || t.type != TriggerType::achieve ||
+        !is_assertion(t.literal.functor()))
+      continue;
     if (i == 0) return stack[i]->plan ? stack[i]->plan->pos : SourcePos{};
     IntendedMeans& caller = *stack[i - 1];
     if (const Step* step = caller.current_step()) return step->pos;
@@ -178,7 +184,8 @@ void end(TestRecord& record, TestRecord::End how, std::string message, SourcePos
   if (stop) stop();
 }
 
-IaResult assertion_failed(IaCall& call, TestRecord& record, const Term& assertion, const std::string& why) {
+IaResult assertion_failed(IaCall& call, TestRecord& record, const Term& assertion,
+                          const std::string& why) {
   const std::string message = std::string(atom_name(assertion.functor())) + ": " + why;
   end(record, TestRecord::End::failed, message, caller_pos(call.intention()));
   return IaResult::fail(Failure{intern("assertion_failed"), message, {}});
@@ -227,7 +234,8 @@ void register_test_actions(IaRegistry& registry, TestRecord& record) {
       const std::string_view f = atom_name(a.functor());
       const Term& v = a.arg(0);
       if (f == "error_msg" && v.is_string()) message = std::string(v.string_value());
-      if (f == "code_line" && v.is_number()) pos.line = static_cast<std::uint32_t>(v.number_value());
+      if (f == "code_line" && v.is_number())
+        pos.line = static_cast<std::uint32_t>(v.number_value());
       if (f == "code_src" && v.is_string()) pos.file = intern(v.string_value());
     }
     if (pos.line == 0) pos = failed_step_pos(call.intention());

@@ -15,7 +15,7 @@ class IaRegistry;
 struct TestRecord {
   enum class End { none, passed, failed };
   std::mutex mutex;
-  int assertions = 0;   // assertions that held
+  int assertions = 0;  // assertions that held
   End end = End::none;
   std::string message;  // why it failed
   std::string file;     // where (the failed assertion's call, or the failed step)

@@ -31,7 +31,8 @@ namespace fs = std::filesystem;
 // The driver: posts the test's goal and reports how it ended.
 constexpr const char* kDriverPlans[] = {
     "@teamd__run_test +!teamd__run_test(G) <- !G; teamd_test.finished.",
-    "@teamd__run_test_failed -!teamd__run_test(G)[error(E)|Annots] <- teamd_test.plan_failed(E, Annots).",
+    "@teamd__run_test_failed -!teamd__run_test(G)[error(E)|Annots] <- teamd_test.plan_failed(E, "
+    "Annots).",
 };
 
 // A failure's code_src as Jason writes it ("file:a.asl", relative to the project folder,
@@ -40,7 +41,8 @@ std::string source_path(std::string src, const fs::path& test_file) {
   if (src.starts_with("file:")) src.erase(0, 5);
   fs::path p(src);
   // The file itself: its name (the agent's url) or the path it was given by (a plan's source).
-  if (p == test_file.filename() || p.lexically_normal() == test_file.lexically_normal()) return test_file.string();
+  if (p == test_file.filename() || p.lexically_normal() == test_file.lexically_normal())
+    return test_file.string();
   if (p.is_relative()) p = test_file.parent_path() / p;
   return p.lexically_normal().string();
 }
@@ -73,19 +75,24 @@ std::vector<TestCase> find_tests(const AgentProgram& program, double default_tim
     for (const Term& a : list_items(plan->label.annots())) {
       if (a.is_atom() && a.atom_id() == test) is_test = true;
       if (a.is_atom() && atom_name(a.atom_id()) == "initial_goals") c.initial_goals = true;
-      if (a.is_structure() && atom_name(a.functor()) == "timeout" && a.arity() == 1 && a.arg(0).is_number())
+      if (a.is_structure() && atom_name(a.functor()) == "timeout" && a.arity() == 1 &&
+          a.arg(0).is_number())
         c.timeout_ms = a.arg(0).number_value();
-      if (a.is_structure() && atom_name(a.functor()) == "message_faults" && a.arity() == 1 && a.arg(0).is_string())
+      if (a.is_structure() && atom_name(a.functor()) == "message_faults" && a.arity() == 1 &&
+          a.arg(0).is_string())
         c.message_faults = std::string(a.arg(0).string_value());
-      if (a.is_structure() && atom_name(a.functor()) == "mas2j" && a.arity() == 1 && a.arg(0).is_string())
+      if (a.is_structure() && atom_name(a.functor()) == "mas2j" && a.arity() == 1 &&
+          a.arg(0).is_string())
         c.scenario.mas2j = std::string(a.arg(0).string_value());
       if (a.is_atom() && atom_name(a.atom_id()) == "fake_nxt") c.scenario.fake_nxt = true;
-      if (a.is_structure() && atom_name(a.functor()) == "speed" && a.arity() == 1 && a.arg(0).is_number() &&
-          a.arg(0).number_value() > 0)
+      if (a.is_structure() && atom_name(a.functor()) == "speed" && a.arity() == 1 &&
+          a.arg(0).is_number() && a.arg(0).number_value() > 0)
         c.speed = a.arg(0).number_value();
     }
     if (!is_test) continue;
-    if (std::any_of(tests.begin(), tests.end(), [&](const TestCase& t) { return t.name == c.name; })) continue;
+    if (std::any_of(tests.begin(), tests.end(),
+                    [&](const TestCase& t) { return t.name == c.name; }))
+      continue;
     tests.push_back(std::move(c));
   }
   return tests;
@@ -128,15 +135,18 @@ JasonResults jason_results(Runtime& runtime, const std::string& agent_name) {
     if (verdict != "failed" || !out.failure.empty()) continue;
     std::string what;
     for (const Term& a : list_items(t.annots()))
-      if (!(a.is_structure() && atom_name(a.functor()) == "source")) what += (what.empty() ? "" : ", ") + to_string(a);
-    out.failure = (what.empty() ? std::string("an assertion") : what) + " failed (Jason's test_assert.asl)";
+      if (!(a.is_structure() && atom_name(a.functor()) == "source"))
+        what += (what.empty() ? "" : ", ") + to_string(a);
+    out.failure =
+        (what.empty() ? std::string("an assertion") : what) + " failed (Jason's test_assert.asl)";
     if (t.arg(3).is_number()) out.line = static_cast<std::uint32_t>(t.arg(3).number_value());
   }
   return out;
 }
 
 TestCaseResult run_test(const std::string& file, const AgentProgram& base, const TestCase& test,
-                        const TestOptions& options, const std::vector<PlanPtr>& driver, int& interrupted) {
+                        const TestOptions& options, const std::vector<PlanPtr>& driver,
+                        int& interrupted) {
   TestRecord record;
   std::string captured;
   std::mutex captured_mutex;
@@ -153,7 +163,8 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
     };
   }
   std::string setup_error;
-  if (const std::string& spec = test.message_faults.empty() ? options.message_faults : test.message_faults;
+  if (const std::string& spec =
+          test.message_faults.empty() ? options.message_faults : test.message_faults;
       !spec.empty()) {
     if (auto faults = parse_message_faults(spec))
       ro.message_faults = *faults;
@@ -169,8 +180,9 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   AgentProgram program = base;
   if (!test.initial_goals) program.goals.clear();
   for (const PlanPtr& p : driver) program.plans.push_back(p);
-  program.goals.push_back(InitialGoal{Term::structure(intern("teamd__run_test"), {test.plan->trigger.literal}),
-                                      test.plan->var_count, test.plan->pos});
+  program.goals.push_back(
+      InitialGoal{Term::structure(intern("teamd__run_test"), {test.plan->trigger.literal}),
+                  test.plan->var_count, test.plan->pos});
 
   TestCaseResult result;
   result.name = test.name;
@@ -191,7 +203,8 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
     load_error = setup_error;
   } else if (auto loaded = runtime.load(project); !loaded) {
     load_error = loaded.error().message;
-  } else if (auto added = runtime.add_agent(path.stem().string(), program, "file:" + path.filename().string());
+  } else if (auto added = runtime.add_agent(path.stem().string(), program,
+                                            "file:" + path.filename().string());
              !added) {
     load_error = added.error().message;
   } else {
@@ -245,8 +258,9 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   return result;
 }
 
-void run_file(const std::string& file, bool named, const TestOptions& options, const std::vector<PlanPtr>& driver,
-              Totals& totals, std::vector<TestSuiteResult>& suites) {
+void run_file(const std::string& file, bool named, const TestOptions& options,
+              const std::vector<PlanPtr>& driver, Totals& totals,
+              std::vector<TestSuiteResult>& suites) {
   ParseOptions parse_options;
   parse_options.library_paths = search_path();
   parse_options.warn_singletons = false;
@@ -268,7 +282,8 @@ void run_file(const std::string& file, bool named, const TestOptions& options, c
   const std::vector<TestCase> tests = find_tests(*program.value, options.timeout_ms);
   if (tests.empty()) {
     if (named) {
-      std::fprintf(stderr, "teamd test: %s has no test plans (@[test] +!goal <- ...)\n", file.c_str());
+      std::fprintf(stderr, "teamd test: %s has no test plans (@[test] +!goal <- ...)\n",
+                   file.c_str());
       totals.bad_input = true;
     }
     return;
@@ -277,8 +292,8 @@ void run_file(const std::string& file, bool named, const TestOptions& options, c
   for (const TestCase& test : tests) {
     TestCaseResult r = run_test(file, *program.value, test, options, driver, totals.interrupted);
     if (r.passed) {
-      std::printf("PASS %s %s (%d assertion%s, %.0f ms)\n", file.c_str(), r.name.c_str(), r.assertions,
-                  r.assertions == 1 ? "" : "s", r.seconds * 1000);
+      std::printf("PASS %s %s (%d assertion%s, %.0f ms)\n", file.c_str(), r.name.c_str(),
+                  r.assertions, r.assertions == 1 ? "" : "s", r.seconds * 1000);
       ++totals.passed;
     } else {
       ++totals.failed;
@@ -296,8 +311,9 @@ int run(const TestOptions& options) {
   for (const char* text : kDriverPlans) {
     auto plan = parse_plan(text, "");
     if (!plan.ok()) {
-      std::fprintf(stderr, "teamd test: internal error in the test driver: %s\n",
-                   plan.diagnostics.empty() ? "" : format_diagnostic(plan.diagnostics.front()).c_str());
+      std::fprintf(
+          stderr, "teamd test: internal error in the test driver: %s\n",
+          plan.diagnostics.empty() ? "" : format_diagnostic(plan.diagnostics.front()).c_str());
       return 2;
     }
     driver.push_back(*plan.value);
@@ -308,9 +324,11 @@ int run(const TestOptions& options) {
     std::error_code ec;
     if (fs::is_directory(input, ec)) {
       std::vector<std::string> files;
-      for (auto it = fs::recursive_directory_iterator(input, fs::directory_options::skip_permission_denied, ec);
+      for (auto it = fs::recursive_directory_iterator(
+               input, fs::directory_options::skip_permission_denied, ec);
            !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".asl") files.push_back(it->path().string());
+        if (it->is_regular_file(ec) && it->path().extension() == ".asl")
+          files.push_back(it->path().string());
       std::sort(files.begin(), files.end());
       const int before = totals.passed + totals.failed;
       for (const std::string& f : files) {
@@ -318,7 +336,8 @@ int run(const TestOptions& options) {
         if (totals.interrupted) break;
       }
       if (totals.passed + totals.failed == before && !totals.interrupted) {
-        std::fprintf(stderr, "teamd test: no test plans in any .asl file under %s\n", input.c_str());
+        std::fprintf(stderr, "teamd test: no test plans in any .asl file under %s\n",
+                     input.c_str());
         totals.bad_input = true;
       }
     } else if (fs::is_regular_file(input, ec)) {

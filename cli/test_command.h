@@ -12,9 +12,9 @@ struct TestOptions {
   std::vector<std::string> inputs;  // .asl files and folders searched for them
   double timeout_ms = 5000;         // per test, unless its plan says @[test, timeout(MS)]
   double speed = 1;
-  std::string junit;                // a JUnit XML report to write, when not empty
-  std::string message_faults;       // for every test without its own @[test, message_faults("...")]
-  bool verbose = false;             // the agents' log on stderr
+  std::string junit;           // a JUnit XML report to write, when not empty
+  std::string message_faults;  // for every test without its own @[test, message_faults("...")]
+  bool verbose = false;        // the agents' log on stderr
 };
 
 // Prints one line per test and `N passed, N failed`; returns 0 when every test passed,

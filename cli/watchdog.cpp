@@ -24,7 +24,9 @@ std::size_t resident_mib() {
 
 std::size_t default_max_memory_mib() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-  const std::size_t total = pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) >> 20 : 0;
+  const std::size_t total =
+      pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) >> 20
+                            : 0;
   const std::size_t three_quarters = total / 4 * 3;
   return three_quarters > 0 && three_quarters < 8192 ? three_quarters : 8192;
 }
@@ -51,7 +53,9 @@ void Watchdog::loop() {
     Runtime* runtime = runtime_.load();
     const auto now = std::chrono::steady_clock::now();
     if (!runtime && max_time_s_ > 0 && now - start > std::chrono::duration<double>(max_time_s_)) {
-      std::fprintf(stderr, "teamd: --max-time of %g s reached while loading the project, stopping\n", max_time_s_);
+      std::fprintf(stderr,
+                   "teamd: --max-time of %g s reached while loading the project, stopping\n",
+                   max_time_s_);
       std::fflush(stdout);
       std::_Exit(124);
     }
@@ -59,14 +63,18 @@ void Watchdog::loop() {
     const std::size_t resident = resident_mib();
     if (resident <= max_memory_mib_) continue;
     if (!runtime) {
-      std::fprintf(stderr, "teamd: memory budget of %zu MiB exceeded while loading (resident %zu MiB), "
-                   "stopping (--max-memory)\n", max_memory_mib_, resident);
+      std::fprintf(stderr,
+                   "teamd: memory budget of %zu MiB exceeded while loading (resident %zu MiB), "
+                   "stopping (--max-memory)\n",
+                   max_memory_mib_, resident);
       std::fflush(stdout);
       std::_Exit(memory_exit_status);
     }
     if (stopped_at == std::chrono::steady_clock::time_point{}) {
-      std::fprintf(stderr, "teamd: memory budget of %zu MiB exceeded (resident %zu MiB), stopping the MAS "
-                   "(--max-memory)\n", max_memory_mib_, resident);
+      std::fprintf(stderr,
+                   "teamd: memory budget of %zu MiB exceeded (resident %zu MiB), stopping the MAS "
+                   "(--max-memory)\n",
+                   max_memory_mib_, resident);
       stopped_at = now;
       runtime->stop(memory_exit_status);
     } else if (now - stopped_at > std::chrono::seconds(3)) {

@@ -10,11 +10,11 @@
 #include "agent/agent.h"
 #include "agent/plan_text.h"
 #include "program/plan_as_term.h"
+#include "protocol/legacy_profile.h"
+#include "protocol/teamd_profile.h"
 #include "stdlib/stdlib.h"
 #include "syntax/parse.h"
 #include "terms/term_print.h"
-#include "protocol/legacy_profile.h"
-#include "protocol/teamd_profile.h"
 #include "wire/message_codec.h"
 #include "wire/mutf8.h"
 #include "wire/packet.h"
@@ -28,8 +28,8 @@ namespace {
   std::fflush(stderr);
   std::abort();
 }
-#define FUZZ_CHECK(cond, detail) \
-  do {                           \
+#define FUZZ_CHECK(cond, detail)        \
+  do {                                  \
     if (!(cond)) broken(#cond, detail); \
   } while (0)
 
@@ -49,7 +49,8 @@ class NullHost final : public AgentHost {
     done(ActionOutcome{false, "no environment", Term()});
   }
   void stop_mas(int) override {}
-  Expected<std::string> create_agent(const std::string&, const std::string&, const Agent&) override {
+  Expected<std::string> create_agent(const std::string&, const std::string&,
+                                     const Agent&) override {
     return Error{"no agent creation while fuzzing"};
   }
   bool kill_agent(const std::string&) override { return false; }
@@ -86,9 +87,9 @@ const AgentProgram& receiver_program() {
   return program;
 }
 
-constexpr std::string_view performatives[] = {"tell",   "untell",   "achieve",   "unachieve",
-                                              "askOne", "askAll",   "tellHow",   "untellHow",
-                                              "askHow", "signal",   "bogus"};
+constexpr std::string_view performatives[] = {"tell",   "untell", "achieve", "unachieve",
+                                              "askOne", "askAll", "tellHow", "untellHow",
+                                              "askHow", "signal", "bogus"};
 
 }  // namespace
 
@@ -97,7 +98,8 @@ void asl(const std::uint8_t* data, std::size_t size) {
   options.warn_singletons = true;
   auto parsed = parse_agent_text(as_text(data, size), "/nonexistent/fuzz.asl", options);
   if (parsed.ok()) {
-    // Every plan of a program without errors prints as text that parses again (askHow and listings rely on it).
+    // Every plan of a program without errors prints as text that parses again (askHow and listings
+    // rely on it).
     for (const PlanPtr& plan : parsed.value->plans) {
       const std::string text = plan_to_string(*plan);
       FUZZ_CHECK(parse_plan(text).ok(), text);
@@ -148,7 +150,8 @@ void mutf8(const std::uint8_t* data, std::size_t size) {
     // Strict decoding: what is accepted is exactly what writeUTF writes.
     std::vector<std::uint8_t> out;
     FUZZ_CHECK(nxt::write_utf(*text, out).ok(), *text);
-    FUZZ_CHECK(out.size() == size + 2 && std::equal(body.begin(), body.end(), out.begin() + 2), *text);
+    FUZZ_CHECK(out.size() == size + 2 && std::equal(body.begin(), body.end(), out.begin() + 2),
+               *text);
     std::vector<std::uint8_t> out16;
     FUZZ_CHECK(nxt::write_utf16(*utf16, out16).ok(), *text);
     FUZZ_CHECK(out16 == out, *text);

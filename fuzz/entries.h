@@ -17,13 +17,13 @@ struct Target {
   Entry entry;
 };
 
-void asl(const std::uint8_t* data, std::size_t size);            // parse_agent_text
-void mas2j(const std::uint8_t* data, std::size_t size);          // parse_mas2j_text
-void packet(const std::uint8_t* data, std::size_t size);         // PacketDecoder, MessageDecoder
-void mutf8(const std::uint8_t* data, std::size_t size);          // modified UTF-8 decoding
-void teamd_profile(const std::uint8_t* data, std::size_t size);  // parse_pc/robot_message
-void legacy_profile(const std::uint8_t* data, std::size_t size); // parse_legacy_*
-void message(const std::uint8_t* data, std::size_t size);        // message contents, tellHow
+void asl(const std::uint8_t* data, std::size_t size);             // parse_agent_text
+void mas2j(const std::uint8_t* data, std::size_t size);           // parse_mas2j_text
+void packet(const std::uint8_t* data, std::size_t size);          // PacketDecoder, MessageDecoder
+void mutf8(const std::uint8_t* data, std::size_t size);           // modified UTF-8 decoding
+void teamd_profile(const std::uint8_t* data, std::size_t size);   // parse_pc/robot_message
+void legacy_profile(const std::uint8_t* data, std::size_t size);  // parse_legacy_*
+void message(const std::uint8_t* data, std::size_t size);         // message contents, tellHow
 
 const std::vector<Target>& targets();
 

@@ -3,16 +3,15 @@
 // JSON snapshots of the MAS, minds, the team and the robots; controls with --inspect-control.
 #pragma once
 
+#include <teamd/expected.h>
+#include <teamd/robot_status.h>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <teamd/expected.h>
-
-#include <teamd/robot_status.h>
 
 namespace teamd {
 class Runtime;
@@ -54,7 +53,7 @@ class InspectorServer {
   // Binds and listens. Refused: a non-loopback host without a token; a port in use.
   Expected<bool> start();
   std::uint16_t port() const;
-  std::string url() const;  // http://HOST:PORT/ (with ?token=T)
+  std::string url() const;                   // http://HOST:PORT/ (with ?token=T)
   std::vector<ClientStats> clients() const;  // any thread
   // After Runtime::run() has returned: tells the connected pages how the MAS ended (its exit
   // status) and gives their sockets up to `linger_ms` to take it.

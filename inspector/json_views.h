@@ -2,14 +2,13 @@
 // history and robots, from the snapshot values of teamd/inspection.h and robot_status.h.
 #pragma once
 
+#include <teamd/inspection.h>
+#include <teamd/robot_status.h>
+
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <teamd/inspection.h>
-
-#include <teamd/robot_status.h>
 
 namespace teamd::inspector {
 

@@ -39,8 +39,8 @@ struct TaskState {
   std::vector<std::string> team, actions, impossible;
   std::map<std::pair<std::string, std::string>, std::string> outcomes;  // (action, item) -> value
   std::map<std::pair<std::string, std::string>, std::string> claims;    // (action, item) -> holder
-  std::set<std::pair<std::string, std::string>> exhausted;             // (action, member)
-  std::vector<std::pair<std::string, std::string>> lost;               // (agent, why)
+  std::set<std::pair<std::string, std::string>> exhausted;              // (action, member)
+  std::vector<std::pair<std::string, std::string>> lost;                // (agent, why)
   std::set<std::string> members_seen;  // the agents whose minds know the task
 };
 
@@ -50,7 +50,8 @@ const std::vector<std::string>* team_args(const inspect::BeliefView& b, const ch
 
 }  // namespace
 
-void TeamTracker::note(double ms, const std::string& task, const std::string& kind, const std::string& text) {
+void TeamTracker::note(double ms, const std::string& task, const std::string& kind,
+                       const std::string& text) {
   timeline_.push_back({{"ms", ms}, {"task", task}, {"kind", kind}, {"text", text}});
   if (timeline_.size() > max_timeline) timeline_.erase(timeline_.begin());
 }
@@ -84,7 +85,8 @@ json TeamTracker::update(const std::vector<inspect::MindSnapshot>& minds, double
       TaskState& t = it->second;
       const bool from_initiator = mind.agent == t.initiator;
       if (b.key == "outcome/4") t.outcomes[{a[1], a[2]}] = a[3];
-      if (b.key == "claimed/4" && (from_initiator || !t.claims.count({a[1], a[2]}))) t.claims[{a[1], a[2]}] = a[3];
+      if (b.key == "claimed/4" && (from_initiator || !t.claims.count({a[1], a[2]})))
+        t.claims[{a[1], a[2]}] = a[3];
       if (b.key == "exhausted/3") t.exhausted.insert({a[1], a[2]});
       if (b.key == "task_status/2" && (from_initiator || t.status.empty())) t.status = a[1];
       if (b.key == "lost/3" && from_initiator) t.lost.push_back({a[1], a[2]});
@@ -118,17 +120,30 @@ json TeamTracker::update(const std::vector<inspect::MindSnapshot>& minds, double
     std::vector<std::string> items;
     for (const auto& [key, value] : t.outcomes) {
       outcomes.push_back({{"action", key.first}, {"item", key.second}, {"value", value}});
-      if (std::find(items.begin(), items.end(), key.second) == items.end()) items.push_back(key.second);
+      if (std::find(items.begin(), items.end(), key.second) == items.end())
+        items.push_back(key.second);
     }
     for (const auto& [key, holder] : t.claims)
       claims.push_back({{"action", key.first}, {"item", key.second}, {"holder", holder}});
-    for (const auto& [action, member] : t.exhausted) exhausted.push_back({{"action", action}, {"member", member}});
-    out.push_back({{"task", name}, {"plan", t.plan}, {"actions", t.actions}, {"initiator", t.initiator},
-                   {"team", t.team}, {"status", t.status}, {"items", items}, {"outcomes", std::move(outcomes)},
-                   {"claims", std::move(claims)}, {"exhausted", std::move(exhausted)}, {"lost", std::move(lost)},
+    for (const auto& [action, member] : t.exhausted)
+      exhausted.push_back({{"action", action}, {"member", member}});
+    out.push_back({{"task", name},
+                   {"plan", t.plan},
+                   {"actions", t.actions},
+                   {"initiator", t.initiator},
+                   {"team", t.team},
+                   {"status", t.status},
+                   {"items", items},
+                   {"outcomes", std::move(outcomes)},
+                   {"claims", std::move(claims)},
+                   {"exhausted", std::move(exhausted)},
+                   {"lost", std::move(lost)},
                    {"impossible", t.impossible}});
   }
-  return {{"type", "team"}, {"mission_ms", mission_ms}, {"tasks", std::move(out)}, {"timeline", timeline_}};
+  return {{"type", "team"},
+          {"mission_ms", mission_ms},
+          {"tasks", std::move(out)},
+          {"timeline", timeline_}};
 }
 
 }  // namespace teamd::inspector

@@ -3,13 +3,13 @@
 // formations, repairs, losses and ends as the inspector saw them happen.
 #pragma once
 
+#include <teamd/inspection.h>
+
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <teamd/inspection.h>
 
 namespace teamd::inspector {
 

@@ -6,7 +6,8 @@ namespace teamd::inspector {
 namespace beast = boost::beast;
 namespace websocket = beast::websocket;
 
-WsClient::WsClient(boost::asio::ip::tcp::socket socket, std::function<void(WsClient&, const std::string&)> on_message)
+WsClient::WsClient(boost::asio::ip::tcp::socket socket,
+                   std::function<void(WsClient&, const std::string&)> on_message)
     : ws_(std::move(socket)), on_message_(std::move(on_message)) {}
 
 void WsClient::accept(beast::http::request<beast::http::string_body> request) {
@@ -79,17 +80,18 @@ void WsClient::write_next() {
   pending_bytes_ += writing_.size();
   busy_ = true;
   ws_.text(true);
-  ws_.async_write(boost::asio::buffer(writing_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-    self->busy_ = false;
-    self->pending_bytes_ -= self->writing_.size();
-    std::string().swap(self->writing_);
-    if (ec) {
-      self->open_ = false;
-      return;
-    }
-    ++self->sent_;
-    self->write_next();
-  });
+  ws_.async_write(boost::asio::buffer(writing_),
+                  [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                    self->busy_ = false;
+                    self->pending_bytes_ -= self->writing_.size();
+                    std::string().swap(self->writing_);
+                    if (ec) {
+                      self->open_ = false;
+                      return;
+                    }
+                    ++self->sent_;
+                    self->write_next();
+                  });
 }
 
 void WsClient::close() {
@@ -100,6 +102,8 @@ void WsClient::close() {
   beast::get_lowest_layer(ws_).socket().close(ec);
 }
 
-ClientStats WsClient::stats() const { return {pending_bytes_.load(), sent_.load(), coalesced_.load()}; }
+ClientStats WsClient::stats() const {
+  return {pending_bytes_.load(), sent_.load(), coalesced_.load()};
+}
 
 }  // namespace teamd::inspector

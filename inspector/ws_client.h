@@ -23,7 +23,8 @@ namespace teamd::inspector {
 class WsClient : public std::enable_shared_from_this<WsClient> {
  public:
   // `on_message` gets each text the browser sends.
-  WsClient(boost::asio::ip::tcp::socket socket, std::function<void(WsClient&, const std::string&)> on_message);
+  WsClient(boost::asio::ip::tcp::socket socket,
+           std::function<void(WsClient&, const std::string&)> on_message);
   void accept(boost::beast::http::request<boost::beast::http::string_body> request);
 
   // Replaces what waits under `kind` (and writes it when nothing is being written).

@@ -13,14 +13,17 @@ int jason_compare(const Term& a, const Term& b) { return compare_in_jason_order(
 // Java's TreeSet of the items: sorted in Jason's order, the first of each equal run kept.
 std::vector<Term> jason_set(const std::vector<Term>& items) {
   std::vector<Term> out = items;
-  std::stable_sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return jason_compare(a, b) < 0; });
-  out.erase(std::unique(out.begin(), out.end(), [](const Term& a, const Term& b) { return jason_compare(a, b) == 0; }),
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Term& a, const Term& b) { return jason_compare(a, b) < 0; });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const Term& a, const Term& b) { return jason_compare(a, b) == 0; }),
             out.end());
   return out;
 }
 
 bool contains(const std::vector<Term>& set, const Term& t) {
-  return std::any_of(set.begin(), set.end(), [&](const Term& x) { return jason_compare(x, t) == 0; });
+  return std::any_of(set.begin(), set.end(),
+                     [&](const Term& x) { return jason_compare(x, t) == 0; });
 }
 
 std::vector<Term> intersection(const std::vector<Term>& a, const std::vector<Term>& b) {
@@ -33,8 +36,9 @@ std::vector<Term> intersection(const std::vector<Term>& a, const std::vector<Ter
 // Offers merged per agent, restricted to the missing requirements, empty ones dropped,
 // sorted by agent.
 std::vector<Offer> normalise(const std::vector<Term>& missing, std::vector<Offer> offers) {
-  std::stable_sort(offers.begin(), offers.end(),
-                   [](const Offer& a, const Offer& b) { return jason_compare(a.agent, b.agent) < 0; });
+  std::stable_sort(offers.begin(), offers.end(), [](const Offer& a, const Offer& b) {
+    return jason_compare(a.agent, b.agent) < 0;
+  });
   std::vector<Offer> merged;
   for (Offer& o : offers) {
     if (!merged.empty() && jason_compare(merged.back().agent, o.agent) == 0) {
@@ -64,7 +68,8 @@ struct Need {
 std::optional<Need> as_counted(const Term& t) {
   const Term* name = nullptr;
   const Term* k = nullptr;
-  if (t.is_structure() && t.arity() == 2 && atom_name(t.functor()) == "count") name = &t.arg(0), k = &t.arg(1);
+  if (t.is_structure() && t.arity() == 2 && atom_name(t.functor()) == "count")
+    name = &t.arg(0), k = &t.arg(1);
   if (name == nullptr || !k->is_number() || k->number_value() < 1) return std::nullopt;
   return Need{*name, static_cast<std::size_t>(k->number_value())};
 }
@@ -125,7 +130,9 @@ std::optional<std::vector<std::size_t>> first_cover_of_size(const std::vector<Ne
 std::optional<std::vector<Offer>> greedy(std::vector<Need> left, const std::vector<Offer>& offers) {
   std::vector<bool> used(offers.size(), false);
   std::vector<std::size_t> picked;
-  auto open = [&] { return std::any_of(left.begin(), left.end(), [](const Need& n) { return n.count > 0; }); };
+  auto open = [&] {
+    return std::any_of(left.begin(), left.end(), [](const Need& n) { return n.count > 0; });
+  };
   while (open()) {
     std::size_t best = offers.size(), best_gain = 0;
     for (std::size_t i = 0; i < offers.size(); ++i) {
@@ -163,8 +170,8 @@ std::vector<Term> missing(const std::vector<Term>& required, const std::vector<T
   return out;
 }
 
-std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs, std::vector<Offer> offers,
-                                        CoverPolicy policy) {
+std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs,
+                                        std::vector<Offer> offers, CoverPolicy policy) {
   const std::vector<Need> need = needs_of(missing_reqs);
   if (need.empty()) return std::vector<Offer>{};
   std::vector<Offer> usable = normalise(names_of(need), std::move(offers));
@@ -185,7 +192,8 @@ std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs, s
       std::vector<const Offer*> chosen(k);
       while (true) {
         double cost = 0;
-        for (std::size_t i = 0; i < k; ++i) chosen[i] = &usable[idx[i]], cost += usable[idx[i]].cost;
+        for (std::size_t i = 0; i < k; ++i)
+          chosen[i] = &usable[idx[i]], cost += usable[idx[i]].cost;
         if ((!best || cost < best_cost) && covers(need, chosen)) best = idx, best_cost = cost;
         std::size_t i = k;
         while (i > 0 && idx[i - 1] == n - k + (i - 1)) --i;
@@ -215,21 +223,31 @@ std::optional<std::vector<Offer>> cover(const std::vector<Term>& missing_reqs, s
 namespace {
 
 ActionResult missing_action(ActionCall& call) {
-  if (auto error = ActionResult::check_arity(call, "teamwork.missing", 3, 3)) return std::move(*error);
+  if (auto error = ActionResult::check_arity(call, "teamwork.missing", 3, 3))
+    return std::move(*error);
   const Term required = call.arg(0);
   const Term available = call.arg(1);
-  if (!required.is_list()) return ActionResult::wrong_argument("teamwork.missing", "the required requirements must be a list");
-  if (!available.is_list()) return ActionResult::wrong_argument("teamwork.missing", "the available requirements must be a list");
-  return ActionResult::truth(
-      call.unify_arg(2, Term::list(teamwork::missing(list_items(required), list_items(available)))));
+  if (!required.is_list())
+    return ActionResult::wrong_argument("teamwork.missing",
+                                        "the required requirements must be a list");
+  if (!available.is_list())
+    return ActionResult::wrong_argument("teamwork.missing",
+                                        "the available requirements must be a list");
+  return ActionResult::truth(call.unify_arg(
+      2, Term::list(teamwork::missing(list_items(required), list_items(available)))));
 }
 
 ActionResult cover_action(ActionCall& call) {
-  if (auto error = ActionResult::check_arity(call, "teamwork.cover", 3, 4)) return std::move(*error);
+  if (auto error = ActionResult::check_arity(call, "teamwork.cover", 3, 4))
+    return std::move(*error);
   const Term missing = call.arg(0);
   const Term offers = call.arg(1);
-  if (!missing.is_list()) return ActionResult::wrong_argument("teamwork.cover", "the missing requirements must be a list");
-  if (!offers.is_list()) return ActionResult::wrong_argument("teamwork.cover", "the offers must be a list of [Agent, Provides]");
+  if (!missing.is_list())
+    return ActionResult::wrong_argument("teamwork.cover",
+                                        "the missing requirements must be a list");
+  if (!offers.is_list())
+    return ActionResult::wrong_argument("teamwork.cover",
+                                        "the offers must be a list of [Agent, Provides]");
   teamwork::CoverPolicy policy = teamwork::CoverPolicy::minimal;
   if (call.arity() == 4) {
     const Term p = call.arg(3);
@@ -238,28 +256,35 @@ ActionResult cover_action(ActionCall& call) {
     } else if (p.is_atom() && atom_name(p.atom_id()) == "cheapest") {
       policy = teamwork::CoverPolicy::cheapest;
     } else if (!(p.is_atom() && atom_name(p.atom_id()) == "minimal")) {
-      return ActionResult::wrong_argument("teamwork.cover", "the policy must be minimal, all or cheapest, got " + to_string(p));
+      return ActionResult::wrong_argument(
+          "teamwork.cover", "the policy must be minimal, all or cheapest, got " + to_string(p));
     }
   }
   std::vector<teamwork::Offer> list;
   for (const Term& o : list_items(offers)) {
     std::vector<Term> pair = o.is_list() ? list_items(o) : std::vector<Term>{};
-    if (pair.size() < 2 || pair.size() > 3 || !pair[1].is_list() || (pair.size() == 3 && !pair[2].is_number()))
+    if (pair.size() < 2 || pair.size() > 3 || !pair[1].is_list() ||
+        (pair.size() == 3 && !pair[2].is_number()))
       return ActionResult::wrong_argument(
-          "teamwork.cover", "an offer must be [Agent, Provides] or [Agent, Provides, Cost], got " + to_string(o));
+          "teamwork.cover",
+          "an offer must be [Agent, Provides] or [Agent, Provides, Cost], got " + to_string(o));
     list.push_back({pair[0], list_items(pair[1]), pair.size() == 3 ? pair[2].number_value() : 0.0});
   }
   auto team = teamwork::cover(list_items(missing), std::move(list), policy);
   if (!team) return ActionResult::fail();
   std::vector<Term> members;
-  for (const teamwork::Offer& m : *team) members.push_back(Term::list({m.agent, Term::list(m.provides)}));
+  for (const teamwork::Offer& m : *team)
+    members.push_back(Term::list({m.agent, Term::list(m.provides)}));
   return ActionResult::truth(call.unify_arg(2, Term::list(members)));
 }
 
 ActionResult mission_ms_action(ActionCall& call) {
-  if (auto error = ActionResult::check_arity(call, "teamwork.mission_ms", 2, 2)) return std::move(*error);
+  if (auto error = ActionResult::check_arity(call, "teamwork.mission_ms", 2, 2))
+    return std::move(*error);
   const Term real = call.arg(0);
-  if (!real.is_number()) return ActionResult::wrong_argument("teamwork.mission_ms", "the real time must be a number of ms");
+  if (!real.is_number())
+    return ActionResult::wrong_argument("teamwork.mission_ms",
+                                        "the real time must be a number of ms");
   const double mission = real.number_value() * call.clock().speed();
   return ActionResult::truth(call.unify_arg(1, Term::number(mission)));
 }

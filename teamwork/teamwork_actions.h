@@ -24,12 +24,12 @@
 // are not registered. Thread-safe: the actions are pure functions of their arguments.
 #pragma once
 
-#include <optional>
-#include <vector>
-
 #include <teamd/internal_actions.h>
 #include <teamd/teamwork.h>  // register_teamwork_actions
 #include <teamd/term.h>
+
+#include <optional>
+#include <vector>
 
 namespace teamd {
 namespace teamwork {

@@ -30,7 +30,8 @@ inline constexpr double sanitizer_slowdown = 8;  // TSan: 5-15x on these suites
 #elif defined(TEAMD_UNDER_ASAN)
 inline constexpr double sanitizer_slowdown = 2;
 #elif defined(TEAMD_UNDER_EMULATOR)
-inline constexpr double sanitizer_slowdown = 4;  // a cross build's tests under qemu-user (scripts/cross)
+inline constexpr double sanitizer_slowdown =
+    4;  // a cross build's tests under qemu-user (scripts/cross)
 #else
 inline constexpr double sanitizer_slowdown = 1;
 #endif

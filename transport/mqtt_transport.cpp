@@ -5,12 +5,13 @@
 #include "mqtt_transport.h"
 
 #include <mosquitto.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -18,7 +19,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include "reliable_streams.h"
 
@@ -52,7 +52,8 @@ std::string join_with(const std::vector<std::string>& items, char by) {
 // Grows with each start: microseconds since the epoch, then the process id.
 std::string new_incarnation() {
   const auto us = std::chrono::duration_cast<std::chrono::microseconds>(
-                      std::chrono::system_clock::now().time_since_epoch()).count();
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
   return std::to_string(us) + std::to_string(1000000 + ::getpid() % 1000000);
 }
 
@@ -79,7 +80,9 @@ class MqttTransport final : public Transport {
     if (!mosq_) return Error{"cannot create an MQTT client"};
     mosquitto_int_option(mosq_, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
     mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
-    mosquitto_connect_callback_set(mosq_, [](mosquitto*, void* self, int rc) { static_cast<MqttTransport*>(self)->connected(rc); });
+    mosquitto_connect_callback_set(mosq_, [](mosquitto*, void* self, int rc) {
+      static_cast<MqttTransport*>(self)->connected(rc);
+    });
     mosquitto_disconnect_callback_set(mosq_, [](mosquitto*, void* self, int rc) {
       static_cast<MqttTransport*>(self)->disconnected(rc);
     });
@@ -90,43 +93,50 @@ class MqttTransport final : public Transport {
       static_cast<MqttTransport*>(self)->published(mid);
     });
     const std::string will = "down " + incarnation_;
-    if (mosquitto_will_set(mosq_, status_topic(options_.mas, host_).c_str(), static_cast<int>(will.size()),
-                           will.data(), 1, true) != MOSQ_ERR_SUCCESS)
+    if (mosquitto_will_set(mosq_, status_topic(options_.mas, host_).c_str(),
+                           static_cast<int>(will.size()), will.data(), 1, true) != MOSQ_ERR_SUCCESS)
       return Error{"cannot set the MQTT will"};
     if (!options_.username.empty() &&
-        mosquitto_username_pw_set(mosq_, options_.username.c_str(),
-                                  options_.password.empty() ? nullptr : options_.password.c_str()) != MOSQ_ERR_SUCCESS)
+        mosquitto_username_pw_set(
+            mosq_, options_.username.c_str(),
+            options_.password.empty() ? nullptr : options_.password.c_str()) != MOSQ_ERR_SUCCESS)
       return Error{"cannot set the MQTT username"};
     if (address->tls || !options_.cafile.empty() || !options_.capath.empty()) {
       auto opt = [](const std::string& s) { return s.empty() ? nullptr : s.c_str(); };
-      const int rc = mosquitto_tls_set(mosq_, opt(options_.cafile), opt(options_.capath), opt(options_.certfile),
-                                       opt(options_.keyfile), nullptr);
+      const int rc = mosquitto_tls_set(mosq_, opt(options_.cafile), opt(options_.capath),
+                                       opt(options_.certfile), opt(options_.keyfile), nullptr);
       if (rc != MOSQ_ERR_SUCCESS) return Error{std::string("MQTT TLS: ") + mosquitto_strerror(rc)};
     }
     mosquitto_reconnect_delay_set(mosq_, 1, 2, false);
     // A broker not listening yet: tried again until the timeout (libmosquitto's thread
     // reconnects only once a first connection was made).
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.connect_timeout_ms);
+    const auto give_up =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.connect_timeout_ms);
     int rc = MOSQ_ERR_ERRNO;
     for (;;) {
-      rc = mosquitto_connect_async(mosq_, address->host.c_str(), address->port, std::max(5, options_.keepalive_s));
+      rc = mosquitto_connect_async(mosq_, address->host.c_str(), address->port,
+                                   std::max(5, options_.keepalive_s));
       if (rc != MOSQ_ERR_ERRNO || std::chrono::steady_clock::now() >= give_up) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
     if (rc != MOSQ_ERR_SUCCESS)
-      return Error{"cannot connect to the MQTT broker " + options_.broker + ": " +
-                   (rc == MOSQ_ERR_ERRNO ? std::string(std::strerror(errno)) : mosquitto_strerror(rc))};
-    if (mosquitto_loop_start(mosq_) != MOSQ_ERR_SUCCESS) return Error{"cannot start the MQTT client's thread"};
+      return Error{
+          "cannot connect to the MQTT broker " + options_.broker + ": " +
+          (rc == MOSQ_ERR_ERRNO ? std::string(std::strerror(errno)) : mosquitto_strerror(rc))};
+    if (mosquitto_loop_start(mosq_) != MOSQ_ERR_SUCCESS)
+      return Error{"cannot start the MQTT client's thread"};
     loop_started_ = true;
     resender_ = std::thread([this] { resend_loop(); });
     std::unique_lock lock(mutex_);
-    const bool answered = changed_.wait_for(lock, std::chrono::milliseconds(options_.connect_timeout_ms),
-                                            [&] { return ever_connected_ || refused_; });
+    const bool answered =
+        changed_.wait_for(lock, std::chrono::milliseconds(options_.connect_timeout_ms),
+                          [&] { return ever_connected_ || refused_; });
     if (refused_)  // the broker's CONNACK said no: credentials, ACL or protocol
-      return Error{"the MQTT broker " + options_.broker + " refused host " + host_ + " (" + last_problem_ + ")"};
-    if (!answered)
-      return Error{"cannot connect to the MQTT broker " + options_.broker + " as host " + host_ + " (" +
+      return Error{"the MQTT broker " + options_.broker + " refused host " + host_ + " (" +
                    last_problem_ + ")"};
+    if (!answered)
+      return Error{"cannot connect to the MQTT broker " + options_.broker + " as host " + host_ +
+                   " (" + last_problem_ + ")"};
     return true;
   }
 
@@ -144,7 +154,8 @@ class MqttTransport final : public Transport {
       return Error{"host " + envelope.to_host + " is not up"};
     const std::string sender = envelope.sender.empty() ? "~" + host_ : envelope.sender;
     const std::string topic = inbox_topic(options_.mas, envelope.to_host, sender);
-    const std::string payload = it->second.add(host_, incarnation_, topic, encode(envelope), std::chrono::steady_clock::now());
+    const std::string payload = it->second.add(host_, incarnation_, topic, encode(envelope),
+                                               std::chrono::steady_clock::now());
     if (connected_) publish_locked(topic, payload, 1, false);
     return true;
   }
@@ -159,7 +170,8 @@ class MqttTransport final : public Transport {
         return true;
       });
       if (connected_) {
-        const int mid = publish_status_locked("ended " + incarnation_ + " " + std::to_string(status));
+        const int mid =
+            publish_status_locked("ended " + incarnation_ + " " + std::to_string(status));
         changed_.wait_for(lock, std::chrono::milliseconds(flush_ms > 0 ? 1000 : 0),
                           [&] { return !connected_ || acknowledged_mids_.count(mid); });
       }
@@ -175,7 +187,8 @@ class MqttTransport final : public Transport {
  private:
   int publish_locked(const std::string& topic, const std::string& payload, int qos, bool retain) {
     int mid = 0;
-    mosquitto_publish(mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()), payload.data(), qos, retain);
+    mosquitto_publish(mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()), payload.data(),
+                      qos, retain);
     return mid;
   }
   int publish_status_locked(const std::string& status) {
@@ -199,7 +212,8 @@ class MqttTransport final : public Transport {
     connected_ = true;
     if (ever_connected_)  // a reconnection: every host up must announce itself again
       for (const std::string& h : peers_up_)
-        unconfirmed_[h] = std::chrono::steady_clock::now() + std::chrono::milliseconds(kReannounceMs);
+        unconfirmed_[h] =
+            std::chrono::steady_clock::now() + std::chrono::milliseconds(kReannounceMs);
     ever_connected_ = true;
     publish_status_locked("up " + incarnation_ + " " + join_with(agents_, ','));
     resend_all_ = true;  // what the broker may not have: again, now
@@ -223,13 +237,16 @@ class MqttTransport final : public Transport {
 
   void message(const mosquitto_message* m) {
     const std::string topic = m->topic;
-    const std::string payload(static_cast<const char*>(m->payload), static_cast<std::size_t>(m->payloadlen));
+    const std::string payload(static_cast<const char*>(m->payload),
+                              static_cast<std::size_t>(m->payloadlen));
     const std::string prefix = "teamd/" + options_.mas + "/";
     if (topic.rfind(prefix, 0) != 0) return;
     const std::vector<std::string> parts = split_on(topic.substr(prefix.size()), '/');
     if (parts.size() == 2 && parts[0] == "status") return status(parts[1], payload);
-    if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "in") return inbox(parts[3], payload);
-    if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "ack") return ack(parts[3], payload);
+    if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "in")
+      return inbox(parts[3], payload);
+    if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "ack")
+      return ack(parts[3], payload);
   }
 
   void status(const std::string& host, const std::string& payload) {
@@ -254,7 +271,8 @@ class MqttTransport final : public Transport {
     } else if (words[0] == "down") {
       // A will: believed after a grace, unless this host's own connection drops meanwhile
       // (a broker that shuts down sends its clients' wills as it closes them).
-      pending_down_[host] = std::chrono::steady_clock::now() + std::chrono::milliseconds(kWillGraceMs);
+      pending_down_[host] =
+          std::chrono::steady_clock::now() + std::chrono::milliseconds(kWillGraceMs);
       return;
     } else {
       peers_up_.erase(host);
@@ -274,13 +292,19 @@ class MqttTransport final : public Transport {
   // host reconnected (they went while the broker was away).
   void check_presence_locked(std::chrono::steady_clock::time_point now) {
     for (auto it = pending_down_.begin(); it != pending_down_.end();) {
-      if (it->second > now) { ++it; continue; }
+      if (it->second > now) {
+        ++it;
+        continue;
+      }
       const std::string host = it->first;
       it = pending_down_.erase(it);
       gone_locked(host);
     }
     for (auto it = unconfirmed_.begin(); it != unconfirmed_.end();) {
-      if (it->second > now) { ++it; continue; }
+      if (it->second > now) {
+        ++it;
+        continue;
+      }
       const std::string host = it->first;
       it = unconfirmed_.erase(it);
       if (peers_up_.count(host)) gone_locked(host);
@@ -293,13 +317,17 @@ class MqttTransport final : public Transport {
     std::vector<Envelope> deliver;
     {
       std::lock_guard lock(mutex_);
-      if (closed_ || s->to_incarnation != incarnation_) return;  // for a process of this host that ended
+      if (closed_ || s->to_incarnation != incarnation_)
+        return;  // for a process of this host that ended
       Inbox& in = inboxes_[s->from_host];
       for (std::string& body : in.accept(*s)) {
         auto e = decode(body);
         // The topic names the sender the broker let publish (its ACL); the envelope must agree.
-        const std::string expected = e && e->sender.empty() ? "~" + s->from_host : e ? e->sender : "";
-        if (e && expected == sender && e->from_host == s->from_host && e->to_host == host_) deliver.push_back(std::move(*e));
+        const std::string expected = e && e->sender.empty() ? "~" + s->from_host
+                                     : e                    ? e->sender
+                                                            : "";
+        if (e && expected == sender && e->from_host == s->from_host && e->to_host == host_)
+          deliver.push_back(std::move(*e));
       }
       // Acknowledged with the next tick of the re-sender (one acknowledgement for many), or
       // at once after many.
@@ -316,7 +344,8 @@ class MqttTransport final : public Transport {
     int unsent = 0;
   };
   void publish_ack_locked(const std::string& to, AckDue& due) {
-    const std::string ack = incarnation_ + " " + due.incarnation + " " + std::to_string(due.delivered);
+    const std::string ack =
+        incarnation_ + " " + due.incarnation + " " + std::to_string(due.delivered);
     publish_locked(ack_topic(options_.mas, to, host_), ack, 0, false);
     due.unsent = 0;
   }
@@ -342,11 +371,13 @@ class MqttTransport final : public Transport {
       check_presence_locked(now);
       for (auto& [h, due] : acks_due_)
         if (due.unsent > 0) publish_ack_locked(h, due);
-      const auto older = resend_all_ ? now : now - std::chrono::milliseconds(options_.retransmit_ms);
+      const auto older =
+          resend_all_ ? now : now - std::chrono::milliseconds(options_.retransmit_ms);
       resend_all_ = false;
       for (auto& [h, box] : outboxes_) {
         if (!peers_up_.count(h)) continue;
-        for (const Outbox::Pending* p : box.due(older, now)) publish_locked(p->topic, p->payload, 1, false);
+        for (const Outbox::Pending* p : box.due(older, now))
+          publish_locked(p->topic, p->payload, 1, false);
       }
     }
   }
@@ -359,7 +390,8 @@ class MqttTransport final : public Transport {
   bool loop_started_ = false;
   std::mutex mutex_;
   std::condition_variable changed_;
-  bool connected_ = false, ever_connected_ = false, closed_ = false, resend_all_ = false, refused_ = false;
+  bool connected_ = false, ever_connected_ = false, closed_ = false, resend_all_ = false,
+       refused_ = false;
   std::string last_problem_ = "no answer";
   std::map<std::string, Outbox> outboxes_;
   std::map<std::string, Inbox> inboxes_;
@@ -403,11 +435,15 @@ Expected<BrokerAddress> parse_broker_url(const std::string& url) {
   return a;
 }
 
-std::string status_topic(const std::string& mas, const std::string& host) { return "teamd/" + mas + "/status/" + host; }
-std::string inbox_topic(const std::string& mas, const std::string& to_host, const std::string& sender) {
+std::string status_topic(const std::string& mas, const std::string& host) {
+  return "teamd/" + mas + "/status/" + host;
+}
+std::string inbox_topic(const std::string& mas, const std::string& to_host,
+                        const std::string& sender) {
   return "teamd/" + mas + "/host/" + to_host + "/in/" + sender;
 }
-std::string ack_topic(const std::string& mas, const std::string& to_host, const std::string& from_host) {
+std::string ack_topic(const std::string& mas, const std::string& to_host,
+                      const std::string& from_host) {
   return "teamd/" + mas + "/host/" + to_host + "/ack/" + from_host;
 }
 

@@ -4,10 +4,11 @@
 // username/password. Topics and failure behaviour: docs/distributed.md.
 #pragma once
 
-#include <memory>
-#include <string>
 #include <teamd/expected.h>
 #include <teamd/transport.h>
+
+#include <memory>
+#include <string>
 
 namespace teamd::transport {
 
@@ -16,8 +17,9 @@ struct MqttOptions {
   std::string mas = "mas";                       // the MAS's name: topics under teamd/MAS/
   std::string username, password;
   std::string cafile, capath, certfile, keyfile;  // TLS: the CA, and a client certificate
-  int keepalive_s = 5;        // (at least 5, libmosquitto's least) a host silent 1.5 times this long is gone (its will)
-  int retransmit_ms = 1000;   // what is not acknowledged after this long is sent again
+  int keepalive_s =
+      5;  // (at least 5, libmosquitto's least) a host silent 1.5 times this long is gone (its will)
+  int retransmit_ms = 1000;  // what is not acknowledged after this long is sent again
   int connect_timeout_ms = 10000;
 };
 
@@ -30,8 +32,10 @@ Expected<BrokerAddress> parse_broker_url(const std::string& url);
 
 // Topic names, one place (the ACL in docs/distributed.md follows them).
 std::string status_topic(const std::string& mas, const std::string& host);
-std::string inbox_topic(const std::string& mas, const std::string& to_host, const std::string& sender);
-std::string ack_topic(const std::string& mas, const std::string& to_host, const std::string& from_host);
+std::string inbox_topic(const std::string& mas, const std::string& to_host,
+                        const std::string& sender);
+std::string ack_topic(const std::string& mas, const std::string& to_host,
+                      const std::string& from_host);
 
 std::unique_ptr<Transport> make_mqtt_transport(MqttOptions options);
 

@@ -45,8 +45,8 @@ std::optional<Sequenced> decode_sequenced(std::string_view in) {
   in.remove_prefix(1);
   Sequenced s;
   std::string_view from, from_inc, to_inc, seq;
-  if (!take_stream_field(in, from) || !take_stream_field(in, from_inc) || !take_stream_field(in, to_inc) ||
-      !take_stream_field(in, seq))
+  if (!take_stream_field(in, from) || !take_stream_field(in, from_inc) ||
+      !take_stream_field(in, to_inc) || !take_stream_field(in, seq))
     return std::nullopt;
   auto [ptr, ec] = std::from_chars(seq.data(), seq.data() + seq.size(), s.seq);
   if (ec != std::errc() || ptr != seq.data() + seq.size() || s.seq == 0) return std::nullopt;
@@ -64,8 +64,8 @@ void Outbox::peer(const std::string& incarnation) {
   pending_.clear();
 }
 
-std::string Outbox::add(const std::string& from_host, const std::string& from_incarnation, std::string topic,
-                        std::string body, SteadyTime now) {
+std::string Outbox::add(const std::string& from_host, const std::string& from_incarnation,
+                        std::string topic, std::string body, SteadyTime now) {
   Sequenced s{from_host, from_incarnation, peer_, next_, std::move(body)};
   std::string payload = encode_sequenced(s);
   pending_.emplace(next_++, Pending{std::move(topic), payload, now});

@@ -43,8 +43,8 @@ class Outbox {
   void peer(const std::string& incarnation);
   const std::string& peer_incarnation() const { return peer_; }
   // Numbers `body` and keeps it until acknowledged; returns the payload to publish.
-  std::string add(const std::string& from_host, const std::string& from_incarnation, std::string topic,
-                  std::string body, SteadyTime now);
+  std::string add(const std::string& from_host, const std::string& from_incarnation,
+                  std::string topic, std::string body, SteadyTime now);
   void acknowledged(const std::string& peer_incarnation, std::uint64_t up_to);
   // Payloads sent before `older_than` (all of them after a reconnection), marked sent `now`.
   std::vector<const Pending*> due(SteadyTime older_than, SteadyTime now);

@@ -2,7 +2,8 @@
 // TCP port: after the bridge's HELLO it sends BUMP, waits until the bound agent's reacting
 // command (CMD id BEEP) is on the socket, answers ACK and DONE, and repeats; then prints
 // the p50, p99 and max of the BUMP-written to CMD-read times.
-//   nxt_latency --listen tcp://127.0.0.1:PORT [--events N] [--gap-us US] [--name NAME] [--slow-us US]
+//   nxt_latency --listen tcp://127.0.0.1:PORT [--events N] [--gap-us US] [--name NAME] [--slow-us
+//   US]
 // Prints "listening on tcp://127.0.0.1:PORT" first (PORT 0 picks one), serves one
 // connection, and ends with "latency events N p50_us X p99_us Y max_us Z" once N events
 // were timed (or an error on stderr, exit status 1). Heartbeats (PING) are answered.
@@ -17,10 +18,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <thread>
 #include <vector>
@@ -84,7 +85,8 @@ class Link {
       }
       if (*read) {
         std::string text = std::move((*read)->text);
-        stream_.erase(stream_.begin(), stream_.begin() + static_cast<std::ptrdiff_t>((*read)->consumed));
+        stream_.erase(stream_.begin(),
+                      stream_.begin() + static_cast<std::ptrdiff_t>((*read)->consumed));
         return text;
       }
       if (decoder_.end_of_stream()) {
@@ -94,7 +96,8 @@ class Link {
       std::uint8_t buffer[4096];
       const ssize_t n = ::recv(socket_.fd(), buffer, sizeof buffer, 0);
       if (n <= 0) {
-        error = n == 0 ? "teamd closed the connection" : std::string("recv: ") + std::strerror(errno);
+        error =
+            n == 0 ? "teamd closed the connection" : std::string("recv: ") + std::strerror(errno);
         return {};
       }
       if (!decoder_.feed({buffer, static_cast<std::size_t>(n)}, stream_)) {
@@ -113,7 +116,8 @@ class Link {
 bool starts_with(const std::string& text, const char* prefix) { return text.rfind(prefix, 0) == 0; }
 
 double percentile(const std::vector<double>& sorted, double p) {
-  const std::size_t i = std::min(sorted.size() - 1, static_cast<std::size_t>(p * static_cast<double>(sorted.size())));
+  const std::size_t i =
+      std::min(sorted.size() - 1, static_cast<std::size_t>(p * static_cast<double>(sorted.size())));
   return sorted[i];
 }
 
@@ -124,15 +128,22 @@ int main(int argc, char** argv) {
   long events = 10000, gap_us = 200, slow_us = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i], value = argv[i + 1];
-    if (arg == "--listen") listen = value;
-    else if (arg == "--events") events = std::atol(value.c_str());
-    else if (arg == "--gap-us") gap_us = std::atol(value.c_str());
-    else if (arg == "--name") name = value;
-    else if (arg == "--slow-us") slow_us = std::atol(value.c_str());
-    else return fail("unknown option " + arg);
+    if (arg == "--listen")
+      listen = value;
+    else if (arg == "--events")
+      events = std::atol(value.c_str());
+    else if (arg == "--gap-us")
+      gap_us = std::atol(value.c_str());
+    else if (arg == "--name")
+      name = value;
+    else if (arg == "--slow-us")
+      slow_us = std::atol(value.c_str());
+    else
+      return fail("unknown option " + arg);
   }
   const std::string prefix = "tcp://127.0.0.1:";
-  if (!starts_with(listen, prefix.c_str()) || events < 1) return fail("usage: nxt_latency --listen tcp://127.0.0.1:PORT [--events N] [--gap-us US]");
+  if (!starts_with(listen, prefix.c_str()) || events < 1)
+    return fail("usage: nxt_latency --listen tcp://127.0.0.1:PORT [--events N] [--gap-us US]");
   const int port = std::atoi(listen.c_str() + prefix.size());
 
   Socket server(::socket(AF_INET, SOCK_STREAM, 0));
@@ -142,7 +153,8 @@ int main(int argc, char** argv) {
   address.sin_family = AF_INET;
   address.sin_port = htons(static_cast<std::uint16_t>(port));
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::bind(server.fd(), reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(server.fd(), 1) != 0)
+  if (::bind(server.fd(), reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
+      ::listen(server.fd(), 1) != 0)
     return fail(std::string("cannot listen: ") + std::strerror(errno));
   socklen_t length = sizeof address;
   ::getsockname(server.fd(), reinterpret_cast<sockaddr*>(&address), &length);
@@ -156,7 +168,8 @@ int main(int argc, char** argv) {
   std::string error;
 
   // The bridge speaks first; its HELLO is answered with the robot's.
-  for (std::string message = link.receive(error); !starts_with(message, "HELLO"); message = link.receive(error))
+  for (std::string message = link.receive(error); !starts_with(message, "HELLO");
+       message = link.receive(error))
     if (message.empty()) return fail("no HELLO: " + error);
   if (!link.send("HELLO " + name + " doctor 1 1")) return fail("cannot send HELLO");
 
@@ -170,7 +183,8 @@ int main(int argc, char** argv) {
     if (!link.send("BUMP")) return fail("cannot send BUMP");
     for (;;) {
       std::string message = link.receive(error);
-      if (message.empty()) return fail(error + " after " + std::to_string(latencies_us.size()) + " events");
+      if (message.empty())
+        return fail(error + " after " + std::to_string(latencies_us.size()) + " events");
       if (starts_with(message, "PING ")) {
         link.send("PONG " + message.substr(5));
         continue;
@@ -185,8 +199,10 @@ int main(int argc, char** argv) {
       }
       latencies_us.push_back(std::chrono::duration<double, std::micro>(received - sent).count());
       if (slow_us > 0 && latencies_us.back() > static_cast<double>(slow_us))
-        std::fprintf(stderr, "slow event %zu: %.0f us, sent at %.3f ms\n", latencies_us.size(), latencies_us.back(),
-                     static_cast<double>(sent_mono.tv_sec) * 1e3 + static_cast<double>(sent_mono.tv_nsec) / 1e6);
+        std::fprintf(stderr, "slow event %zu: %.0f us, sent at %.3f ms\n", latencies_us.size(),
+                     latencies_us.back(),
+                     static_cast<double>(sent_mono.tv_sec) * 1e3 +
+                         static_cast<double>(sent_mono.tv_nsec) / 1e6);
       link.send("ACK " + id);
       link.send("DONE " + id);
       break;
@@ -194,8 +210,8 @@ int main(int argc, char** argv) {
   }
   std::vector<double> sorted = latencies_us;
   std::sort(sorted.begin(), sorted.end());
-  std::printf("latency events %zu p50_us %.1f p99_us %.1f max_us %.1f\n", sorted.size(), percentile(sorted, 0.50),
-              percentile(sorted, 0.99), sorted.back());
+  std::printf("latency events %zu p50_us %.1f p99_us %.1f max_us %.1f\n", sorted.size(),
+              percentile(sorted, 0.50), percentile(sorted, 0.99), sorted.back());
   std::fflush(stdout);
   // Stay on the link until teamd closes it (its agent stops the MAS after the last event).
   for (std::string message = link.receive(error); !message.empty(); message = link.receive(error))

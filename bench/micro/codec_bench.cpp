@@ -67,7 +67,8 @@ void BM_InboundPath(benchmark::State& state) {
   std::vector<std::uint8_t> link;
   std::int64_t count = 0;
   for (int i = 0; i < 100; ++i) {
-    for (const char* m : {"ACK 17", "POSE 63.2 61.9 -44.8", "DONE 17", "PONG 9", "FOUND 2 170 120 Navy"}) {
+    for (const char* m :
+         {"ACK 17", "POSE 63.2 61.9 -44.8", "DONE 17", "PONG 9", "FOUND 2 170 120 Navy"}) {
       std::vector<std::uint8_t> utf;
       (void)write_utf(m, utf);
       (void)append_packets(utf, robot_max_payload, link);

@@ -17,9 +17,11 @@ std::string generated_agent(std::size_t target_bytes) {
     text += "@buy" + n + "[atomic]\n+!buy(item" + n + ", Max) : price(item" + n +
             ", P) & P <= Max & not bought(item" + n + ")\n";
     text += "   <- .print(\"buying item" + n + " for \", P);\n";
-    text += "      if (P > 50) { !haggle(item" + n + ", P * 0.9) } else { +bought(item" + n + ") };\n";
+    text +=
+        "      if (P > 50) { !haggle(item" + n + ", P * 0.9) } else { +bought(item" + n + ") };\n";
     text += "      for (.member(Y, [1, 2, 3])) { -+last(Y + 1 - 2 * Y) };\n";
-    text += "      // a comment\n      ?stock(item" + n + ", S); S2 = S - 1; -+stock(item" + n + ", S2).\n";
+    text += "      // a comment\n      ?stock(item" + n + ", S); S2 = S - 1; -+stock(item" + n +
+            ", S2).\n";
   }
   return text;
 }
@@ -37,7 +39,11 @@ void BM_ParseAgentText(benchmark::State& state) {
 }
 // Real time: large inputs are parsed on a worker thread with a big stack, whose CPU
 // time the default (main-thread CPU) measurement would miss.
-BENCHMARK(BM_ParseAgentText)->Arg(1 << 16)->Arg(4 << 20)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ParseAgentText)
+    ->Arg(1 << 16)
+    ->Arg(4 << 20)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_ParseTerm(benchmark::State& state) {
   const std::string text = "msg(value(10), [a, b, c | T], \"text\", f(X, Y + 1 * 2))[source(w1)]";

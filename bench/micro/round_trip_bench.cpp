@@ -102,9 +102,12 @@ void round_trip(benchmark::State& state, const std::string& listen) {
     return;
   }
   std::vector<double> us;
-  for (auto _ : state) us.push_back(std::chrono::duration<double, std::micro>(rig.round_trip()).count());
+  for (auto _ : state)
+    us.push_back(std::chrono::duration<double, std::micro>(rig.round_trip()).count());
   std::sort(us.begin(), us.end());
-  auto pct = [&](double p) { return us[std::min(us.size() - 1, static_cast<std::size_t>(p * us.size()))]; };
+  auto pct = [&](double p) {
+    return us[std::min(us.size() - 1, static_cast<std::size_t>(p * us.size()))];
+  };
   state.counters["p50_us"] = pct(0.50);
   state.counters["p99_us"] = pct(0.99);
   state.counters["max_us"] = us.back();

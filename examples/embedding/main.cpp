@@ -16,12 +16,15 @@ class LampEnvironment final : public teamd::Environment {
  public:
   void start(teamd::EnvironmentHost& host) override { host_ = &host; }
 
-  void execute(const std::string& agent, const teamd::Term& action, teamd::ActionCallback done) override {
-    if (action.functor() != teamd::intern("switch") || action.arity() != 1 || !action.arg(0).is_atom()) {
+  void execute(const std::string& agent, const teamd::Term& action,
+               teamd::ActionCallback done) override {
+    if (action.functor() != teamd::intern("switch") || action.arity() != 1 ||
+        !action.arg(0).is_atom()) {
       done(teamd::ActionOutcome{false, "the lamp cannot " + teamd::to_string(action), {}});
       return;
     }
-    host_->set_percept(agent, "lamp", teamd::Term::structure(teamd::intern("lamp"), {action.arg(0)}));
+    host_->set_percept(agent, "lamp",
+                       teamd::Term::structure(teamd::intern("lamp"), {action.arg(0)}));
     done(teamd::ActionOutcome{});
   }
 
@@ -33,7 +36,8 @@ class LampEnvironment final : public teamd::Environment {
 teamd::ActionResult greet(teamd::ActionCall& call) {
   if (auto error = teamd::ActionResult::check_arity(call, "lib.greet", 2, 2)) return *error;
   const teamd::Term name = call.arg(0);
-  const std::string text = name.is_string() ? std::string(name.string_value()) : teamd::to_string(name);
+  const std::string text =
+      name.is_string() ? std::string(name.string_value()) : teamd::to_string(name);
   return teamd::ActionResult::truth(call.unify_arg(1, teamd::Term::string("Hello, " + text + "!")));
 }
 

@@ -2,10 +2,10 @@
 // is waiting for it: success, or failure with Jason's error_msg and an extra annotation.
 #pragma once
 
+#include <teamd/term.h>
+
 #include <functional>
 #include <string>
-
-#include <teamd/term.h>
 
 namespace teamd {
 

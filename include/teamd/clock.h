@@ -28,9 +28,11 @@ class Clock {
   real_clock::duration real_duration(double mission_ms) const {
     if (!(mission_ms > 0)) return real_clock::duration::zero();
     const double real_ms = mission_ms / speed_;
-    if (!(real_ms < max_real_wait_ms)) return std::chrono::duration_cast<real_clock::duration>(
-        std::chrono::duration<double, std::milli>(max_real_wait_ms));
-    return std::chrono::duration_cast<real_clock::duration>(std::chrono::duration<double, std::milli>(real_ms));
+    if (!(real_ms < max_real_wait_ms))
+      return std::chrono::duration_cast<real_clock::duration>(
+          std::chrono::duration<double, std::milli>(max_real_wait_ms));
+    return std::chrono::duration_cast<real_clock::duration>(
+        std::chrono::duration<double, std::milli>(real_ms));
   }
   static constexpr double max_real_wait_ms = 100.0 * 365 * 24 * 3600 * 1000;  // 100 years
 

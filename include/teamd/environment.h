@@ -7,6 +7,11 @@
 // a time; a value the agent has not taken yet is overwritten, so a flood costs no backlog.
 #pragma once
 
+#include <teamd/action_outcome.h>
+#include <teamd/clock.h>
+#include <teamd/project.h>
+#include <teamd/term.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -14,11 +19,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <teamd/action_outcome.h>
-#include <teamd/clock.h>
-#include <teamd/project.h>
-#include <teamd/term.h>
 
 namespace boost::asio {
 class io_context;
@@ -35,7 +35,8 @@ class EnvironmentHost {
   virtual void add_percept(const std::string& agent, const Term& literal) = 0;
   virtual void remove_percept(const std::string& agent, const Term& literal) = 0;
   // The percept under `key` becomes `literal` (the previous value removed), or none.
-  virtual void set_percept(const std::string& agent, const std::string& key, const Term& literal) = 0;
+  virtual void set_percept(const std::string& agent, const std::string& key,
+                           const Term& literal) = 0;
   virtual void clear_percept(const std::string& agent, const std::string& key) = 0;
   // Changes queued for `agent` and not yet taken.
   virtual std::size_t pending_percepts(const std::string& agent) const = 0;

@@ -30,30 +30,30 @@ struct AgentSummary {
 
 struct MasSnapshot {
   double mission_ms = 0;
-  bool paused = false;    // the whole MAS (Jason's debug mode)
-  bool stopping = false;  // .stopMAS, a signal, idleness or --max-time
+  bool paused = false;               // the whole MAS (Jason's debug mode)
+  bool stopping = false;             // .stopMAS, a signal, idleness or --max-time
   std::vector<AgentSummary> agents;  // in name order
 };
 
 struct BeliefView {
-  std::string key;                 // "functor/arity" ("~f/1" strongly negated): the group
-  std::string text;                // with annotations, as Jason prints it; rules "h :- b"
-  std::vector<std::string> args;   // each argument's text (annotations left out)
+  std::string key;                   // "functor/arity" ("~f/1" strongly negated): the group
+  std::string text;                  // with annotations, as Jason prints it; rules "h :- b"
+  std::vector<std::string> args;     // each argument's text (annotations left out)
   std::vector<std::string> sources;  // the terms inside source(...) annotations
   bool rule = false;
 };
 
 struct EventView {
-  std::string trigger;  // "+!g(1)[source(self)]"
-  bool internal = false;  // a subgoal or a belief change of an intention
+  std::string trigger;          // "+!g(1)[source(self)]"
+  bool internal = false;        // a subgoal or a belief change of an intention
   std::uint64_t intention = 0;  // the intention waiting for it (internal), else 0
 };
 
-struct MeansView {    // one intended means
-  std::string label;  // the plan's label (with its annotations)
+struct MeansView {      // one intended means
+  std::string label;    // the plan's label (with its annotations)
   std::string trigger;  // the event's trigger as the plan unified it
-  std::string step;   // the step to run next ("" when its body is done)
-  std::string file;   // where that step (or the plan, without one) is in the source
+  std::string step;     // the step to run next ("" when its body is done)
+  std::string file;     // where that step (or the plan, without one) is in the source
   std::uint32_t line = 0;
   std::string plan_file;
   std::uint32_t plan_line = 0;
@@ -63,7 +63,7 @@ struct MeansView {    // one intended means
 
 struct IntentionView {
   std::uint64_t id = 0;
-  std::string state;  // running, waiting_event, waiting_timer, waiting_action, ...
+  std::string state;             // running, waiting_event, waiting_timer, waiting_action, ...
   std::vector<MeansView> stack;  // top (the running plan) first
 };
 

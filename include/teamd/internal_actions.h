@@ -2,14 +2,14 @@
 // function per action, registered by name before agents run, called on the agent's thread.
 #pragma once
 
+#include <teamd/clock.h>
+#include <teamd/term.h>
+
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <teamd/clock.h>
-#include <teamd/term.h>
 
 namespace teamd {
 

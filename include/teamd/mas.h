@@ -2,15 +2,15 @@
 // internal actions and environments, run on the calling thread until it ends.
 #pragma once
 
+#include <teamd/environment.h>
+#include <teamd/expected.h>
+#include <teamd/internal_actions.h>
+
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <teamd/environment.h>
-#include <teamd/expected.h>
-#include <teamd/internal_actions.h>
 
 namespace teamd {
 
@@ -41,7 +41,8 @@ class Mas {
   // file:line:column, one a line.
   Expected<bool> load(const std::string& mas2j_path);
   // One agent from AgentSpeak text.
-  Expected<bool> add_agent(const std::string& name, std::string_view source, const std::string& file_name = "");
+  Expected<bool> add_agent(const std::string& name, std::string_view source,
+                           const std::string& file_name = "");
 
   // Percepts and timers from outside an environment (thread-safe).
   EnvironmentHost& host();

@@ -11,6 +11,9 @@
 // Thread safety: execute() may be called from any thread; start()/stop() by the runtime.
 #pragma once
 
+#include <teamd/environment.h>
+#include <teamd/robot_status.h>
+
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -18,19 +21,16 @@
 #include <string>
 #include <vector>
 
-#include <teamd/robot_status.h>
-#include <teamd/environment.h>
-
 namespace teamd::nxt {
 
 struct NxtEnvironmentOptions {
-  bool fake_nxt = false;       // replace every bound robot by an in-process FakeNxt
-  std::uint64_t seed = 1;      // fake NXTs (seed + index) and session jitter
-  std::string svg_path;        // fake NXTs: the arena with every robot's track, written at stop
-  std::string arena_path;      // fake NXTs: arena file (default: the thesis table)
+  bool fake_nxt = false;   // replace every bound robot by an in-process FakeNxt
+  std::uint64_t seed = 1;  // fake NXTs (seed + index) and session jitter
+  std::string svg_path;    // fake NXTs: the arena with every robot's track, written at stop
+  std::string arena_path;  // fake NXTs: arena file (default: the thesis table)
   // The project's `environment:` by name, for the agents without a robot.
   std::map<std::string, EnvironmentFactory> other_environments;
-  int give_up_exit_code = 3;   // teamd's status when a robot with nxt_give_up="exit" is given up
+  int give_up_exit_code = 3;      // teamd's status when a robot with nxt_give_up="exit" is given up
   double close_budget_ms = 1500;  // real ms that stop() waits for polite closes
 };
 

@@ -38,10 +38,10 @@ struct RobotStatus {
   std::size_t commands = 0, commands_done = 0, commands_failed = 0;  // the agent's actions
   std::size_t sent = 0, acked = 0, resent = 0, outstanding = 0;      // on the wire
   std::size_t connects = 0, disconnects = 0;
-  double heartbeat_rtt_ms = -1;  // -1: none measured yet
-  std::optional<RobotPoint> pose;  // the last pose the robot reported
-  std::vector<RobotPoint> track;   // the poses it reported
-  std::vector<RobotSheet> found;   // the sheets it reported
+  double heartbeat_rtt_ms = -1;         // -1: none measured yet
+  std::optional<RobotPoint> pose;       // the last pose the robot reported
+  std::vector<RobotPoint> track;        // the poses it reported
+  std::vector<RobotSheet> found;        // the sheets it reported
   std::optional<FakeWorldStatus> fake;  // an in-process fake NXT
 };
 

@@ -2,10 +2,10 @@
 // 1-based. Carried by agent declarations, plans and body steps for error reports.
 #pragma once
 
+#include <teamd/atom.h>
+
 #include <cstdint>
 #include <string>
-
-#include <teamd/atom.h>
 
 namespace teamd {
 

@@ -11,6 +11,8 @@
 // so the nodes' layout (namespace detail) is in this header, but it is not API.
 #pragma once
 
+#include <teamd/atom.h>
+
 #include <atomic>
 #include <bit>
 #include <cstddef>
@@ -21,26 +23,40 @@
 #include <string_view>
 #include <vector>
 
-#include <teamd/atom.h>
-
 namespace teamd {
 
 enum class TermKind : std::uint8_t {
-  atom,    // payload: AtomId ("[]" is the empty list)
-  var,     // payload: index within its clause or plan; aux: name atom
-  number,  // payload: double (Jason's numbers are all doubles)
-  string,  // node: StringNode
+  atom,       // payload: AtomId ("[]" is the empty list)
+  var,        // payload: index within its clause or plan; aux: name atom
+  number,     // payload: double (Jason's numbers are all doubles)
+  string,     // node: StringNode
   structure,  // node: StructNode (also literals with annotations or strong negation)
-  cons,    // node: ConsNode, a list cell [head|tail]
-  expr,    // node: ExprNode, an arithmetic, relational or logical expression
-  object,  // node: ObjectNode, a set, queue or map of .set/.queue/.map
+  cons,       // node: ConsNode, a list cell [head|tail]
+  expr,       // node: ExprNode, an arithmetic, relational or logical expression
+  object,     // node: ObjectNode, a set, queue or map of .set/.queue/.map
 };
 
 // Operators of expression nodes. `call` applies an arithmetic function (math.abs, .length).
 enum class Op : std::uint8_t {
-  add, sub, mul, div, int_div, mod, pow, neg,
-  lt, le, gt, ge, eq, ne, unify, univ,
-  and_, or_, not_,
+  add,
+  sub,
+  mul,
+  div,
+  int_div,
+  mod,
+  pow,
+  neg,
+  lt,
+  le,
+  gt,
+  ge,
+  eq,
+  ne,
+  unify,
+  univ,
+  and_,
+  or_,
+  not_,
   call,
 };
 
@@ -165,7 +181,9 @@ class Term {
   static constexpr std::uint32_t max_size = 0xffffffffu;
   std::uint32_t size() const noexcept { return has_node() ? aux_ : 1; }
   // Object view (the interpreter's collections).
-  const ObjectNode& object_node() const noexcept { return *reinterpret_cast<const ObjectNode*>(bits_); }
+  const ObjectNode& object_node() const noexcept {
+    return *reinterpret_cast<const ObjectNode*>(bits_);
+  }
 
   // Identity of the representation: same node or same payload (no deep compare).
   bool same_as(const Term& other) const noexcept {
@@ -188,7 +206,7 @@ class Term {
   static void destroy(const detail::Node* node, TermKind kind) noexcept;
 
   TermKind kind_;
-  std::uint32_t aux_;    // a variable's name; a node's walk size (size())
+  std::uint32_t aux_;   // a variable's name; a node's walk size (size())
   std::uint64_t bits_;  // AtomId, var index, double bits, or node pointer
 };
 
@@ -212,7 +230,9 @@ struct StructNode : Node {
   bool negated = false;
   std::uint32_t arity = 0;
   Term annots;
-  Term* args() noexcept { return reinterpret_cast<Term*>(reinterpret_cast<char*>(this) + args_offset()); }
+  Term* args() noexcept {
+    return reinterpret_cast<Term*>(reinterpret_cast<char*>(this) + args_offset());
+  }
   const Term* args() const noexcept {
     return reinterpret_cast<const Term*>(reinterpret_cast<const char*>(this) + args_offset());
   }
@@ -260,9 +280,7 @@ inline bool Term::is_ground() const noexcept {
   return !has_node() || node()->ground;
 }
 inline bool Term::has_expr() const noexcept { return has_node() && node()->has_expr; }
-inline double Term::number_value() const noexcept {
-  return std::bit_cast<double>(bits_);
-}
+inline double Term::number_value() const noexcept { return std::bit_cast<double>(bits_); }
 inline std::string_view Term::string_value() const noexcept {
   return static_cast<const detail::StringNode*>(node())->text;
 }
@@ -287,10 +305,16 @@ inline const Term& Term::annots() const noexcept {
 inline bool Term::negated() const noexcept {
   return kind_ == TermKind::structure && as_struct().negated;
 }
-inline const Term& Term::head() const noexcept { return static_cast<const detail::ConsNode*>(node())->head; }
-inline const Term& Term::tail() const noexcept { return static_cast<const detail::ConsNode*>(node())->tail; }
+inline const Term& Term::head() const noexcept {
+  return static_cast<const detail::ConsNode*>(node())->head;
+}
+inline const Term& Term::tail() const noexcept {
+  return static_cast<const detail::ConsNode*>(node())->tail;
+}
 inline Op Term::op() const noexcept { return static_cast<const detail::ExprNode*>(node())->op; }
-inline AtomId Term::function() const noexcept { return static_cast<const detail::ExprNode*>(node())->function; }
+inline AtomId Term::function() const noexcept {
+  return static_cast<const detail::ExprNode*>(node())->function;
+}
 inline std::span<const Term> Term::operands() const noexcept {
   const auto* expr = static_cast<const detail::ExprNode*>(node());
   return {expr->operands(), expr->count};

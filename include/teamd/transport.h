@@ -2,14 +2,14 @@
 // the runtime sends it through, and the events the runtime receives back (docs/distributed.md).
 #pragma once
 
+#include <teamd/expected.h>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <teamd/expected.h>
 
 namespace teamd {
 

@@ -56,18 +56,21 @@ std::string included_plan_url(const AgentProgram& program, const std::string& ur
 
 }  // namespace
 
-Expected<std::vector<PlanPtr>> Agent::labelled_plans(const AgentProgram& program, const std::string& url) {
+Expected<std::vector<PlanPtr>> Agent::labelled_plans(const AgentProgram& program,
+                                                     const std::string& url) {
   const std::vector<Term> label_annots =
-      url.empty() ? std::vector<Term>{source_self()}
-                  : std::vector<Term>{source_self(), Term::structure(atoms::url, {Term::string(url)})};
+      url.empty()
+          ? std::vector<Term>{source_self()}
+          : std::vector<Term>{source_self(), Term::structure(atoms::url, {Term::string(url)})};
   PlanLibrary scratch;
   std::vector<PlanPtr> plans(program.plans.size());
   // Labels are generated in Jason's order (program.h, label_order), the plans stay in theirs.
   std::vector<std::size_t> order(program.plans.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   if (program.label_order.size() == order.size())
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return program.label_order[a] < program.label_order[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return program.label_order[a] < program.label_order[b];
+    });
   for (const std::size_t i : order) {
     const PlanPtr& plan = program.plans[i];
     if (plan->pos.file == atoms::nil && !url.empty()) [[unlikely]] {  // made by a directive: no url
@@ -79,7 +82,9 @@ Expected<std::vector<PlanPtr>> Agent::labelled_plans(const AgentProgram& program
     if (!url.empty() && plan->pos.file != atoms::nil &&
         agent_path_base(atom_name(plan->pos.file)) != agent_path_base(url)) [[unlikely]] {
       const std::vector<Term> included = {
-          source_self(), Term::structure(atoms::url, {Term::string(included_plan_url(program, url, plan->pos.file))})};
+          source_self(),
+          Term::structure(atoms::url,
+                          {Term::string(included_plan_url(program, url, plan->pos.file))})};
       auto added = scratch.add(plan, false, included);
       if (!added) return added.error();
       plans[i] = *added;
@@ -145,8 +150,8 @@ std::size_t Agent::run(std::size_t budget) {
 }
 
 bool Agent::has_work() {
-  return state_.inbox_size.load(std::memory_order_acquire) > 0 || !state_.mailbox.empty() || !state_.events.empty() ||
-         !state_.running.empty() || !state_.goal_state_events.empty();
+  return state_.inbox_size.load(std::memory_order_acquire) > 0 || !state_.mailbox.empty() ||
+         !state_.events.empty() || !state_.running.empty() || !state_.goal_state_events.empty();
 }
 
 bool Agent::post_message(Message message) {
@@ -171,7 +176,8 @@ void Agent::add_external_event(Trigger trigger) {
   push_event(Event{std::move(trigger), nullptr, false});
 }
 
-bool Agent::add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention) {
+bool Agent::add_belief(const Term& literal, BeliefBase::Where where,
+                       const IntentionPtr& intention) {
   if (is_rule_term(literal)) [[unlikely]] {  // +{a :- b}, a told rule: the rule, no event
     // As Jason: at the front of its key for `+` (`+>` at the end), its variables fresh
     // (printed _N, not the sender's names).
@@ -258,8 +264,8 @@ void Agent::fail_step(const IntentionPtr& intention, Failure failure) {
   ReasoningCycle(*this).generate_goal_deletion(intention, std::move(failure));
 }
 
-IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t offset, Bindings& env,
-                              Intention* intention, SourcePos pos) {
+IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t offset,
+                              Bindings& env, Intention* intention, SourcePos pos) {
   const InternalAction* action = agent.actions().find(literal.functor());
   if (!action) {
     return IaResult::error("The internal action '" + std::string(atom_name(literal.functor())) +
@@ -271,7 +277,8 @@ IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t o
   } catch (const std::exception& e) {
     // As Jason does for an exception that is not a JasonException: report it, and the
     // step fails with error(unknown) (the agent and its other intentions go on).
-    agent.print("Error in internal action '" + to_string(literal) + "' (" + to_string(pos) + "): " + e.what());
+    agent.print("Error in internal action '" + to_string(literal) + "' (" + to_string(pos) +
+                "): " + e.what());
     return IaResult::fail(Failure{intern("unknown"), "", {}});
   }
 }
@@ -288,7 +295,8 @@ class FormulaAction final : public SolutionSource {
   bool next(Bindings& env) override {
     if (!started_) {
       started_ = true;
-      IaResult result = call_internal_action(agent_, literal_, offset_, env, agent_.current_intention(), {});
+      IaResult result =
+          call_internal_action(agent_, literal_, offset_, env, agent_.current_intention(), {});
       switch (result.kind()) {
         case IaResult::Kind::succeeded:
           return true;

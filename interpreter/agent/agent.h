@@ -21,8 +21,8 @@
 #include "agent/cycle_state.h"
 #include "agent/event.h"
 #include "agent/intention.h"
-#include "agent/lazy_deque.h"
 #include "agent/internal_action.h"
+#include "agent/lazy_deque.h"
 #include "agent/message.h"
 #include "agent/plan_library.h"
 #include "logic/belief_base.h"
@@ -32,14 +32,14 @@
 namespace teamd {
 
 struct AgentSettings {
-  bool tail_recursion = true;       // Jason's TRO (on by default)
-  int verbose = 1;                  // Jason's verbose option; 0: .print writes raw text
+  bool tail_recursion = true;  // Jason's TRO (on by default)
+  int verbose = 1;             // Jason's verbose option; 0: .print writes raw text
   QueryLimits query_limits;
-  std::size_t max_intention_depth = 100'000;  // intended means per intention
-  std::size_t max_events = 1'000'000;         // queued events before new ones fail
-  std::size_t max_mailbox = 1'000'000;        // queued messages before senders fail
+  std::size_t max_intention_depth = 100'000;      // intended means per intention
+  std::size_t max_events = 1'000'000;             // queued events before new ones fail
+  std::size_t max_mailbox = 1'000'000;            // queued messages before senders fail
   std::size_t max_loop_iterations = 100'000'000;  // per while/for run, then the step fails
-  std::size_t max_intentions = 1'000'000;     // live intentions before `!!g` fails
+  std::size_t max_intentions = 1'000'000;         // live intentions before `!!g` fails
   // Longest string and longest list `.concat` may build (string doubling, list growth).
   std::size_t max_string_bytes = std::size_t{64} << 20;
   std::size_t max_list_length = 10'000'000;
@@ -78,7 +78,8 @@ class Agent final : public QueryHost, public ArithContext {
                       const std::vector<PlanPtr>& labelled_plans);
   // The program's plans as load() labels them (p__N for unlabelled ones, source(self),
   // url(...)); an error for a duplicate label.
-  static Expected<std::vector<PlanPtr>> labelled_plans(const AgentProgram& program, const std::string& url);
+  static Expected<std::vector<PlanPtr>> labelled_plans(const AgentProgram& program,
+                                                       const std::string& url);
 
   const std::string& name() const { return name_; }
   AtomId name_atom() const { return name_atom_; }
@@ -93,7 +94,9 @@ class Agent final : public QueryHost, public ArithContext {
   void reasoning_cycle();
   // Runs cycles while there is work, at most `budget`; returns how many ran.
   std::size_t run(std::size_t budget);
-  std::uint64_t cycles_run() const { return state_.cycles_run; }  // in all (`teamd --stats`); its thread
+  std::uint64_t cycles_run() const {
+    return state_.cycles_run;
+  }  // in all (`teamd --stats`); its thread
   bool has_work();
   bool stopped() const { return stopped_; }
   void stop() { stopped_ = true; }
@@ -108,7 +111,9 @@ class Agent final : public QueryHost, public ArithContext {
   // Any thread: a message or task has arrived since the last cycle took the inbox.
   bool inbox_pending() const { return state_.inbox_size.load(std::memory_order_acquire) > 0; }
   // Any thread: messages in the inbox or the mailbox, not yet taken (the inspector).
-  std::size_t queued_messages() const { return state_.queued_messages.load(std::memory_order_relaxed); }
+  std::size_t queued_messages() const {
+    return state_.queued_messages.load(std::memory_order_relaxed);
+  }
 
   // ---- the reasoning cycle's state, for ReasoningCycle only ----
   CycleState& cycle_state(CycleKey) { return state_; }
@@ -128,7 +133,9 @@ class Agent final : public QueryHost, public ArithContext {
   std::uint64_t event_sequence() const { return state_.event_sequence; }
 
   using ConditionalWait = teamd::ConditionalWait;  // agent/cycle_state.h
-  void add_conditional_wait(ConditionalWait wait) { state_.conditional_waits.push_back(std::move(wait)); }
+  void add_conditional_wait(ConditionalWait wait) {
+    state_.conditional_waits.push_back(std::move(wait));
+  }
   // Ends a conditional wait on timeout: fails it (or resumes, with an Elapsed argument).
   void time_out_wait(std::uint64_t intention_id, std::uint64_t token);
 
@@ -153,7 +160,9 @@ class Agent final : public QueryHost, public ArithContext {
 
   // Synchronous asks waiting for their answer, by message id.
   using PendingAsk = teamd::PendingAsk;  // agent/cycle_state.h
-  void register_ask(const std::string& message_id, PendingAsk ask) { state_.pending_asks[message_id] = ask; }
+  void register_ask(const std::string& message_id, PendingAsk ask) {
+    state_.pending_asks[message_id] = ask;
+  }
   // Ends a pending ask with `answer` (e.g. on timeout); false when it was not pending.
   bool answer_ask(const std::string& message_id, const Term& answer);
 
@@ -176,7 +185,8 @@ class Agent final : public QueryHost, public ArithContext {
   // the beginning of the next cycle ahead of the other events, and only when a plan is
   // relevant for it (nothing is done when no plan has a goal-state trigger).
   void goal_state(const Trigger& goal, std::string_view state, const Term& reason = Term()) {
-    if (plans_.has_goal_state_plans()) [[unlikely]] queue_goal_state(goal, state, reason);
+    if (plans_.has_goal_state_plans()) [[unlikely]]
+      queue_goal_state(goal, state, reason);
   }
   // `!g[hard_deadline(Ms)]`: fails the goal, as .fail_goal with error(deadline_reached), if
   // the intention still pursues it after Ms milliseconds.
@@ -184,7 +194,8 @@ class Agent final : public QueryHost, public ArithContext {
 
   // ---- QueryHost / ArithContext ----
   const BeliefBase& belief_base() const override { return beliefs_; }
-  Expected<std::unique_ptr<SolutionSource>> formula_action(const Term& literal, std::uint32_t offset,
+  Expected<std::unique_ptr<SolutionSource>> formula_action(const Term& literal,
+                                                           std::uint32_t offset,
                                                            Bindings& env) override;
   ArithContext* arith_context() override { return this; }
   Expected<double> count_solutions(const Term& query) override;

@@ -3,16 +3,17 @@
 // (mas/) and by test fixtures. Methods may be called from any agent's thread.
 #pragma once
 
+#include <teamd/action_outcome.h>
+
 #include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "agent/message.h"
-#include "util/clock.h"
 #include "program/mas_project.h"
+#include "util/clock.h"
 #include "util/expected.h"
-#include <teamd/action_outcome.h>
 
 namespace teamd {
 

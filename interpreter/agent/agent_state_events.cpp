@@ -11,7 +11,8 @@ void ReasoningCycle::check_sleeping() {
   static const Term sleeping = Term::atom(intern("jag_sleeping"));
   if (!agent_.plans().has_candidates(TriggerOp::add, TriggerType::belief, sleeping)) return;
   for (const auto& [id, intention] : state_.intentions)
-    if (intention->state == IntentionState::waiting_timer || intention->state == IntentionState::waiting_action)
+    if (intention->state == IntentionState::waiting_timer ||
+        intention->state == IntentionState::waiting_action)
       return;
   state_.sleeping = true;
   agent_.add_external_event(Trigger{TriggerOp::add, TriggerType::belief, sleeping});

@@ -26,13 +26,15 @@ std::optional<Failure> step_term_too_big(const Step& step, const Bindings& env, 
     default:
       return std::nullopt;
   }
-  if (step.term.is_plain() && step.term.size() <= limit) return std::nullopt;  // most steps: no bindings
+  if (step.term.is_plain() && step.term.size() <= limit)
+    return std::nullopt;  // most steps: no bindings
   if (bound_size(step.term, 0, env, limit) <= limit) return std::nullopt;
-  return Failure{intern("term_too_big"),
-                 "the term of this step has more than " + std::to_string(limit) +
-                     " nodes when printed, compared or copied (shared parts count each time they are "
-                     "reached; max_term_size)",
-                 {}};
+  return Failure{
+      intern("term_too_big"),
+      "the term of this step has more than " + std::to_string(limit) +
+          " nodes when printed, compared or copied (shared parts count each time they are "
+          "reached; max_term_size)",
+      {}};
 }
 
 std::optional<AtomId> budget_of(const Failure& failure) {
@@ -47,7 +49,8 @@ std::optional<AtomId> budget_of(const Failure& failure) {
   if (failure.message.starts_with("query exceeded ") &&
       failure.message.find("(runaway recursion?)") != std::string::npos)
     return intern("query_limit");
-  if (failure.message.find("its limit (--max-agents)") != std::string::npos) return intern("max_agents");
+  if (failure.message.find("its limit (--max-agents)") != std::string::npos)
+    return intern("max_agents");
   return std::nullopt;
 }
 

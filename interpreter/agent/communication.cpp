@@ -2,16 +2,13 @@
 // natively), and the answers to synchronous asks.
 #include "agent/communication.h"
 
-#include "terms/plan_term.h"
-
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
+#include "terms/plan_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 Term add_nested_source(const Term& literal, AtomId sender) {
   if (literal.is_list()) {

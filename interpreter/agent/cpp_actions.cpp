@@ -25,9 +25,12 @@ class IaActionCall final : public ActionCall {
 
 IaResult ia_result_of(const ActionResult& r) {
   switch (r.kind()) {
-    case ActionResult::Kind::succeeded: return IaResult::success();
-    case ActionResult::Kind::failed: return IaResult::fail();
-    case ActionResult::Kind::error: break;
+    case ActionResult::Kind::succeeded:
+      return IaResult::success();
+    case ActionResult::Kind::failed:
+      return IaResult::fail();
+    case ActionResult::Kind::error:
+      break;
   }
   return IaResult::error(r.message(), r.error_type());
 }
@@ -42,14 +45,17 @@ ActionResult ActionResult::wrong_argument(std::string_view action, std::string_v
   return error(std::move(msg), "wrong_arguments");
 }
 
-std::optional<ActionResult> ActionResult::check_arity(const ActionCall& call, std::string_view action,
-                                                      std::size_t min, std::size_t max) {
+std::optional<ActionResult> ActionResult::check_arity(const ActionCall& call,
+                                                      std::string_view action, std::size_t min,
+                                                      std::size_t max) {
   if (call.arity() >= min && call.arity() <= max) return std::nullopt;
   std::string expected;
   if (min == max)
-    expected = min == 1 ? " One argument is expected." : " " + std::to_string(min) + " arguments are expected.";
+    expected = min == 1 ? " One argument is expected."
+                        : " " + std::to_string(min) + " arguments are expected.";
   else
-    expected = " From " + std::to_string(min) + " to " + std::to_string(max) + " arguments are expected.";
+    expected =
+        " From " + std::to_string(min) + " to " + std::to_string(max) + " arguments are expected.";
   std::string msg = "The internal action '";
   msg += action;
   msg += "' has not received the required number of argument(s).";

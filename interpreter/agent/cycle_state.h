@@ -45,7 +45,7 @@ struct PendingAsk {
 
 struct CycleState {
   LazyDeque<Event> events;
-  LazyDeque<IntentionPtr> running;               // round-robin queue
+  LazyDeque<IntentionPtr> running;                   // round-robin queue
   std::map<std::uint64_t, IntentionPtr> intentions;  // every live intention
   LazyDeque<Message> mailbox;
   std::unordered_map<std::string, PendingAsk> pending_asks;  // by message id
@@ -53,14 +53,14 @@ struct CycleState {
   std::vector<Event> goal_state_events;  // queued for the beginning of the next cycle
   std::vector<Event> suspended_events;   // put aside by .suspend(G) until .resume(G)
   std::uint64_t event_sequence = 0;
-  IntentionPtr current;                  // the intention whose step is executing
-  IntentionPtr atomic;                   // an intention running an atomic plan
-  std::uint64_t atomic_since = 0;        // the event sequence when it turned atomic
-  std::uint64_t last_intention_id = 0;   // per agent (Jason's are global but never printed)
+  IntentionPtr current;                 // the intention whose step is executing
+  IntentionPtr atomic;                  // an intention running an atomic plan
+  std::uint64_t atomic_since = 0;       // the event sequence when it turned atomic
+  std::uint64_t last_intention_id = 0;  // per agent (Jason's are global but never printed)
   std::uint64_t cycles_run = 0;
-  bool kqml_overridden = false;          // the agent has its own +!kqml_received plans
-  bool sleeping = false;                 // +jag_sleeping was posted, no +jag_awaking yet
-  bool goal_conditions = false;          // an intended means may have a goal condition (<:)
+  bool kqml_overridden = false;  // the agent has its own +!kqml_received plans
+  bool sleeping = false;         // +jag_sleeping was posted, no +jag_awaking yet
+  bool goal_conditions = false;  // an intended means may have a goal condition (<:)
 
   // Posted from other threads, taken by the cycle's sense phase.
   std::mutex inbox_mutex;

@@ -1,9 +1,9 @@
 // ExecInt: one step of an intention, one small function per kind of body formula.
 #include <algorithm>
 
+#include "agent/budgets.h"
 #include "agent/plan_text.h"
 #include "agent/reasoning_cycle.h"
-#include "agent/budgets.h"
 #include "logic/arith.h"
 #include "logic/unify.h"
 #include "program/plan_as_term.h"
@@ -21,7 +21,8 @@ Term prepare_literal(const Term& term, const Bindings& env) {
   static const Term self_only = Term::list({source_self()});
   auto d = env.deref(term, 0);
   // The common case: a literal written without annotations gets [source(self)] directly.
-  if ((d.term->is_structure() && !d.term->has_annots()) || (d.term->is_atom() && !d.term->is_nil())) {
+  if ((d.term->is_structure() && !d.term->has_annots()) ||
+      (d.term->is_atom() && !d.term->is_nil())) {
     Term literal = resolve_with_annots(*d.term, d.offset, env, self_only);
     return literal.is_ground() ? literal : with_unnamed_vars(literal);
   }
@@ -65,29 +66,43 @@ bool ReasoningCycle::execute_step(const IntentionPtr& intention) {
   if (!means) return true;
   const Step* step = means->current_step();
   if (!step) return true;  // finished plan: ClrInt pops it
-  if (auto too_big = step_term_too_big(*step, means->env, agent_.settings().max_term_size)) [[unlikely]] {
+  if (auto too_big = step_term_too_big(*step, means->env, agent_.settings().max_term_size))
+      [[unlikely]] {
     generate_goal_deletion(intention, std::move(*too_big));
     return false;
   }
   switch (step->kind) {
-    case StepKind::action: return run_action(intention, *means, *step);
-    case StepKind::internal_action: return run_internal_action(intention, *means, *step);
-    case StepKind::achieve: return run_achieve(intention, *means, *step);
-    case StepKind::achieve_new_focus: return run_achieve_new_focus(intention, *means, *step);
-    case StepKind::test: return run_test(intention, *means, *step);
+    case StepKind::action:
+      return run_action(intention, *means, *step);
+    case StepKind::internal_action:
+      return run_internal_action(intention, *means, *step);
+    case StepKind::achieve:
+      return run_achieve(intention, *means, *step);
+    case StepKind::achieve_new_focus:
+      return run_achieve_new_focus(intention, *means, *step);
+    case StepKind::test:
+      return run_test(intention, *means, *step);
     case StepKind::add_belief:
     case StepKind::add_belief_front:
     case StepKind::add_belief_end:
-    case StepKind::add_belief_new_focus: return run_add_belief(intention, *means, *step);
+    case StepKind::add_belief_new_focus:
+      return run_add_belief(intention, *means, *step);
     case StepKind::remove_belief:
-    case StepKind::remove_belief_new_focus: return run_remove_belief(intention, *means, *step);
-    case StepKind::replace_belief: return run_replace_belief(intention, *means, *step);
-    case StepKind::constraint: return run_constraint(intention, *means, *step);
-    case StepKind::if_: return run_if(*means, *step);
-    case StepKind::while_: return run_while(intention, *means, *step);
-    case StepKind::for_: return run_for(intention, *means, *step);
+    case StepKind::remove_belief_new_focus:
+      return run_remove_belief(intention, *means, *step);
+    case StepKind::replace_belief:
+      return run_replace_belief(intention, *means, *step);
+    case StepKind::constraint:
+      return run_constraint(intention, *means, *step);
+    case StepKind::if_:
+      return run_if(*means, *step);
+    case StepKind::while_:
+      return run_while(intention, *means, *step);
+    case StepKind::for_:
+      return run_for(intention, *means, *step);
     case StepKind::fork_and:
-    case StepKind::fork_or: return run_fork(intention, *means, *step);
+    case StepKind::fork_or:
+      return run_fork(intention, *means, *step);
   }
   return true;
 }
@@ -101,19 +116,21 @@ bool ReasoningCycle::run_action(const IntentionPtr& intention, IntendedMeans& me
     // when it cannot be evaluated Jason reports the error and runs it as an environment
     // action; when it can, its value is no formula (Jason 3.3.2 throws there and resets
     // the agent): the goal fails.
-    const std::string where = std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
+    const std::string where =
+        std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
     auto value = evaluate(step.term, 0, means.env, &agent_);
     if (value.ok()) {
-      generate_goal_deletion(intention, failure("body_formula_not_literal",
-                                                where + ": '" + to_string(step.term) + "' is the number " +
-                                                    to_string(Term::number(*value)) + ", not a body formula"));
+      generate_goal_deletion(intention,
+                             failure("body_formula_not_literal",
+                                     where + ": '" + to_string(step.term) + "' is the number " +
+                                         to_string(Term::number(*value)) + ", not a body formula"));
       return false;
     }
     std::vector<Term> args;
     for (const Term& operand : step.term.operands()) args.push_back(resolve(operand, 0, means.env));
     action = Term::structure(step.term.function(), std::move(args));
-    agent_.host().output(agent_, "Error in '" + to_string(action) + "' (" + where + ") -- " +
-                                     value.error().message);
+    agent_.host().output(
+        agent_, "Error in '" + to_string(action) + "' (" + where + ") -- " + value.error().message);
   } else {
     action = resolve(step.term, 0, means.env);
   }
@@ -142,11 +159,12 @@ bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMe
   const auto bound = means.env.deref(step.term, 0);
   const Term value = *bound.term;
   const std::uint32_t offset = bound.offset;
-  const std::string where = std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
+  const std::string where =
+      std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
   if (value.is_var()) {
-    generate_goal_deletion(intention, failure("body_var_without_value",
-                                              where + ": Variable '" + to_string(step.term) +
-                                                  "' must be ground."));
+    generate_goal_deletion(
+        intention, failure("body_var_without_value",
+                           where + ": Variable '" + to_string(step.term) + "' must be ground."));
     return false;
   }
   // Bound to a formula taken from a plan term ({H; R} = Body; H): !g, ?g, +b ... run as written.
@@ -155,29 +173,38 @@ bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMe
     formula.kind = step_kind_of_prefix(atom_name(value.arg(0).atom_id()));
     formula.term = instantiate(value.arg(1), offset, means.env);
     switch (formula.kind) {
-      case StepKind::achieve: return run_achieve(intention, means, formula);
-      case StepKind::achieve_new_focus: return run_achieve_new_focus(intention, means, formula);
-      case StepKind::test: return run_test(intention, means, formula);
+      case StepKind::achieve:
+        return run_achieve(intention, means, formula);
+      case StepKind::achieve_new_focus:
+        return run_achieve_new_focus(intention, means, formula);
+      case StepKind::test:
+        return run_test(intention, means, formula);
       case StepKind::add_belief:
       case StepKind::add_belief_front:
       case StepKind::add_belief_end:
-      case StepKind::add_belief_new_focus: return run_add_belief(intention, means, formula);
+      case StepKind::add_belief_new_focus:
+        return run_add_belief(intention, means, formula);
       case StepKind::remove_belief:
-      case StepKind::remove_belief_new_focus: return run_remove_belief(intention, means, formula);
-      case StepKind::replace_belief: return run_replace_belief(intention, means, formula);
-      default: break;
+      case StepKind::remove_belief_new_focus:
+        return run_remove_belief(intention, means, formula);
+      case StepKind::replace_belief:
+        return run_replace_belief(intention, means, formula);
+      default:
+        break;
     }
   }
   if (!value.is_literal()) {
-    generate_goal_deletion(intention, failure("body_var_not_literal",
-                                              where + ": Variable '" + to_string(step.term) +
-                                                  "' must be a Literal and not '" + to_string(value) +
-                                                  "' to be used in '" + to_string(step.term) + "'."));
+    generate_goal_deletion(
+        intention,
+        failure("body_var_not_literal", where + ": Variable '" + to_string(step.term) +
+                                            "' must be a Literal and not '" + to_string(value) +
+                                            "' to be used in '" + to_string(step.term) + "'."));
     return false;
   }
   if (is_internal_action_name(value.functor()))
     return finish_internal_action(
-        intention, means, call_internal_action(agent_, value, offset, means.env, intention.get(), step.pos));
+        intention, means,
+        call_internal_action(agent_, value, offset, means.env, intention.get(), step.pos));
   Step action = step;
   action.term = resolve(value, offset, means.env);
   return run_action(intention, means, action);
@@ -186,7 +213,8 @@ bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMe
 bool ReasoningCycle::run_internal_action(const IntentionPtr& intention, IntendedMeans& means,
                                          const Step& step) {
   return finish_internal_action(
-      intention, means, call_internal_action(agent_, step.term, 0, means.env, intention.get(), step.pos));
+      intention, means,
+      call_internal_action(agent_, step.term, 0, means.env, intention.get(), step.pos));
 }
 
 bool ReasoningCycle::finish_internal_action(const IntentionPtr& intention, IntendedMeans& means,
@@ -197,8 +225,8 @@ bool ReasoningCycle::finish_internal_action(const IntentionPtr& intention, Inten
     case IaResult::Kind::solutions:
       if (!result.source()->next(means.env)) {
         auto e = result.source()->error();
-        generate_goal_deletion(intention, e ? failure("internal_action", e->message)
-                                            : failure("ia_failed", ""));
+        generate_goal_deletion(
+            intention, e ? failure("internal_action", e->message) : failure("ia_failed", ""));
         return false;
       }
       break;
@@ -219,9 +247,9 @@ bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& m
                                  const Step& step) {
   Term goal = prepare_literal(step.term, means.env);
   if (!goal.is_literal()) {
-    generate_goal_deletion(intention, failure("body_var_without_value",
-                                              to_string(step.pos) + ": the goal " +
-                                                  to_string(goal) + " is not a literal"));
+    generate_goal_deletion(
+        intention, failure("body_var_without_value", to_string(step.pos) + ": the goal " +
+                                                         to_string(goal) + " is not a literal"));
     return false;
   }
   if (event_queue_full(intention)) return false;
@@ -236,9 +264,10 @@ bool ReasoningCycle::run_achieve(const IntentionPtr& intention, IntendedMeans& m
 
 bool ReasoningCycle::event_queue_full(const IntentionPtr& intention) {
   if (state_.events.size() < agent_.settings().max_events) return false;
-  generate_goal_deletion(intention, failure("event_queue_full",
-                                            "more than " + std::to_string(agent_.settings().max_events) +
-                                                " pending events (max_events)"));
+  generate_goal_deletion(
+      intention,
+      failure("event_queue_full", "more than " + std::to_string(agent_.settings().max_events) +
+                                      " pending events (max_events)"));
   return true;
 }
 
@@ -246,9 +275,10 @@ bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, Intend
                                            const Step& step) {
   if (event_queue_full(intention)) return false;
   if (state_.intentions.size() >= agent_.settings().max_intentions) {  // an `!!` bomb
-    generate_goal_deletion(intention, failure("intention_limit",
-                                              "more than " + std::to_string(agent_.settings().max_intentions) +
-                                                  " intentions (max_intentions)"));
+    generate_goal_deletion(
+        intention,
+        failure("intention_limit", "more than " + std::to_string(agent_.settings().max_intentions) +
+                                       " intentions (max_intentions)"));
     return false;
   }
   Term goal = prepare_literal(step.term, means.env);
@@ -273,13 +303,13 @@ bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& mean
   const Term literal = prepare_literal(step.term, means.env);
   if (literal.is_literal() &&
       agent_.plans().has_candidates(TriggerOp::add, TriggerType::test, literal)) {
-    agent_.push_event(
-        Event{Trigger{TriggerOp::add, TriggerType::test, literal}, intention, true});
+    agent_.push_event(Event{Trigger{TriggerOp::add, TriggerType::test, literal}, intention, true});
     intention->state = IntentionState::waiting_event;
     return false;
   }
-  generate_goal_deletion(intention, failure("test_goal_failed",
-                                            "Failed to test '" + to_string(resolve(step.term, 0, means.env)) + "'"));
+  generate_goal_deletion(
+      intention, failure("test_goal_failed",
+                         "Failed to test '" + to_string(resolve(step.term, 0, means.env)) + "'"));
   return false;
 }
 
@@ -289,12 +319,13 @@ bool ReasoningCycle::run_add_belief(const IntentionPtr& intention, IntendedMeans
   const Term literal = prepare_literal(step.term, means.env);
   // A belief with free variables is added as it is (Jason: +t(X, 1) adds t(_, 1)).
   if (!literal.is_literal()) {
-    generate_goal_deletion(intention, failure("body_var_without_value",
-                                              "the belief " + to_string(literal) + " is not a literal"));
+    generate_goal_deletion(intention,
+                           failure("body_var_without_value",
+                                   "the belief " + to_string(literal) + " is not a literal"));
     return false;
   }
-  const auto where = step.kind == StepKind::add_belief_end ? BeliefBase::Where::back
-                                                           : BeliefBase::Where::front;
+  const auto where =
+      step.kind == StepKind::add_belief_end ? BeliefBase::Where::back : BeliefBase::Where::front;
   means.advance();
   const bool new_focus = step.kind == StepKind::add_belief_new_focus;
   // Same focus: the intention waits until the +b event is handled; ++b never waits.
@@ -322,8 +353,9 @@ bool ReasoningCycle::run_replace_belief(const IntentionPtr& intention, IntendedM
   const Term literal = prepare_literal(step.term, means.env);
   // A belief with free variables is added as it is (Jason: +t(X, 1) adds t(_, 1)).
   if (!literal.is_literal()) {
-    generate_goal_deletion(intention, failure("body_var_without_value",
-                                              "the belief " + to_string(literal) + " is not a literal"));
+    generate_goal_deletion(intention,
+                           failure("body_var_without_value",
+                                   "the belief " + to_string(literal) + " is not a literal"));
     return false;
   }
   // -+b(1): remove b(_)[source(self)] (an external event), then add b(1) as +b does.
@@ -348,10 +380,11 @@ bool ReasoningCycle::run_constraint(const IntentionPtr& intention, IntendedMeans
     generate_goal_deletion(intention, failure("internal_action", query.error()->message));
     return false;
   }
-  generate_goal_deletion(intention, failure("constraint_failed",  // Jason's text
-                                            "Constraint " + to_string(step.term) + " was not satisfied (" +
-                                                jason_position(*means.plan, step.pos) +
-                                                ") un=" + jason_unifier_text(means)));
+  generate_goal_deletion(
+      intention,
+      failure("constraint_failed",  // Jason's text
+              "Constraint " + to_string(step.term) + " was not satisfied (" +
+                  jason_position(*means.plan, step.pos) + ") un=" + jason_unifier_text(means)));
   return false;
 }
 
@@ -385,7 +418,8 @@ bool ReasoningCycle::run_while(const IntentionPtr& intention, IntendedMeans& mea
   if (query.next()) {
     if (++loop.iterations > agent_.settings().max_loop_iterations) {
       means.env.undo(loop.mark);
-      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings().max_loop_iterations));
+      generate_goal_deletion(intention,
+                             loop_limit_failure(step, agent_.settings().max_loop_iterations));
       return false;
     }
     loop.index = 0;
@@ -415,7 +449,8 @@ bool ReasoningCycle::run_for(const IntentionPtr& intention, IntendedMeans& means
   Cursor& loop = means.cursors.back();
   if (loop.for_query && loop.for_query->next() && !loop.body->empty()) {
     if (++loop.iterations > agent_.settings().max_loop_iterations) {
-      generate_goal_deletion(intention, loop_limit_failure(step, agent_.settings().max_loop_iterations));
+      generate_goal_deletion(intention,
+                             loop_limit_failure(step, agent_.settings().max_loop_iterations));
       return false;
     }
     loop.index = 0;

@@ -26,7 +26,8 @@ constexpr std::size_t max_shown = 2000;
 std::string shown(std::string text, const char* more = nullptr) {
   if (text.size() <= max_shown && !more) return text;
   std::size_t cut = std::min(max_shown, text.size());
-  while (cut > 0 && cut < text.size() && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  while (cut > 0 && cut < text.size() && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+    --cut;
   const std::size_t size = text.size();
   text.resize(cut);
   return text + "... (" + (more ? std::string(more) : std::to_string(size) + " bytes") + ")";
@@ -57,7 +58,6 @@ std::string describe(Intention& intention) {
     out += "\n    " + shown(jason_means_text(**it));
   return out + "\n";
 }
-
 
 }  // namespace
 
@@ -92,12 +92,15 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     code = resolve(step->term, 0, top.env);
     pos = step->pos;
   }
-  if (pos.file != atoms::nil && top.plan && !has_annot_functor(Term::list(failure.annots), atoms::code_src))
-    failure.annots.push_back(annot("code_src", Term::string(jason_source_url(*top.plan, pos.file))));
+  if (pos.file != atoms::nil && top.plan &&
+      !has_annot_functor(Term::list(failure.annots), atoms::code_src))
+    failure.annots.push_back(
+        annot("code_src", Term::string(jason_source_url(*top.plan, pos.file))));
   // A failure inside a -!g plan is handled below the +!g it was handling.
   std::ptrdiff_t start = static_cast<std::ptrdiff_t>(stack.size()) - 1;
   if (top.handles_failure_at) start = static_cast<std::ptrdiff_t>(*top.handles_failure_at) - 1;
-  const std::ptrdiff_t lowest = intention->fork ? static_cast<std::ptrdiff_t>(intention->fork_depth) : 0;
+  const std::ptrdiff_t lowest =
+      intention->fork ? static_cast<std::ptrdiff_t>(intention->fork_depth) : 0;
   for (std::ptrdiff_t d = start; d >= lowest; --d) {
     IntendedMeans& means = *stack[static_cast<std::size_t>(d)];
     const Trigger& t = means.trigger;
@@ -111,10 +114,11 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     if (t.op != TriggerOp::add || t.type == TriggerType::belief) continue;
     if (!agent_.plans().has_candidates(TriggerOp::remove, t.type, t.literal) &&
         !(agent_.plans().has_subplans() &&
-          has_scoped_plan(*intention, Trigger{TriggerOp::remove, t.type, t.literal}))) continue;
-    Event event{Trigger{TriggerOp::remove, t.type,
-                        add_failure_annots(t.literal, failure, code, pos)},
-                intention, false, static_cast<std::size_t>(d)};
+          has_scoped_plan(*intention, Trigger{TriggerOp::remove, t.type, t.literal})))
+      continue;
+    Event event{
+        Trigger{TriggerOp::remove, t.type, add_failure_annots(t.literal, failure, code, pos)},
+        intention, false, static_cast<std::size_t>(d)};
     agent_.push_event(std::move(event));
     intention->state = IntentionState::waiting_event;
     agent_.goal_state(failed_goal, "failed", reason);
@@ -137,13 +141,16 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
   }
   Trigger reported = top.trigger;
   reported.literal = add_failure_annots(reported.literal, failure, code, pos);
-  agent_.print("No failure event was generated for " + shown_term(reported, reported.literal.size()) + "\n" +
-               describe(*intention));
+  agent_.print("No failure event was generated for " +
+               shown_term(reported, reported.literal.size()) + "\n" + describe(*intention));
   if (!failure.message.empty() && failure.error != intern("test_goal_failed") &&
       failure.error != intern("constraint_failed"))
-    agent_.print((code.is_literal() && is_internal_action_name(code.functor()) ? "Error in internal action '" : "Error in '") +
-                 shown_term(code, code.size()) + "'" + (top.plan ? " (" + jason_position(*top.plan, pos) + ")" : std::string()) +
-                 ": " + shown(failure.message));
+    agent_.print((code.is_literal() && is_internal_action_name(code.functor())
+                      ? "Error in internal action '"
+                      : "Error in '") +
+                 shown_term(code, code.size()) + "'" +
+                 (top.plan ? " (" + jason_position(*top.plan, pos) + ")" : std::string()) + ": " +
+                 shown(failure.message));
   if (auto budget = budget_of(failure)) agent_.host().budget_exceeded(agent_, *budget);
   agent_.drop_intention(intention);
 }
@@ -185,10 +192,9 @@ void ReasoningCycle::fail_unplanned_goal(Event& event, bool relevant) {
   Failure failure{intern(relevant ? "no_applicable" : "no_relevant"), message, {}};
   if (agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, trigger.literal)) {
     const std::size_t depth = event.intention ? event.intention->stack.size() : 0;
-    Event failure_event{
-        Trigger{TriggerOp::remove, TriggerType::achieve,
-                add_failure_annots(trigger.literal, failure, trigger.literal, {})},
-        event.intention, false, depth};
+    Event failure_event{Trigger{TriggerOp::remove, TriggerType::achieve,
+                                add_failure_annots(trigger.literal, failure, trigger.literal, {})},
+                        event.intention, false, depth};
     if (event.intention) event.intention->state = IntentionState::waiting_event;
     agent_.push_event(std::move(failure_event));
     return;
@@ -205,16 +211,18 @@ void ReasoningCycle::fail_unplanned_goal(Event& event, bool relevant) {
   for (std::ptrdiff_t d = static_cast<std::ptrdiff_t>(intention->stack.size()) - 1; d >= 0; --d) {
     IntendedMeans& means = *intention->stack[static_cast<std::size_t>(d)];
     if (means.trigger.op != TriggerOp::add || means.trigger.type != TriggerType::achieve) continue;
-    if (!agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve, means.trigger.literal))
+    if (!agent_.plans().has_candidates(TriggerOp::remove, TriggerType::achieve,
+                                       means.trigger.literal))
       continue;
-    agent_.push_event(Event{
-        Trigger{TriggerOp::remove, TriggerType::achieve,
-                add_failure_annots(means.trigger.literal, failure, trigger.literal, {})},
-        intention, false, static_cast<std::size_t>(d)});
+    agent_.push_event(
+        Event{Trigger{TriggerOp::remove, TriggerType::achieve,
+                      add_failure_annots(means.trigger.literal, failure, trigger.literal, {})},
+              intention, false, static_cast<std::size_t>(d)});
     intention->state = IntentionState::waiting_event;
     return;
   }
-  agent_.print("No fail event was generated for " + to_string(trigger) + "\n" + describe(*intention));
+  agent_.print("No fail event was generated for " + to_string(trigger) + "\n" +
+               describe(*intention));
   agent_.print(message);
   agent_.drop_intention(intention);
 }
@@ -229,9 +237,10 @@ void ReasoningCycle::handle_no_option(Event& event, bool relevant) {
   }
   if (trigger.type == TriggerType::test && event.intention) {
     event.intention->state = IntentionState::running;
-    generate_goal_deletion(event.intention,
-                           Failure{intern("test_goal_failed"),
-                                   "Failed to test '" + to_string(trigger.literal) + "'", {}});
+    generate_goal_deletion(
+        event.intention,
+        Failure{
+            intern("test_goal_failed"), "Failed to test '" + to_string(trigger.literal) + "'", {}});
     return;
   }
   if (event.intention) {

@@ -16,7 +16,8 @@ bool ReasoningCycle::run_fork(const IntentionPtr& intention, IntendedMeans& mean
     copy->plan = means.plan;
     copy->trigger = means.trigger;
     copy->env = means.env;
-    copy->cursors.push_back(Cursor{Cursor::Kind::fork_branch, branch.body, 0, nullptr, {}, nullptr});
+    copy->cursors.push_back(
+        Cursor{Cursor::Kind::fork_branch, branch.body, 0, nullptr, {}, nullptr});
     child->stack.push_back(std::move(copy));
     child->fork = join;
     child->fork_depth = 1;

@@ -23,10 +23,11 @@ void Agent::drop_intention(const IntentionPtr& intention) {
   intention->state = IntentionState::done;
   ++intention->wait_token;
   state_.intentions.erase(intention->id);
-  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
+  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention),
+                       state_.running.end());
   state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
-                               [&](const Event& e) { return e.intention == intention; }),
-                state_.events.end());
+                                     [&](const Event& e) { return e.intention == intention; }),
+                      state_.events.end());
   std::erase_if(state_.suspended_events, [&](const Event& e) { return e.intention == intention; });
   if (state_.atomic == intention) state_.atomic = nullptr;
   if (intention->fork) {
@@ -48,16 +49,17 @@ void Agent::succeed_means(const IntentionPtr& intention, std::size_t depth) {
     stack.pop_back();
   }
   ++intention->wait_token;  // a timer or answer it waited for no longer resumes it
-  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
+  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention),
+                       state_.running.end());
   state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
-                               [&](const Event& e) { return e.intention == intention; }),
-                state_.events.end());
+                                     [&](const Event& e) { return e.intention == intention; }),
+                      state_.events.end());
   if (stack.empty()) {
     drop_intention(intention);
     return;
   }
   if (intention == state_.current) return;  // the step running now is done on its return
-  stack.back()->advance();  // the caller's !g
+  stack.back()->advance();                  // the caller's !g
   intention->state = IntentionState::running;
   ReasoningCycle(*this).clear_intention(intention);
   if (intention->state == IntentionState::running) requeue(intention);
@@ -164,7 +166,8 @@ void Agent::cut_to_goal(const IntentionPtr& intention, std::size_t depth) {
   auto& stack = intention->stack;
   while (stack.size() > depth) stack.pop_back();
   ++intention->wait_token;
-  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention), state_.running.end());
+  state_.running.erase(std::remove(state_.running.begin(), state_.running.end(), intention),
+                       state_.running.end());
   state_.events.erase(std::remove_if(state_.events.begin(), state_.events.end(),
                                      [&](const Event& e) { return e.intention == intention; }),
                       state_.events.end());
@@ -202,7 +205,8 @@ void Agent::fail_goal_in(const IntentionPtr& intention, std::size_t depth, const
   const Trigger dropped_goal = stack[depth]->trigger;
   goal_state(dropped_goal, "failed", Term::atom("drop_by_fail_goal"));
   cut_to_goal(intention, depth);
-  const bool goal_has_failure_plan = plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal);
+  const bool goal_has_failure_plan =
+      plans_.has_candidates(TriggerOp::remove, TriggerType::achieve, goal);
   bool handled = false;
   if (!stack.empty() || goal_has_failure_plan) {
     if (goal_has_failure_plan) {

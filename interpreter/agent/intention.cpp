@@ -18,7 +18,8 @@ const Step* IntendedMeans::current_step() {
   if (cursors.empty()) return nullptr;
   Cursor& top = cursors.back();
   if (top.index < top.body->size()) return &(*top.body)[top.index];
-  if (top.kind == Cursor::Kind::while_loop || top.kind == Cursor::Kind::for_loop) return top.control;
+  if (top.kind == Cursor::Kind::while_loop || top.kind == Cursor::Kind::for_loop)
+    return top.control;
   return nullptr;
 }
 
@@ -60,9 +61,12 @@ Term wait_reason(const Intention& intention) {
   Term why = resolve(step->term, 0, top.env);
   // Jason names a timed .wait wait(IntentionId)[time(Ms)], Ms as the whole milliseconds it
   // waits (a long).
-  if (intention.state == IntentionState::waiting_timer && why.arity() == 1 && why.arg(0).is_number())
-    why = with_annots(Term::structure(intern("wait"), {Term::number(static_cast<double>(intention.id))}),
-                      Term::list({Term::structure(intern("time"), {Term::number(std::trunc(why.arg(0).number_value()))})}));
+  if (intention.state == IntentionState::waiting_timer && why.arity() == 1 &&
+      why.arg(0).is_number())
+    why = with_annots(
+        Term::structure(intern("wait"), {Term::number(static_cast<double>(intention.id))}),
+        Term::list({Term::structure(intern("time"),
+                                    {Term::number(std::trunc(why.arg(0).number_value()))})}));
   return why;
 }
 

@@ -21,18 +21,18 @@ struct Cursor {
   Kind kind = Kind::plan;
   BodyPtr body;
   std::size_t index = 0;
-  const Step* control = nullptr;    // the while/for step that opened this cursor
-  Bindings::Mark mark;              // bindings before the loop, restored after it
+  const Step* control = nullptr;     // the while/for step that opened this cursor
+  Bindings::Mark mark;               // bindings before the loop, restored after it
   std::unique_ptr<Query> for_query;  // the lazy solutions of a for
-  std::uint64_t iterations = 0;     // loop bodies started (AgentSettings::max_loop_iterations)
+  std::uint64_t iterations = 0;      // loop bodies started (AgentSettings::max_loop_iterations)
 };
 
 struct IntendedMeans {
   PlanPtr plan;
-  Trigger trigger;        // the event's trigger as the plan unified it (Jason's IM trigger)
+  Trigger trigger;  // the event's trigger as the plan unified it (Jason's IM trigger)
   Bindings env;
   std::vector<Cursor> cursors;
-  bool returns_bindings = false;   // an achieve/test subgoal: unify back into the caller
+  bool returns_bindings = false;       // an achieve/test subgoal: unify back into the caller
   std::optional<Term> return_literal;  // set by tail-call optimisation (ground)
   // A -!g plan: the stack depth of the +!g intended means whose failure it handles
   // (everything from there up is dropped when it ends).
@@ -58,15 +58,15 @@ struct IntendedMeans {
 };
 
 enum class IntentionState : std::uint8_t {
-  running,          // in the run queue
-  waiting_event,    // its subgoal or belief event is queued
-  waiting_timer,    // .wait(ms)
-  waiting_action,   // an environment action is executing
-  waiting_message,  // a synchronous ask
-  waiting_condition,  // .wait(Formula) / .wait(+Event)
-  waiting_join,     // fork: waiting for its branches
+  running,                 // in the run queue
+  waiting_event,           // its subgoal or belief event is queued
+  waiting_timer,           // .wait(ms)
+  waiting_action,          // an environment action is executing
+  waiting_message,         // a synchronous ask
+  waiting_condition,       // .wait(Formula) / .wait(+Event)
+  waiting_join,            // fork: waiting for its branches
   waiting_goal_condition,  // its top plan's body is done, its goal condition `<: C` not yet
-  suspended,        // .suspend
+  suspended,               // .suspend
   done,
 };
 
@@ -74,7 +74,7 @@ struct Intention {
   std::uint64_t id = 0;
   std::vector<std::unique_ptr<IntendedMeans>> stack;
   IntentionState state = IntentionState::running;
-  std::uint64_t wait_token = 0;  // changes on every suspension; stale resumptions are ignored
+  std::uint64_t wait_token = 0;    // changes on every suspension; stale resumptions are ignored
   std::shared_ptr<ForkJoin> fork;  // set on the intentions of fork branches
   std::size_t fork_depth = 0;      // stack size at the fork point (branches share the IMs below)
   bool suspended_by_user = false;

@@ -3,6 +3,8 @@
 // succeeds, fails with Jason's error annotations, yields solutions, or suspends.
 #pragma once
 
+#include <teamd/internal_actions.h>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -14,7 +16,6 @@
 #include "logic/bindings.h"
 #include "logic/solver.h"
 #include "program/source_pos.h"
-#include <teamd/internal_actions.h>
 
 namespace teamd {
 
@@ -58,7 +59,11 @@ class IaCall {
  public:
   IaCall(Agent& agent, Intention* intention, Bindings& env, std::uint32_t offset,
          const Term& literal, SourcePos pos)
-      : agent_(agent), intention_(intention), env_(env), offset_(offset), literal_(literal),
+      : agent_(agent),
+        intention_(intention),
+        env_(env),
+        offset_(offset),
+        literal_(literal),
         pos_(pos) {}
 
   Agent& agent() const { return agent_; }
@@ -107,8 +112,8 @@ class IaRegistry final : public ActionRegistry {
 
 // Runs the internal action named by `literal` for `agent` (agent.cpp): its result, or a
 // failure with error(unknown) when the action throws (reported as Jason does).
-IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t offset, Bindings& env,
-                              Intention* intention, SourcePos pos);
+IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t offset,
+                              Bindings& env, Intention* intention, SourcePos pos);
 
 // A source that yields a single solution computed by `fn` on its first call.
 std::unique_ptr<SolutionSource> single_solution(std::function<bool(Bindings&)> fn);

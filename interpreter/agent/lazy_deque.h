@@ -23,7 +23,9 @@ class LazyDeque {
   void push_back(T item) { get().push_back(std::move(item)); }
   void push_front(T item) { get().push_front(std::move(item)); }
   template <typename... Args>
-  T& emplace_back(Args&&... args) { return get().emplace_back(std::forward<Args>(args)...); }
+  T& emplace_back(Args&&... args) {
+    return get().emplace_back(std::forward<Args>(args)...);
+  }
   // Callers check empty() first, as with std::deque.
   T& front() { return items_->front(); }
   const T& front() const { return items_->front(); }

@@ -8,8 +8,8 @@
 namespace teamd {
 
 struct Message {
-  std::string id;           // "mid12"; synchronous asks use "samid12"
-  std::string in_reply_to;  // empty unless this answers an ask
+  std::string id;                    // "mid12"; synchronous asks use "samid12"
+  std::string in_reply_to;           // empty unless this answers an ask
   AtomId performative = atoms::nil;  // tell, achieve, askOne ...
   AtomId sender = atoms::nil;
   AtomId receiver = atoms::nil;

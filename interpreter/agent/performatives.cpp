@@ -12,7 +12,6 @@
 namespace teamd {
 namespace {
 
-
 // Jason names the sender `self` in what an agent tells, asks or achieves of itself.
 AtomId sender_of(const Agent& agent, const Message& m) {
   return m.sender == agent.name_atom() ? atoms::self : m.sender;
@@ -22,26 +21,30 @@ AtomId sender_of(const Agent& agent, const Message& m) {
 Term with_source(const Term& literal, AtomId sender) { return add_nested_source(literal, sender); }
 
 Term kqml_event_literal(const Agent& agent, const Message& m) {
-  return Term::structure(intern("kqml_received"),
-                         {Term::atom(sender_of(agent, m)), Term::atom(m.performative), m.content,
-                          Term::atom(m.id)});
+  return Term::structure(
+      intern("kqml_received"),
+      {Term::atom(sender_of(agent, m)), Term::atom(m.performative), m.content, Term::atom(m.id)});
 }
 
 // A plan built in code: +!kqml_received(S, askOne, C, M) <- ?C; .send(S, tell, C, M).
 // and its failure plan, which answers `untell` (the asker then gets `false`).
 PlanPtr ask_by_test_goal_plan(bool failure_plan) {
   auto plan = std::make_shared<Plan>();
-  const Term s = Term::var(0, intern("S")), c = Term::var(1, intern("C")), m = Term::var(2, intern("M"));
+  const Term s = Term::var(0, intern("S")), c = Term::var(1, intern("C")),
+             m = Term::var(2, intern("M"));
   plan->label = Term::atom(failure_plan ? "kqml_ask_one_failed" : "kqml_ask_one");
-  plan->trigger = Trigger{failure_plan ? TriggerOp::remove : TriggerOp::add, TriggerType::achieve,
-                          Term::structure(intern("kqml_received"), {s, Term::atom("askOne"), c, m})};
+  plan->trigger =
+      Trigger{failure_plan ? TriggerOp::remove : TriggerOp::add, TriggerType::achieve,
+              Term::structure(intern("kqml_received"), {s, Term::atom("askOne"), c, m})};
   plan->context = Term::atom(atoms::true_);
   auto body = std::make_shared<Body>();
   if (!failure_plan) body->push_back(Step{StepKind::test, c, {}, nullptr, {}});
-  body->push_back(Step{StepKind::internal_action,
-                       Term::structure(intern(".send"),
-                                       {s, Term::atom(failure_plan ? "untell" : "tell"), c, m}),
-                       {}, nullptr, {}});
+  body->push_back(Step{
+      StepKind::internal_action,
+      Term::structure(intern(".send"), {s, Term::atom(failure_plan ? "untell" : "tell"), c, m}),
+      {},
+      nullptr,
+      {}});
   plan->body = body;
   plan->var_count = 3;
   return plan;
@@ -103,7 +106,8 @@ void ask_one(Agent& agent, const Message& m) {
       agent.plans().add(ask);
       agent.plans().add(failed);
     }
-    agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(agent, m)});
+    agent.add_external_event(
+        Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(agent, m)});
     return;
   }
   send_reply(agent, make_reply(agent, m, "untell", m.content));
@@ -124,9 +128,11 @@ const std::vector<PlanPtr>& kqml_list_plans() {
         "@kqmlReceivedTellList +!kqml_received(Sender, tell, Content, _) : .list(Content) "
         "<- !add_all_kqml_received(Sender, Content).",
         "@kqmlReceivedTellList1 +!add_all_kqml_received(_, []).",
-        "@kqmlReceivedTellList2 +!add_all_kqml_received(Sender, [H | T]) : .literal(H) & .ground(H) "
+        "@kqmlReceivedTellList2 +!add_all_kqml_received(Sender, [H | T]) : .literal(H) & "
+        ".ground(H) "
         "<- .add_nested_source(H, Sender, CA); ++CA; !add_all_kqml_received(Sender, T).",
-        "@kqmlReceivedTellList3 +!add_all_kqml_received(Sender, [_ | T]) <- !add_all_kqml_received(Sender, T).",
+        "@kqmlReceivedTellList3 +!add_all_kqml_received(Sender, [_ | T]) <- "
+        "!add_all_kqml_received(Sender, T).",
         "@kqmlReceivedAchieveList +!kqml_received(Sender, achieve, Content, _) : .list(Content) "
         "<- !add_all_kqml_achieve(Sender, Content).",
         "@kqmlReceivedAchieveList1 +!add_all_kqml_achieve(_, []).",
@@ -151,7 +157,8 @@ void handle_list_by_kqml_plans(Agent& agent, const Message& m) {
     installed = installed || p->label.functor() == plans.front()->label.functor();
   if (!installed)
     for (const PlanPtr& p : plans) agent.plans().add(p);
-  agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(agent, m)});
+  agent.add_external_event(
+      Trigger{TriggerOp::add, TriggerType::achieve, kqml_event_literal(agent, m)});
 }
 
 void tell(Agent& agent, const Message& m) {
@@ -159,9 +166,11 @@ void tell(Agent& agent, const Message& m) {
     handle_list_by_kqml_plans(agent, m);
     return;
   }
-  std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
+  std::vector<Term> items =
+      m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
   for (const Term& item : items) {
-    if (!item.is_literal() || (!item.is_ground() && !is_rule_term(item))) continue;  // {h :- b}: a rule
+    if (!item.is_literal() || (!item.is_ground() && !is_rule_term(item)))
+      continue;  // {h :- b}: a rule
     agent.add_belief(with_source(item, sender_of(agent, m)), BeliefBase::Where::front, nullptr);
   }
 }
@@ -184,13 +193,15 @@ void handle_performative(Agent& agent, const Message& m) {
   if (performative == "tell") {
     tell(agent, m);
   } else if (performative == "untell") {
-    std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
+    std::vector<Term> items =
+        m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items)
       if (item.is_literal()) agent.remove_belief(with_source(item, sender_of(agent, m)), nullptr);
   } else if (performative == "achieve" && m.content.is_cons()) {
     handle_list_by_kqml_plans(agent, m);
   } else if (performative == "achieve") {
-    std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
+    std::vector<Term> items =
+        m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items)
       if (item.is_literal())
         agent.add_external_event(

@@ -101,7 +101,9 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
   // tellHow from another agent, only adds its source to the stored plan's label. Found by
   // a hash of the plan's content, and labels by theirs: adding is near-linear (200,000
   // plans compared each with every other before).
-  index_all(plans_, [this](const PlanPtr& p) { return index_identity(p, content_hash(*p)); }, by_content_, by_label_);
+  index_all(
+      plans_, [this](const PlanPtr& p) { return index_identity(p, content_hash(*p)); }, by_content_,
+      by_label_);
   const std::size_t content = content_hash(*plan);
   auto [from, to] = by_content_.equal_range(content);
   for (auto it = from; it != to; ++it) {
@@ -109,7 +111,8 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
     PlanPtr& existing = slot_of(it->second);
     Term annots = existing->label.annots();
     for (const Term& a : label_annots) annots = add_annot(annots, a);
-    if (!equal_terms(annots, existing->label.annots())) replace(existing, with_label(*existing, annots));
+    if (!equal_terms(annots, existing->label.annots()))
+      replace(existing, with_label(*existing, annots));
     return existing;
   }
   if (!plan->subplans.empty()) plan = with_labelled_subplans(plan);
@@ -129,7 +132,8 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
     labelled->label = with_annots(label, annots);
     plan = std::move(labelled);
   }
-  if (find_label(plan->label)) return Error{"there already is a plan with label " + to_string(plan->label)};
+  if (find_label(plan->label))
+    return Error{"there already is a plan with label " + to_string(plan->label)};
   if (at_beginning) {
     plans_.insert(plans_.begin(), plan);
   } else {
@@ -143,7 +147,8 @@ Expected<PlanPtr> PlanLibrary::add(PlanPtr plan, bool at_beginning,
 
 std::size_t PlanLibrary::content_hash(const Plan& plan) {
   std::size_t h = hash_term(plan.trigger.literal);
-  h = h * 31 + static_cast<std::size_t>(plan.trigger.op) * 7 + static_cast<std::size_t>(plan.trigger.type);
+  h = h * 31 + static_cast<std::size_t>(plan.trigger.op) * 7 +
+      static_cast<std::size_t>(plan.trigger.type);
   h = h * 1000003u ^ hash_term(plan.context);
   // The simple steps' terms and every step's kind: cheap, and plans that differ only inside
   // control steps just share a hash (same_plan tells them apart).
@@ -164,7 +169,8 @@ const Plan* PlanLibrary::find_label(const Term& label) const {
 }
 
 PlanPtr& PlanLibrary::slot_of(const Plan* plan) {
-  return *std::find_if(plans_.begin(), plans_.end(), [&](const PlanPtr& p) { return p.get() == plan; });
+  return *std::find_if(plans_.begin(), plans_.end(),
+                       [&](const PlanPtr& p) { return p.get() == plan; });
 }
 
 void PlanLibrary::index_identity(const PlanPtr& plan, std::size_t content) {
@@ -197,10 +203,13 @@ void PlanLibrary::add_labelled(PlanPtr plan) {
 
 // Jason: the source is taken off the plan's label; the plan goes when no source is left.
 bool PlanLibrary::remove(const Term& label, const Term& source) {
-  index_all(plans_, [this](const PlanPtr& p) { return index_identity(p, content_hash(*p)); }, by_content_, by_label_);
+  index_all(
+      plans_, [this](const PlanPtr& p) { return index_identity(p, content_hash(*p)); }, by_content_,
+      by_label_);
   const Plan* found = find_label(label);
   if (!found) return false;
-  auto it = std::find_if(plans_.begin(), plans_.end(), [&](const PlanPtr& p) { return p.get() == found; });
+  auto it = std::find_if(plans_.begin(), plans_.end(),
+                         [&](const PlanPtr& p) { return p.get() == found; });
   std::vector<Term> kept;
   bool had_source = false, other_sources = false;
   for (const Term& annot : list_items((*it)->label.annots())) {
@@ -258,7 +267,9 @@ PlanPtr PlanLibrary::with_label(const Plan& plan, const Term& annots) {
 // type (index_plan), other plans in the list of their key only.
 void PlanLibrary::replace(PlanPtr& slot, PlanPtr plan) {
   unindex_identity(slot.get());
-  const auto swap_in = [&](std::vector<PlanPtr>& plans) { std::replace(plans.begin(), plans.end(), slot, plan); };
+  const auto swap_in = [&](std::vector<PlanPtr>& plans) {
+    std::replace(plans.begin(), plans.end(), slot, plan);
+  };
   if (is_var_literal(slot->trigger.literal)) [[unlikely]] {
     for (auto& entry : index_) swap_in(entry.second);
   } else {

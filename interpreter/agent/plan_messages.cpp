@@ -30,7 +30,8 @@ void handle_plan_performative(Agent& agent, const Message& m) {
                                      " (tellHow): not a trusted plan source");
       return;
     }
-    std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
+    std::vector<Term> items =
+        m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items) {
       auto plan = plan_from_term(item);
       if (!plan) {
@@ -47,7 +48,8 @@ void handle_plan_performative(Agent& agent, const Message& m) {
         agent.print("Communication error -- tellHow: " + added.error().message);
     }
   } else if (performative == "untellHow") {
-    std::vector<Term> items = m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
+    std::vector<Term> items =
+        m.content.is_list() ? list_items(m.content) : std::vector<Term>{m.content};
     for (const Term& item : items) agent.plans().remove(label_from_term(item), source);
   }
   // askHow: answered with the relevant plans as plan terms (fresh unnamed variables).

@@ -34,22 +34,34 @@ std::string step_to_string(const Step& step) {
   switch (step.kind) {
     case StepKind::action:
     case StepKind::internal_action:
-    case StepKind::constraint: return to_string(step.term);
-    case StepKind::achieve: return prefixed("!", step.term);
-    case StepKind::achieve_new_focus: return prefixed("!!", step.term);
-    case StepKind::test: return prefixed("?", step.term);
-    case StepKind::add_belief: return prefixed("+", step.term);
-    case StepKind::add_belief_new_focus: return prefixed("++", step.term);
-    case StepKind::add_belief_front: return prefixed("+<", step.term);
-    case StepKind::add_belief_end: return prefixed("+>", step.term);
-    case StepKind::remove_belief: return prefixed("-", step.term);
-    case StepKind::remove_belief_new_focus: return prefixed("--", step.term);
-    case StepKind::replace_belief: return prefixed("-+", step.term);
+    case StepKind::constraint:
+      return to_string(step.term);
+    case StepKind::achieve:
+      return prefixed("!", step.term);
+    case StepKind::achieve_new_focus:
+      return prefixed("!!", step.term);
+    case StepKind::test:
+      return prefixed("?", step.term);
+    case StepKind::add_belief:
+      return prefixed("+", step.term);
+    case StepKind::add_belief_new_focus:
+      return prefixed("++", step.term);
+    case StepKind::add_belief_front:
+      return prefixed("+<", step.term);
+    case StepKind::add_belief_end:
+      return prefixed("+>", step.term);
+    case StepKind::remove_belief:
+      return prefixed("-", step.term);
+    case StepKind::remove_belief_new_focus:
+      return prefixed("--", step.term);
+    case StepKind::replace_belief:
+      return prefixed("-+", step.term);
     case StepKind::if_: {
       std::string out;
       for (std::size_t i = 0; i < step.branches.size(); ++i)
         append_block(out, i == 0 ? "if (" : " elif (", step.branches[i]);
-      if (step.else_body) out.append(" else { ").append(body_to_string(*step.else_body)).append(" }");
+      if (step.else_body)
+        out.append(" else { ").append(body_to_string(*step.else_body)).append(" }");
       return out;
     }
     case StepKind::while_: {
@@ -107,7 +119,8 @@ Term renamed_vars(const Term& t, const std::vector<AtomId>& names) {
       if (t.is_ground()) return t;
       std::vector<Term> args;
       for (const Term& a : t.args()) args.push_back(renamed_vars(a, names));
-      return Term::structure(t.functor(), std::move(args), renamed_vars(t.annots(), names), t.negated());
+      return Term::structure(t.functor(), std::move(args), renamed_vars(t.annots(), names),
+                             t.negated());
     }
     case TermKind::cons:
       if (t.is_ground()) return t;
@@ -118,7 +131,8 @@ Term renamed_vars(const Term& t, const std::vector<AtomId>& names) {
       for (const Term& o : t.operands()) operands.push_back(renamed_vars(o, names));
       return Term::expr(t.op(), std::move(operands), t.function());
     }
-    default: return t;
+    default:
+      return t;
   }
 }
 
@@ -142,15 +156,22 @@ std::optional<Trigger> trigger_of_term(const Term& t) {
   if (kind.empty() || kind.size() > 2) return std::nullopt;
   Trigger out;
   switch (kind[0]) {
-    case '+': out.op = TriggerOp::add; break;
-    case '-': out.op = TriggerOp::remove; break;
-    case '^': out.op = TriggerOp::goal_state; break;
-    default: return std::nullopt;
+    case '+':
+      out.op = TriggerOp::add;
+      break;
+    case '-':
+      out.op = TriggerOp::remove;
+      break;
+    case '^':
+      out.op = TriggerOp::goal_state;
+      break;
+    default:
+      return std::nullopt;
   }
-  out.type = kind.size() == 1    ? TriggerType::belief
-             : kind[1] == '!'    ? TriggerType::achieve
-             : kind[1] == '?'    ? TriggerType::test
-                                 : TriggerType::belief;
+  out.type = kind.size() == 1 ? TriggerType::belief
+             : kind[1] == '!' ? TriggerType::achieve
+             : kind[1] == '?' ? TriggerType::test
+                              : TriggerType::belief;
   if (kind.size() == 2 && kind[1] != '!' && kind[1] != '?') return std::nullopt;
   out.literal = t.arg(1);
   return out;
@@ -169,8 +190,9 @@ Expected<PlanPtr> plan_from_term(const Term& term) {
     if (is_plan_term(term)) {
       print_plan_parts(text, term);
     } else {
-      print_plan_parts(text, Term::structure(plan_term_functor(), {Term::atom(nolabel_atom()), term,
-                                                                   Term::atom(atoms::true_), empty_body_term()}));
+      print_plan_parts(text, Term::structure(plan_term_functor(),
+                                             {Term::atom(nolabel_atom()), term,
+                                              Term::atom(atoms::true_), empty_body_term()}));
     }
   } else {
     return Error{prefixed("not a plan: ", term)};
@@ -192,7 +214,8 @@ Term label_from_term(const Term& term) {
   if (term.is_string()) {
     std::string_view text = term.string_value();
     if (!text.empty() && text.front() == '@') text.remove_prefix(1);
-    if (auto parsed = parse_term(text); parsed.ok() && parsed.value->is_literal()) return *parsed.value;
+    if (auto parsed = parse_term(text); parsed.ok() && parsed.value->is_literal())
+      return *parsed.value;
     if (auto plan = plan_from_term(term)) return (*plan)->label;
     return term;
   }
@@ -243,7 +266,9 @@ std::string jason_source_url(const Plan& plan, AtomId file) {
   const std::string_view base = slash == std::string_view::npos ? path : path.substr(slash + 1);
   for (const Term* c = &plan.label.annots(); c->is_cons(); c = &c->tail()) {
     const Term& a = c->head();
-    if (!a.is_structure() || a.arity() != 1 || atom_name(a.functor()) != "url" || !a.arg(0).is_string()) continue;
+    if (!a.is_structure() || a.arity() != 1 || atom_name(a.functor()) != "url" ||
+        !a.arg(0).is_string())
+      continue;
     const std::string_view url = a.arg(0).string_value();
     if (url.substr(url.find_last_of("/:") + 1) == base) return std::string(url);
   }
@@ -251,7 +276,8 @@ std::string jason_source_url(const Plan& plan, AtomId file) {
 }
 
 std::string jason_position(const Plan& plan, const SourcePos& pos) {
-  if (pos.file == atoms::nil) return "nofile" + (pos.line ? ":" + std::to_string(pos.line) : std::string());
+  if (pos.file == atoms::nil)
+    return "nofile" + (pos.line ? ":" + std::to_string(pos.line) : std::string());
   return jason_source_url(plan, pos.file) + ":" + std::to_string(pos.line);
 }
 
@@ -260,7 +286,8 @@ std::string jason_unifier_text(const IntendedMeans& means) {
   if (means.plan) {
     const Plan& plan = *means.plan;
     for (std::uint32_t slot = 0; slot < plan.var_count && slot < means.env.size(); ++slot) {
-      if (!means.env.is_bound(slot) || slot >= plan.var_names.size() || plan.var_names[slot] == atoms::anonymous)
+      if (!means.env.is_bound(slot) || slot >= plan.var_names.size() ||
+          plan.var_names[slot] == atoms::anonymous)
         continue;
       if (out.size() > 1) out += ", ";
       out += std::string(atom_name(plan.var_names[slot])) + "=" +

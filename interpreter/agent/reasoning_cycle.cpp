@@ -121,14 +121,16 @@ std::optional<Event> ReasoningCycle::select_event() {
 
 // Jason's selectOptionBB: with a rule select__option(Event, IntentionId, Plan, Unifier) in
 // the belief base, an applicable plan is chosen only when the rule holds for it.
-bool ReasoningCycle::select_option_rule_holds(const Event& event, const Plan& plan, const Bindings& env) {
+bool ReasoningCycle::select_option_rule_holds(const Event& event, const Plan& plan,
+                                              const Bindings& env) {
   static const AtomId functor = intern("select__option");
   const Term event_term = trigger_to_term(event.trigger);
   const Term plan_term = resolve(plan_to_term(plan, PlanForm::part), 0, env);
   const double id = event.intention ? static_cast<double>(event.intention->id) : -1.0;
   // One renaming for the whole query, so that the plan's free variables stay distinct.
-  const Term query_term = resolve(Term::structure(functor, {event_term, Term::number(id), plan_term, Term::nil()}), 0,
-                                  Bindings());
+  const Term query_term =
+      resolve(Term::structure(functor, {event_term, Term::number(id), plan_term, Term::nil()}), 0,
+              Bindings());
   Bindings query_env;
   query_env.allocate(var_span(query_term));
   Query query(agent_, query_env, query_term, 0, agent_.settings().query_limits);
@@ -137,9 +139,9 @@ bool ReasoningCycle::select_option_rule_holds(const Event& event, const Plan& pl
 
 std::optional<ReasoningCycle::Option> ReasoningCycle::select_option(const Event& event,
                                                                     bool& relevant) {
-  static const Term select_rule =
-      Term::structure(intern("select__option"), {Term::var(0, atoms::anonymous), Term::var(1, atoms::anonymous),
-                                                 Term::var(2, atoms::anonymous), Term::var(3, atoms::anonymous)});
+  static const Term select_rule = Term::structure(
+      intern("select__option"), {Term::var(0, atoms::anonymous), Term::var(1, atoms::anonymous),
+                                 Term::var(2, atoms::anonymous), Term::var(3, atoms::anonymous)});
   const BeliefSnapshot select_rules = agent_.beliefs().candidates(select_rule);
   selecting_ = select_rules && !select_rules->empty();
   std::unique_ptr<IntendedMeans> means;
@@ -165,7 +167,8 @@ bool ReasoningCycle::try_plan(const PlanPtr& plan, const Event& event, const Ter
     means->env.undo({});
   }
   means->env.allocate(plan->var_count);
-  const std::uint32_t event_offset = literal.is_ground() ? 0 : means->env.allocate(var_span(literal));
+  const std::uint32_t event_offset =
+      literal.is_ground() ? 0 : means->env.allocate(var_span(literal));
   if (!unify(plan->trigger.literal, 0, literal, event_offset, means->env)) return false;
   if (chosen && !chosen->is_nil() && !inherit_bindings(*chosen, means->env)) return false;
   relevant = true;
@@ -174,7 +177,8 @@ bool ReasoningCycle::try_plan(const PlanPtr& plan, const Event& event, const Ter
     Query context(agent_, means->env, plan->context, 0, agent_.settings().query_limits);
     // With a select__option rule, each solution of the context is an option of its own.
     bool found = context.next();
-    while (found && selecting_ && !select_option_rule_holds(event, *plan, means->env)) found = context.next();
+    while (found && selecting_ && !select_option_rule_holds(event, *plan, means->env))
+      found = context.next();
     if (!found) {
       if (context.error())
         agent_.host().output(agent_, "Error in the context of plan " + to_string(plan->label) +
@@ -196,13 +200,15 @@ namespace {
 
 // Jason's tail-recursion optimisation: `+!g <- ...; !g.` replaces the finished caller
 // instead of growing the stack, when the caller's result can no longer change.
-bool try_tail_call(Agent& agent, CycleState& state, Intention& intention, IntendedMeans& callee, const Event& event) {
+bool try_tail_call(Agent& agent, CycleState& state, Intention& intention, IntendedMeans& callee,
+                   const Event& event) {
   IntendedMeans* top = intention.top();
   if (!top || !top->plan || top->plan->atomic) return false;
   if (intention.fork && intention.stack.size() <= intention.fork_depth) return false;
   const Trigger& caller = top->plan->trigger;
   if (caller.op != TriggerOp::add || caller.type != TriggerType::achieve) return false;
-  if (event.trigger.op != TriggerOp::add || event.trigger.type != TriggerType::achieve) return false;
+  if (event.trigger.op != TriggerOp::add || event.trigger.type != TriggerType::achieve)
+    return false;
   if (top->handles_failure_at) return false;
   // A goal condition or sub-plans of the caller must outlive its last step.
   if (!top->plan->goal_condition.is_nil() || !top->plan->subplans.empty()) return false;
@@ -237,9 +243,12 @@ Term goal_step_without_exprs(const Term& t, std::uint32_t& next) {
     std::vector<Term> args;
     args.reserve(t.arity());
     for (const Term& a : t.args()) args.push_back(goal_step_without_exprs(a, next));
-    return Term::structure(t.functor(), std::move(args), goal_step_without_exprs(t.annots(), next), t.negated());
+    return Term::structure(t.functor(), std::move(args), goal_step_without_exprs(t.annots(), next),
+                           t.negated());
   }
-  if (t.is_cons()) return Term::cons(goal_step_without_exprs(t.head(), next), goal_step_without_exprs(t.tail(), next));
+  if (t.is_cons())
+    return Term::cons(goal_step_without_exprs(t.head(), next),
+                      goal_step_without_exprs(t.tail(), next));
   return t;
 }
 
@@ -263,13 +272,15 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
   means->returns_bindings = event.returns_bindings;
   means->handles_failure_at = event.failure_depth;
   const bool atomic = option.plan->atomic;
-  if (!event.intention && state_.intentions.size() >= agent_.settings().max_intentions) [[unlikely]] {
+  if (!event.intention && state_.intentions.size() >= agent_.settings().max_intentions)
+      [[unlikely]] {
     // Checked again where the intention is made (issue 14): events queued while the agent
     // was under the limit (`!!g` behind an atomic intention, achieve messages) each became
     // one more intention, 200 of a limit of 50.
-    agent_.print("Error: event " + to_string(event.trigger) + " dropped, plan " + to_string(option.plan->label) +
-                 " (" + to_string(option.plan->pos) + ") not started: more than " +
-                 std::to_string(agent_.settings().max_intentions) + " intentions (max_intentions)");
+    agent_.print("Error: event " + to_string(event.trigger) + " dropped, plan " +
+                 to_string(option.plan->label) + " (" + to_string(option.plan->pos) +
+                 ") not started: more than " + std::to_string(agent_.settings().max_intentions) +
+                 " intentions (max_intentions)");
     agent_.host().budget_exceeded(agent_, intern("intention_limit"));
     state_.recycle(std::move(means));
     return;
@@ -298,7 +309,8 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
       }
       if (stack.size() > limit) {  // g itself is beyond the limit: nothing can run
         agent_.print("Error: intention " + std::to_string(intention->id) + " dropped: more than " +
-                     std::to_string(limit) + " nested goals, no room for " + to_string(event.trigger));
+                     std::to_string(limit) + " nested goals, no room for " +
+                     to_string(event.trigger));
         agent_.drop_intention(intention);
         return;
       }
@@ -307,12 +319,11 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     } else if (intention->stack.size() >= limit) {
       intention->state = IntentionState::running;
       state_.current = intention;
-      generate_goal_deletion(intention,
-                             Failure{intern("intention_too_deep"),
-                                     "more than " +
-                                         std::to_string(agent_.settings().max_intention_depth) +
-                                         " nested goals in one intention",
-                                     {}});
+      generate_goal_deletion(
+          intention, Failure{intern("intention_too_deep"),
+                             "more than " + std::to_string(agent_.settings().max_intention_depth) +
+                                 " nested goals in one intention",
+                             {}});
       return;
     } else {
       intention->stack.push_back(std::move(means));

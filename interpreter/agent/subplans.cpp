@@ -105,7 +105,8 @@ bool ReasoningCycle::has_scoped_plan(const Intention& intention, const Trigger& 
 void ReasoningCycle::branch_for_update_event(const Event& event) {
   std::vector<IntentionPtr> interested;
   for (const auto& [id, intention] : state_.intentions)
-    if (!intention->g_goal && intention->state != IntentionState::done) interested.push_back(intention);
+    if (!intention->g_goal && intention->state != IntentionState::done)
+      interested.push_back(intention);
   for (const IntentionPtr& intention : interested) {
     const auto& stack = intention->stack;
     bool branched = false;

@@ -30,8 +30,8 @@ Expected<double> Agent::user_function(AtomId name, const std::vector<Term>& args
   }
   const auto value = env.deref(query.arg(query.arity() - 1), 0);
   if (value.term->is_number()) return value.term->number_value();
-  return Error{"The result of " + to_string(resolve(query, 0, env)) + " (=" +
-               to_string(resolve(*value.term, value.offset, env)) + ") is not numeric!"};
+  return Error{"The result of " + to_string(resolve(query, 0, env)) +
+               " (=" + to_string(resolve(*value.term, value.offset, env)) + ") is not numeric!"};
 }
 
 }  // namespace teamd

@@ -91,10 +91,9 @@ void ReasoningCycle::check_conditional_waits() {
 }
 
 void Agent::time_out_wait(std::uint64_t intention_id, std::uint64_t token) {
-  auto it = std::find_if(state_.conditional_waits.begin(), state_.conditional_waits.end(),
-                         [&](const ConditionalWait& w) {
-                           return w.intention_id == intention_id && w.token == token;
-                         });
+  auto it = std::find_if(
+      state_.conditional_waits.begin(), state_.conditional_waits.end(),
+      [&](const ConditionalWait& w) { return w.intention_id == intention_id && w.token == token; });
   if (it == state_.conditional_waits.end()) return;
   const ConditionalWait wait = *it;
   state_.conditional_waits.erase(it);
@@ -102,13 +101,13 @@ void Agent::time_out_wait(std::uint64_t intention_id, std::uint64_t token) {
     const double elapsed = host_.clock().now_ms() - wait.started_ms;
     resume(intention_id, token, [elapsed](IntendedMeans& m) {
       const Step* step = m.current_step();
-      if (step && step->term.arity() >= 3) unify(step->term.arg(2), 0, Term::number(elapsed), 0, m.env);
+      if (step && step->term.arity() >= 3)
+        unify(step->term.arg(2), 0, Term::number(elapsed), 0, m.env);
       return true;
     });
     return;
   }
-  fail_suspended(intention_id, token,
-                 Failure{intern("wait_timeout"), "timeout in .wait", {}});
+  fail_suspended(intention_id, token, Failure{intern("wait_timeout"), "timeout in .wait", {}});
 }
 
 }  // namespace teamd

@@ -1,6 +1,5 @@
 // Evaluation of arithmetic expressions and of Jason's math.* and list functions.
 #include "logic/arith.h"
-#include "terms/collection.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "terms/collection.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -25,9 +25,7 @@ double fallback_random() {
   return std::uniform_real_distribution<double>(0.0, 1.0)(rng);
 }
 
-Error not_a_number(const Term& t) {
-  return Error{"arithmetic on a non-number: " + to_string(t)};
-}
+Error not_a_number(const Term& t) { return Error{"arithmetic on a non-number: " + to_string(t)}; }
 
 // The numbers of a list (Jason's list functions skip the elements that are not numbers;
 // `all_numbers` is cleared when there is one, for math.median, which fails then).
@@ -36,7 +34,8 @@ Expected<std::vector<double>> number_list(const Term& t, std::uint32_t offset, c
   std::vector<double> out;
   auto c = env.deref(t, offset);
   if (!c.term->is_cons() && !c.term->is_nil())
-    return Error{std::string(name) + " is not implemented for type '" + to_string(resolve(t, offset, env)) + "'."};
+    return Error{std::string(name) + " is not implemented for type '" +
+                 to_string(resolve(t, offset, env)) + "'."};
   for (; c.term->is_cons(); c = env.deref(c.term->tail(), c.offset)) {
     auto d = env.deref(c.term->head(), c.offset);
     if (d.term->is_number()) {
@@ -84,21 +83,29 @@ class Evaluator {
     if (!y) return y;
     const double a = *x, b = *y;
     switch (expr.op()) {
-      case Op::add: return a + b;
-      case Op::sub: return a - b;
-      case Op::mul: return a * b;
-      case Op::div: return a / b;
-      case Op::pow: return std::pow(a, b);
+      case Op::add:
+        return a + b;
+      case Op::sub:
+        return a - b;
+      case Op::mul:
+        return a * b;
+      case Op::div:
+        return a / b;
+      case Op::pow:
+        return std::pow(a, b);
       case Op::int_div: {
         // Jason: (int) x / (int) y, Java's saturating double-to-int cast and int division.
         const std::int32_t la = java_int(a), lb = java_int(b);
         if (lb == 0) return Error{"division by zero in div"};
-        if (la == std::numeric_limits<std::int32_t>::min() && lb == -1) return static_cast<double>(la);
+        if (la == std::numeric_limits<std::int32_t>::min() && lb == -1)
+          return static_cast<double>(la);
         return static_cast<double>(la / lb);
       }
       // Jason: Java's double remainder (sign of the dividend, 7.5 mod 2 is 1.5, x mod 0 is NaN).
-      case Op::mod: return std::fmod(a, b);
-      default: return not_a_number(expr);
+      case Op::mod:
+        return std::fmod(a, b);
+      default:
+        return not_a_number(expr);
     }
   }
 
@@ -134,7 +141,8 @@ class Evaluator {
       auto list = number_list(ops[0], offset, env_, name);
       if (!list) return list.error();
       const bool max = name == "math.max";
-      double best = max ? std::numeric_limits<double>::denorm_min() : std::numeric_limits<double>::max();
+      double best =
+          max ? std::numeric_limits<double>::denorm_min() : std::numeric_limits<double>::max();
       for (double v : *list) best = max ? (v > best ? v : best) : (v < best ? v : best);
       return best;
     }

@@ -40,7 +40,8 @@ class ArithContextScope {
 };
 
 // Evaluates the arithmetic term `t` (a number, a bound variable or an expression).
-// Errors: unbound variable, non-number operand, unknown function, division by zero in div (x mod 0 is NaN, as in Java).
+// Errors: unbound variable, non-number operand, unknown function, division by zero in div (x mod 0
+// is NaN, as in Java).
 Expected<double> evaluate(const Term& t, std::uint32_t offset, const Bindings& env,
                           ArithContext* context = nullptr);
 

@@ -56,7 +56,9 @@ std::optional<std::uint64_t> first_arg_hash_of(const Belief& b) {
 
 bool unhashable(const Belief& b) { return b.literal.arity() > 0 && !first_arg_hash_of(b); }
 
-const Term* first_arg_of(const Term& literal) { return literal.arity() > 0 ? &literal.arg(0) : nullptr; }
+const Term* first_arg_of(const Term& literal) {
+  return literal.arity() > 0 ? &literal.arg(0) : nullptr;
+}
 
 bool literal_args_ground(const Term& literal) {
   for (const Term& a : literal.args())
@@ -143,7 +145,8 @@ std::uint32_t java_hash(std::string_view text) {
   return h;
 }
 
-std::uint32_t java_predicate_bucket(AtomId ns, AtomId qualified_functor, std::uint32_t arity, bool negated) {
+std::uint32_t java_predicate_bucket(AtomId ns, AtomId qualified_functor, std::uint32_t arity,
+                                    bool negated) {
   std::uint32_t ns_hash = java_hash("default");
   if (ns != atoms::default_ns) ns_hash += java_hash(atom_name(ns));
   std::string functor = negated ? "~" : "";
@@ -166,7 +169,8 @@ BeliefSnapshot BeliefBase::candidates_in_any_namespace(const Term& local, AtomId
   for (const AtomId ns : namespaces()) {
     if (only != atoms::nil && ns != only) continue;
     if (local.is_literal()) {
-      const Key key{qualified(ns, local.functor()), static_cast<std::uint32_t>(local.arity()), local.negated()};
+      const Key key{qualified(ns, local.functor()), static_cast<std::uint32_t>(local.arity()),
+                    local.negated()};
       if (auto it = index_.find(key); it != index_.end())
         out->insert(out->end(), it->second.all->begin(), it->second.all->end());
       continue;
@@ -175,8 +179,10 @@ BeliefSnapshot BeliefBase::candidates_in_any_namespace(const Term& local, AtomId
     // (PredicateIndicator.hashCode, spread over a 16-slot ConcurrentHashMap).
     std::vector<std::pair<std::uint32_t, const Entry*>> keys;
     for (const auto& [key, e] : index_)
-      if (namespace_of(key.functor) == ns) keys.emplace_back(java_predicate_bucket(ns, key.functor, key.arity, key.negated), &e);
-    std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (namespace_of(key.functor) == ns)
+        keys.emplace_back(java_predicate_bucket(ns, key.functor, key.arity, key.negated), &e);
+    std::stable_sort(keys.begin(), keys.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [bucket, e] : keys) out->insert(out->end(), e->all->begin(), e->all->end());
   }
   return out;
@@ -272,13 +278,14 @@ std::optional<Term> BeliefBase::add(const Term& literal, Where where) {
     }
     if (added.empty()) return std::nullopt;
     replace(e, existing,
-            std::make_shared<const Belief>(Belief{with_annots(literal, merged), Term::atom(atoms::true_), 0}));
+            std::make_shared<const Belief>(
+                Belief{with_annots(literal, merged), Term::atom(atoms::true_), 0}));
     Term delta;
     for (const Term& a : added) delta = add_annot(delta, a);
     return with_annots(literal, delta);
   }
-  auto belief = std::make_shared<const Belief>(
-      Belief{literal, Term::atom(atoms::true_), var_span(literal)});
+  auto belief =
+      std::make_shared<const Belief>(Belief{literal, Term::atom(atoms::true_), var_span(literal)});
   if (unhashable(*belief)) ++e.unhashable;
   index_insert(e, belief, where == Where::front);
   value_insert(e, belief);
@@ -370,7 +377,8 @@ void BeliefBase::value_erase(const Entry& e, const BeliefPtr& belief) {
 }
 
 void BeliefBase::value_insert(const Entry& e, const BeliefPtr& belief) {
-  if (e.value_indexed && !belief->is_rule()) e.by_value.emplace(literal_hash(belief->literal), belief);
+  if (e.value_indexed && !belief->is_rule())
+    e.by_value.emplace(literal_hash(belief->literal), belief);
 }
 
 std::optional<Term> BeliefBase::remove(const Term& literal) {
@@ -398,7 +406,8 @@ std::optional<Term> BeliefBase::remove(const Term& literal) {
         removed.push_back(c->head());
       } else {
         kept.push_back(c->head());
-        if (c->head().is_structure() && c->head().functor() == atoms::source) keep_any_source = true;
+        if (c->head().is_structure() && c->head().functor() == atoms::source)
+          keep_any_source = true;
       }
     }
     if (removed.empty()) continue;
@@ -412,8 +421,8 @@ std::optional<Term> BeliefBase::remove(const Term& literal) {
     erase(e, found);
   } else {
     replace(e, found,
-            std::make_shared<const Belief>(
-                Belief{with_annots(found->literal, annot_list(kept)), found->body, found->var_count}));
+            std::make_shared<const Belief>(Belief{with_annots(found->literal, annot_list(kept)),
+                                                  found->body, found->var_count}));
   }
   return removed_literal;
 }
@@ -422,10 +431,12 @@ std::vector<Term> BeliefBase::abolish(const Term& pattern) {
   std::vector<Term> removed;
   auto it_key = index_.find(key_of(pattern));
   if (it_key == index_.end()) {
-    if (is_ns_term(pattern) && pattern.arg(0).is_var() && pattern.arg(1).is_literal()) [[unlikely]] {
+    if (is_ns_term(pattern) && pattern.arg(0).is_var() && pattern.arg(1).is_literal())
+        [[unlikely]] {
       for (const AtomId ns : namespaces()) {  // _::b(X): in every namespace but the local ones
         if (atom_name(ns)[0] == '#') continue;
-        for (Term& gone : abolish(in_namespace(Term::atom(ns), pattern.arg(1)))) removed.push_back(std::move(gone));
+        for (Term& gone : abolish(in_namespace(Term::atom(ns), pattern.arg(1))))
+          removed.push_back(std::move(gone));
       }
     }
     return removed;

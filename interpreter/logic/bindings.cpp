@@ -2,7 +2,6 @@
 #include "logic/bindings.h"
 
 #include <algorithm>
-
 #include <boost/container/small_vector.hpp>
 
 #include "logic/arith.h"
@@ -62,7 +61,8 @@ class Resolver {
       case TermKind::var:
         // A variable bound to a free one keeps its own name, as Jason prints it (X = Y;
         // .print(X) shows X, not Y): only the identity is the other variable's.
-        return renamer_.rename(offset + t->var_index(), t_in.is_var() ? t_in.var_name() : t->var_name());
+        return renamer_.rename(offset + t->var_index(),
+                               t_in.is_var() ? t_in.var_name() : t->var_name());
       case TermKind::atom:
       case TermKind::number:
       case TermKind::string:
@@ -77,9 +77,10 @@ class Resolver {
         for (const Term& a : literal.args()) args.push_back(run(a, offset));
         Term annots = literal.has_annots() ? run(literal.annots(), offset) : Term();
         if (literal.functor() == atoms::ns_functor) [[unlikely]]  // NS::b with NS bound: ns::b
-          return normalise_ns_term(Term::structure_moving(literal.functor(), {args.data(), args.size()},
-                                                          std::move(annots), literal.negated()));
-        return Term::structure_moving(literal.functor(), {args.data(), args.size()}, std::move(annots), literal.negated());
+          return normalise_ns_term(Term::structure_moving(
+              literal.functor(), {args.data(), args.size()}, std::move(annots), literal.negated()));
+        return Term::structure_moving(literal.functor(), {args.data(), args.size()},
+                                      std::move(annots), literal.negated());
       }
       case TermKind::cons:
         return run_list(*t, offset);
@@ -161,7 +162,7 @@ void max_var(const Term& t, std::uint32_t& span) {
       max_var(t.annots(), span);
       return;
     case TermKind::cons:
-      for (const Term* c = &t; ; c = &c->tail()) {
+      for (const Term* c = &t;; c = &c->tail()) {
         if (!c->is_cons()) {
           max_var(*c, span);
           return;
@@ -202,12 +203,14 @@ Term resolve_with_annots(const Term& literal_in, std::uint32_t offset_in, const 
     if (!resolved.is_literal() || is_ns_term(resolved)) return resolved;
     Term merged = resolved.annots();
     for (const Term& a : list_items(annots)) merged = add_annot(merged, a);
-    return Term::structure(resolved.functor(), resolved.args(), std::move(merged), resolved.negated());
+    return Term::structure(resolved.functor(), resolved.args(), std::move(merged),
+                           resolved.negated());
   }
   Resolver r(env, true);
   Args args;
   for (const Term& a : literal->args()) args.push_back(r.run(a, offset));
-  return Term::structure_moving(literal->functor(), {args.data(), args.size()}, annots, literal->negated());
+  return Term::structure_moving(literal->functor(), {args.data(), args.size()}, annots,
+                                literal->negated());
 }
 
 Term instantiate(const Term& t, std::uint32_t offset, const Bindings& env) {

@@ -69,8 +69,8 @@ class AnnotationMatcher {
       bool advanced = false;
       for (int j = choice_[level] + 1; j < static_cast<int>(target_.size()); ++j) {
         if (used_by_lower(level, j)) continue;
-        if (unify(pattern_[level].term, pattern_[level].offset, target_[j].term,
-                  target_[j].offset, env)) {
+        if (unify(pattern_[level].term, pattern_[level].offset, target_[j].term, target_[j].offset,
+                  env)) {
           choice_[level] = j;
           advanced = true;
           break;
@@ -182,7 +182,8 @@ class DisjunctionAlternatives final : public Query::Alternatives {
 
 class ActionAlternatives final : public Query::Alternatives {
  public:
-  explicit ActionAlternatives(std::unique_ptr<SolutionSource> source) : source_(std::move(source)) {}
+  explicit ActionAlternatives(std::unique_ptr<SolutionSource> source)
+      : source_(std::move(source)) {}
   bool next(Query& q) override {
     q.env_.undo(base);
     if (source_->next(q.env_)) return true;
@@ -310,7 +311,8 @@ bool Query::step(const Term& formula_in, std::uint32_t offset_in) {
   if (formula.is_var() || is_annotated_var(formula)) [[unlikely]] {
     auto all = std::make_shared<std::vector<BeliefPtr>>();
     for (BeliefPtr& b : host_.belief_base().all())
-      if (literal_namespace(b->literal).atom_id() == atoms::default_ns) all->push_back(std::move(b));
+      if (literal_namespace(b->literal).atom_id() == atoms::default_ns)
+        all->push_back(std::move(b));
     if (all->empty()) return false;
     return push_choice(std::make_unique<ClauseAlternatives>(formula, offset, std::move(all)));
   }
@@ -364,7 +366,8 @@ Term univ_list(const Term& literal, bool with_namespace) {
   Term functor = literal.negated() ? Term::structure(local, std::vector<Term>{}, Term(), true)
                                    : Term::atom(local);
   if (!with_namespace) return Term::list({std::move(functor), Term::list(args), literal.annots()});
-  return Term::list({literal_namespace(literal), std::move(functor), Term::list(args), literal.annots()});
+  return Term::list(
+      {literal_namespace(literal), std::move(functor), Term::list(args), literal.annots()});
 }
 
 // The literal a =.. list describes: [Namespace,] Functor, Args, Annots (the namespace,
@@ -421,7 +424,9 @@ bool Query::solve_relation(const Term& expr, std::uint32_t offset) {
       if (left.is_var()) {
         std::vector<Term> parts = list_items(right);
         if (parts.size() == 4 && is_trigger_term(parts[1]))
-          return unify(left, 0, Term::structure(plan_term_functor(PlanForm::part), std::move(parts)), 0, env_);
+          return unify(left, 0,
+                       Term::structure(plan_term_functor(PlanForm::part), std::move(parts)), 0,
+                       env_);
       }
       if (left.is_literal()) {
         Term tail;
@@ -442,11 +447,16 @@ bool Query::solve_relation(const Term& expr, std::uint32_t offset) {
         c = compare_terms(resolve(lhs, offset, env_), resolve(rhs, offset, env_));
       }
       switch (expr.op()) {
-        case Op::lt: return c < 0;
-        case Op::le: return c <= 0;
-        case Op::gt: return c > 0;
-        case Op::ge: return c >= 0;
-        default: return false;
+        case Op::lt:
+          return c < 0;
+        case Op::le:
+          return c <= 0;
+        case Op::gt:
+          return c > 0;
+        case Op::ge:
+          return c >= 0;
+        default:
+          return false;
       }
     }
   }
@@ -467,7 +477,8 @@ std::optional<BeliefSnapshot> ns_candidates(const BeliefBase& beliefs, const Ter
     const Term* first_arg = key.arity() > 0 ? env.deref(key.arg(0), inner.offset).term : nullptr;
     return beliefs.candidates(key, first_arg);
   }
-  if (ns.term->is_atom()) return beliefs.candidates_in_any_namespace(*inner.term, ns.term->atom_id());
+  if (ns.term->is_atom())
+    return beliefs.candidates_in_any_namespace(*inner.term, ns.term->atom_id());
   if (!ns.term->is_var()) return BeliefSnapshot(std::make_shared<const std::vector<BeliefPtr>>());
   return beliefs.candidates_in_any_namespace(*inner.term);
 }
@@ -488,9 +499,10 @@ bool Query::solve_literal(const Term& literal, std::uint32_t offset) {
       const auto ns = env_.deref(literal.arg(0), offset);
       const auto inner = env_.deref(literal.arg(1), offset);
       if (ns.term->is_atom() && inner.term->is_literal() && inner.term->has_annots())
-        return push_choice(std::make_unique<ClauseAlternatives>(in_namespace(*ns.term, *inner.term), inner.offset,
-                                                                std::move(*candidates)));
-      return push_choice(std::make_unique<ClauseAlternatives>(literal, offset, std::move(*candidates)));
+        return push_choice(std::make_unique<ClauseAlternatives>(
+            in_namespace(*ns.term, *inner.term), inner.offset, std::move(*candidates)));
+      return push_choice(
+          std::make_unique<ClauseAlternatives>(literal, offset, std::move(*candidates)));
     }
   }
   const Term* first_arg = nullptr;

@@ -1,13 +1,13 @@
 // bound_size: an explicit stack (terms built one level per goal can be a million deep).
 #include "logic/term_size.h"
 
-#include <utility>
-
 #include <boost/container/small_vector.hpp>
+#include <utility>
 
 namespace teamd {
 
-std::uint64_t bound_size(const Term& t, std::uint32_t offset, const Bindings& env, std::uint64_t limit) {
+std::uint64_t bound_size(const Term& t, std::uint32_t offset, const Bindings& env,
+                         std::uint64_t limit) {
   std::uint64_t total = 0;
   boost::container::small_vector<std::pair<const Term*, std::uint32_t>, 32> todo;
   todo.emplace_back(&t, offset);

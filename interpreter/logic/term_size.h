@@ -11,6 +11,7 @@ namespace teamd {
 // Nodes a walk of `t` (slots at `offset`) would visit; a part already plain (ground, no
 // expression) counts its stored size without being entered. Counting stops once past
 // `limit` (the result is then some value above it). O(the unbound and non-plain parts).
-std::uint64_t bound_size(const Term& t, std::uint32_t offset, const Bindings& env, std::uint64_t limit);
+std::uint64_t bound_size(const Term& t, std::uint32_t offset, const Bindings& env,
+                         std::uint64_t limit);
 
 }  // namespace teamd

@@ -3,9 +3,8 @@
 #include "logic/unify.h"
 
 #include <atomic>
-#include <vector>
-
 #include <boost/container/small_vector.hpp>
+#include <vector>
 
 #include "logic/arith.h"
 #include "terms/annotated_var.h"
@@ -59,7 +58,10 @@ bool unify_annotated_var(const Term& a, std::uint32_t ao, const Term& b, std::ui
   }
   if (avar.negated() && !other.negated()) return false;
   if (!avar.has_annots()) {  // ~X: Jason's negated variable takes the literal whole, positive
-    env.bind(slot, avar.negated() ? Term::structure(other.functor(), other.args(), other.annots(), false) : other, oo);
+    env.bind(slot,
+             avar.negated() ? Term::structure(other.functor(), other.args(), other.annots(), false)
+                            : other,
+             oo);
     return true;
   }
   // `Label = Name[H|T]` (the annotated variable second, with a tail): Jason's subset test
@@ -71,7 +73,8 @@ bool unify_annotated_var(const Term& a, std::uint32_t ao, const Term& b, std::ui
     open_tail = tail.is_var();
   }
   if (with_annots && (a_is_var || open_tail)) {
-    if (avar.has_annots() && !unify_annots(avar.annots(), vo, other.annots(), oo, env)) return false;
+    if (avar.has_annots() && !unify_annots(avar.annots(), vo, other.annots(), oo, env))
+      return false;
   } else if (with_annots && other.has_annots()) {
     if (!unify_annots(other.annots(), oo, avar.annots(), vo, env)) return false;
   }
@@ -102,7 +105,8 @@ bool unify_ns_term(const Term& a, std::uint32_t ao, const Term& b, std::uint32_t
   if (is_ns_term(other) || !other.is_literal()) return false;
   const Term ns = literal_namespace(other);
   // A local namespace (#Nname) is no variable's value (Jason's Unifier.bind).
-  if (atom_name(ns.atom_id())[0] == '#' && env.deref(ns_term.arg(0), no).term->is_var()) return false;
+  if (atom_name(ns.atom_id())[0] == '#' && env.deref(ns_term.arg(0), no).term->is_var())
+    return false;
   if (!unify_loop(ns_term.arg(0), no, ns, 0, env, false)) return false;
   const Term local = in_namespace(Term::atom(atoms::default_ns), other);
   return a_is_ns ? unify_loop(ns_term.arg(1), no, local, oo, env, with_annots)
@@ -147,7 +151,8 @@ Plain plain_match(const Term& a, const Term& b, Bindings& env, bool with_annots,
       case TermKind::object:
         return collections_equal(*x, *y) ? Plain::equal : Plain::differ;
       case TermKind::cons:
-        if (Plain r = plain_match(x->head(), y->head(), env, with_annots, depth + 1); r != Plain::equal)
+        if (Plain r = plain_match(x->head(), y->head(), env, with_annots, depth + 1);
+            r != Plain::equal)
           return r;
         x = &x->tail();
         y = &y->tail();
@@ -190,11 +195,13 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
       if (b.is_var()) {
         if (db.offset + b.var_index() != sa) env.bind(sa, b, db.offset);
       } else {
-        if (in_other_namespace(b)) [[unlikely]] return false;
+        if (in_other_namespace(b)) [[unlikely]]
+          return false;
         env.bind(sa, b, db.offset);
       }
     } else if (b.is_var()) {
-      if (in_other_namespace(a)) [[unlikely]] return false;
+      if (in_other_namespace(a)) [[unlikely]]
+        return false;
       env.bind(db.offset + b.var_index(), a, da.offset);
     } else if (!deep && a.is_plain() && b.is_plain()) {
       const Plain r = plain_match(a, b, env, with_annots, 0);
@@ -224,7 +231,8 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
       auto xs = a.args();
       if (!xs.empty()) {
         auto ys = b.args();
-        for (std::size_t i = xs.size(); i-- > 1;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
+        for (std::size_t i = xs.size(); i-- > 1;)
+          work.push_back({&xs[i], da.offset, &ys[i], db.offset});
         w = {&xs[0], da.offset, &ys[0], db.offset};
         continue;
       }
@@ -251,7 +259,8 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
           auto xs = a.operands();
           auto ys = b.operands();
           if (xs.size() != ys.size()) return false;
-          for (std::size_t i = xs.size(); i-- > 0;) work.push_back({&xs[i], da.offset, &ys[i], db.offset});
+          for (std::size_t i = xs.size(); i-- > 0;)
+            work.push_back({&xs[i], da.offset, &ys[i], db.offset});
           break;
         }
         default:
@@ -297,13 +306,15 @@ bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& targ
       added_to_target.push_back(instantiate(cursor.term->head(), cursor.offset, env));
     }
   }
-  if (!added_to_target.empty()) env.bind(target_tail_slot, Term::list(std::span<const Term>(added_to_target)), 0);
+  if (!added_to_target.empty())
+    env.bind(target_tail_slot, Term::list(std::span<const Term>(added_to_target)), 0);
   if (cursor.term->is_var()) {
     std::vector<Term> rest;
     for (std::size_t i = 0; i < candidates.size(); ++i)
       if (!used[i]) rest.push_back(instantiate(*candidates[i].first, candidates[i].second, env));
     Term tail = target_has_tail ? instantiate(*c.term, c.offset, env) : Term::nil();
-    env.bind(cursor.offset + cursor.term->var_index(), Term::list(std::span<const Term>(rest), std::move(tail)), 0);
+    env.bind(cursor.offset + cursor.term->var_index(),
+             Term::list(std::span<const Term>(rest), std::move(tail)), 0);
   }
   return true;
 }
@@ -347,7 +358,8 @@ bool equal_under(const Term& a_in, std::uint32_t ao_in, const Term& b_in, std::u
       if (!a.has_annots() && !b.has_annots()) return true;
       // Annotations compare as sets.
       auto subset = [&](const Term& xs, std::uint32_t xo, const Term& ys, std::uint32_t yo) {
-        for (auto x = env.deref(xs, xo); x.term->is_cons(); x = env.deref(x.term->tail(), x.offset)) {
+        for (auto x = env.deref(xs, xo); x.term->is_cons();
+             x = env.deref(x.term->tail(), x.offset)) {
           bool found = false;
           for (auto y = env.deref(ys, yo); !found && y.term->is_cons();
                y = env.deref(y.term->tail(), y.offset))

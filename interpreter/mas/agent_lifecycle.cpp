@@ -28,7 +28,8 @@ Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram&
 Expected<Agent*> Runtime::add_agent(const std::string& name, const AgentProgram& program,
                                     const std::string& url, const AgentSettings* settings,
                                     const std::vector<PlanPtr>& labelled_plans) {
-  auto agent = std::make_unique<Agent>(name, *this, actions_, settings ? *settings : options_.agent_settings);
+  auto agent = std::make_unique<Agent>(name, *this, actions_,
+                                       settings ? *settings : options_.agent_settings);
   if (auto loaded = agent->load(program, url, labelled_plans); !loaded)
     return Error{"agent " + name + ": " + loaded.error().message};
   Agent* raw = agent.get();
@@ -63,7 +64,8 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
     // (its test suite creates "mock_agent.asl" of src/test/jason/inc).
     for (const std::string& dir : project_.asl_source_paths) {
       if (fs::exists(path, ec)) break;
-      const fs::path candidate = fs::path(dir).is_absolute() ? fs::path(dir) / source : project_dir / dir / source;
+      const fs::path candidate =
+          fs::path(dir).is_absolute() ? fs::path(dir) / source : project_dir / dir / source;
       if (fs::exists(candidate, ec)) path = candidate;
     }
   }
@@ -80,7 +82,8 @@ Expected<std::string> Runtime::create_agent(const std::string& name, const std::
     return true;
   };
   bool allowed = !ec && inside(project_dir);
-  for (const std::string& library : options_.library_paths) allowed = allowed || (!ec && inside(library));
+  for (const std::string& library : options_.library_paths)
+    allowed = allowed || (!ec && inside(library));
   if (!allowed)
     return Error{"cannot create agent " + name + " from " + source +
                  ": the source is outside the project folder and the library paths"};
@@ -129,8 +132,10 @@ Expected<std::string> Runtime::clone_agent(const Agent& source, const std::strin
   auto added = add_agent(unique, AgentProgram{}, "", &settings, from.plans().all());
   if (!added) return added.error();
   for (const BeliefPtr& b : from.beliefs().all()) {
-    if (b->is_rule()) (*added)->beliefs().add_rule(Clause{b->literal, b->body, b->var_count, {}});
-    else (*added)->beliefs().add(b->literal, BeliefBase::Where::back);
+    if (b->is_rule())
+      (*added)->beliefs().add_rule(Clause{b->literal, b->body, b->var_count, {}});
+    else
+      (*added)->beliefs().add(b->literal, BeliefBase::Where::back);
   }
   if (!stopping_) schedule(**added);
   return unique;

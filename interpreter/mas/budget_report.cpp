@@ -24,8 +24,8 @@ std::vector<std::string> BudgetReport::lines() const {
       which += (which.empty() ? "" : ", ") + budget + " " + std::to_string(n);
     }
     out.push_back("teamd: agent " + agent + ": " + std::to_string(total) +
-                  (total == 1 ? " intention" : " intentions") + " dropped by a budget, no failure plan (" + which +
-                  ")");
+                  (total == 1 ? " intention" : " intentions") +
+                  " dropped by a budget, no failure plan (" + which + ")");
   }
   return out;
 }

@@ -29,10 +29,12 @@ void df_java_hash_set_order(std::vector<std::string>& names) {
 
 }  // namespace
 
-std::vector<std::string> DirectoryFacilitator::add(const std::string& agent, const std::string& service) {
+std::vector<std::string> DirectoryFacilitator::add(const std::string& agent,
+                                                   const std::string& service) {
   std::lock_guard lock(mutex_);
   const std::pair<std::string, std::string> entry{agent, service};
-  if (std::find(providers_.begin(), providers_.end(), entry) == providers_.end()) providers_.push_back(entry);
+  if (std::find(providers_.begin(), providers_.end(), entry) == providers_.end())
+    providers_.push_back(entry);
   std::vector<std::string> to_tell;
   for (const auto& [subscriber, wanted] : subscribers_)
     if (wanted == service) to_tell.push_back(subscriber);
@@ -54,7 +56,8 @@ std::vector<std::string> DirectoryFacilitator::providers(const std::string& serv
   return out;
 }
 
-std::vector<std::string> DirectoryFacilitator::subscribe(const std::string& agent, const std::string& service) {
+std::vector<std::string> DirectoryFacilitator::subscribe(const std::string& agent,
+                                                         const std::string& service) {
   std::lock_guard lock(mutex_);
   const std::pair<std::string, std::string> entry{agent, service};
   if (std::find(subscribers_.begin(), subscribers_.end(), entry) == subscribers_.end())
@@ -70,7 +73,8 @@ void DirectoryFacilitator::forget(const std::string& agent) {
   std::lock_guard lock(mutex_);
   auto of = [&](const std::pair<std::string, std::string>& e) { return e.first == agent; };
   providers_.erase(std::remove_if(providers_.begin(), providers_.end(), of), providers_.end());
-  subscribers_.erase(std::remove_if(subscribers_.begin(), subscribers_.end(), of), subscribers_.end());
+  subscribers_.erase(std::remove_if(subscribers_.begin(), subscribers_.end(), of),
+                     subscribers_.end());
 }
 
 }  // namespace teamd

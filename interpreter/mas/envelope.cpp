@@ -1,7 +1,8 @@
 // The wire form of an Envelope (<teamd/transport.h>): a version byte, then each field as its
 // decimal length, ':' and its bytes, in a fixed order. Any byte may occur in a field.
-#include <charconv>
 #include <teamd/transport.h>
+
+#include <charconv>
 
 namespace teamd {
 namespace {
@@ -39,8 +40,8 @@ std::string encode(const Envelope& e) {
   std::string out(1, kEnvelopeVersion);
   out.reserve(64 + e.content.size());
   put_field(out, std::to_string(static_cast<int>(e.kind)));
-  for (const std::string* f : {&e.from_host, &e.to_host, &e.sender, &e.receiver, &e.performative, &e.content,
-                               &e.message_id, &e.in_reply_to})
+  for (const std::string* f : {&e.from_host, &e.to_host, &e.sender, &e.receiver, &e.performative,
+                               &e.content, &e.message_id, &e.in_reply_to})
     put_field(out, *f);
   put_field(out, std::to_string(e.status));
   put_field(out, std::to_string(static_cast<long long>(e.deadline_ms)));
@@ -53,10 +54,11 @@ std::optional<Envelope> decode(std::string_view in) {
   Envelope e;
   int kind = 0;
   long long deadline = 0;
-  if (!take_number(in, kind) || kind < 0 || kind > static_cast<int>(Envelope::Kind::stop_mas)) return std::nullopt;
+  if (!take_number(in, kind) || kind < 0 || kind > static_cast<int>(Envelope::Kind::stop_mas))
+    return std::nullopt;
   e.kind = static_cast<Envelope::Kind>(kind);
-  for (std::string* f : {&e.from_host, &e.to_host, &e.sender, &e.receiver, &e.performative, &e.content,
-                         &e.message_id, &e.in_reply_to})
+  for (std::string* f : {&e.from_host, &e.to_host, &e.sender, &e.receiver, &e.performative,
+                         &e.content, &e.message_id, &e.in_reply_to})
     if (!take_field(in, *f)) return std::nullopt;
   if (!take_number(in, e.status) || !take_number(in, deadline) || !in.empty()) return std::nullopt;
   e.deadline_ms = static_cast<double>(deadline);

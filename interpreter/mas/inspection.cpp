@@ -119,10 +119,10 @@ struct Inspection::Impl final : InspectionHook {
     r.events.store(agent.events().size(), std::memory_order_relaxed);
     r.intentions.store(agent.intentions().size(), std::memory_order_relaxed);
     r.mailbox.store(agent.queued_messages(), std::memory_order_relaxed);
-    const InspectedState state = agent.stopped()          ? InspectedState::stopped
-                                 : agent.has_work()       ? InspectedState::running
+    const InspectedState state = agent.stopped()               ? InspectedState::stopped
+                                 : agent.has_work()            ? InspectedState::running
                                  : !agent.intentions().empty() ? InspectedState::waiting
-                                                          : InspectedState::idle;
+                                                               : InspectedState::idle;
     r.state.store(state, std::memory_order_relaxed);
   }
 
@@ -143,7 +143,8 @@ struct Inspection::Impl final : InspectionHook {
     InspectedAgent& r = record(agent.name_atom());
     serve_requests(r, agent);
     if (paused(r)) {
-      for (int steps = r.steps.exchange(0); steps > 0 && !agent.stopped() && agent.has_work(); --steps) {
+      for (int steps = r.steps.exchange(0); steps > 0 && !agent.stopped() && agent.has_work();
+           --steps) {
         agent.run(1);
         after_cycle(r, agent);
       }
@@ -168,7 +169,8 @@ struct Inspection::Impl final : InspectionHook {
   }
 
   bool holds_run() const override {
-    return paused_all.load(std::memory_order_acquire) || paused_agents.load(std::memory_order_acquire) > 0;
+    return paused_all.load(std::memory_order_acquire) ||
+           paused_agents.load(std::memory_order_acquire) > 0;
   }
 
   void wake(const std::string& name) {
@@ -181,7 +183,8 @@ struct Inspection::Impl final : InspectionHook {
 
 Inspection::Inspection(Runtime& runtime) : Inspection(runtime, Options{}) {}
 
-Inspection::Inspection(Runtime& runtime, Options options) : impl_(std::make_unique<Impl>(runtime, options)) {
+Inspection::Inspection(Runtime& runtime, Options options)
+    : impl_(std::make_unique<Impl>(runtime, options)) {
   for (const std::string& name : runtime.agent_names()) impl_->record(intern(name));
   runtime.set_inspection_hook(impl_.get());
 }
@@ -209,7 +212,8 @@ inspect::MasSnapshot Inspection::mas() const {
     if (a.paused && a.state != std::string("stopped")) a.state = "paused";
     mas.agents.push_back(std::move(a));
   }
-  std::sort(mas.agents.begin(), mas.agents.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::sort(mas.agents.begin(), mas.agents.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
   return mas;
 }
 

@@ -1,12 +1,13 @@
 // LocalBus (<teamd/transport.h>): transports between runtimes of one process. Each host's
 // envelopes go through one queue and one delivery thread per receiving host, so that a
 // sender never runs the receiver's code (as over a network) and order per sender is kept.
+#include <teamd/transport.h>
+
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <map>
 #include <mutex>
-#include <teamd/transport.h>
 #include <thread>
 
 namespace teamd {
@@ -69,7 +70,9 @@ class LocalTransport final : public Transport {
     state_->tell_others(host_, HostPresence{host_, true, agents, -1});
     for (auto& [name, m] : state_->members)  // the others, as retained statuses arrive
       if (name != host_ && m->up)
-        state_->post(*member_, [&events, p = HostPresence{name, true, m->agents, -1}] { events.presence(p); });
+        state_->post(*member_, [&events, p = HostPresence{name, true, m->agents, -1}] {
+          events.presence(p);
+        });
     return true;
   }
 
@@ -84,7 +87,8 @@ class LocalTransport final : public Transport {
     std::lock_guard lock(state_->mutex);
     if (!member_ || !member_->up) return Error{"host " + host_ + " is not on the bus"};
     auto it = state_->members.find(envelope.to_host);
-    if (it == state_->members.end() || !it->second->up) return Error{"host " + envelope.to_host + " is not up"};
+    if (it == state_->members.end() || !it->second->up)
+      return Error{"host " + envelope.to_host + " is not up"};
     // Through the wire form, as a network would carry it.
     state_->post(*it->second, [events = it->second->events, bytes = encode(envelope)] {
       if (auto e = decode(bytes)) events->received(*e);
@@ -120,7 +124,9 @@ class LocalTransport final : public Transport {
 LocalBus::LocalBus() : state_(std::make_shared<State>()) {}
 LocalBus::~LocalBus() = default;
 
-std::unique_ptr<Transport> LocalBus::transport() { return std::make_unique<LocalTransport>(state_); }
+std::unique_ptr<Transport> LocalBus::transport() {
+  return std::make_unique<LocalTransport>(state_);
+}
 
 void LocalBus::cut(const std::string& host) {
   std::lock_guard lock(state_->mutex);

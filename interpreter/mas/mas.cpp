@@ -40,7 +40,8 @@ Expected<bool> Mas::load(const std::string& mas2j_path) {
   return runtime_->load(*project.value);
 }
 
-Expected<bool> Mas::add_agent(const std::string& name, std::string_view source, const std::string& file_name) {
+Expected<bool> Mas::add_agent(const std::string& name, std::string_view source,
+                              const std::string& file_name) {
   ParseOptions options;
   options.library_paths = library_paths_;
   auto program = parse_agent_text(source, file_name.empty() ? name + ".asl" : file_name, options);

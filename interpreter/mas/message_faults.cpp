@@ -23,15 +23,20 @@ Expected<MessageFaultOptions> parse_message_faults(std::string_view spec) {
     spec = comma == std::string_view::npos ? std::string_view{} : spec.substr(comma + 1);
     if (part.empty()) continue;
     const std::size_t eq = part.find('=');
-    if (eq == std::string_view::npos) return Error{"--message-faults: '" + std::string(part) + "' needs a value"};
+    if (eq == std::string_view::npos)
+      return Error{"--message-faults: '" + std::string(part) + "' needs a value"};
     const std::string_view key = part.substr(0, eq), value = part.substr(eq + 1);
-    auto bad = [&] { return Error{"--message-faults: bad value for " + std::string(key) + ": '" + std::string(value) + "'"}; };
+    auto bad = [&] {
+      return Error{"--message-faults: bad value for " + std::string(key) + ": '" +
+                   std::string(value) + "'"};
+    };
     if (key == "delay") {
       const std::size_t dash = value.find('-');
       double lo = 0, hi = 0;
       if (dash == std::string_view::npos) {
         if (!to_number(value, hi)) return bad();
-      } else if (!to_number(value.substr(0, dash), lo) || !to_number(value.substr(dash + 1), hi) || hi < lo) {
+      } else if (!to_number(value.substr(0, dash), lo) || !to_number(value.substr(dash + 1), hi) ||
+                 hi < lo) {
         return bad();
       }
       o.delay_min_ms = lo;
@@ -44,10 +49,15 @@ Expected<MessageFaultOptions> parse_message_faults(std::string_view spec) {
     } else {
       double p = 0;
       if (!to_number(value, p) || p > 1) return bad();
-      if (key == "reorder") o.reorder = p;
-      else if (key == "dup" || key == "duplicate") o.duplicate = p;
-      else if (key == "drop") o.drop = p;
-      else return Error{"--message-faults: unknown fault '" + std::string(key) + "' (delay, reorder, dup, drop, seed)"};
+      if (key == "reorder")
+        o.reorder = p;
+      else if (key == "dup" || key == "duplicate")
+        o.duplicate = p;
+      else if (key == "drop")
+        o.drop = p;
+      else
+        return Error{"--message-faults: unknown fault '" + std::string(key) +
+                     "' (delay, reorder, dup, drop, seed)"};
     }
   }
   return o;
@@ -55,12 +65,14 @@ Expected<MessageFaultOptions> parse_message_faults(std::string_view spec) {
 
 std::string describe(const MessageFaultOptions& o) {
   char text[160];
-  std::snprintf(text, sizeof text, "delay %g-%g ms, reorder %g, duplicate %g, drop %g, seed %llu", o.delay_min_ms,
-                o.delay_max_ms, o.reorder, o.duplicate, o.drop, static_cast<unsigned long long>(o.seed));
+  std::snprintf(text, sizeof text, "delay %g-%g ms, reorder %g, duplicate %g, drop %g, seed %llu",
+                o.delay_min_ms, o.delay_max_ms, o.reorder, o.duplicate, o.drop,
+                static_cast<unsigned long long>(o.seed));
   return text;
 }
 
-MessageFaults::MessageFaults(MessageFaultOptions options) : options_(options), random_(options.seed) {}
+MessageFaults::MessageFaults(MessageFaultOptions options)
+    : options_(options), random_(options.seed) {}
 
 double MessageFaults::delay() {
   if (options_.delay_max_ms <= 0) return 0;

@@ -1,6 +1,7 @@
 // Fault injection between agents: every .send (and ask answer) the runtime routes may be
-// delayed, overtaken, duplicated or dropped, by `teamd --message-faults SPEC` or a test's RuntimeOptions.
-// Used to prove that protocols (the teamwork library's) hold under any timing. Thread-safe.
+// delayed, overtaken, duplicated or dropped, by `teamd --message-faults SPEC` or a test's
+// RuntimeOptions. Used to prove that protocols (the teamwork library's) hold under any timing.
+// Thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -19,9 +20,9 @@ struct MessageFaultOptions {
   bool enabled = false;
   double delay_min_ms = 0;  // real milliseconds, uniform in [min, max], for every message
   double delay_max_ms = 0;
-  double reorder = 0;       // probability a message is held back by a further delay_max (overtaken)
-  double duplicate = 0;     // probability it is delivered twice (the copy with its own delay)
-  double drop = 0;          // probability it is not delivered (the sender is not told)
+  double reorder = 0;    // probability a message is held back by a further delay_max (overtaken)
+  double duplicate = 0;  // probability it is delivered twice (the copy with its own delay)
+  double drop = 0;       // probability it is not delivered (the sender is not told)
   std::uint64_t seed = 1;
 };
 

@@ -9,23 +9,35 @@ namespace teamd {
 
 const char* intention_state_name(int state) {
   switch (static_cast<IntentionState>(state)) {
-    case IntentionState::running: return "running";
-    case IntentionState::waiting_event: return "waiting_event";
-    case IntentionState::waiting_timer: return "waiting_timer";
-    case IntentionState::waiting_action: return "waiting_action";
-    case IntentionState::waiting_message: return "waiting_message";
-    case IntentionState::waiting_condition: return "waiting_condition";
-    case IntentionState::waiting_join: return "waiting_join";
-    case IntentionState::waiting_goal_condition: return "waiting_goal_condition";
-    case IntentionState::suspended: return "suspended";
-    case IntentionState::done: return "done";
+    case IntentionState::running:
+      return "running";
+    case IntentionState::waiting_event:
+      return "waiting_event";
+    case IntentionState::waiting_timer:
+      return "waiting_timer";
+    case IntentionState::waiting_action:
+      return "waiting_action";
+    case IntentionState::waiting_message:
+      return "waiting_message";
+    case IntentionState::waiting_condition:
+      return "waiting_condition";
+    case IntentionState::waiting_join:
+      return "waiting_join";
+    case IntentionState::waiting_goal_condition:
+      return "waiting_goal_condition";
+    case IntentionState::suspended:
+      return "suspended";
+    case IntentionState::done:
+      return "done";
   }
   return "unknown";
 }
 
 namespace {
 
-std::string mind_file_name(AtomId file) { return file == atoms::nil ? std::string() : std::string(atom_name(file)); }
+std::string mind_file_name(AtomId file) {
+  return file == atoms::nil ? std::string() : std::string(atom_name(file));
+}
 
 inspect::BeliefView belief_view(const Belief& belief) {
   inspect::BeliefView view;
@@ -53,7 +65,8 @@ const Step* mind_current_step(const IntendedMeans& means) {
   if (n == 0) return nullptr;
   const Cursor& top = means.cursors[n - 1];
   if (top.index < top.body->size()) return &(*top.body)[top.index];
-  if (top.kind == Cursor::Kind::while_loop || top.kind == Cursor::Kind::for_loop) return top.control;
+  if (top.kind == Cursor::Kind::while_loop || top.kind == Cursor::Kind::for_loop)
+    return top.control;
   return nullptr;
 }
 
@@ -81,13 +94,15 @@ inspect::MeansView means_view(const IntendedMeans& means) {
 
 }  // namespace
 
-inspect::MindSnapshot take_mind_snapshot(Agent& agent, const inspect::MindRequest& request, double mission_ms) {
+inspect::MindSnapshot take_mind_snapshot(Agent& agent, const inspect::MindRequest& request,
+                                         double mission_ms) {
   inspect::MindSnapshot mind;
   mind.agent = agent.name();
   mind.cycle = agent.cycles_run();
   mind.mission_ms = mission_ms;
   mind.mailbox = agent.queued_messages();
-  for (const BeliefPtr& belief : agent.beliefs().all()) mind.beliefs.push_back(belief_view(*belief));
+  for (const BeliefPtr& belief : agent.beliefs().all())
+    mind.beliefs.push_back(belief_view(*belief));
   for (const Event& event : agent.events()) {
     inspect::EventView view;
     view.trigger = to_string(event.trigger);

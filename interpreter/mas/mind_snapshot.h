@@ -8,7 +8,8 @@ namespace teamd {
 
 class Agent;
 
-inspect::MindSnapshot take_mind_snapshot(Agent& agent, const inspect::MindRequest& request, double mission_ms);
+inspect::MindSnapshot take_mind_snapshot(Agent& agent, const inspect::MindRequest& request,
+                                         double mission_ms);
 const char* intention_state_name(int state);  // an IntentionState's name ("waiting_timer")
 
 }  // namespace teamd

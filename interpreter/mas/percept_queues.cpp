@@ -23,7 +23,8 @@ void PerceptQueues::clear(const std::string& agent, const std::string& key) {
   change(agent, false, old, nullptr);
 }
 
-void PerceptQueues::change(const std::string& agent, bool add, const Term& literal, const std::string* key) {
+void PerceptQueues::change(const std::string& agent, bool add, const Term& literal,
+                           const std::string* key) {
   bool post = false;
   {
     std::lock_guard lock(mutex_);
@@ -55,7 +56,8 @@ void PerceptQueues::post_delivery(const std::string& agent) {
 
 void PerceptQueues::deliver_promptly(const std::string& agent) {
   std::lock_guard lock(mutex_);
-  if (auto q = queues_.find(agent); q != queues_.end() && !q->second.changes.empty()) q->second.prompt = true;
+  if (auto q = queues_.find(agent); q != queues_.end() && !q->second.changes.empty())
+    q->second.prompt = true;
 }
 
 // On the agent's thread.

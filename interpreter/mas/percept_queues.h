@@ -29,10 +29,13 @@ class PerceptQueues {
   // Posts a task to the agent's thread; false when there is no such agent.
   using Post = std::function<bool(const std::string& agent, std::function<void(Agent&)> task)>;
 
-  PerceptQueues(std::size_t max_events, Post post) : max_events_(max_events), post_(std::move(post)) {}
+  PerceptQueues(std::size_t max_events, Post post)
+      : max_events_(max_events), post_(std::move(post)) {}
 
   void add(const std::string& agent, const Term& literal) { change(agent, true, literal, nullptr); }
-  void remove(const std::string& agent, const Term& literal) { change(agent, false, literal, nullptr); }
+  void remove(const std::string& agent, const Term& literal) {
+    change(agent, false, literal, nullptr);
+  }
   // The percept under `key` becomes `literal` (the previous one removed), or none.
   void set(const std::string& agent, const std::string& key, const Term& literal);
   void clear(const std::string& agent, const std::string& key);

@@ -37,7 +37,8 @@ Diagnostic at(const MasProject& project, const SourcePos& pos, Diagnostic::Sever
 std::vector<Diagnostic> check_project(const MasProject& project, std::size_t max_agents) {
   std::vector<Diagnostic> out;
   // MQTT(...): a MAS on several hosts (docs/distributed.md, cli/distributed.cpp).
-  if (!project.infrastructure.is_nil() && atom_name(project.infrastructure.functor()) != "Centralised" &&
+  if (!project.infrastructure.is_nil() &&
+      atom_name(project.infrastructure.functor()) != "Centralised" &&
       atom_name(project.infrastructure.functor()) != "MQTT") {
     out.push_back(at(project, SourcePos{}, Diagnostic::Severity::warning,
                      "infrastructure " + to_string(project.infrastructure) +
@@ -48,8 +49,9 @@ std::vector<Diagnostic> check_project(const MasProject& project, std::size_t max
     total += decl.instances > 0 ? static_cast<std::size_t>(decl.instances) : 0;
     if (total > max_agents) {
       out.push_back(at(project, decl.pos, Diagnostic::Severity::error,
-                       "agent " + decl.name + ": the MAS would have more than " + std::to_string(max_agents) +
-                           " agents (" + std::to_string(total) + " declared so far; --max-agents)"));
+                       "agent " + decl.name + ": the MAS would have more than " +
+                           std::to_string(max_agents) + " agents (" + std::to_string(total) +
+                           " declared so far; --max-agents)"));
       return out;
     }
   }
@@ -61,11 +63,12 @@ std::vector<Diagnostic> check_project(const MasProject& project, std::size_t max
       auto [it, fresh] = names.emplace(name, &decl);
       if (fresh) continue;
       const AgentDecl& first = *it->second;
-      out.push_back(at(project, decl.pos, Diagnostic::Severity::error,
-                       "agent name " + name + " is declared twice (" +
-                           (first.numbered ? first.name + " #" + std::to_string(first.instances) + " makes it, "
-                                           : std::string()) +
-                           "first at line " + std::to_string(first.pos.line) + ")"));
+      out.push_back(at(
+          project, decl.pos, Diagnostic::Severity::error,
+          "agent name " + name + " is declared twice (" +
+              (first.numbered ? first.name + " #" + std::to_string(first.instances) + " makes it, "
+                              : std::string()) +
+              "first at line " + std::to_string(first.pos.line) + ")"));
       return out;
     }
   }

@@ -17,7 +17,9 @@ Term lost_percept(const std::string& agent) {
   return Term::structure(intern("member_lost"), {Term::atom(intern(agent))});
 }
 
-std::string remote_text_of(const Term& t) { return t.is_string() ? std::string(t.string_value()) : to_string(t); }
+std::string remote_text_of(const Term& t) {
+  return t.is_string() ? std::string(t.string_value()) : to_string(t);
+}
 
 }  // namespace
 
@@ -26,7 +28,9 @@ RemoteAgents::RemoteAgents(Runtime& runtime, Transport& transport, std::string h
 
 RemoteAgents::~RemoteAgents() { stop(0); }
 
-Expected<bool> RemoteAgents::start() { return transport_.start(host_, runtime_.local_agent_names(), *this); }
+Expected<bool> RemoteAgents::start() {
+  return transport_.start(host_, runtime_.local_agent_names(), *this);
+}
 
 bool RemoteAgents::wait_for_hosts(const std::vector<std::string>& hosts, double timeout_s) {
   auto all_up = [&] {
@@ -95,8 +99,8 @@ bool RemoteAgents::kill(const std::string& agent, const std::string& killer) {
   return true;
 }
 
-Expected<bool> RemoteAgents::create_at(const std::string& host, const std::string& name, const std::string& source,
-                                       const std::string& creator) {
+Expected<bool> RemoteAgents::create_at(const std::string& host, const std::string& name,
+                                       const std::string& source, const std::string& creator) {
   Envelope e;
   e.kind = Envelope::Kind::create_agent;
   e.from_host = host_;
@@ -142,8 +146,8 @@ void RemoteAgents::received(const Envelope& e) {
       if (!runtime_.find_agent(e.receiver)) return;  // killed meanwhile: as a local one, gone
       auto content = parse_term(e.content);
       if (!content.ok()) {
-        std::fprintf(stderr, "teamd: a message from %s@%s to %s that is no term: %s\n", e.sender.c_str(),
-                     e.from_host.c_str(), e.receiver.c_str(), e.content.c_str());
+        std::fprintf(stderr, "teamd: a message from %s@%s to %s that is no term: %s\n",
+                     e.sender.c_str(), e.from_host.c_str(), e.receiver.c_str(), e.content.c_str());
         return;
       }
       Message m;
@@ -177,7 +181,8 @@ void RemoteAgents::presence(const HostPresence& p) {
   {
     std::lock_guard lock(mutex_);
     auto it = agents_of_.find(p.host);
-    const std::vector<std::string> before = it == agents_of_.end() ? std::vector<std::string>{} : it->second;
+    const std::vector<std::string> before =
+        it == agents_of_.end() ? std::vector<std::string>{} : it->second;
     const std::vector<std::string> now = p.up ? p.agents : std::vector<std::string>{};
     for (const std::string& a : before)
       if (std::find(now.begin(), now.end(), a) == now.end()) {
@@ -189,8 +194,10 @@ void RemoteAgents::presence(const HostPresence& p) {
       host_of_[intern(a)] = p.host;
       if (lost_.erase(a)) back.push_back(a);
     }
-    if (p.up) agents_of_[p.host] = now;
-    else agents_of_.erase(p.host);
+    if (p.up)
+      agents_of_[p.host] = now;
+    else
+      agents_of_.erase(p.host);
   }
   changed_.notify_all();
   if (!gone.empty() || !back.empty()) {
@@ -201,8 +208,9 @@ void RemoteAgents::presence(const HostPresence& p) {
   }
   if (!p.up)
     std::fprintf(stderr, "teamd: host %s is gone (%s)\n", p.host.c_str(),
-                 p.ended_status >= 0 ? ("ended with status " + std::to_string(p.ended_status)).c_str()
-                                     : "died or cut off");
+                 p.ended_status >= 0
+                     ? ("ended with status " + std::to_string(p.ended_status)).c_str()
+                     : "died or cut off");
 }
 
 // ---- the runtime's side ----
@@ -211,17 +219,19 @@ Expected<bool> Runtime::attach_transport(Transport& transport, const std::string
   if (remote_) return Error{"a transport is attached already"};
   remote_ = std::make_unique<RemoteAgents>(*this, transport, host);
   options_.exit_when_idle = false;  // this host's agents wait for the others' messages
-  actions_.add("teamd.create_agent_at", CppAction([this](ActionCall& call) {
-    if (auto wrong = ActionResult::check_arity(call, "teamd.create_agent_at", 3, 3)) return *wrong;
-    const std::string host = remote_text_of(call.arg(0)), name = remote_text_of(call.arg(1)),
-                      source = remote_text_of(call.arg(2));
-    if (host == remote_->host()) {
-      auto created = create_agent(name, source);
-      return created ? ActionResult::success() : ActionResult::error(created.error().message);
-    }
-    auto sent = remote_->create_at(host, name, source, call.agent_name());
-    return sent ? ActionResult::success() : ActionResult::error(sent.error().message);
-  }));
+  actions_.add(
+      "teamd.create_agent_at", CppAction([this](ActionCall& call) {
+        if (auto wrong = ActionResult::check_arity(call, "teamd.create_agent_at", 3, 3))
+          return *wrong;
+        const std::string host = remote_text_of(call.arg(0)), name = remote_text_of(call.arg(1)),
+                          source = remote_text_of(call.arg(2));
+        if (host == remote_->host()) {
+          auto created = create_agent(name, source);
+          return created ? ActionResult::success() : ActionResult::error(created.error().message);
+        }
+        auto sent = remote_->create_at(host, name, source, call.agent_name());
+        return sent ? ActionResult::success() : ActionResult::error(sent.error().message);
+      }));
   return remote_->start();
 }
 

@@ -4,13 +4,14 @@
 // for each to every local agent (the teamwork library repairs). Thread-safe.
 #pragma once
 
+#include <teamd/transport.h>
+
 #include <atomic>
 #include <condition_variable>
 #include <map>
 #include <mutex>
 #include <set>
 #include <string>
-#include <teamd/transport.h>
 #include <unordered_map>
 #include <vector>
 
@@ -40,8 +41,8 @@ class RemoteAgents final : public TransportEvents {
   std::vector<AtomId> atoms() const;
   bool kill(const std::string& agent, const std::string& killer);
   // teamd.create_agent_at: on another host, asynchronously (the agent appears with its presence).
-  Expected<bool> create_at(const std::string& host, const std::string& name, const std::string& source,
-                           const std::string& creator);
+  Expected<bool> create_at(const std::string& host, const std::string& name,
+                           const std::string& source, const std::string& creator);
   // .stopMAS here: every other host is told to stop too (not when the stop came from one).
   void stop_others(int status, double deadline_ms, const std::string& by);
   void local_agents_changed();

@@ -58,12 +58,16 @@ class RunQueue {
   }
 
   // Lock-free and possibly stale, except as the Scheduler orders it (see park()).
-  std::size_t size(std::memory_order order = std::memory_order_relaxed) const { return size_.load(order); }
+  std::size_t size(std::memory_order order = std::memory_order_relaxed) const {
+    return size_.load(order);
+  }
 
   // Turns its owner has started: an idle worker that sees the same count twice, a
   // millisecond apart, knows the owner is inside one long turn.
   std::uint64_t turns() const { return turns_.load(std::memory_order_relaxed); }
-  void count_turn() { turns_.store(turns_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed); }
+  void count_turn() {
+    turns_.store(turns_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  }
 
  private:
   // Owner and thieves touch this line; keep each worker's queue on its own.

@@ -15,11 +15,11 @@
 #include <filesystem>
 #include <thread>
 
+#include "mas/budget_report.h"
 #include "mas/inspection_hook.h"
 #include "mas/message_faults.h"
 #include "mas/project_check.h"
 #include "mas/remote_agents.h"
-#include "mas/budget_report.h"
 #include "mas/scheduler.h"
 #include "mas/stall_report.h"
 #include "stdlib/stdlib.h"
@@ -52,14 +52,16 @@ struct Runtime::Impl {
 };
 
 Runtime::Runtime(RuntimeOptions options)
-    : options_(std::move(options)), clock_(options_.speed),
+    : options_(std::move(options)),
+      clock_(options_.speed),
       percepts_(options_.max_events_for_percepts,
                 [this](const std::string& agent, std::function<void(Agent&)> task) {
                   return post_to_agent(agent, std::move(task));
                 }),
       impl_(std::make_unique<Impl>(*this, options_.threads)) {
   register_standard_library(actions_);
-  if (options_.message_faults.enabled) impl_->faults = std::make_unique<MessageFaults>(options_.message_faults);
+  if (options_.message_faults.enabled)
+    impl_->faults = std::make_unique<MessageFaults>(options_.message_faults);
   if (!options_.output) {
     // A stdout that cannot be written (a closed pipe, /dev/full) stops the MAS with status 1
     // and one message, instead of SIGPIPE's silent death (141) or a success status.
@@ -93,7 +95,9 @@ asio::io_context& Runtime::io_context() { return impl_->io; }
 
 const MessageFaults* Runtime::message_faults() const { return impl_->faults.get(); }
 
-void Runtime::set_inspection_hook(InspectionHook* hook) { impl_->inspection.store(hook, std::memory_order_release); }
+void Runtime::set_inspection_hook(InspectionHook* hook) {
+  impl_->inspection.store(hook, std::memory_order_release);
+}
 
 namespace {
 
@@ -114,7 +118,9 @@ std::vector<Term> option_literals(const AgentDecl& decl, const std::string& key)
 // accepted; trusted_plan_sources is the same as a list of names.
 Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings settings) {
   auto text = [](const Term& v) {
-    return v.is_string() ? std::string(v.string_value()) : v.is_atom() ? std::string(atom_name(v.atom_id())) : to_string(v);
+    return v.is_string() ? std::string(v.string_value())
+           : v.is_atom() ? std::string(atom_name(v.atom_id()))
+                         : to_string(v);
   };
   auto names = [](const std::string& list) {
     std::vector<std::string> out;
@@ -131,7 +137,8 @@ Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings sett
     return out;
   };
   for (const auto& [key, value] : decl.options) {
-    if (key == "verbose" && value.is_number()) {  // 0: .print writes raw text (Jason's WARNING level)
+    if (key == "verbose" &&
+        value.is_number()) {  // 0: .print writes raw text (Jason's WARNING level)
       settings.verbose = static_cast<int>(value.number_value());
       continue;
     }
@@ -142,23 +149,25 @@ Expected<AgentSettings> agent_settings(const AgentDecl& decl, AgentSettings sett
     if (key == "plans_from" || key == "trusted_plan_sources") {
       const std::string v = text(value);
       settings.trust_plans_from_others = v == "all";
-      settings.trusted_plan_sources = (v == "all" || v == "none") ? std::vector<std::string>{} : names(v);
+      settings.trusted_plan_sources =
+          (v == "all" || v == "none") ? std::vector<std::string>{} : names(v);
       continue;
     }
-    std::size_t* limit = key == "max_loop_iterations" ? &settings.max_loop_iterations
-                         : key == "max_mailbox"       ? &settings.max_mailbox
-                         : key == "max_events"        ? &settings.max_events
-                         : key == "max_message_bytes" ? &settings.max_message_bytes
+    std::size_t* limit = key == "max_loop_iterations"   ? &settings.max_loop_iterations
+                         : key == "max_mailbox"         ? &settings.max_mailbox
+                         : key == "max_events"          ? &settings.max_events
+                         : key == "max_message_bytes"   ? &settings.max_message_bytes
                          : key == "max_intention_depth" ? &settings.max_intention_depth
-                         : key == "max_intentions"    ? &settings.max_intentions
-                         : key == "max_string_bytes"  ? &settings.max_string_bytes
-                         : key == "max_list_length"   ? &settings.max_list_length
-                         : key == "max_term_size"     ? &settings.max_term_size
+                         : key == "max_intentions"      ? &settings.max_intentions
+                         : key == "max_string_bytes"    ? &settings.max_string_bytes
+                         : key == "max_list_length"     ? &settings.max_list_length
+                         : key == "max_term_size"       ? &settings.max_term_size
                                                         : nullptr;
     const bool query = key == "max_query_steps" || key == "max_query_size";
     if (!limit && !query) continue;  // Jason's own options, and free ones
     if (!value.is_number() || value.number_value() < 1 || value.number_value() > 1e15 ||
-        value.number_value() != static_cast<double>(static_cast<std::uint64_t>(value.number_value())))
+        value.number_value() !=
+            static_cast<double>(static_cast<std::uint64_t>(value.number_value())))
       return Error{to_string(decl.pos) + ": agent " + decl.name + ": option " + key +
                    " needs a positive integer, got " + to_string(value)};
     const auto n = static_cast<std::uint64_t>(value.number_value());
@@ -218,7 +227,8 @@ Expected<bool> Runtime::load(const MasProject& project) {
     auto it = environment_factories_.find(env_name);
     if (it == environment_factories_.end()) {
       // Jason's own environment classes are Java: without a C++ one the agents have none.
-      std::fprintf(stderr, "teamd: no C++ environment named %s; agents act without one\n", env_name.c_str());
+      std::fprintf(stderr, "teamd: no C++ environment named %s; agents act without one\n",
+                   env_name.c_str());
     } else {
       environment_ = it->second(project.environment, *this);
     }
@@ -240,7 +250,9 @@ void Runtime::check_idle() {
   if (!options_.exit_when_idle || activity_.load(std::memory_order_seq_cst) != 0) return;
   if (environment_ && environment_->busy()) return;
   if (stopping_) return;
-  if (InspectionHook* hook = impl_->inspection.load(std::memory_order_acquire); hook && hook->holds_run()) return;
+  if (InspectionHook* hook = impl_->inspection.load(std::memory_order_acquire);
+      hook && hook->holds_run())
+    return;
   bool waiting = false;
   {
     std::shared_lock lock(agents_mutex_);
@@ -253,8 +265,10 @@ void Runtime::schedule(Agent& agent) {
   if (agent.scheduled().exchange(true, std::memory_order_acq_rel)) return;
   // A robot's event or a timer with every worker parked: its turn runs on this thread (see
   // Scheduler::push_from_host) instead of a worker's wake-up and the epoll interrupt back.
-  if (impl_->io.get_executor().running_in_this_thread()) impl_->scheduler.push_from_host(&agent);
-  else impl_->scheduler.push(&agent);
+  if (impl_->io.get_executor().running_in_this_thread())
+    impl_->scheduler.push_from_host(&agent);
+  else
+    impl_->scheduler.push(&agent);
 }
 
 void Runtime::run_agent(Agent& agent) {
@@ -282,7 +296,8 @@ void Runtime::run_agent(Agent& agent) {
   // still set did not schedule; the exchange reads its write (acquire), so its message
   // or task is seen here.
   agent.scheduled().exchange(false, std::memory_order_acq_rel);
-  if (!stopping_ && agent.inbox_pending() && !agent.scheduled().exchange(true, std::memory_order_acq_rel))
+  if (!stopping_ && agent.inbox_pending() &&
+      !agent.scheduled().exchange(true, std::memory_order_acq_rel))
     impl_->scheduler.push(&agent);
 }
 
@@ -328,7 +343,9 @@ int Runtime::run() {
   return status == 0 && !impl_->budgets.empty() ? budget_exit_status : status;
 }
 
-void Runtime::budget_exceeded(const Agent& agent, AtomId error) { impl_->budgets.record(agent.name(), error); }
+void Runtime::budget_exceeded(const Agent& agent, AtomId error) {
+  impl_->budgets.record(agent.name(), error);
+}
 
 void Runtime::stdout_failed() {
   if (stdout_failed_.exchange(true)) return;
@@ -360,14 +377,22 @@ bool Runtime::post_to_agent(const std::string& name, std::function<void(Agent&)>
   return true;
 }
 
-void Runtime::add_percept(const std::string& agent, const Term& literal) { percepts_.add(agent, literal); }
-void Runtime::remove_percept(const std::string& agent, const Term& literal) { percepts_.remove(agent, literal); }
+void Runtime::add_percept(const std::string& agent, const Term& literal) {
+  percepts_.add(agent, literal);
+}
+void Runtime::remove_percept(const std::string& agent, const Term& literal) {
+  percepts_.remove(agent, literal);
+}
 void Runtime::set_percept(const std::string& agent, const std::string& key, const Term& literal) {
   percepts_.set(agent, key, literal);
 }
-void Runtime::clear_percept(const std::string& agent, const std::string& key) { percepts_.clear(agent, key); }
+void Runtime::clear_percept(const std::string& agent, const std::string& key) {
+  percepts_.clear(agent, key);
+}
 void Runtime::deliver_promptly(const std::string& agent) { percepts_.deliver_promptly(agent); }
-std::size_t Runtime::pending_percepts(const std::string& agent) const { return percepts_.pending(agent); }
+std::size_t Runtime::pending_percepts(const std::string& agent) const {
+  return percepts_.pending(agent);
+}
 
 void Runtime::schedule_at(double mission_ms, std::function<void()> task) {
   activity_started();
@@ -384,20 +409,28 @@ std::string Runtime::project_folder() const {
 
 // The directory facilitator's messages come from "df", as Jason's DF agent sends them.
 void Runtime::df_register(const std::string& agent, const std::string& service) {
-  for (const std::string& subscriber : directory_.add(agent, service)) tell_provider(subscriber, agent, service);
+  for (const std::string& subscriber : directory_.add(agent, service))
+    tell_provider(subscriber, agent, service);
 }
-void Runtime::df_deregister(const std::string& agent, const std::string& service) { directory_.remove(agent, service); }
-std::vector<std::string> Runtime::df_search(const std::string& service) const { return directory_.providers(service); }
+void Runtime::df_deregister(const std::string& agent, const std::string& service) {
+  directory_.remove(agent, service);
+}
+std::vector<std::string> Runtime::df_search(const std::string& service) const {
+  return directory_.providers(service);
+}
 void Runtime::df_subscribe(const std::string& agent, const std::string& service) {
-  for (const std::string& provider : directory_.subscribe(agent, service)) tell_provider(agent, provider, service);
+  for (const std::string& provider : directory_.subscribe(agent, service))
+    tell_provider(agent, provider, service);
 }
-void Runtime::tell_provider(const std::string& receiver, const std::string& provider, const std::string& service) {
+void Runtime::tell_provider(const std::string& receiver, const std::string& provider,
+                            const std::string& service) {
   Message m;
   m.id = "mid" + std::to_string(next_message_number());
   m.performative = intern("tell");
   m.sender = intern("df");
   m.receiver = intern(receiver);
-  m.content = Term::structure(intern("provider"), {Term::atom(intern(provider)), Term::string(service)});
+  m.content =
+      Term::structure(intern("provider"), {Term::atom(intern(provider)), Term::string(service)});
   (void)send(m);
 }
 
@@ -409,7 +442,9 @@ void Runtime::stop_mas_after(int exit_code, double deadline_ms) {
   }
   const Term event = Term::structure(intern("jag_shutting_down"), {Term::number(deadline_ms)});
   for (const std::string& name : agent_names())
-    post_to_agent(name, [event](Agent& a) { a.add_external_event(Trigger{TriggerOp::add, TriggerType::belief, event}); });
+    post_to_agent(name, [event](Agent& a) {
+      a.add_external_event(Trigger{TriggerOp::add, TriggerType::belief, event});
+    });
   schedule_at(clock_.now_ms() + deadline_ms, [this, exit_code] { stop(exit_code); });
 }
 
@@ -437,7 +472,8 @@ Expected<bool> Runtime::send(const Message& message) {
     if (it != by_name_.end()) receiver = it->second;
   }
   if (!receiver && remote_) return remote_->send(message);  // an agent on another host
-  if (!receiver || receiver->stopped()) return Error{"no agent " + std::string(atom_name(message.receiver))};
+  if (!receiver || receiver->stopped())
+    return Error{"no agent " + std::string(atom_name(message.receiver))};
   if (InspectionHook* hook = impl_->inspection.load(std::memory_order_acquire)) [[unlikely]]
     hook->message_sent(message.sender, message.receiver);
   if (impl_->faults) {  // each copy delivered later (or never); the sender is told it was sent
@@ -494,13 +530,14 @@ std::vector<std::string> Runtime::agent_names() const {
 void Runtime::after(Agent& agent, double delay_ms, std::function<void(Agent&)> task) {
   activity_started();
   auto timer = std::make_shared<asio::steady_timer>(impl_->io, clock_.real_duration(delay_ms));
-  timer->async_wait([this, timer, &agent, task = std::move(task)](const boost::system::error_code& ec) {
-    if (!ec && !stopping_) {
-      agent.post_task(task);
-      schedule(agent);
-    }
-    activity_ended();
-  });
+  timer->async_wait(
+      [this, timer, &agent, task = std::move(task)](const boost::system::error_code& ec) {
+        if (!ec && !stopping_) {
+          agent.post_task(task);
+          schedule(agent);
+        }
+        activity_ended();
+      });
 }
 
 void Runtime::execute_action(Agent& agent, const Term& action, ActionCallback done) {
@@ -522,7 +559,8 @@ void Runtime::execute_action(Agent& agent, const Term& action, ActionCallback do
   try {
     environment_->execute(agent.name(), action, finish);
   } catch (const std::exception& e) {
-    finish(ActionOutcome{false, "the environment failed to execute " + to_string(action) + ": " + e.what(), Term()});
+    finish(ActionOutcome{
+        false, "the environment failed to execute " + to_string(action) + ": " + e.what(), Term()});
   }
 }
 

@@ -16,8 +16,8 @@
 
 #include "agent/agent.h"
 #include "agent/agent_host.h"
-#include "mas/environment.h"
 #include "mas/directory_facilitator.h"
+#include "mas/environment.h"
 #include "mas/message_faults.h"
 #include "mas/percept_queues.h"
 #include "program/mas_project.h"
@@ -37,7 +37,7 @@ struct RuntimeOptions {
   // Agents in the MAS, the project's and those .create_agent makes (a fork bomb, `#100000000`).
   std::size_t max_agents = 1'000'000;
   AgentSettings agent_settings;
-  std::vector<std::string> library_paths;   // for include()
+  std::vector<std::string> library_paths;  // for include()
   // Where agent output lines go ("[agent] text"); default: stdout.
   std::function<void(std::string_view)> output;
   MessageFaultOptions message_faults;  // --message-faults (tests: set enabled and the mix)
@@ -127,7 +127,8 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   void execute_action(Agent& agent, const Term& action, ActionCallback done) override;
   void stop_mas(int exit_code) override { stop_mas_after(exit_code, 0); }
   void stop_mas_after(int exit_code, double deadline_ms) override;
-  void budget_exceeded(const Agent& agent, AtomId error) override;  // the run ends 6 (budget_report.cpp)
+  void budget_exceeded(const Agent& agent,
+                       AtomId error) override;  // the run ends 6 (budget_report.cpp)
   std::string project_folder() const override;
   void df_register(const std::string& agent, const std::string& service) override;
   void df_deregister(const std::string& agent, const std::string& service) override;
@@ -141,15 +142,17 @@ class Runtime final : public AgentHost, public EnvironmentHost {
 
  private:
   struct Impl;
-  Expected<Agent*> add_agent(const std::string& name, const AgentProgram& program, const std::string& url,
-                             const AgentSettings* settings, const std::vector<PlanPtr>& labelled_plans);
+  Expected<Agent*> add_agent(const std::string& name, const AgentProgram& program,
+                             const std::string& url, const AgentSettings* settings,
+                             const std::vector<PlanPtr>& labelled_plans);
   void schedule(Agent& agent);
   void run_agent(Agent& agent);
   void activity_started();
   void activity_ended();
   void check_idle();
   void stdout_failed();  // prints why once, stops with status 1
-  void tell_provider(const std::string& receiver, const std::string& provider, const std::string& service);
+  void tell_provider(const std::string& receiver, const std::string& provider,
+                     const std::string& service);
 
   RuntimeOptions options_;
   Clock clock_;
@@ -158,15 +161,16 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   std::map<std::string, EnvironmentFactory> environment_factories_;
   std::unique_ptr<Environment> environment_;
   mutable std::shared_mutex agents_mutex_;
-  std::vector<std::unique_ptr<Agent>> agents_;   // in creation order
+  std::vector<std::unique_ptr<Agent>> agents_;  // in creation order
   std::unordered_map<AtomId, Agent*> by_name_;
   std::atomic<std::uint64_t> message_number_{0};
   std::atomic<bool> stopping_{false}, stdout_failed_{false};
   std::atomic<int> exit_code_{0};
-  std::atomic<std::int64_t> activity_{0};   // timers + actions in flight (queued agents: the scheduler's)
+  std::atomic<std::int64_t> activity_{
+      0};  // timers + actions in flight (queued agents: the scheduler's)
   std::mutex output_mutex_;
-  DirectoryFacilitator directory_;          // .df_register and the others
-  PerceptQueues percepts_;                  // every environment's percepts, batched
+  DirectoryFacilitator directory_;  // .df_register and the others
+  PerceptQueues percepts_;          // every environment's percepts, batched
   std::unique_ptr<Impl> impl_;
   std::unique_ptr<RemoteAgents> remote_;  // null unless attach_transport(); destroyed first
 };

@@ -52,10 +52,11 @@ class Scheduler {
   // Counted by each worker for itself; read them after join().
   struct Stats {
     std::uint64_t turns = 0;
-    std::uint64_t steals = 0;     // steals that took at least one item
-    std::uint64_t rescues = 0;    // lone items taken from a worker stuck in one turn
-    std::uint64_t wakeups = 0;    // parks ended by a push (not by a timeout)
-    std::uint64_t host_turns = 0; // of `turns`, run by the host thread while it had the worker lent
+    std::uint64_t steals = 0;   // steals that took at least one item
+    std::uint64_t rescues = 0;  // lone items taken from a worker stuck in one turn
+    std::uint64_t wakeups = 0;  // parks ended by a push (not by a timeout)
+    std::uint64_t host_turns =
+        0;  // of `turns`, run by the host thread while it had the worker lent
   };
   // How long a lone item may wait behind its worker's current turn before an idle worker takes it.
   static constexpr std::chrono::microseconds long_turn{1000};
@@ -65,9 +66,11 @@ class Scheduler {
   // `on_quiescent` runs (on a worker, no lock held) each time the last worker parks with
   // every queue empty (or on the host, when it hands back the last worker); it may call
   // stop() and push(). Without `host_post`, push_from_host() is push().
-  Scheduler(unsigned workers, RunTurn run_turn, std::function<void()> on_quiescent, HostPost host_post = {},
-            std::chrono::microseconds host_budget = default_host_budget)
-      : run_turn_(std::move(run_turn)), on_quiescent_(std::move(on_quiescent)), host_post_(std::move(host_post)),
+  Scheduler(unsigned workers, RunTurn run_turn, std::function<void()> on_quiescent,
+            HostPost host_post = {}, std::chrono::microseconds host_budget = default_host_budget)
+      : run_turn_(std::move(run_turn)),
+        on_quiescent_(std::move(on_quiescent)),
+        host_post_(std::move(host_post)),
         host_budget_(host_budget) {
     workers = std::max(1u, workers);
     for (unsigned i = 0; i < workers; ++i) workers_.push_back(std::make_unique<Worker>(workers));
@@ -133,8 +136,10 @@ class Scheduler {
     std::lock_guard lock(park_mutex_);
     stopping_.store(true, std::memory_order_release);
     for (auto& worker : workers_) {
-      if (worker->asleep) wake(*worker);
-      else if (worker->lent) worker->wake_up.notify_one();
+      if (worker->asleep)
+        wake(*worker);
+      else if (worker->lent)
+        worker->wake_up.notify_one();
     }
   }
 
@@ -169,7 +174,7 @@ class Scheduler {
     RunQueue<Item> queue;
     // Owner only.
     Stats stats;
-    std::vector<std::uint64_t> seen_turns;   // the others' turn counts when it last parked
+    std::vector<std::uint64_t> seen_turns;  // the others' turn counts when it last parked
     // Under park_mutex_.
     bool asleep = false;
     bool lent = false;  // to the host, which runs a turn as this worker; its thread stays parked
@@ -253,7 +258,9 @@ class Scheduler {
         }
       }
     }
-    auto woken = [&] { return (!me.asleep && !me.lent) || stopping_.load(std::memory_order_relaxed); };
+    auto woken = [&] {
+      return (!me.asleep && !me.lent) || stopping_.load(std::memory_order_relaxed);
+    };
     if (lone_item && !me.lent) {
       if (!me.wake_up.wait_for(lock, long_turn, woken)) {
         if (!me.lent) {
@@ -265,8 +272,10 @@ class Scheduler {
     } else {
       me.wake_up.wait(lock, woken);
     }
-    if (me.asleep) unpark(me);  // stopped
-    else if (!me.lent) ++me.stats.wakeups;
+    if (me.asleep)
+      unpark(me);  // stopped
+    else if (!me.lent)
+      ++me.stats.wakeups;
     return false;
   }
 
@@ -296,7 +305,8 @@ class Scheduler {
     {
       std::lock_guard lock(park_mutex_);
       me.lent = false;
-      if (stopping_.load(std::memory_order_relaxed) || me.queue.size(std::memory_order_seq_cst) != 0) {
+      if (stopping_.load(std::memory_order_relaxed) ||
+          me.queue.size(std::memory_order_seq_cst) != 0) {
         me.wake_up.notify_one();
       } else {
         me.asleep = true;
@@ -354,7 +364,7 @@ class Scheduler {
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<std::thread> threads_;
   std::mutex park_mutex_;
-  alignas(64) std::atomic<unsigned> sleeping_{0};   // read on every push: its own line
+  alignas(64) std::atomic<unsigned> sleeping_{0};  // read on every push: its own line
   std::atomic<bool> stopping_{false};
   std::atomic<unsigned> next_external_{0};
 };

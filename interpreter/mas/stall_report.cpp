@@ -28,20 +28,23 @@ std::vector<std::string> waiting_intentions(const Agent& agent) {
   if (agent.stopped()) return lines;
   for (const auto& [id, intention] : agent.intentions()) {
     const IntentionState state = intention->state;
-    if (state != IntentionState::waiting_message && state != IntentionState::waiting_condition) continue;
+    if (state != IntentionState::waiting_message && state != IntentionState::waiting_condition)
+      continue;
     IntendedMeans* means = intention->top();
     if (!means || !means->plan) continue;
     const Step* step = means->current_step();
-    std::string line = "agent " + agent.name() + ", intention " + std::to_string(id) + ", plan " +
-                       (means->plan->label.is_literal() ? std::string(atom_name(means->plan->label.functor()))
-                                                        : std::string("(unlabelled)")) +
-                       " for " +
-                       to_string(Trigger{means->trigger.op, means->trigger.type,
-                                         resolve(means->trigger.literal, 0, means->env)}) +
-                       plan_position(*means->plan) + ": waits for ";
+    std::string line =
+        "agent " + agent.name() + ", intention " + std::to_string(id) + ", plan " +
+        (means->plan->label.is_literal() ? std::string(atom_name(means->plan->label.functor()))
+                                         : std::string("(unlabelled)")) +
+        " for " +
+        to_string(Trigger{means->trigger.op, means->trigger.type,
+                          resolve(means->trigger.literal, 0, means->env)}) +
+        plan_position(*means->plan) + ": waits for ";
     line += state == IntentionState::waiting_message ? "an answer that no agent will send"
                                                      : "an event or condition that will not come";
-    if (step) line += ", at " + where(step->pos) + ": " + to_string(resolve(step->term, 0, means->env));
+    if (step)
+      line += ", at " + where(step->pos) + ": " + to_string(resolve(step->term, 0, means->env));
     lines.push_back(std::move(line));
   }
   return lines;

@@ -58,17 +58,17 @@ struct Branch {
 
 struct Step {
   StepKind kind = StepKind::action;
-  Term term;                      // the literal, goal, belief or formula (simple steps)
-  std::vector<Branch> branches;   // control steps
-  BodyPtr else_body;              // if_: the else branch, may be null
+  Term term;                     // the literal, goal, belief or formula (simple steps)
+  std::vector<Branch> branches;  // control steps
+  BodyPtr else_body;             // if_: the else branch, may be null
   SourcePos pos;
 };
 
 struct Plan {
-  Term label;      // nil when the source gave none (then a label is generated on load)
+  Term label;  // nil when the source gave none (then a label is generated on load)
   Trigger trigger;
-  Term context;    // atom `true` when the plan has none
-  BodyPtr body;    // never null; empty for `<- true` or no body
+  Term context;  // atom `true` when the plan has none
+  BodyPtr body;  // never null; empty for `<- true` or no body
   std::uint32_t var_count = 0;
   std::vector<AtomId> var_names;  // by index, for diagnostics
   SourcePos pos;

@@ -29,12 +29,16 @@ Term formula_term(const Step& step) {
   switch (step.kind) {
     case StepKind::action:
     case StepKind::internal_action:
-    case StepKind::constraint: return step.term;
-    case StepKind::if_: return if_term(step, 0);
+    case StepKind::constraint:
+      return step.term;
+    case StepKind::if_:
+      return if_term(step, 0);
     case StepKind::while_:
-      return control_term(".loop", {step.branches[0].condition, body_to_term(*step.branches[0].body)});
+      return control_term(".loop",
+                          {step.branches[0].condition, body_to_term(*step.branches[0].body)});
     case StepKind::for_:
-      return control_term(".foreach", {step.branches[0].condition, body_to_term(*step.branches[0].body)});
+      return control_term(".foreach",
+                          {step.branches[0].condition, body_to_term(*step.branches[0].body)});
     case StepKind::fork_and:
     case StepKind::fork_or: {
       std::vector<Term> args{Term::atom(step.kind == StepKind::fork_and ? "and" : "or")};
@@ -50,13 +54,15 @@ Term formula_term(const Step& step) {
 
 Term with_unnamed_vars(const Term& t) {
   switch (t.kind()) {
-    case TermKind::var: return Term::var(t.var_index(), atoms::anonymous);
+    case TermKind::var:
+      return Term::var(t.var_index(), atoms::anonymous);
     case TermKind::structure: {
       if (t.is_ground()) return t;
       std::vector<Term> args;
       args.reserve(t.arity());
       for (const Term& a : t.args()) args.push_back(with_unnamed_vars(a));
-      return Term::structure(t.functor(), std::move(args), with_unnamed_vars(t.annots()), t.negated());
+      return Term::structure(t.functor(), std::move(args), with_unnamed_vars(t.annots()),
+                             t.negated());
     }
     case TermKind::cons:
       if (t.is_ground()) return t;
@@ -67,31 +73,43 @@ Term with_unnamed_vars(const Term& t) {
       for (const Term& o : t.operands()) operands.push_back(with_unnamed_vars(o));
       return Term::expr(t.op(), std::move(operands), t.function());
     }
-    default: return t;
+    default:
+      return t;
   }
 }
 
 std::string_view step_prefix(StepKind kind) {
   switch (kind) {
-    case StepKind::achieve: return "!";
-    case StepKind::achieve_new_focus: return "!!";
-    case StepKind::test: return "?";
-    case StepKind::add_belief: return "+";
-    case StepKind::add_belief_new_focus: return "++";
-    case StepKind::add_belief_front: return "+<";
-    case StepKind::add_belief_end: return "+>";
-    case StepKind::remove_belief: return "-";
-    case StepKind::remove_belief_new_focus: return "--";
-    case StepKind::replace_belief: return "-+";
-    default: return "";
+    case StepKind::achieve:
+      return "!";
+    case StepKind::achieve_new_focus:
+      return "!!";
+    case StepKind::test:
+      return "?";
+    case StepKind::add_belief:
+      return "+";
+    case StepKind::add_belief_new_focus:
+      return "++";
+    case StepKind::add_belief_front:
+      return "+<";
+    case StepKind::add_belief_end:
+      return "+>";
+    case StepKind::remove_belief:
+      return "-";
+    case StepKind::remove_belief_new_focus:
+      return "--";
+    case StepKind::replace_belief:
+      return "-+";
+    default:
+      return "";
   }
 }
 
 StepKind step_kind_of_prefix(std::string_view prefix) {
   static constexpr StepKind kinds[] = {
-      StepKind::achieve,       StepKind::achieve_new_focus, StepKind::test,
-      StepKind::add_belief,    StepKind::add_belief_new_focus, StepKind::add_belief_front,
-      StepKind::add_belief_end, StepKind::remove_belief,    StepKind::remove_belief_new_focus,
+      StepKind::achieve,        StepKind::achieve_new_focus,    StepKind::test,
+      StepKind::add_belief,     StepKind::add_belief_new_focus, StepKind::add_belief_front,
+      StepKind::add_belief_end, StepKind::remove_belief,        StepKind::remove_belief_new_focus,
       StepKind::replace_belief};
   for (const StepKind kind : kinds)
     if (step_prefix(kind) == prefix) return kind;
@@ -99,7 +117,9 @@ StepKind step_kind_of_prefix(std::string_view prefix) {
 }
 
 Term trigger_to_term(const Trigger& trigger, PlanForm form) {
-  std::string kind(trigger.op == TriggerOp::add ? "+" : trigger.op == TriggerOp::remove ? "-" : "^");
+  std::string kind(trigger.op == TriggerOp::add      ? "+"
+                   : trigger.op == TriggerOp::remove ? "-"
+                                                     : "^");
   if (trigger.type == TriggerType::achieve) kind += '!';
   if (trigger.type == TriggerType::test) kind += '?';
   return Term::structure(trigger_term_functor(form), {Term::atom(kind), trigger.literal});

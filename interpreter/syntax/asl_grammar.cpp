@@ -23,8 +23,9 @@ namespace {
 // Runs `grammar` over the whole text; every failure ends as an expectation failure
 // (each entry rule ends in `> eoi`), which becomes the SyntaxError.
 template <class Grammar, class Attribute>
-bool run(const Grammar& grammar, std::string_view text, Arena& arena, Attribute& out, SyntaxError& error,
-         std::uint32_t max_depth, const std::function<void(ast::Component&&)>* sink = nullptr) {
+bool run(const Grammar& grammar, std::string_view text, Arena& arena, Attribute& out,
+         SyntaxError& error, std::uint32_t max_depth,
+         const std::function<void(ast::Component&&)>* sink = nullptr) {
   const char* const base = text.data();
   const char* const last = base + text.size();
   const char* first = base;
@@ -45,7 +46,8 @@ bool run(const Grammar& grammar, std::string_view text, Arena& arena, Attribute&
 }  // namespace
 
 bool parse_agent_syntax(std::string_view text, Arena& arena, ast::Agent& out, SyntaxError& error,
-                        std::uint32_t max_depth, const std::function<void(ast::Component&&)>* sink) {
+                        std::uint32_t max_depth,
+                        const std::function<void(ast::Component&&)>* sink) {
   return run(parser::agent_grammar(), text, arena, out, error, max_depth, sink);
 }
 

@@ -5,14 +5,13 @@
 #pragma once
 
 #include <algorithm>
+#include <boost/container/small_vector.hpp>
+#include <boost/fusion/include/at_c.hpp>
+#include <boost/spirit/home/x3.hpp>
 #include <charconv>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <boost/container/small_vector.hpp>
-#include <boost/fusion/include/at_c.hpp>
-#include <boost/spirit/home/x3.hpp>
 
 #include "syntax/ast.h"
 
@@ -53,17 +52,24 @@ inline auto const assign = [](auto& ctx) { _val(ctx) = std::move(_attr(ctx)); };
 // Operator precedence, loosest first: | & not relational (+ -) (* / div mod) **.
 inline int precedence(Op op) {
   switch (op) {
-    case Op::or_: return 1;
-    case Op::and_: return 2;
-    case Op::not_: return 3;
+    case Op::or_:
+      return 1;
+    case Op::and_:
+      return 2;
+    case Op::not_:
+      return 3;
     case Op::add:
-    case Op::sub: return 5;
+    case Op::sub:
+      return 5;
     case Op::mul:
     case Op::div:
     case Op::int_div:
-    case Op::mod: return 6;
-    case Op::pow: return 7;
-    default: return 4;  // relational
+    case Op::mod:
+      return 6;
+    case Op::pow:
+      return 7;
+    default:
+      return 4;  // relational
   }
 }
 // Jason's grammar makes | & ** right-recursive; the others are left-associative.
@@ -130,7 +136,8 @@ struct ExprBuilder {
     spill_first();
     const int p = precedence(op);
     std::uint32_t depth = 0;
-    while (!ops.empty() && (ops.back().precedence > p || (ops.back().precedence == p && !right_associative(op))))
+    while (!ops.empty() &&
+           (ops.back().precedence > p || (ops.back().precedence == p && !right_associative(op))))
       depth = std::max(depth, reduce(arena));
     ops.push_back(Pending{op, p, 0});
     return depth;
@@ -160,8 +167,9 @@ inline auto const on_not = [](auto& ctx) {
   auto& builder = _val(ctx);
   builder.spill_first();
   const auto& tracker = x3::get<x3::error_handler_tag>(ctx).get();
-  builder.ops.push_back(ExprBuilder::Pending{
-      Op::not_, precedence(Op::not_), static_cast<std::uint32_t>(&*x3::_where(ctx).begin() - tracker.base)});
+  builder.ops.push_back(
+      ExprBuilder::Pending{Op::not_, precedence(Op::not_),
+                           static_cast<std::uint32_t>(&*x3::_where(ctx).begin() - tracker.base)});
 };
 inline auto const finish_expr = [](auto& ctx) {
   _attr(ctx).finish_into(arena_of(ctx), _val(ctx));
@@ -216,7 +224,8 @@ inline auto const functor_to_ns = [](auto& ctx) {
   _val(ctx).has_ns = true;
 };
 // ::X: a variable only after the `::` of the module's namespace.
-inline auto const after_abstract_ns = x3::eps[([](auto& ctx) { x3::_pass(ctx) = _val(ctx).has_ns; })];
+inline auto const after_abstract_ns =
+    x3::eps[([](auto& ctx) { x3::_pass(ctx) = _val(ctx).has_ns; })];
 inline auto const push_item = [](auto& ctx) { append(arena_of(ctx), _val(ctx), _attr(ctx)); };
 inline auto const set_args = [](auto& ctx) {
   for (const ast::Node& arg : _attr(ctx)) raise_depth(_val(ctx), arg);
@@ -319,7 +328,9 @@ inline auto add_fork_branch(StepKind kind) {
 inline auto const push_step = [](auto& ctx) { append(arena_of(ctx), _val(ctx), _attr(ctx)); };
 inline auto const set_condition = [](auto& ctx) { _val(ctx).condition = _attr(ctx); };
 inline auto const set_branch_body = [](auto& ctx) { _val(ctx).body = _attr(ctx); };
-inline auto const push_branch = [](auto& ctx) { append(arena_of(ctx), _val(ctx).branches, _attr(ctx)); };
+inline auto const push_branch = [](auto& ctx) {
+  append(arena_of(ctx), _val(ctx).branches, _attr(ctx));
+};
 inline auto const set_else = [](auto& ctx) {
   _val(ctx).has_else = true;
   _val(ctx).else_body = _attr(ctx);
@@ -328,13 +339,19 @@ inline auto const set_else = [](auto& ctx) {
 // ---- Plans and agent components ----
 inline auto const set_trigger_op = [](auto& ctx) { _val(ctx).op = _attr(ctx); };
 inline auto const set_trigger_type = [](auto& ctx) { _val(ctx).type = _attr(ctx); };
-inline auto const set_trigger_literal = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
+inline auto const set_trigger_literal = [](auto& ctx) {
+  _val(ctx).literal = std::move(_attr(ctx));
+};
 inline auto const set_label = [](auto& ctx) { _val(ctx).label = std::move(_attr(ctx)); };
 inline auto const set_trigger = [](auto& ctx) { _val(ctx).trigger = std::move(_attr(ctx)); };
 inline auto const set_context = [](auto& ctx) { _val(ctx).context = std::move(_attr(ctx)); };
 inline auto const set_body = [](auto& ctx) { _val(ctx).body = std::move(_attr(ctx)); };
-inline auto const set_goal_condition = [](auto& ctx) { _val(ctx).goal_condition = std::move(_attr(ctx)); };
-inline auto const push_subplan = [](auto& ctx) { _val(ctx).subplans.push_back(std::move(_attr(ctx))); };
+inline auto const set_goal_condition = [](auto& ctx) {
+  _val(ctx).goal_condition = std::move(_attr(ctx));
+};
+inline auto const push_subplan = [](auto& ctx) {
+  _val(ctx).subplans.push_back(std::move(_attr(ctx)));
+};
 inline auto const set_goal = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
 inline auto const set_directive = [](auto& ctx) { _val(ctx).literal = std::move(_attr(ctx)); };
 inline auto const set_begin = [](auto& ctx) { _val(ctx).block = 'b'; };

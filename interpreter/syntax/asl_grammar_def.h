@@ -5,11 +5,10 @@
 // Commit points use `>` so that errors are reported where they happen.
 #pragma once
 
-#include <charconv>
-
 #include <boost/fusion/include/at_c.hpp>
 #include <boost/spirit/home/x3.hpp>
 #include <boost/spirit/home/x3/support/utility/annotate_on_success.hpp>
+#include <charconv>
 
 #include "syntax/asl_grammar.h"
 #include "syntax/asl_grammar_actions.h"
@@ -122,9 +121,11 @@ auto const arith_op_def = arithmetic_operator;
 auto const binop_def = any_operator;
 // Not a rule: its actions must reach term_items' builder as _val.
 auto const operand = *kw("not")[actions::on_not] >> unary[actions::on_operand];
-auto const term_items_def = operand >> *(binop[actions::on_operator] >> (operand | expected("a term")));
+auto const term_items_def = operand >>
+                            *(binop[actions::on_operator] >> (operand | expected("a term")));
 auto const term_def = term_items[actions::finish_expr];
-auto const arith_items_def = unary[actions::on_operand] >> *(arith_op[actions::on_operator] > unary[actions::on_operand]);
+auto const arith_items_def = unary[actions::on_operand] >>
+                             *(arith_op[actions::on_operator] > unary[actions::on_operand]);
 auto const arith_def = arith_items[actions::finish_expr];
 // No attribute-bearing action at the top of these alternatives, so that X3 passes the
 // rule's node straight down instead of building and moving a temporary per level.
@@ -138,42 +139,48 @@ auto const primary_def = (&x3::char_("a-z.':~#") >> literal) | (&x3::char_("A-Z_
                          (&lit('~') >> negated_variable);
 
 auto const args_def = term[actions::push_item] >> *(',' > term[actions::push_item]);
-auto const literal_def =
-mark >> literal_start >> ((functor_name[actions::set_functor] >> -ns_suffix) | (actions::after_abstract_ns >> var_name[actions::set_var])) >>
-    -(lit('(') > args[actions::set_args] > ')') >> -(&lit('[') >> list[actions::set_annots]);
+auto const literal_def = mark >> literal_start >>
+                         ((functor_name[actions::set_functor] >> -ns_suffix) |
+                          (actions::after_abstract_ns >> var_name[actions::set_var])) >>
+                         -(lit('(') > args[actions::set_args] > ')') >>
+                         -(&lit('[') >> list[actions::set_annots]);
 // ~X, ~X[a]: tried after literal and variable, so that neither pays for it.
-auto const negated_variable_def =
-mark >> (lit('~')[actions::set_negated] >> var_name[actions::set_var] >>
-         -(&lit('[') >> list[actions::set_annots]));
-auto const variable_def =
-mark >> (    var_name[actions::set_var] >> -(ns_suffix >> -(lit('(') > args[actions::set_args] > ')')) >>
-         -(&lit('[') >> list[actions::set_annots]));
+auto const negated_variable_def = mark >>
+                                  (lit('~')[actions::set_negated] >> var_name[actions::set_var] >>
+                                   -(&lit('[') >> list[actions::set_annots]));
+auto const variable_def = mark >> (var_name[actions::set_var] >>
+                                   -(ns_suffix >> -(lit('(') > args[actions::set_args] > ')')) >>
+                                   -(&lit('[') >> list[actions::set_annots]));
 auto const goal_literal_def = literal | variable | negated_variable;
 auto const list_def = mark >> (lit('[')[actions::set_list] >> -(arith[actions::push_arg] % ',') >>
-                      -(lit('|') > list_tail[actions::set_tail]) > ']');
+                               -(lit('|') > list_tail[actions::set_tail]) > ']');
 auto const list_tail_def = variable | list;
 
 // {+!g <- ...} and {+!g}: a plan or trigger, kept as source text; { !a; !b }: a body.
 auto const plan_in_term = -plan_label >> trigger >> -(lit(':') > term) >> -(lit("<-") > body);
 // {a :- b & c}: a rule as a term, ":-"(Head, Body) in the enclosing plan's variables.
-auto const rule_in_term = &(lit('{') >> goal_literal >> lit(":-")) >> lit('{') >>
-                          goal_literal[actions::push_arg] >> lit(":-")[actions::set_rule_term] >
-                          term[actions::push_arg] > '}';
-auto const plan_term_def = mark >> (raw[lit('{') >> plan_in_term >> '}'][actions::make_plan_term] |
-                           rule_in_term | raw[lit('{') > -body > '}'][actions::make_body_term]);
+auto const rule_in_term = &(lit('{') >> goal_literal >> lit(":-")) >>
+                          lit('{') >> goal_literal[actions::push_arg] >>
+                          lit(":-")[actions::set_rule_term] > term[actions::push_arg] > '}';
+auto const plan_term_def = mark >>
+                           (raw[lit('{') >> plan_in_term >> '}'][actions::make_plan_term] |
+                            rule_in_term | raw[lit('{') > -body > '}'][actions::make_body_term]);
 
 // ---- Plan bodies ------------------------------------------------------------------------
 auto const body_end_def = lit('}') | lit(')') | clause_end | x3::eoi;
 auto const step_end_def = lit(';') | &body_end;
 // Steps go straight into the body and forks are built as their branches arrive: no
 // vector of candidate steps per body formula.
-auto const body_def = x3::omit[body_element[actions::push_step]] >> *x3::omit[body_element[actions::push_step]];
+auto const body_def =
+    x3::omit[body_element[actions::push_step]] >> *x3::omit[body_element[actions::push_step]];
 auto const statement_start = kw("if") | kw("while") | kw("for");
 auto const body_element_def = (&statement_start >> statement >> -lit(';')) | (fork_or > step_end);
-auto const fork_or_def = fork_and[actions::assign] >>
-                         *x3::omit[lit("|||") > fork_and[actions::add_fork_branch(StepKind::fork_or)]];
-auto const fork_and_def = body_formula[actions::assign] >>
-                          *x3::omit[lit("|&|") > body_formula[actions::add_fork_branch(StepKind::fork_and)]];
+auto const fork_or_def =
+    fork_and[actions::assign] >>
+    *x3::omit[lit("|||") > fork_and[actions::add_fork_branch(StepKind::fork_or)]];
+auto const fork_and_def =
+    body_formula[actions::assign] >>
+    *x3::omit[lit("|&|") > body_formula[actions::add_fork_branch(StepKind::fork_and)]];
 auto const group_follow = lit(';') | lit("|&|") | lit("|||") | body_end;
 auto const group_def = mark >> ((lit('(') >> body >> ')' >> &group_follow)[actions::make_group]);
 struct body_prefix_table : x3::symbols<StepKind> {
@@ -185,32 +192,39 @@ struct body_prefix_table : x3::symbols<StepKind> {
   }
 };
 inline const body_prefix_table body_prefix;
-auto const body_formula_def = mark >> ((body_prefix[actions::set_step_kind] > term[actions::set_step_term]) |
-                                       (&lit('(') >> group[actions::assign]) | term[actions::make_step(StepKind::action)]);
+auto const body_formula_def = mark >> ((body_prefix[actions::set_step_kind] >
+                                        term[actions::set_step_term]) |
+                                       (&lit('(') >> group[actions::assign]) |
+                                       term[actions::make_step(StepKind::action)]);
 auto const block_def = lit('{') > -body[actions::assign] > '}';
-auto const cond_block_def = lit('(') > term[actions::set_condition] > ')' > block[actions::set_branch_body];
+auto const cond_block_def =
+    lit('(') > term[actions::set_condition] > ')' > block[actions::set_branch_body];
 auto const statement_def =
-mark >> (    ((kw("if")[actions::set_kind(StepKind::if_)] > cond_block[actions::push_branch]) >>
-     *(kw("elif") > cond_block[actions::push_branch]) >>
-     -(kw("else") > block[actions::set_else])) |
-    (kw("while")[actions::set_kind(StepKind::while_)] > cond_block[actions::push_branch]) |
-    (kw("for")[actions::set_kind(StepKind::for_)] > cond_block[actions::push_branch]));
+    mark >> (((kw("if")[actions::set_kind(StepKind::if_)] > cond_block[actions::push_branch]) >>
+              *(kw("elif") > cond_block[actions::push_branch]) >>
+              -(kw("else") > block[actions::set_else])) |
+             (kw("while")[actions::set_kind(StepKind::while_)] > cond_block[actions::push_branch]) |
+             (kw("for")[actions::set_kind(StepKind::for_)] > cond_block[actions::push_branch]));
 
 // ---- Plans, clauses, directives, agents ---------------------------------------------------
-// A variable label (@L, @L[a]) is for plan terms ({@L +!T : C <- B}); lowering refuses it elsewhere.
-auto const plan_label_def = mark >> (lit('@') > (variable[actions::assign] |
-                                        literal[actions::assign] | list[actions::make_unnamed_label] |
-                                        expected("a plan label")));
-auto const trigger_def =
-mark >> (    (x3::char_('^')[actions::set_trigger_op] > goal_state_type[actions::set_trigger_type] >
-     goal_literal[actions::set_trigger_literal]) |
-    (x3::char_("+-")[actions::set_trigger_op] >> -x3::char_("!?")[actions::set_trigger_type] >
-     goal_literal[actions::set_trigger_literal]));
+// A variable label (@L, @L[a]) is for plan terms ({@L +!T : C <- B}); lowering refuses it
+// elsewhere.
+auto const plan_label_def = mark >>
+                            (lit('@') >
+                             (variable[actions::assign] | literal[actions::assign] |
+                              list[actions::make_unnamed_label] | expected("a plan label")));
+auto const trigger_def = mark >> ((x3::char_('^')[actions::set_trigger_op] >
+                                   goal_state_type[actions::set_trigger_type] >
+                                   goal_literal[actions::set_trigger_literal]) |
+                                  (x3::char_("+-")[actions::set_trigger_op] >>
+                                   -x3::char_("!?")[actions::set_trigger_type] >
+                                   goal_literal[actions::set_trigger_literal]));
 auto const goal_state_type_def = x3::char_("!?");
-auto const plan_parts = mark >> -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >> code_mark >>
-                        -(lit(':') > term[actions::set_context]) >>
-                        -(lit("<:") > term[actions::set_goal_condition]) >>
-                        -(lit("<-") > body[actions::set_body]);
+auto const plan_parts =
+    mark >>
+    -(&lit('@') >> plan_label[actions::set_label]) >> trigger[actions::set_trigger] >> code_mark >>
+    -(lit(':') > term[actions::set_context]) >> -(lit("<:") > term[actions::set_goal_condition]) >>
+    -(lit("<-") > body[actions::set_body]);
 // Sub-plans: `{` plans `}` right after the plan's '.', told from a directive (`{ include(..) }`,
 // `{ begin .. }`) by what follows the brace, as Jason's LOOKAHEAD does.
 auto const subplans = &(lit('{') >> (x3::char_("@+^-") | '}')) >> lit('{') >>
@@ -218,24 +232,26 @@ auto const subplans = &(lit('{') >> (x3::char_("@+^-") | '}')) >> lit('{') >>
 auto const plan_def = (plan_parts > plan_end) >> -subplans;
 auto const clause_def = goal_literal >> -(lit(":-") > term) > clause_end;
 auto const initial_goal_def = mark >> (lit('!') > goal_literal[actions::set_goal] > clause_end);
-auto const directive_def =
-mark >> (    lit('{') > ((kw("begin")[actions::set_begin] > literal[actions::set_directive]) |
-                kw("end")[actions::set_end] | literal[actions::set_directive] | expected("a directive")) > '}');
+auto const directive_def = mark >>
+                           (lit('{') >
+                            ((kw("begin")[actions::set_begin] > literal[actions::set_directive]) |
+                             kw("end")[actions::set_end] | literal[actions::set_directive] |
+                             expected("a directive")) > '}');
 auto const end_of_agent_def = x3::eoi;
 auto const end_of_text_def = x3::eoi;
 auto const agent_rule_def = *((&lit('{') >> directive[actions::push_component]) |
                               (&lit('!') >> initial_goal[actions::push_component]) |
                               (&x3::char_("@+^-") >> plan[actions::push_component]) |
-                              clause[actions::push_component]) >
-                            end_of_agent;
+                              clause[actions::push_component]) > end_of_agent;
 auto const term_rule_def = term > end_of_text;
 auto const plan_rule_def = plan_parts >> -clause_end > end_of_text;
 
-BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, term,
-                    term_items, arith, arith_items, unary, signed_primary, primary, binop, arith_op, args, literal, variable, negated_variable, goal_literal, list,
-                    list_tail, plan_term, clause_end, plan_end, step_end, body_end, body, block,
-                    cond_block, body_formula, group, fork_and, fork_or,
-                    statement, body_element, plan_label, trigger, goal_state_type, plan, clause, initial_goal, directive,
-                    end_of_agent, end_of_text, agent_rule, term_rule, plan_rule)
+BOOST_SPIRIT_DEFINE(functor_name, var_name, string_body, number, string_lit, term, term_items,
+                    arith, arith_items, unary, signed_primary, primary, binop, arith_op, args,
+                    literal, variable, negated_variable, goal_literal, list, list_tail, plan_term,
+                    clause_end, plan_end, step_end, body_end, body, block, cond_block, body_formula,
+                    group, fork_and, fork_or, statement, body_element, plan_label, trigger,
+                    goal_state_type, plan, clause, initial_goal, directive, end_of_agent,
+                    end_of_text, agent_rule, term_rule, plan_rule)
 
 }  // namespace teamd::syntax::parser

@@ -3,14 +3,13 @@
 // Terms live in an Arena and view their text in the source: valid while both are.
 #pragma once
 
+#include <boost/optional.hpp>
+#include <boost/spirit/home/x3/support/ast/position_tagged.hpp>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
-
-#include <boost/optional.hpp>
-#include <boost/spirit/home/x3/support/ast/position_tagged.hpp>
 
 #include "program/plan.h"
 #include "terms/term.h"
@@ -88,18 +87,18 @@ struct Node : x3::position_tagged {
   Node() {}
   NodeKind kind = NodeKind::number;
   Op op = Op::add;
-  bool negated = false;     // literal: strong negation ~
-  bool has_annots = false;  // literal/var: an annotation list was written
-  bool has_tail = false;    // list: the last element of args is the tail after '|'
+  bool negated = false;         // literal: strong negation ~
+  bool has_annots = false;      // literal/var: an annotation list was written
+  bool has_tail = false;        // list: the last element of args is the tail after '|'
   bool has_annot_tail = false;  // literal/var: the last of annots is the tail after '|'
-  bool has_ns = false;      // literal/var: written ns::b, NS::b or ::b (ns empty)
-  bool ns_var = false;      // the namespace is a variable (NS::b)
-  std::uint32_t depth = 0;  // height of the tree below (0 for a leaf), bounded while parsing
+  bool has_ns = false;          // literal/var: written ns::b, NS::b or ::b (ns empty)
+  bool ns_var = false;          // the namespace is a variable (NS::b)
+  std::uint32_t depth = 0;      // height of the tree below (0 for a leaf), bounded while parsing
   double number = 0;
   std::string_view text;
   std::string_view ns;  // the namespace written before '::' (empty for ::b)
   NodeList args;
-  NodeList annots;  // annotation items (the last is the tail when has_annot_tail)
+  NodeList annots;       // annotation items (the last is the tail when has_annot_tail)
   Node* next = nullptr;  // the following node of the NodeList this node is in
 };
 

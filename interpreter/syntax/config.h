@@ -2,14 +2,13 @@
 // iterator, skipper and context types. A mismatch here shows up as link errors.
 #pragma once
 
+#include <boost/spirit/home/x3.hpp>
+#include <boost/spirit/home/x3/support/utility/error_reporting.hpp>
 #include <cstdint>
 #include <functional>
 
-#include "syntax/node_arena.h"
 #include "syntax/ast.h"
-
-#include <boost/spirit/home/x3.hpp>
-#include <boost/spirit/home/x3/support/utility/error_reporting.hpp>
+#include "syntax/node_arena.h"
 
 namespace teamd::syntax {
 
@@ -21,7 +20,7 @@ using iterator_type = const char*;
 // tag(), which stores byte offsets in the node instead of growing an iterator table.
 struct SourceTracker {
   const char* base = nullptr;
-  Arena* arena = nullptr;  // where nodes and unescaped strings go
+  Arena* arena = nullptr;          // where nodes and unescaped strings go
   std::uint32_t max_depth = 2000;  // deepest term tree accepted (ParseOptions::max_nesting)
   // When set, each top-level component goes here as soon as it is parsed (and is not
   // kept in the Agent), so that a large file never has its whole tree in memory.
@@ -40,9 +39,12 @@ struct SourceTracker {
 // where the next token starts. Unterminated comments are caught by the pre-scan before
 // X3 runs; here they just end at the end of input. Out of line: see skipper_parser.
 // Pure, so that the skips X3 makes for rules that record no position are dropped.
-[[gnu::noinline, gnu::pure]] inline const char* skip_blanks_and_comments(const char* p, const char* last) {
+[[gnu::noinline, gnu::pure]] inline const char* skip_blanks_and_comments(const char* p,
+                                                                         const char* last) {
   for (;;) {
-    while (p != last && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v')) ++p;
+    while (p != last &&
+           (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v'))
+      ++p;
     if (last - p >= 2 && p[0] == '/' && p[1] == '/') {
       while (p != last && *p != '\n') ++p;
       continue;
@@ -65,8 +67,8 @@ struct skipper_parser : x3::parser<skipper_parser> {
   static bool const has_attribute = false;
 
   template <class Context, class RContext, class Attribute>
-  [[gnu::always_inline]] bool parse(iterator_type& first, iterator_type const& last, Context const&, RContext&,
-                                    Attribute&) const {
+  [[gnu::always_inline]] bool parse(iterator_type& first, iterator_type const& last, Context const&,
+                                    RContext&, Attribute&) const {
     if (first == last || (static_cast<unsigned char>(*first) > ' ' && *first != '/')) return false;
     const char* p = skip_blanks_and_comments(first, last);
     const bool skipped = p != first;
@@ -77,10 +79,9 @@ struct skipper_parser : x3::parser<skipper_parser> {
 
 inline constexpr skipper_parser skipper{};
 
-
 using phrase_context_type = x3::phrase_parse_context<skipper_parser>::type;
-using context_type = x3::context<x3::error_handler_tag, std::reference_wrapper<SourceTracker>,
-                                 phrase_context_type>;
+using context_type =
+    x3::context<x3::error_handler_tag, std::reference_wrapper<SourceTracker>, phrase_context_type>;
 
 [[gnu::always_inline]] inline void skip_fast(iterator_type& first, iterator_type const& last) {
   if (first != last && (static_cast<unsigned char>(*first) <= ' ' || *first == '/'))
@@ -95,14 +96,16 @@ using context_type = x3::context<x3::error_handler_tag, std::reference_wrapper<S
 namespace boost::spirit::x3 {
 namespace detail {
 template <>
-[[gnu::always_inline]] inline void skip_over<teamd::syntax::iterator_type, teamd::syntax::skipper_parser>(
+[[gnu::always_inline]] inline void
+skip_over<teamd::syntax::iterator_type, teamd::syntax::skipper_parser>(
     teamd::syntax::iterator_type& first, teamd::syntax::iterator_type const& last,
     teamd::syntax::skipper_parser const&) {
   teamd::syntax::skip_fast(first, last);
 }
 }  // namespace detail
 template <>
-[[gnu::always_inline]] inline void skip_over<teamd::syntax::iterator_type, teamd::syntax::context_type>(
+[[gnu::always_inline]] inline void
+skip_over<teamd::syntax::iterator_type, teamd::syntax::context_type>(
     teamd::syntax::iterator_type& first, teamd::syntax::iterator_type const& last,
     teamd::syntax::context_type const&) {
   teamd::syntax::skip_fast(first, last);

@@ -35,9 +35,8 @@ std::string format_diagnostic(const Diagnostic& d) {
 }
 
 bool has_errors(const std::vector<Diagnostic>& diagnostics) {
-  return std::any_of(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& d) {
-    return d.severity == Diagnostic::Severity::error;
-  });
+  return std::any_of(diagnostics.begin(), diagnostics.end(),
+                     [](const Diagnostic& d) { return d.severity == Diagnostic::Severity::error; });
 }
 
 std::string format_errors(const std::vector<Diagnostic>& diagnostics) {
@@ -59,7 +58,8 @@ SourceText::SourceText(std::string_view text, std::string file)
   const char* const begin = text.data();
   const char* const end = begin + text.size();
   for (const char* p = begin; p != end;) {
-    const auto* newline = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    const auto* newline =
+        static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
     if (!newline) break;
     p = newline + 1;
     line_starts_.push_back(static_cast<std::uint32_t>(p - begin));

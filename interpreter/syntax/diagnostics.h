@@ -12,11 +12,11 @@ namespace teamd {
 struct Diagnostic {
   enum class Severity { error, warning };
   Severity severity = Severity::error;
-  std::string file;           // empty for text without a file (a message, a string)
-  std::uint32_t line = 0;     // 1-based; 0 when the problem concerns the whole file
-  std::uint32_t column = 0;   // 1-based, in characters (UTF-8 code points)
+  std::string file;          // empty for text without a file (a message, a string)
+  std::uint32_t line = 0;    // 1-based; 0 when the problem concerns the whole file
+  std::uint32_t column = 0;  // 1-based, in characters (UTF-8 code points)
   std::string message;
-  std::string source_line;    // the text of the line, without its newline
+  std::string source_line;  // the text of the line, without its newline
 };
 
 // The three-line form (one line when there is no position), without a final newline.
@@ -40,7 +40,9 @@ class SourceText {
   // The same, looking first at line `hint` and the few after it (offsets asked for in
   // source order are found without a search).
   std::uint32_t line_of(std::uint32_t offset, std::uint32_t hint) const;
-  std::uint32_t column_of(std::uint32_t offset) const { return column_in_line(line_of(offset), offset); }
+  std::uint32_t column_of(std::uint32_t offset) const {
+    return column_in_line(line_of(offset), offset);
+  }
   std::uint32_t column_in_line(std::uint32_t line, std::uint32_t offset) const;
   std::string_view line_text(std::uint32_t line) const;
 

@@ -15,31 +15,35 @@ namespace teamd::syntax {
 namespace {
 
 constexpr std::array<std::string_view, 9> pattern_names = {"dg", "bdg", "ebdg", "bc", "smc",
-                                                            "rc", "omc", "mg",  "sga"};
+                                                           "rc", "omc", "mg",   "sga"};
 
 // Variables by name, as Jason's unifier and its text-built plans see them: one index per
 // name, a fresh one for each `_` (and `_Name`).
 class NameTable {
  public:
   NameTable() = default;
-  NameTable(std::vector<AtomId> names, std::uint32_t count) : names_(std::move(names)), count_(count) {}
+  NameTable(std::vector<AtomId> names, std::uint32_t count)
+      : names_(std::move(names)), count_(count) {}
 
   Term renamed(const Term& t) {
     switch (t.kind()) {
-      case TermKind::var: return Term::var(index_of(t.var_name()), t.var_name());
+      case TermKind::var:
+        return Term::var(index_of(t.var_name()), t.var_name());
       case TermKind::structure: {
         std::vector<Term> args;
         args.reserve(t.arity());
         for (const Term& a : t.args()) args.push_back(renamed(a));
         return Term::structure(t.functor(), std::move(args), renamed(t.annots()), t.negated());
       }
-      case TermKind::cons: return Term::cons(renamed(t.head()), renamed(t.tail()));
+      case TermKind::cons:
+        return Term::cons(renamed(t.head()), renamed(t.tail()));
       case TermKind::expr: {
         std::vector<Term> operands;
         for (const Term& o : t.operands()) operands.push_back(renamed(o));
         return Term::expr(t.op(), std::move(operands), t.function());
       }
-      default: return t;
+      default:
+        return t;
     }
   }
   std::uint32_t count() const { return count_; }
@@ -104,26 +108,33 @@ class Expander {
 
   bool goal_arg(const Term& directive, std::size_t i, Term& goal) {
     const std::string name(atom_name(directive.functor()));
-    if (directive.arity() <= i) return fail(name + " needs a goal as its argument " + std::to_string(i + 1));
+    if (directive.arity() <= i)
+      return fail(name + " needs a goal as its argument " + std::to_string(i + 1));
     goal = directive.arg(i);
-    if (!goal.is_literal()) return fail("the argument " + std::to_string(i + 1) + " of " + name + " must be a literal, not " + pattern_text(goal));
+    if (!goal.is_literal())
+      return fail("the argument " + std::to_string(i + 1) + " of " + name +
+                  " must be a literal, not " + pattern_text(goal));
     return true;
   }
 
   bool arity(const Term& directive, std::size_t from, std::size_t to) {
     if (directive.arity() >= from && directive.arity() <= to) return true;
     const std::string name(atom_name(directive.functor()));
-    return fail(name + " takes " + std::to_string(from) + (from == to ? "" : " or " + std::to_string(to)) +
-                " arguments, not " + std::to_string(directive.arity()));
+    return fail(name + " takes " + std::to_string(from) +
+                (from == to ? "" : " or " + std::to_string(to)) + " arguments, not " +
+                std::to_string(directive.arity()));
   }
 
   // The sub-directive of bc(g, D) and mg(g, D), or the default `fallback(g)`.
-  bool sub_directive(const Term& directive, const std::string& fallback, const Term& goal, Term& sub) {
+  bool sub_directive(const Term& directive, const std::string& fallback, const Term& goal,
+                     Term& sub) {
     if (directive.arity() > 1) {
       sub = directive.arg(1);
       if (!sub.is_literal() || !is_goal_pattern(atom_name(sub.functor())))
-        return fail("the second argument of " + std::string(atom_name(directive.functor())) +
-                    " must be a goal-pattern directive (dg, bdg, ebdg, bc, smc, rc, omc, mg, sga), not " + pattern_text(sub));
+        return fail(
+            "the second argument of " + std::string(atom_name(directive.functor())) +
+            " must be a goal-pattern directive (dg, bdg, ebdg, bc, smc, rc, omc, mg, sga), not " +
+            pattern_text(sub));
       return true;
     }
     sub = Term::structure(intern(fallback), {goal});
@@ -136,9 +147,11 @@ class Expander {
     if (name == "dg" || name == "bdg") {
       if (!arity(d, 1, 1) || !goal_arg(d, 0, g)) return false;
       const std::string gs = pattern_text(g);
-      if (!add(out, "+!" + gs + " : " + gs + ".") || !add(out, "+!" + gs + " : .intend(" + gs + ")."))
+      if (!add(out, "+!" + gs + " : " + gs + ".") ||
+          !add(out, "+!" + gs + " : .intend(" + gs + ")."))
         return false;
-      for (const PlanPtr& p : block) out.plans.push_back(PatternPlan{with_test_of_goal(p, g), true});
+      for (const PlanPtr& p : block)
+        out.plans.push_back(PatternPlan{with_test_of_goal(p, g), true});
       if (!add(out, "+" + gs + " <- .succeed_goal(" + gs + ").")) return false;
       return name == "dg" || add(out, "-!" + gs + " <- !" + gs + ".");
     }
@@ -155,7 +168,8 @@ class Expander {
     if (name == "bc" || name == "mg") {
       if (!arity(d, 1, 2) || !goal_arg(d, 0, g)) return false;
       Term sub;
-      if (!sub_directive(d, name == "bc" ? "bdg" : "bc", g, sub) || !expand(sub, block, out)) return false;
+      if (!sub_directive(d, name == "bc" ? "bdg" : "bc", g, sub) || !expand(sub, block, out))
+        return false;
       const std::string gs = pattern_text(g);
       if (name == "bc") return add(out, "+!" + gs + " <- !" + gs + ".");
       // Jason adds the goal as an initial belief (without an annotation).
@@ -168,21 +182,24 @@ class Expander {
       return add(out, "-" + gs + " <- !" + gs + ".");
     }
     if (name == "smc" || name == "rc" || name == "omc") {
-      if (!arity(d, name == "omc" ? 3 : 2, name == "omc" ? 3 : 2) || !goal_arg(d, 0, g)) return false;
+      if (!arity(d, name == "omc" ? 3 : 2, name == "omc" ? 3 : 2) || !goal_arg(d, 0, g))
+        return false;
       if (!expand(Term::structure(intern("bc"), {g}), block, out)) return false;
       const std::string gs = pattern_text(g);
       const std::string a1 = pattern_text(d.arg(1));
       if (name == "smc") return add(out, "+" + a1 + " <- .fail_goal(" + gs + ").");
       if (name == "rc") return add(out, "-" + a1 + " <- .succeed_goal(" + gs + ").");
       // Jason 3.3.2's .intend/2 gives an intention's number, so this first plan never applies.
-      return add(out, "+" + a1 + " : .intend(" + gs + ",intention(_,[_,im(_,{+!G},_,_)|_])) <- .fail_goal(G).") &&
+      return add(out, "+" + a1 + " : .intend(" + gs +
+                          ",intention(_,[_,im(_,{+!G},_,_)|_])) <- .fail_goal(G).") &&
              add(out, "+" + a1 + " <- .drop_intention(" + gs + ").") &&
              add(out, "-" + pattern_text(d.arg(2)) + " <- .succeed_goal(" + gs + ").");
     }
     if (name == "sga") {
       if (!arity(d, 3, 3)) return false;
       if (!d.arg(0).is_string() || !d.arg(1).is_string())
-        return fail("sga expects a trigger and a context as strings and a goal: sga(\"+e\", \"c\", g)");
+        return fail(
+            "sga expects a trigger and a context as strings and a goal: sga(\"+e\", \"c\", g)");
       if (!goal_arg(d, 2, g)) return false;
       const std::string t(d.arg(0).string_value());
       const std::string c(d.arg(1).string_value());
@@ -254,7 +271,8 @@ bool is_goal_pattern(std::string_view name) {
   return false;
 }
 
-Expected<PatternExpansion> expand_goal_pattern(const Term& directive, const std::vector<PlanPtr>& block) {
+Expected<PatternExpansion> expand_goal_pattern(const Term& directive,
+                                               const std::vector<PlanPtr>& block) {
   return Expander().run(directive, block);
 }
 

@@ -29,6 +29,7 @@ struct PatternExpansion {
 // bdg, bc, smc, rc, omc, mg) or guarded by `p__f(i, goal)` (ebdg); sga ignores the block.
 // The block's beliefs and initial goals are not kept (nor are they in Jason). The error
 // says what is wrong with the directive's arguments.
-Expected<PatternExpansion> expand_goal_pattern(const Term& directive, const std::vector<PlanPtr>& block);
+Expected<PatternExpansion> expand_goal_pattern(const Term& directive,
+                                               const std::vector<PlanPtr>& block);
 
 }  // namespace teamd::syntax

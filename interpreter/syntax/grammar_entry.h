@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "syntax/node_arena.h"
 #include "syntax/ast.h"
+#include "syntax/node_arena.h"
 
 namespace teamd::syntax {
 

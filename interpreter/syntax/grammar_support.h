@@ -3,11 +3,10 @@
 // of an expectation failure into a SyntaxError. Included by grammar definitions only.
 #pragma once
 
+#include <boost/spirit/home/x3.hpp>
 #include <cctype>
 #include <string>
 #include <type_traits>
-
-#include <boost/spirit/home/x3.hpp>
 
 #include "syntax/config.h"
 #include "syntax/grammar_entry.h"
@@ -60,7 +59,8 @@ struct mark_parser : x3::parser<mark_parser> {
              Attribute&) const {
     x3::skip_over(first, last, context);
     if constexpr (std::is_base_of_v<x3::position_tagged, std::remove_cv_t<RContext>>) {
-      rcontext.id_first = static_cast<int>(first - x3::get<x3::error_handler_tag>(context).get().base);
+      rcontext.id_first =
+          static_cast<int>(first - x3::get<x3::error_handler_tag>(context).get().base);
     }
     return true;
   }
@@ -78,7 +78,8 @@ struct code_mark_parser : x3::parser<code_mark_parser> {
              Attribute&) const {
     x3::skip_over(first, last, context);
     if constexpr (requires { rcontext.code_at; }) {
-      rcontext.code_at = static_cast<std::uint32_t>(first - x3::get<x3::error_handler_tag>(context).get().base);
+      rcontext.code_at =
+          static_cast<std::uint32_t>(first - x3::get<x3::error_handler_tag>(context).get().base);
     }
     return true;
   }
@@ -91,7 +92,9 @@ inline auto const idchar = x3::char_("a-zA-Z0-9_");
 inline auto kw(const char* word) { return x3::lexeme[x3::lit(word) >> !idchar]; }
 
 // Skips blanks and comments from `p`, for reporting the position of the next token.
-inline const char* skip_blanks(const char* p, const char* last) { return skip_blanks_and_comments(p, last); }
+inline const char* skip_blanks(const char* p, const char* last) {
+  return skip_blanks_and_comments(p, last);
+}
 
 // "expected ')' but found ';'" from an X3 expectation failure.
 inline SyntaxError make_syntax_error(const char* base, const char* last, const char* where,
@@ -113,7 +116,9 @@ inline SyntaxError make_syntax_error(const char* base, const char* last, const c
     found = "the end of the input";
   } else {
     // The word at the error ("b", ".print"), or else its one character.
-    const auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    const auto word_char = [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    };
     const char* end = at;
     if (*end == '.' && end + 1 != last && word_char(end[1])) ++end;
     while (end != last && end - at < 24 && word_char(*end)) ++end;
@@ -132,6 +137,8 @@ namespace boost::spirit::x3 {
 template <class Subject, class Action>
 struct get_info<action<Subject, Action>> {
   using result_type = std::string;
-  std::string operator()(const action<Subject, Action>& parser) const { return what(parser.subject); }
+  std::string operator()(const action<Subject, Action>& parser) const {
+    return what(parser.subject);
+  }
 };
 }  // namespace boost::spirit::x3

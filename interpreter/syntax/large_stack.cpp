@@ -20,9 +20,9 @@ void run_with_large_stack(const std::function<void()>& fn, std::size_t stack_byt
     return;
   }
   pthread_t thread;
-  const bool started = pthread_attr_setstacksize(&attr, stack_bytes) == 0 &&
-                       pthread_create(&thread, &attr, trampoline,
-                                      const_cast<std::function<void()>*>(&fn)) == 0;
+  const bool started =
+      pthread_attr_setstacksize(&attr, stack_bytes) == 0 &&
+      pthread_create(&thread, &attr, trampoline, const_cast<std::function<void()>*>(&fn)) == 0;
   pthread_attr_destroy(&attr);
   if (!started) {
     fn();

@@ -3,9 +3,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <memory>
-
 #include <boost/container/small_vector.hpp>
+#include <memory>
 
 #include "logic/arith_functions.h"
 #include "program/plan_as_term.h"
@@ -31,15 +30,23 @@ bool is_formula_op(Op op) { return is_relational(op) || is_logical(op); }
 
 const char* describe(const ast::Node& node) {
   switch (node.kind) {
-    case ast::NodeKind::number: return "a number";
-    case ast::NodeKind::string: return "a string";
-    case ast::NodeKind::list: return "a list";
-    case ast::NodeKind::plan_term: return "a plan term";
-    case ast::NodeKind::body_term: return "a plan body term";
-    case ast::NodeKind::var: return "a variable";
-    case ast::NodeKind::literal: return "a literal";
+    case ast::NodeKind::number:
+      return "a number";
+    case ast::NodeKind::string:
+      return "a string";
+    case ast::NodeKind::list:
+      return "a list";
+    case ast::NodeKind::plan_term:
+      return "a plan term";
+    case ast::NodeKind::body_term:
+      return "a plan body term";
+    case ast::NodeKind::var:
+      return "a variable";
+    case ast::NodeKind::literal:
+      return "a literal";
     case ast::NodeKind::unary:
-    case ast::NodeKind::binary: return is_formula_op(node.op) ? "a formula" : "an arithmetic expression";
+    case ast::NodeKind::binary:
+      return is_formula_op(node.op) ? "a formula" : "an arithmetic expression";
   }
   return "a term";
 }
@@ -199,7 +206,8 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
   if (!node.text.empty() && node.text[0] == 't' && args.empty() && !node.negated &&
       !node.has_annots && node.text == "this_ns") [[unlikely]]
     return Term::atom(ns_);  // the namespace of the module (Jason's thisnamespace)
-  if ((node.has_ns || context != atoms::default_ns) && !is_internal_action_text(node.text)) [[unlikely]] {
+  if ((node.has_ns || context != atoms::default_ns) && !is_internal_action_text(node.text))
+      [[unlikely]] {
     Term plain = Term::structure_moving(functor, std::span<Term>(args.data(), args.size()),
                                         std::move(annots), node.negated);
     return namespaced(node, std::move(plain), scope);
@@ -221,7 +229,8 @@ Term Lowering::literal(const ast::Node& node, VarScope& scope) {
     if (node.has_annots) error(ast::offset_of(node), "internal actions cannot have annotations");
     if (node.negated) error(ast::offset_of(node), "internal actions cannot be negated");
   }
-  return Term::structure_moving(functor, std::span<Term>(args.data(), args.size()), std::move(annots), node.negated);
+  return Term::structure_moving(functor, std::span<Term>(args.data(), args.size()),
+                                std::move(annots), node.negated);
 }
 
 // ---- Namespaces -------------------------------------------------------------------------
@@ -234,7 +243,8 @@ unsigned next_namespace_id() {
 AtomId Lowering::declare_local(AtomId ns) {
   for (const auto& [name, local] : local_)
     if (name == ns) return local;
-  const AtomId local = intern("#" + std::to_string(next_namespace_id()) + std::string(atom_name(ns)));
+  const AtomId local =
+      intern("#" + std::to_string(next_namespace_id()) + std::string(atom_name(ns)));
   local_.emplace_back(ns, local);
   return local;
 }
@@ -271,10 +281,10 @@ Term Lowering::namespaced(const ast::Node& node, Term plain, VarScope& scope) {
     return Term::structure(atoms::ns_functor, {Term::atom(ns), std::move(plain)});
   }
   static const std::pair<std::string_view, std::size_t> keywords[] = {
-      {"atomic", 0}, {"breakpoint", 0}, {"all_unifs", 0}, {"default", 0}, {"source", 1},
-      {"self", 0},   {"percept", 0},    {"tell", 0},      {"untell", 0},  {"achieve", 0},
-      {"unachieve", 0}, {"askOne", 0},  {"askAll", 0},    {"askHow", 0},  {"tellHow", 0},
-      {"untellHow", 0}};
+      {"atomic", 0}, {"breakpoint", 0}, {"all_unifs", 0}, {"default", 0},
+      {"source", 1}, {"self", 0},       {"percept", 0},   {"tell", 0},
+      {"untell", 0}, {"achieve", 0},    {"unachieve", 0}, {"askOne", 0},
+      {"askAll", 0}, {"askHow", 0},     {"tellHow", 0},   {"untellHow", 0}};
   for (const auto& [name, arity] : keywords)
     if (node.text == name && plain.arity() == arity) return plain;
   return in_namespace(Term::atom(ns), plain);
@@ -309,7 +319,8 @@ Term Lowering::required_literal(const ast::Node& node, VarScope& scope, const ch
   Term t = term(node, scope);
   if (node.kind == ast::NodeKind::var) return t;
   if (node.kind != ast::NodeKind::literal || t.is_expr()) {
-    error(ast::offset_of(node), std::string("expected a literal for ") + what + ", found " + describe(node));
+    error(ast::offset_of(node),
+          std::string("expected a literal for ") + what + ", found " + describe(node));
   } else if (is_internal_action_text(node.text)) {
     error(ast::offset_of(node), std::string("an internal action cannot be ") + what);
   }
@@ -369,7 +380,8 @@ Term Lowering::plan_term(const ast::Node& node, VarScope& scope, bool body_only)
   // of diagnostics) are those of the whole source.
   const std::string_view whole = source_.text();
   std::size_t at = 0;
-  if (!node.text.empty() && node.text.data() >= whole.data() && node.text.data() <= whole.data() + whole.size())
+  if (!node.text.empty() && node.text.data() >= whole.data() &&
+      node.text.data() <= whole.data() + whole.size())
     at = static_cast<std::size_t>(node.text.data() - whole.data());
   static constexpr std::string_view body_prefix = "+!b <- ";
   std::string text;
@@ -392,9 +404,11 @@ Term Lowering::plan_term(const ast::Node& node, VarScope& scope, bool body_only)
   }
   Plan plan;
   plan_parts(plan, parsed, scope);
-  if (body_only) return plan.body ? body_to_term(*plan.body, PlanForm::term) : empty_body_term(PlanForm::term);
+  if (body_only)
+    return plan.body ? body_to_term(*plan.body, PlanForm::term) : empty_body_term(PlanForm::term);
   // {+!g}: a trigger (Jason's Trigger as a term).
-  if (!parsed.label && !parsed.context && parsed.body.empty()) return trigger_to_term(plan.trigger, PlanForm::term);
+  if (!parsed.label && !parsed.context && parsed.body.empty())
+    return trigger_to_term(plan.trigger, PlanForm::term);
   return plan_to_term(plan);
 }
 
@@ -408,7 +422,8 @@ PlanPtr Lowering::plan_in(const ast::Plan& plan, bool warn, VarScope& scope) {
   out->pos = pos(ast::offset_of(plan));
   out->code_line = plan.label || plan.code_at == 0 ? out->pos.line : pos(plan.code_at).line;
   if (plan.label && plan.label->kind == ast::NodeKind::var)
-    error(ast::offset_of(*plan.label), "a variable plan label is only allowed in a plan term ({@L +!g <- ...})");
+    error(ast::offset_of(*plan.label),
+          "a variable plan label is only allowed in a plan term ({@L +!g <- ...})");
   plan_parts(*out, plan, scope);
   out->var_count = scope.count();
   out->var_names = scope.names();
@@ -425,8 +440,8 @@ PlanPtr Lowering::plan_in(const ast::Plan& plan, bool warn, VarScope& scope) {
 
 void Lowering::warn_singletons(const VarScope& scope, const std::string& where) {
   for (const auto& [name, offset] : scope.singletons())
-    warning(offset, "singleton variable '" + name + "' in " + where +
-                        " (use _" + name + " or _ if this is intended)");
+    warning(offset, "singleton variable '" + name + "' in " + where + " (use _" + name +
+                        " or _ if this is intended)");
 }
 
 // ---- Bodies -------------------------------------------------------------------------------
@@ -499,7 +514,8 @@ void Lowering::append_formula(Body& out, const ast::Step& step, VarScope& scope)
           // An arithmetic function as a formula (`math.median(L);`): Jason accepts it; it
           // runs as an action (ReasoningCycle::run_action says what it does).
           if (s.term.op() != Op::call)
-            error(at, "'" + std::string(node.text) + "' is an arithmetic expression, not a body formula");
+            error(at, "'" + std::string(node.text) +
+                          "' is an arithmetic expression, not a body formula");
         } else if (s.term.is_atom() && s.term.atom_id() == atoms::true_) {
           return;  // `<- true` and `; true;` do nothing
         } else if (is_internal_action_text(node.text)) {

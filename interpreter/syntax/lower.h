@@ -5,13 +5,12 @@
 #pragma once
 
 #include <array>
+#include <boost/container/small_vector.hpp>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <boost/container/small_vector.hpp>
 
 #include "program/program.h"
 #include "syntax/ast.h"
@@ -135,17 +134,16 @@ class Lowering {
   // plan's variables: the text between the braces is parsed again as a plan.
   [[gnu::noinline]] Term plan_term(const ast::Node& node, VarScope& scope, bool body_only);
 
-
   const SourceText& source_;
   std::vector<Diagnostic>& diagnostics_;
   AtomId file_;
   AtomCache atoms_;
   std::vector<std::pair<AtomId, std::uint32_t>> functions_;
-  std::uint32_t last_line_ = 1;  // the line of the last pos(), where the next is looked for first
-  AtomId ns_ = atoms::default_ns;          // this file's (or block's) namespace
-  AtomId ns_context_ = atoms::default_ns;  // what an unqualified literal here gets
+  std::uint32_t last_line_ = 1;    // the line of the last pos(), where the next is looked for first
+  AtomId ns_ = atoms::default_ns;  // this file's (or block's) namespace
+  AtomId ns_context_ = atoms::default_ns;         // what an unqualified literal here gets
   std::vector<std::pair<AtomId, AtomId>> local_;  // local namespace -> its #N name
-  std::vector<AtomId> saved_ns_;                   // outside the open begin blocks
+  std::vector<AtomId> saved_ns_;                  // outside the open begin blocks
 };
 
 }  // namespace teamd::syntax

@@ -42,7 +42,8 @@ x3::rule<class semicolon_class> const semicolon = "';'";
 x3::rule<class colon_class> const colon = "':'";
 x3::rule<class mas_end_class> const end_of_project = "the end of the file";
 x3::rule<class section_start_class> const section_start =
-    "a section (infrastructure, environment, executionControl, agents, classpath, aslSourcePath) or '}'";
+    "a section (infrastructure, environment, executionControl, agents, classpath, aslSourcePath) "
+    "or '}'";
 
 // Node text and children live in the tracker's arena.
 template <class Context>
@@ -60,7 +61,9 @@ auto const set_text = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::literal;
   _val(ctx).text = mas_arena(ctx).keep(_attr(ctx));
 };
-auto const push_value = [](auto& ctx) { _val(ctx).args.push_back(mas_arena(ctx).make(_attr(ctx))); };
+auto const push_value = [](auto& ctx) {
+  _val(ctx).args.push_back(mas_arena(ctx).make(_attr(ctx)));
+};
 auto const set_number = [](auto& ctx) {
   _val(ctx).kind = ast::NodeKind::number;
   _val(ctx).number = _attr(ctx);
@@ -90,7 +93,9 @@ auto const set_name = [](auto& ctx) { _val(ctx).name = std::move(_attr(ctx)); };
 auto const set_file = [](auto& ctx) { _val(ctx).file = std::move(_attr(ctx)); };
 auto const set_options = [](auto& ctx) { _val(ctx).options = std::move(_attr(ctx)); };
 inline auto push_setting(const char* key) {
-  return [key](auto& ctx) { _val(ctx).settings.push_back(ast::MasOption{key, std::move(_attr(ctx))}); };
+  return [key](auto& ctx) {
+    _val(ctx).settings.push_back(ast::MasOption{key, std::move(_attr(ctx))});
+  };
 }
 auto const push_host = [](auto& ctx) {
   _val(ctx).settings.push_back(ast::MasOption{"at", mas_string_node(ctx, _attr(ctx))});
@@ -103,11 +108,14 @@ auto const push_agent = [](auto& ctx) { _val(ctx).agents.push_back(std::move(_at
 auto const push_section = [](auto& ctx) { _val(ctx).sections.push_back(std::move(_attr(ctx))); };
 
 auto const section_keyword = kw("infrastructure") | kw("environment") | kw("executionControl") |
-                             kw("agents") | kw("classpath") | kw("aslSourcePath") | kw("directives");
-auto const agent_keyword = kw("agentArchClass") | kw("agentClass") | kw("beliefBaseClass") | kw("at");
+                             kw("agents") | kw("classpath") | kw("aslSourcePath") |
+                             kw("directives");
+auto const agent_keyword =
+    kw("agentArchClass") | kw("agentClass") | kw("beliefBaseClass") | kw("at");
 
 auto const ident_def = raw[lexeme[x3::char_("a-zA-Z_") >> *idchar]];
-auto const dotted_def = raw[lexeme[x3::char_("a-zA-Z_") >> *idchar >> *('.' >> x3::char_("a-zA-Z_") >> *idchar)]];
+auto const dotted_def =
+    raw[lexeme[x3::char_("a-zA-Z_") >> *idchar >> *('.' >> x3::char_("a-zA-Z_") >> *idchar)]];
 struct escapes_table : x3::symbols<char> {
   escapes_table() {
     add("n", '\n')("t", '\t')("r", '\r')("b", '\b')("f", '\f')("\\", '\\')("\"", '"')("'", '\'');
@@ -119,50 +127,58 @@ auto const string_body_def = lexeme['"' >> *(('\\' > escape) | ~x3::char_("\"\\\
 // '0'..'9' by value: x3::digit calls isdigit(), which asserts on (and is undefined for)
 // the negative chars of UTF-8 bytes (found by fuzz_message).
 auto const ascii_digit = x3::char_('0', '9');
-auto const value_def = mark >> ((&ascii_digit >> x3::double_[set_number]) | (lit('-') > x3::double_[set_negative]) |
-                                string_body[set_string] |
+auto const value_def = mark >> ((&ascii_digit >> x3::double_[set_number]) |
+                                (lit('-') > x3::double_[set_negative]) | string_body[set_string] |
                                 (lit('[')[set_list] > -(value[push_value] % ',') > ']') |
                                 class_term[assign]);
-auto const class_term_def =
-    mark >> (dotted[set_text] >> -(lit('(') > -(value[push_value] % ',') > ')'));
+auto const class_term_def = mark >>
+                            (dotted[set_text] >> -(lit('(') > -(value[push_value] % ',') > ')'));
 auto const option_def = ident > '=' > value;
 auto const options_def = lit('[') > (option % ',') > ']';
-auto const file_name_def = string_body | (raw[lexeme[+x3::char_("a-zA-Z0-9_./\\\\-")]] - agent_keyword);
+auto const file_name_def =
+    string_body | (raw[lexeme[+x3::char_("a-zA-Z0-9_./\\\\-")]] - agent_keyword);
 auto const semicolon_def = lit(';');
 auto const colon_def = lit(':');
-auto const agent_def =
-    mark >> ((ident - section_keyword)[set_name] >> !lit(':') >> -file_name[set_file] >> -options[set_options] >>
-             *((kw("agentArchClass") > class_term[push_setting("agentArchClass")]) |
-               (kw("agentClass") > class_term[push_setting("agentClass")]) |
-               (kw("beliefBaseClass") > class_term[push_setting("beliefBaseClass")]) |
-               (lit('#') > x3::uint_[set_instances]) | (kw("at") > string_body[push_host])) > semicolon);
+auto const agent_def = mark >>
+                       ((ident - section_keyword)[set_name] >> !lit(':') >> -file_name[set_file] >>
+                        -options[set_options] >>
+                        *((kw("agentArchClass") > class_term[push_setting("agentArchClass")]) |
+                          (kw("agentClass") > class_term[push_setting("agentClass")]) |
+                          (kw("beliefBaseClass") > class_term[push_setting("beliefBaseClass")]) |
+                          (lit('#') > x3::uint_[set_instances]) |
+                          (kw("at") > string_body[push_host])) > semicolon);
 auto const class_section = [](const char* key) {
-  return (kw(key)[set_key(key)] > colon > class_term[set_section_value]) >> -(kw("at") > string_body[set_at]);
+  return (kw(key)[set_key(key)] > colon > class_term[set_section_value]) >>
+         -(kw("at") > string_body[set_at]);
 };
 auto const path_section = [](const char* key) {
-  return kw(key)[set_key(key)] > colon >> (+(string_body[push_section_string] > semicolon) | expected("a string"));
+  return kw(key)[set_key(key)] > colon >>
+         (+(string_body[push_section_string] > semicolon) | expected("a string"));
 };
-auto const section_def =
-    mark >> (class_section("infrastructure") | class_section("environment") |
-             class_section("executionControl") | path_section("classpath") | path_section("aslSourcePath") |
-             (&kw("directives") >> reject("the directives: section is not supported")));
-auto const section_start_def = x3::eps >> (&ident >> reject("unknown section: expected infrastructure, "
-                                                           "environment, executionControl, agents, "
-                                                           "classpath or aslSourcePath") |
-                                           &lit('}'));
+auto const section_def = mark >> (class_section("infrastructure") | class_section("environment") |
+                                  class_section("executionControl") | path_section("classpath") |
+                                  path_section("aslSourcePath") |
+                                  (&kw("directives") >>
+                                   reject("the directives: section is not supported")));
+auto const section_start_def = x3::eps >>
+                               (&ident >> reject("unknown section: expected infrastructure, "
+                                                 "environment, executionControl, agents, "
+                                                 "classpath or aslSourcePath") |
+                                &lit('}'));
 auto const end_of_project_def = x3::eoi;
-BOOST_SPIRIT_DEFINE(ident, dotted, string_body, escape, value, class_term, option, options, file_name, agent,
-                    section, semicolon, colon, section_start, end_of_project)
+BOOST_SPIRIT_DEFINE(ident, dotted, string_body, escape, value, class_term, option, options,
+                    file_name, agent, section, semicolon, colon, section_start, end_of_project)
 
 }  // namespace teamd::syntax::parser::mas
 
 namespace teamd::syntax::parser {
 
 mas_type const mas_rule = "a MAS project";
-auto const mas_rule_def =
-    mark >> ((kw("MAS") | expected("'MAS'")) > mas::ident[mas::set_name] > '{' >
-             *((kw("agents") > mas::colon > *mas::agent[mas::push_agent]) | mas::section[mas::push_section]) > mas::section_start >
-             '}' > mas::end_of_project);
+auto const mas_rule_def = mark >>
+                          ((kw("MAS") | expected("'MAS'")) > mas::ident[mas::set_name] > '{' >
+                           *((kw("agents") > mas::colon > *mas::agent[mas::push_agent]) |
+                             mas::section[mas::push_section]) > mas::section_start > '}' >
+                           mas::end_of_project);
 
 BOOST_SPIRIT_DEFINE(mas_rule)
 

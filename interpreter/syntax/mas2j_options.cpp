@@ -39,28 +39,33 @@ std::string agent_option_warning(const std::string& key, const Term& value) {
   if (key == "beliefs" || key == "goals" || teamd_option(key)) return "";
   if (key == "tro") {
     if (v == "true" || v == "false") return "";
-    return given + ": tro is true or false; taken as false (tail-recursion optimisation off), "
-                   "as Jason does";
+    return given +
+           ": tro is true or false; taken as false (tail-recursion optimisation off), "
+           "as Jason does";
   }
   if (key == "events") {
     if (v == "discard") return "";
-    return given + " is not honoured: teamd discards external events without an applicable plan "
-                   "(events=discard)";
+    return given +
+           " is not honoured: teamd discards external events without an applicable plan "
+           "(events=discard)";
   }
   if (key == "intBels") {
     if (v == "sameFocus") return "";
-    return given + " is not honoured: teamd handles a plan's belief changes in the same "
-                   "intention (intBels=sameFocus)";
+    return given +
+           " is not honoured: teamd handles a plan's belief changes in the same "
+           "intention (intBels=sameFocus)";
   }
   if (key == "nrcbp") {
     if (v == "1") return "";
-    return given + " is not honoured: teamd agents take percepts as they come, every cycle "
-                   "(nrcbp=1)";
+    return given +
+           " is not honoured: teamd agents take percepts as they come, every cycle "
+           "(nrcbp=1)";
   }
   if (key == "verbose") {
     if (v == "1" || v == "0") return "";
-    return given + " is not honoured: teamd prints as Jason's verbose=1 (Jason's debugging "
-                   "log of verbose=2 has no teamd equivalent; --log-level sets teamd's own log)";
+    return given +
+           " is not honoured: teamd prints as Jason's verbose=1 (Jason's debugging "
+           "log of verbose=2 has no teamd equivalent; --log-level sets teamd's own log)";
   }
   if (key == "synchronised") {
     if (v == "false") return "";
@@ -93,7 +98,8 @@ std::string environment_host(const MasProject& project) {
   return "";
 }
 
-MasProject part_on_host(const MasProject& project, const std::string& host, const std::string& default_host) {
+MasProject part_on_host(const MasProject& project, const std::string& host,
+                        const std::string& default_host) {
   MasProject part = project;
   part.agents.clear();
   for (const AgentDecl& decl : project.agents)

@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <string>
-
 #include <vector>
 
 #include "program/mas_project.h"
@@ -24,6 +23,7 @@ std::string placed_host(const AgentDecl& decl, const std::string& default_host);
 // The environment's host (`environment: E at "h"`), "" when it runs on every host.
 std::string environment_host(const MasProject& project);
 // The part of `project` that runs on `host`: its agents, and the environment if it is there.
-MasProject part_on_host(const MasProject& project, const std::string& host, const std::string& default_host);
+MasProject part_on_host(const MasProject& project, const std::string& host,
+                        const std::string& default_host);
 
 }  // namespace teamd::syntax

@@ -41,13 +41,15 @@ void guarded(const SourceText& source, std::vector<Diagnostic>& diagnostics,
   try {
     work();
   } catch (const std::exception& e) {
-    diagnostics.push_back(source.error(0, std::string("internal error while parsing: ") + e.what()));
+    diagnostics.push_back(
+        source.error(0, std::string("internal error while parsing: ") + e.what()));
   }
 }
 
 class AgentLoader {
  public:
-  AgentLoader(const ParseOptions& options, AgentProgram& program, std::vector<Diagnostic>& diagnostics)
+  AgentLoader(const ParseOptions& options, AgentProgram& program,
+              std::vector<Diagnostic>& diagnostics)
       : options_(options), program_(program), diagnostics_(diagnostics) {}
 
   void load_file(const std::string& path, const SourceText* from, std::uint32_t at,
@@ -83,10 +85,10 @@ class AgentLoader {
   std::vector<Diagnostic>& diagnostics_;
   std::vector<std::string> chain_;        // canonical paths of the files being loaded
   std::vector<std::string> chain_names_;  // the same, as written
-  std::vector<OpenBlock> blocks_;          // innermost last
-  std::vector<std::uint32_t> ranks_;       // parallel to program_.plans
+  std::vector<OpenBlock> blocks_;         // innermost last
+  std::vector<std::uint32_t> ranks_;      // parallel to program_.plans
   std::uint32_t next_rank_ = 0;
-  std::size_t file_blocks_ = 0;            // blocks_ open before the file being read
+  std::size_t file_blocks_ = 0;  // blocks_ open before the file being read
 };
 
 void AgentLoader::load_file(const std::string& path, const SourceText* from, std::uint32_t at,
@@ -102,15 +104,18 @@ void AgentLoader::load_file(const std::string& path, const SourceText* from, std
   }
   if (!options_.allowed_roots.empty() && !path_inside(path, options_.allowed_roots)) {
     // Refused unread: nothing of a file outside the allowed folders reaches any message.
-    const std::string why = "'" + path + "': it is outside the project folder and the library paths";
-    diagnostics_.push_back(from ? from->error(at, "cannot include " + why) : file_error(path, "cannot read " + why));
+    const std::string why =
+        "'" + path + "': it is outside the project folder and the library paths";
+    diagnostics_.push_back(from ? from->error(at, "cannot include " + why)
+                                : file_error(path, "cannot read " + why));
     return;
   }
   std::string text;
   std::string problem;
   if (!read_source_file(path, text, problem)) {
-    diagnostics_.push_back(from ? from->error(at, "cannot read included file '" + path + "': " + problem)
-                                : file_error(path, "cannot read file: " + problem));
+    diagnostics_.push_back(
+        from ? from->error(at, "cannot read included file '" + path + "': " + problem)
+             : file_error(path, "cannot read file: " + problem));
     return;
   }
   program_.files.push_back(path);
@@ -132,8 +137,9 @@ void AgentLoader::load_text(std::string_view text, const std::string& file, Atom
     guarded(source, diagnostics_, [&] {
       Lowering lower(source, diagnostics_);
       lower.set_namespace(ns);
-      for (const AgentProgram::Function& f : program_.functions) lower.add_function(f.name, f.arity);
-      const std::function<void(ast::Component&&)> sink = [&](ast::Component&& component) {
+      for (const AgentProgram::Function& f : program_.functions)
+        lower.add_function(f.name, f.arity);
+      const std::function<void(ast::Component &&)> sink = [&](ast::Component&& component) {
         lower_component(component, lower, source);
       };
       Arena arena;
@@ -141,11 +147,14 @@ void AgentLoader::load_text(std::string_view text, const std::string& file, Atom
       SyntaxError error;
       const std::size_t open = blocks_.size();
       const std::size_t outer_blocks = std::exchange(file_blocks_, open);
-      if (!parse_agent_syntax(text, arena, unused, error, static_cast<std::uint32_t>(options_.max_nesting), &sink))
+      if (!parse_agent_syntax(text, arena, unused, error,
+                              static_cast<std::uint32_t>(options_.max_nesting), &sink))
         diagnostics_.push_back(source.error(error.offset, error.message));
-      for (; blocks_.size() > open; blocks_.pop_back())  // Jason's parser wants the { end } in the same file
+      for (; blocks_.size() > open;
+           blocks_.pop_back())  // Jason's parser wants the { end } in the same file
         if (!blocks_.back().directive.is_nil())
-          lower.error(blocks_.back().at, "{ begin " + to_string(blocks_.back().directive) + " } has no { end }");
+          lower.error(blocks_.back().at,
+                      "{ begin " + to_string(blocks_.back().directive) + " } has no { end }");
       file_blocks_ = outer_blocks;
     });
   });
@@ -170,7 +179,8 @@ void AgentLoader::lower_component(const ast::Component& component, Lowering& low
 // { include("file.asl"[, ns]) }, { namespace(ns[, local|global]) },
 // { begin namespace(ns[, local|global]) } ... { end } and Jason's goal patterns
 // { begin dg(g) } ... { end } (syntax/goal_patterns.h): the directives teamd runs.
-void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, const SourceText& source) {
+void AgentLoader::directive(const ast::Directive& directive, Lowering& lower,
+                            const SourceText& source) {
   const ast::Node& literal = directive.literal;
   const std::uint32_t at = ast::offset_of(literal);
   if (directive.block == 'e') {
@@ -190,8 +200,8 @@ void AgentLoader::directive(const ast::Directive& directive, Lowering& lower, co
       return;
     }
     VarScope scope;
-    blocks_.push_back(OpenBlock{lower.term(literal, scope), program_.plans.size(), program_.beliefs.size(),
-                                program_.goals.size(), at});
+    blocks_.push_back(OpenBlock{lower.term(literal, scope), program_.plans.size(),
+                                program_.beliefs.size(), program_.goals.size(), at});
     return;
   }
   if (literal.text == "register_function") {
@@ -221,14 +231,15 @@ void AgentLoader::end_block(const ast::Directive& directive, Lowering& lower) {
     return;
   }
   if (program_.beliefs.size() > block.beliefs_at || program_.goals.size() > block.goals_at)
-    lower.warning(block.at, "the beliefs and initial goals inside { begin " + to_string(block.directive) +
+    lower.warning(block.at, "the beliefs and initial goals inside { begin " +
+                                to_string(block.directive) +
                                 " } are left out, as Jason leaves them out");
   program_.beliefs.resize(block.beliefs_at);
   program_.goals.resize(block.goals_at);
-  const std::vector<PlanPtr> inner(program_.plans.begin() + static_cast<std::ptrdiff_t>(block.plans_at),
-                                   program_.plans.end());
-  const std::vector<std::uint32_t> inner_ranks(ranks_.begin() + static_cast<std::ptrdiff_t>(block.plans_at),
-                                               ranks_.end());
+  const std::vector<PlanPtr> inner(
+      program_.plans.begin() + static_cast<std::ptrdiff_t>(block.plans_at), program_.plans.end());
+  const std::vector<std::uint32_t> inner_ranks(
+      ranks_.begin() + static_cast<std::ptrdiff_t>(block.plans_at), ranks_.end());
   program_.plans.resize(block.plans_at);
   ranks_.resize(block.plans_at);
   auto expansion = expand_goal_pattern(block.directive, inner);
@@ -239,7 +250,8 @@ void AgentLoader::end_block(const ast::Directive& directive, Lowering& lower) {
   std::size_t next_inner = 0;
   for (PatternPlan& made : expansion->plans) {
     program_.plans.push_back(std::move(made.plan));
-    ranks_.push_back(made.from_block && next_inner < inner_ranks.size() ? inner_ranks[next_inner++] : next_rank_++);
+    ranks_.push_back(made.from_block && next_inner < inner_ranks.size() ? inner_ranks[next_inner++]
+                                                                        : next_rank_++);
   }
   for (Clause& belief : expansion->beliefs) {
     belief.pos = lower.pos(block.at);
@@ -256,7 +268,9 @@ void AgentLoader::namespace_directive(const ast::Directive& directive, Lowering&
   const auto arg = literal.args.begin();
   if (literal.args.empty() || literal.args.size() > 2 || arg->kind != ast::NodeKind::literal ||
       !arg->args.empty() || arg->has_ns) {
-    lower.error(at, "namespace expects an atom and optionally local or global: { begin namespace(ns, local) }");
+    lower.error(
+        at,
+        "namespace expects an atom and optionally local or global: { begin namespace(ns, local) }");
     return;
   }
   AtomId ns = intern(arg->text);
@@ -277,8 +291,10 @@ void AgentLoader::namespace_directive(const ast::Directive& directive, Lowering&
 
 void AgentLoader::include(const ast::Node& literal, Lowering& lower, const SourceText& source) {
   const std::uint32_t at = ast::offset_of(literal);
-  if (literal.args.empty() || literal.args.size() > 2 || literal.args.front().kind != ast::NodeKind::string) {
-    lower.error(at, "include expects a string and optionally a namespace: { include(\"file.asl\", ns) }");
+  if (literal.args.empty() || literal.args.size() > 2 ||
+      literal.args.front().kind != ast::NodeKind::string) {
+    lower.error(
+        at, "include expects a string and optionally a namespace: { include(\"file.asl\", ns) }");
     return;
   }
   // The including file's namespace, or the one given (a variable: a fresh one, nsN).
@@ -304,7 +320,8 @@ void AgentLoader::include(const ast::Node& literal, Lowering& lower, const Sourc
     // that path in teamd's library folders, else the file's name beside the including file
     // and in those folders (where a copy of the file is found unchanged).
     const fs::path inside(name.substr(jason_jar.size()));
-    for (const std::string& dir : options_.library_paths) candidates.push_back(fs::path(dir) / inside);
+    for (const std::string& dir : options_.library_paths)
+      candidates.push_back(fs::path(dir) / inside);
     candidates.push_back(fs::path(source.file()).parent_path() / inside.filename());
     for (const std::string& dir : options_.library_paths)
       candidates.push_back(fs::path(dir) / inside.filename());
@@ -312,7 +329,8 @@ void AgentLoader::include(const ast::Node& literal, Lowering& lower, const Sourc
     candidates.push_back(written);
   } else {
     candidates.push_back(fs::path(source.file()).parent_path() / written);
-    for (const std::string& dir : options_.library_paths) candidates.push_back(fs::path(dir) / written);
+    for (const std::string& dir : options_.library_paths)
+      candidates.push_back(fs::path(dir) / written);
   }
   for (const fs::path& candidate : candidates) {
     std::error_code ec;
@@ -328,7 +346,8 @@ void AgentLoader::include(const ast::Node& literal, Lowering& lower, const Sourc
   std::string searched;
   for (const fs::path& candidate : candidates)
     searched += (searched.empty() ? "" : ", ") + candidate.lexically_normal().string();
-  lower.error(ast::offset_of(literal.args.front()), "included file '" + name + "' not found (searched " + searched + ")");
+  lower.error(ast::offset_of(literal.args.front()),
+              "included file '" + name + "' not found (searched " + searched + ")");
 }
 
 AtomId module_namespace(const ParseOptions& options) {
@@ -341,18 +360,21 @@ void AgentLoader::register_function(const ast::Node& literal, Lowering& lower) {
   const std::uint32_t at = ast::offset_of(literal);
   const auto& args = literal.args;
   if (args.size() == 1) {
-    lower.error(at, "register_function of a Java class is not supported: register a rule, "
-                    "{ register_function(\"name\", Arity, \"rule\") }");
+    lower.error(at,
+                "register_function of a Java class is not supported: register a rule, "
+                "{ register_function(\"name\", Arity, \"rule\") }");
     return;
   }
   auto it = args.begin();
   const ast::Node& name = *it;
   const ast::Node& arity = *++it;
   const ast::Node& rule = *++it;
-  if (args.size() != 3 || name.kind != ast::NodeKind::string || arity.kind != ast::NodeKind::number ||
-      rule.kind != ast::NodeKind::string || arity.number < 0) {
-    lower.error(at, "register_function expects a name, an arity and a rule: "
-                    "{ register_function(\"name\", Arity, \"rule\") }");
+  if (args.size() != 3 || name.kind != ast::NodeKind::string ||
+      arity.kind != ast::NodeKind::number || rule.kind != ast::NodeKind::string ||
+      arity.number < 0) {
+    lower.error(at,
+                "register_function expects a name, an arity and a rule: "
+                "{ register_function(\"name\", Arity, \"rule\") }");
     return;
   }
   // Jason's FunctionRegister.checkFunctionName: a warning, and the function is not registered.
@@ -383,9 +405,8 @@ ParseResult<T> parse_string(std::string_view text, const std::string& file, Pars
     result.diagnostics.push_back(source.error(scan.problem->offset, scan.problem->message));
     return result;
   }
-  run_parse(text, scan.max_depth, [&] {
-    guarded(source, result.diagnostics, [&] { parse(source, result); });
-  });
+  run_parse(text, scan.max_depth,
+            [&] { guarded(source, result.diagnostics, [&] { parse(source, result); }); });
   return result;
 }
 
@@ -437,45 +458,49 @@ ParseResult<AgentProgram> parse_agent_text(std::string_view text, const std::str
 }
 
 ParseResult<Term> parse_term(std::string_view text) {
-  return syntax::parse_string<Term>(text, "", [&](const syntax::SourceText& source, ParseResult<Term>& result) {
-    syntax::Arena arena;
-    syntax::ast::Node node;
-    syntax::SyntaxError error;
-    if (!syntax::parse_term_syntax(text, arena, node, error, ParseOptions{}.max_nesting)) {
-      result.diagnostics.push_back(source.error(error.offset, error.message));
-      return;
-    }
-    syntax::Lowering lower(source, result.diagnostics);
-    syntax::VarScope scope;
-    result.value = lower.term(node, scope);
-  });
+  return syntax::parse_string<Term>(
+      text, "", [&](const syntax::SourceText& source, ParseResult<Term>& result) {
+        syntax::Arena arena;
+        syntax::ast::Node node;
+        syntax::SyntaxError error;
+        if (!syntax::parse_term_syntax(text, arena, node, error, ParseOptions{}.max_nesting)) {
+          result.diagnostics.push_back(source.error(error.offset, error.message));
+          return;
+        }
+        syntax::Lowering lower(source, result.diagnostics);
+        syntax::VarScope scope;
+        result.value = lower.term(node, scope);
+      });
 }
 
 ParseResult<Term> parse_formula(std::string_view text) {
   ParseResult<Term> result = parse_term(text);
   if (!result.value) return result;
   const Term& t = *result.value;
-  const bool formula = t.is_literal() || t.is_var() || (t.is_expr() && (is_relational(t.op()) || is_logical(t.op())));
+  const bool formula = t.is_literal() || t.is_var() ||
+                       (t.is_expr() && (is_relational(t.op()) || is_logical(t.op())));
   if (!formula) {
     syntax::SourceText source(text, "");
-    result.diagnostics.push_back(source.error(0, "expected a logical formula (a literal, a relation, or not/&/| of them)"));
+    result.diagnostics.push_back(
+        source.error(0, "expected a logical formula (a literal, a relation, or not/&/| of them)"));
     result.value.reset();
   }
   return result;
 }
 
 ParseResult<PlanPtr> parse_plan(std::string_view text, const std::string& file_name) {
-  return syntax::parse_string<PlanPtr>(text, file_name, [&](const syntax::SourceText& source, ParseResult<PlanPtr>& result) {
-    syntax::Arena arena;
-    syntax::ast::Plan plan;
-    syntax::SyntaxError error;
-    if (!syntax::parse_plan_syntax(text, arena, plan, error, ParseOptions{}.max_nesting)) {
-      result.diagnostics.push_back(source.error(error.offset, error.message));
-      return;
-    }
-    syntax::Lowering lower(source, result.diagnostics);
-    result.value = lower.plan(plan, false);
-  });
+  return syntax::parse_string<PlanPtr>(
+      text, file_name, [&](const syntax::SourceText& source, ParseResult<PlanPtr>& result) {
+        syntax::Arena arena;
+        syntax::ast::Plan plan;
+        syntax::SyntaxError error;
+        if (!syntax::parse_plan_syntax(text, arena, plan, error, ParseOptions{}.max_nesting)) {
+          result.diagnostics.push_back(source.error(error.offset, error.message));
+          return;
+        }
+        syntax::Lowering lower(source, result.diagnostics);
+        result.value = lower.plan(plan, false);
+      });
 }
 
 }  // namespace teamd

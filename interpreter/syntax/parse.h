@@ -47,7 +47,8 @@ struct ParseOptions {
 bool path_inside(const std::string& path, const std::vector<std::string>& roots);
 
 // An agent file with its includes expanded in place. A missing include is an error.
-ParseResult<AgentProgram> parse_agent_file(const std::string& path, const ParseOptions& options = {});
+ParseResult<AgentProgram> parse_agent_file(const std::string& path,
+                                           const ParseOptions& options = {});
 ParseResult<AgentProgram> parse_agent_text(std::string_view text, const std::string& file_name,
                                            const ParseOptions& options = {});
 

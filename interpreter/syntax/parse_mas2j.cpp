@@ -41,8 +41,8 @@ bool resolve_source(const std::string& file, const fs::path& project_dir,
   return false;
 }
 
-void lower_project(const syntax::ast::Mas& mas, const syntax::SourceText& source, MasProject& project,
-                   std::vector<Diagnostic>& diagnostics) {
+void lower_project(const syntax::ast::Mas& mas, const syntax::SourceText& source,
+                   MasProject& project, std::vector<Diagnostic>& diagnostics) {
   syntax::Lowering lower(source, diagnostics);
   syntax::VarScope scope;
   const fs::path project_dir = fs::path(source.file()).parent_path();
@@ -51,7 +51,8 @@ void lower_project(const syntax::ast::Mas& mas, const syntax::SourceText& source
   std::set<std::string> seen_sections;
   for (const syntax::ast::MasSection& section : mas.sections) {
     if (!seen_sections.insert(section.key).second)
-      lower.error(syntax::ast::offset_of(section), "section '" + section.key + "' is given more than once");
+      lower.error(syntax::ast::offset_of(section),
+                  "section '" + section.key + "' is given more than once");
     if (section.key == "infrastructure") {
       project.infrastructure = lower.term(section.value, scope);
     } else if (section.key == "environment") {
@@ -71,7 +72,8 @@ void lower_project(const syntax::ast::Mas& mas, const syntax::SourceText& source
     decl.instances = agent.instances;
     decl.numbered = agent.numbered;
     if (!names.insert(agent.name).second)
-      lower.error(syntax::ast::offset_of(agent), "agent '" + agent.name + "' is declared more than once");
+      lower.error(syntax::ast::offset_of(agent),
+                  "agent '" + agent.name + "' is declared more than once");
     if (agent.numbered && agent.instances < 1)
       lower.error(syntax::ast::offset_of(agent), "the number of instances (#N) must be at least 1");
     for (const syntax::ast::MasOption& option : agent.options) {
@@ -81,16 +83,20 @@ void lower_project(const syntax::ast::Mas& mas, const syntax::SourceText& source
     }
     for (const syntax::ast::MasOption& setting : agent.settings) {
       const Term value = lower.term(setting.value, scope);
-      if (setting.key == "agentArchClass") decl.arch_class = to_string(value);
-      else if (setting.key == "agentClass") decl.agent_class = to_string(value);
-      else decl.options[setting.key] = value;  // beliefBaseClass, at
+      if (setting.key == "agentArchClass")
+        decl.arch_class = to_string(value);
+      else if (setting.key == "agentClass")
+        decl.agent_class = to_string(value);
+      else
+        decl.options[setting.key] = value;  // beliefBaseClass, at
     }
     std::string file = agent.file ? *agent.file : agent.name;
     if (fs::path(file).extension().empty()) file += ".asl";
     std::string searched;
     if (!resolve_source(file, project_dir, project.asl_source_paths, decl.source_file, searched))
-      lower.error(syntax::ast::offset_of(agent),
-                  "source file '" + file + "' of agent '" + agent.name + "' not found (searched " + searched + ")");
+      lower.error(syntax::ast::offset_of(agent), "source file '" + file + "' of agent '" +
+                                                     agent.name + "' not found (searched " +
+                                                     searched + ")");
     project.agents.push_back(std::move(decl));
   }
 }
@@ -117,7 +123,8 @@ ParseResult<MasProject> parse_mas2j_text(std::string_view text, const std::strin
     lower_project(mas, source, project, result.diagnostics);
     result.value = std::move(project);
   } catch (const std::exception& e) {
-    result.diagnostics.push_back(source.error(0, std::string("internal error while parsing: ") + e.what()));
+    result.diagnostics.push_back(
+        source.error(0, std::string("internal error while parsing: ") + e.what()));
   }
   return result;
 }

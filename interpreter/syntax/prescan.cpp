@@ -38,7 +38,8 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
 constexpr std::array<bool, 256> plain_bytes = [] {
   std::array<bool, 256> plain{};
   for (int c = 1; c < 0x80; ++c) plain[static_cast<std::size_t>(c)] = true;
-  for (const char c : {'/', '"', '\'', '(', '[', '{', ')', ']', '}'}) plain[static_cast<unsigned char>(c)] = false;
+  for (const char c : {'/', '"', '\'', '(', '[', '{', ')', ']', '}'})
+    plain[static_cast<unsigned char>(c)] = false;
   return plain;
 }();
 
@@ -108,7 +109,8 @@ ScanResult prescan(std::string_view text, std::size_t max_nesting) {
         ++i;
       }
       if (i >= size || text[i] != static_cast<char>(c)) {
-        result.problem = problem(start, c == '"' ? "unterminated string" : "unterminated quoted atom");
+        result.problem =
+            problem(start, c == '"' ? "unterminated string" : "unterminated quoted atom");
         return result;
       }
       ++i;
@@ -117,8 +119,8 @@ ScanResult prescan(std::string_view text, std::size_t max_nesting) {
     if (c == '(' || c == '[' || c == '{') {
       if (++depth > result.max_depth) result.max_depth = depth;
       if (depth > max_nesting) {
-        result.problem = problem(i, "brackets nested more than " + std::to_string(max_nesting) +
-                                        " levels deep");
+        result.problem =
+            problem(i, "brackets nested more than " + std::to_string(max_nesting) + " levels deep");
         return result;
       }
     } else if ((c == ')' || c == ']' || c == '}') && depth > 0) {

@@ -3,11 +3,10 @@
 // with a plain loop, where the combinator forms re-skipped and re-tested per alternative.
 #pragma once
 
+#include <boost/spirit/home/x3.hpp>
 #include <charconv>
 #include <cstring>
 #include <string>
-
-#include <boost/spirit/home/x3.hpp>
 
 #include "program/plan.h"
 #include "syntax/config.h"
@@ -41,14 +40,22 @@ inline bool starts_with_keyword(const char* first, const char* end) {
     return length >= n && std::memcmp(first, word, n) == 0 && (length == n || first[n] == '.');
   };
   switch (*first) {
-    case 'n': return is("not", 3);
-    case 'd': return is("div", 3);
-    case 'm': return is("mod", 3);
-    case 'i': return is("if", 2);
-    case 'e': return is("elif", 4) || is("else", 4);
-    case 'f': return is("for", 3);
-    case 'w': return is("while", 5);
-    default: return false;
+    case 'n':
+      return is("not", 3);
+    case 'd':
+      return is("div", 3);
+    case 'm':
+      return is("mod", 3);
+    case 'i':
+      return is("if", 2);
+    case 'e':
+      return is("elif", 4) || is("else", 4);
+    case 'f':
+      return is("for", 3);
+    case 'w':
+      return is("while", 5);
+    default:
+      return false;
   }
 }
 
@@ -72,7 +79,8 @@ struct functor_token : x3::parser<functor_token> {
     const char* p = first;
     if (p == last) return false;
     if (*p == '\'') {
-      const char* close = static_cast<const char*>(std::memchr(p + 1, '\'', static_cast<std::size_t>(last - p - 1)));
+      const char* close = static_cast<const char*>(
+          std::memchr(p + 1, '\'', static_cast<std::size_t>(last - p - 1)));
       if (!close) return false;
       assign_text(p, close + 1, attr);
       first = close + 1;
@@ -237,7 +245,9 @@ struct operator_token : x3::parser<operator_token<arithmetic_only>> {
     x3::skip_over(first, last, context);
     const char* p = first;
     if (p == last) return false;
-    const auto next_is = [&](std::size_t k, char c) { return last - p > static_cast<std::ptrdiff_t>(k) && p[k] == c; };
+    const auto next_is = [&](std::size_t k, char c) {
+      return last - p > static_cast<std::ptrdiff_t>(k) && p[k] == c;
+    };
     Op op;
     std::size_t length = 1;
     switch (*p) {
@@ -249,12 +259,19 @@ struct operator_token : x3::parser<operator_token<arithmetic_only>> {
           op = Op::mul;
         }
         break;
-      case '/': op = Op::div; break;
-      case '+': op = Op::add; break;
-      case '-': op = Op::sub; break;
+      case '/':
+        op = Op::div;
+        break;
+      case '+':
+        op = Op::add;
+        break;
+      case '-':
+        op = Op::sub;
+        break;
       case 'd':
       case 'm':
-        if (last - p < 3 || std::memcmp(p, *p == 'd' ? "div" : "mod", 3) != 0 || (last - p > 3 && is_idchar(p[3])))
+        if (last - p < 3 || std::memcmp(p, *p == 'd' ? "div" : "mod", 3) != 0 ||
+            (last - p > 3 && is_idchar(p[3])))
           return false;
         op = *p == 'd' ? Op::int_div : Op::mod;
         length = 3;
@@ -268,7 +285,9 @@ struct operator_token : x3::parser<operator_token<arithmetic_only>> {
               if (next_is(1, '|') || next_is(1, '&')) return false;
               op = Op::or_;
               break;
-            case '&': op = Op::and_; break;
+            case '&':
+              op = Op::and_;
+              break;
             case '=':
               if (next_is(1, '.') && next_is(2, '.')) {
                 op = Op::univ;
@@ -303,7 +322,8 @@ struct operator_token : x3::parser<operator_token<arithmetic_only>> {
                 op = Op::gt;
               }
               break;
-            default: return false;
+            default:
+              return false;
           }
         }
     }
@@ -321,25 +341,28 @@ struct literal_start_token : x3::parser<literal_start_token> {
   static bool const has_attribute = false;
 
   template <class Context, class RContext, class Attribute>
-  bool parse(iterator_type& first, iterator_type const& last, Context const& context, RContext& rcontext,
-             Attribute&) const {
+  bool parse(iterator_type& first, iterator_type const& last, Context const& context,
+             RContext& rcontext, Attribute&) const {
     x3::skip_over(first, last, context);
     if (last - first >= 2 && first[0] == ':' && first[1] == ':') {
       first += 2;
-      if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>) rcontext.has_ns = true;
+      if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>)
+        rcontext.has_ns = true;
     }
     if (first == last || *first != '~') return true;
     // ~X: not a literal, the negated_variable rule's (see asl_grammar_def.h).
     const char* after = skip_blanks(first + 1, last);
     if (after != last && (is_upper(*after) || *after == '_')) return false;
     ++first;
-    if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>) rcontext.negated = true;
+    if constexpr (!std::is_same_v<std::remove_cv_t<RContext>, x3::unused_type>)
+      rcontext.negated = true;
     return true;
   }
 
  private:
   [[noreturn]] static void reject_at(const char* where, const char* message) {
-    boost::throw_exception(x3::expectation_failure<iterator_type>(where, std::string(1, message_marker) + message));
+    boost::throw_exception(
+        x3::expectation_failure<iterator_type>(where, std::string(1, message_marker) + message));
   }
 };
 

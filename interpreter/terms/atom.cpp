@@ -3,8 +3,8 @@
 #include "terms/atom.h"
 
 #include <array>
-#include <bit>
 #include <atomic>
+#include <bit>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -52,11 +52,11 @@ class AtomTable {
   AtomTable() {
     ids_.reserve(kFirstChunk);
     static constexpr std::array<std::string_view, 20> fixed = {
-        "[]",   "true",   "false",  "source",  "self",      "percept",  "_",         "url",
-        "atomic", "error", "error_msg", "code", "code_src", "code_line", "kqml", "count",
-        "$avar",  // id 16: avar_functor in terms/annotated_var.h
-        ":-",     // id 17: rule_functor in terms/rule_term.h
-        "::",     // id 18: atoms::ns_functor
+        "[]",     "true",  "false",     "source", "self",     "percept",   "_",    "url",
+        "atomic", "error", "error_msg", "code",   "code_src", "code_line", "kqml", "count",
+        "$avar",     // id 16: avar_functor in terms/annotated_var.h
+        ":-",        // id 17: rule_functor in terms/rule_term.h
+        "::",        // id 18: atoms::ns_functor
         "default"};  // id 19: atoms::default_ns
     for (auto name : fixed) intern(name);
   }
@@ -82,7 +82,8 @@ class AtomTable {
     const auto id = static_cast<AtomId>(size_.load(std::memory_order_relaxed));
     const Slot at = slot_of(id);
     if (at.chunk >= kMaxChunks) throw std::length_error("atom table full");
-    if (!chunks_[at.chunk]) chunks_[at.chunk] = std::make_unique<AtomEntry[]>(kFirstChunk << at.chunk);
+    if (!chunks_[at.chunk])
+      chunks_[at.chunk] = std::make_unique<AtomEntry[]>(kFirstChunk << at.chunk);
     AtomEntry& entry = chunks_[at.chunk][at.index];
     entry.text = std::string(name);
     entry.internal_action = !qualified && !name.empty() && name.find('.') != std::string_view::npos;

@@ -7,30 +7,37 @@ namespace teamd {
 
 namespace {
 
-std::unique_lock<std::mutex> lock_collection(std::mutex& m) { return std::unique_lock<std::mutex>(m); }
+std::unique_lock<std::mutex> lock_collection(std::mutex& m) {
+  return std::unique_lock<std::mutex>(m);
+}
 
 }  // namespace
 
 std::size_t Collection::size() const {
   auto lock = lock_collection(mutex_);
   switch (kind_) {
-    case CollectionKind::set: return set_.size();
-    case CollectionKind::map: return map_.size();
-    default: return queue_.size();
+    case CollectionKind::set:
+      return set_.size();
+    case CollectionKind::map:
+      return map_.size();
+    default:
+      return queue_.size();
   }
 }
 
 std::vector<Term> Collection::items() const {
   auto lock = lock_collection(mutex_);
   switch (kind_) {
-    case CollectionKind::set: return {set_.begin(), set_.end()};
+    case CollectionKind::set:
+      return {set_.begin(), set_.end()};
     case CollectionKind::map: {
       std::vector<Term> keys;
       keys.reserve(map_.size());
       for (const auto& [k, v] : map_) keys.push_back(k);
       return keys;
     }
-    default: return {queue_.begin(), queue_.end()};
+    default:
+      return {queue_.begin(), queue_.end()};
   }
 }
 
@@ -50,10 +57,13 @@ std::vector<std::pair<Term, Term>> Collection::entries() const {
 bool Collection::contains(const Term& t) const {
   auto lock = lock_collection(mutex_);
   switch (kind_) {
-    case CollectionKind::set: return set_.contains(t);
-    case CollectionKind::map: return map_.contains(t);
+    case CollectionKind::set:
+      return set_.contains(t);
+    case CollectionKind::map:
+      return map_.contains(t);
     default:  // Java's Collection.contains: equals
-      return std::any_of(queue_.begin(), queue_.end(), [&](const Term& x) { return equal_terms(x, t); });
+      return std::any_of(queue_.begin(), queue_.end(),
+                         [&](const Term& x) { return equal_terms(x, t); });
   }
 }
 
@@ -88,9 +98,14 @@ void Collection::sift_down(std::size_t i) {
 void Collection::add(const Term& t) {
   auto lock = lock_collection(mutex_);
   switch (kind_) {
-    case CollectionKind::set: set_.insert(t); return;
-    case CollectionKind::map: return;
-    case CollectionKind::queue: queue_.push_back(t); return;
+    case CollectionKind::set:
+      set_.insert(t);
+      return;
+    case CollectionKind::map:
+      return;
+    case CollectionKind::queue:
+      queue_.push_back(t);
+      return;
     case CollectionKind::priority_queue:
       queue_.push_back(t);
       sift_up(queue_.size() - 1);
@@ -100,8 +115,10 @@ void Collection::add(const Term& t) {
 
 void Collection::remove(const Term& t) {
   auto lock = lock_collection(mutex_);
-  if (kind_ == CollectionKind::set) set_.erase(t);
-  else if (kind_ == CollectionKind::map) map_.erase(t);
+  if (kind_ == CollectionKind::set)
+    set_.erase(t);
+  else if (kind_ == CollectionKind::map)
+    map_.erase(t);
 }
 
 void Collection::clear() {
@@ -203,9 +220,12 @@ int compare_collections(const Term& a, const Term& b) {
 
 std::string_view collection_type_name(const Term& t) {
   switch (collection_of(t).kind()) {
-    case CollectionKind::set: return "set";
-    case CollectionKind::map: return "map";
-    default: return "queue";
+    case CollectionKind::set:
+      return "set";
+    case CollectionKind::map:
+      return "map";
+    default:
+      return "queue";
   }
 }
 

@@ -40,13 +40,13 @@ class Collection {
   std::vector<std::pair<Term, Term>> entries() const;
   bool contains(const Term& t) const;
 
-  void add(const Term& t);                // set: insert; queues: offer
-  void remove(const Term& t);             // set: erase
+  void add(const Term& t);     // set: insert; queues: offer
+  void remove(const Term& t);  // set: erase
   void clear();
   void retain_only(std::span<const Term> ts);  // set intersection
   void remove_all(std::span<const Term> ts);   // set difference
-  std::optional<Term> head() const;       // queues: peek
-  std::optional<Term> poll();             // queues: remove the head
+  std::optional<Term> head() const;            // queues: peek
+  std::optional<Term> poll();                  // queues: remove the head
   void put(const Term& key, const Term& value);
   std::optional<Term> get(const Term& key) const;
   std::optional<Term> take(const Term& key);  // map: remove the key, return its value

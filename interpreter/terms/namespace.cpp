@@ -51,7 +51,8 @@ std::vector<AtomId> java_hash_order(const std::vector<AtomId>& keys) {
     return (h ^ (h >> 16)) & 0x7fffffffu & (capacity - 1);
   };
   std::vector<AtomId> out = keys;
-  std::stable_sort(out.begin(), out.end(), [&](AtomId a, AtomId b) { return bucket(a) < bucket(b); });
+  std::stable_sort(out.begin(), out.end(),
+                   [&](AtomId a, AtomId b) { return bucket(a) < bucket(b); });
   return out;
 }
 

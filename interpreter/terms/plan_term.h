@@ -1,7 +1,8 @@
 // Plans, triggers and plan bodies as terms (Jason's Plan, Trigger and PlanBody used as
 // terms): structures that unify by structure, print as Jason prints them, and turn back
 // into plans (agent/plan_text.h).
-//   {@l +!g(X) : c <- a; !b}  "$plan"(l, "$trigger"('+!', g(X)), c, "$body"(a, "$body"("$step"('!', b), "$body")))
+//   {@l +!g(X) : c <- a; !b}  "$plan"(l, "$trigger"('+!', g(X)), c, "$body"(a, "$body"("$step"('!',
+//   b), "$body")))
 //   {+!g(X)}                  "$trigger"('+!', g(X))
 //   { a; b }                  "$body"(a, "$body"(b, "$body"));  { } is the atom "$body"
 // A plan without a label has the label `nolabel`, without a context `true` (Jason's
@@ -58,7 +59,8 @@ inline bool is_body_functor(AtomId f) noexcept {
 }
 // Two different functors that name the same kind of plan term (only asked when they differ).
 inline bool plan_functors_alias(AtomId a, AtomId b) noexcept {
-  return (is_body_functor(a) && is_body_functor(b)) || (is_trigger_functor(a) && is_trigger_functor(b)) ||
+  return (is_body_functor(a) && is_body_functor(b)) ||
+         (is_trigger_functor(a) && is_trigger_functor(b)) ||
          (is_plan_functor(a) && is_plan_functor(b));
 }
 
@@ -88,7 +90,9 @@ inline PlanForm form_of(const Term& t) noexcept {
 
 // The end of a body: `{ }` written alone is the term form, the end of a chain the part form
 // (Jason prints the rest R of {a} = {H; R} as nothing).
-inline Term empty_body_term(PlanForm form = PlanForm::part) { return Term::atom(body_term_functor(form)); }
+inline Term empty_body_term(PlanForm form = PlanForm::part) {
+  return Term::atom(body_term_functor(form));
+}
 // The body of `formulas` in order, ending in `rest` (the empty body unless given).
 Term body_term(std::span<const Term> formulas, Term rest = empty_body_term(),
                PlanForm form = PlanForm::part);

@@ -1,13 +1,12 @@
 // Term construction, reference counting and the views over the node kinds.
 #include "terms/term.h"
-#include "terms/collection.h"
 
 #include <bit>
+#include <boost/container/small_vector.hpp>
 #include <cstring>
 #include <memory>
 
-#include <boost/container/small_vector.hpp>
-
+#include "terms/collection.h"
 #include "terms/term_order.h"
 
 namespace teamd {
@@ -18,26 +17,46 @@ bool is_logical(Op op) { return op >= Op::and_ && op <= Op::not_; }
 
 std::string_view op_text(Op op) {
   switch (op) {
-    case Op::add: return "+";
-    case Op::sub: return "-";
-    case Op::mul: return "*";
-    case Op::div: return "/";
-    case Op::int_div: return " div ";
-    case Op::mod: return " mod ";
-    case Op::pow: return "**";
-    case Op::neg: return "-";
-    case Op::lt: return "<";
-    case Op::le: return "<=";
-    case Op::gt: return ">";
-    case Op::ge: return ">=";
-    case Op::eq: return "==";
-    case Op::ne: return "\\==";
-    case Op::unify: return "=";
-    case Op::univ: return "=..";
-    case Op::and_: return "&";
-    case Op::or_: return "|";
-    case Op::not_: return "not";
-    case Op::call: return "";
+    case Op::add:
+      return "+";
+    case Op::sub:
+      return "-";
+    case Op::mul:
+      return "*";
+    case Op::div:
+      return "/";
+    case Op::int_div:
+      return " div ";
+    case Op::mod:
+      return " mod ";
+    case Op::pow:
+      return "**";
+    case Op::neg:
+      return "-";
+    case Op::lt:
+      return "<";
+    case Op::le:
+      return "<=";
+    case Op::gt:
+      return ">";
+    case Op::ge:
+      return ">=";
+    case Op::eq:
+      return "==";
+    case Op::ne:
+      return "\\==";
+    case Op::unify:
+      return "=";
+    case Op::univ:
+      return "=..";
+    case Op::and_:
+      return "&";
+    case Op::or_:
+      return "|";
+    case Op::not_:
+      return "not";
+    case Op::call:
+      return "";
   }
   return "?";
 }

@@ -3,9 +3,9 @@
 // operators of expressions are.
 #pragma once
 
-#include <string_view>
-
 #include <teamd/term.h>
+
+#include <string_view>
 
 #include "terms/atom.h"
 

@@ -2,12 +2,11 @@
 // long lists cost no C++ stack.
 #include "terms/term_order.h"
 
-#include "terms/collection.h"
-
 #include <functional>
 #include <span>
 #include <string>
 
+#include "terms/collection.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -27,7 +26,15 @@ bool annots_subset(const Term& a, const Term& b) {
 // Atom, VarTerm, UnnamedVar), flattened over teamd's term kinds: numbers < strings <
 // lists < literals < named variables < unnamed variables.
 // Sets, queues and maps (Jason: after numbers, strings and literals) come after literals.
-enum Rank { number = 0, string = 1, list = 2, literal = 3, collection = 4, named_var = 5, unnamed_var = 6 };
+enum Rank {
+  number = 0,
+  string = 1,
+  list = 2,
+  literal = 3,
+  collection = 4,
+  named_var = 5,
+  unnamed_var = 6
+};
 
 bool is_unnamed(const Term& v) {
   return v.var_name() == atoms::anonymous || v.var_name() == atoms::nil;
@@ -35,13 +42,20 @@ bool is_unnamed(const Term& v) {
 
 Rank rank(const Term& t) {
   switch (t.kind()) {
-    case TermKind::number: return number;
-    case TermKind::string: return string;
-    case TermKind::cons: return list;
-    case TermKind::var: return is_unnamed(t) ? unnamed_var : named_var;
-    case TermKind::atom: return t.is_nil() ? list : literal;
-    case TermKind::object: return collection;
-    default: return literal;  // structures and unevaluated expressions
+    case TermKind::number:
+      return number;
+    case TermKind::string:
+      return string;
+    case TermKind::cons:
+      return list;
+    case TermKind::var:
+      return is_unnamed(t) ? unnamed_var : named_var;
+    case TermKind::atom:
+      return t.is_nil() ? list : literal;
+    case TermKind::object:
+      return collection;
+    default:
+      return literal;  // structures and unevaluated expressions
   }
 }
 
@@ -53,9 +67,7 @@ std::string_view functor_text(const Term& t) {
   if (t.is_expr()) return t.op() == Op::call ? atom_name(t.function()) : op_text(t.op());
   return atom_name(t.functor());
 }
-std::span<const Term> arguments(const Term& t) {
-  return t.is_expr() ? t.operands() : t.args();
-}
+std::span<const Term> arguments(const Term& t) { return t.is_expr() ? t.operands() : t.args(); }
 
 int compare_literals(const Term& a, const Term& b) {
   if (const int c = functor_text(a).compare(functor_text(b)); c != 0) return sign(c);
@@ -98,7 +110,8 @@ int compare_terms(const Term& a_in, const Term& b_in) {
         return compare_collections(*a, *b);
       case list:
         // '.'/2 cells and '[]'/0: arguments pairwise, then arity.
-        if (a->is_nil() || b->is_nil()) return a->is_nil() == b->is_nil() ? 0 : (a->is_nil() ? -1 : 1);
+        if (a->is_nil() || b->is_nil())
+          return a->is_nil() == b->is_nil() ? 0 : (a->is_nil() ? -1 : 1);
         if (const int c = compare_terms(a->head(), b->head()); c != 0) return c;
         a = &a->tail();
         b = &b->tail();
@@ -106,7 +119,6 @@ int compare_terms(const Term& a_in, const Term& b_in) {
     }
   }
 }
-
 
 bool equal_terms(const Term& a_in, const Term& b_in) {
   const Term* a = &a_in;
@@ -154,17 +166,22 @@ bool equal_terms(const Term& a_in, const Term& b_in) {
 
 std::size_t hash_term(const Term& t) {
   // The golden-ratio constant of the size_t in use (32 bits on armhf and armel).
-  constexpr std::size_t golden = sizeof(std::size_t) == 8 ? std::size_t(0x9e3779b97f4a7c15ULL) : 0x9e3779b9U;
+  constexpr std::size_t golden =
+      sizeof(std::size_t) == 8 ? std::size_t(0x9e3779b97f4a7c15ULL) : 0x9e3779b9U;
   auto mix = [](std::size_t h, std::size_t v) { return h ^ (v + golden + (h << 6) + (h >> 2)); };
   switch (t.kind()) {
-    case TermKind::atom: return mix(1, t.atom_id());
-    case TermKind::var: return mix(2, t.var_index());
+    case TermKind::atom:
+      return mix(1, t.atom_id());
+    case TermKind::var:
+      return mix(2, t.var_index());
     case TermKind::number: {
       const double d = t.number_value();
       return mix(3, std::hash<double>{}(d == 0 ? 0.0 : d));
     }
-    case TermKind::string: return mix(4, std::hash<std::string_view>{}(t.string_value()));
-    case TermKind::object: return mix(9, 0);  // equal sets hash alike
+    case TermKind::string:
+      return mix(4, std::hash<std::string_view>{}(t.string_value()));
+    case TermKind::object:
+      return mix(9, 0);  // equal sets hash alike
     case TermKind::cons: {
       std::size_t h = 5;
       const Term* c = &t;

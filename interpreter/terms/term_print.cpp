@@ -17,7 +17,8 @@ thread_local bool source_form = false;
 thread_local bool numbered_vars = false;
 
 // Deepest nesting of structures, lists and expressions printed; deeper parts print as "...".
-constexpr std::size_t max_print_depth = 2'000;  // the parser's nesting limit: deeper cannot be read back
+constexpr std::size_t max_print_depth =
+    2'000;  // the parser's nesting limit: deeper cannot be read back
 
 void print_string(std::string& out, std::string_view text) {
   out += '"';
@@ -26,14 +27,29 @@ void print_string(std::string& out, std::string_view text) {
   } else {
     for (const char c : text) {
       switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        case '\r': out += "\\r"; break;
-        case '\b': out += "\\b"; break;
-        case '\f': out += "\\f"; break;
-        default: out += c;
+        case '"':
+          out += "\\\"";
+          break;
+        case '\\':
+          out += "\\\\";
+          break;
+        case '\n':
+          out += "\\n";
+          break;
+        case '\t':
+          out += "\\t";
+          break;
+        case '\r':
+          out += "\\r";
+          break;
+        case '\b':
+          out += "\\b";
+          break;
+        case '\f':
+          out += "\\f";
+          break;
+        default:
+          out += c;
       }
     }
   }
@@ -191,7 +207,8 @@ void print_local(std::string& out, const Term& t) {
 // ---- Plan, trigger and body terms ----
 
 AtomId control_functor(int which) {
-  static const AtomId ids[] = {intern(".if_then_else"), intern(".loop"), intern(".foreach"), intern(".fork")};
+  static const AtomId ids[] = {intern(".if_then_else"), intern(".loop"), intern(".foreach"),
+                               intern(".fork")};
   return ids[which];
 }
 
@@ -400,8 +417,9 @@ void print_term(std::string& out, const Term& t) {
       return;
     case TermKind::var:
       if (numbered_vars) {  // Name__7, Anon__7: distinct variables stay distinct when read back
-        out += t.var_name() == atoms::anonymous || t.var_name() == atoms::nil ? std::string_view("Anon")
-                                                                              : atom_name(t.var_name());
+        out += t.var_name() == atoms::anonymous || t.var_name() == atoms::nil
+                   ? std::string_view("Anon")
+                   : atom_name(t.var_name());
         out += "__";
         out += std::to_string(t.var_index());
         return;

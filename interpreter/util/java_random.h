@@ -34,8 +34,9 @@ class JavaRandom {
   std::int32_t next_int(std::int32_t bound) {
     std::int32_t r = next(31);
     const std::int32_t m = bound - 1;
-    if ((bound & m) == 0) return static_cast<std::int32_t>((static_cast<std::int64_t>(bound) * r) >> 31);
-    for (std::int32_t u = r; ; u = next(31)) {
+    if ((bound & m) == 0)
+      return static_cast<std::int32_t>((static_cast<std::int64_t>(bound) * r) >> 31);
+    for (std::int32_t u = r;; u = next(31)) {
       r = u % bound;
       // Java's test `u - r + m < 0` relies on int overflow: the same in 64 bits.
       if (static_cast<std::int64_t>(u) - r + m <= INT32_MAX) return r;

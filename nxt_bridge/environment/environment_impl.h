@@ -5,6 +5,8 @@
 // execute() (agents' threads) shares with them. Not a public header.
 #pragma once
 
+#include <teamd/nxt_environment.h>
+
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -15,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <teamd/nxt_environment.h>
 #include "environment/robot_binding.h"
 #include "fake/fake_nxt.h"
 #include "session/robot_session.h"
@@ -33,10 +34,11 @@ struct Robot {
   RobotState state = RobotState::connecting;
   bool connected_percept = false;
   bool failure_reported = false;  // nxt_disconnected told since the last connect
-  double down_since_ms = -1;       // mission time the current outage began (body_down's since), -1 while up
+  double down_since_ms =
+      -1;  // mission time the current outage began (body_down's since), -1 while up
   bool first_failure_logged = false;
   bool search_ended = false;
-  std::set<int> found_keys;        // distinct FOUND keys so far, at most b.max_found
+  std::set<int> found_keys;  // distinct FOUND keys so far, at most b.max_found
   bool found_cap_reported = false;
   std::set<std::string> notes;  // "does without" notes, said once each
   std::vector<ActionCallback> legacy_search_waiters;
@@ -44,15 +46,17 @@ struct Robot {
   std::size_t commands = 0, commands_done = 0, commands_failed = 0;
   // What the robot reported of its place, for the inspector (environment/robot_status.h).
   std::optional<Pose> pose;
-  std::vector<Pose> track;  // at most robot_track_points, thinned by half when full
-  std::vector<Found> found;   // first report of each key
+  std::vector<Pose> track;   // at most robot_track_points, thinned by half when full
+  std::vector<Found> found;  // first report of each key
 };
 inline constexpr std::size_t robot_track_points = 2000;
 
 namespace percept {
 inline Term str(const std::string& s) { return Term::string(s); }
 inline Term num(double v) { return Term::number(std::round(v * 10) / 10); }
-inline Term lit(const char* f, std::vector<Term> args) { return Term::structure(intern(f), std::move(args)); }
+inline Term lit(const char* f, std::vector<Term> args) {
+  return Term::structure(intern(f), std::move(args));
+}
 }  // namespace percept
 
 struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
@@ -70,7 +74,8 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void start(EnvironmentHost& host);
   void make_other_environment();
   SessionOptions session_options(const Robot& r) const;
-  bool make_fake(Robot& r, std::size_t index, const std::optional<Arena>& arena, SessionOptions& so);
+  bool make_fake(Robot& r, std::size_t index, const std::optional<Arena>& arena,
+                 SessionOptions& so);
   void connect(Robot& r);
   bool busy() const;
   void stop();
@@ -90,7 +95,7 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void on_event(Robot& r, const RobotEvent& e);
   void on_link(Robot& r, const LinkEvent& e);
   Term body_down_percept(Robot& r, const std::string& why) const;  // with since(Ms)
-  static void record_pose(Robot& r, const Pose& pose);  // robot_status.cpp; under mutex_
+  static void record_pose(Robot& r, const Pose& pose);             // robot_status.cpp; under mutex_
 
   // robot_actions.cpp
   void execute(const std::string& agent, const Term& action, ActionCallback done);

@@ -2,6 +2,7 @@
 // --fake-nxt) at start, busy while a robot link lives, polite closes, the SVG and the
 // per-robot report at stop. Percepts: robot_percepts.cpp; actions: robot_actions.cpp.
 #include <spdlog/spdlog.h>
+#include <teamd/project.h>
 
 #include <boost/asio/io_context.hpp>
 #include <chrono>
@@ -11,7 +12,6 @@
 
 #include "environment/environment_impl.h"
 #include "fake/svg.h"
-#include <teamd/project.h>
 
 namespace teamd::nxt {
 
@@ -62,7 +62,8 @@ void NxtEnvironment::Impl::make_other_environment() {
   if (it != o_.other_environments.end()) {
     other_ = it->second(project.environment, *host_);
   } else {
-    std::fprintf(stderr, "teamd: no C++ environment named %s; agents without a robot act without one\n",
+    std::fprintf(stderr,
+                 "teamd: no C++ environment named %s; agents without a robot act without one\n",
                  env.c_str());
   }
 }
@@ -121,9 +122,10 @@ void NxtEnvironment::Impl::connect(Robot& r) {
     if (auto self = weak.lock()) self->on_link(*robot, e);
   });
   if (r.b.profile == ProfileKind::legacy) {
-    spdlog::info("nxt {}: legacy robot: no pose/obstacle/bump/battery percepts, no heartbeat, "
-                 "no command ids; beep, stop and stop_search do nothing",
-                 r.b.name);
+    spdlog::info(
+        "nxt {}: legacy robot: no pose/obstacle/bump/battery percepts, no heartbeat, "
+        "no command ids; beep, stop and stop_search do nothing",
+        r.b.name);
   }
   r.session->start();
 }
@@ -204,11 +206,12 @@ void NxtEnvironment::Impl::report() {
   for (const auto& r : robots_) {
     const SessionStats s = r->session->stats();
     const std::size_t ended = r->commands_done + r->commands_failed;
-    spdlog::info("nxt {}: {} commands: {} done, {} failed, {} unfinished; {} connections, {} link losses, "
-                 "{} bad inputs, {} resends",
-                 r->b.name, r->commands, r->commands_done, r->commands_failed,
-                 r->commands > ended ? r->commands - ended : 0, s.connects, s.disconnects, s.bad_inputs,
-                 s.resends);
+    spdlog::info(
+        "nxt {}: {} commands: {} done, {} failed, {} unfinished; {} connections, {} link losses, "
+        "{} bad inputs, {} resends",
+        r->b.name, r->commands, r->commands_done, r->commands_failed,
+        r->commands > ended ? r->commands - ended : 0, s.connects, s.disconnects, s.bad_inputs,
+        s.resends);
   }
 }
 
@@ -234,8 +237,8 @@ void NxtEnvironment::Impl::write_svg() {
     return;
   }
   std::ofstream out(o_.svg_path);
-  out << render_team_svg(worlds, host_->project().name + ": " + std::to_string(worlds.size()) +
-                                     " fake NXTs");
+  out << render_team_svg(
+      worlds, host_->project().name + ": " + std::to_string(worlds.size()) + " fake NXTs");
   if (!out) std::fprintf(stderr, "teamd: cannot write %s\n", o_.svg_path.c_str());
 }
 

@@ -2,6 +2,8 @@
 // robot profile (teamd, the 2012 legacy protocol, the in-process fake's table), each row
 // an action's name, arity and what it does; outcomes go back to the intention.
 #include <spdlog/spdlog.h>
+#include <teamd/project.h>
+#include <teamd/term.h>
 
 #include <array>
 #include <cstdio>
@@ -9,8 +11,6 @@
 #include <string_view>
 
 #include "environment/environment_impl.h"
-#include <teamd/project.h>
-#include <teamd/term.h>
 
 namespace teamd::nxt {
 namespace {
@@ -24,7 +24,9 @@ struct RobotAction {
 };
 using RobotActions = std::span<const RobotAction>;
 
-void fail_action(ActionCallback& done, const std::string& why) { done(ActionOutcome{false, why, Term()}); }
+void fail_action(ActionCallback& done, const std::string& why) {
+  done(ActionOutcome{false, why, Term()});
+}
 void succeed_action(ActionCallback& done) { done(ActionOutcome{true, "", Term()}); }
 
 std::optional<double> robot_number_arg(const Term& action, std::size_t i) {
@@ -44,10 +46,12 @@ void act_go_to(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) 
     auto k = robot_number_arg(action, 2);
     const Term& c = action.arg(3);
     if (!k || !(c.is_atom() || c.is_string())) {
-      return fail_action(done, "goto(X, Y, Key, Colour) needs numbers and a colour atom, got " + to_string(action));
+      return fail_action(done, "goto(X, Y, Key, Colour) needs numbers and a colour atom, got " +
+                                   to_string(action));
     }
     key = static_cast<int>(*k);
-    colour = c.is_string() ? std::string(c.string_value()) : lejos_colour_name(std::string(atom_name(c.functor())));
+    colour = c.is_string() ? std::string(c.string_value())
+                           : lejos_colour_name(std::string(atom_name(c.functor())));
   }
   env.send(r, Command::go_to(*x, *y, key, colour), std::move(done));
 }
@@ -107,8 +111,9 @@ void act_remove_sheet(EnvImpl& env, Robot& r, const Term& action, ActionCallback
 void act_legacy_attend(EnvImpl& env, Robot& r, const Term& action, ActionCallback done) {
   auto ms = attend_ms(action, done);
   if (!ms) return;
-  env.note(r, "attend", "attend(Ms) completes at once: a 2012 doctor attends 8 s by itself on "
-                        "arrival, before its goto completes");
+  env.note(r, "attend",
+           "attend(Ms) completes at once: a 2012 doctor attends 8 s by itself on "
+           "arrival, before its goto completes");
   env.send(r, Command::attend(*ms), std::move(done));
 }
 
@@ -144,25 +149,30 @@ void act_fake_remove_sheet(EnvImpl& env, Robot&, const Term& action, ActionCallb
   // The operator takes the paper off the one table: every fake rescuer forgets it.
   bool removed = false;
   for (auto& other : env.robots_) {
-    if (other->fake && other->role == RobotRole::rescuer) removed |= other->fake->remove_sheet(*key);
+    if (other->fake && other->role == RobotRole::rescuer)
+      removed |= other->fake->remove_sheet(*key);
   }
   if (removed) return succeed_action(done);
   fail_action(done, "no sheet with key " + std::to_string(*key) + " on the table");
 }
 
 constexpr std::array teamd_actions{
-    RobotAction{"goto", 2, act_go_to},          RobotAction{"goto", 4, act_go_to},
-    RobotAction{"attend", 1, act_attend},       RobotAction{"stop", 0, act_simple<CommandKind::stop>},
+    RobotAction{"goto", 2, act_go_to},
+    RobotAction{"goto", 4, act_go_to},
+    RobotAction{"attend", 1, act_attend},
+    RobotAction{"stop", 0, act_simple<CommandKind::stop>},
     RobotAction{"beep", 0, act_simple<CommandKind::beep>},
     RobotAction{"start_search", 0, act_start_search},
     RobotAction{"stop_search", 0, act_simple<CommandKind::stop_search>},
     RobotAction{"remove_sheet", 1, act_remove_sheet}};
-constexpr std::array legacy_actions{
-    RobotAction{"goto", 2, act_go_to},           RobotAction{"goto", 4, act_go_to},
-    RobotAction{"attend", 1, act_legacy_attend}, RobotAction{"stop", 0, act_legacy_nothing},
-    RobotAction{"beep", 0, act_legacy_nothing},  RobotAction{"start_search", 0, act_legacy_start_search},
-    RobotAction{"stop_search", 0, act_legacy_nothing},
-    RobotAction{"remove_sheet", 1, act_legacy_remove_sheet}};
+constexpr std::array legacy_actions{RobotAction{"goto", 2, act_go_to},
+                                    RobotAction{"goto", 4, act_go_to},
+                                    RobotAction{"attend", 1, act_legacy_attend},
+                                    RobotAction{"stop", 0, act_legacy_nothing},
+                                    RobotAction{"beep", 0, act_legacy_nothing},
+                                    RobotAction{"start_search", 0, act_legacy_start_search},
+                                    RobotAction{"stop_search", 0, act_legacy_nothing},
+                                    RobotAction{"remove_sheet", 1, act_legacy_remove_sheet}};
 
 constexpr auto with_fake_table(std::array<RobotAction, 8> actions) {
   for (RobotAction& a : actions)
@@ -183,13 +193,15 @@ RobotActions actions_for(const Robot& r) {
 const std::vector<std::string>& NxtEnvironment::action_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (const RobotAction& a : teamd_actions) out.push_back(std::string(a.name) + "/" + std::to_string(a.arity));
+    for (const RobotAction& a : teamd_actions)
+      out.push_back(std::string(a.name) + "/" + std::to_string(a.arity));
     return out;
   }();
   return names;
 }
 
-void NxtEnvironment::Impl::execute(const std::string& agent, const Term& action, ActionCallback done) {
+void NxtEnvironment::Impl::execute(const std::string& agent, const Term& action,
+                                   ActionCallback done) {
   auto it = by_agent_.find(agent);
   if (it == by_agent_.end()) {
     if (other_) return other_->execute(agent, action, std::move(done));
@@ -222,16 +234,18 @@ void NxtEnvironment::Impl::send(Robot& r, Command c, ActionCallback done) {
   }
   Robot* robot = &r;
   std::weak_ptr<Impl> weak = weak_from_this();
-  r.session->command(std::move(c), [done = std::move(done), name, robot, weak](const CommandOutcome& o) {
-    if (auto self = weak.lock()) {
-      std::lock_guard lock(self->mutex_);
-      ++(o.ok ? robot->commands_done : robot->commands_failed);
-    }
-    if (o.ok) return done(ActionOutcome{true, "", Term()});
-    done(ActionOutcome{false, "robot " + name + ": " + std::string(command_kind_name(o.command.kind)) +
-                                  " failed: " + o.reason,
-                       Term()});
-  });
+  r.session->command(
+      std::move(c), [done = std::move(done), name, robot, weak](const CommandOutcome& o) {
+        if (auto self = weak.lock()) {
+          std::lock_guard lock(self->mutex_);
+          ++(o.ok ? robot->commands_done : robot->commands_failed);
+        }
+        if (o.ok) return done(ActionOutcome{true, "", Term()});
+        done(ActionOutcome{false,
+                           "robot " + name + ": " + std::string(command_kind_name(o.command.kind)) +
+                               " failed: " + o.reason,
+                           Term()});
+      });
 }
 
 }  // namespace teamd::nxt

@@ -2,6 +2,7 @@
 #include "environment/robot_binding.h"
 
 #include <spdlog/spdlog.h>
+#include <teamd/term.h>
 
 #include <array>
 #include <cmath>
@@ -10,7 +11,6 @@
 
 #include "link/link_address.h"
 #include "protocol/text_fields.h"
-#include <teamd/term.h>
 
 namespace teamd::nxt {
 
@@ -35,7 +35,7 @@ std::optional<std::string> option_text(const AgentDecl& decl, const std::string&
 }
 
 constexpr std::array<std::string_view, 13> lejos_colours = {
-    "Red",   "Green", "Blue", "Yellow", "Navy",       "Orange",   "White",
+    "Red",   "Green", "Blue", "Yellow",     "Navy",      "Orange", "White",
     "Black", "Pink",  "Gray", "Light gray", "Dark Gray", "Cyan"};
 
 }  // namespace
@@ -57,7 +57,8 @@ std::string lejos_colour_name(const std::string& atom_name) {
   for (char& c : out) {
     if (c == '_') c = ' ';
   }
-  if (!out.empty() && out[0] >= 'a' && out[0] <= 'z') out[0] = static_cast<char>(out[0] - 'a' + 'A');
+  if (!out.empty() && out[0] >= 'a' && out[0] <= 'z')
+    out[0] = static_cast<char>(out[0] - 'a' + 'A');
   return out;
 }
 
@@ -84,7 +85,8 @@ Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& projec
     RobotBinding b;
     b.agent = decl.numbered ? decl.name + "1" : decl.name;
     b.url = *url;
-    if (!(b.url.starts_with("bt://") || b.url.starts_with("tcp://") || b.url.starts_with("mem://"))) {
+    if (!(b.url.starts_with("bt://") || b.url.starts_with("tcp://") ||
+          b.url.starts_with("mem://"))) {
       return fail("nxt must be \"bt://ADDR[/CH]\", \"tcp://HOST:PORT\" or \"mem://NAME\", got \"" +
                   b.url + "\"");
     }
@@ -129,7 +131,8 @@ Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& projec
     }
     if (auto m = option_text(decl, "nxt_max_found")) {
       auto n = parse_unsigned(*m, 1000000);
-      if (!n || *n == 0) return fail("nxt_max_found must be a number from 1 to 1000000, got \"" + *m + "\"");
+      if (!n || *n == 0)
+        return fail("nxt_max_found must be a number from 1 to 1000000, got \"" + *m + "\"");
       b.max_found = static_cast<std::size_t>(*n);
     }
     out.push_back(std::move(b));

@@ -1,14 +1,15 @@
 // Robot bindings: which agent drives which robot, from the agents' options in a .mas2j
-// (nxt, nxt_name, nxt_profile, nxt_role, nxt_retry, nxt_give_up, nxt_max_found; docs/robots.md), and the
-// colour names robots and agents use. Pure functions.
+// (nxt, nxt_name, nxt_profile, nxt_role, nxt_retry, nxt_give_up, nxt_max_found; docs/robots.md),
+// and the colour names robots and agents use. Pure functions.
 #pragma once
+
+#include <teamd/project.h>
 
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <teamd/project.h>
 #include "protocol/profile.h"
 #include "wire/result.h"
 
@@ -17,12 +18,12 @@ namespace teamd::nxt {
 // One agent's binding, from its .mas2j options.
 struct RobotBinding {
   std::string agent;
-  std::string url;                     // nxt="..."
-  std::string name;                    // nxt_name, default: the agent's name
+  std::string url;                           // nxt="..."
+  std::string name;                          // nxt_name, default: the agent's name
   ProfileKind profile = ProfileKind::teamd;  // nxt_profile
-  std::optional<RobotRole> role;       // nxt_role, else inferred from nxt_name/agent name
-  std::size_t retry = 0;               // nxt_retry: 0 = "forever", else attempts before giving up
-  bool exit_on_give_up = true;         // nxt_give_up="exit" (default) | "continue"
+  std::optional<RobotRole> role;             // nxt_role, else inferred from nxt_name/agent name
+  std::size_t retry = 0;        // nxt_retry: 0 = "forever", else attempts before giving up
+  bool exit_on_give_up = true;  // nxt_give_up="exit" (default) | "continue"
   // nxt_max_found: distinct FOUND keys the robot may report; later new keys are ignored
   // (one warning naming the robot). A robot flooding FOUND reports costs at most this many
   // found/4 percepts.

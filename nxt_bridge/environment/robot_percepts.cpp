@@ -1,6 +1,7 @@
 // Robot events and link changes -> the agent's percepts (docs/robots.md, "Percepts"), and the
 // MAS's exit when a robot bound with nxt_give_up="exit" is given up.
 #include <spdlog/spdlog.h>
+#include <teamd/project.h>
 
 #include <cstdio>
 #include <type_traits>
@@ -8,7 +9,6 @@
 #include <variant>
 
 #include "environment/environment_impl.h"
-#include <teamd/project.h>
 
 namespace teamd::nxt {
 
@@ -46,8 +46,8 @@ void NxtEnvironment::Impl::on_event(Robot& r, const RobotEvent& e) {
       [&](const auto& ev) {
         using T = std::decay_t<decltype(ev)>;
         if constexpr (std::is_same_v<T, Hello>) {
-          spdlog::debug("nxt {}: hello from {} ({}, protocol {}, boot {})", r.b.name, ev.name, ev.role,
-                       ev.version, ev.boot);
+          spdlog::debug("nxt {}: hello from {} ({}, protocol {}, boot {})", r.b.name, ev.name,
+                        ev.role, ev.version, ev.boot);
           auto role = parse_role(ev.role);
           if (r.role && role && *role != *r.role) {
             spdlog::warn("nxt {}: bound as a {} but the robot says it is a {}", r.b.name,
@@ -158,8 +158,8 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         break;
       case LinkState::gave_up: {
         r.state = RobotState::gave_up;
-        const std::string why = "gave up after " + std::to_string(r.b.retry) +
-                                " connection attempts: " + e.reason;
+        const std::string why =
+            "gave up after " + std::to_string(r.b.retry) + " connection attempts: " + e.reason;
         if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
         if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
         r.connected_percept = false;
@@ -168,8 +168,8 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
         fail_waiters.swap(r.legacy_search_waiters);
         give_up_exit = r.b.exit_on_give_up;
         poke = true;
-        std::fprintf(stderr, "teamd: agent %s: robot %s (%s) unreachable, %s%s\n", r.b.agent.c_str(),
-                     r.b.name.c_str(), r.b.url.c_str(), why.c_str(),
+        std::fprintf(stderr, "teamd: agent %s: robot %s (%s) unreachable, %s%s\n",
+                     r.b.agent.c_str(), r.b.name.c_str(), r.b.url.c_str(), why.c_str(),
                      give_up_exit ? "; stopping the MAS (nxt_give_up=\"exit\")"
                                   : "; its actions fail from now on (nxt_give_up=\"continue\")");
         break;
@@ -186,7 +186,7 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
     const int code = o_.give_up_exit_code;
     EnvironmentHost* host = host_;
     host_->schedule_at(host_->clock().now_ms() + 200 * host_->clock().speed(),
-                          [host, code] { host->stop(code); });
+                       [host, code] { host->stop(code); });
   } else if (poke) {
     // busy() may have become false: let the runtime look at idleness again.
     host_->schedule_at(host_->clock().now_ms(), [] {});

@@ -7,11 +7,16 @@ namespace {
 
 const char* robot_state_text(RobotState s) {
   switch (s) {
-    case RobotState::connecting: return "connecting";
-    case RobotState::connected: return "connected";
-    case RobotState::retrying: return "retrying";
-    case RobotState::gave_up: return "gave_up";
-    case RobotState::stopped: return "stopped";
+    case RobotState::connecting:
+      return "connecting";
+    case RobotState::connected:
+      return "connected";
+    case RobotState::retrying:
+      return "retrying";
+    case RobotState::gave_up:
+      return "gave_up";
+    case RobotState::stopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -20,7 +25,8 @@ template <class Point>
 std::vector<RobotPoint> thinned_track(const std::vector<Point>& points, std::size_t max_points) {
   const std::size_t every = points.size() / max_points + 1;
   std::vector<RobotPoint> out;
-  for (std::size_t i = 0; i < points.size(); i += every) out.push_back({points[i].x, points[i].y, points[i].heading});
+  for (std::size_t i = 0; i < points.size(); i += every)
+    out.push_back({points[i].x, points[i].y, points[i].heading});
   return out;
 }
 
@@ -35,7 +41,8 @@ FakeWorldStatus fake_world_status(const FakeNxt& fake) {
   status.track = thinned_track(world.track(), robot_track_points);
   for (std::size_t i = 0; i < arena.sheets.size(); ++i) {
     const Sheet& s = arena.sheets[i];
-    status.sheets.push_back({static_cast<int>(i + 1), s.x, s.y, s.w, s.h, s.colour, world.removed(i)});
+    status.sheets.push_back(
+        {static_cast<int>(i + 1), s.x, s.y, s.w, s.h, s.colour, world.removed(i)});
   }
   for (const Box& b : arena.obstacles) status.obstacles.push_back({b.x0, b.y0, b.x1, b.y1});
   return status;

@@ -64,7 +64,8 @@ Result<Arena> parse_arena(std::string_view text, std::string_view source) {
       }
       a.sheets.push_back(s);
     } else if (w[0] == "obstacle") {
-      if (n.size() != 4 || n[0] >= n[2] || n[1] >= n[3]) return fail("obstacle X0 Y0 X1 Y1 (X0 < X1, Y0 < Y1)");
+      if (n.size() != 4 || n[0] >= n[2] || n[1] >= n[3])
+        return fail("obstacle X0 Y0 X1 Y1 (X0 < X1, Y0 < Y1)");
       a.obstacles.push_back({n[0], n[1], n[2], n[3]});
     } else {
       return fail("unknown keyword '" + w[0] + "' (arena, sheet, obstacle)");

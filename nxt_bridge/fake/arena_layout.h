@@ -17,8 +17,8 @@
 namespace teamd::nxt {
 
 struct Sheet {
-  double x = 0, y = 0;            // centre
-  double w = 21.0, h = 29.7;      // A4
+  double x = 0, y = 0;        // centre
+  double w = 21.0, h = 29.7;  // A4
   std::string colour;
   bool contains(double px, double py) const {
     return px >= x - w / 2 && px <= x + w / 2 && py >= y - h / 2 && py <= y + h / 2;

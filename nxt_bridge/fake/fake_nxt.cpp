@@ -28,10 +28,14 @@ using Bytes = std::vector<std::uint8_t>;
 class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
  public:
   Impl(asio::io_context& io, const Clock& clock, FakeOptions o)
-      : strand_(asio::make_strand(io)), clock_(clock), o_(std::move(o)),
+      : strand_(asio::make_strand(io)),
+        clock_(clock),
+        o_(std::move(o)),
         brain_(BrainOptions{o_.role, o_.profile, o_.name, o_.seed, o_.boot, o_.speed_cm_s},
                o_.arena, o_.start.value_or(start_pose_for(o_.name, o_.role))),
-        tick_(strand_), sim_next_(clock.now_ms()), fault_rng_(o_.seed * 104729 + 17) {
+        tick_(strand_),
+        sim_next_(clock.now_ms()),
+        fault_rng_(o_.seed * 104729 + 17) {
     next_random_drop_ms_ = clock.now_ms() + random_drop_gap_ms();
   }
 
@@ -180,7 +184,8 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
       }
       if (!st) {
         // The byte stream is lost; a LeJOS program would see an IOException. Say so, reset.
-        spdlog::warn("fake-nxt {}: bad input from the PC: {}", self->o_.name, st.error().describe());
+        spdlog::warn("fake-nxt {}: bad input from the PC: {}", self->o_.name,
+                     st.error().describe());
         return self->drop("bad input");
       }
       if (self->decoder_.end_of_stream()) {
@@ -208,7 +213,8 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
         self->sim_next_ += self->o_.step_ms;
       }
       const FaultPlan& f = self->o_.faults;
-      if (f.drop_after_s > 0 && !self->dropped_after_s_ && now >= f.drop_after_s * 1000 && self->link_) {
+      if (f.drop_after_s > 0 && !self->dropped_after_s_ && now >= f.drop_after_s * 1000 &&
+          self->link_) {
         self->dropped_after_s_ = true;
         ++self->fault_drops_;
         self->drop("fault drop_after_s");
@@ -275,8 +281,9 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
       }
       if (n == f.unknown_at) write(frame("FLY 1"));
       Bytes bytes = frame(text);
-      const bool corrupt = n == f.corrupt_at ||
-                           (f.corrupt_prob > 0 && std::uniform_real_distribution<double>(0, 1)(fault_rng_) < f.corrupt_prob);
+      const bool corrupt =
+          n == f.corrupt_at || (f.corrupt_prob > 0 && std::uniform_real_distribution<double>(
+                                                          0, 1)(fault_rng_) < f.corrupt_prob);
       if (corrupt && bytes.size() > 4) {
         bytes[4] = 0xFF;  // the first body byte: never valid modified UTF-8
         ++frames_corrupted_;
@@ -309,7 +316,8 @@ class FakeNxt::Impl : public std::enable_shared_from_this<Impl> {
   MessageDecoder decoder_;
   std::array<std::uint8_t, 512> buffer_{};
   std::deque<std::string> pending_;
-  std::size_t sent_msgs_ = 0, received_msgs_ = 0, connections_ = 0, fault_drops_ = 0, frames_corrupted_ = 0;
+  std::size_t sent_msgs_ = 0, received_msgs_ = 0, connections_ = 0, fault_drops_ = 0,
+              frames_corrupted_ = 0;
   std::mt19937_64 fault_rng_;
   double next_random_drop_ms_ = 0;
   double stall_until_ = 0;

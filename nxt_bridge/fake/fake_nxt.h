@@ -8,6 +8,8 @@
 // the io_context's threads (a strand). Keep the Clock alive as long as the FakeNxt.
 #pragma once
 
+#include <teamd/clock.h>
+
 #include <map>
 #include <memory>
 #include <optional>
@@ -17,7 +19,6 @@
 #include "fake/arena_layout.h"
 #include "fake/fault_plan.h"
 #include "fake/world.h"
-#include <teamd/clock.h>
 #include "protocol/messages.h"
 #include "protocol/profile.h"
 #include "wire/result.h"
@@ -35,16 +36,18 @@ struct FakeOptions {
   Arena arena = default_arena();
   std::optional<RobotPose> start;  // default: the 2012 start pose for the name/role
   std::uint64_t seed = 1;
-  std::optional<std::uint32_t> boot = std::nullopt;  // HELLO's boot number (a restarted program: a new one)
+  std::optional<std::uint32_t> boot =
+      std::nullopt;  // HELLO's boot number (a restarted program: a new one)
   FaultPlan faults;
-  double step_ms = 20;        // simulation step (mission ms)
+  double step_ms = 20;  // simulation step (mission ms)
   double speed_cm_s = 18;
 };
 
 struct FakeSnapshot {
   RobotPose truth, odometry;
   double sim_ms = 0;
-  std::size_t connections = 0, messages_sent = 0, messages_received = 0, beeps = 0, legacy_done_sent = 0;
+  std::size_t connections = 0, messages_sent = 0, messages_received = 0, beeps = 0,
+              legacy_done_sent = 0;
   std::size_t links_dropped_by_faults = 0, frames_corrupted = 0, reports_repeated = 0, halts = 0;
   bool connected = false, searching = false;
   std::map<CommandId, int> executions;  // how often each command id was carried out

@@ -5,9 +5,9 @@
 //   drop_after_msgs=N   drop the link after sending N messages (once)
 //   drop_after_s=T      drop the link T mission seconds after start (once)
 //   drop_prob=P         each message sent or received drops the link with probability P (repeating)
-//   drop_every_s=T      drop the link at random moments, on average every T mission seconds (repeating)
-//   corrupt_prob=P      each message goes out with an invalid modified UTF-8 byte with probability P
-//   refuse_s=T          refuse connections during the first T mission seconds
+//   drop_every_s=T      drop the link at random moments, on average every T mission seconds
+//   (repeating) corrupt_prob=P      each message goes out with an invalid modified UTF-8 byte with
+//   probability P refuse_s=T          refuse connections during the first T mission seconds
 //   delay_ms=D          every outgoing write waits D mission ms (repeating)
 //   stall_after_msgs=N:MS  after N messages go silent for MS mission ms (once)
 //   split=N             writes leave in pieces of 1..N bytes (repeating)

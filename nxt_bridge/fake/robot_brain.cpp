@@ -12,10 +12,10 @@
 namespace teamd::nxt {
 namespace {
 
-constexpr double us_stop_cm = 25;     // the 2012 programs' ultrasonic threshold
+constexpr double us_stop_cm = 25;  // the 2012 programs' ultrasonic threshold
 constexpr double obstacle_wait_ms = 4000;
 constexpr double sidestep_cm = 30;
-constexpr int max_detours = 6;        // per target, then the waypoint is skipped
+constexpr int max_detours = 6;  // per target, then the waypoint is skipped
 constexpr std::size_t ledger_capacity = 1024;
 constexpr double colour_period_ms = 500;
 
@@ -41,8 +41,10 @@ RobotPose start_pose_for(std::string_view name, RobotRole role) {
 }
 
 RobotBrain::RobotBrain(BrainOptions options, Arena arena, RobotPose start)
-    : o_(std::move(options)), world_(std::move(arena), start, o_.seed),
-      rng_(o_.seed * 7919 + 1), boot_(o_.boot.value_or(static_cast<std::uint32_t>(1 + o_.seed % 100000))),
+    : o_(std::move(options)),
+      world_(std::move(arena), start, o_.seed),
+      rng_(o_.seed * 7919 + 1),
+      boot_(o_.boot.value_or(static_cast<std::uint32_t>(1 + o_.seed % 100000))),
       reported_this_pass_(world_.arena().sheets.size(), false) {}
 
 // --- link -----------------------------------------------------------------------------------
@@ -50,8 +52,8 @@ void RobotBrain::connected() {
   connected_ = true;
   if (o_.profile == ProfileKind::teamd) {
     // HELLO before anything that waited for the link.
-    outbox_.emplace_front(format_robot_message(Hello{o_.name, std::string(role_name(o_.role)),
-                                                     1, boot_}), true);
+    outbox_.emplace_front(
+        format_robot_message(Hello{o_.name, std::string(role_name(o_.role)), 1, boot_}), true);
   } else if (o_.role == RobotRole::rescuer && !legacy_tour_started_) {
     legacy_tour_started_ = true;  // the 2012 rescuer tours once its link is up
     jobs_.push_back({next_internal_id_--, Command::simple(CommandKind::start_search)});
@@ -122,7 +124,8 @@ void RobotBrain::handle_legacy(std::string_view text) {
   if (o_.role != RobotRole::doctor) return;  // the 2012 rescuer reads nothing
   auto target = parse_legacy_target(text);
   if (!target) return;  // legacy robots have no way to say "bad message"; ignore it
-  Job job{next_internal_id_--, Command::go_to(target->x, target->y, target->key, target->colour), true};
+  Job job{next_internal_id_--, Command::go_to(target->x, target->y, target->key, target->colour),
+          true};
   jobs_.push_back(job);
   if (!current_) start_job();
 }
@@ -131,8 +134,8 @@ void RobotBrain::handle_command(CommandId id, const Command& c) {
   if (auto it = ledger_.find(id); it != ledger_.end()) {
     // A resend after a reconnect: acknowledge again, report the outcome again, never redo.
     send(format_robot_message(Ack{id}), false);
-    if (it->second.first == Ledger::pending && current_ && current_->id == static_cast<std::int64_t>(id) &&
-        c.kind == CommandKind::start_search) {
+    if (it->second.first == Ledger::pending && current_ &&
+        current_->id == static_cast<std::int64_t>(id) && c.kind == CommandKind::start_search) {
       for (const auto& [sheet, found] : pass_reports_) {
         if (world_.removed(sheet)) continue;
         ++reports_repeated_;
@@ -140,7 +143,8 @@ void RobotBrain::handle_command(CommandId id, const Command& c) {
       }
     }
     if (it->second.first == Ledger::done) send(format_robot_message(Done{id}), true);
-    if (it->second.first == Ledger::failed) send(format_robot_message(Fail{id, it->second.second}), true);
+    if (it->second.first == Ledger::failed)
+      send(format_robot_message(Fail{id, it->second.second}), true);
     return;
   }
   ledger_[id] = {Ledger::pending, {}};
@@ -161,15 +165,17 @@ void RobotBrain::handle_command(CommandId id, const Command& c) {
       return complete(id, true, "");
     case CommandKind::remove_sheet:
       ++executions_[id];
-      return remove_sheet(c.key) ? complete(id, true, "")
-                                 : complete(id, false, "no sheet with key " + std::to_string(c.key));
+      return remove_sheet(c.key)
+                 ? complete(id, true, "")
+                 : complete(id, false, "no sheet with key " + std::to_string(c.key));
     case CommandKind::start_search:
       if (o_.role != RobotRole::rescuer) {
         ++executions_[id];
         return complete(id, false, "not a rescuer");
       }
       break;
-    default: break;
+    default:
+      break;
   }
   jobs_.push_back({id, c});
   if (!current_) start_job();
@@ -247,9 +253,17 @@ void RobotBrain::start_job() {
   job_timer_ = 0;
   const Command& c = current_->command;
   switch (c.kind) {
-    case CommandKind::go_to: nav_to(c.x, c.y); break;
-    case CommandKind::beep: ++beeps_; job_timer_ = o_.beep_ms; break;
-    case CommandKind::attend: ++beeps_; job_timer_ = static_cast<double>(c.ms); break;
+    case CommandKind::go_to:
+      nav_to(c.x, c.y);
+      break;
+    case CommandKind::beep:
+      ++beeps_;
+      job_timer_ = o_.beep_ms;
+      break;
+    case CommandKind::attend:
+      ++beeps_;
+      job_timer_ = static_cast<double>(c.ms);
+      break;
     case CommandKind::start_search:
       waypoint_ = 0;
       reported_this_pass_.assign(reported_this_pass_.size(), false);
@@ -257,7 +271,8 @@ void RobotBrain::start_job() {
       colour_timer_ = 0;  // polls from the tour's start: the same finds whenever it starts
       nav_to(rescuer_tour()[0].x, rescuer_tour()[0].y);
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -275,10 +290,19 @@ void RobotBrain::step_job(double dt) {
     case CommandKind::go_to:
       if (job_phase_ == 0) {
         const auto r = nav_step(dt);
-        if (r == NavResult::gave_up) { finished = true; ok = false; reason = "unreachable"; }
+        if (r == NavResult::gave_up) {
+          finished = true;
+          ok = false;
+          reason = "unreachable";
+        }
         if (r == NavResult::arrived) {
-          send(RobotMessage{Pose{world_.odometry().x, world_.odometry().y, world_.odometry().heading}}, false);
-          if (!current_->legacy_visit) { finished = true; break; }
+          send(RobotMessage{Pose{world_.odometry().x, world_.odometry().y,
+                                 world_.odometry().heading}},
+               false);
+          if (!current_->legacy_visit) {
+            finished = true;
+            break;
+          }
           job_phase_ = 1;  // the 2012 doctor: beep, wait 8 s over the sheet, then `done`
           ++beeps_;
           job_timer_ = o_.legacy_attend_ms;
@@ -306,7 +330,9 @@ void RobotBrain::step_job(double dt) {
       }
       break;
     }
-    default: finished = true; break;
+    default:
+      finished = true;
+      break;
   }
   if (finished) {
     const auto id = current_->id;
@@ -350,7 +376,8 @@ RobotBrain::NavResult RobotBrain::nav_step(double dt) {
   const auto& p = world_.odometry();  // the robot steers by what it believes
   const double dist = std::hypot(tx_ - p.x, ty_ - p.y);
   switch (nav_) {
-    case NavMode::off: return NavResult::arrived;
+    case NavMode::off:
+      return NavResult::arrived;
     case NavMode::drive: {
       if (dist < 1.0) {
         nav_ = NavMode::off;

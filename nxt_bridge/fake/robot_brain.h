@@ -29,7 +29,7 @@ struct BrainOptions {
   std::string name = "Doctor1";
   std::uint64_t seed = 1;
   std::optional<std::uint32_t> boot = std::nullopt;  // HELLO's boot number; default: from the seed
-  double speed_cm_s = 18;     // the 2012 robots' travel speed, about
+  double speed_cm_s = 18;                            // the 2012 robots' travel speed, about
   double turn_deg_s = 90;
   double beep_ms = 200;
   double legacy_attend_ms = 8000;  // the 2012 doctor's wait over a sheet
@@ -123,7 +123,7 @@ class RobotBrain {
   double tx_ = 0, ty_ = 0, nav_timer_ = 0, turn_left_ = 0, drive_left_ = 0;
   int detours_ = 0;
 
-  std::map<std::size_t, int> keys_;      // sheet index -> key
+  std::map<std::size_t, int> keys_;  // sheet index -> key
   std::vector<bool> reported_this_pass_;
   std::map<std::size_t, Found> pass_reports_;  // sheet -> its FOUND in this pass
   std::size_t reports_repeated_ = 0, halts_ = 0;

@@ -22,11 +22,20 @@ std::string text(const std::string& raw) {
   std::string out;
   for (char c : raw) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -50,22 +59,24 @@ template <class Removed>
 std::string svg_table(const Arena& a, const std::string& title, const Canvas& c, Removed removed) {
   const double w = a.width * scale, h = c.h;
   std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + svg_number(w + 20) +
-                    "\" height=\"" + svg_number(h + 40) + "\" viewBox=\"-10 -30 " + svg_number(w + 20) + " " +
-                    svg_number(h + 40) + "\">\n";
-  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + text(title) + "</text>\n";
+                    "\" height=\"" + svg_number(h + 40) + "\" viewBox=\"-10 -30 " +
+                    svg_number(w + 20) + " " + svg_number(h + 40) + "\">\n";
+  out += "<text x=\"0\" y=\"-10\" font-family=\"sans-serif\" font-size=\"14\">" + text(title) +
+         "</text>\n";
   out += "<rect x=\"0\" y=\"0\" width=\"" + svg_number(w) + "\" height=\"" + svg_number(h) +
          "\" fill=\"#f4f1e8\" stroke=\"black\" stroke-width=\"2\"/>\n";
   for (const auto& b : a.obstacles) {
-    out += "<rect x=\"" + c.X(b.x0) + "\" y=\"" + c.Y(b.y1) + "\" width=\"" + svg_number((b.x1 - b.x0) * scale) +
-           "\" height=\"" + svg_number((b.y1 - b.y0) * scale) + "\" fill=\"#777\"/>\n";
+    out += "<rect x=\"" + c.X(b.x0) + "\" y=\"" + c.Y(b.y1) + "\" width=\"" +
+           svg_number((b.x1 - b.x0) * scale) + "\" height=\"" + svg_number((b.y1 - b.y0) * scale) +
+           "\" fill=\"#777\"/>\n";
   }
   for (std::size_t i = 0; i < a.sheets.size(); ++i) {
     const auto& s = a.sheets[i];
     const bool gone = removed(i);
     out += "<rect x=\"" + c.X(s.x - s.w / 2) + "\" y=\"" + c.Y(s.y + s.h / 2) + "\" width=\"" +
-           svg_number(s.w * scale) + "\" height=\"" + svg_number(s.h * scale) + "\" fill=\"" + fill_for(s.colour) +
-           "\" opacity=\"" + (gone ? "0.25" : "0.9") + "\"><title>" + text(s.colour) +
-           (gone ? " (removed)" : "") + "</title></rect>\n";
+           svg_number(s.w * scale) + "\" height=\"" + svg_number(s.h * scale) + "\" fill=\"" +
+           fill_for(s.colour) + "\" opacity=\"" + (gone ? "0.25" : "0.9") + "\"><title>" +
+           text(s.colour) + (gone ? " (removed)" : "") + "</title></rect>\n";
   }
   return out;
 }
@@ -95,11 +106,12 @@ std::string render_team_svg(const std::vector<std::pair<std::string, World>>& ro
     out += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + colour +
            "\" stroke-width=\"2\"><title>" + text(name) + " (track)</title></polyline>\n";
     const auto& t = world.truth();
-    out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + svg_number(World::body_radius * scale) +
-           "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"2\"><title>" + text(name) +
-           "</title></circle>\n";
+    out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" +
+           svg_number(World::body_radius * scale) + "\" fill=\"none\" stroke=\"" + colour +
+           "\" stroke-width=\"2\"><title>" + text(name) + "</title></circle>\n";
     out += "<text x=\"" + X(t.x + World::body_radius + 2) + "\" y=\"" + Y(t.y) +
-           "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"" + colour + "\">" + text(name) + "</text>\n";
+           "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"" + colour + "\">" + text(name) +
+           "</text>\n";
   }
   out += "</svg>\n";
   return out;
@@ -109,16 +121,21 @@ std::string render_svg(const World& world, const std::string& title) {
   const Canvas c{world.arena().height * scale};
   const auto X = [&](double x) { return c.X(x); };
   const auto Y = [&](double y) { return c.Y(y); };
-  std::string out = svg_table(world.arena(), title, c, [&](std::size_t i) { return world.removed(i); });
+  std::string out =
+      svg_table(world.arena(), title, c, [&](std::size_t i) { return world.removed(i); });
   std::string points;
   for (const auto& p : world.track()) points += X(p.x) + "," + Y(p.y) + " ";
   out += "<polyline points=\"" + points +
-         "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true track</title></polyline>\n";
+         "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true "
+         "track</title></polyline>\n";
   const auto& t = world.truth();
   const auto& o = world.odometry();
-  out += "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" + svg_number(World::body_radius * scale) +
-         "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true pose</title></circle>\n";
-  out += "<circle cx=\"" + X(o.x) + "\" cy=\"" + Y(o.y) + "\" r=\"4\" fill=\"#e07b00\"><title>odometry</title></circle>\n";
+  out +=
+      "<circle cx=\"" + X(t.x) + "\" cy=\"" + Y(t.y) + "\" r=\"" +
+      svg_number(World::body_radius * scale) +
+      "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"2\"><title>true pose</title></circle>\n";
+  out += "<circle cx=\"" + X(o.x) + "\" cy=\"" + Y(o.y) +
+         "\" r=\"4\" fill=\"#e07b00\"><title>odometry</title></circle>\n";
   out += "</svg>\n";
   return out;
 }

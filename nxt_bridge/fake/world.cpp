@@ -21,7 +21,10 @@ double normalize_degrees(double deg) {
 }
 
 World::World(Arena arena, RobotPose start, std::uint64_t seed)
-    : arena_(std::move(arena)), truth_(start), odometry_(start), removed_(arena_.sheets.size(), false) {
+    : arena_(std::move(arena)),
+      truth_(start),
+      odometry_(start),
+      removed_(arena_.sheets.size(), false) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> bias(0.0, 0.0005);
   left_bias_ = 1.0 + bias(rng);

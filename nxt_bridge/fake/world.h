@@ -23,9 +23,9 @@ struct RobotPose {
 
 class World {
  public:
-  static constexpr double body_radius = 10.0;   // cm
-  static constexpr double sensor_ahead = 8.0;   // ultrasonic sits 8 cm ahead of the centre
-  static constexpr double max_range = 255.0;    // ultrasonic "nothing seen"
+  static constexpr double body_radius = 10.0;  // cm
+  static constexpr double sensor_ahead = 8.0;  // ultrasonic sits 8 cm ahead of the centre
+  static constexpr double max_range = 255.0;   // ultrasonic "nothing seen"
 
   World(Arena arena, RobotPose start, std::uint64_t seed);
 

@@ -42,7 +42,9 @@ class FaultyLink final : public RobotLink {
  public:
   FaultyLink(std::unique_ptr<RobotLink> inner, LinkFaults faults, asio::any_io_executor ex,
              const Clock& clock)
-      : state_(std::make_shared<State>()), ex_(std::move(ex)), clock_(clock),
+      : state_(std::make_shared<State>()),
+        ex_(std::move(ex)),
+        clock_(clock),
         timer_(std::make_shared<asio::steady_timer>(ex_)) {
     state_->inner = std::move(inner);
     state_->faults = faults;
@@ -54,15 +56,17 @@ class FaultyLink final : public RobotLink {
     state_->inner->async_connect(timeout_ms, std::move(handler));
   }
   void async_read_some(std::span<std::uint8_t> buffer, ReadHandler handler) override {
-    state_->inner->async_read_some(buffer, [s = state_, handler = std::move(handler)](Result<std::size_t> r) {
-      if (r && s->chance(s->faults.drop_per_read)) return handler(s->drop("read"));
-      handler(std::move(r));
-    });
+    state_->inner->async_read_some(
+        buffer, [s = state_, handler = std::move(handler)](Result<std::size_t> r) {
+          if (r && s->chance(s->faults.drop_per_read)) return handler(s->drop("read"));
+          handler(std::move(r));
+        });
   }
   void async_write(std::vector<std::uint8_t> bytes, WriteHandler handler) override {
     auto s = state_;
     if (s->faults.delay_ms > 0) {
-      if (s->aborted) return post(ex_, std::move(handler), make_error(ErrorKind::closed, "link closed"));
+      if (s->aborted)
+        return post(ex_, std::move(handler), make_error(ErrorKind::closed, "link closed"));
       // Delayed writes keep their order: each waits behind the one before it.
       s->delayed.push_back({std::move(bytes), std::move(handler)});
       if (s->delayed.size() == 1) start_delay(s, timer_, ex_, clock_);
@@ -89,7 +93,8 @@ class FaultyLink final : public RobotLink {
   static void send(const std::shared_ptr<State>& s, const asio::any_io_executor& ex,
                    std::vector<std::uint8_t> bytes, WriteHandler handler) {
     ++s->writes;
-    if (s->dropped) return post(ex, std::move(handler), make_error(ErrorKind::closed, "link dropped"));
+    if (s->dropped)
+      return post(ex, std::move(handler), make_error(ErrorKind::closed, "link dropped"));
     if ((s->faults.drop_after_writes && s->writes >= s->faults.drop_after_writes) ||
         s->chance(s->faults.drop_per_write)) {
       return post(ex, std::move(handler), s->drop("write"));
@@ -103,7 +108,8 @@ class FaultyLink final : public RobotLink {
       std::vector<std::uint8_t> part(bytes.begin() + static_cast<std::ptrdiff_t>(at),
                                      bytes.begin() + static_cast<std::ptrdiff_t>(at + n));
       at += n;
-      s->inner->async_write(std::move(part), at == bytes.size() ? std::move(handler) : WriteHandler{});
+      s->inner->async_write(std::move(part),
+                            at == bytes.size() ? std::move(handler) : WriteHandler{});
     }
   }
 

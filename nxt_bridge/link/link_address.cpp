@@ -23,8 +23,10 @@ int hex_digit(char c) {
 
 std::string LinkAddress::url() const {
   switch (scheme) {
-    case Scheme::tcp: return "tcp://" + host + ":" + std::to_string(port);
-    case Scheme::mem: return "mem://" + name;
+    case Scheme::tcp:
+      return "tcp://" + host + ":" + std::to_string(port);
+    case Scheme::mem:
+      return "mem://" + name;
     case Scheme::bt: {
       char buf[40];
       std::snprintf(buf, sizeof buf, "bt://%02X:%02X:%02X:%02X:%02X:%02X/%u", bt[0], bt[1], bt[2],

@@ -14,11 +14,11 @@ namespace teamd::nxt {
 struct LinkAddress {
   enum class Scheme : std::uint8_t { tcp, bt, mem };
   Scheme scheme = Scheme::tcp;
-  std::string host;                 // tcp
-  std::uint16_t port = 0;           // tcp (0 only for listening: pick one)
-  std::array<std::uint8_t, 6> bt{}; // bt, in printed order (00:16:53:... -> bt[0] = 0x00)
-  std::uint8_t channel = 1;         // bt: RFCOMM channel 1..30
-  std::string name;                 // mem
+  std::string host;                  // tcp
+  std::uint16_t port = 0;            // tcp (0 only for listening: pick one)
+  std::array<std::uint8_t, 6> bt{};  // bt, in printed order (00:16:53:... -> bt[0] = 0x00)
+  std::uint8_t channel = 1;          // bt: RFCOMM channel 1..30
+  std::string name;                  // mem
 
   std::string url() const;
 };

@@ -18,8 +18,10 @@ Result<std::unique_ptr<RobotLink>> make_link(const boost::asio::any_io_executor&
     return e;
   }
   switch (address->scheme) {
-    case LinkAddress::Scheme::tcp: return make_tcp_link(executor, clock, *address, std::string(robot));
-    case LinkAddress::Scheme::bt: return make_rfcomm_link(executor, clock, *address, std::string(robot));
+    case LinkAddress::Scheme::tcp:
+      return make_tcp_link(executor, clock, *address, std::string(robot));
+    case LinkAddress::Scheme::bt:
+      return make_rfcomm_link(executor, clock, *address, std::string(robot));
     case LinkAddress::Scheme::mem:
       return make_memory_link(executor, clock, address->name, std::string(robot));
   }
@@ -31,9 +33,12 @@ Result<std::unique_ptr<LinkListener>> make_listener(const boost::asio::any_io_ex
   auto address = parse_link_address(url);
   if (!address) return address.error();
   switch (address->scheme) {
-    case LinkAddress::Scheme::tcp: return make_tcp_listener(executor, clock, *address);
-    case LinkAddress::Scheme::mem: return make_memory_listener(executor, clock, address->name);
-    case LinkAddress::Scheme::bt: break;
+    case LinkAddress::Scheme::tcp:
+      return make_tcp_listener(executor, clock, *address);
+    case LinkAddress::Scheme::mem:
+      return make_memory_listener(executor, clock, address->name);
+    case LinkAddress::Scheme::bt:
+      break;
   }
   return make_error(ErrorKind::unsupported, "cannot listen on " + std::string(url) +
                                                 ": the robot listens, the PC connects");

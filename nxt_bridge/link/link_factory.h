@@ -2,12 +2,13 @@
 // executor header; the backends stay in their .cpp files.
 #pragma once
 
+#include <teamd/clock.h>
+
 #include <boost/asio/any_io_executor.hpp>
 #include <memory>
 #include <string_view>
 
 #include "link/robot_link.h"
-#include <teamd/clock.h>
 
 namespace teamd::nxt {
 

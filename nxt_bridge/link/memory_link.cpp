@@ -36,8 +36,9 @@ void serve_reader(Direction& d) {
     d.bytes.erase(d.bytes.begin(), d.bytes.begin() + static_cast<std::ptrdiff_t>(n));
     asio::post(d.reader_executor, [h = std::exchange(d.reader, nullptr), n]() { h(n); });
   } else if (d.writer_closed || d.reader_closed) {
-    const Error e = d.reader_closed ? make_error(ErrorKind::closed, "link closed")
-                                    : make_error(ErrorKind::end_of_stream, "the peer closed the connection");
+    const Error e = d.reader_closed
+                        ? make_error(ErrorKind::closed, "link closed")
+                        : make_error(ErrorKind::end_of_stream, "the peer closed the connection");
     asio::post(d.reader_executor, [h = std::exchange(d.reader, nullptr), e]() { h(e); });
   }
 }
@@ -46,7 +47,11 @@ class MemoryEnd final : public RobotLink {
  public:
   MemoryEnd(std::shared_ptr<Pipe> pipe, int side, asio::any_io_executor ex, const Clock& clock,
             std::string url)
-      : pipe_(std::move(pipe)), side_(side), ex_(std::move(ex)), clock_(clock), url_(std::move(url)),
+      : pipe_(std::move(pipe)),
+        side_(side),
+        ex_(std::move(ex)),
+        clock_(clock),
+        url_(std::move(url)),
         timer_(std::make_shared<asio::steady_timer>(ex_)) {}
   ~MemoryEnd() override { abort(); }
 
@@ -54,7 +59,8 @@ class MemoryEnd final : public RobotLink {
   std::function<Status(std::shared_ptr<Pipe>)> connector;
 
   void async_connect(double, ConnectHandler handler) override {
-    Status st = connector ? connector(pipe_) : make_error(ErrorKind::unsupported, "already connected");
+    Status st =
+        connector ? connector(pipe_) : make_error(ErrorKind::unsupported, "already connected");
     connector = nullptr;
     asio::post(ex_, [handler = std::move(handler), st]() { handler(st); });
   }
@@ -85,10 +91,11 @@ class MemoryEnd final : public RobotLink {
   void async_close(double linger_ms, std::function<void()> done) override {
     async_write({0x00, 0x00}, nullptr);
     timer_->expires_after(clock_.real_duration(linger_ms));
-    timer_->async_wait([pipe = pipe_, side = side_, done = std::move(done)](const boost::system::error_code&) {
-      close_pipe(*pipe, side);
-      done();
-    });
+    timer_->async_wait(
+        [pipe = pipe_, side = side_, done = std::move(done)](const boost::system::error_code&) {
+          close_pipe(*pipe, side);
+          done();
+        });
   }
   void abort() override {
     timer_->cancel();
@@ -127,7 +134,8 @@ struct ListenerState {
     backlog.pop_front();
     // std::function needs a copyable handler: the move-only link rides in a shared holder.
     auto holder = std::make_shared<std::unique_ptr<RobotLink>>(std::move(link));
-    asio::post(executor, [h = std::exchange(acceptor, nullptr), holder]() { h(std::move(*holder)); });
+    asio::post(executor,
+               [h = std::exchange(acceptor, nullptr), holder]() { h(std::move(*holder)); });
   }
 };
 
@@ -148,7 +156,9 @@ class MemoryListener final : public LinkListener {
   void async_accept(AcceptHandler handler) override {
     std::lock_guard lock(state_->mutex);
     if (state_->closed) {
-      asio::post(state_->executor, [h = std::move(handler)]() { h(make_error(ErrorKind::closed, "listener closed")); });
+      asio::post(state_->executor, [h = std::move(handler)]() {
+        h(make_error(ErrorKind::closed, "listener closed"));
+      });
       return;
     }
     state_->acceptor = std::move(handler);
@@ -207,12 +217,16 @@ std::unique_ptr<RobotLink> make_memory_link(const asio::any_io_executor& executo
     }
     if (!state) {
       return make_error(ErrorKind::connect_failed,
-                        "robot " + robot + " (" + url + "): connection refused (no in-process robot listens there)");
+                        "robot " + robot + " (" + url +
+                            "): connection refused (no in-process robot listens there)");
     }
     std::lock_guard lock(state->mutex);
-    if (state->closed) return make_error(ErrorKind::connect_failed, "robot " + robot + " (" + url + "): connection refused");
+    if (state->closed)
+      return make_error(ErrorKind::connect_failed,
+                        "robot " + robot + " (" + url + "): connection refused");
     // Like a TCP backlog: the connection is made now, the robot takes it when it accepts.
-    state->backlog.push_back(std::make_unique<MemoryEnd>(pipe, 1, state->executor, clock, url + "#peer"));
+    state->backlog.push_back(
+        std::make_unique<MemoryEnd>(pipe, 1, state->executor, clock, url + "#peer"));
     state->deliver_locked();
     return ok_status();
   };

@@ -4,13 +4,14 @@
 // (a mutex per pipe; completions are posted to each side's executor).
 #pragma once
 
+#include <teamd/clock.h>
+
 #include <boost/asio/any_io_executor.hpp>
 #include <memory>
 #include <string>
 #include <utility>
 
 #include "link/robot_link.h"
-#include <teamd/clock.h>
 
 namespace teamd::nxt {
 

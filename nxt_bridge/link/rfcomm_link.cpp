@@ -22,26 +22,41 @@ using RfcommCore = detail::SocketCore<protocol::socket>;
 
 const char* errno_name(int e) {
   switch (e) {
-    case EAFNOSUPPORT: return "EAFNOSUPPORT";
-    case EPROTONOSUPPORT: return "EPROTONOSUPPORT";
-    case EHOSTDOWN: return "EHOSTDOWN";
-    case EHOSTUNREACH: return "EHOSTUNREACH";
-    case ECONNREFUSED: return "ECONNREFUSED";
-    case ECONNRESET: return "ECONNRESET";
-    case ETIMEDOUT: return "ETIMEDOUT";
-    case EACCES: return "EACCES";
-    case EPERM: return "EPERM";
-    case EBUSY: return "EBUSY";
-    case ENODEV: return "ENODEV";
-    case ENETDOWN: return "ENETDOWN";
-    case EPIPE: return "EPIPE";
-    case ENOTCONN: return "ENOTCONN";
-    default: return "errno";
+    case EAFNOSUPPORT:
+      return "EAFNOSUPPORT";
+    case EPROTONOSUPPORT:
+      return "EPROTONOSUPPORT";
+    case EHOSTDOWN:
+      return "EHOSTDOWN";
+    case EHOSTUNREACH:
+      return "EHOSTUNREACH";
+    case ECONNREFUSED:
+      return "ECONNREFUSED";
+    case ECONNRESET:
+      return "ECONNRESET";
+    case ETIMEDOUT:
+      return "ETIMEDOUT";
+    case EACCES:
+      return "EACCES";
+    case EPERM:
+      return "EPERM";
+    case EBUSY:
+      return "EBUSY";
+    case ENODEV:
+      return "ENODEV";
+    case ENETDOWN:
+      return "ENETDOWN";
+    case EPIPE:
+      return "EPIPE";
+    case ENOTCONN:
+      return "ENOTCONN";
+    default:
+      return "errno";
   }
 }
 
-void connect(std::shared_ptr<RfcommCore> core, LinkAddress address, std::string robot, std::string url,
-             double timeout_ms, RobotLink::ConnectHandler handler) {
+void connect(std::shared_ptr<RfcommCore> core, LinkAddress address, std::string robot,
+             std::string url, double timeout_ms, RobotLink::ConnectHandler handler) {
   const int fd = ::socket(AF_BLUETOOTH, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, BTPROTO_RFCOMM);
   if (fd < 0) {
     return core->post_error(std::move(handler), rfcomm_error(robot, url, "socket", errno));
@@ -67,14 +82,15 @@ void connect(std::shared_ptr<RfcommCore> core, LinkAddress address, std::string 
   });
   core->socket.async_connect(
       protocol::endpoint(&sa, sizeof sa, BTPROTO_RFCOMM),
-      [core, timed_out, robot, url, timeout_ms, handler = std::move(handler)](
-          const boost::system::error_code& e) {
+      [core, timed_out, robot, url, timeout_ms,
+       handler = std::move(handler)](const boost::system::error_code& e) {
         core->timer.cancel();
         if (*timed_out) {
-          return handler(make_error(ErrorKind::timeout,
-                                    "robot " + robot + " (" + url + "): no RFCOMM connection within " +
-                                        std::to_string(static_cast<long>(timeout_ms)) +
-                                        " ms (robot off, out of range, or not waiting?)"));
+          return handler(
+              make_error(ErrorKind::timeout, "robot " + robot + " (" + url +
+                                                 "): no RFCOMM connection within " +
+                                                 std::to_string(static_cast<long>(timeout_ms)) +
+                                                 " ms (robot off, out of range, or not waiting?)"));
         }
         if (e) return handler(rfcomm_error(robot, url, "connect", e.value()));
         handler(ok_status());
@@ -91,26 +107,47 @@ Error rfcomm_error(std::string_view robot, std::string_view url, const char* op,
   switch (e) {
     case EAFNOSUPPORT:
     case EPROTONOSUPPORT:
-      cause = "Bluetooth is not available on this machine (the kernel has no AF_BLUETOOTH/RFCOMM "
-              "support; load the bluetooth and rfcomm modules or use tcp:// with a fake NXT)";
+      cause =
+          "Bluetooth is not available on this machine (the kernel has no AF_BLUETOOTH/RFCOMM "
+          "support; load the bluetooth and rfcomm modules or use tcp:// with a fake NXT)";
       break;
     case ENODEV:
-    case ENETDOWN: cause = "no Bluetooth adapter is up (bluetoothctl power on)"; break;
+    case ENETDOWN:
+      cause = "no Bluetooth adapter is up (bluetoothctl power on)";
+      break;
     case EHOSTDOWN:
-    case EHOSTUNREACH: cause = "robot not reachable: switched off, out of range, or not paired"; break;
+    case EHOSTUNREACH:
+      cause = "robot not reachable: switched off, out of range, or not paired";
+      break;
     case ECONNREFUSED:
-      cause = "the robot refused: is its program running and waiting for a connection on this "
-              "channel?";
+      cause =
+          "the robot refused: is its program running and waiting for a connection on this "
+          "channel?";
       break;
     case EACCES:
-    case EPERM: cause = "permission denied: pair the robot first (bluetoothctl, PIN 1234)"; break;
-    case EBUSY: cause = "the robot or adapter is busy (another connection open?)"; break;
-    case ETIMEDOUT: cause = "timed out"; kind = ErrorKind::timeout; break;
+    case EPERM:
+      cause = "permission denied: pair the robot first (bluetoothctl, PIN 1234)";
+      break;
+    case EBUSY:
+      cause = "the robot or adapter is busy (another connection open?)";
+      break;
+    case ETIMEDOUT:
+      cause = "timed out";
+      kind = ErrorKind::timeout;
+      break;
     case ECONNRESET:
     case EPIPE:
-    case ENOTCONN: cause = "link lost"; kind = ErrorKind::io; break;
-    case ECANCELED: cause = "cancelled"; kind = ErrorKind::closed; break;
-    default: cause = std::strerror(e); break;
+    case ENOTCONN:
+      cause = "link lost";
+      kind = ErrorKind::io;
+      break;
+    case ECANCELED:
+      cause = "cancelled";
+      kind = ErrorKind::closed;
+      break;
+    default:
+      cause = std::strerror(e);
+      break;
   }
   return make_error(kind, "robot " + std::string(robot) + " (" + std::string(url) + "): " + op +
                               ": " + cause + " (" + errno_name(e) + ")");

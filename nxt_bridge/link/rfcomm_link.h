@@ -3,13 +3,14 @@
 // error naming the robot (EAFNOSUPPORT), never a crash. Include from .cpp files only.
 #pragma once
 
+#include <teamd/clock.h>
+
 #include <boost/asio/any_io_executor.hpp>
 #include <memory>
 #include <string>
 
 #include "link/link_address.h"
 #include "link/robot_link.h"
-#include <teamd/clock.h>
 
 namespace teamd::nxt {
 

@@ -3,6 +3,8 @@
 // it pulls in Asio. Not thread-safe; runs on the socket's executor.
 #pragma once
 
+#include <teamd/clock.h>
+
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/buffer.hpp>
 #include <boost/asio/error.hpp>
@@ -14,7 +16,6 @@
 #include <memory>
 
 #include "link/robot_link.h"
-#include <teamd/clock.h>
 
 namespace teamd::nxt::detail {
 
@@ -35,17 +36,17 @@ class SocketCore : public std::enable_shared_from_this<SocketCore<Socket>> {
 
   void read_some(std::span<std::uint8_t> buffer, RobotLink::ReadHandler handler) {
     if (closed) return post_error(std::move(handler), closed_error());
-    socket.async_read_some(boost::asio::buffer(buffer.data(), buffer.size()),
-                           [self = this->shared_from_this(), handler = std::move(handler)](
-                               const boost::system::error_code& ec, std::size_t n) {
-                             if (!ec) return handler(n);
-                             if (self->closed) return handler(self->closed_error());
-                             if (ec == boost::asio::error::eof) {
-                               return handler(make_error(ErrorKind::end_of_stream,
-                                                         "the robot closed the connection"));
-                             }
-                             handler(self->map("read", ec));
-                           });
+    socket.async_read_some(
+        boost::asio::buffer(buffer.data(), buffer.size()),
+        [self = this->shared_from_this(), handler = std::move(handler)](
+            const boost::system::error_code& ec, std::size_t n) {
+          if (!ec) return handler(n);
+          if (self->closed) return handler(self->closed_error());
+          if (ec == boost::asio::error::eof) {
+            return handler(make_error(ErrorKind::end_of_stream, "the robot closed the connection"));
+          }
+          handler(self->map("read", ec));
+        });
   }
 
   void write(std::vector<std::uint8_t> bytes, RobotLink::WriteHandler handler) {
@@ -63,9 +64,9 @@ class SocketCore : public std::enable_shared_from_this<SocketCore<Socket>> {
     Error e = map("write", boost::asio::error::no_buffer_space);
     const auto at = e.message.find("write: ");
     e.kind = ErrorKind::write_backlog;
-    e.message = e.message.substr(0, at == std::string::npos ? 0 : at) + "write queue full: " +
-                std::to_string(queued_bytes_) + " bytes waiting and " + std::to_string(more) +
-                " more, limit " + std::to_string(max_queued_write_bytes) +
+    e.message = e.message.substr(0, at == std::string::npos ? 0 : at) +
+                "write queue full: " + std::to_string(queued_bytes_) + " bytes waiting and " +
+                std::to_string(more) + " more, limit " + std::to_string(max_queued_write_bytes) +
                 " (the robot reads nothing)";
     return e;
   }
@@ -162,7 +163,9 @@ class SocketLink final : public RobotLink {
   ~SocketLink() override { core_->abort(); }
 
   void async_connect(double timeout_ms, ConnectHandler handler) override {
-    if (!connector_) return core_->post_error(std::move(handler), make_error(ErrorKind::unsupported, "already connected"));
+    if (!connector_)
+      return core_->post_error(std::move(handler),
+                               make_error(ErrorKind::unsupported, "already connected"));
     connector_(core_, timeout_ms, std::move(handler));
   }
   void async_read_some(std::span<std::uint8_t> buffer, ReadHandler handler) override {

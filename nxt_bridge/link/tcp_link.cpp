@@ -32,8 +32,9 @@ void connect(std::shared_ptr<TcpCore> core, std::string host, std::string port, 
     core->socket.close(ignored);
   });
   auto fail_timeout = [robot, url, timeout_ms]() {
-    return make_error(ErrorKind::timeout, "robot " + robot + " (" + url + "): no connection within " +
-                                              std::to_string(static_cast<long>(timeout_ms)) + " ms");
+    return make_error(ErrorKind::timeout,
+                      "robot " + robot + " (" + url + "): no connection within " +
+                          std::to_string(static_cast<long>(timeout_ms)) + " ms");
   };
   resolver->async_resolve(
       host, port,
@@ -70,8 +71,9 @@ class TcpListener final : public LinkListener {
       boost::system::error_code ignored;
       socket.set_option(tcp::no_delay(true), ignored);
       auto peer = socket.remote_endpoint(ignored);
-      handler(adopt_tcp_socket(std::move(socket), clock,
-                               "tcp://" + peer.address().to_string() + ":" + std::to_string(peer.port())));
+      handler(adopt_tcp_socket(
+          std::move(socket), clock,
+          "tcp://" + peer.address().to_string() + ":" + std::to_string(peer.port())));
     });
   }
   std::string url() const override { return "tcp://" + host_ + ":" + std::to_string(port_()); }
@@ -117,8 +119,8 @@ Error tcp_error(std::string_view robot, std::string_view url, const char* op,
       kind = ErrorKind::connect_failed;
     }
   }
-  return make_error(kind, "robot " + std::string(robot) + " (" + std::string(url) + "): " + op +
-                              ": " + cause);
+  return make_error(
+      kind, "robot " + std::string(robot) + " (" + std::string(url) + "): " + op + ": " + cause);
 }
 
 std::unique_ptr<RobotLink> make_tcp_link(const asio::any_io_executor& executor, const Clock& clock,
@@ -135,7 +137,8 @@ std::unique_ptr<RobotLink> make_tcp_link(const asio::any_io_executor& executor, 
 std::unique_ptr<RobotLink> adopt_tcp_socket(tcp::socket socket, const Clock& clock,
                                             std::string url) {
   auto core = std::make_shared<TcpCore>(std::move(socket), clock, mapper("(peer)", url));
-  return std::make_unique<detail::SocketLink<tcp::socket>>(std::move(core), std::move(url), nullptr);
+  return std::make_unique<detail::SocketLink<tcp::socket>>(std::move(core), std::move(url),
+                                                           nullptr);
 }
 
 Result<std::unique_ptr<LinkListener>> make_tcp_listener(const asio::any_io_executor& executor,
@@ -143,7 +146,8 @@ Result<std::unique_ptr<LinkListener>> make_tcp_listener(const asio::any_io_execu
                                                         const LinkAddress& address) {
   boost::system::error_code ec;
   auto ip = asio::ip::make_address(address.host, ec);
-  if (ec) return make_error(ErrorKind::bad_address, "listen address must be numeric: " + address.host);
+  if (ec)
+    return make_error(ErrorKind::bad_address, "listen address must be numeric: " + address.host);
   tcp::acceptor acceptor(executor);
   const tcp::endpoint ep(ip, address.port);
   acceptor.open(ep.protocol(), ec);

@@ -2,6 +2,8 @@
 // a listener (the fake NXT's side). Pulls in Asio's TCP: include from .cpp files only.
 #pragma once
 
+#include <teamd/clock.h>
+
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <memory>
@@ -9,7 +11,6 @@
 
 #include "link/link_address.h"
 #include "link/robot_link.h"
-#include <teamd/clock.h>
 
 namespace teamd::nxt {
 
@@ -22,12 +23,11 @@ std::unique_ptr<RobotLink> make_tcp_link(const boost::asio::any_io_executor& exe
                                          std::string robot);
 
 // An accepted socket as a connected link.
-std::unique_ptr<RobotLink> adopt_tcp_socket(boost::asio::ip::tcp::socket socket,
-                                            const Clock& clock, std::string url);
+std::unique_ptr<RobotLink> adopt_tcp_socket(boost::asio::ip::tcp::socket socket, const Clock& clock,
+                                            std::string url);
 
 // Listens on address.host:address.port (port 0 picks one; url() tells which).
 Result<std::unique_ptr<LinkListener>> make_tcp_listener(
-    const boost::asio::any_io_executor& executor, const Clock& clock,
-    const LinkAddress& address);
+    const boost::asio::any_io_executor& executor, const Clock& clock, const LinkAddress& address);
 
 }  // namespace teamd::nxt

@@ -12,8 +12,8 @@ namespace teamd::nxt {
 using CommandId = std::uint32_t;
 
 enum class CommandKind : std::uint8_t {
-  go_to,         // drive to (x, y) cm
-  stop,          // stop now; queued motion commands fail with "stopped"
+  go_to,  // drive to (x, y) cm
+  stop,   // stop now; queued motion commands fail with "stopped"
   beep,
   attend,        // stay and attend for `ms` mission milliseconds
   start_search,  // rescuer: run the search tour
@@ -24,10 +24,10 @@ std::string_view command_kind_name(CommandKind kind);
 
 struct Command {
   CommandKind kind = CommandKind::beep;
-  double x = 0, y = 0;    // go_to
-  std::int64_t ms = 0;    // attend
-  int key = 0;            // remove_sheet; go_to: the patient number a legacy doctor is sent
-  std::string colour;     // go_to: the colour field of a legacy doctor target (default "Red")
+  double x = 0, y = 0;  // go_to
+  std::int64_t ms = 0;  // attend
+  int key = 0;          // remove_sheet; go_to: the patient number a legacy doctor is sent
+  std::string colour;   // go_to: the colour field of a legacy doctor target (default "Red")
 
   static Command go_to(double x, double y, int key = 0, std::string colour = {}) {
     Command c{CommandKind::go_to, x, y, 0, key, std::move(colour)};
@@ -42,8 +42,14 @@ struct Command {
 };
 
 // Heartbeat, both directions.
-struct Ping { std::uint32_t n = 0; bool operator==(const Ping&) const = default; };
-struct Pong { std::uint32_t n = 0; bool operator==(const Pong&) const = default; };
+struct Ping {
+  std::uint32_t n = 0;
+  bool operator==(const Ping&) const = default;
+};
+struct Pong {
+  std::uint32_t n = 0;
+  bool operator==(const Pong&) const = default;
+};
 
 // PC -> robot.
 struct PcHello {
@@ -69,8 +75,14 @@ struct Hello {
   std::uint32_t boot = 0;  // changes when the robot program restarts (its id memory is gone)
   bool operator==(const Hello&) const = default;
 };
-struct Ack { CommandId id = 0; bool operator==(const Ack&) const = default; };
-struct Done { CommandId id = 0; bool operator==(const Done&) const = default; };
+struct Ack {
+  CommandId id = 0;
+  bool operator==(const Ack&) const = default;
+};
+struct Done {
+  CommandId id = 0;
+  bool operator==(const Done&) const = default;
+};
 struct Fail {
   CommandId id = 0;
   std::string reason;
@@ -82,13 +94,31 @@ struct Found {
   std::string colour;  // LeJOS colour name: Red, Navy, Green, ...
   bool operator==(const Found&) const = default;
 };
-struct Pose { double x = 0, y = 0, heading = 0; bool operator==(const Pose&) const = default; };
-struct Obstacle { double distance_cm = 0; bool operator==(const Obstacle&) const = default; };
-struct Bump { bool operator==(const Bump&) const = default; };
-struct Battery { int millivolts = 0; bool operator==(const Battery&) const = default; };
-struct SearchEnd { bool operator==(const SearchEnd&) const = default; };
-struct RobotError { std::string text; bool operator==(const RobotError&) const = default; };
-struct LegacyDone { bool operator==(const LegacyDone&) const = default; };  // `done`, no id
+struct Pose {
+  double x = 0, y = 0, heading = 0;
+  bool operator==(const Pose&) const = default;
+};
+struct Obstacle {
+  double distance_cm = 0;
+  bool operator==(const Obstacle&) const = default;
+};
+struct Bump {
+  bool operator==(const Bump&) const = default;
+};
+struct Battery {
+  int millivolts = 0;
+  bool operator==(const Battery&) const = default;
+};
+struct SearchEnd {
+  bool operator==(const SearchEnd&) const = default;
+};
+struct RobotError {
+  std::string text;
+  bool operator==(const RobotError&) const = default;
+};
+struct LegacyDone {
+  bool operator==(const LegacyDone&) const = default;
+};  // `done`, no id
 
 using RobotMessage = std::variant<Hello, Ack, Done, Fail, Found, Pose, Obstacle, Bump, Battery,
                                   SearchEnd, Ping, Pong, RobotError, LegacyDone>;

@@ -23,6 +23,8 @@ inline std::optional<RobotRole> parse_role(std::string_view name) {
   if (name == "doctor") return RobotRole::doctor;
   return std::nullopt;
 }
-inline std::string_view role_name(RobotRole r) { return r == RobotRole::rescuer ? "rescuer" : "doctor"; }
+inline std::string_view role_name(RobotRole r) {
+  return r == RobotRole::rescuer ? "rescuer" : "doctor";
+}
 
 }  // namespace teamd::nxt

@@ -23,21 +23,26 @@ bool printable(std::string_view t) {
   return true;
 }
 
-std::string verb_of(std::string_view text) {
-  return std::string(text.substr(0, text.find(' ')));
-}
+std::string verb_of(std::string_view text) { return std::string(text.substr(0, text.find(' '))); }
 
 std::string format_command(const PcCommand& c) {
   std::string out = "CMD " + std::to_string(c.id) + " ";
   const Command& k = c.command;
   switch (k.kind) {
-    case CommandKind::go_to: return out + "GOTO " + format_decimal(k.x) + " " + format_decimal(k.y);
-    case CommandKind::stop: return out + "STOP";
-    case CommandKind::beep: return out + "BEEP";
-    case CommandKind::attend: return out + "ATTEND " + std::to_string(k.ms);
-    case CommandKind::start_search: return out + "SEARCH_START";
-    case CommandKind::stop_search: return out + "SEARCH_STOP";
-    case CommandKind::remove_sheet: return out + "REMOVE " + std::to_string(k.key);
+    case CommandKind::go_to:
+      return out + "GOTO " + format_decimal(k.x) + " " + format_decimal(k.y);
+    case CommandKind::stop:
+      return out + "STOP";
+    case CommandKind::beep:
+      return out + "BEEP";
+    case CommandKind::attend:
+      return out + "ATTEND " + std::to_string(k.ms);
+    case CommandKind::start_search:
+      return out + "SEARCH_START";
+    case CommandKind::stop_search:
+      return out + "SEARCH_STOP";
+    case CommandKind::remove_sheet:
+      return out + "REMOVE " + std::to_string(k.key);
   }
   return out;
 }
@@ -88,7 +93,8 @@ Result<T> parse_counter(std::string_view text, const std::vector<std::string_vie
 }  // namespace
 
 std::string format_pc_message(const PcMessage& m) {
-  if (auto* h = std::get_if<PcHello>(&m)) return "HELLO " + h->session + " " + std::to_string(h->version);
+  if (auto* h = std::get_if<PcHello>(&m))
+    return "HELLO " + h->session + " " + std::to_string(h->version);
   if (auto* c = std::get_if<PcCommand>(&m)) return format_command(*c);
   if (auto* p = std::get_if<Ping>(&m)) return "PING " + std::to_string(p->n);
   if (std::holds_alternative<PcHalt>(m)) return "HALT";
@@ -152,7 +158,9 @@ std::string format_robot_message(const RobotMessage& m) {
       return "OBSTACLE " + format_decimal(o.distance_cm);
     }
     std::string operator()(const Bump&) const { return "BUMP"; }
-    std::string operator()(const Battery& b) const { return "BATTERY " + std::to_string(b.millivolts); }
+    std::string operator()(const Battery& b) const {
+      return "BATTERY " + std::to_string(b.millivolts);
+    }
     std::string operator()(const SearchEnd&) const { return "SEARCH_END"; }
     std::string operator()(const Ping& p) const { return "PING " + std::to_string(p.n); }
     std::string operator()(const Pong& p) const { return "PONG " + std::to_string(p.n); }

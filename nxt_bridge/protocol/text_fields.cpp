@@ -12,15 +12,27 @@ namespace teamd::nxt {
 std::optional<double> parse_decimal(std::string_view t) {
   std::size_t i = 0;
   bool negative = false;
-  if (i < t.size() && t[i] == '-') { negative = true; ++i; }
+  if (i < t.size() && t[i] == '-') {
+    negative = true;
+    ++i;
+  }
   std::size_t int_digits = 0, frac_digits = 0;
   double value = 0;
-  while (i < t.size() && t[i] >= '0' && t[i] <= '9') { value = value * 10 + (t[i] - '0'); ++i; ++int_digits; }
+  while (i < t.size() && t[i] >= '0' && t[i] <= '9') {
+    value = value * 10 + (t[i] - '0');
+    ++i;
+    ++int_digits;
+  }
   if (int_digits == 0 || int_digits > 7) return std::nullopt;
   if (i < t.size() && t[i] == '.') {
     ++i;
     double scale = 0.1;
-    while (i < t.size() && t[i] >= '0' && t[i] <= '9') { value += (t[i] - '0') * scale; scale /= 10; ++i; ++frac_digits; }
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') {
+      value += (t[i] - '0') * scale;
+      scale /= 10;
+      ++i;
+      ++frac_digits;
+    }
     if (frac_digits == 0 || frac_digits > 6) return std::nullopt;
   }
   if (i != t.size()) return std::nullopt;
@@ -78,7 +90,7 @@ Error malformed_message(std::string_view text, std::string why) {
 
 bool is_lejos_colour(std::string_view name) {
   static constexpr std::array<std::string_view, 13> names = {
-      "Red",   "Green", "Blue", "Yellow", "Navy",      "Orange",   "White",
+      "Red",   "Green", "Blue", "Yellow",     "Navy",      "Orange", "White",
       "Black", "Pink",  "Gray", "Light gray", "Dark Gray", "Cyan"};
   for (auto n : names) {
     if (n == name) return true;
@@ -88,13 +100,20 @@ bool is_lejos_colour(std::string_view name) {
 
 std::string_view command_kind_name(CommandKind kind) {
   switch (kind) {
-    case CommandKind::go_to: return "goto";
-    case CommandKind::stop: return "stop";
-    case CommandKind::beep: return "beep";
-    case CommandKind::attend: return "attend";
-    case CommandKind::start_search: return "start_search";
-    case CommandKind::stop_search: return "stop_search";
-    case CommandKind::remove_sheet: return "remove_sheet";
+    case CommandKind::go_to:
+      return "goto";
+    case CommandKind::stop:
+      return "stop";
+    case CommandKind::beep:
+      return "beep";
+    case CommandKind::attend:
+      return "attend";
+    case CommandKind::start_search:
+      return "start_search";
+    case CommandKind::stop_search:
+      return "stop_search";
+    case CommandKind::remove_sheet:
+      return "remove_sheet";
   }
   return "unknown";
 }

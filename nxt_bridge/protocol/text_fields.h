@@ -15,8 +15,7 @@ namespace teamd::nxt {
 // -?[0-9]{1,7}(\.[0-9]{1,6})? ; nothing else (no '+', exponent, spaces, "nan").
 std::optional<double> parse_decimal(std::string_view text);
 // [0-9]{1,10} and <= max.
-std::optional<std::uint64_t> parse_unsigned(std::string_view text,
-                                            std::uint64_t max = 0xFFFFFFFFu);
+std::optional<std::uint64_t> parse_unsigned(std::string_view text, std::uint64_t max = 0xFFFFFFFFu);
 // Integral values print as integers ("20"), others with one decimal ("25.5").
 std::string format_decimal(double value);
 

@@ -31,7 +31,8 @@ class OutboundQueue {
     CommandId id;
     Command command;
   };
-  std::vector<ToSend> take_sendable(const std::function<std::size_t(CommandId, const Command&)>& wire_bytes);
+  std::vector<ToSend> take_sendable(
+      const std::function<std::size_t(CommandId, const Command&)>& wire_bytes);
 
   void on_ack(CommandId id);
   // Completes `id`; the caller runs the returned outcome's handler. nullopt: unknown id (a
@@ -62,7 +63,7 @@ class OutboundQueue {
     bool acked_on_link = false;  // acknowledged on the current link
     bool ever_sent = false;
     bool ever_acked = false;
-    std::size_t bytes = 0;       // counted in in_flight_ while sent and not acked
+    std::size_t bytes = 0;  // counted in in_flight_ while sent and not acked
   };
   void release(Entry& e);
 

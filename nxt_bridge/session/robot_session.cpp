@@ -28,10 +28,14 @@ namespace asio = boost::asio;
 
 const char* link_state_name(LinkState s) {
   switch (s) {
-    case LinkState::connected: return "connected";
-    case LinkState::disconnected: return "disconnected";
-    case LinkState::connect_failed: return "connect_failed";
-    case LinkState::gave_up: return "gave_up";
+    case LinkState::connected:
+      return "connected";
+    case LinkState::disconnected:
+      return "disconnected";
+    case LinkState::connect_failed:
+      return "connect_failed";
+    case LinkState::gave_up:
+      return "gave_up";
   }
   return "unknown";
 }
@@ -39,14 +43,18 @@ const char* link_state_name(LinkState s) {
 class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
  public:
   Impl(asio::io_context& io, const Clock& clock, SessionOptions options)
-      : strand_(asio::make_strand(io)), clock_(clock), o_(std::move(options)),
+      : strand_(asio::make_strand(io)),
+        clock_(clock),
+        o_(std::move(options)),
         queue_(o_.profile == ProfileKind::legacy ? std::numeric_limits<std::size_t>::max()
                                                  : o_.max_in_flight_bytes),
-        retry_timer_(strand_), heartbeat_timer_(strand_),
+        retry_timer_(strand_),
+        heartbeat_timer_(strand_),
         rng_(o_.seed ? o_.seed : std::random_device{}()) {
     queue_.keep_sent_across_links(o_.profile == ProfileKind::legacy);
     char token[17];
-    std::snprintf(token, sizeof token, "%08x", static_cast<unsigned>(std::random_device{}() ^ rng_()));
+    std::snprintf(token, sizeof token, "%08x",
+                  static_cast<unsigned>(std::random_device{}() ^ rng_()));
     token_ = token;
   }
 
@@ -55,10 +63,11 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
     asio::post(strand_, [self = shared_from_this()] {
       if (self->phase_ != Phase::idle) return;
       if (self->o_.profile == ProfileKind::legacy) {
-        spdlog::info("nxt {}: legacy profile: the robot has no command ids (a 'done' completes the "
-                     "oldest outstanding goto; attend and start_search complete at once), no "
-                     "heartbeat (a dead link shows only as a socket error), no pose reports",
-                     self->o_.name);
+        spdlog::info(
+            "nxt {}: legacy profile: the robot has no command ids (a 'done' completes the "
+            "oldest outstanding goto; attend and start_search complete at once), no "
+            "heartbeat (a dead link shows only as a socket error), no pose reports",
+            self->o_.name);
       }
       self->connect();
     });
@@ -211,7 +220,8 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
   void schedule_retry() {
     phase_ = Phase::waiting;
     // LeJOS wants no instant reconnect: even after a clean drop wait the initial backoff.
-    const double exp = std::pow(2.0, static_cast<double>(std::min<std::size_t>(failures_ ? failures_ - 1 : 0, 20)));
+    const double exp = std::pow(
+        2.0, static_cast<double>(std::min<std::size_t>(failures_ ? failures_ - 1 : 0, 20)));
     double delay = std::min(o_.backoff_max_ms, o_.backoff_initial_ms * exp);
     delay *= 1.0 + o_.backoff_jitter * std::uniform_real_distribution<double>(-1, 1)(rng_);
     retry_timer_.expires_after(clock_.real_duration(delay));
@@ -262,7 +272,8 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
         if (gen != self->gen_) return;  // the message reset the link
       }
       if (!st) return self->bad_input(st.error());
-      if (self->decoder_.end_of_stream()) return self->link_lost("the robot ended the stream (00 00)");
+      if (self->decoder_.end_of_stream())
+        return self->link_lost("the robot ended the stream (00 00)");
       self->read_loop();
     });
   }
@@ -327,7 +338,9 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
     spdlog::warn("nxt {}: 'done' with no goto outstanding (ignored)", o_.name);
   }
   template <class Event>
-  void handle(const Event& e) { emit_event(e); }
+  void handle(const Event& e) {
+    emit_event(e);
+  }
 
   void finish(CommandId id, bool ok, const std::string& reason) {
     if (auto c = queue_.complete(id, ok, reason)) {
@@ -372,8 +385,9 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
         // The 2012 doctor attends on arrival by itself; the rescuer tours once switched on.
         return finish(id, true, "");
       default:
-        return finish(id, false, std::string("not supported by legacy robots: ") +
-                                     std::string(command_kind_name(c.kind)));
+        return finish(id, false,
+                      std::string("not supported by legacy robots: ") +
+                          std::string(command_kind_name(c.kind)));
     }
   }
 
@@ -395,22 +409,25 @@ class RobotSession::Impl : public std::enable_shared_from_this<Impl> {
 
   void heartbeat() {
     heartbeat_timer_.expires_after(clock_.real_duration(o_.heartbeat_interval_ms));
-    heartbeat_timer_.async_wait([self = shared_from_this(), gen = gen_](const boost::system::error_code& ec) {
-      if (ec || gen != self->gen_) return;
-      const double silent = self->clock_.now_ms() - self->last_rx_ms_;
-      if (silent > self->o_.heartbeat_timeout_ms) {
-        if (self->phase_ == Phase::handshaking) {
-          return self->link_lost("no HELLO from the robot within " +
-                                 std::to_string(static_cast<long>(silent)) +
-                                 " ms (a 2012 robot? use the legacy profile)", true);
-        }
-        return self->link_lost("heartbeat timeout: nothing from the robot for " +
-                               std::to_string(static_cast<long>(silent)) + " ms", true);
-      }
-      self->ping_sent_ms_ = self->clock_.now_ms();
-      self->send_text(format_pc_message(Ping{++self->ping_n_}));
-      if (gen == self->gen_) self->heartbeat();
-    });
+    heartbeat_timer_.async_wait(
+        [self = shared_from_this(), gen = gen_](const boost::system::error_code& ec) {
+          if (ec || gen != self->gen_) return;
+          const double silent = self->clock_.now_ms() - self->last_rx_ms_;
+          if (silent > self->o_.heartbeat_timeout_ms) {
+            if (self->phase_ == Phase::handshaking) {
+              return self->link_lost("no HELLO from the robot within " +
+                                         std::to_string(static_cast<long>(silent)) +
+                                         " ms (a 2012 robot? use the legacy profile)",
+                                     true);
+            }
+            return self->link_lost("heartbeat timeout: nothing from the robot for " +
+                                       std::to_string(static_cast<long>(silent)) + " ms",
+                                   true);
+          }
+          self->ping_sent_ms_ = self->clock_.now_ms();
+          self->send_text(format_pc_message(Ping{++self->ping_n_}));
+          if (gen == self->gen_) self->heartbeat();
+        });
   }
 
   // --- callbacks ---------------------------------------------------------------------------

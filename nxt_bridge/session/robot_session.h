@@ -11,10 +11,11 @@
 // session only after stop()'s callback ran or once the io_context no longer runs.
 #pragma once
 
+#include <teamd/clock.h>
+
 #include <functional>
 #include <memory>
 
-#include <teamd/clock.h>
 #include "session/session_types.h"
 
 namespace boost::asio {
@@ -27,8 +28,8 @@ struct SessionStats {
   std::size_t connects = 0, disconnects = 0, failed_attempts = 0, bad_inputs = 0;
   std::size_t commands_sent = 0, resends = 0, outstanding = 0;
   std::size_t frames_received = 0, frames_sent = 0;  // LeJOS packets, whole messages
-  std::size_t commands_acked = 0;  // ACKs received (teamd profile)
-  double heartbeat_rtt_ms = -1;    // the last PING's round trip, mission ms; -1: none yet
+  std::size_t commands_acked = 0;                    // ACKs received (teamd profile)
+  double heartbeat_rtt_ms = -1;  // the last PING's round trip, mission ms; -1: none yet
   bool connected = false;
 };
 

@@ -15,17 +15,17 @@
 namespace teamd::nxt {
 
 struct SessionOptions {
-  std::string name;   // robot name in logs and callbacks, e.g. "Rescuer"
-  std::string url;    // bt://..., tcp://..., mem://...
+  std::string name;  // robot name in logs and callbacks, e.g. "Rescuer"
+  std::string url;   // bt://..., tcp://..., mem://...
   ProfileKind profile = ProfileKind::teamd;
   // All times are mission milliseconds (teamd::Clock): they scale with --speed.
   double connect_timeout_ms = 5000;
-  double backoff_initial_ms = 250;   // first retry; doubles per failure
+  double backoff_initial_ms = 250;  // first retry; doubles per failure
   double backoff_max_ms = 8000;
-  double backoff_jitter = 0.25;      // +-25 % so robots do not retry in lockstep
-  double heartbeat_interval_ms = 1000;  // teamd: PING period
-  double heartbeat_timeout_ms = 4000;   // teamd: nothing heard for this long = dead link
-  double close_linger_ms = 200;         // polite close: wait after sending 00 00
+  double backoff_jitter = 0.25;           // +-25 % so robots do not retry in lockstep
+  double heartbeat_interval_ms = 1000;    // teamd: PING period
+  double heartbeat_timeout_ms = 4000;     // teamd: nothing heard for this long = dead link
+  double close_linger_ms = 200;           // polite close: wait after sending 00 00
   std::size_t max_in_flight_bytes = 200;  // unacknowledged command bytes (robot buffer: 256)
   std::size_t max_connect_attempts = 0;   // consecutive failures before giving up; 0 = never
   std::uint64_t seed = 0;                 // jitter and the session token; 0 = from the clock

@@ -7,6 +7,7 @@
 // SIGTERM, then writes the SVG and prints one report line (what the robot did and what the
 // faults did: "fake-nxt NAME report: ..."), which the soak test checks.
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <boost/asio/io_context.hpp>
@@ -14,9 +15,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
-#include <unistd.h>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "fake/fake_nxt.h"
@@ -34,7 +34,8 @@ std::string keys(const std::vector<int>& ks) {
   std::string out = "[";
   for (std::size_t i = 0; i < ks.size(); ++i) {
     if (i) out += ',';
-    out += std::to_string(ks[i]);  // not `"," + to_string()`: gcc 12's -Wrestrict false positive in Release
+    out += std::to_string(
+        ks[i]);  // not `"," + to_string()`: gcc 12's -Wrestrict false positive in Release
   }
   return out + "]";
 }
@@ -46,10 +47,11 @@ std::string report_line(const teamd::nxt::FakeNxt& fake) {
   std::size_t twice = 0;
   for (const auto& [id, n] : s.executions) twice += n > 1 ? 1 : 0;
   std::ostringstream out;
-  out << "fake-nxt " << fake.name() << " report: commands=" << s.executions.size() << " executed_twice=" << twice
-      << " messages_sent=" << s.messages_sent << " messages_received=" << s.messages_received
-      << " connections=" << s.connections << " fault_drops=" << s.links_dropped_by_faults
-      << " corrupted_frames=" << s.frames_corrupted << " reports_repeated=" << s.reports_repeated << " halts=" << s.halts
+  out << "fake-nxt " << fake.name() << " report: commands=" << s.executions.size()
+      << " executed_twice=" << twice << " messages_sent=" << s.messages_sent
+      << " messages_received=" << s.messages_received << " connections=" << s.connections
+      << " fault_drops=" << s.links_dropped_by_faults << " corrupted_frames=" << s.frames_corrupted
+      << " reports_repeated=" << s.reports_repeated << " halts=" << s.halts
       << " reported=" << keys(s.reported_keys) << " removed=" << keys(s.removed_keys);
   return out.str();
 }
@@ -62,27 +64,44 @@ int main(int argc, char** argv) {
   FakeOptions options;
   bool verbose = false;
   CLI::App app(
-      "fake-nxt simulates a LEGO NXT running teamd's LeJOS robot program (a rescuer or a doctor on a table of "
+      "fake-nxt simulates a LEGO NXT running teamd's LeJOS robot program (a rescuer or a doctor on "
+      "a table of "
       "coloured sheets) on a TCP port, for teamd's NXT bridge, its tests and people.",
       "fake-nxt");
   app.set_version_flag("--version", std::string("fake-nxt (teamd) ") + TEAMD_VERSION);
   app.footer(
-      "Prints `listening on tcp://IP:PORT` first (port 0 picks one) and runs until SIGINT or SIGTERM; then writes "
-      "the SVG and prints one line, `fake-nxt NAME report: ...`, of what the robot did and what the faults did.");
+      "Prints `listening on tcp://IP:PORT` first (port 0 picks one) and runs until SIGINT or "
+      "SIGTERM; then writes "
+      "the SVG and prints one line, `fake-nxt NAME report: ...`, of what the robot did and what "
+      "the faults did.");
   app.get_formatter()->column_width(26);
-  app.add_option("--listen", listen, "where to listen: tcp://IP:PORT")->type_name("URL")->required();
-  app.add_option("--robot", robot, "the robot's program: rescuer or doctor")->type_name("ROLE")->required();
-  app.add_option("--name", options.name, "the robot's name (the .mas2j's nxt_name)")->type_name("NAME")->required();
-  app.add_option("--profile", profile, "the wire and strings: teamd (default) or legacy (the 2012 system's)")
+  app.add_option("--listen", listen, "where to listen: tcp://IP:PORT")
+      ->type_name("URL")
+      ->required();
+  app.add_option("--robot", robot, "the robot's program: rescuer or doctor")
+      ->type_name("ROLE")
+      ->required();
+  app.add_option("--name", options.name, "the robot's name (the .mas2j's nxt_name)")
+      ->type_name("NAME")
+      ->required();
+  app.add_option("--profile", profile,
+                 "the wire and strings: teamd (default) or legacy (the 2012 system's)")
       ->type_name("PROFILE");
   app.add_option("--arena", arena, "the table (default: the rescue arena)")->type_name("FILE");
   app.add_option("--seed", seed, "the world's and the faults' random seed")->type_name("N");
   app.add_option("--speed", speed_text, "time runs X times faster than real time")->type_name("X");
-  app.add_option("--faults", faults, "link and robot faults, e.g. drop_prob=0.01,split=7 (docs/robots.md)")
+  app.add_option("--faults", faults,
+                 "link and robot faults, e.g. drop_prob=0.01,split=7 (docs/robots.md)")
       ->type_name("SPEC");
-  app.add_option("--svg", svg_path, "write the table with the robot's track here at the end")->type_name("FILE");
-  app.add_option("--start", start, "the robot's start pose: x and y in cm, the heading in degrees (0: +x, counter-clockwise)")->type_name("X,Y,H");
-  app.add_option("--boot", boot, "the boot number the robot reports (default: a new one per process)")->type_name("N");
+  app.add_option("--svg", svg_path, "write the table with the robot's track here at the end")
+      ->type_name("FILE");
+  app.add_option(
+         "--start", start,
+         "the robot's start pose: x and y in cm, the heading in degrees (0: +x, counter-clockwise)")
+      ->type_name("X,Y,H");
+  app.add_option("--boot", boot,
+                 "the boot number the robot reports (default: a new one per process)")
+      ->type_name("N");
   app.add_flag("--verbose", verbose, "debug log on stderr");
   try {
     app.parse(argc, argv);
@@ -129,7 +148,8 @@ int main(int argc, char** argv) {
   }
   if (!start.empty()) {
     double x, y, h;
-    if (std::sscanf(start.c_str(), "%lf,%lf,%lf", &x, &y, &h) != 3) return usage("--start takes X,Y,H");
+    if (std::sscanf(start.c_str(), "%lf,%lf,%lf", &x, &y, &h) != 3)
+      return usage("--start takes X,Y,H");
     options.start = RobotPose{x, y, h};
   }
   if (!listen.starts_with("tcp://")) return usage("--listen takes tcp://IP:PORT");
@@ -138,7 +158,8 @@ int main(int argc, char** argv) {
     // A restarted program is a new boot (the bridge then fails what the old one had
     // acknowledged), so the default is not from the seed: same seed, same run, new boot.
     const auto now = std::chrono::system_clock::now().time_since_epoch().count();
-    options.boot = static_cast<std::uint32_t>((static_cast<std::uint64_t>(now) ^ (getpid() * 2654435761u)) % 1000000000u + 1);
+    options.boot = static_cast<std::uint32_t>(
+        (static_cast<std::uint64_t>(now) ^ (getpid() * 2654435761u)) % 1000000000u + 1);
   }
 
   boost::asio::io_context io;

@@ -32,10 +32,20 @@ long next_code_point(std::string_view text, std::size_t& i) {
   int extra;
   long cp;
   long min;
-  if (lead >= 0xC2 && lead <= 0xDF) { extra = 1; cp = lead & 0x1F; min = 0x80; }
-  else if (lead >= 0xE0 && lead <= 0xEF) { extra = 2; cp = lead & 0x0F; min = 0x800; }
-  else if (lead >= 0xF0 && lead <= 0xF4) { extra = 3; cp = lead & 0x07; min = 0x10000; }
-  else return -1;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    extra = 1;
+    cp = lead & 0x1F;
+    min = 0x80;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    extra = 2;
+    cp = lead & 0x0F;
+    min = 0x800;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    extra = 3;
+    cp = lead & 0x07;
+    min = 0x10000;
+  } else
+    return -1;
   if (i + extra >= text.size()) return -1;
   for (int k = 1; k <= extra; ++k) {
     const unsigned char c = b(i + k);
@@ -120,7 +130,10 @@ Status write_utf(std::string_view utf8, std::vector<std::uint8_t>& out) {
   // Fast path: printable ASCII without NUL is its own modified UTF-8 (all teamd messages).
   bool ascii = utf8.size() <= max_utf_bytes;
   for (char c : utf8) {
-    if (c <= 0 || static_cast<unsigned char>(c) >= 0x80) { ascii = false; break; }
+    if (c <= 0 || static_cast<unsigned char>(c) >= 0x80) {
+      ascii = false;
+      break;
+    }
   }
   if (ascii) {
     out.push_back(static_cast<std::uint8_t>(utf8.size() >> 8));
@@ -153,9 +166,16 @@ Result<std::u16string> decode_mutf8_utf16(std::span<const std::uint8_t> body) {
     // Built only on the error paths: this loop is the bridge's hot path.
     const auto at = [i] { return " at byte " + std::to_string(i); };
     if (lead == 0x00) return make_error(ErrorKind::invalid_byte, "raw 00" + at(), here(1));
-    if (lead < 0x80) { out.push_back(lead); ++i; continue; }
-    if (lead < 0xC0) return make_error(ErrorKind::lone_continuation, "continuation byte" + at(), here(1));
-    if (lead >= 0xF0) return make_error(ErrorKind::invalid_byte, "no modified UTF-8 byte starts 1111" + at(), here(1));
+    if (lead < 0x80) {
+      out.push_back(lead);
+      ++i;
+      continue;
+    }
+    if (lead < 0xC0)
+      return make_error(ErrorKind::lone_continuation, "continuation byte" + at(), here(1));
+    if (lead >= 0xF0)
+      return make_error(ErrorKind::invalid_byte, "no modified UTF-8 byte starts 1111" + at(),
+                        here(1));
     const std::size_t len = lead < 0xE0 ? 2 : 3;
     if (i + len > n) return make_error(ErrorKind::truncated, "character cut off" + at(), here(len));
     for (std::size_t k = 1; k < len; ++k) {
@@ -171,7 +191,8 @@ Result<std::u16string> decode_mutf8_utf16(std::span<const std::uint8_t> body) {
         return make_error(ErrorKind::overlong, "overlong 2-byte form" + at(), here(2));
       }
     } else {
-      c = static_cast<char16_t>(((lead & 0x0F) << 12) | ((p[i + 1] & 0x3F) << 6) | (p[i + 2] & 0x3F));
+      c = static_cast<char16_t>(((lead & 0x0F) << 12) | ((p[i + 1] & 0x3F) << 6) |
+                                (p[i + 2] & 0x3F));
       if (c < 0x800) return make_error(ErrorKind::overlong, "overlong 3-byte form" + at(), here(3));
     }
     out.push_back(c);
@@ -185,7 +206,8 @@ Result<std::u16string> decode_mutf8_utf16(std::span<const std::uint8_t> body) {
       ++k;
       continue;
     }
-    return make_error(ErrorKind::invalid_byte, "unpaired surrogate at UTF-16 unit " + std::to_string(k),
+    return make_error(ErrorKind::invalid_byte,
+                      "unpaired surrogate at UTF-16 unit " + std::to_string(k),
                       std::vector<std::uint8_t>(body.begin(), body.end()));
   }
   return out;
@@ -195,14 +217,18 @@ Result<std::string> decode_mutf8(std::span<const std::uint8_t> body) {
   // Fast path: bytes 01..7F are themselves (every teamd and legacy message).
   bool ascii = true;
   for (std::uint8_t b : body) {
-    if (b == 0 || b >= 0x80) { ascii = false; break; }
+    if (b == 0 || b >= 0x80) {
+      ascii = false;
+      break;
+    }
   }
   if (ascii) return std::string(body.begin(), body.end());
   auto units = decode_mutf8_utf16(body);
   if (!units) return units.error();
   auto text = utf16_to_utf8(*units);
-  if (!text) return make_error(ErrorKind::invalid_byte, text.error().message,
-                               std::vector<std::uint8_t>(body.begin(), body.end()));
+  if (!text)
+    return make_error(ErrorKind::invalid_byte, text.error().message,
+                      std::vector<std::uint8_t>(body.begin(), body.end()));
   return text;
 }
 

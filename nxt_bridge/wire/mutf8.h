@@ -33,8 +33,8 @@ Result<std::string> decode_mutf8(std::span<const std::uint8_t> body);
 
 // One readUTF from the front of a byte stream.
 struct ReadUtf {
-  std::string text;       // UTF-8
-  std::size_t consumed;   // length prefix + body
+  std::string text;      // UTF-8
+  std::size_t consumed;  // length prefix + body
 };
 // nullopt: the stream does not yet hold a whole string (wait for more bytes).
 Result<std::optional<ReadUtf>> read_utf(std::span<const std::uint8_t> stream);

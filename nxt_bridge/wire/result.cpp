@@ -5,23 +5,40 @@ namespace teamd::nxt {
 
 const char* error_kind_name(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::truncated: return "truncated";
-    case ErrorKind::overlong: return "overlong";
-    case ErrorKind::invalid_byte: return "invalid_byte";
-    case ErrorKind::lone_continuation: return "lone_continuation";
-    case ErrorKind::too_long: return "too_long";
-    case ErrorKind::invalid_text: return "invalid_text";
-    case ErrorKind::oversize_packet: return "oversize_packet";
-    case ErrorKind::end_of_stream: return "end_of_stream";
-    case ErrorKind::malformed_message: return "malformed_message";
-    case ErrorKind::unknown_message: return "unknown_message";
-    case ErrorKind::unsupported: return "unsupported";
-    case ErrorKind::bad_address: return "bad_address";
-    case ErrorKind::connect_failed: return "connect_failed";
-    case ErrorKind::timeout: return "timeout";
-    case ErrorKind::io: return "io";
-    case ErrorKind::closed: return "closed";
-    case ErrorKind::write_backlog: return "write_backlog";
+    case ErrorKind::truncated:
+      return "truncated";
+    case ErrorKind::overlong:
+      return "overlong";
+    case ErrorKind::invalid_byte:
+      return "invalid_byte";
+    case ErrorKind::lone_continuation:
+      return "lone_continuation";
+    case ErrorKind::too_long:
+      return "too_long";
+    case ErrorKind::invalid_text:
+      return "invalid_text";
+    case ErrorKind::oversize_packet:
+      return "oversize_packet";
+    case ErrorKind::end_of_stream:
+      return "end_of_stream";
+    case ErrorKind::malformed_message:
+      return "malformed_message";
+    case ErrorKind::unknown_message:
+      return "unknown_message";
+    case ErrorKind::unsupported:
+      return "unsupported";
+    case ErrorKind::bad_address:
+      return "bad_address";
+    case ErrorKind::connect_failed:
+      return "connect_failed";
+    case ErrorKind::timeout:
+      return "timeout";
+    case ErrorKind::io:
+      return "io";
+    case ErrorKind::closed:
+      return "closed";
+    case ErrorKind::write_backlog:
+      return "write_backlog";
   }
   return "unknown";
 }

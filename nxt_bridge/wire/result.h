@@ -25,9 +25,9 @@ enum class ErrorKind : std::uint8_t {
   bad_address,        // a robot URL we cannot parse
   connect_failed,
   timeout,
-  io,                 // a socket error after connecting
-  closed,             // the link or session was closed on purpose
-  write_backlog,      // the peer reads nothing: the link's write queue is full
+  io,             // a socket error after connecting
+  closed,         // the link or session was closed on purpose
+  write_backlog,  // the peer reads nothing: the link's write queue is full
 };
 
 const char* error_kind_name(ErrorKind kind);

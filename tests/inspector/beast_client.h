@@ -38,7 +38,8 @@ inline HttpReply http_get(std::uint16_t port, const std::string& target,
   beast::flat_buffer buffer;
   http::response<http::string_body> response;
   http::read(stream, buffer, response);
-  return {static_cast<int>(response.result_int()), response.body(), std::string(response[http::field::content_type])};
+  return {static_cast<int>(response.result_int()), response.body(),
+          std::string(response[http::field::content_type])};
 }
 
 class WsTestClient {
@@ -46,7 +47,8 @@ class WsTestClient {
   // Connects and upgrades; false (with `error`) when the server refuses.
   bool connect(std::uint16_t port, const std::string& target = "/ws") {
     beast::error_code ec;
-    beast::get_lowest_layer(ws_).connect(tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), port), ec);
+    beast::get_lowest_layer(ws_).connect(
+        tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), port), ec);
     if (!ec) ws_.handshake("127.0.0.1", target, ec);
     error = ec.message();
     return !ec;
@@ -60,7 +62,8 @@ class WsTestClient {
       if (!ec) out = nlohmann::json::parse(beast::buffers_to_string(buffer_.data()));
     });
     io_.restart();
-    io_.run_for(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(seconds)));
+    io_.run_for(std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::duration<double>(seconds)));
     if (!io_.stopped()) {  // timed out: cancel the read and let it finish
       beast::get_lowest_layer(ws_).cancel();
       io_.restart();
@@ -70,10 +73,12 @@ class WsTestClient {
     return out;
   }
   // Reads until a message satisfies `want` (others skipped), or the time is up.
-  std::optional<nlohmann::json> read_until(const std::function<bool(const nlohmann::json&)>& want, double seconds = 10) {
+  std::optional<nlohmann::json> read_until(const std::function<bool(const nlohmann::json&)>& want,
+                                           double seconds = 10) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!broken_ && std::chrono::steady_clock::now() < end) {
-      const double left = std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
+      const double left =
+          std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
       auto m = read(left);
       if (m && want(*m)) return m;
     }

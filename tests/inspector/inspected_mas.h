@@ -3,6 +3,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <teamd/inspection.h>
 
 #include <chrono>
 #include <functional>
@@ -11,8 +12,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <teamd/inspection.h>
 
 #include "mas/runtime.h"
 #include "syntax/parse.h"
@@ -26,7 +25,8 @@ struct InspectedAgentSource {
 
 class InspectedMas {
  public:
-  explicit InspectedMas(const std::vector<InspectedAgentSource>& agents, RuntimeOptions options = {}) {
+  explicit InspectedMas(const std::vector<InspectedAgentSource>& agents,
+                        RuntimeOptions options = {}) {
     options.output = [](std::string_view) {};
     if (options.max_time_s == 0) options.max_time_s = 30;
     runtime = std::make_unique<Runtime>(options);
@@ -57,10 +57,13 @@ class InspectedMas {
   }
 
   // Takes a mind snapshot and waits for it (at most 5 s).
-  std::optional<inspect::MindSnapshot> mind(const std::string& agent, inspect::MindRequest request = {}) {
+  std::optional<inspect::MindSnapshot> mind(const std::string& agent,
+                                            inspect::MindRequest request = {}) {
     auto promise = std::make_shared<std::promise<inspect::MindSnapshot>>();
     auto future = promise->get_future();
-    if (!inspection->request_mind(agent, request, [promise](inspect::MindSnapshot m) { promise->set_value(std::move(m)); }))
+    if (!inspection->request_mind(agent, request, [promise](inspect::MindSnapshot m) {
+          promise->set_value(std::move(m));
+        }))
       return std::nullopt;
     if (future.wait_for(std::chrono::seconds(5)) != std::future_status::ready) return std::nullopt;
     return future.get();

@@ -1,8 +1,7 @@
 // The introspection API (include/teamd/inspection.h) on a running MAS: the MAS view's
 // counters, mind snapshots taken between cycles, the history ring, pause / step / resume.
-#include <teamd/inspection.h>
-
 #include <gtest/gtest.h>
+#include <teamd/inspection.h>
 
 #include <algorithm>
 
@@ -23,8 +22,9 @@ const inspect::AgentSummary* summary_of(const inspect::MasSnapshot& mas, const s
 
 // Two agents passing a counter back and forth, slowly enough to watch.
 const std::vector<testing::InspectedAgentSource> ping_pong = {
-    {"ping", "count(0).\n!go.\n+!go <- .send(pong, tell, hit(1)).\n"
-             "+hit(N)[source(pong)] : count(C) <- -+count(C+1); .wait(2); .send(pong, tell, hit(N+1)).\n"},
+    {"ping",
+     "count(0).\n!go.\n+!go <- .send(pong, tell, hit(1)).\n"
+     "+hit(N)[source(pong)] : count(C) <- -+count(C+1); .wait(2); .send(pong, tell, hit(N+1)).\n"},
     {"pong", "+hit(N)[source(ping)] <- .send(ping, tell, hit(N+1)).\n"},
 };
 
@@ -35,8 +35,8 @@ TEST(Inspection, TheMasViewCountsCyclesAndMessagesPerAgent) {
     auto s = mas.inspection->mas();
     auto* ping = summary_of(s, "ping");
     auto* pong = summary_of(s, "pong");
-    return ping && pong && ping->messages_out >= 5 && pong->messages_in >= 5 && pong->messages_out >= 5 &&
-           ping->cycles > 5;
+    return ping && pong && ping->messages_out >= 5 && pong->messages_in >= 5 &&
+           pong->messages_out >= 5 && ping->cycles > 5;
   }));
   auto s = mas.inspection->mas();
   EXPECT_EQ(s.agents.size(), 2u);
@@ -45,7 +45,8 @@ TEST(Inspection, TheMasViewCountsCyclesAndMessagesPerAgent) {
 }
 
 TEST(Inspection, AMindSnapshotHasBeliefsWithSourcesIntentionsAndPlans) {
-  InspectedMas mas(Agents{{"ag", "likes(tea)[source(bob)].\nsize(3).\n!g(7).\n"
+  InspectedMas mas(Agents{{"ag",
+                           "likes(tea)[source(bob)].\nsize(3).\n!g(7).\n"
                            "@wait +!g(X) : size(S) <- Y = X + S; .wait(100000); .print(Y).\n"}});
   mas.start();
   std::optional<inspect::MindSnapshot> mind;
@@ -53,7 +54,8 @@ TEST(Inspection, AMindSnapshotHasBeliefsWithSourcesIntentionsAndPlans) {
     mind = mas.mind("ag", {.plans = true});
     return mind && !mind->intentions.empty() && mind->intentions[0].state == "waiting_timer";
   }));
-  auto likes = std::find_if(mind->beliefs.begin(), mind->beliefs.end(), [](auto& b) { return b.key == "likes/1"; });
+  auto likes = std::find_if(mind->beliefs.begin(), mind->beliefs.end(),
+                            [](auto& b) { return b.key == "likes/1"; });
   ASSERT_NE(likes, mind->beliefs.end());
   EXPECT_EQ(likes->text, "likes(tea)[source(bob)]");
   EXPECT_EQ(likes->sources, std::vector<std::string>{"bob"});
@@ -104,9 +106,11 @@ TEST(Inspection, OneAgentPausedTheOtherGoesOnAndItsMessagesWait) {
   EXPECT_FALSE(s.paused);
   EXPECT_EQ(summary_of(s, "pong")->messages_out, 0u);
   mas.inspection->step("pong");  // takes the message and answers it
-  ASSERT_TRUE(eventually([&] { return summary_of(mas.inspection->mas(), "pong")->messages_out >= 1; }));
+  ASSERT_TRUE(
+      eventually([&] { return summary_of(mas.inspection->mas(), "pong")->messages_out >= 1; }));
   mas.inspection->resume("pong");
-  ASSERT_TRUE(eventually([&] { return summary_of(mas.inspection->mas(), "pong")->messages_out >= 5; }));
+  ASSERT_TRUE(
+      eventually([&] { return summary_of(mas.inspection->mas(), "pong")->messages_out >= 5; }));
 }
 
 TEST(Inspection, APausedMasDoesNotEndAsIdle) {
@@ -125,13 +129,15 @@ TEST(Inspection, APausedMasDoesNotEndAsIdle) {
 
 TEST(Inspection, AWatchedAgentKeepsItsLastCyclesOnly) {
   Inspection::Options o;
-  InspectedMas mas(Agents{{"ag", "n(0).\n!count.\n+!count : n(N) & N < 500 <- -+n(N+1); !count.\n+!count.\n"}});
+  InspectedMas mas(
+      Agents{{"ag", "n(0).\n!count.\n+!count : n(N) & N < 500 <- -+n(N+1); !count.\n+!count.\n"}});
   mas.inspection->watch("ag", true);
   mas.start();
   ASSERT_TRUE(eventually([&] { return mas.runtime->stopping(); }));
   auto history = mas.inspection->history("ag");
   ASSERT_EQ(history.size(), 50u);
-  for (std::size_t i = 1; i < history.size(); ++i) EXPECT_EQ(history[i].cycle, history[i - 1].cycle + 1);
+  for (std::size_t i = 1; i < history.size(); ++i)
+    EXPECT_EQ(history[i].cycle, history[i - 1].cycle + 1);
   auto n = std::find_if(history.back().beliefs.begin(), history.back().beliefs.end(),
                         [](auto& b) { return b.key == "n/1"; });
   ASSERT_NE(n, history.back().beliefs.end());

@@ -1,11 +1,10 @@
 // The inspector's HTTP and WebSocket API over real loopback with a Beast client: the page
 // and snapshots, mind deltas, pause / step / resume, the token rule, a client that never reads.
-#include "inspector_server.h"
-
 #include <gtest/gtest.h>
 
 #include "beast_client.h"
 #include "inspected_mas.h"
+#include "inspector_server.h"
 
 namespace teamd {
 namespace {
@@ -19,8 +18,8 @@ using testing::WsTestClient;
 
 // A MAS with an inspector server on a free loopback port, run on a thread.
 struct ServedMas {
-  explicit ServedMas(const std::vector<InspectedAgentSource>& agents, inspector::InspectorOptions o = {},
-                     RuntimeOptions runtime = {}) {
+  explicit ServedMas(const std::vector<InspectedAgentSource>& agents,
+                     inspector::InspectorOptions o = {}, RuntimeOptions runtime = {}) {
     runtime.output = [](std::string_view) {};
     runtime.max_time_s = 60;
     runtime.exit_when_idle = false;
@@ -30,7 +29,8 @@ struct ServedMas {
       parse_options.warn_singletons = false;
       auto program = parse_agent_text(source.text, source.name + ".asl", parse_options);
       EXPECT_TRUE(program.ok()) << source.name;
-      if (program.ok()) (void)mas->add_agent(source.name, *program.value, "file:" + source.name + ".asl");
+      if (program.ok())
+        (void)mas->add_agent(source.name, *program.value, "file:" + source.name + ".asl");
     }
     o.port = 0;
     if (o.period_ms == 250) o.period_ms = 20;
@@ -114,7 +114,8 @@ TEST(InspectorServer, TheWebSocketSendsMasSnapshotsThenMindDeltas) {
   EXPECT_TRUE(first->contains("intentions"));
   // The ticker's beliefs stay as they are while its cycles go on: later minds are deltas
   // without them.
-  auto delta = ws.read_until([](const json& m) { return m.value("type", "") == "mind" && m.contains("cycle"); });
+  auto delta = ws.read_until(
+      [](const json& m) { return m.value("type", "") == "mind" && m.contains("cycle"); });
   ASSERT_TRUE(delta);
   EXPECT_TRUE((*delta)["delta"].get<bool>());
   EXPECT_FALSE(delta->contains("beliefs"));
@@ -142,7 +143,8 @@ TEST(InspectorServer, PauseStepAndResumeOverTheWebSocket) {
       if (a["name"] == agent) return a["cycles"].get<std::uint64_t>();
     return std::uint64_t{0};
   };
-  auto paused = ws.read_until([](const json& m) { return m.value("type", "") == "mas" && m["paused"].get<bool>(); });
+  auto paused = ws.read_until(
+      [](const json& m) { return m.value("type", "") == "mas" && m["paused"].get<bool>(); });
   ASSERT_TRUE(paused);
   std::this_thread::sleep_for(std::chrono::milliseconds(60));
   const auto before = cycles_of("counter");
@@ -215,7 +217,8 @@ TEST(InspectorServer, WithATokenEveryRequestMustCarryIt) {
 TEST(InspectorServer, AClientThatNeverReadsStaysBoundedAndDoesNotSlowTheAgents) {
   // A mind of about 300 KB, sent every 5 ms to a client that reads nothing.
   std::string big = "!fill(0).\n+!fill(N) : N < 3000 <- +item(N, \"";
-  big += std::string(80, 'x') + "\"); !fill(N+1).\n+!fill(_) <- !spin.\n+!spin <- .wait(1); !spin.\n";
+  big +=
+      std::string(80, 'x') + "\"); !fill(N+1).\n+!fill(_) <- !spin.\n+!spin <- .wait(1); !spin.\n";
   inspector::InspectorOptions o;
   o.period_ms = 5;
   ServedMas served(std::vector<InspectedAgentSource>{{"big", big}, ticking[1]}, o);
@@ -241,13 +244,17 @@ TEST(InspectorServer, AClientThatNeverReadsStaysBoundedAndDoesNotSlowTheAgents) 
     auto now = served.server->clients();
     if (i >= 30 && !now.empty() && now[0].coalesced > 20) break;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto at_end = counter_cycles();
   auto clients = served.server->clients();
   ASSERT_EQ(clients.size(), 1u);
-  std::printf("stuck client: at most %zu bytes pending, %zu messages written, %zu coalesced; counter ran %llu cycles\n",
-              most, clients[0].sent, clients[0].coalesced, static_cast<unsigned long long>(at_end - at_start));
-  EXPECT_GT(clients[0].coalesced, 20u);  // snapshots replaced, not queued
+  std::printf(
+      "stuck client: at most %zu bytes pending, %zu messages written, %zu coalesced; counter ran "
+      "%llu cycles\n",
+      most, clients[0].sent, clients[0].coalesced,
+      static_cast<unsigned long long>(at_end - at_start));
+  EXPECT_GT(clients[0].coalesced, 20u);   // snapshots replaced, not queued
   EXPECT_LT(most, std::size_t{3} << 20);  // one being written and one of each kind waiting
   // The counter waits 1 ms a cycle pair: hundreds of cycles a second, stuck client or not.
   EXPECT_GT(static_cast<double>(at_end - at_start), 200 * seconds);

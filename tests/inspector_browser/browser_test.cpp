@@ -94,7 +94,8 @@ class DevTools {
     json r = call("Page.captureScreenshot", {{"format", "png"}, {"clip", clip}});
     const std::string data = r["result"].value("data", "");
     std::string png(boost::beast::detail::base64::decoded_size(data.size()), '\0');
-    auto [written, read] = boost::beast::detail::base64::decode(png.data(), data.data(), data.size());
+    auto [written, read] =
+        boost::beast::detail::base64::decode(png.data(), data.data(), data.size());
     png.resize(written);
     std::ofstream(file, std::ios::binary) << png;
   }
@@ -107,19 +108,21 @@ class DevTools {
 TEST(InspectorBrowser, TheRescueSeenInChromium) {
   const std::string chromium = TEAMD_CHROMIUM;
   if (chromium.empty() || !fs::exists(chromium))
-    GTEST_SKIP() << "chromium is not installed (scripts/setup installs it): the browser test is skipped";
+    GTEST_SKIP()
+        << "chromium is not installed (scripts/setup installs it): the browser test is skipped";
   const fs::path out = fs::path(TEAMD_BUILD_DIR) / "inspector-screenshots";
   fs::create_directories(out);
   const std::uint16_t port = free_port();
-  Child teamd({TEAMD_BINARY, std::string(TEAMD_SOURCE_DIR) + "/agents/rescue.mas2j", "--fake-nxt", "--speed", "3",
-               "--seed", "1", "--max-time", "120", "--inspect", "127.0.0.1:" + std::to_string(port), "--inspect-control"},
+  Child teamd({TEAMD_BINARY, std::string(TEAMD_SOURCE_DIR) + "/agents/rescue.mas2j", "--fake-nxt",
+               "--speed", "3", "--seed", "1", "--max-time", "120", "--inspect",
+               "127.0.0.1:" + std::to_string(port), "--inspect-control"},
               out / "teamd.log");
   ASSERT_GT(teamd.pid, 0);
   const fs::path profile = out / "chromium-profile";
   fs::remove_all(profile);
-  Child browser({chromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                 "--no-first-run", "--window-size=1280,900", "--remote-debugging-port=0",
-                 "--user-data-dir=" + profile.string(), "about:blank"},
+  Child browser({chromium, "--headless=new", "--no-sandbox", "--disable-gpu",
+                 "--disable-dev-shm-usage", "--no-first-run", "--window-size=1280,900",
+                 "--remote-debugging-port=0", "--user-data-dir=" + profile.string(), "about:blank"},
                 out / "chromium.log");
   ASSERT_GT(browser.pid, 0);
   // "DevTools listening on ws://127.0.0.1:PORT/devtools/browser/ID"
@@ -128,7 +131,8 @@ TEST(InspectorBrowser, TheRescueSeenInChromium) {
     const std::string log = read_file(out / "chromium.log");
     if (auto at = log.find("ws://127.0.0.1:"); at != std::string::npos)
       devtools_port = static_cast<std::uint16_t>(std::stoi(log.substr(at + 15)));
-    else std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   ASSERT_NE(devtools_port, 0) << read_file(out / "chromium.log");
   // The page's target (about:blank) from the list of targets.
@@ -155,30 +159,48 @@ TEST(InspectorBrowser, TheRescueSeenInChromium) {
   ASSERT_TRUE(up) << read_file(out / "teamd.log");
   page.call("Page.navigate", {{"url", "http://127.0.0.1:" + std::to_string(port) + "/#mas"}});
 
-  ASSERT_TRUE(page.wait_for("document.querySelectorAll('#agents tbody tr').length === 3", 20)) << "three agents";
-  EXPECT_TRUE(page.wait_for("[...document.querySelectorAll('#agents tbody td:nth-child(4)')].every(td => td.textContent !== '')", 10))
+  ASSERT_TRUE(page.wait_for("document.querySelectorAll('#agents tbody tr').length === 3", 20))
+      << "three agents";
+  EXPECT_TRUE(
+      page.wait_for("[...document.querySelectorAll('#agents tbody td:nth-child(4)')].every(td => "
+                    "td.textContent !== '')",
+                    10))
       << "cycles per second";
   page.screenshot(out / "mas.png");
 
-  page.eval("location.hash = '#mind'; const s = document.querySelector('#mind-agent'); s.value = 'rescuer';"
-            "s.dispatchEvent(new Event('change')); true");
-  ASSERT_TRUE(page.wait_for("[...document.querySelectorAll('#beliefs .belief')].some(e => e.textContent.startsWith('found('))", 60))
-      << "the rescuer's found belief\n" << read_file(out / "teamd.log");
+  page.eval(
+      "location.hash = '#mind'; const s = document.querySelector('#mind-agent'); s.value = "
+      "'rescuer';"
+      "s.dispatchEvent(new Event('change')); true");
+  ASSERT_TRUE(
+      page.wait_for("[...document.querySelectorAll('#beliefs .belief')].some(e => "
+                    "e.textContent.startsWith('found('))",
+                    60))
+      << "the rescuer's found belief\n"
+      << read_file(out / "teamd.log");
   page.eval("document.querySelector('#belief-filter').value = ''; true");
   page.screenshot(out / "mind.png");
 
   page.eval("location.hash = '#team'; true");
-  ASSERT_TRUE(page.wait_for("document.querySelectorAll('#tasks table.outcomes td.done').length > 0", 60)) << "an outcome";
-  ASSERT_TRUE(page.wait_for("document.querySelectorAll('#tasks .claims li').length > 0", 60)) << "a claim";
-  const json claims = page.eval("[...document.querySelectorAll('#tasks .claims li')].map(e => e.textContent).join('|')");
-  ASSERT_TRUE(page.wait_for("[...document.querySelectorAll('#tasks .claims li')].map(e => e.textContent).join('|') !== " +
-                                claims.dump(), 60))
+  ASSERT_TRUE(
+      page.wait_for("document.querySelectorAll('#tasks table.outcomes td.done').length > 0", 60))
+      << "an outcome";
+  ASSERT_TRUE(page.wait_for("document.querySelectorAll('#tasks .claims li').length > 0", 60))
+      << "a claim";
+  const json claims = page.eval(
+      "[...document.querySelectorAll('#tasks .claims li')].map(e => e.textContent).join('|')");
+  ASSERT_TRUE(page.wait_for(
+      "[...document.querySelectorAll('#tasks .claims li')].map(e => e.textContent).join('|') !== " +
+          claims.dump(),
+      60))
       << "a claim that moves (from " << claims << ")";
   page.screenshot(out / "team.png");
 
   page.eval("location.hash = '#robots'; true");
-  ASSERT_TRUE(page.wait_for("document.querySelectorAll('#arena g.robot').length === 3", 30)) << "three robots";
-  EXPECT_TRUE(page.wait_for("document.querySelectorAll('#arena .robot-truth').length === 3", 5)) << "the fake world";
+  ASSERT_TRUE(page.wait_for("document.querySelectorAll('#arena g.robot').length === 3", 30))
+      << "three robots";
+  EXPECT_TRUE(page.wait_for("document.querySelectorAll('#arena .robot-truth').length === 3", 5))
+      << "the fake world";
   page.screenshot(out / "robots.png");
 
   page.eval("location.hash = '#controls'; true");

@@ -4,8 +4,8 @@
 // Also: running the real `teamd` binary on a temporary project. Header-only.
 #pragma once
 
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -113,7 +113,8 @@ inline RunResult run_agents(const std::vector<AgentSource>& agents, RunOptions o
       for (const Diagnostic& d : program.diagnostics) ADD_FAILURE() << format_diagnostic(d);
       return result;
     }
-    auto added = result.runtime->add_agent(source.name, *program.value, "file:" + source.name + ".asl");
+    auto added =
+        result.runtime->add_agent(source.name, *program.value, "file:" + source.name + ".asl");
     if (!added) {
       ADD_FAILURE() << added.error().message;
       return result;
@@ -214,8 +215,7 @@ inline ProcessResult run_teamd(const std::vector<std::string>& args, int kill_af
     }
     usleep(5000);
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.exit_code = 128 + WTERMSIG(status);
   auto slurp = [](const std::string& path) {

@@ -1,11 +1,12 @@
 // Arithmetic evaluation against the results Jason 3.x (Java) gives: parsed expressions, evaluated.
+#include "logic/arith.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "logic/arith.h"
 #include "syntax/parse.h"
 #include "terms/term_print.h"
 

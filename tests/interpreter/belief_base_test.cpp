@@ -1,13 +1,14 @@
 // The belief base's additions and removals on keys large enough to be indexed by the
 // first argument: they must do exactly what a scan of every belief does (Jason's order,
 // annotation merging, one source removed of several), checked against a plain model.
+#include "logic/belief_base.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <set>
 
-#include "logic/belief_base.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -68,7 +69,8 @@ TEST(BeliefBaseIndex, RemovesTheFirstMatchInJasonsOrderAmongOneFirstArgument) {
   // p(0, i) and p(1, i) interleaved, newest first: p(1, 39), p(0, 38), ... p(0, 0).
   for (int i = 0; i < 40; ++i) bb.add(s("p", {num(i % 2), num(i)}, self));
   std::vector<std::string> order;
-  while (auto removed = bb.remove(s("p", {num(1), v(0, "X")}, self))) order.push_back(to_string(*removed));
+  while (auto removed = bb.remove(s("p", {num(1), v(0, "X")}, self)))
+    order.push_back(to_string(*removed));
   ASSERT_EQ(order.size(), 20u);
   EXPECT_EQ(order.front(), "p(1,39)[source(self)]");
   EXPECT_EQ(order[1], "p(1,37)[source(self)]");
@@ -152,14 +154,15 @@ TEST(BeliefBaseIndex, RandomAddsAndRemovesMatchAPlainModel) {
     const int second = static_cast<int>(rng() % 12);
     const std::string who = sources[rng() % sources.size()];
     const Term literal = s("p", {num(first), num(second)}, Term::list({src(who)}));
-    auto found = std::find_if(model.begin(), model.end(),
-                              [&](const ModelBelief& m) { return m.first == first && m.second == second; });
+    auto found = std::find_if(model.begin(), model.end(), [&](const ModelBelief& m) {
+      return m.first == first && m.second == second;
+    });
     switch (rng() % 5) {
       case 0:
       case 1: {  // +p(F,S)[source(who)] or +>p(...)
         const bool front = rng() % 2 == 0;
-        const bool changed = bb.add(literal, front ? BeliefBase::Where::front : BeliefBase::Where::back)
-                                 .has_value();
+        const bool changed =
+            bb.add(literal, front ? BeliefBase::Where::front : BeliefBase::Where::back).has_value();
         if (found != model.end()) {
           EXPECT_EQ(changed, found->sources.insert(who).second);
         } else {
@@ -190,7 +193,8 @@ TEST(BeliefBaseIndex, RandomAddsAndRemovesMatchAPlainModel) {
         ASSERT_EQ(removed.has_value(), first_match != model.end()) << "step " << step;
         if (removed) {
           EXPECT_EQ(to_string(*removed), "p(" + std::to_string(first) + "," +
-                                             std::to_string(first_match->second) + ")[source(" + who + ")]");
+                                             std::to_string(first_match->second) + ")[source(" +
+                                             who + ")]");
           first_match->sources.erase(who);
           if (first_match->sources.empty()) model.erase(first_match);
         }
@@ -218,7 +222,6 @@ TEST(BeliefBaseIndex, RandomAddsAndRemovesMatchAPlainModel) {
   EXPECT_GT(model.size(), 16u);  // the key was large enough to be indexed
 }
 
-
 // Jason renames a belief's free variables apart when it adds it: a literal with free
 // variables never merges with a belief there is (two +b(X, 1) are two beliefs); a ground
 // one merges its annotations.
@@ -233,7 +236,8 @@ TEST(BeliefBase, ALiteralWithFreeVariablesIsAlwaysANewBelief) {
   EXPECT_FALSE(bb.add(ground));  // nothing new
   EXPECT_TRUE(bb.add(s("k", {num(1)}, Term::list({src("bob")}))));
   EXPECT_EQ(bb.size(), 3u);
-  EXPECT_EQ(listing(bb, s("k", {num(1)})), (std::vector<std::string>{"k(1)[source(bob),source(self)]"}));
+  EXPECT_EQ(listing(bb, s("k", {num(1)})),
+            (std::vector<std::string>{"k(1)[source(bob),source(self)]"}));
 }
 
 }  // namespace

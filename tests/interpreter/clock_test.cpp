@@ -27,7 +27,8 @@ TEST(Clock, MissionTimeRunsSpeedTimesFasterThanRealTime) {
 TEST(Clock, AMissionDurationTakesItsRealDurationDividedBySpeed) {
   const Clock clock(10);
   EXPECT_EQ(clock.speed(), 10);
-  EXPECT_EQ(std::chrono::duration_cast<std::chrono::milliseconds>(clock.real_duration(1000)), 100ms);
+  EXPECT_EQ(std::chrono::duration_cast<std::chrono::milliseconds>(clock.real_duration(1000)),
+            100ms);
   EXPECT_EQ(clock.real_duration(-5), Clock::real_clock::duration::zero());
   EXPECT_EQ(clock.real_deadline(1000) - clock.real_deadline(0), clock.real_duration(1000));
 }
@@ -35,7 +36,8 @@ TEST(Clock, AMissionDurationTakesItsRealDurationDividedBySpeed) {
 TEST(Clock, ANonPositiveSpeedMeansRealTime) {
   EXPECT_EQ(Clock(0).speed(), 1);
   EXPECT_EQ(Clock(-3).speed(), 1);
-  EXPECT_EQ(std::chrono::duration_cast<std::chrono::milliseconds>(Clock().real_duration(250)), 250ms);
+  EXPECT_EQ(std::chrono::duration_cast<std::chrono::milliseconds>(Clock().real_duration(250)),
+            250ms);
 }
 
 TEST(Clock, AtSpeedTenAOneSecondWaitTakesAboutATenthOfASecond) {
@@ -45,7 +47,8 @@ TEST(Clock, AtSpeedTenAOneSecondWaitTakesAboutATenthOfASecond) {
   auto run = testing::run_program(R"(
     !w.
     +!w <- .wait(1000); .print(waited).
-  )", options);
+  )",
+                                  options);
   const double real_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(run.lines_of("ag"), (std::vector<std::string>{"waited"}));
@@ -58,14 +61,16 @@ TEST(Clock, TheAgentsSeeMissionTime) {
   options.runtime.speed = 20;
   options.setup = [](Runtime& runtime) {
     runtime.internal_actions().add("test.now", [](IaCall& call) {
-      return call.unify_arg(0, Term::number(call.agent().host().clock().now_ms())) ? IaResult::success()
-                                                                                   : IaResult::fail();
+      return call.unify_arg(0, Term::number(call.agent().host().clock().now_ms()))
+                 ? IaResult::success()
+                 : IaResult::fail();
     });
   };
   auto run = testing::run_program(R"(
     !w.
     +!w <- test.now(T0); .wait(2000); test.now(T1); if (T1 - T0 >= 2000 & T1 - T0 < 8000) { .print(ok) }.
-  )", options);
+  )",
+                                  options);
   EXPECT_EQ(run.lines_of("ag"), (std::vector<std::string>{"ok"}));
 }
 

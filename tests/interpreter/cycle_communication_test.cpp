@@ -42,7 +42,8 @@ TEST(Communication, UntellRemovesOnlyTheSendersSource) {
     )");
   EXPECT_EQ(run.lines_of("bob"), (Lines{"forgot(1,alice)"}));
   EXPECT_FALSE(run.believes("bob", "fact(1)[source(alice)]"));
-  EXPECT_TRUE(run.believes("bob", "other(2)[source(alice),source(self)]")) << ::testing::PrintToString(run.beliefs("bob"));
+  EXPECT_TRUE(run.believes("bob", "other(2)[source(alice),source(self)]"))
+      << ::testing::PrintToString(run.beliefs("bob"));
 }
 
 TEST(Communication, AchieveStartsAGoalInANewIntentionOfTheReceiver) {
@@ -111,8 +112,9 @@ TEST(Communication, AskAllGetsEveryAnswer) {
 }
 
 TEST(Communication, AnAsynchronousAskOneAnswerBecomesABelief) {
-  auto run = alice_and_bob("!s.\n+!s <- .send(bob, askOne, value(X)).\n+value(V)[source(S)] <- .print(V, S).\n",
-                           "value(5).\n");
+  auto run = alice_and_bob(
+      "!s.\n+!s <- .send(bob, askOne, value(X)).\n+value(V)[source(S)] <- .print(V, S).\n",
+      "value(5).\n");
   EXPECT_EQ(run.lines_of("alice"), (Lines{"5bob"}));
 }
 
@@ -148,9 +150,10 @@ TEST(Communication, AskHowBringsBackTheReceiversPlans) {
 }
 
 TEST(Communication, BroadcastReachesEveryOtherAgent) {
-  auto run = run_agents({AgentSource{"alice", "!s.\n+!s <- .broadcast(tell, news).\n+news <- .print(self_got_it).\n"},
-                         AgentSource{"bob", "+news[source(S)] <- .print(S).\n"},
-                         AgentSource{"carol", "+news[source(S)] <- .print(S).\n"}});
+  auto run = run_agents(
+      {AgentSource{"alice", "!s.\n+!s <- .broadcast(tell, news).\n+news <- .print(self_got_it).\n"},
+       AgentSource{"bob", "+news[source(S)] <- .print(S).\n"},
+       AgentSource{"carol", "+news[source(S)] <- .print(S).\n"}});
   EXPECT_EQ(run.lines_of("bob"), (Lines{"alice"}));
   EXPECT_EQ(run.lines_of("carol"), (Lines{"alice"}));
   EXPECT_TRUE(run.lines_of("alice").empty());
@@ -166,7 +169,8 @@ TEST(Communication, SendingToAnUnknownAgentFailsWithReceiverNotFound) {
   const Lines lines = run.lines_of("alice");
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0], "receiver_not_found");
-  EXPECT_EQ(lines[1].rfind("Receiver 'nobody' does not exist! Could not send <mid", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[1].rfind("Receiver 'nobody' does not exist! Could not send <mid", 0), 0u)
+      << lines[1];
   EXPECT_NE(lines[1].find(",alice,tell,nobody,x>"), std::string::npos) << lines[1];
 }
 
@@ -176,19 +180,23 @@ TEST(Communication, AnAgentsOwnKqmlReceivedPlanOverridesThePerformative) {
       +!kqml_received(S, tell, C, _) <- .print(custom(S, C)).
       +!go[source(S)] <- .print(go_from(S)).
     )");
-  EXPECT_EQ(run.lines_of("bob"), (Lines{"custom(alice,fact(1))", "go_from(alice)"})) << run.output();
+  EXPECT_EQ(run.lines_of("bob"), (Lines{"custom(alice,fact(1))", "go_from(alice)"}))
+      << run.output();
   EXPECT_FALSE(run.believes("bob", "fact(1)[source(alice)]"));
 }
 
 TEST(Communication, MessagesAreHandledOnePerCycleInArrivalOrder) {
-  auto run = alice_and_bob("!s.\n+!s <- .send(bob, achieve, n(1)); .send(bob, achieve, n(2)); .send(bob, achieve, n(3)).\n",
-                           "+!n(X) <- .print(X).\n");
+  auto run = alice_and_bob(
+      "!s.\n+!s <- .send(bob, achieve, n(1)); .send(bob, achieve, n(2)); .send(bob, achieve, "
+      "n(3)).\n",
+      "+!n(X) <- .print(X).\n");
   EXPECT_EQ(run.lines_of("bob"), (Lines{"1", "2", "3"}));
 }
 
 TEST(Communication, ALongExchangeOfMessagesRunsInConstantMemory) {
 #ifdef TEAMD_UNDER_ASAN
-  GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
+  GTEST_SKIP()
+      << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
 #endif
   auto samples = std::make_shared<std::vector<double>>();
   testing::RunOptions options;
@@ -200,14 +208,18 @@ TEST(Communication, ALongExchangeOfMessagesRunsInConstantMemory) {
     });
   };
   auto run = run_agents(
-      {AgentSource{"ping", "other(pong).\n!serve.\n+!serve <- .send(pong, achieve, ball(200000)).\n"
-                           "+!ball(0) <- .print(done).\n"
-                           "+!ball(N) : N mod 50000 == 0 & other(O) <- test.sample; .send(O, achieve, ball(N - 1)).\n"
-                           "+!ball(N) : other(O) <- .send(O, achieve, ball(N - 1)).\n"},
-       AgentSource{"pong", "other(ping).\n"
-                           "+!ball(0) <- .print(done).\n"
-                           "+!ball(N) : N mod 50000 == 0 & other(O) <- test.sample; .send(O, achieve, ball(N - 1)).\n"
-                           "+!ball(N) : other(O) <- .send(O, achieve, ball(N - 1)).\n"}},
+      {AgentSource{"ping",
+                   "other(pong).\n!serve.\n+!serve <- .send(pong, achieve, ball(200000)).\n"
+                   "+!ball(0) <- .print(done).\n"
+                   "+!ball(N) : N mod 50000 == 0 & other(O) <- test.sample; .send(O, achieve, "
+                   "ball(N - 1)).\n"
+                   "+!ball(N) : other(O) <- .send(O, achieve, ball(N - 1)).\n"},
+       AgentSource{"pong",
+                   "other(ping).\n"
+                   "+!ball(0) <- .print(done).\n"
+                   "+!ball(N) : N mod 50000 == 0 & other(O) <- test.sample; .send(O, achieve, "
+                   "ball(N - 1)).\n"
+                   "+!ball(N) : other(O) <- .send(O, achieve, ball(N - 1)).\n"}},
       options);
   EXPECT_EQ(run.lines(), (Lines{"[pong] done"}));
   ASSERT_EQ(samples->size(), 4u);

@@ -18,8 +18,7 @@ using Lines = std::vector<std::string>;
 
 // The error(E) annotation the -!g plan of `body` receives.
 std::string error_of(const std::string& body, const std::string& extra = "") {
-  auto run = run_program("!g.\n+!g <- " + body + ".\n" + extra +
-                         "\n-!g[error(E)] <- .print(E).\n");
+  auto run = run_program("!g.\n+!g <- " + body + ".\n" + extra + "\n-!g[error(E)] <- .print(E).\n");
   auto lines = run.lines_of("ag");
   return lines.empty() ? "<nothing printed>" : lines.back();
 }
@@ -138,7 +137,8 @@ TEST(Failure, AnUnhandledFailurePrintsJasonsMessageAndDropsOnlyThatIntention) {
     +!b <- .print(b1); .print(b2); .print(b3).
   )");
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_TRUE(run.printed_containing("[ag] No failure event was generated for +!a[")) << run.output();
+  EXPECT_TRUE(run.printed_containing("[ag] No failure event was generated for +!a["))
+      << run.output();
   EXPECT_TRUE(run.printed("[ag] b3")) << run.output();
   EXPECT_FALSE(run.printed("[ag] a2"));
   EXPECT_TRUE(run.runtime->find_agent("ag")->intentions().empty());
@@ -146,8 +146,9 @@ TEST(Failure, AnUnhandledFailurePrintsJasonsMessageAndDropsOnlyThatIntention) {
 
 TEST(Failure, AGoalWithNoPlanAndNoFailurePlanPrintsBothOfJasonsWarnings) {
   auto run = run_program("!g.\n");
-  EXPECT_EQ(run.lines(), (Lines{"[ag] No fail event was generated for +!g[source(self)]",
-                                "[ag] Found a goal for which there is no relevant plan: +!g[source(self)]"}));
+  EXPECT_EQ(run.lines(),
+            (Lines{"[ag] No fail event was generated for +!g[source(self)]",
+                   "[ag] Found a goal for which there is no relevant plan: +!g[source(self)]"}));
 }
 
 TEST(Failure, FailGoalRunsTheFailurePlanAndTheCallerGoesOn) {
@@ -165,13 +166,15 @@ TEST(Failure, FailGoalRunsTheFailurePlanAndTheCallerGoesOn) {
 TEST(Failure, AnExceptionInACppInternalActionFailsOnlyThatStep) {
   RunOptions options;
   options.setup = [](Runtime& runtime) {
-    runtime.internal_actions().add("test.explode", [](IaCall&) -> IaResult {
-      throw std::runtime_error("boom");
-    });
+    runtime.internal_actions().add("test.explode",
+                                   [](IaCall&) -> IaResult { throw std::runtime_error("boom"); });
   };
-  auto run = run_agents({AgentSource{"bad", "!g.\n+!g <- test.explode.\n-!g[error(E)] <- .print(E).\n!h.\n+!h <- test.explode.\n"},
-                         AgentSource{"good", "!g.\n+!g <- .wait(30); .print(still_here).\n"}},
-                        options);
+  auto run = run_agents(
+      {AgentSource{
+           "bad",
+           "!g.\n+!g <- test.explode.\n-!g[error(E)] <- .print(E).\n!h.\n+!h <- test.explode.\n"},
+       AgentSource{"good", "!g.\n+!g <- .wait(30); .print(still_here).\n"}},
+      options);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_TRUE(run.printed("[bad] unknown")) << run.output();
   EXPECT_TRUE(run.printed_containing("boom")) << run.output();

@@ -22,7 +22,7 @@ Lines sorted(Lines lines) {
 
 TEST(GoalStates, AnAchievedGoalGivesAchievedThenFinished) {
   EXPECT_EQ(run_goal_states("!g.\n+!g <- .print(g).\n^!g[state(achieved)] <- .print(achieved).\n"
-                "^!g[state(finished)] <- .print(finished).\n"),
+                            "^!g[state(finished)] <- .print(finished).\n"),
             (Lines{"g", "achieved", "finished"}));
 }
 
@@ -42,10 +42,10 @@ TEST(GoalStates, AFailureWithoutAPlanFailsAndFinishesEveryGoalOfTheIntention) {
 }
 
 TEST(GoalStates, AFailurePlanMakesTheGoalExecuteAgain) {
-  EXPECT_EQ(
-      sorted(run_goal_states("!f.\n+!f <- .fail.\n-!f <- .print(handled).\n"
-                 "^!f[state(executing)[reason(R)]] <- .print(executing, \" '\", R, \"'\").\n")),
-      sorted(Lines{"executing ''", "executing 'has_failure_plan'", "handled"}));
+  EXPECT_EQ(sorted(run_goal_states(
+                "!f.\n+!f <- .fail.\n-!f <- .print(handled).\n"
+                "^!f[state(executing)[reason(R)]] <- .print(executing, \" '\", R, \"'\").\n")),
+            sorted(Lines{"executing ''", "executing 'has_failure_plan'", "handled"}));
 }
 
 TEST(GoalStates, NoPlanForThemMeansNoEvents) {
@@ -55,15 +55,16 @@ TEST(GoalStates, NoPlanForThemMeansNoEvents) {
 
 TEST(HardDeadline, AGoalStillPursuedAtItsDeadlineFailsWithDeadlineReached) {
   EXPECT_EQ(run_goal_states("!start.\n+!start <- !slow[hard_deadline(50)]; .print(after).\n"
-                "+!slow <- .wait(2000); .print(late).\n"
-                "-!slow[error(E), error_msg(M)] <- .print(E, \" '\", M, \"'\").\n"),
+                            "+!slow <- .wait(2000); .print(late).\n"
+                            "-!slow[error(E), error_msg(M)] <- .print(E, \" '\", M, \"'\").\n"),
             (Lines{"deadline_reached ''", "after"}));
 }
 
 TEST(HardDeadline, AGoalAchievedInTimeIsLeftAlone) {
-  EXPECT_EQ(run_goal_states("!start.\n+!start <- !quick[hard_deadline(30)]; .wait(80); .print(end).\n"
-                "+!quick <- .print(quick).\n-!quick <- .print(failed).\n"),
-            (Lines{"quick", "end"}));
+  EXPECT_EQ(
+      run_goal_states("!start.\n+!start <- !quick[hard_deadline(30)]; .wait(80); .print(end).\n"
+                      "+!quick <- .print(quick).\n-!quick <- .print(failed).\n"),
+      (Lines{"quick", "end"}));
 }
 
 }  // namespace

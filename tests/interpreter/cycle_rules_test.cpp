@@ -21,7 +21,8 @@ void register_intention_probe(Runtime& runtime) {
     Intention* i = call.intention();
     if (!i) return IaResult::fail();
     if (!call.unify_arg(0, Term::number(static_cast<double>(i->id)))) return IaResult::fail();
-    if (!call.unify_arg(1, Term::number(static_cast<double>(i->stack.size())))) return IaResult::fail();
+    if (!call.unify_arg(1, Term::number(static_cast<double>(i->stack.size()))))
+      return IaResult::fail();
     return IaResult::success();
   });
 }
@@ -121,7 +122,8 @@ TEST(AddIntendedMeans, ASubgoalIsPushedOnTheSameIntention) {
     !start.
     +!start <- test.intention(I, D); .print(start(D)); !sub(I).
     +!sub(Parent) <- test.intention(I, D); .print(sub(D)); if (I == Parent) { .print(same) }.
-  )", with_probe());
+  )",
+                         with_probe());
   EXPECT_EQ(run.lines_of("ag"), (Lines{"start(1)", "sub(2)", "same"}));
 }
 
@@ -130,7 +132,8 @@ TEST(AddIntendedMeans, ANewFocusGoalStartsANewIntention) {
     !start.
     +!start <- test.intention(I, _); !!sub(I); .print(parent_goes_on).
     +!sub(Parent) <- test.intention(I, D); .print(sub(D)); if (I \== Parent) { .print(other) }.
-  )", with_probe());
+  )",
+                         with_probe());
   EXPECT_EQ(run.lines_of("ag"), (Lines{"parent_goes_on", "sub(1)", "other"}));
 }
 
@@ -139,7 +142,8 @@ TEST(AddIntendedMeans, ABeliefAdditionWaitsForThePlanOfItsEvent) {
     !start.
     +!start <- +b; .print(after_b).
     +b <- test.intention(_, D); .print(in_b(D)); .print(in_b_again).
-  )", with_probe());
+  )",
+                         with_probe());
   EXPECT_EQ(run.lines_of("ag"), (Lines{"in_b(2)", "in_b_again", "after_b"}));
 }
 
@@ -148,7 +152,8 @@ TEST(AddIntendedMeans, ANewFocusBeliefAdditionDoesNotWait) {
     !start.
     +!start <- ++b; .print(after_b).
     +b <- test.intention(_, D); .print(in_b(D)); .print(in_b_again).
-  )", with_probe());
+  )",
+                         with_probe());
   EXPECT_EQ(run.lines_of("ag"), (Lines{"after_b", "in_b(1)", "in_b_again"}));
 }
 
@@ -188,14 +193,16 @@ TEST(ClearIntention, FinishedMeansArePoppedSoTheIntentionEndsWithItsBottomPlan) 
     +!start <- !a; test.intention(_, D); .print(back(D)).
     +!a <- !b; test.intention(_, D); .print(a(D)).
     +!b <- test.intention(_, D); .print(b(D)).
-  )", with_probe());
+  )",
+                         with_probe());
   EXPECT_EQ(run.lines_of("ag"), (Lines{"b(3)", "a(2)", "back(1)"}));
   EXPECT_TRUE(run.runtime->find_agent("ag")->intentions().empty());
 }
 
 TEST(ClearIntention, ATailRecursiveGoalCountsToAMillionInConstantSpace) {
 #ifdef TEAMD_UNDER_ASAN
-  GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
+  GTEST_SKIP()
+      << "AddressSanitizer's quarantine keeps freed memory: resident size says nothing here";
 #endif
   auto memory = std::make_shared<std::vector<double>>();
   auto depths = std::make_shared<std::vector<double>>();
@@ -214,7 +221,8 @@ TEST(ClearIntention, ATailRecursiveGoalCountsToAMillionInConstantSpace) {
     +!count(1000000) <- test.intention(_, D); .print(depth(D)).
     +!count(N) : N mod 100000 == 0 <- test.sample; !count(N + 1).
     +!count(N) <- !count(N + 1).
-  )", options);
+  )",
+                         options);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.lines_of("ag"), (Lines{"depth(1)"}));
   ASSERT_EQ(depths->size(), 10u);
@@ -232,7 +240,8 @@ TEST(ClearIntention, WithoutTailCallsTheStackGrowsAndIsBounded) {
     !count(0).
     +!count(100) <- test.intention(_, D); .print(depth(D)).
     +!count(N) <- !count(N + 1).
-  )", options);
+  )",
+                         options);
   EXPECT_EQ(run.lines_of("ag"), (Lines{"depth(101)"}));
 }
 

@@ -11,8 +11,8 @@ namespace teamd {
 namespace {
 
 using testing::run_agents;
-using testing::RunResult;
 using testing::run_program;
+using testing::RunResult;
 using Lines = std::vector<std::string>;
 
 TEST(GoalCondition, ABodyThatEndsFirstWaitsForTheCondition) {
@@ -58,7 +58,8 @@ TEST(SubPlans, AreFoundForTheEventsOfTheirPlanAndSeeItsVariables) {
 }
 
 TEST(SubPlans, AreNotRelevantOutsideTheirPlan) {
-  const RunResult result = run_program("!g.\n+!g <- .print(g). { +!inner <- .print(inner). }\n!h.\n+!h <- !inner.\n");
+  const RunResult result =
+      run_program("!g.\n+!g <- .print(g). { +!inner <- .print(inner). }\n!h.\n+!h <- !inner.\n");
   const Lines lines = result.lines_of("ag");
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines.front(), "g");
@@ -66,31 +67,40 @@ TEST(SubPlans, AreNotRelevantOutsideTheirPlan) {
 }
 
 TEST(SubPlans, NestedOnesSeeEveryEnclosingPlan) {
-  EXPECT_EQ(run_program("!a(1).\n+!a(X) <- !b(2). {\n  +!b(Y) <- !c. {\n    +!c <- .print(X, Y).\n  }\n}\n")
+  EXPECT_EQ(run_program(
+                "!a(1).\n+!a(X) <- !b(2). {\n  +!b(Y) <- !c. {\n    +!c <- .print(X, Y).\n  }\n}\n")
                 .lines_of("ag"),
             (Lines{"12"}));
 }
 
 TEST(SubPlans, ASubPlanComesBeforeTheAgentsPlan) {
-  EXPECT_EQ(run_program("!g.\n+!g <- !s. { +!s <- .print(inner). }\n+!s <- .print(outer).\n!h.\n+!h <- !s.\n")
-                .lines_of("ag"),
-            (Lines{"inner", "outer"}));
+  EXPECT_EQ(
+      run_program(
+          "!g.\n+!g <- !s. { +!s <- .print(inner). }\n+!s <- .print(outer).\n!h.\n+!h <- !s.\n")
+          .lines_of("ag"),
+      (Lines{"inner", "outer"}));
 }
 
 // An external belief event with an applicable sub-plan of a running plan: Jason runs the
 // sub-plan in a branch of that intention (e-plan); .done there achieves the goal.
 TEST(SubPlans, AnExternalEventRunsTheSubPlanInABranch) {
-  EXPECT_EQ(run_agents({{"a", "!g(1).\n+!g(N) <: false <- .print(\"start \", N); .wait(1000); .print(\"g waited\").\n"
-                              "{\n   +tick(X) : X > 5 <- .print(\"tick in g \", X, \" N=\", N); .done.\n"
-                              "   +tick(X) <- .print(\"small tick \", X, \" N=\", N).\n}\n"
-                              "+!after <- .wait(700); .print(\"end\").\n!after.\n"},
-                        {"b", "!s.\n+!s <- .wait(100); .send(a, tell, tick(5)); .wait(100); .send(a, tell, tick(7)).\n"}})
-                .lines_of("a"),
-            (Lines{"start 1", "small tick 5 N=1", "tick in g 7 N=1", "end"}));
+  EXPECT_EQ(
+      run_agents(
+          {{"a",
+            "!g(1).\n+!g(N) <: false <- .print(\"start \", N); .wait(1000); .print(\"g waited\").\n"
+            "{\n   +tick(X) : X > 5 <- .print(\"tick in g \", X, \" N=\", N); .done.\n"
+            "   +tick(X) <- .print(\"small tick \", X, \" N=\", N).\n}\n"
+            "+!after <- .wait(700); .print(\"end\").\n!after.\n"},
+           {"b",
+            "!s.\n+!s <- .wait(100); .send(a, tell, tick(5)); .wait(100); .send(a, tell, "
+            "tick(7)).\n"}})
+          .lines_of("a"),
+      (Lines{"start 1", "small tick 5 N=1", "tick in g 7 N=1", "end"}));
 }
 
 TEST(SubPlans, AFailurePlanAmongTheSubPlansHandlesTheFailure) {
-  EXPECT_EQ(run_program("!g.\n+!g <- !s; .print(after_s).\n{\n  +!s <- .fail.\n  -!s <- .print(handled_in_scope).\n}\n")
+  EXPECT_EQ(run_program("!g.\n+!g <- !s; .print(after_s).\n{\n  +!s <- .fail.\n  -!s <- "
+                        ".print(handled_in_scope).\n}\n")
                 .lines_of("ag"),
             (Lines{"handled_in_scope", "after_s"}));
 }

@@ -27,7 +27,8 @@ class DelayedEnvironment final : public Environment {
     const bool fails = atom_name(action.functor()).rfind("fail_", 0) == 0;
     runtime_->schedule_at(runtime_->clock().now_ms() + delay_ms_, [fails, done = std::move(done)] {
       if (fails) {
-        done(ActionOutcome{false, "refused", Term::structure(intern("env"), {Term::atom("refused")})});
+        done(ActionOutcome{false, "refused",
+                           Term::structure(intern("env"), {Term::atom("refused")})});
       } else {
         done(ActionOutcome{});
       }
@@ -113,7 +114,8 @@ TEST(Suspension, AnActingIntentionWaitsWhileTheOthersRun) {
     !talk.
     +!act <- move(1); .print(moved).
     +!talk <- .print(t1); .print(t2); .print(t3).
-  )", with_environment(60, log));
+  )",
+                         with_environment(60, log));
   EXPECT_EQ(run.lines_of("ag"), (Lines{"t1", "t2", "t3", "moved"}));
   EXPECT_EQ(*log, (Lines{"ag:move(1)"}));
 }
@@ -130,7 +132,8 @@ TEST(Suspension, AnActingIntentionWaitsWhileTheAgentHandlesMessages) {
       +!greet <- .wait(10); .send(robot, tell, hello(1)); .send(robot, tell, hello(2)).
     )"}},
                         with_environment(200, log));
-  EXPECT_EQ(run.lines_of("robot"), (Lines{"hello(1,friend)", "hello(2,friend)", "moved"})) << run.output();
+  EXPECT_EQ(run.lines_of("robot"), (Lines{"hello(1,friend)", "hello(2,friend)", "moved"}))
+      << run.output();
 }
 
 TEST(Suspension, AFailedEnvironmentActionFailsTheGoalWithTheReason) {
@@ -139,7 +142,8 @@ TEST(Suspension, AFailedEnvironmentActionFailsTheGoalWithTheReason) {
     !act.
     +!act <- fail_grab(box); .print(never).
     -!act[error(E), error_msg(M), env(R)] <- .print(E); .print(M); .print(R).
-  )", with_environment(10, log));
+  )",
+                         with_environment(10, log));
   EXPECT_EQ(run.lines_of("ag"), (Lines{"action_failed", "refused", "refused"})) << run.output();
 }
 

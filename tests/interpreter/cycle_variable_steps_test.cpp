@@ -27,10 +27,11 @@ TEST(VariableSteps, AnUnboundOrNonLiteralVariableFailsTheGoal) {
     +!w <- D = 3; D.
     -!w[error(E), error_msg(M)] <- .print(E, " ", M).
   )");
-  EXPECT_EQ(run.lines_of("ag"),
-            (Lines{"body_var_without_value ag.asl:3: Variable 'C' must be ground.",
-                   "body_var_not_literal ag.asl:5: Variable 'D' must be a Literal and not '3' to be "
-                   "used in 'D'."}));
+  EXPECT_EQ(
+      run.lines_of("ag"),
+      (Lines{"body_var_without_value ag.asl:3: Variable 'C' must be ground.",
+             "body_var_not_literal ag.asl:5: Variable 'D' must be a Literal and not '3' to be "
+             "used in 'D'."}));
 }
 
 // An arithmetic function as a body formula loads (Jason accepts it). One that cannot be
@@ -44,10 +45,11 @@ TEST(VariableSteps, AnArithmeticFunctionAsAFormula) {
     +!w <- math.median([1,3]); .print(not_here).
     -!w[error(E), error_msg(M)] <- .print(E, " ", M).
   )");
-  EXPECT_EQ(run.lines_of("ag"),
-            (Lines{"Error in 'math.median([1,a])' (ag.asl:3) -- math.median needs '[1,a]' made of numeric elements.",
-                   "action_failed math.median([1,a])",
-                   "body_formula_not_literal ag.asl:5: 'math.median([1,3])' is the number 2, not a body formula"}))
+  EXPECT_EQ(run.lines_of("ag"), (Lines{"Error in 'math.median([1,a])' (ag.asl:3) -- math.median "
+                                       "needs '[1,a]' made of numeric elements.",
+                                       "action_failed math.median([1,a])",
+                                       "body_formula_not_literal ag.asl:5: 'math.median([1,3])' is "
+                                       "the number 2, not a body formula"}))
       << run.output();
 }
 

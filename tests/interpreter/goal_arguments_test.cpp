@@ -23,7 +23,8 @@ std::vector<std::string> run_text(const std::string& text) {
 TEST(GoalArguments, DistinctUnboundVariablesAreNotBoundTogether) {
   auto lines = run_text(
       "!start.\n"
-      "+!start <- !q(A, B, C); if (B == C) { .print(A, \" same\") } else { .print(A, \" distinct\") }.\n"
+      "+!start <- !q(A, B, C); if (B == C) { .print(A, \" same\") } else { .print(A, \" "
+      "distinct\") }.\n"
       "+!q(A, B, C) <- A = 1.\n");
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0], "[main] 1 distinct");

@@ -34,9 +34,9 @@ b(1). b(2). b(3).
   .print(math.std_dev([1]));
   .print(math.average([])).
 )");
-  EXPECT_EQ(run.lines_of("ag"), (Lines{"32", "5 22.333333333333332 67 22.333333333333332",
-                                        "2.5 1 5 8", "3", "4 4 3", "yes", "found", "3 -2 3",
-                                        "time_ok", "2 3 4 0", "NaN", "NaN"}));
+  EXPECT_EQ(run.lines_of("ag"),
+            (Lines{"32", "5 22.333333333333332 67 22.333333333333332", "2.5 1 5 8", "3", "4 4 3",
+                   "yes", "found", "3 -2 3", "time_ok", "2 3 4 0", "NaN", "NaN"}));
 }
 
 TEST(JasonBeliefs, RemovingAPatternBindsItsVariablesFromTheRemovedBelief) {
@@ -89,19 +89,22 @@ w(1,a)[source(x)].
 +t(X)[source(S)] <- .print("t ", X, " src ", S).
 +!g[source(S)] <- .print("g src ", S).
 )"}});
-  EXPECT_EQ(run.lines_of("q"), (Lines{"async w 1 a src r", "one v(3)[source(r)]", "self_fact from self",
-                                       "self_goal from self", "all [t(1)[source(r)[source(q)[source(z)]]]]"}));
+  EXPECT_EQ(run.lines_of("q"),
+            (Lines{"async w 1 a src r", "one v(3)[source(r)]", "self_fact from self",
+                   "self_goal from self", "all [t(1)[source(r)[source(q)[source(z)]]]]"}));
   EXPECT_EQ(run.lines_of("r"), (Lines{"t 1 src q", "g src q"}));
-  EXPECT_TRUE(run.believes("q", "w(1,a)[source(r)[source(x)]]")) << ::testing::PrintToString(run.beliefs("q"));
+  EXPECT_TRUE(run.believes("q", "w(1,a)[source(r)[source(x)]]"))
+      << ::testing::PrintToString(run.beliefs("q"));
 }
 
 TEST(JasonCommunication, AskAllAnswersInBeliefBaseOrder) {
-  auto run = run_agents({AgentSource{"q", R"(
+  auto run =
+      run_agents({AgentSource{"q", R"(
 !go.
 +!go <- .send(r, askAll, v(_), L); .print("all ", L);
   .send(r, askAll, w(_,_), L2); .print("all2 ", L2).
 )"},
-                         AgentSource{"r", "v(3). v(1). v(2).\nw(1,a)[source(x)]. w(2,b). w(0,c).\n"}});
+                  AgentSource{"r", "v(3). v(1). v(2).\nw(1,a)[source(x)]. w(2,b). w(0,c).\n"}});
   EXPECT_EQ(run.lines_of("q"),
             (Lines{"all [v(3)[source(r)],v(1)[source(r)],v(2)[source(r)]]",
                    "all2 [w(1,a)[source(r)[source(x)]],w(2,b)[source(r)],w(0,c)[source(r)]]"}));
@@ -121,8 +124,9 @@ v(3). v(1).
 +!kqml_received(Sender, askOne, fullname, MsgId) <- .send(Sender, tell, fullname("Rob Ert"), MsgId).
 +k(X)[source(S)] <- .print("k ", X, " from ", S).
 )"}});
-  EXPECT_EQ(run.lines_of("q"), (Lines{"fullname fullname(\"Rob Ert\")[source(r)]", "one v(3)[source(r)] X<no-value>",
-                                       "none false", "k k(1)[source(r)[source(q)]]"}));
+  EXPECT_EQ(run.lines_of("q"),
+            (Lines{"fullname fullname(\"Rob Ert\")[source(r)]", "one v(3)[source(r)] X<no-value>",
+                   "none false", "k k(1)[source(r)[source(q)]]"}));
   EXPECT_EQ(run.lines_of("r"), (Lines{"k 1 from q"}));
 }
 
@@ -150,11 +154,13 @@ TEST(JasonCommunication, TeacherAndStudentExchangePlansAndEnd) {
 -k(X)[source(S)] <- .print("lost k ", X, " from ", S).
 )"}});
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_EQ(run.lines_of("teacher"), (Lines{"plans 1", "all [k(2)[source(student)[source(teacher)]]]"}));
+  EXPECT_EQ(run.lines_of("teacher"),
+            (Lines{"plans 1", "all [k(2)[source(student)[source(teacher)]]]"}));
   const Lines student = run.lines_of("student");
   ASSERT_GE(student.size(), 4u) << run.output();
   EXPECT_EQ(student.front(), "hello world");
-  EXPECT_TRUE(run.printed_containing("Found a goal for which there is no relevant plan: +!bye[source(teacher)]"))
+  EXPECT_TRUE(run.printed_containing(
+      "Found a goal for which there is no relevant plan: +!bye[source(teacher)]"))
       << run.output();
   EXPECT_EQ(Lines(student.end() - 3, student.end()),
             (Lines{"got k 1 from teacher", "got k 2 from teacher", "lost k 1 from teacher"}));
@@ -166,7 +172,8 @@ TEST(JasonRuntime, CreateAgentFromABareProjectFileNameReadsTheProjectFolder) {
   dir.write("a.asl", "!s.\n+!s <- .create_agent(bob, \"bob.asl\"); .print(created).\n");
   dir.write("bob.asl", "!hi.\n+!hi <- .print(hello).\n");
   dir.write("outside.asl", "");
-  auto result = testing::run_teamd({"x.mas2j", "--threads", "1"}, -1, SIGTERM, 20000, dir.path().string());
+  auto result =
+      testing::run_teamd({"x.mas2j", "--threads", "1"}, -1, SIGTERM, 20000, dir.path().string());
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("[a] created"), std::string::npos) << result.out << result.err;
   EXPECT_NE(result.out.find("[bob] hello"), std::string::npos) << result.out << result.err;
@@ -177,8 +184,10 @@ TEST(JasonRuntime, CreateAgentFromABareProjectFileStillRefusesFilesOutside) {
   testing::TempDir other;
   const std::string elsewhere = other.write("evil.asl", "!hi.\n+!hi <- .print(evil).\n");
   dir.write("x.mas2j", "MAS x { agents: a; }\n");
-  dir.write("a.asl", "!s.\n+!s <- .create_agent(bob, \"" + elsewhere + "\").\n-!s <- .print(refused).\n");
-  auto result = testing::run_teamd({"x.mas2j", "--threads", "1"}, -1, SIGTERM, 20000, dir.path().string());
+  dir.write("a.asl",
+            "!s.\n+!s <- .create_agent(bob, \"" + elsewhere + "\").\n-!s <- .print(refused).\n");
+  auto result =
+      testing::run_teamd({"x.mas2j", "--threads", "1"}, -1, SIGTERM, 20000, dir.path().string());
   EXPECT_NE(result.out.find("[a] refused"), std::string::npos) << result.out << result.err;
   EXPECT_EQ(result.out.find("evil"), std::string::npos) << result.out;
 }
@@ -194,11 +203,13 @@ TEST(JasonRuntime, AMasWhoseIntentionsWaitForEverEndsWithTheStalledStatusAndName
   EXPECT_EQ(result.exit_code, 5) << result.err;
   EXPECT_NE(result.out.find("[b] will not answer"), std::string::npos) << result.out;
   EXPECT_NE(result.err.find("2 intentions still wait"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("agent a, intention 1, plan p__1 for +!go[source(self)] ("), std::string::npos)
+  EXPECT_NE(result.err.find("agent a, intention 1, plan p__1 for +!go[source(self)] ("),
+            std::string::npos)
       << result.err;
   EXPECT_NE(result.err.find("a.asl:2): waits for an answer"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("a.asl:2:9: .send(b,askOne,never(_"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("agent b, intention 1, plan waiter for +!w[source(self)] ("), std::string::npos)
+  EXPECT_NE(result.err.find("agent b, intention 1, plan waiter for +!w[source(self)] ("),
+            std::string::npos)
       << result.err;
   EXPECT_NE(result.err.find("b.asl:2): waits for an event"), std::string::npos) << result.err;
 }
@@ -210,16 +221,20 @@ TEST(JasonRuntime, AMasThatEndsWithNothingWaitingStillEndsWithStatusZero) {
 
 TEST(JasonProject, AgentOptionsTeamdDoesNotHonourAreWarnedWithTheirPosition) {
   testing::TempDir dir;
-  const std::string project =
-      dir.write("o.mas2j", "MAS o {\n  agents: a [verbose=2, events=requeue, beliefs=\"x(1)\", tro=false, colour=red];\n}\n");
+  const std::string project = dir.write("o.mas2j",
+                                        "MAS o {\n  agents: a [verbose=2, events=requeue, "
+                                        "beliefs=\"x(1)\", tro=false, colour=red];\n}\n");
   dir.write("a.asl", "!s.\n+!s : x(1) <- .print(ok).\n");
   auto result = testing::run_teamd({project, "--threads", "1"});
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("[a] ok"), std::string::npos) << result.out;
-  EXPECT_NE(result.err.find("o.mas2j:2:22: warning: agent a: option verbose=2 is not honoured"), std::string::npos)
+  EXPECT_NE(result.err.find("o.mas2j:2:22: warning: agent a: option verbose=2 is not honoured"),
+            std::string::npos)
       << result.err;
-  EXPECT_NE(result.err.find("option events=requeue is not honoured"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("option colour=red is not an option of Jason or teamd"), std::string::npos)
+  EXPECT_NE(result.err.find("option events=requeue is not honoured"), std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("option colour=red is not an option of Jason or teamd"),
+            std::string::npos)
       << result.err;
   EXPECT_EQ(result.err.find("option beliefs"), std::string::npos) << result.err;
   EXPECT_EQ(result.err.find("option tro"), std::string::npos) << result.err;
@@ -234,21 +249,27 @@ TEST(JasonErrors, FailureTextsNameTheSourceAsJasonDoes) {
 -!s[code_src(S), error_msg(M), error(E), code(C)] <- .print(S, " ", E, " [", M, "] ", C).
 +!t <- .nth(5, [a], X).
 )");
-  EXPECT_TRUE(run.printed("[ag] file:ag.asl constraint_failed [Constraint (X = 2) was not satisfied (file:ag.asl:5) "
-                          "un={X=1}] (1 = 2)"))
+  EXPECT_TRUE(run.printed(
+      "[ag] file:ag.asl constraint_failed [Constraint (X = 2) was not satisfied (file:ag.asl:5) "
+      "un={X=1}] (1 = 2)"))
       << run.output();
-  EXPECT_TRUE(run.printed_containing(",code_line(7),code_src(\"file:ag.asl\"),error(internal_action),"
-                                     "error_msg(\"nth: index 5 is out of bounds (1)\"),source(self)]\n"
-                                     "intention 2: \n    +!t[source(self)] <- ... .nth(5,[a],X) / {}\n"))
+  EXPECT_TRUE(
+      run.printed_containing(",code_line(7),code_src(\"file:ag.asl\"),error(internal_action),"
+                             "error_msg(\"nth: index 5 is out of bounds (1)\"),source(self)]\n"
+                             "intention 2: \n    +!t[source(self)] <- ... .nth(5,[a],X) / {}\n"))
       << run.output();
-  EXPECT_TRUE(run.printed("[ag] Error in internal action '.nth(5,[a],X)' (file:ag.asl:7): nth: index 5 is out of bounds (1)"))
+  EXPECT_TRUE(
+      run.printed("[ag] Error in internal action '.nth(5,[a],X)' (file:ag.asl:7): nth: index 5 is "
+                  "out of bounds (1)"))
       << run.output();
 }
 
 TEST(JasonProject, VerboseZeroPrintsRawTextAsJasonsWarningLevel) {
   testing::TempDir dir;
   const std::string project = dir.write("v.mas2j", "MAS v { agents: a [verbose=0]; b; }\n");
-  dir.write("a.asl", "!s.\n+!s <- .print(\".\"); .print(\".\"); .println; .println(x, 1); .send(b, achieve, go).\n");
+  dir.write("a.asl",
+            "!s.\n+!s <- .print(\".\"); .print(\".\"); .println; .println(x, 1); .send(b, achieve, "
+            "go).\n");
   dir.write("b.asl", "+!go <- .print(normal).\n");
   auto result = testing::run_teamd({project, "--threads", "1"});
   EXPECT_EQ(result.exit_code, 0) << result.err;

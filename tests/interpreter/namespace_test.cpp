@@ -1,11 +1,12 @@
 // Namespaces (Jason's modules): ns::b in terms, files and directives, the unification of
 // NS::b and ns::X, the belief base across namespaces, =.. with the namespace.
+#include "terms/namespace.h"
+
 #include <gtest/gtest.h>
 
 #include "logic/belief_base.h"
 #include "logic/unify.h"
 #include "syntax/parse.h"
-#include "terms/namespace.h"
 #include "terms/term_print.h"
 
 namespace teamd {
@@ -155,7 +156,9 @@ TEST(NamespaceUniv, the_first_element_is_the_namespace) {
   EXPECT_EQ(to_string(in_namespace(term("ns"), term("b(1)[x]"))), "ns::b(1)[x]");
   EXPECT_EQ(to_string(literal_namespace(term("ns::b(1)"))), "ns");
   EXPECT_EQ(to_string(literal_namespace(term("b(1)"))), "default");
-  EXPECT_EQ(to_string(normalise_ns_term(Term::structure(atoms::ns_functor, {term("n"), term("b")}))), "n::b");
+  EXPECT_EQ(
+      to_string(normalise_ns_term(Term::structure(atoms::ns_functor, {term("n"), term("b")}))),
+      "n::b");
 }
 
 }  // namespace

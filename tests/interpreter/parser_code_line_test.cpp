@@ -15,7 +15,8 @@ AgentProgram parse_code_lines_ok(std::string_view text) {
 
 TEST(PlanCodeLine, is_the_label_line_else_the_line_after_the_trigger) {
   const AgentProgram program = parse_code_lines_ok(
-      "+!g1\n  : true\n  <- a.\n@l2\n+!g2 <- a.\n+!g3\n   <: false\n   <- a.\n+!g4 <- a.\n+!g5\n  .\n");
+      "+!g1\n  : true\n  <- a.\n@l2\n+!g2 <- a.\n+!g3\n   <: false\n   <- a.\n+!g4 <- a.\n+!g5\n  "
+      ".\n");
   std::vector<std::uint32_t> lines;
   for (const PlanPtr& p : program.plans) lines.push_back(p->code_line);
   EXPECT_EQ(lines, (std::vector<std::uint32_t>{2, 4, 7, 9, 11}));

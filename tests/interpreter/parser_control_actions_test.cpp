@@ -14,11 +14,11 @@ TEST(ParseControlActions, HandWrittenControlActionsAreErrorsWithTheirPosition) {
     std::string call;
     std::string construct;
   };
-  for (const Case& c : {Case{".if_then_else(X > 0, { .print(a) }, { .print(b) })", "if (C)"},
-                        Case{".loop(X > 0, { .print(a) })", "while (C)"},
-                        Case{".foreach(p(X), { .print(X) })", "for (C)"},
-                        Case{".fork(and, { .print(a) }, { .print(b) })", "|&|"},
-                        Case{".join", "|&|"}}) {
+  for (const Case& c :
+       {Case{".if_then_else(X > 0, { .print(a) }, { .print(b) })", "if (C)"},
+        Case{".loop(X > 0, { .print(a) })", "while (C)"},
+        Case{".foreach(p(X), { .print(X) })", "for (C)"},
+        Case{".fork(and, { .print(a) }, { .print(b) })", "|&|"}, Case{".join", "|&|"}}) {
     const std::string text = "!t.\n+!t <- X = 1; " + c.call + "; .print(X).\n";
     auto parsed = parse_agent_text(text, "ctl.asl");
     ASSERT_FALSE(parsed.ok()) << c.call;

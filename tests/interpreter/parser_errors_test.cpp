@@ -59,12 +59,16 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"{ begin foo(x) }\n{ end }", 1, 9, "unsupported block directive 'foo'"},
         ErrorCase{"{ begin dg(x) }\n+!x.", 1, 9, "{ begin dg(x) } has no { end }"},
         ErrorCase{"{ begin smc(g) } { end }", 1, 9, "smc takes 2 arguments, not 1"},
-        ErrorCase{"{ begin bc(g, foo(g)) } { end }", 1, 9, "the second argument of bc must be a goal-pattern"},
+        ErrorCase{"{ begin bc(g, foo(g)) } { end }", 1, 9,
+                  "the second argument of bc must be a goal-pattern"},
         ErrorCase{"{ begin dg(1) } { end }", 1, 9, "the argument 1 of dg must be a literal, not 1"},
-        ErrorCase{"{ begin sga(a, \"c\", g) } { end }", 1, 9, "sga expects a trigger and a context as strings"},
-        ErrorCase{"{ namespace(x, secret) }", 1, 16, "the second argument of namespace must be local or global"},
+        ErrorCase{"{ begin sga(a, \"c\", g) } { end }", 1, 9,
+                  "sga expects a trigger and a context as strings"},
+        ErrorCase{"{ namespace(x, secret) }", 1, 16,
+                  "the second argument of namespace must be local or global"},
         ErrorCase{"+!g : c <: <- a.", 1, 12, "expected a term"},
-        ErrorCase{"{ register_function(f) }", 1, 3, "register_function of a Java class is not supported"},
+        ErrorCase{"{ register_function(f) }", 1, 3,
+                  "register_function of a Java class is not supported"},
         ErrorCase{"{ set(x) }", 1, 3, "unsupported directive 'set'"},
         ErrorCase{"^g <- a.", 1, 2, "expected '!' or '?' (^!g, ^?g) but found 'g'"},
         ErrorCase{"+!g <- X = {a :- }.", 1, 18, "expected a term but found '}'"},
@@ -93,7 +97,8 @@ TEST(MalformedInput, binary_data_is_a_clean_error) {
   EXPECT_TRUE(parse_agent_text("b(\"caf\xc3\xa9\").", "ok.asl").ok()) << "valid UTF-8 is fine";
 }
 
-std::string nested(const std::string& open, const std::string& inner, const std::string& close, int n) {
+std::string nested(const std::string& open, const std::string& inner, const std::string& close,
+                   int n) {
   std::string text;
   for (int i = 0; i < n; ++i) text += open;
   text += inner;
@@ -145,9 +150,11 @@ TEST(MalformedInput, a_ten_megabyte_file_parses) {
   std::string text;
   text.reserve(11u << 20);
   for (int i = 0; text.size() < (10u << 20); ++i) {
-    text += "price(item" + std::to_string(i) + ", " + std::to_string(i % 97) + ")[source(market)].\n";
+    text +=
+        "price(item" + std::to_string(i) + ", " + std::to_string(i % 97) + ")[source(market)].\n";
     text += "+!buy(item" + std::to_string(i) + ", P) : price(item" + std::to_string(i) +
-            ", Q) & Q < P <- .print(\"buying\", Q); !pay(Q); +bought(item" + std::to_string(i) + ").\n";
+            ", Q) & Q < P <- .print(\"buying\", Q); !pay(Q); +bought(item" + std::to_string(i) +
+            ").\n";
   }
   const ParseResult<AgentProgram> result = parse_agent_text(text, "big.asl");
   ASSERT_TRUE(result.ok());

@@ -41,7 +41,8 @@ using Include = FilesFixture;
 
 TEST_F(Include, a_relative_include_is_expanded_in_place) {
   write("lib/util.asl", "greeting(hello).\n+!greet(W) <- .print(W).\n");
-  const std::string main = write("main.asl", "first.\n{ include(\"lib/util.asl\") }\nlast.\n!start.\n");
+  const std::string main =
+      write("main.asl", "first.\n{ include(\"lib/util.asl\") }\nlast.\n!start.\n");
   const ParseResult<AgentProgram> result = parse_agent_file(main);
   ASSERT_TRUE(result.ok()) << errors(result.diagnostics);
   const AgentProgram& program = *result.value;
@@ -68,7 +69,8 @@ TEST_F(Include, library_paths_are_searched_after_the_including_files_directory) 
 TEST_F(Include, a_jason_jar_path_is_found_in_the_library_then_by_its_name_beside_the_includer) {
   // Jason's test suite: { include("$jasonJar/test/jason/inc/test_assert.asl") } from inc/.
   write("inc/test_assert.asl", "assert_lib.\n");
-  const std::string manager = write("inc/tester.asl", "{ include(\"$jasonJar/test/jason/inc/test_assert.asl\") }\n");
+  const std::string manager =
+      write("inc/tester.asl", "{ include(\"$jasonJar/test/jason/inc/test_assert.asl\") }\n");
   const ParseResult<AgentProgram> beside = parse_agent_file(manager);
   ASSERT_TRUE(beside.ok()) << errors(beside.diagnostics);
   EXPECT_EQ(beside.value->beliefs.size(), 1u);
@@ -121,7 +123,8 @@ TEST_F(Include, an_unreadable_agent_file_is_a_diagnostic) {
   const ParseResult<AgentProgram> result = parse_agent_file((dir_ / "absent.asl").string());
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.diagnostics.at(0).line, 0u);
-  EXPECT_NE(format_diagnostic(result.diagnostics.at(0)).find("cannot read file"), std::string::npos);
+  EXPECT_NE(format_diagnostic(result.diagnostics.at(0)).find("cannot read file"),
+            std::string::npos);
 }
 
 using Mas2j = FilesFixture;
@@ -131,18 +134,19 @@ TEST_F(Mas2j, a_project_with_options_classes_instances_and_source_paths) {
   write("src/worker.asl", "+!w.\n");
   write("src/scout.asl", "+!s.\n");
   const std::string path = write("team.mas2j",
-      "// a team\n"
-      "MAS team {\n"
-      "  infrastructure: Centralised\n"
-      "  environment: my.Env(1, \"a\", [x, 2])\n"
-      "  executionControl: jason.control.ExecutionControl\n"
-      "  agents:\n"
-      "    boss [verbose=2, beliefs=\"b(1)\", events=discard] agentArchClass my.Arch agentClass my.Ag;\n"
-      "    worker #3;\n"
-      "    s1 scout.asl at \"host\";\n"
-      "  classpath: \"lib/x.jar\";\n"
-      "  aslSourcePath: \"src\";\n"
-      "}\n");
+                                 "// a team\n"
+                                 "MAS team {\n"
+                                 "  infrastructure: Centralised\n"
+                                 "  environment: my.Env(1, \"a\", [x, 2])\n"
+                                 "  executionControl: jason.control.ExecutionControl\n"
+                                 "  agents:\n"
+                                 "    boss [verbose=2, beliefs=\"b(1)\", events=discard] "
+                                 "agentArchClass my.Arch agentClass my.Ag;\n"
+                                 "    worker #3;\n"
+                                 "    s1 scout.asl at \"host\";\n"
+                                 "  classpath: \"lib/x.jar\";\n"
+                                 "  aslSourcePath: \"src\";\n"
+                                 "}\n");
   const ParseResult<MasProject> result = parse_mas2j_file(path);
   ASSERT_TRUE(result.ok()) << errors(result.diagnostics);
   const MasProject& project = *result.value;
@@ -165,7 +169,8 @@ TEST_F(Mas2j, a_project_with_options_classes_instances_and_source_paths) {
   const AgentDecl& worker = project.agents[1];
   EXPECT_TRUE(worker.numbered);
   EXPECT_EQ(worker.instances, 3);
-  EXPECT_EQ(worker.source_file, (dir_ / "src/worker.asl").string()) << "found through aslSourcePath";
+  EXPECT_EQ(worker.source_file, (dir_ / "src/worker.asl").string())
+      << "found through aslSourcePath";
   EXPECT_EQ(project.agents[2].source_file, (dir_ / "src/scout.asl").string());
 }
 
@@ -211,7 +216,8 @@ TEST_F(Check, exits_0_when_clean_and_2_on_errors) {
   EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check " + good), 0);
   EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check " + bad), 2);
   EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check " + good + " " + bad), 2);
-  EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check " + project), 2) << "agents of a project are checked";
+  EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check " + project), 2)
+      << "agents of a project are checked";
   EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check"), 2);
 }
 
@@ -222,7 +228,8 @@ TEST(Conformance, every_program_passes_teamd_check) {
   for (const auto& entry : fs::recursive_directory_iterator(corpus)) {
     if (entry.path().extension() != ".mas2j") continue;
     ++projects;
-    EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check " + entry.path().string()), 0) << entry.path();
+    EXPECT_EQ(run(std::string(TEAMD_BINARY) + " check " + entry.path().string()), 0)
+        << entry.path();
   }
   EXPECT_GT(projects, 0);
 }

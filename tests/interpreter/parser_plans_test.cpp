@@ -111,12 +111,12 @@ TEST(ParseAgent, simple_body_steps_get_their_kinds_and_positions) {
       "  X = 1 + 2; X > 3; not b(1); true; .wait(10).\n");
   const Body& body = *only_plan(program).body;
   const std::vector<StepKind> kinds{
-      StepKind::action,       StepKind::internal_action,  StepKind::internal_action,
-      StepKind::achieve,      StepKind::achieve_new_focus, StepKind::test,
-      StepKind::add_belief,   StepKind::add_belief_new_focus, StepKind::add_belief_front,
-      StepKind::add_belief_end, StepKind::remove_belief,  StepKind::remove_belief_new_focus,
-      StepKind::replace_belief, StepKind::constraint,     StepKind::constraint,
-      StepKind::constraint,   StepKind::internal_action};
+      StepKind::action,         StepKind::internal_action,      StepKind::internal_action,
+      StepKind::achieve,        StepKind::achieve_new_focus,    StepKind::test,
+      StepKind::add_belief,     StepKind::add_belief_new_focus, StepKind::add_belief_front,
+      StepKind::add_belief_end, StepKind::remove_belief,        StepKind::remove_belief_new_focus,
+      StepKind::replace_belief, StepKind::constraint,           StepKind::constraint,
+      StepKind::constraint,     StepKind::internal_action};
   ASSERT_EQ(body.size(), kinds.size());
   for (std::size_t i = 0; i < kinds.size(); ++i) EXPECT_EQ(body[i].kind, kinds[i]) << "step " << i;
   EXPECT_EQ(to_string(body[0].term), "act(1)");
@@ -154,8 +154,8 @@ TEST(ParseAgent, control_statements_with_and_without_semicolons) {
 }
 
 TEST(ParseAgent, fork_join_binds_and_tighter_than_or_and_takes_groups) {
-  const AgentProgram program = parse_ok(
-      "+!g <- !a |&| !b |&| !c; (!d; !e) ||| !f |&| !h; .print(x).\n");
+  const AgentProgram program =
+      parse_ok("+!g <- !a |&| !b |&| !c; (!d; !e) ||| !f |&| !h; .print(x).\n");
   const Body& body = *only_plan(program).body;
   ASSERT_EQ(body.size(), 3u);
   EXPECT_EQ(body[0].kind, StepKind::fork_and);
@@ -170,7 +170,8 @@ TEST(ParseAgent, fork_join_binds_and_tighter_than_or_and_takes_groups) {
 
 TEST(ParseAgent, variables_are_numbered_across_label_trigger_context_and_body) {
   // The program must outlive the reference into it.
-  const AgentProgram program = parse_ok("@l[source(S)] +!g(X, _) : b(X, Y) <- Z = X + Y; .print(Z, S, _).");
+  const AgentProgram program =
+      parse_ok("@l[source(S)] +!g(X, _) : b(X, Y) <- Z = X + Y; .print(Z, S, _).");
   const Plan& plan = only_plan(program);
   EXPECT_EQ(plan.var_count, 6u);  // S=0 X=1 _=2 Y=3 Z=4 _=5
   EXPECT_EQ(plan.trigger.literal.arg(0).var_index(), 1u);
@@ -178,8 +179,8 @@ TEST(ParseAgent, variables_are_numbered_across_label_trigger_context_and_body) {
 }
 
 TEST(ParseAgent, plan_terms_in_bodies_and_belief_style_plan_updates) {
-  const AgentProgram program = parse_ok(
-      "+!g <- .relevant_plans({+!act(_)}, _, L); +{ +!h <- x }; -{ +!h <- x }.\n");
+  const AgentProgram program =
+      parse_ok("+!g <- .relevant_plans({+!act(_)}, _, L); +{ +!h <- x }; -{ +!h <- x }.\n");
   const Body& body = *only_plan(program).body;
   ASSERT_EQ(body.size(), 3u);
   EXPECT_EQ(to_string(body[0].term.arg(0)), "{ +!act(_0) }");
@@ -189,8 +190,8 @@ TEST(ParseAgent, plan_terms_in_bodies_and_belief_style_plan_updates) {
 }
 
 TEST(ParseAgent, comments_are_allowed_anywhere) {
-  const AgentProgram program = parse_ok(
-      "/* head */ +!g /* t */ : /* c */ true // line\n <- a; /* mid */ b // end\n.");
+  const AgentProgram program =
+      parse_ok("/* head */ +!g /* t */ : /* c */ true // line\n <- a; /* mid */ b // end\n.");
   EXPECT_EQ(only_plan(program).body->size(), 2u);
 }
 
@@ -231,7 +232,9 @@ TEST(ParseAgent, fork_steps_are_positioned_at_their_first_operand) {
   ASSERT_TRUE(result.ok());
   const Body& body = *result.value->plans.at(0)->body;
   ASSERT_EQ(body.size(), 4u);
-  const auto at = [](const Step& s) { return std::to_string(s.pos.line) + ":" + std::to_string(s.pos.column); };
+  const auto at = [](const Step& s) {
+    return std::to_string(s.pos.line) + ":" + std::to_string(s.pos.column);
+  };
   EXPECT_EQ(body[1].kind, StepKind::fork_and);
   EXPECT_EQ(at(body[1]), "2:4");
   EXPECT_EQ(at(body[1].branches.at(1).body->at(0)), "2:10");

@@ -18,7 +18,8 @@ AgentProgram parse_subplans_ok(std::string_view text) {
 }
 
 TEST(ParseGoalCondition, is_kept_beside_the_context) {
-  const AgentProgram program = parse_subplans_ok("+!g(X) : c(X) <: done(X) <- a(X).\n+!h <: false.\n");
+  const AgentProgram program =
+      parse_subplans_ok("+!g(X) : c(X) <: done(X) <- a(X).\n+!h <: false.\n");
   ASSERT_EQ(program.plans.size(), 2u);
   EXPECT_EQ(to_string(program.plans[0]->context), "c(X)");
   EXPECT_EQ(to_string(program.plans[0]->goal_condition), "done(X)");
@@ -52,7 +53,7 @@ TEST(ParseSubPlans, follow_the_plan_and_share_its_variables) {
   EXPECT_EQ(to_string(bids.goal_condition), "false");
   ASSERT_EQ(bids.subplans.size(), 1u);
   const Plan& propose = *bids.subplans[0];
-  EXPECT_EQ(propose.trigger.literal.arg(0).var_index(), 0u);  // Id, two levels up
+  EXPECT_EQ(propose.trigger.literal.arg(0).var_index(), 0u);                 // Id, two levels up
   EXPECT_EQ(propose.context.operands()[0].var_index(), bids.var_count - 1);  // NP, of bids
   EXPECT_GE(propose.var_count, bids.var_count);
 }
@@ -63,7 +64,8 @@ TEST(ParseSubPlans, an_empty_block_and_a_directive_after_a_plan) {
   EXPECT_TRUE(program.plans[0]->subplans.empty());
   // `{ register_function(...) }` after a plan stays a directive.
   const AgentProgram other = parse_subplans_ok(
-      "+!g <- a.\n{ register_function(\"my.f\", 1, \"r\") }\nr(X, Y) :- Y = X * 2.\n+!h <- X = my.f(3).\n");
+      "+!g <- a.\n{ register_function(\"my.f\", 1, \"r\") }\nr(X, Y) :- Y = X * 2.\n+!h <- X = "
+      "my.f(3).\n");
   ASSERT_EQ(other.plans.size(), 2u);
   EXPECT_TRUE(other.plans[0]->subplans.empty());
   EXPECT_EQ(other.functions.size(), 1u);
@@ -92,7 +94,8 @@ TEST(ParseRegisterFunction, makes_the_name_a_function_from_the_directive_on) {
 }
 
 TEST(ParseRegisterFunction, a_name_without_a_dot_is_not_registered_with_jasons_warning) {
-  ParseResult<AgentProgram> result = parse_agent_text("{ register_function(\"f\", 1, \"r\") }\n", "a.asl");
+  ParseResult<AgentProgram> result =
+      parse_agent_text("{ register_function(\"f\", 1, \"r\") }\n", "a.asl");
   ASSERT_TRUE(result.ok());
   EXPECT_TRUE(result.value->functions.empty());
   ASSERT_EQ(result.diagnostics.size(), 1u);

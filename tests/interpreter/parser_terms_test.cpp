@@ -59,7 +59,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"~ X[a]", "~X[a]"}, Case{"f(_[code_line(L)], ~Y)", "f(_0[code_line(L)],~Y)"},
         Case{"X[a] = p", "(X[a] = p)"},
         // rule terms
-        Case{"{a :- b & c}", "{ a :- (b & c) }"}, Case{"[{x(V) :- V > 10}]", "[{ x(V) :- (V > 10) }]"}));
+        Case{"{a :- b & c}", "{ a :- (b & c) }"},
+        Case{"[{x(V) :- V > 10}]", "[{ x(V) :- (V > 10) }]"}));
 
 TEST(ParseTerm, arithmetic_function_calls_become_call_expressions) {
   const Term abs = *parse_term("math.abs(-4)").value;
@@ -116,7 +117,8 @@ TEST(ParseTerm, braced_plans_triggers_and_bodies_become_plan_terms) {
 }
 
 TEST(ParseTerm, bad_terms_are_diagnostics_not_exceptions) {
-  for (const char* bad : {"", "f(", "f(a,)", "[1,2", "a b", "1 +", "\"open", "X[", "ns::(1)", "~X(1)", ")"}) {
+  for (const char* bad :
+       {"", "f(", "f(a,)", "[1,2", "a b", "1 +", "\"open", "X[", "ns::(1)", "~X(1)", ")"}) {
     const ParseResult<Term> result = parse_term(bad);
     EXPECT_FALSE(result.ok()) << bad;
     EXPECT_FALSE(result.diagnostics.empty()) << bad;

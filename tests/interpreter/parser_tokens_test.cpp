@@ -79,7 +79,8 @@ TEST(Tokens, operators_that_prefix_others_are_told_apart) {
 TEST(Tokens, comments_and_blanks_separate_tokens) {
   EXPECT_EQ(token_printed("a /* c */ + // line\n b"), "(a+b)");
   EXPECT_EQ(token_printed("f(\n\t1 ,/**/2\r\n)"), "f(1,2)");
-  EXPECT_EQ(token_error_of("a /* c */ + // line"), "1:20: expected a term but found the end of the input");
+  EXPECT_EQ(token_error_of("a /* c */ + // line"),
+            "1:20: expected a term but found the end of the input");
 }
 
 TEST(Tokens, plan_bodies_still_split_on_arrows_and_forks) {
@@ -108,9 +109,11 @@ TEST(Tokens, trees_larger_than_an_arena_block_keep_their_values) {
 
   std::string agent;
   for (int i = 0; i < 300; ++i)
-    agent += "+!g" + std::to_string(i) + " <- .print(\"n\\n" + std::to_string(i) + "\"); !h(" + std::to_string(i) + ").\n";
+    agent += "+!g" + std::to_string(i) + " <- .print(\"n\\n" + std::to_string(i) + "\"); !h(" +
+             std::to_string(i) + ").\n";
   agent += "+!big <- ";
-  for (int i = 0; i < 3000; ++i) agent += "!s(" + std::to_string(i) + ", \"v\\n" + std::to_string(i) + "\"); ";
+  for (int i = 0; i < 3000; ++i)
+    agent += "!s(" + std::to_string(i) + ", \"v\\n" + std::to_string(i) + "\"); ";
   agent += "!last.\n";
   const ParseResult<AgentProgram> program = parse_agent_text(agent, "big.asl");
   ASSERT_TRUE(program.ok());

@@ -30,7 +30,8 @@ TEST(PerceptApi, ChangesReachTheAgentInOrderWithSourcePercept) {
   auto run = run_program(R"(
       +p(X)[source(percept)] <- .print("add ", X).
       -p(X)[source(percept)] <- .print("del ", X).
-    )", options);
+    )",
+                         options);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.lines_of("ag"), (Lines{"add 1", "add 2", "del 1"}));
   EXPECT_TRUE(run.believes("ag", "p(2)[source(percept)]"));
@@ -80,13 +81,16 @@ class PoseEnvironment final : public Environment {
 
 TEST(PerceptApi, AKeyedPerceptReplacesTheValueTheAgentHasAndClears) {
   RunOptions options;
-  options.setup = [](Runtime& runtime) { runtime.set_environment(std::make_unique<PoseEnvironment>()); };
+  options.setup = [](Runtime& runtime) {
+    runtime.set_environment(std::make_unique<PoseEnvironment>());
+  };
   auto run = run_program(R"(
       !go.
       +!go <- move(1); move(2); .findall(X, pose(X), L); .print(L);
               vanish; .findall(X, pose(X), E); .print(E).
       -pose(X) <- .print("lost ", X).
-    )", options);
+    )",
+                         options);
   EXPECT_EQ(run.exit_code, 0);
   const Lines lines = run.lines_of("ag");
   EXPECT_NE(std::find(lines.begin(), lines.end(), "[2]"), lines.end()) << run.output();

@@ -53,15 +53,19 @@ TEST(PlanTerms, VariablesAreTheEnclosingClausesVariables) {
 }
 
 TEST(PlanTerms, ControlStatementsPrintAsJasonsInternalActionsAndReadBack) {
-  const Term plan = parsed("{ +!g(X) <- if (X > 1) { .print(a) } else { .print(b); !c }; while (X < 0) { .print(w) } }");
-  EXPECT_EQ(to_string(plan),
-            "{ +!g(X) <- .if_then_else((X > 1),.print(a),.print(b); !c); .loop((X < 0),.print(w)) }");
+  const Term plan = parsed(
+      "{ +!g(X) <- if (X > 1) { .print(a) } else { .print(b); !c }; while (X < 0) { .print(w) } }");
+  EXPECT_EQ(
+      to_string(plan),
+      "{ +!g(X) <- .if_then_else((X > 1),.print(a),.print(b); !c); .loop((X < 0),.print(w)) }");
   auto back = plan_from_term(plan);
   ASSERT_TRUE(back) << back.error().message;
   ASSERT_EQ((*back)->body->size(), 2u);
   EXPECT_EQ((*back)->body->at(0).kind, StepKind::if_);
   EXPECT_EQ((*back)->body->at(1).kind, StepKind::while_);
-  EXPECT_EQ(plan_to_string(**back), "+!g(X) <- if ((X > 1)) { .print(a) } else { .print(b); !c }; while ((X < 0)) { .print(w) }.");
+  EXPECT_EQ(plan_to_string(**back),
+            "+!g(X) <- if ((X > 1)) { .print(a) } else { .print(b); !c }; while ((X < 0)) { "
+            ".print(w) }.");
 }
 
 TEST(PlanTerms, UnifyByStructure) {
@@ -104,10 +108,13 @@ TEST(PlanTerms, ABodyUnifiesAsAChainOfFormulas) {
 
 TEST(PlanTerms, PlanFromTermKeepsDistinctVariablesOfOneName) {
   // Two different variables, both named X (one from each side of a unification).
-  const Term plan = Term::structure(plan_term_functor(), {Term::atom(nolabel_atom()),
-      trigger_to_term(Trigger{TriggerOp::add, TriggerType::achieve,
-                              Term::structure(intern("g"), {Term::var(0, intern("X")), Term::var(1, intern("X"))})}),
-      Term::atom(atoms::true_), empty_body_term()});
+  const Term plan = Term::structure(
+      plan_term_functor(),
+      {Term::atom(nolabel_atom()),
+       trigger_to_term(Trigger{
+           TriggerOp::add, TriggerType::achieve,
+           Term::structure(intern("g"), {Term::var(0, intern("X")), Term::var(1, intern("X"))})}),
+       Term::atom(atoms::true_), empty_body_term()});
   auto back = plan_from_term(plan);
   ASSERT_TRUE(back) << back.error().message;
   EXPECT_EQ((*back)->var_count, 2u);
@@ -121,18 +128,26 @@ TEST(PlanTerms, AVariableLabelOnlyInAPlanTerm) {
 }
 
 TEST(PlanTerms, InAnAgent) {
-  EXPECT_EQ(mismatched_cases({
-      {"P = {@l[a] +!g(X) : X > 1 <- .print(X); !h}; P =.. [L, T, C, B]; .print(L, \" \", T, \" \", C, \" \", B)",
-       {"l[a] +!g(X) (X > 1) .print(X); !h"}},
-      {"P =.. [lx, {+!zz}, true, {.print(zz)}]; .print(P)", {"@lx +!zz <- .print(zz)."}},
-      {"Z = 5; Q = {+!q(Z) <- .print(Z)}; .print(Q); .add_plan(Q); !q(5)", {"{ +!q(5) <- .print(5) }", "5"}},
-      // A formula taken from a body runs as written.
-      {"{!g(1); +b(2); .print(b)} = {H1; R1}; H1; R1 = {H2; R3}; H2; R3 = {H3; _}; H3; ?b(Y); .print(Y)",
-       {"g 1", "b", "2"}},
-      // A variable first met inside braces is the plan's own (?b(Y) binds the Y printed).
-      {"{?b(Y)} = {H; _}; H; .print(H, \" \", Y)", {"?b(7) 7"}},
-      {".relevant_plans({+!g(_)}, [P]); P = {@L +!T : C <- B}; .print(T, \" \", B)", {"g(_6) .print(g,\" \",_6)"}},
-  }, "b(7).\n+!g(N) <- .print(g, \" \", N)."), "");
+  EXPECT_EQ(
+      mismatched_cases(
+          {
+              {"P = {@l[a] +!g(X) : X > 1 <- .print(X); !h}; P =.. [L, T, C, B]; .print(L, \" \", "
+               "T, \" \", C, \" \", B)",
+               {"l[a] +!g(X) (X > 1) .print(X); !h"}},
+              {"P =.. [lx, {+!zz}, true, {.print(zz)}]; .print(P)", {"@lx +!zz <- .print(zz)."}},
+              {"Z = 5; Q = {+!q(Z) <- .print(Z)}; .print(Q); .add_plan(Q); !q(5)",
+               {"{ +!q(5) <- .print(5) }", "5"}},
+              // A formula taken from a body runs as written.
+              {"{!g(1); +b(2); .print(b)} = {H1; R1}; H1; R1 = {H2; R3}; H2; R3 = {H3; _}; H3; "
+               "?b(Y); .print(Y)",
+               {"g 1", "b", "2"}},
+              // A variable first met inside braces is the plan's own (?b(Y) binds the Y printed).
+              {"{?b(Y)} = {H; _}; H; .print(H, \" \", Y)", {"?b(7) 7"}},
+              {".relevant_plans({+!g(_)}, [P]); P = {@L +!T : C <- B}; .print(T, \" \", B)",
+               {"g(_6) .print(g,\" \",_6)"}},
+          },
+          "b(7).\n+!g(N) <- .print(g, \" \", N)."),
+      "");
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <map>
 #include <mutex>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 
 #include "agent_fixture.h"
 #include "syntax/parse.h"
@@ -65,9 +65,8 @@ TEST(Runtime, StopFromAnotherThreadEndsTheRun) {
 TEST(Runtime, AnErrorInOneAgentDoesNotStopTheOthers) {
   RunOptions options;
   options.setup = [](Runtime& runtime) {
-    runtime.internal_actions().add("test.explode", [](IaCall&) -> IaResult {
-      throw std::runtime_error("boom");
-    });
+    runtime.internal_actions().add("test.explode",
+                                   [](IaCall&) -> IaResult { throw std::runtime_error("boom"); });
   };
   auto run = run_agents({AgentSource{"bad", R"(
       !g.
@@ -80,7 +79,8 @@ TEST(Runtime, AnErrorInOneAgentDoesNotStopTheOthers) {
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.lines_of("good"), (Lines{"one", "two"}));
   EXPECT_FALSE(run.printed("[bad] never"));
-  EXPECT_TRUE(run.printed_containing("[bad] No failure event was generated for +!h")) << run.output();
+  EXPECT_TRUE(run.printed_containing("[bad] No failure event was generated for +!h"))
+      << run.output();
 }
 
 TEST(Runtime, AKilledAgentNoLongerReceivesMessages) {
@@ -99,11 +99,14 @@ std::vector<AgentSource> ring(int size, int hops) {
   std::vector<AgentSource> agents;
   for (int i = 1; i <= size; ++i) {
     const std::string next = "r" + std::to_string(i % size + 1);
-    std::string text = "next(" + next + ").\n"
+    std::string text = "next(" + next +
+                       ").\n"
                        "+!token(0) <- .print(last).\n"
                        "+!token(K) : next(N) <- +seen(K); .send(N, achieve, token(K - 1)).\n"
                        "+seen(_) : .count(seen(_), 1) <- .print(first_visit).\n";
-    if (i == 1) text += "!start.\n+!start <- .wait(10); .send(r1, achieve, token(" + std::to_string(hops) + ")).\n";
+    if (i == 1)
+      text += "!start.\n+!start <- .wait(10); .send(r1, achieve, token(" + std::to_string(hops) +
+              ")).\n";
     agents.push_back(AgentSource{"r" + std::to_string(i), text});
   }
   return agents;
@@ -123,7 +126,8 @@ TEST(Runtime, TwoThreadsGiveTheSameResultAsOneOnAnOrderIndependentProgram) {
   EXPECT_EQ(a.size(), 9u);
   EXPECT_EQ(a, b);
   for (int i = 1; i <= 8; ++i) {
-    EXPECT_EQ(single.beliefs("r" + std::to_string(i)).size(), pooled.beliefs("r" + std::to_string(i)).size());
+    EXPECT_EQ(single.beliefs("r" + std::to_string(i)).size(),
+              pooled.beliefs("r" + std::to_string(i)).size());
     EXPECT_EQ(pooled.beliefs("r" + std::to_string(i)).size(), 51u);  // next + 50 seen
   }
 }
@@ -133,14 +137,19 @@ TEST(Runtime, ManyTokensOnARingWithTwoThreadsAllArrive) {
   std::vector<AgentSource> agents;
   const int size = 40, tokens = 8, hops = 20000;
   for (int i = 1; i <= size; ++i) {
-    std::string text = "next(r" + std::to_string(i % size + 1) + ").\n"
+    std::string text = "next(r" + std::to_string(i % size + 1) +
+                       ").\n"
                        "+!token(0) <- .send(r1, achieve, done).\n"
                        "+!token(K) : next(N) <- .send(N, achieve, token(K - 1)).\n";
     if (i == 1) {
-      text += "remaining(" + std::to_string(tokens) + ").\n!start.\n"
-              "+!start <- for (.range(T, 1, " + std::to_string(tokens) + ")) {"
+      text += "remaining(" + std::to_string(tokens) +
+              ").\n!start.\n"
+              "+!start <- for (.range(T, 1, " +
+              std::to_string(tokens) +
+              ")) {"
               " .concat(\"r\", T * 5, S); .term2string(A, S); .send(A, achieve, token(" +
-              std::to_string(hops) + ")) }.\n"
+              std::to_string(hops) +
+              ")) }.\n"
               "@d1[atomic] +!done : remaining(1) <- .print(all_arrived).\n"
               "@d2[atomic] +!done : remaining(R) <- -+remaining(R - 1).\n";
     }
@@ -182,13 +191,17 @@ TEST(Runtime, NoAgentRunsOnTwoThreadsAtOnceAndEveryTokenArrivesOnce) {
   std::vector<AgentSource> agents;
   const int size = 20, tokens = 6, hops = 1000;
   for (int i = 1; i <= size; ++i) {
-    std::string text = "next(r" + std::to_string(i % size + 1) + ").\n"
-                       "+!token(T, 0) <- test.inside; .send(r1, achieve, arrived(T)).\n"
-                       "+!token(T, K) : next(N) <- test.inside; .send(N, achieve, token(T, K - 1)).\n";
+    std::string text =
+        "next(r" + std::to_string(i % size + 1) +
+        ").\n"
+        "+!token(T, 0) <- test.inside; .send(r1, achieve, arrived(T)).\n"
+        "+!token(T, K) : next(N) <- test.inside; .send(N, achieve, token(T, K - 1)).\n";
     if (i == 1) {
-      text += "!start.\n+!start <- for (.range(T, 1, " + std::to_string(tokens) + ")) {"
+      text += "!start.\n+!start <- for (.range(T, 1, " + std::to_string(tokens) +
+              ")) {"
               " .concat(\"r\", T * 3, S); .term2string(A, S); .send(A, achieve, token(T, " +
-              std::to_string(hops) + ")) }.\n"
+              std::to_string(hops) +
+              ")) }.\n"
               "+!arrived(T) <- +arrived(T); .print(arrived(T)).\n";
     }
     agents.push_back(AgentSource{"r" + std::to_string(i), text});
@@ -208,14 +221,15 @@ TEST(Runtime, TwoThreadsEndAnIdleMasOnlyAfterItsTimersAndMessages) {
   // keeps the MAS alive then.
   RunOptions options;
   options.runtime.threads = 2;
-  auto run = run_agents({AgentSource{"ping", R"(
+  auto run = run_agents(
+      {AgentSource{"ping", R"(
       !go(3).
       +!go(0) <- .print(done).
       +!go(N) <- .wait(15); .send(pong, achieve, back(N)).
       +!again(N) <- !go(N - 1).
     )"},
-                         AgentSource{"pong", "+!back(N)[source(S)] <- .wait(5); .send(S, achieve, again(N)).\n"}},
-                        options);
+       AgentSource{"pong", "+!back(N)[source(S)] <- .wait(5); .send(S, achieve, again(N)).\n"}},
+      options);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.lines(), (Lines{"[ping] done"}));
 }
@@ -224,7 +238,8 @@ TEST(Runtime, TwoThreadsStopAMasWithNothingToDoAtOnce) {
   RunOptions options;
   options.runtime.threads = 2;
   options.runtime.max_time_s = 30;  // idleness must end it, not the limit (status 124)
-  auto run = run_agents({AgentSource{"a", "x.\n"}, AgentSource{"b", "!g.\n+!g <- .print(hi).\n"}}, options);
+  auto run = run_agents({AgentSource{"a", "x.\n"}, AgentSource{"b", "!g.\n+!g <- .print(hi).\n"}},
+                        options);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.lines(), (Lines{"[b] hi"}));
 }
@@ -251,7 +266,8 @@ TEST(Runtime, AgentsOfOneSourceFileShareItsPlans) {
     EXPECT_EQ(plans[1].get(), first[1]) << name;
   }
   // Labels are still Jason's: the url of the source and source(self).
-  EXPECT_EQ(to_string(runtime.find_agent("v")->plans().all()[1]->label), "l[source(self),url(\"file:w.asl\")]");
+  EXPECT_EQ(to_string(runtime.find_agent("v")->plans().all()[1]->label),
+            "l[source(self),url(\"file:w.asl\")]");
 }
 
 TEST(Runtime, AnAtomicIntentionGetsItsEventsWhileMessagesPileUp) {
@@ -259,18 +275,21 @@ TEST(Runtime, AnAtomicIntentionGetsItsEventsWhileMessagesPileUp) {
   // -+left events must still be found among them (the cycle skips older events), and the
   // final count is exact.
   RunOptions options;
-  auto run = run_agents({AgentSource{"c", "left(300).\n"
-                                          "@c[atomic] +!pong : left(L) & L > 1 <- -+left(L - 1).\n"
-                                          "@d[atomic] +!pong : left(1) <- .print(all); .stopMAS.\n"},
-                         AgentSource{"s", "!go.\n+!go <- for (.range(I, 1, 300)) { .send(c, achieve, pong) }.\n"}},
-                        options);
+  auto run = run_agents(
+      {AgentSource{"c",
+                   "left(300).\n"
+                   "@c[atomic] +!pong : left(L) & L > 1 <- -+left(L - 1).\n"
+                   "@d[atomic] +!pong : left(1) <- .print(all); .stopMAS.\n"},
+       AgentSource{"s", "!go.\n+!go <- for (.range(I, 1, 300)) { .send(c, achieve, pong) }.\n"}},
+      options);
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_EQ(run.lines_of("c"), (Lines{"all"}));
 }
 
 TEST(Command, ASingleAslFileRunsAsOneAgentNamedAfterIt) {
   TempDir dir;
-  const std::string file = dir.write("hello.asl", "!s.\n+!s <- .my_name(N); .print(hi, N); .stopMAS.\n");
+  const std::string file =
+      dir.write("hello.asl", "!s.\n+!s <- .my_name(N); .print(hi, N); .stopMAS.\n");
   auto result = run_teamd({file, "--threads", "1"});
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.out, "[hello] hihello\n");
@@ -298,8 +317,8 @@ TEST(Command, MaxTimeEndsWithStatus124AndSaysSo) {
 
 TEST(Command, SigtermStopsTheMasWithStatus143WithinTwoSeconds) {
 #if defined(TEAMD_UNDER_ASAN) || defined(TEAMD_UNDER_TSAN) || defined(TEAMD_UNDER_EMULATOR)
-  // The signal goes at a fixed 400 ms, before a sanitized or emulated teamd has started its agent; the
-  // reliability suite's Signals/ShutdownDuringAMission.* waits for the agents instead.
+  // The signal goes at a fixed 400 ms, before a sanitized or emulated teamd has started its agent;
+  // the reliability suite's Signals/ShutdownDuringAMission.* waits for the agents instead.
   GTEST_SKIP() << "fixed 400 ms start-up assumption";
 #endif
   TempDir dir;
@@ -320,7 +339,8 @@ TEST(Command, SigintStopsTheMasWithStatus130) {
 
 TEST(Command, SpeedScalesTheClockOfTheWholeMas) {
   TempDir dir;
-  const std::string file = dir.write("waiter.asl", "!s.\n+!s <- .wait(3000); .print(done); .stopMAS.\n");
+  const std::string file =
+      dir.write("waiter.asl", "!s.\n+!s <- .wait(3000); .print(done); .stopMAS.\n");
   auto result = run_teamd({file, "--speed", "10"});
   EXPECT_EQ(result.exit_code, 0);
   EXPECT_EQ(result.out, "[waiter] done\n");

@@ -71,13 +71,16 @@ template <class Item>
 bool every_worker_parks(Scheduler<Item>& scheduler) {
   const auto give_up = std::chrono::steady_clock::now() + kHangGuard;
   while (!scheduler.quiescent())
-    if (std::chrono::steady_clock::now() > give_up) return false;
-    else std::this_thread::yield();
+    if (std::chrono::steady_clock::now() > give_up)
+      return false;
+    else
+      std::this_thread::yield();
   return true;
 }
 
 TEST(Scheduler, EveryItemPushedFromAnyThreadRunsExactlyOnce) {
-  constexpr int kOutside = 4000, kInside = 4000;  // pushed by two foreign threads, then by the turns
+  constexpr int kOutside = 4000,
+                kInside = 4000;  // pushed by two foreign threads, then by the turns
   std::vector<std::atomic<int>> runs(kOutside + kInside);
   Scheduler<int>* self = nullptr;
   std::atomic<int> done{0};
@@ -93,8 +96,12 @@ TEST(Scheduler, EveryItemPushedFromAnyThreadRunsExactlyOnce) {
       });
   self = &scheduler;
   scheduler.start();
-  std::thread a([&] { for (int i = 0; i < kOutside; i += 2) scheduler.push(i); });
-  std::thread b([&] { for (int i = 1; i < kOutside; i += 2) scheduler.push(i); });
+  std::thread a([&] {
+    for (int i = 0; i < kOutside; i += 2) scheduler.push(i);
+  });
+  std::thread b([&] {
+    for (int i = 1; i < kOutside; i += 2) scheduler.push(i);
+  });
   a.join();
   b.join();
   scheduler.join();
@@ -140,8 +147,10 @@ TEST(Scheduler, ATokenRingOnTwoWorkersDeliversEveryTokenOnceAndNeverRunsANodeTwi
         }
         for (int token : tokens) {
           hops.fetch_add(1);
-          if (token == 0) arrived.fetch_add(1);
-          else post(*node->next, token - 1);
+          if (token == 0)
+            arrived.fetch_add(1);
+          else
+            post(*node->next, token - 1);
         }
         node->running.fetch_sub(1);
         node->scheduled.exchange(false, std::memory_order_acq_rel);
@@ -279,8 +288,10 @@ TEST(Scheduler, AnItemPushedByTheQuiescenceCallbackRuns) {
     Scheduler<int> scheduler(
         workers, [&](int) { ran.fetch_add(1); },
         [&] {
-          if (phase.fetch_add(1) == 0) self->push(2);  // from the worker that parked last
-          else self->stop();
+          if (phase.fetch_add(1) == 0)
+            self->push(2);  // from the worker that parked last
+          else
+            self->stop();
         });
     self = &scheduler;
     scheduler.push(1);
@@ -291,7 +302,8 @@ TEST(Scheduler, AnItemPushedByTheQuiescenceCallbackRuns) {
 }
 
 TEST(Scheduler, StopEndsWorkersThatAreAsleep) {
-  Scheduler<int> scheduler(2, [](int) {}, [] {});
+  Scheduler<int> scheduler(
+      2, [](int) {}, [] {});
   scheduler.start();
   scheduler.push(1);
   scheduler.stop();
@@ -299,7 +311,8 @@ TEST(Scheduler, StopEndsWorkersThatAreAsleep) {
   SUCCEED();  // join() returned: both workers, asleep or not, ended
 }
 
-TEST(Scheduler, WithEveryWorkerParkedAnItemPushedFromTheHostRunsOnTheHostWhichThenReportsQuiescence) {
+TEST(Scheduler,
+     WithEveryWorkerParkedAnItemPushedFromTheHostRunsOnTheHostWhichThenReportsQuiescence) {
   for (unsigned workers : {1u, 2u}) {
     HostLoop host;
     std::mutex mutex;
@@ -323,7 +336,8 @@ TEST(Scheduler, WithEveryWorkerParkedAnItemPushedFromTheHostRunsOnTheHostWhichTh
     {
       std::lock_guard lock(mutex);
       EXPECT_EQ(ran_on, std::this_thread::get_id()) << workers << " workers";
-      EXPECT_EQ(last_report_on, std::this_thread::get_id()) << "the host reports quiescence after its turn";
+      EXPECT_EQ(last_report_on, std::this_thread::get_id())
+          << "the host reports quiescence after its turn";
     }
     EXPECT_TRUE(scheduler.quiescent());
     scheduler.stop();
@@ -357,7 +371,8 @@ TEST(Scheduler, OneWorkerLentToTheHostForOneTurnStillRunsItemsOneAtATimeInPushOr
         std::lock_guard lock(mutex);
         if (order.size() == 4) self->stop();
       },
-      [&](std::function<void()> callback) { host.post(std::move(callback)); }, std::chrono::microseconds(0));
+      [&](std::function<void()> callback) { host.post(std::move(callback)); },
+      std::chrono::microseconds(0));
   self = &scheduler;
   scheduler.start();
   ASSERT_TRUE(every_worker_parks(scheduler));
@@ -398,7 +413,8 @@ TEST(Scheduler, WithinItsBudgetTheHostAlsoRunsWhatItsTurnQueuedInOrderThenHandsT
         std::lock_guard lock(mutex);
         last_report_on = std::this_thread::get_id();
       },
-      [&](std::function<void()> callback) { host.post(std::move(callback)); }, std::chrono::hours(1));
+      [&](std::function<void()> callback) { host.post(std::move(callback)); },
+      std::chrono::hours(1));
   self = &scheduler;
   scheduler.start();
   ASSERT_TRUE(every_worker_parks(scheduler));
@@ -407,7 +423,8 @@ TEST(Scheduler, WithinItsBudgetTheHostAlsoRunsWhatItsTurnQueuedInOrderThenHandsT
   EXPECT_EQ(order, (std::vector<int>{1, 2, 3}));
   {
     std::lock_guard lock(mutex);
-    EXPECT_EQ(last_report_on, host_thread) << "handed back after the last turn, reported by the host";
+    EXPECT_EQ(last_report_on, host_thread)
+        << "handed back after the last turn, reported by the host";
   }
   EXPECT_TRUE(scheduler.quiescent());
   scheduler.stop();

@@ -1,10 +1,11 @@
 // Unification, the belief base and the query machine on hand-built terms.
+#include "logic/solver.h"
+
 #include <gtest/gtest.h>
 
-#include "logic/solver.h"
 #include "logic/unify.h"
-#include "terms/term_print.h"
 #include "term_builders.h"
+#include "terms/term_print.h"
 
 namespace teamd {
 namespace {
@@ -40,7 +41,8 @@ std::vector<std::string> solutions(Host& host, const Term& formula, std::uint32_
 TEST(Unify, BindsVariablesBothWaysAndUndoesOnFailure) {
   Bindings env;
   env.allocate(2);
-  EXPECT_TRUE(unify(s("f", {v(0, "X"), s("g", {a("b")})}), 0, s("f", {num(1), s("g", {v(1, "Y")})}), 0, env));
+  EXPECT_TRUE(unify(s("f", {v(0, "X"), s("g", {a("b")})}), 0, s("f", {num(1), s("g", {v(1, "Y")})}),
+                    0, env));
   EXPECT_EQ(to_string(resolve(v(0, "X"), 0, env)), "1");
   EXPECT_EQ(to_string(resolve(v(1, "Y"), 0, env)), "b");
   Bindings env2;
@@ -67,7 +69,8 @@ TEST(Unify, ListsWithTails) {
 
 TEST(Unify, StrongNegationMustMatch) {
   Bindings env;
-  EXPECT_FALSE(unify(Term::structure(intern("rain"), std::vector<Term>{}, Term(), true), 0, a("rain"), 0, env));
+  EXPECT_FALSE(unify(Term::structure(intern("rain"), std::vector<Term>{}, Term(), true), 0,
+                     a("rain"), 0, env));
 }
 
 TEST(Solver, RulesBacktrackOverAllSolutionsInOrder) {
@@ -76,10 +79,13 @@ TEST(Solver, RulesBacktrackOverAllSolutionsInOrder) {
   host.bb.add(s("parent", {a("bob"), a("ann")}), BeliefBase::Where::back);
   host.bb.add(s("parent", {a("bob"), a("pat")}), BeliefBase::Where::back);
   // ancestor(X,Y) :- parent(X,Y).  ancestor(X,Y) :- parent(X,Z) & ancestor(Z,Y).
-  host.bb.add_rule({s("ancestor", {v(0, "X"), v(1, "Y")}), s("parent", {v(0, "X"), v(1, "Y")}), 2, {}});
-  host.bb.add_rule({s("ancestor", {v(0, "X"), v(1, "Y")}),
-                    op(Op::and_, s("parent", {v(0, "X"), v(2, "Z")}), s("ancestor", {v(2, "Z"), v(1, "Y")})),
-                    3, {}});
+  host.bb.add_rule(
+      {s("ancestor", {v(0, "X"), v(1, "Y")}), s("parent", {v(0, "X"), v(1, "Y")}), 2, {}});
+  host.bb.add_rule(
+      {s("ancestor", {v(0, "X"), v(1, "Y")}),
+       op(Op::and_, s("parent", {v(0, "X"), v(2, "Z")}), s("ancestor", {v(2, "Z"), v(1, "Y")})),
+       3,
+       {}});
   auto got = solutions(host, s("ancestor", {a("tom"), v(0, "A")}), 1, v(0, "A"));
   EXPECT_EQ(got, (std::vector<std::string>{"bob", "ann", "pat"}));
 }
@@ -90,9 +96,11 @@ TEST(Solver, NegationAsFailureAndArithmetic) {
   host.bb.add(s("item", {a("b"), num(1)}), BeliefBase::Where::back);
   // item(X,N) & not (item(_,M) & M > N)
   Term f = op(Op::and_, s("item", {v(0, "X"), v(1, "N")}),
-              Term::expr(Op::not_, {op(Op::and_, s("item", {v(2, "_"), v(3, "M")}), op(Op::gt, v(3, "M"), v(1, "N")))}));
+              Term::expr(Op::not_, {op(Op::and_, s("item", {v(2, "_"), v(3, "M")}),
+                                       op(Op::gt, v(3, "M"), v(1, "N")))}));
   EXPECT_EQ(solutions(host, f, 4, v(0, "X")), std::vector<std::string>{"a"});
-  Term g = op(Op::and_, op(Op::unify, v(0, "X"), num(5)), op(Op::unify, v(1, "Y"), op(Op::add, op(Op::mul, v(0, "X"), v(0, "X")), num(1))));
+  Term g = op(Op::and_, op(Op::unify, v(0, "X"), num(5)),
+              op(Op::unify, v(1, "Y"), op(Op::add, op(Op::mul, v(0, "X"), v(0, "X")), num(1))));
   EXPECT_EQ(solutions(host, g, 2, v(1, "Y")), std::vector<std::string>{"26"});
 }
 
@@ -107,9 +115,11 @@ TEST(Solver, DeepRecursionUsesNoCStack) {
   Host host;
   // count(N) :- N > 0 & count(N-1).  count(0).
   host.bb.add(s("count", {num(0)}), BeliefBase::Where::back);
-  host.bb.add_rule({s("count", {v(0, "N")}),
-                    op(Op::and_, op(Op::gt, v(0, "N"), num(0)), s("count", {op(Op::sub, v(0, "N"), num(1))})),
-                    1, {}});
+  host.bb.add_rule(
+      {s("count", {v(0, "N")}),
+       op(Op::and_, op(Op::gt, v(0, "N"), num(0)), s("count", {op(Op::sub, v(0, "N"), num(1))})),
+       1,
+       {}});
   Bindings env;
   EXPECT_TRUE(*holds(host, env, s("count", {num(200000)}), 0));
 }
@@ -153,7 +163,8 @@ TEST(BeliefBase, NewBeliefsGoFirstUnlessAskedOtherwise) {
 TEST(BeliefBase, FirstArgumentIndexKeepsOrderAndFollowsChanges) {
   Host host;
   Term self = Term::list({s("source", {a("self")})});
-  for (int i = 0; i < 40; ++i) host.bb.add(s("p", {num(i % 4), num(i)}, self), BeliefBase::Where::back);
+  for (int i = 0; i < 40; ++i)
+    host.bb.add(s("p", {num(i % 4), num(i)}, self), BeliefBase::Where::back);
   const Term query = s("p", {num(2), v(0, "X")});
   EXPECT_EQ(solutions(host, query, 1, v(0, "X")),
             (std::vector<std::string>{"2", "6", "10", "14", "18", "22", "26", "30", "34", "38"}));
@@ -163,13 +174,19 @@ TEST(BeliefBase, FirstArgumentIndexKeepsOrderAndFollowsChanges) {
   ASSERT_TRUE(host.bb.remove(s("p", {num(2), num(6)}, self)));
   host.bb.add(s("p", {num(2), num(10)}, Term::list({a("extra")})));
   EXPECT_EQ(solutions(host, query, 1, v(0, "X")),
-            (std::vector<std::string>{"100", "2", "10", "14", "18", "22", "26", "30", "34", "38", "101"}));
+            (std::vector<std::string>{"100", "2", "10", "14", "18", "22", "26", "30", "34", "38",
+                                      "101"}));
   EXPECT_EQ(solutions(host, s("p", {num(2), num(10)}, Term::list({a("extra")})), 0, a("yes")),
             (std::vector<std::string>{"yes"}));
   // -0 is 0, a bound variable narrows as its value does, an unbound one scans everything.
-  EXPECT_EQ(solutions(host, s("p", {num(-0.0), num(4)}), 0, a("yes")), (std::vector<std::string>{"yes"}));
-  EXPECT_EQ(solutions(host, op(Op::and_, op(Op::unify, v(0, "K"), num(3)), s("p", {v(0, "K"), v(1, "X")})), 2,
-                      v(1, "X")).size(), 10u);
+  EXPECT_EQ(solutions(host, s("p", {num(-0.0), num(4)}), 0, a("yes")),
+            (std::vector<std::string>{"yes"}));
+  EXPECT_EQ(
+      solutions(host,
+                op(Op::and_, op(Op::unify, v(0, "K"), num(3)), s("p", {v(0, "K"), v(1, "X")})), 2,
+                v(1, "X"))
+          .size(),
+      10u);
   EXPECT_EQ(solutions(host, s("p", {v(0, "K"), v(1, "X")}), 2, v(1, "X")).size(), 41u);
   EXPECT_TRUE(solutions(host, s("p", {num(7), v(0, "X")}), 1, v(0, "X")).empty());
 }
@@ -177,7 +194,8 @@ TEST(BeliefBase, FirstArgumentIndexKeepsOrderAndFollowsChanges) {
 TEST(BeliefBase, FirstArgumentIndexMatchesAtomsWithAnnotatedAtomsAndRules) {
   Host host;
   Term self = Term::list({s("source", {a("self")})});
-  for (int i = 0; i < 20; ++i) host.bb.add(s("q", {s("k", {}, Term::list({num(i)})), num(i)}, self));
+  for (int i = 0; i < 20; ++i)
+    host.bb.add(s("q", {s("k", {}, Term::list({num(i)})), num(i)}, self));
   // The atom k unifies with k[0], k[1] ...: all twenty, newest first.
   EXPECT_EQ(solutions(host, s("q", {a("k"), v(0, "X")}), 1, v(0, "X")).size(), 20u);
   // A rule whose head's first argument is a variable matches every first argument.
@@ -187,7 +205,8 @@ TEST(BeliefBase, FirstArgumentIndexMatchesAtomsWithAnnotatedAtomsAndRules) {
   rule.body = op(Op::eq, v(0, "X"), num(5));
   rule.var_count = 1;
   host.bb.add_rule(rule);
-  EXPECT_EQ(solutions(host, s("r", {num(5)}), 0, a("yes")), (std::vector<std::string>{"yes", "yes"}));
+  EXPECT_EQ(solutions(host, s("r", {num(5)}), 0, a("yes")),
+            (std::vector<std::string>{"yes", "yes"}));
 }
 
 }  // namespace

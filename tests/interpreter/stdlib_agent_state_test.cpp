@@ -25,9 +25,9 @@ TEST(JasonAt, PostsTheEventAfterTheDelayAndRejectsOtherTimes) {
 +b <- .print(b).
 -!g(X)[error(E), error_msg(M)] <- .print(E, " ", M).
 )");
-  EXPECT_EQ(run.lines_of("ag"),
-            (Lines{"scheduled", "b", "g(1)", "g(2)",
-                   "internal_action The time parameter ('later') of the internal action 'at' is not implemented!"}));
+  EXPECT_EQ(run.lines_of("ag"), (Lines{"scheduled", "b", "g(1)", "g(2)",
+                                       "internal_action The time parameter ('later') of the "
+                                       "internal action 'at' is not implemented!"}));
 }
 
 TEST(JasonSignal, PostsEventsWithSourceSelfAndSignalsAsAnnotatedBeliefEvents) {
@@ -49,8 +49,9 @@ TEST(JasonPlans, RelevantPlanAndPlanLabelBacktrack) {
   .plan_label(P1, p1); .plan_label(P1, L1); .print(L1);
   .findall(L2, .plan_label(_, L2), All); .length(All, N); .print(N).
 )");
-  EXPECT_EQ(run.lines_of("ag"), (Lines{"[p1[source(self),url(\"file:ag.asl\")],p2[source(self),url(\"file:ag.asl\")]]",
-                                        "p1[source(self),url(\"file:ag.asl\")]", "3"}));
+  EXPECT_EQ(run.lines_of("ag"),
+            (Lines{"[p1[source(self),url(\"file:ag.asl\")],p2[source(self),url(\"file:ag.asl\")]]",
+                   "p1[source(self),url(\"file:ag.asl\")]", "3"}));
 }
 
 TEST(JasonIntention, IntentionGivesIdStateAndStack) {
@@ -80,8 +81,8 @@ TEST(JasonAgentState, SleepingAndAwakingEventsFollowTheAgentsWork) {
 +x <- .print(got_x).
 +!y <- .print(got_y); .wait(100); .print(after_wait).
 )"}});
-  EXPECT_EQ(run.lines_of("b"),
-            (Lines{"sleeping", "awaking", "got_x", "sleeping", "awaking", "got_y", "after_wait", "sleeping"}));
+  EXPECT_EQ(run.lines_of("b"), (Lines{"sleeping", "awaking", "got_x", "sleeping", "awaking",
+                                      "got_y", "after_wait", "sleeping"}));
 }
 
 TEST(JasonAgentState, StopMasWithADeadlineLetsTheAgentsShutDown) {
@@ -97,8 +98,8 @@ TEST(JasonAgentState, StopMasWithADeadlineLetsTheAgentsShutDown) {
 }
 
 TEST(JasonAgentState, ASleepingAgentHandlesTheShutdownEventBeforeItsAwaking) {
-  auto run = run_agents({AgentSource{"a", "!s.\n+!s <- .wait(100); .stopMAS(300).\n"},
-                         AgentSource{"b", R"(
+  auto run =
+      run_agents({AgentSource{"a", "!s.\n+!s <- .wait(100); .stopMAS(300).\n"}, AgentSource{"b", R"(
 +jag_sleeping <- .print(sleeping).
 +jag_awaking <- .print(awaking).
 +jag_shutting_down(T) <- .print("die in ", T).
@@ -145,7 +146,8 @@ TEST(JasonDirectory, ProvidersAreFoundAndSubscribersTold) {
 +provider(A, S)[source(X)] <- .print("provider ", A, " ", S, " from ", X).
 )"}});
   EXPECT_EQ(run.lines_of("a"), (Lines{"[]"}));
-  EXPECT_EQ(run.lines_of("b"), (Lines{"provider a sell from df", "provider b sell from df", "[a,b]", "2"}));
+  EXPECT_EQ(run.lines_of("b"),
+            (Lines{"provider a sell from df", "provider b sell from df", "[a,b]", "2"}));
   EXPECT_EQ(run.lines_of("c"), (Lines{"provider a sell from df", "provider b sell from df"}));
 }
 

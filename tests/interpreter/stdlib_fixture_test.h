@@ -28,7 +28,8 @@ class RecordingHost final : public AgentHost {
     done(ActionOutcome{false, "no environment in stdlib tests", Term()});
   }
   void stop_mas(int) override {}
-  Expected<std::string> create_agent(const std::string&, const std::string&, const Agent&) override {
+  Expected<std::string> create_agent(const std::string&, const std::string&,
+                                     const Agent&) override {
     return Error{"no agent creation in stdlib tests"};
   }
   bool kill_agent(const std::string&) override { return false; }
@@ -50,7 +51,8 @@ inline const IaRegistry& standard_library() {
 
 // Runs the agent program `source` (agent "bob") for at most `budget` cycles; returns the
 // lines it printed.
-inline std::vector<std::string> lines_printed_by(std::string_view source, std::size_t budget = 2000) {
+inline std::vector<std::string> lines_printed_by(std::string_view source,
+                                                 std::size_t budget = 2000) {
   ParseResult<AgentProgram> parsed = parse_agent_text(source, "test.asl");
   std::string errors;
   for (const Diagnostic& d : parsed.diagnostics)

@@ -107,7 +107,8 @@ TEST(StdlibGoals, SuspendedAndResume) {
              if (.suspended(g, R)) { .print(suspended(R)) };
              .resume(g).
   )");
-  EXPECT_EQ(run.lines_of("ag"), (Lines{"suspended(suspend_ia)", "resumed"}));  // Jason's .suspend reason
+  EXPECT_EQ(run.lines_of("ag"),
+            (Lines{"suspended(suspend_ia)", "resumed"}));  // Jason's .suspend reason
 }
 
 TEST(StdlibGoals, CurrentIntentionDescribesTheStackTopFirst) {
@@ -118,8 +119,10 @@ TEST(StdlibGoals, CurrentIntentionDescribesTheStackTopFirst) {
        .length(Rest, D); .print(L, " ", T, " ", D); if (.number(Id)) { .print(numbered) }.
   )");
   EXPECT_EQ(run.lines_of("ag"),
-            (Lines{".current_intention( intention(I,S) ) was replaced by .intention(I,_,S,current)",  // Jason's warning
-                   "sub_plan[code_line(4),code_src(\"file:ag.asl\"),source(self),url(\"file:ag.asl\")] "
+            (Lines{".current_intention( intention(I,S) ) was replaced by "
+                   ".intention(I,_,S,current)",  // Jason's warning
+                   "sub_plan[code_line(4),code_src(\"file:ag.asl\"),source(self),url(\"file:ag."
+                   "asl\")] "
                    "{ +!sub(3)[source(self)] } 1",
                    "numbered"}));
 }

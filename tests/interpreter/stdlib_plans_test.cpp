@@ -5,53 +5,62 @@
 namespace teamd::testing {
 namespace {
 
-constexpr std::string_view count_g =
-    ".relevant_plans({+!g}, L); .length(L, N); .print(N)";
+constexpr std::string_view count_g = ".relevant_plans({+!g}, L); .length(L, N); .print(N)";
 
 TEST(StdlibPlans, AnEqualPlanAddedTwiceIsStoredOnceWithBothSources) {
-  EXPECT_EQ(mismatched_cases({
-      {".add_plan({ @lbl +!g <- .print(hi) }, alice); "
-       ".add_plan({ @lbl +!g <- .print(hi) }, self); " + std::string(count_g) + "; "
-       ".relevant_plans({+!g}, _, [Label]); .print(Label)",
-       {"1", "lbl[source(alice),source(self)]"}},
-      // Unlabelled: the second add finds the equal plan, no second p__N plan.
-      {".add_plan({ +!g <- .print(hi) }, alice); .add_plan({ +!g <- .print(hi) }, bob); " +
-           std::string(count_g),
-       {"1"}},
-  }), "");
+  EXPECT_EQ(
+      mismatched_cases({
+          {".add_plan({ @lbl +!g <- .print(hi) }, alice); "
+           ".add_plan({ @lbl +!g <- .print(hi) }, self); " +
+               std::string(count_g) +
+               "; "
+               ".relevant_plans({+!g}, _, [Label]); .print(Label)",
+           {"1", "lbl[source(alice),source(self)]"}},
+          // Unlabelled: the second add finds the equal plan, no second p__N plan.
+          {".add_plan({ +!g <- .print(hi) }, alice); .add_plan({ +!g <- .print(hi) }, bob); " +
+               std::string(count_g),
+           {"1"}},
+      }),
+      "");
 }
 
 TEST(StdlibPlans, RemovePlanTakesOffOneSourceAndThePlanGoesWithTheLast) {
-  EXPECT_EQ(mismatched_cases({
-      {".add_plan({ @lbl +!g <- .print(hi) }, alice); "
-       ".add_plan({ @lbl +!g <- .print(hi) }, self); "
-       ".remove_plan(lbl, alice); " + std::string(count_g) + "; "
-       ".relevant_plans({+!g}, _, [Label]); .print(Label); "
-       ".remove_plan(lbl); .relevant_plans({+!g}, L2); .length(L2, N2); .print(N2)",
-       {"1", "lbl[source(self)]", "0"}},
-      // A source the plan does not have removes nothing.
-      {".add_plan({ @lbl +!g <- .print(hi) }, alice); .remove_plan(lbl, bob); " +
-           std::string(count_g),
-       {"1"}},
-      // A plan of the agent's own source (source(self)) is removed by .remove_plan(L).
-      {".add_plan({ @lbl +!g <- .print(hi) }); .remove_plan(lbl); " + std::string(count_g),
-       {"0"}},
-  }), "");
+  EXPECT_EQ(
+      mismatched_cases({
+          {".add_plan({ @lbl +!g <- .print(hi) }, alice); "
+           ".add_plan({ @lbl +!g <- .print(hi) }, self); "
+           ".remove_plan(lbl, alice); " +
+               std::string(count_g) +
+               "; "
+               ".relevant_plans({+!g}, _, [Label]); .print(Label); "
+               ".remove_plan(lbl); .relevant_plans({+!g}, L2); .length(L2, N2); .print(N2)",
+           {"1", "lbl[source(self)]", "0"}},
+          // A source the plan does not have removes nothing.
+          {".add_plan({ @lbl +!g <- .print(hi) }, alice); .remove_plan(lbl, bob); " +
+               std::string(count_g),
+           {"1"}},
+          // A plan of the agent's own source (source(self)) is removed by .remove_plan(L).
+          {".add_plan({ @lbl +!g <- .print(hi) }); .remove_plan(lbl); " + std::string(count_g),
+           {"0"}},
+      }),
+      "");
 }
 
 TEST(StdlibPlans, ADifferentPlanUnderAnExistingLabelIsAnError) {
   EXPECT_EQ(mismatched_cases({
-      {".add_plan({ @lbl +!g <- .print(hi) }); .add_plan({ @lbl +!g <- .print(other) })",
-       {"error internal_action: there already is a plan with label lbl[source(self)]"}},
-  }), "");
+                {".add_plan({ @lbl +!g <- .print(hi) }); .add_plan({ @lbl +!g <- .print(other) })",
+                 {"error internal_action: there already is a plan with label lbl[source(self)]"}},
+            }),
+            "");
 }
 
 TEST(StdlibPlans, PlanLabelGivesThePlanAsATerm) {
   EXPECT_EQ(mismatched_cases({
-      {".add_plan({ @lbl +!g(X) <- .print(X) }); .plan_label(P, lbl); .print(P)",
-       {"{ @lbl[source(self)] +!g(_2) <- .print(_2) }"}},
-      {".plan_label(P, nothing_here)", {"error ia_failed: "}},
-  }), "");
+                {".add_plan({ @lbl +!g(X) <- .print(X) }); .plan_label(P, lbl); .print(P)",
+                 {"{ @lbl[source(self)] +!g(_2) <- .print(_2) }"}},
+                {".plan_label(P, nothing_here)", {"error ia_failed: "}},
+            }),
+            "");
 }
 
 TEST(StdlibPlans, ListPlansPrintsThePlansOfATrigger) {
@@ -65,16 +74,21 @@ TEST(StdlibPlans, ListPlansPrintsThePlansOfATrigger) {
 
 TEST(StdlibTypes, NumberStructureLiteralList) {
   EXPECT_EQ(mismatched_cases({
-      {"if (.number(3) & .number(-2.5)) { .print(yes) }; if (not .number(a) & not .number(\"3\")) { .print(no) }",
-       {"yes", "no"}},
-      {"if (.structure(f(x)) & .structure([a])) { .print(yes) }; if (not .structure(3)) { .print(no) }",
-       {"yes", "no"}},
-      {"if (.literal(p) & .literal(~p(1)[a])) { .print(yes) }; if (not .literal(3) & not .literal(\"s\")) { .print(no) }",
-       {"yes", "no"}},
-      {"if (.list([]) & .list([a|_])) { .print(yes) }; if (not .list(a) & not .list(f([]))) { .print(no) }",
-       {"yes", "no"}},
-      {".perceive; .print(perceived)", {"perceived"}},
-  }), "");
+                {"if (.number(3) & .number(-2.5)) { .print(yes) }; if (not .number(a) & not "
+                 ".number(\"3\")) { .print(no) }",
+                 {"yes", "no"}},
+                {"if (.structure(f(x)) & .structure([a])) { .print(yes) }; if (not .structure(3)) "
+                 "{ .print(no) }",
+                 {"yes", "no"}},
+                {"if (.literal(p) & .literal(~p(1)[a])) { .print(yes) }; if (not .literal(3) & not "
+                 ".literal(\"s\")) { .print(no) }",
+                 {"yes", "no"}},
+                {"if (.list([]) & .list([a|_])) { .print(yes) }; if (not .list(a) & not "
+                 ".list(f([]))) { .print(no) }",
+                 {"yes", "no"}},
+                {".perceive; .print(perceived)", {"perceived"}},
+            }),
+            "");
 }
 
 }  // namespace

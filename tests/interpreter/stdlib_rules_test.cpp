@@ -11,9 +11,10 @@ using testing::run_program;
 using Lines = std::vector<std::string>;
 
 TEST(StdlibRules, RelevantRulesGivesRuleTermsWithoutSources) {
-  EXPECT_EQ(run_program("x(V) :- V > 10.\nx(V) :- V < 30.\nx(3).\n!g.\n"
-                        "+!g <- .relevant_rules(x(_), L); .print(L); .relevant_rules(x(5), L2); .print(L2);"
-                        " .relevant_rules(nothing, N); .print(N).\n")
+  EXPECT_EQ(run_program(
+                "x(V) :- V > 10.\nx(V) :- V < 30.\nx(3).\n!g.\n"
+                "+!g <- .relevant_rules(x(_), L); .print(L); .relevant_rules(x(5), L2); .print(L2);"
+                " .relevant_rules(nothing, N); .print(N).\n")
                 .lines_of("ag"),
             (Lines{"[{ x(V) :- (V > 10) },{ x(V) :- (V < 30) }]",
                    "[{ x(V) :- (V > 10) },{ x(V) :- (V < 30) }]", "[]"}));
@@ -35,8 +36,9 @@ TEST(StdlibRules, ASourceInThePatternMustBeTheRulesSource) {
 }
 
 TEST(StdlibRules, ListRulesPrintsEachRuleWithItsAnnotations) {
-  EXPECT_EQ(run_program("a :- b & c.\nb.\nx(V) :- V > 10.\n!g.\n+!g <- .list_rules.\n").lines_of("ag"),
-            (Lines{"a[source(self)] :- (b & c)", "x(V)[source(self)] :- (V > 10)"}));
+  EXPECT_EQ(
+      run_program("a :- b & c.\nb.\nx(V) :- V > 10.\n!g.\n+!g <- .list_rules.\n").lines_of("ag"),
+      (Lines{"a[source(self)] :- (b & c)", "x(V)[source(self)] :- (V > 10)"}));
 }
 
 }  // namespace

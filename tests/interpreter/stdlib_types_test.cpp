@@ -40,19 +40,20 @@ TEST(StdlibTypes, type_tests_follow_jasons_term_classes) {
 
 TEST(StdlibTypes, type_names_and_copy_term) {
   EXPECT_EQ(mismatched_cases({
-      {R"(.findall(T, .type(b, T), L); .print(L))", {"[atom,literal,ground]"}},
-      {R"(.findall(T, .type([a], T), L); .print(L))", {"[list,structure,ground]"}},
-      {R"(.findall(T, .type(f(X), T), L); .print(L))", {"[literal,structure]"}},
-      {R"(.findall(T, .type(X, T), L); .print(L))", {"[free]"}},
-      {R"(.type("s", string); .type(1, number); .print(yes))", {"yes"}},
-      {R"(.type(b(10), string))", {"error ia_failed: "}},
-      {R"(.copy_term(f(X,Y,X), C); C = f(1,2,Z); .print(Z, " ", X))", {"1 X<no-value>"}},
-      {R"(.copy_term(1, C))", {"error unknown: "}},
-      {R"(X = 1; .rename_apart(f(X,X), f(A,B)); A = 2; .print(B))", {"2"}},
-      {R"(X = g(Y); .rename_apart(X, g(Z)); Y = 1; .ground(Z))", {"error ia_failed: "}},
-      {R"(.internal_action(.print(a)); .internal_action(lib.act); .print(yes))", {"yes"}},
-      {R"(.internal_action(print(a)))", {"error ia_failed: "}},
-  }), "");
+                {R"(.findall(T, .type(b, T), L); .print(L))", {"[atom,literal,ground]"}},
+                {R"(.findall(T, .type([a], T), L); .print(L))", {"[list,structure,ground]"}},
+                {R"(.findall(T, .type(f(X), T), L); .print(L))", {"[literal,structure]"}},
+                {R"(.findall(T, .type(X, T), L); .print(L))", {"[free]"}},
+                {R"(.type("s", string); .type(1, number); .print(yes))", {"yes"}},
+                {R"(.type(b(10), string))", {"error ia_failed: "}},
+                {R"(.copy_term(f(X,Y,X), C); C = f(1,2,Z); .print(Z, " ", X))", {"1 X<no-value>"}},
+                {R"(.copy_term(1, C))", {"error unknown: "}},
+                {R"(X = 1; .rename_apart(f(X,X), f(A,B)); A = 2; .print(B))", {"2"}},
+                {R"(X = g(Y); .rename_apart(X, g(Z)); Y = 1; .ground(Z))", {"error ia_failed: "}},
+                {R"(.internal_action(.print(a)); .internal_action(lib.act); .print(yes))", {"yes"}},
+                {R"(.internal_action(print(a)))", {"error ia_failed: "}},
+            }),
+            "");
 }
 
 }  // namespace

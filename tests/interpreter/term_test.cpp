@@ -1,10 +1,11 @@
 // Terms: construction, sharing, order and Jason's printing.
+#include "terms/term.h"
+
 #include <gtest/gtest.h>
 
-#include "terms/term.h"
+#include "term_builders.h"
 #include "terms/term_order.h"
 #include "terms/term_print.h"
-#include "term_builders.h"
 
 namespace teamd {
 namespace {
@@ -26,9 +27,8 @@ TEST(Term, StructureWithNothingIsAnAtom) {
 
 TEST(Term, PrintsLikeJason) {
   Term annots = Term::list({Term::structure(atoms::source, {Term::atom(atoms::self)})});
-  Term t = Term::structure(intern("f"),
-                           {a("a"), Term::string("s"), num(2.5), Term::list({num(1), num(2)})},
-                           annots);
+  Term t = Term::structure(
+      intern("f"), {a("a"), Term::string("s"), num(2.5), Term::list({num(1), num(2)})}, annots);
   EXPECT_EQ(to_string(t), "f(a,\"s\",2.5,[1,2])[source(self)]");
   EXPECT_EQ(to_string(Term::structure(intern("rain"), std::vector<Term>{}, Term(), true)), "~rain");
   EXPECT_EQ(to_string(Term::list({a("a")}, Term::var(0, intern("T")))), "[a|T]");

@@ -25,10 +25,12 @@ TEST(SoakFaults, RandomDropsAndCorruptionParse) {
 TEST(SoakFaults, BadValuesAreRefusedWithTheItemNamed) {
   auto over = parse_fault_plan("corrupt_prob=1.5");
   ASSERT_FALSE(over);
-  EXPECT_NE(over.error().message.find("corrupt_prob must be 0..1"), std::string::npos) << over.error().message;
+  EXPECT_NE(over.error().message.find("corrupt_prob must be 0..1"), std::string::npos)
+      << over.error().message;
   auto negative = parse_fault_plan("drop_every_s=-2");
   ASSERT_FALSE(negative);
-  EXPECT_NE(negative.error().message.find("'drop_every_s=-2'"), std::string::npos) << negative.error().message;
+  EXPECT_NE(negative.error().message.find("'drop_every_s=-2'"), std::string::npos)
+      << negative.error().message;
   EXPECT_FALSE(parse_fault_plan("drop_every_s=soon"));
 }
 
@@ -37,15 +39,16 @@ std::vector<std::string> step_until(RobotBrain& brain, const std::string& prefix
   for (double t = 0; t < 600000; t += 20) {
     brain.step(20);
     for (auto& m : brain.take_outbox()) said.push_back(m);
-    if (std::count_if(said.begin(), said.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; }) >= count)
+    if (std::count_if(said.begin(), said.end(),
+                      [&](const std::string& s) { return s.rfind(prefix, 0) == 0; }) >= count)
       break;
   }
   return said;
 }
 
 TEST(SoakFaults, AResentSearchGetsThisPassesReportsAgain) {
-  RobotBrain brain(BrainOptions{RobotRole::rescuer, ProfileKind::teamd, "Rescuer", 1}, default_arena(),
-                   start_pose_for("Rescuer", RobotRole::rescuer));
+  RobotBrain brain(BrainOptions{RobotRole::rescuer, ProfileKind::teamd, "Rescuer", 1},
+                   default_arena(), start_pose_for("Rescuer", RobotRole::rescuer));
   brain.connected();
   brain.receive("HELLO soak 1");
   brain.receive("CMD 1 SEARCH_START");
@@ -63,8 +66,10 @@ TEST(SoakFaults, AResentSearchGetsThisPassesReportsAgain) {
   brain.receive("CMD 1 SEARCH_START");
   const auto again = brain.take_outbox();
   EXPECT_NE(std::find(again.begin(), again.end(), "ACK 1"), again.end());
-  EXPECT_EQ(std::find(again.begin(), again.end(), founds[0]), again.end()) << "a removed sheet is never reported";
-  EXPECT_NE(std::find(again.begin(), again.end(), founds[1]), again.end()) << "the same FOUND, same key and place";
+  EXPECT_EQ(std::find(again.begin(), again.end(), founds[0]), again.end())
+      << "a removed sheet is never reported";
+  EXPECT_NE(std::find(again.begin(), again.end(), founds[1]), again.end())
+      << "the same FOUND, same key and place";
   EXPECT_EQ(brain.reports_repeated(), 1u);
   EXPECT_EQ(brain.executions(1), 1) << "the search itself is not started again";
   // The tour goes on: every other sheet still comes, once, and the tour ends.

@@ -63,7 +63,8 @@ TEST(FalseLoss, ALinkBackAndDownAgainWhileItsAgentIsBusyIsNoLoss) {
                          << "        goner goner.asl [nxt=\"" << goner.url()
                          << "\", nxt_name=\"Goner\", nxt_role=\"doctor\"];\n"
                          << "        ticker ticker.asl;\n}\n";
-  ChildProcess teamd({teamd_binary(), "--threads", "1", "--speed", "1", "--max-time", "40", project});
+  ChildProcess teamd(
+      {teamd_binary(), "--threads", "1", "--speed", "1", "--max-time", "40", project});
   Mission m = finish(teamd, 45000);
   const std::string context = m.out + m.err;
   EXPECT_EQ(m.status, 0) << context;

@@ -46,7 +46,9 @@ inline std::vector<std::string> split_lines(const std::string& text) {
 
 // After a child exited, its last output may still be in the pipes: wait until the reader
 // threads saw both pipes close (wait_for returns then, the text never being there).
-inline void drain(ChildProcess& child) { child.wait_for(std::string("\x01end of output\x01"), 5000); }
+inline void drain(ChildProcess& child) {
+  child.wait_for(std::string("\x01end of output\x01"), 5000);
+}
 
 // A fresh directory under the build's temporary area, removed at the end.
 class TempDir {
@@ -85,14 +87,29 @@ class FakeRobot {
  public:
   FakeRobot(std::string role, std::string name, std::uint64_t seed, std::string profile = "teamd",
             std::string faults = "", int port = 0, std::string svg = "")
-      : role_(std::move(role)), name_(std::move(name)), seed_(seed), profile_(std::move(profile)),
-        faults_(std::move(faults)), svg_(std::move(svg)), port_(port) {}
+      : role_(std::move(role)),
+        name_(std::move(name)),
+        seed_(seed),
+        profile_(std::move(profile)),
+        faults_(std::move(faults)),
+        svg_(std::move(svg)),
+        port_(port) {}
 
   // Starts (or restarts after kill()) the process on the same port.
   bool start() {
-    std::vector<std::string> argv = {fake_nxt_binary(), "--listen", "tcp://127.0.0.1:" + std::to_string(port_),
-                                     "--robot", role_, "--name", name_, "--seed", std::to_string(seed_),
-                                     "--speed", mission_speed(), "--profile", profile_};
+    std::vector<std::string> argv = {fake_nxt_binary(),
+                                     "--listen",
+                                     "tcp://127.0.0.1:" + std::to_string(port_),
+                                     "--robot",
+                                     role_,
+                                     "--name",
+                                     name_,
+                                     "--seed",
+                                     std::to_string(seed_),
+                                     "--speed",
+                                     mission_speed(),
+                                     "--profile",
+                                     profile_};
     if (!faults_.empty()) argv.insert(argv.end(), {"--faults", faults_});
     if (!svg_.empty()) argv.insert(argv.end(), {"--svg", svg_});
     process_ = std::make_unique<ChildProcess>(argv);
@@ -149,10 +166,12 @@ struct CommandReport {
   int commands = -1, done = -1, failed = -1, unfinished = -1, connections = -1, link_losses = -1,
       bad_inputs = -1;
 };
-inline std::optional<CommandReport> command_report(const std::string& err, const std::string& robot) {
-  const std::regex re("nxt " + robot +
-                      ": ([0-9]+) commands: ([0-9]+) done, ([0-9]+) failed, ([0-9]+) unfinished; ([0-9]+) "
-                      "connections, ([0-9]+) link losses, ([0-9]+) bad inputs");
+inline std::optional<CommandReport> command_report(const std::string& err,
+                                                   const std::string& robot) {
+  const std::regex re(
+      "nxt " + robot +
+      ": ([0-9]+) commands: ([0-9]+) done, ([0-9]+) failed, ([0-9]+) unfinished; ([0-9]+) "
+      "connections, ([0-9]+) link losses, ([0-9]+) bad inputs");
   std::smatch m;
   if (!std::regex_search(err, m, re)) return std::nullopt;
   return CommandReport{std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]),
@@ -161,8 +180,8 @@ inline std::optional<CommandReport> command_report(const std::string& err, const
 
 // The three robots of the 2012 lab as fake-nxt processes.
 struct Lab {
-  explicit Lab(std::uint64_t seed, const std::string& profile = "teamd", const std::string& faults = "",
-               const std::string& rescuer_svg = "")
+  explicit Lab(std::uint64_t seed, const std::string& profile = "teamd",
+               const std::string& faults = "", const std::string& rescuer_svg = "")
       : rescuer("rescuer", "Rescuer", seed, profile, faults, 0, rescuer_svg),
         doctor1("doctor", "Doctor1", seed + 1, profile, faults),
         doctor2("doctor", "Doctor2", seed + 2, profile, faults) {}
@@ -179,13 +198,15 @@ struct Lab {
 };
 
 // A .mas2j binding the mission's agents (from the source tree) to the lab's TCP robots.
-inline std::string write_project(const TempDir& dir, Lab& lab, const std::string& profile = "teamd") {
+inline std::string write_project(const TempDir& dir, Lab& lab,
+                                 const std::string& profile = "teamd") {
   const std::string agents = std::string(TEAMD_SOURCE_DIR) + "/agents/";
   const std::string path = dir.file("rescue_tcp.mas2j");
   std::ofstream out(path);
   const auto agent = [&](const char* name, const char* file, FakeRobot& robot, const char* role) {
-    out << "        " << name << " " << agents << file << " [nxt=\"" << robot.url() << "\", nxt_name=\""
-        << robot.name() << "\", nxt_profile=\"" << profile << "\", nxt_role=\"" << role << "\"];\n";
+    out << "        " << name << " " << agents << file << " [nxt=\"" << robot.url()
+        << "\", nxt_name=\"" << robot.name() << "\", nxt_profile=\"" << profile << "\", nxt_role=\""
+        << role << "\"];\n";
   };
   out << "// Written by tests/mission: the rescue agents on three fake-nxt processes.\n"
       << "MAS rescue_tcp {\n    agents:\n";
@@ -197,7 +218,8 @@ inline std::string write_project(const TempDir& dir, Lab& lab, const std::string
 }
 
 inline std::unique_ptr<ChildProcess> start_teamd(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {teamd_binary(), "--threads", "1", "--speed", mission_speed(), "--max-time", "120"};
+  std::vector<std::string> argv = {teamd_binary(),  "--threads",  "1",  "--speed",
+                                   mission_speed(), "--max-time", "120"};
   argv.insert(argv.end(), args.begin(), args.end());
   return std::make_unique<ChildProcess>(argv);
 }
@@ -222,7 +244,8 @@ struct Mission {
   // "RESCUE SUMMARY: F found, A attended, D discharged" -> {F, A, D}.
   std::optional<std::array<int, 3>> summary() const {
     std::smatch m;
-    static const std::regex re("RESCUE SUMMARY: ([0-9]+) found, ([0-9]+) attended, ([0-9]+) discharged");
+    static const std::regex re(
+        "RESCUE SUMMARY: ([0-9]+) found, ([0-9]+) attended, ([0-9]+) discharged");
     if (!std::regex_search(out, m, re)) return std::nullopt;
     return std::array<int, 3>{std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3])};
   }

@@ -20,7 +20,8 @@ std::vector<std::string> finds(const Mission& m) {
 
 // Colour of injured K from its FOUND line ("FOUND injured 2 at (170,114), navy sheet: ...").
 std::string colour_of(const Mission& m, int k) {
-  const std::regex re("FOUND injured " + std::to_string(k) + R"( at \([0-9.-]+,[0-9.-]+\), ([a-z_]+) sheet)");
+  const std::regex re("FOUND injured " + std::to_string(k) +
+                      R"( at \([0-9.-]+,[0-9.-]+\), ([a-z_]+) sheet)");
   std::smatch sm;
   if (!std::regex_search(m.out, sm, re)) return "";
   return sm[1];
@@ -53,15 +54,19 @@ void expect_discharge_during_search(const Mission& m) {
 // "PREEMPTED: D leaves injured J for the more severe injured K": K is more severe than J, and
 // J is then attended by the first doctor to become free after that (the next free doctor).
 void expect_preemption(const Mission& m) {
-  static const std::regex re(R"(PREEMPTED: (doctor[0-9]) leaves injured ([0-9]+) for the more severe injured ([0-9]+))");
+  static const std::regex re(
+      R"(PREEMPTED: (doctor[0-9]) leaves injured ([0-9]+) for the more severe injured ([0-9]+))");
   std::smatch sm;
   ASSERT_TRUE(std::regex_search(m.out, sm, re)) << "no preemption\n" << m.out;
   const std::string leaver = sm[1];
   const int left = std::stoi(sm[2]), taken = std::stoi(sm[3]);
   EXPECT_GT(severity_of(colour_of(m, taken)), severity_of(colour_of(m, left))) << m.out;
-  const int preempted_at = m.line("[" + leaver + "] PREEMPT: leaving injured " + std::to_string(left) + " ");
+  const int preempted_at =
+      m.line("[" + leaver + "] PREEMPT: leaving injured " + std::to_string(left) + " ");
   ASSERT_GE(preempted_at, 0) << m.out;
-  EXPECT_GT(m.line("[" + leaver + "] ASSIGNED injured " + std::to_string(taken) + " ", preempted_at), preempted_at)
+  EXPECT_GT(
+      m.line("[" + leaver + "] ASSIGNED injured " + std::to_string(taken) + " ", preempted_at),
+      preempted_at)
       << m.out;
   // The next doctor to finish a patient after the preemption is the one that attends J.
   const int next_free = m.line("ATTENDED injured", preempted_at);
@@ -72,7 +77,9 @@ void expect_preemption(const Mission& m) {
   const auto who = m.attended_by();
   ASSERT_TRUE(who.count(left)) << m.out;
   EXPECT_EQ(who.at(left), std::string(bm[1])) << m.out;
-  EXPECT_GT(m.line("[" + who.at(left) + "] ASSIGNED injured " + std::to_string(left) + " ", next_free), next_free)
+  EXPECT_GT(
+      m.line("[" + who.at(left) + "] ASSIGNED injured " + std::to_string(left) + " ", next_free),
+      next_free)
       << m.out;
   // The summary says who left whom, and who attended them in the end.
   EXPECT_TRUE(m.has("[rescuer] injured " + std::to_string(left) + " (")) << m.out;
@@ -81,7 +88,8 @@ void expect_preemption(const Mission& m) {
 }
 
 Mission in_process(const std::string& seed, const std::string& project = "agents/rescue.mas2j") {
-  auto teamd = start_teamd({"--fake-nxt", "--seed", seed, std::string(TEAMD_SOURCE_DIR) + "/" + project});
+  auto teamd =
+      start_teamd({"--fake-nxt", "--seed", seed, std::string(TEAMD_SOURCE_DIR) + "/" + project});
   return finish(*teamd);
 }
 

@@ -99,7 +99,8 @@ class PingFlooder {
   void serve() {
     std::vector<std::uint8_t> batch;
     nxt::encode_message("HELLO Flooder doctor 1 3", nxt::robot_max_payload, batch);
-    for (int i = 0; i < 200; ++i) nxt::encode_message("PING " + std::to_string(i), nxt::robot_max_payload, batch);
+    for (int i = 0; i < 200; ++i)
+      nxt::encode_message("PING " + std::to_string(i), nxt::robot_max_payload, batch);
     while (!quit_) {
       pollfd l{fd_, POLLIN, 0};
       if (::poll(&l, 1, 50) <= 0) continue;
@@ -111,7 +112,8 @@ class PingFlooder {
         pollfd p{link, POLLOUT, 0};
         if (::poll(&p, 1, 100) < 0 || (p.revents & (POLLERR | POLLHUP))) break;
         if (!(p.revents & POLLOUT)) continue;
-        const ssize_t n = ::send(link, batch.data() + written, batch.size() - written, MSG_NOSIGNAL);
+        const ssize_t n =
+            ::send(link, batch.data() + written, batch.size() - written, MSG_NOSIGNAL);
         if (n <= 0) break;
         written = (written + static_cast<std::size_t>(n)) % batch.size();
       }
@@ -136,7 +138,8 @@ class ScriptedRobot {
   struct Visit {
     double hello_ms = 0, close_ms = -1;
   };
-  ScriptedRobot(std::string name, std::vector<Visit> visits) : name_(std::move(name)), visits_(std::move(visits)) {
+  ScriptedRobot(std::string name, std::vector<Visit> visits)
+      : name_(std::move(name)), visits_(std::move(visits)) {
     fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in a{};
     a.sin_family = AF_INET;

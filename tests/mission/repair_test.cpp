@@ -32,7 +32,9 @@ TEST(RepairOverTcp, ADoctorsRobotKilledForGoodTheOtherDoctorFinishes) {
   EXPECT_EQ(m.status, 0) << m.out << m.err;
   const int lost = m.line("LOST " + victim);
   ASSERT_GE(lost, 0) << m.out;
-  EXPECT_GT(m.line("[rescuer] team for plan p: [[rescuer,[r1]],[" + survivor + ",[r2]]]", lost), lost) << m.out;
+  EXPECT_GT(m.line("[rescuer] team for plan p: [[rescuer,[r1]],[" + survivor + ",[r2]]]", lost),
+            lost)
+      << m.out;
   EXPECT_EQ(*m.summary(), (std::array<int, 3>{4, 4, 4})) << m.out;
   // After the loss the survivor does all the work (the victim was killed on its way to its
   // first patient, so normally it attended nobody).
@@ -62,10 +64,13 @@ TEST(RepairOverTcp, ADoctorsRobotKilledAndRestartedRejoins) {
   const std::string survivor = other_doctor(victim);
   EXPECT_EQ(m.status, 0) << m.out << m.err;
   const int lost = m.line("LOST " + victim);
-  const int alone = m.line("[rescuer] team for plan p: [[rescuer,[r1]],[" + survivor + ",[r2]]]", lost);
+  const int alone =
+      m.line("[rescuer] team for plan p: [[rescuer,[r1]],[" + survivor + ",[r2]]]", lost);
   ASSERT_GT(alone, lost) << m.out;
   // Back in the team (at the end of the list: it rejoined), and it works again.
-  const int rejoined = m.line("[rescuer] team for plan p: [[rescuer,[r1]],[" + survivor + ",[r2]],[" + victim + ",[r2]]]", alone);
+  const int rejoined = m.line(
+      "[rescuer] team for plan p: [[rescuer,[r1]],[" + survivor + ",[r2]],[" + victim + ",[r2]]]",
+      alone);
   ASSERT_GT(rejoined, alone) << m.out;
   EXPECT_GT(m.line("[" + victim + "] ASSIGNED injured", rejoined), rejoined) << m.out;
   EXPECT_EQ(*m.summary(), (std::array<int, 3>{4, 4, 4})) << m.out;

@@ -22,7 +22,8 @@ constexpr const char* kHarshFaults =
 
 struct Figures {
   int runs = 0, patients = 0, discharged = 0, losses = 0;
-  long link_drops = 0, corrupted = 0, messages = 0, reconnects = 0, commands = 0, repeated_reports = 0;
+  long link_drops = 0, corrupted = 0, messages = 0, reconnects = 0, commands = 0,
+       repeated_reports = 0;
   // The harsh soak: robots that came back once and vanished, the flooder's link resets,
   // fake-nxt crashes (no report or a non-zero exit), missions that did not end by themselves.
   long vanished = 0, flood_resets = 0, crashes = 0, stalls = 0;
@@ -53,9 +54,12 @@ void soak_run(std::uint64_t seed, Figures& fig) {
   loss(summary && (*summary)[0] == 4, "not every patient found");
   for (int k = 1; k <= 4; ++k) {
     const std::string id = "injured " + std::to_string(k) + " ";
-    loss(m.count("FOUND " + id) == 1, id + "found " + std::to_string(m.count("FOUND " + id)) + " times");
-    loss(m.count("ATTENDED " + id) == 1, id + "attended " + std::to_string(m.count("ATTENDED " + id)) + " times");
-    loss(m.count("DISCHARGED " + id) == 1, id + "discharged " + std::to_string(m.count("DISCHARGED " + id)) + " times");
+    loss(m.count("FOUND " + id) == 1,
+         id + "found " + std::to_string(m.count("FOUND " + id)) + " times");
+    loss(m.count("ATTENDED " + id) == 1,
+         id + "attended " + std::to_string(m.count("ATTENDED " + id)) + " times");
+    loss(m.count("DISCHARGED " + id) == 1,
+         id + "discharged " + std::to_string(m.count("DISCHARGED " + id)) + " times");
   }
   fig.patients += summary ? (*summary)[0] : 0;
   fig.discharged += m.count("DISCHARGED injured");
@@ -64,14 +68,19 @@ void soak_run(std::uint64_t seed, Figures& fig) {
     auto f = report_fields(r->report());
     auto c = command_report(m.err, r->name());
     loss(!f.empty() && c.has_value(), r->name() + ": no report (fake-nxt exit status " +
-                                          std::to_string(r->exit_status()) + ", stderr: " + r->process().err() + ")");
+                                          std::to_string(r->exit_status()) +
+                                          ", stderr: " + r->process().err() + ")");
     if (f.empty() || !c) continue;
-    loss(field(f, "executed_twice") == 0, r->name() + ": a command carried out twice: " + r->report());
+    loss(field(f, "executed_twice") == 0,
+         r->name() + ": a command carried out twice: " + r->report());
     loss(field(f, "commands") == c->commands,
-         r->name() + ": teamd sent " + std::to_string(c->commands) + " commands, the robot carried out " + f["commands"]);
-    loss(c->unfinished == 0, r->name() + ": " + std::to_string(c->unfinished) + " commands unfinished at the end");
+         r->name() + ": teamd sent " + std::to_string(c->commands) +
+             " commands, the robot carried out " + f["commands"]);
+    loss(c->unfinished == 0,
+         r->name() + ": " + std::to_string(c->unfinished) + " commands unfinished at the end");
     // A command fails only when a doctor stops its robot to take a more severe patient.
-    loss(c->failed <= (r == &lab.rescuer ? 0 : preemptions), r->name() + ": " + std::to_string(c->failed) + " commands failed");
+    loss(c->failed <= (r == &lab.rescuer ? 0 : preemptions),
+         r->name() + ": " + std::to_string(c->failed) + " commands failed");
     fig.link_drops += field(f, "fault_drops");
     fig.corrupted += field(f, "corrupted_frames");
     fig.messages += field(f, "messages_sent") + field(f, "messages_received");
@@ -80,7 +89,8 @@ void soak_run(std::uint64_t seed, Figures& fig) {
     fig.commands += c->commands;
   }
   const auto rescuer = report_fields(lab.rescuer.report());
-  loss(rescuer.count("removed") && rescuer.at("removed") == "[1,2,3,4]", "sheets left on the table: " + lab.rescuer.report());
+  loss(rescuer.count("removed") && rescuer.at("removed") == "[1,2,3,4]",
+       "sheets left on the table: " + lab.rescuer.report());
   fig.losses += losses;
 }
 
@@ -101,7 +111,8 @@ void harsh_run(std::uint64_t seed, Figures& fig) {
     s << in.rdbuf();
     std::string text = s.str();
     std::ofstream(dir.file("bystander.asl")) << "// bound to a flooding robot; does nothing\n";
-    text.insert(text.rfind('}'), "        bystander " + dir.file("bystander.asl") + " [nxt=\"" + flooder.url() +
+    text.insert(text.rfind('}'), "        bystander " + dir.file("bystander.asl") + " [nxt=\"" +
+                                     flooder.url() +
                                      "\", nxt_name=\"Flooder\", nxt_role=\"doctor\"];\n");
     std::ofstream(project) << text;
   }
@@ -115,7 +126,8 @@ void harsh_run(std::uint64_t seed, Figures& fig) {
     FakeRobot& robot = lab.robot_of(victim);
     const int port = std::stoi(robot.url().substr(robot.url().rfind(':') + 1));
     robot.kill();
-    if (teamd->wait_for("LOST " + victim, kMissionMs)) ghost = std::make_unique<OneShotRobot>(port, robot.name());
+    if (teamd->wait_for("LOST " + victim, kMissionMs))
+      ghost = std::make_unique<OneShotRobot>(port, robot.name());
     ++fig.vanished;
   }
   Mission m = finish(*teamd, 3 * kMissionMs);
@@ -134,9 +146,12 @@ void harsh_run(std::uint64_t seed, Figures& fig) {
   const auto summary = m.summary();
   for (int k = 1; k <= 4; ++k) {
     const std::string id = "injured " + std::to_string(k) + " ";
-    loss(m.count("FOUND " + id) == 1, id + "found " + std::to_string(m.count("FOUND " + id)) + " times");
-    loss(m.count("ATTENDED " + id) == 1, id + "attended " + std::to_string(m.count("ATTENDED " + id)) + " times");
-    loss(m.count("DISCHARGED " + id) == 1, id + "discharged " + std::to_string(m.count("DISCHARGED " + id)) + " times");
+    loss(m.count("FOUND " + id) == 1,
+         id + "found " + std::to_string(m.count("FOUND " + id)) + " times");
+    loss(m.count("ATTENDED " + id) == 1,
+         id + "attended " + std::to_string(m.count("ATTENDED " + id)) + " times");
+    loss(m.count("DISCHARGED " + id) == 1,
+         id + "discharged " + std::to_string(m.count("DISCHARGED " + id)) + " times");
   }
   fig.patients += summary ? (*summary)[0] : 0;
   fig.discharged += m.count("DISCHARGED injured");
@@ -144,13 +159,16 @@ void harsh_run(std::uint64_t seed, Figures& fig) {
     if (!victim.empty() && r == &lab.robot_of(victim)) continue;
     auto f = report_fields(r->report());
     if (f.empty() || r->exit_status() != 0) ++fig.crashes;
-    loss(!f.empty() && r->exit_status() == 0, r->name() + ": fake-nxt crashed or gave no report (exit status " +
-                                                 std::to_string(r->exit_status()) + ", stderr: " + r->process().err() + ")");
+    loss(!f.empty() && r->exit_status() == 0,
+         r->name() + ": fake-nxt crashed or gave no report (exit status " +
+             std::to_string(r->exit_status()) + ", stderr: " + r->process().err() + ")");
     auto c = command_report(m.err, r->name());
     if (f.empty() || !c) continue;
-    loss(field(f, "executed_twice") == 0, r->name() + ": a command carried out twice: " + r->report());
+    loss(field(f, "executed_twice") == 0,
+         r->name() + ": a command carried out twice: " + r->report());
     loss(field(f, "commands") == c->commands,
-         r->name() + ": teamd sent " + std::to_string(c->commands) + " commands, the robot carried out " + f["commands"]);
+         r->name() + ": teamd sent " + std::to_string(c->commands) +
+             " commands, the robot carried out " + f["commands"]);
     fig.link_drops += field(f, "fault_drops");
     fig.corrupted += field(f, "corrupted_frames");
     fig.messages += field(f, "messages_sent") + field(f, "messages_received");
@@ -158,7 +176,8 @@ void harsh_run(std::uint64_t seed, Figures& fig) {
     fig.reconnects += c->connections - 1;
     fig.commands += c->commands;
   }
-  for (std::size_t at = m.err.find("write queue full"); at != std::string::npos; at = m.err.find("write queue full", at + 1))
+  for (std::size_t at = m.err.find("write queue full"); at != std::string::npos;
+       at = m.err.find("write queue full", at + 1))
     ++fig.flood_resets;
   fig.losses += losses;
 }
@@ -175,9 +194,11 @@ TEST(RobotSoak, HarshFaultsVanishingAndFloodingRobots) {
     harsh_run(seed, fig);
     seed += 10;
     if (minutes > 0) {
-      std::fprintf(stderr, "harsh soak: run %d done (seed %llu): %ld link drops, %ld crashes, %ld stalls, %d losses\n",
-                   fig.runs, static_cast<unsigned long long>(seed - 10), fig.link_drops, fig.crashes, fig.stalls,
-                   fig.losses);
+      std::fprintf(stderr,
+                   "harsh soak: run %d done (seed %llu): %ld link drops, %ld crashes, %ld stalls, "
+                   "%d losses\n",
+                   fig.runs, static_cast<unsigned long long>(seed - 10), fig.link_drops,
+                   fig.crashes, fig.stalls, fig.losses);
     }
   } while (minutes > 0 ? std::chrono::steady_clock::now() < end : fig.runs < 2);
   EXPECT_GT(fig.link_drops, 10 * fig.runs);
@@ -185,14 +206,17 @@ TEST(RobotSoak, HarshFaultsVanishingAndFloodingRobots) {
   EXPECT_EQ(fig.crashes, 0);
   EXPECT_EQ(fig.stalls, 0);
   EXPECT_EQ(fig.losses, 0);
-  std::printf("HARSH SOAK: %d missions, %.0f minutes asked; faults injected: %ld link drops, %ld corrupted frames; "
-              "%ld reconnects, %ld messages, %ld robot commands, %ld FOUND reports repeated; %ld robots vanished, "
-              "%ld flooder link resets; %d patients found, %d discharged; crashes: %ld, stalls: %ld, losses: %d\n",
-              fig.runs, minutes, fig.link_drops, fig.corrupted, fig.reconnects, fig.messages, fig.commands,
-              fig.repeated_reports, fig.vanished, fig.flood_resets, fig.patients, fig.discharged, fig.crashes,
-              fig.stalls, fig.losses);
+  std::printf(
+      "HARSH SOAK: %d missions, %.0f minutes asked; faults injected: %ld link drops, %ld corrupted "
+      "frames; "
+      "%ld reconnects, %ld messages, %ld robot commands, %ld FOUND reports repeated; %ld robots "
+      "vanished, "
+      "%ld flooder link resets; %d patients found, %d discharged; crashes: %ld, stalls: %ld, "
+      "losses: %d\n",
+      fig.runs, minutes, fig.link_drops, fig.corrupted, fig.reconnects, fig.messages, fig.commands,
+      fig.repeated_reports, fig.vanished, fig.flood_resets, fig.patients, fig.discharged,
+      fig.crashes, fig.stalls, fig.losses);
 }
-
 
 TEST(RobotSoak, TheMissionCompletesWithLinksDroppingAndFramesCorrupted) {
   const char* minutes_env = std::getenv("TEAMD_SOAK_MINUTES");
@@ -205,8 +229,11 @@ TEST(RobotSoak, TheMissionCompletesWithLinksDroppingAndFramesCorrupted) {
     soak_run(seed, fig);
     seed += 10;
     if (minutes > 0) {
-      std::fprintf(stderr, "soak: run %d done (seed %llu): %ld link drops, %ld corrupted frames so far, %d losses\n",
-                   fig.runs, static_cast<unsigned long long>(seed - 10), fig.link_drops, fig.corrupted, fig.losses);
+      std::fprintf(
+          stderr,
+          "soak: run %d done (seed %llu): %ld link drops, %ld corrupted frames so far, %d losses\n",
+          fig.runs, static_cast<unsigned long long>(seed - 10), fig.link_drops, fig.corrupted,
+          fig.losses);
     }
   } while (minutes > 0 ? std::chrono::steady_clock::now() < end : fig.runs < 2);
   // The faults really happened (a soak without them proves nothing).
@@ -214,11 +241,13 @@ TEST(RobotSoak, TheMissionCompletesWithLinksDroppingAndFramesCorrupted) {
   EXPECT_GT(fig.corrupted, 0);
   EXPECT_GT(fig.repeated_reports, 0);  // a resent search got its FOUND reports again
   EXPECT_EQ(fig.losses, 0);
-  std::printf("SOAK: %d missions, %.0f minutes asked; faults injected: %ld link drops, %ld corrupted frames; "
-              "%ld reconnects, %ld messages, %ld robot commands, %ld FOUND reports repeated; "
-              "%d patients found, %d discharged; losses: %d\n",
-              fig.runs, minutes, fig.link_drops, fig.corrupted, fig.reconnects, fig.messages, fig.commands,
-              fig.repeated_reports, fig.patients, fig.discharged, fig.losses);
+  std::printf(
+      "SOAK: %d missions, %.0f minutes asked; faults injected: %ld link drops, %ld corrupted "
+      "frames; "
+      "%ld reconnects, %ld messages, %ld robot commands, %ld FOUND reports repeated; "
+      "%d patients found, %d discharged; losses: %d\n",
+      fig.runs, minutes, fig.link_drops, fig.corrupted, fig.reconnects, fig.messages, fig.commands,
+      fig.repeated_reports, fig.patients, fig.discharged, fig.losses);
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ Parsed parse_xml(const std::string& doc) {
         const auto semi = t.find(';', k);
         if (semi == std::string::npos) return false;
         const std::string ent = t.substr(k, semi - k + 1);
-        if (ent != "&amp;" && ent != "&lt;" && ent != "&gt;" && ent != "&quot;" && ent != "&apos;") return false;
+        if (ent != "&amp;" && ent != "&lt;" && ent != "&gt;" && ent != "&quot;" && ent != "&apos;")
+          return false;
       }
     }
     return true;
@@ -51,7 +52,8 @@ Parsed parse_xml(const std::string& doc) {
       const auto next = doc.find('<', i);
       const std::string t = doc.substr(i, next == std::string::npos ? std::string::npos : next - i);
       if (!check_text(t)) return fail("bad character data");
-      if (open.empty() && t.find_first_not_of(" \t\r\n") != std::string::npos) return fail("text outside the root");
+      if (open.empty() && t.find_first_not_of(" \t\r\n") != std::string::npos)
+        return fail("text outside the root");
       if (!open.empty()) p.elements[open.back()].text += t;
       if (next == std::string::npos) break;
       i = next;
@@ -63,7 +65,8 @@ Parsed parse_xml(const std::string& doc) {
     i = close + 1;
     if (tag.starts_with("?") || tag.starts_with("!--")) continue;
     if (tag.starts_with("/")) {
-      if (open.empty() || p.elements[open.back()].name != tag.substr(1)) return fail("mismatched </" + tag.substr(1) + ">");
+      if (open.empty() || p.elements[open.back()].name != tag.substr(1))
+        return fail("mismatched </" + tag.substr(1) + ">");
       open.pop_back();
       continue;
     }
@@ -78,7 +81,8 @@ Parsed parse_xml(const std::string& doc) {
       while (k < tag.size() && std::isspace(static_cast<unsigned char>(tag[k]))) ++k;
       if (k == tag.size()) break;
       const auto eq = tag.find('=', k);
-      if (eq == std::string::npos || eq + 1 >= tag.size() || tag[eq + 1] != '"') return fail("unquoted attribute in <" + e.name + ">");
+      if (eq == std::string::npos || eq + 1 >= tag.size() || tag[eq + 1] != '"')
+        return fail("unquoted attribute in <" + e.name + ">");
       const auto end = tag.find('"', eq + 2);
       if (end == std::string::npos) return fail("unterminated attribute");
       const std::string value = tag.substr(eq + 2, end - eq - 2);
@@ -110,13 +114,15 @@ std::vector<std::pair<double, double>> track_cm(const Element& polyline, double 
   std::istringstream in(polyline.attributes.at("points"));
   for (std::string xy; in >> xy;) {
     const auto comma = xy.find(',');
-    out.emplace_back(std::stod(xy.substr(0, comma)) / 3, table_height_cm - std::stod(xy.substr(comma + 1)) / 3);
+    out.emplace_back(std::stod(xy.substr(0, comma)) / 3,
+                     table_height_cm - std::stod(xy.substr(comma + 1)) / 3);
   }
   return out;
 }
 
 // The checks both pictures share; returns the tracks (by <title>).
-std::map<std::string, std::vector<std::pair<double, double>>> check_picture(const std::string& svg) {
+std::map<std::string, std::vector<std::pair<double, double>>> check_picture(
+    const std::string& svg) {
   std::map<std::string, std::vector<std::pair<double, double>>> tracks;
   Parsed p = parse_xml(svg);
   EXPECT_EQ(p.error, "") << svg.substr(0, 2000);
@@ -130,7 +136,8 @@ std::map<std::string, std::vector<std::pair<double, double>>> check_picture(cons
     if (e.name == "rect" && i + 1 < p.elements.size() && p.elements[i + 1].name == "title") {
       ++sheets;  // sheets carry a <title> with their colour
       fills.insert(e.attributes.at("fill"));
-      faded += e.attributes.at("opacity") == "0.25" && p.elements[i + 1].text.find("(removed)") != std::string::npos;
+      faded += e.attributes.at("opacity") == "0.25" &&
+               p.elements[i + 1].text.find("(removed)") != std::string::npos;
     }
     if (e.name == "polyline" && i + 1 < p.elements.size() && p.elements[i + 1].name == "title") {
       tracks[p.elements[i + 1].text] = track_cm(e, 240);
@@ -142,7 +149,8 @@ std::map<std::string, std::vector<std::pair<double, double>>> check_picture(cons
   for (const auto& [name, points] : tracks) {
     EXPECT_GT(points.size(), 50u) << name;  // a point every 100 mission ms
     for (const auto& [x, y] : points) {
-      EXPECT_TRUE(x >= 0 && x <= 200 && y >= 0 && y <= 240) << name << " off the table at " << x << "," << y;
+      EXPECT_TRUE(x >= 0 && x <= 200 && y >= 0 && y <= 240)
+          << name << " off the table at " << x << "," << y;
       if (!(x >= 0 && x <= 200 && y >= 0 && y <= 240)) break;
     }
   }
@@ -192,7 +200,8 @@ TEST(FakeNxtSvg, TeamdFakeNxtPicturesEveryRobotOnOneTable) {
   EXPECT_LT(distance(tracks["Doctor1 (track)"].front(), {20, 100}), 3);
   EXPECT_LT(distance(tracks["Doctor2 (track)"].front(), {20, 200}), 3);
   // Each patient was visited by a doctor: some doctor's track passes over every sheet.
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{100, 26}, {170, 120}, {140, 207}, {120, 168}}) {
+  for (const auto& [x, y] :
+       std::vector<std::pair<double, double>>{{100, 26}, {170, 120}, {140, 207}, {120, 168}}) {
     double nearest = 1e9;
     for (const char* d : {"Doctor1 (track)", "Doctor2 (track)"})
       for (const auto& p : tracks[d]) nearest = std::min(nearest, distance(p, {x, y}));

@@ -3,6 +3,7 @@
 // handling messages while its robot acts; a robot killed mid-action; bad robot input; a
 // bt:// robot on a machine without Bluetooth; stopping within 2 s. Plus the option parsing.
 #include <gtest/gtest.h>
+#include <teamd/nxt_environment.h>
 
 #include <atomic>
 #include <chrono>
@@ -12,7 +13,6 @@
 #include <sstream>
 
 #include "child_process.h"
-#include <teamd/nxt_environment.h>
 #include "environment/robot_binding.h"
 
 #ifndef FAKE_NXT_BINARY
@@ -56,7 +56,8 @@ class Scratch {
     fs::remove_all(dir_, ec);
   }
   // Copies data/NAME with the replacements applied; returns its path.
-  std::string mas2j(const std::string& name, const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string mas2j(const std::string& name,
+                    const std::vector<std::pair<std::string, std::string>>& edits) {
     std::string text = read_text(fs::path(data_dir) / name);
     for (const auto& [from, to] : edits) replace_all(text, from, to);
     const fs::path p = dir_ / name;
@@ -80,8 +81,19 @@ struct FakeProcess {
   static std::vector<std::string> args(const std::string& role, const std::string& name,
                                        const std::string& profile, const std::string& speed,
                                        const std::string& faults) {
-    std::vector<std::string> a = {FAKE_NXT_BINARY, "--listen", "tcp://127.0.0.1:0", "--robot", role,
-                                  "--name", name, "--profile", profile, "--speed", speed, "--seed", "5",
+    std::vector<std::string> a = {FAKE_NXT_BINARY,
+                                  "--listen",
+                                  "tcp://127.0.0.1:0",
+                                  "--robot",
+                                  role,
+                                  "--name",
+                                  name,
+                                  "--profile",
+                                  profile,
+                                  "--speed",
+                                  speed,
+                                  "--seed",
+                                  "5",
                                   "--verbose"};
     if (!faults.empty()) {
       a.push_back("--faults");
@@ -107,25 +119,30 @@ void expect_mission(const ChildProcess& p, bool legacy) {
   const std::string out = p.out();
   for (const char* line :
        {"[doctor] connected Doctor1", "[rescuer] connected Rescuer", "[doctor] goto start",
-        "[doctor] goto done", "[doctor] attend done", "[doctor] beep done", "[rescuer] search start",
-        "[rescuer] found 1 ", "[rescuer] removed 1", "[rescuer] search ended",
-        "[rescuer] search action done", "[rescuer] doctor done", "[rescuer] all done"}) {
+        "[doctor] goto done", "[doctor] attend done", "[doctor] beep done",
+        "[rescuer] search start", "[rescuer] found 1 ", "[rescuer] removed 1",
+        "[rescuer] search ended", "[rescuer] search action done", "[rescuer] doctor done",
+        "[rescuer] all done"}) {
     EXPECT_NE(out.find(line), std::string::npos) << "missing '" << line << "'\n" << describe(p);
   }
   // An unknown action fails with a clear reason.
-  EXPECT_NE(out.find("[doctor] fly failed: robot Doctor1 has no action fly/1 (robot actions: goto/2"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find("[doctor] fly failed: robot Doctor1 has no action fly/1 (robot actions: goto/2"),
+      std::string::npos)
       << describe(p);
   // The doctor answered pings while its goto ran.
   const std::size_t start = out.find("[doctor] goto start"), done = out.find("[doctor] goto done");
   ASSERT_NE(start, std::string::npos);
   ASSERT_NE(done, std::string::npos);
   EXPECT_NE(out.substr(start, done - start).find("[doctor] pong "), std::string::npos)
-      << "no pong while the robot drove\n" << describe(p);
+      << "no pong while the robot drove\n"
+      << describe(p);
   // Colours are atoms: found(K, X, Y, red).
-  EXPECT_TRUE(std::regex_search(out, std::regex(R"(\[rescuer\] found \d+ (red|navy|green) at )"))) << describe(p);
+  EXPECT_TRUE(std::regex_search(out, std::regex(R"(\[rescuer\] found \d+ (red|navy|green) at )")))
+      << describe(p);
   if (legacy) {
-    EXPECT_NE(p.err().find("(legacy robot): beep is not in the 2012 protocol"), std::string::npos) << describe(p);
+    EXPECT_NE(p.err().find("(legacy robot): beep is not in the 2012 protocol"), std::string::npos)
+        << describe(p);
     EXPECT_EQ(out.find("[doctor] pose seen"), std::string::npos) << "legacy robots report no pose";
   } else {
     EXPECT_NE(out.find("[doctor] pose seen"), std::string::npos) << describe(p);
@@ -171,10 +188,13 @@ TEST(Binding, OptionsAreReadAndDefaulted) {
 TEST(Binding, BadOptionsNameTheAgent) {
   const std::vector<std::pair<std::map<std::string, Term>, std::string>> cases = {
       {{{"nxt", Term::string("usb://x")}}, "agent a: nxt must be"},
-      {{{"nxt", Term::string("mem://A")}, {"nxt_profile", Term::string("lejos")}}, "nxt_profile must be"},
+      {{{"nxt", Term::string("mem://A")}, {"nxt_profile", Term::string("lejos")}},
+       "nxt_profile must be"},
       {{{"nxt", Term::string("mem://A")}, {"nxt_role", Term::string("medic")}}, "nxt_role must be"},
-      {{{"nxt", Term::string("mem://A")}, {"nxt_retry", Term::string("often")}}, "nxt_retry must be"},
-      {{{"nxt", Term::string("mem://A")}, {"nxt_give_up", Term::string("panic")}}, "nxt_give_up must be"},
+      {{{"nxt", Term::string("mem://A")}, {"nxt_retry", Term::string("often")}},
+       "nxt_retry must be"},
+      {{{"nxt", Term::string("mem://A")}, {"nxt_give_up", Term::string("panic")}},
+       "nxt_give_up must be"},
   };
   for (const auto& [options, want] : cases) {
     MasProject p;
@@ -184,8 +204,10 @@ TEST(Binding, BadOptionsNameTheAgent) {
     EXPECT_NE(b.error().message.find(want), std::string::npos) << b.error().message;
   }
   MasProject twice;
-  twice.agents.push_back(decl("a", {{"nxt", Term::string("mem://A")}, {"nxt_name", Term::string("R")}}));
-  twice.agents.push_back(decl("b", {{"nxt", Term::string("mem://B")}, {"nxt_name", Term::string("R")}}));
+  twice.agents.push_back(
+      decl("a", {{"nxt", Term::string("mem://A")}, {"nxt_name", Term::string("R")}}));
+  twice.agents.push_back(
+      decl("b", {{"nxt", Term::string("mem://B")}, {"nxt_name", Term::string("R")}}));
   EXPECT_FALSE(bindings_from_project(twice).ok());
   MasProject numbered;
   numbered.agents.push_back(decl("d", {{"nxt", Term::string("mem://A")}}));
@@ -211,9 +233,11 @@ class BindingE2E : public ::testing::TestWithParam<std::string> {};
 TEST_P(BindingE2E, InProcessFakeNxts) {
   const std::string profile = GetParam();
   Scratch s;
-  const std::string mas = s.mas2j("bind.mas2j", {{"nxt_profile=\"teamd\"", "nxt_profile=\"" + profile + "\""}});
+  const std::string mas =
+      s.mas2j("bind.mas2j", {{"nxt_profile=\"teamd\"", "nxt_profile=\"" + profile + "\""}});
   const std::string svg = s.path("run.svg").string();
-  ChildProcess p(teamd({mas, "--fake-nxt", "--speed", "10", "--seed", "3", "--svg", svg, "--max-time", "90"}));
+  ChildProcess p(
+      teamd({mas, "--fake-nxt", "--speed", "10", "--seed", "3", "--svg", svg, "--max-time", "90"}));
   auto status = p.wait_exit(100000);
   ASSERT_TRUE(status) << describe(p);
   EXPECT_EQ(*status, 0) << describe(p);
@@ -233,9 +257,10 @@ TEST_P(BindingE2E, FakeNxtProcessesOverTcp) {
   ASSERT_FALSE(doctor.url.empty()) << doctor.child.err();
   ASSERT_FALSE(rescuer.url.empty()) << rescuer.child.err();
   Scratch s;
-  const std::string mas = s.mas2j("bind.mas2j", {{"nxt_profile=\"teamd\"", "nxt_profile=\"" + profile + "\""},
-                                                 {"tcp://127.0.0.1:7002", doctor.url},
-                                                 {"tcp://127.0.0.1:7001", rescuer.url}});
+  const std::string mas =
+      s.mas2j("bind.mas2j", {{"nxt_profile=\"teamd\"", "nxt_profile=\"" + profile + "\""},
+                             {"tcp://127.0.0.1:7002", doctor.url},
+                             {"tcp://127.0.0.1:7001", rescuer.url}});
   ChildProcess p(teamd({mas, "--speed", "10", "--max-time", "90"}));
   auto status = p.wait_exit(100000);
   ASSERT_TRUE(status) << describe(p);
@@ -282,20 +307,23 @@ TEST(BindingFaults, BadRobotInputIsLoggedWithNameAndHexAndTheLinkReset) {
   ASSERT_FALSE(doctor.url.empty());
   ASSERT_FALSE(rescuer.url.empty());
   Scratch s;
-  const std::string mas = s.mas2j("bind.mas2j", {{"tcp://127.0.0.1:7002", doctor.url},
-                                                 {"tcp://127.0.0.1:7001", rescuer.url}});
+  const std::string mas = s.mas2j(
+      "bind.mas2j", {{"tcp://127.0.0.1:7002", doctor.url}, {"tcp://127.0.0.1:7001", rescuer.url}});
   ChildProcess p(teamd({mas, "--speed", "10", "--max-time", "90"}));
   auto status = p.wait_exit(100000);
   ASSERT_TRUE(status) << describe(p);
   EXPECT_EQ(*status, 0) << describe(p);
   const std::string err = p.err();
   EXPECT_NE(err.find("nxt Doctor1: bad input from the robot"), std::string::npos) << describe(p);
-  EXPECT_NE(err.find("[bytes: 46 4C 59 20 31]; resetting the link"), std::string::npos) << describe(p);
+  EXPECT_NE(err.find("[bytes: 46 4C 59 20 31]; resetting the link"), std::string::npos)
+      << describe(p);
   EXPECT_NE(err.find("nxt Rescuer: bad input from the robot"), std::string::npos) << describe(p);
-  EXPECT_TRUE(std::regex_search(err, std::regex(R"(nxt Rescuer: bad input from the robot .*\[bytes: [0-9A-F ]*FF)")))
+  EXPECT_TRUE(std::regex_search(
+      err, std::regex(R"(nxt Rescuer: bad input from the robot .*\[bytes: [0-9A-F ]*FF)")))
       << describe(p);
   // Reconnected and finished the mission: the reset link did not stop the MAS.
-  EXPECT_NE(p.out().find("[doctor] disconnected Doctor1: bad input"), std::string::npos) << describe(p);
+  EXPECT_NE(p.out().find("[doctor] disconnected Doctor1: bad input"), std::string::npos)
+      << describe(p);
   expect_mission(p, false);
 }
 
@@ -307,8 +335,9 @@ TEST(BindingBluetooth, NoBluetoothNamesTheRobotAndTheCauseThenExits) {
   ASSERT_TRUE(status) << describe(p);
   EXPECT_EQ(*status, 3) << describe(p);
   const std::string err = p.err();
-  EXPECT_NE(err.find("teamd: agent rescuer: cannot reach robot Rescuer at bt://00:16:53:12:AD:91: "),
-            std::string::npos)
+  EXPECT_NE(
+      err.find("teamd: agent rescuer: cannot reach robot Rescuer at bt://00:16:53:12:AD:91: "),
+      std::string::npos)
       << describe(p);
   EXPECT_NE(err.find("gave up after 2 connection attempts"), std::string::npos) << describe(p);
   EXPECT_NE(err.find("stopping the MAS"), std::string::npos) << describe(p);
@@ -325,8 +354,10 @@ TEST(BindingBluetooth, RetryForeverKeepsTryingUntilStopped) {
   auto status = p.wait_exit(10000);
   ASSERT_TRUE(status) << describe(p);
   EXPECT_EQ(*status, 124) << describe(p);
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(4500)) << "stop took too long";
-  EXPECT_NE(p.err().find("retrying with backoff (nxt_retry=forever)"), std::string::npos) << describe(p);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(4500))
+      << "stop took too long";
+  EXPECT_NE(p.err().find("retrying with backoff (nxt_retry=forever)"), std::string::npos)
+      << describe(p);
   EXPECT_EQ(p.err().find("gave up"), std::string::npos) << describe(p);
 }
 
@@ -337,8 +368,8 @@ TEST(BindingStop, SigtermClosesRobotLinksPolitelyWithinTwoSeconds) {
   ASSERT_FALSE(doctor.url.empty());
   ASSERT_FALSE(rescuer.url.empty());
   Scratch s;
-  const std::string mas = s.mas2j("bind.mas2j", {{"tcp://127.0.0.1:7002", doctor.url},
-                                                 {"tcp://127.0.0.1:7001", rescuer.url}});
+  const std::string mas = s.mas2j(
+      "bind.mas2j", {{"tcp://127.0.0.1:7002", doctor.url}, {"tcp://127.0.0.1:7001", rescuer.url}});
   ChildProcess p(teamd({mas, "--max-time", "60"}));
   ASSERT_TRUE(p.wait_for("[doctor] goto start", 20000)) << describe(p);
   ASSERT_TRUE(p.wait_for("[rescuer] connected Rescuer", 20000)) << describe(p);

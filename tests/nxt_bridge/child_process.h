@@ -78,8 +78,12 @@ class ChildProcess {
   // Waits until stdout or stderr contains `text`.
   bool wait_for_any(const std::string& text, int limit_ms) {
     std::unique_lock lock(mutex_);
-    auto seen = [&] { return stdout_.find(text) != std::string::npos || stderr_.find(text) != std::string::npos; };
-    return changed_.wait_for(lock, std::chrono::milliseconds(limit_ms), [&] { return seen() || closed_ == 2; }) && seen();
+    auto seen = [&] {
+      return stdout_.find(text) != std::string::npos || stderr_.find(text) != std::string::npos;
+    };
+    return changed_.wait_for(lock, std::chrono::milliseconds(limit_ms), [&] {
+      return seen() || closed_ == 2;
+    }) && seen();
   }
 
   // The first stdout line that starts with `prefix`, without it.

@@ -17,7 +17,8 @@ struct Said {
     return std::find(said.begin(), said.end(), s) != said.end();
   }
   std::size_t count_prefix(const std::string& p) const {
-    return static_cast<std::size_t>(std::count_if(said.begin(), said.end(), [&](auto& s) { return s.rfind(p, 0) == 0; }));
+    return static_cast<std::size_t>(
+        std::count_if(said.begin(), said.end(), [&](auto& s) { return s.rfind(p, 0) == 0; }));
   }
 };
 
@@ -67,7 +68,8 @@ TEST(FakeRobot, TheRescuerToursAroundTheRubbleAndReportsEverySheetOnce) {
 }
 
 TEST(FakeRobot, TheTourIsDeterministicForASeed) {
-  auto a = teamd_robot(RobotRole::rescuer, "Rescuer", 5), b = teamd_robot(RobotRole::rescuer, "Rescuer", 5);
+  auto a = teamd_robot(RobotRole::rescuer, "Rescuer", 5),
+       b = teamd_robot(RobotRole::rescuer, "Rescuer", 5);
   a.receive("CMD 1 SEARCH_START");
   b.receive("CMD 1 SEARCH_START");
   auto ra = run_brain(a, [](const Said& r) { return r.contains("SEARCH_END"); });
@@ -88,7 +90,8 @@ TEST(FakeRobot, TheDoctorDrivesAttendsAndSaysDoneOncePerId) {
   EXPECT_NEAR(brain.world().truth().x, 100, 3);
   EXPECT_NEAR(brain.world().truth().y, 26, 3);
   brain.receive("CMD 1 GOTO 100 26");  // resent after completion: DONE again, no motion
-  auto again = run_brain(brain, [](const Said& r) { return r.contains("DONE 1"); }, 1000);
+  auto again = run_brain(
+      brain, [](const Said& r) { return r.contains("DONE 1"); }, 1000);
   EXPECT_TRUE(again.contains("ACK 1"));
   EXPECT_TRUE(again.contains("DONE 1"));
   EXPECT_EQ(brain.executions(1), 1);
@@ -99,13 +102,15 @@ TEST(FakeRobot, TheDoctorDrivesAttendsAndSaysDoneOncePerId) {
 TEST(FakeRobot, HaltStopsTheMotorsAndTheTour) {
   auto brain = teamd_robot(RobotRole::rescuer, "Rescuer");
   brain.receive("CMD 1 SEARCH_START");
-  run_brain(brain, [](const Said&) { return false; }, 3000);  // touring
+  run_brain(
+      brain, [](const Said&) { return false; }, 3000);  // touring
   brain.receive("HALT");
   auto r = run_brain(brain, [](const Said&) { return true; });
   EXPECT_TRUE(r.contains("FAIL 1 halted: the PC left")) << r.said.size();
   EXPECT_EQ(brain.halts(), 1u);
   const RobotPose at = brain.world().truth();
-  run_brain(brain, [](const Said&) { return false; }, 5000);
+  run_brain(
+      brain, [](const Said&) { return false; }, 5000);
   EXPECT_DOUBLE_EQ(brain.world().truth().x, at.x);
   EXPECT_DOUBLE_EQ(brain.world().truth().y, at.y);
 }
@@ -134,7 +139,8 @@ TEST(FakeRobot, ALegacyDoctorSaysDoneExactlyOncePerTarget) {
   brain.receive("garbage");  // ignored: legacy robots cannot complain
   auto r = run_brain(brain, [](const Said& r) { return r.said.size() >= 2; });
   EXPECT_EQ(r.said, (std::vector<std::string>{"done", "done"}));
-  r = run_brain(brain, [](const Said&) { return false; }, 30000);
+  r = run_brain(
+      brain, [](const Said&) { return false; }, 30000);
   EXPECT_TRUE(r.said.empty()) << "no extra done (2012 defect 2)";
 }
 
@@ -164,9 +170,10 @@ TEST(Arena, TheTextFormatRoundTripsAndErrorsNameTheLine) {
 }
 
 TEST(FaultPlan, ParsesEveryFault) {
-  auto f = parse_fault_plan("drop_after_msgs=5,drop_after_s=2.5,drop_prob=0.1,refuse_s=1,delay_ms=20,"
-                            "stall_after_msgs=3:500,split=3,corrupt_at=4,garbage_at=6,oversize_at=7,"
-                            "eos_at=8,unknown_at=9,truncate_at=10");
+  auto f = parse_fault_plan(
+      "drop_after_msgs=5,drop_after_s=2.5,drop_prob=0.1,refuse_s=1,delay_ms=20,"
+      "stall_after_msgs=3:500,split=3,corrupt_at=4,garbage_at=6,oversize_at=7,"
+      "eos_at=8,unknown_at=9,truncate_at=10");
   ASSERT_TRUE(f) << f.error().message;
   EXPECT_EQ(f->drop_after_msgs, 5u);
   EXPECT_EQ(f->stall_ms, 500);

@@ -1,18 +1,18 @@
 // The plain-Java robot logic (nxt_bridge/robot/src) compiled with the JDK and run as a robot
 // over loopback TCP with LeJOS PACKET framing and java.io's DataStreams, driven by the C++
 // bridge. Skipped when javac is absent.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
-#include <atomic>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,15 +33,17 @@ using testing::wait_until;
 // A `java` child process whose stdout we read; killed on destruction.
 class JavaRobot {
  public:
-  JavaRobot(const std::string& classes, const char* name, const char* role, const char* connections) {
+  JavaRobot(const std::string& classes, const char* name, const char* role,
+            const char* connections) {
     int fds[2];
     if (pipe(fds) != 0) return;
     pid_ = fork();
     if (pid_ == 0) {
       dup2(fds[1], 1);
       close(fds[0]);
-      execlp("java", "java", "-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC", "-cp", classes.c_str(), "teamd.nxt.harness.TcpRobot", "--name", name,
-             "--role", role, "--connections", connections, static_cast<char*>(nullptr));
+      execlp("java", "java", "-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC", "-cp", classes.c_str(),
+             "teamd.nxt.harness.TcpRobot", "--name", name, "--role", role, "--connections",
+             connections, static_cast<char*>(nullptr));
       _exit(127);
     }
     close(fds[1]);
@@ -76,7 +78,8 @@ class JavaRobotTest : public ::testing::Test {
   // Compiles once per source version: ctest runs each test in its own process, so the
   // classes are cached under /tmp by a hash of the sources, behind a lock file.
   static void SetUpTestSuite() {
-    if (std::system("command -v javac >/dev/null 2>&1 && command -v java >/dev/null 2>&1") != 0) return;
+    if (std::system("command -v javac >/dev/null 2>&1 && command -v java >/dev/null 2>&1") != 0)
+      return;
     const std::string robot = std::string(TEAMD_SOURCE_DIR) + "/nxt_bridge/robot";
     std::vector<std::string> sources;
     for (const auto& e : std::filesystem::directory_iterator(robot + "/src/teamd/nxt/robot")) {
@@ -97,8 +100,8 @@ class JavaRobotTest : public ::testing::Test {
       compiled_ = true;
     } else {
       // --release 8: the robot classes must stay within what LeJOS NXJ's Java can run.
-      std::string cmd = "javac -J-XX:TieredStopAtLevel=1 -J-XX:+UseSerialGC --release 8 -nowarn -d " +
-                        classes_;
+      std::string cmd =
+          "javac -J-XX:TieredStopAtLevel=1 -J-XX:+UseSerialGC --release 8 -nowarn -d " + classes_;
       for (const auto& f : sources) cmd += " " + f;
       compiled_ = std::system(cmd.c_str()) == 0;
       if (compiled_) std::ofstream(classes_ + "/ok") << "ok\n";

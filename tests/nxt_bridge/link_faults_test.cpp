@@ -4,9 +4,8 @@
 // fake-nxt); now the delayed write completes once, with `closed`. A socket link whose peer
 // reads nothing keeps at most max_queued_write_bytes queued and then fails the write with
 // write_backlog, naming the robot.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -89,12 +88,14 @@ TEST(LinkFaults, a_peer_that_reads_nothing_cannot_grow_the_write_queue) {
     });
   }
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (failed == 0 && std::chrono::steady_clock::now() < end) io.run_for(std::chrono::milliseconds(10));
+  while (failed == 0 && std::chrono::steady_clock::now() < end)
+    io.run_for(std::chrono::milliseconds(10));
   io.run_for(std::chrono::milliseconds(200));  // what the kernel still takes
   EXPECT_GT(failed, 0u) << ok << " writes went out, none was refused";
   ASSERT_TRUE(first_failure);
   EXPECT_EQ(first_failure->kind, ErrorKind::write_backlog);
-  EXPECT_NE(first_failure->message.find("robot Sloth (" + url + "): write queue full: "), std::string::npos)
+  EXPECT_NE(first_failure->message.find("robot Sloth (" + url + "): write queue full: "),
+            std::string::npos)
       << first_failure->message;
   // What was queued is bounded by the limit (plus what the kernel buffers took).
   EXPECT_LT(ok * 1024, max_queued_write_bytes + (std::size_t{16} << 20));

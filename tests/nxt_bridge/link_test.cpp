@@ -75,7 +75,8 @@ void exchange_over(boost::asio::io_context& io, const Clock& clock, const std::s
     });
   };
   read_more();
-  (*client)->async_write(Bytes{0x04, 0x00, 0x00, 0x02, 0x61, 0x31}, [](Status st) { ASSERT_TRUE(st); });
+  (*client)->async_write(Bytes{0x04, 0x00, 0x00, 0x02, 0x61, 0x31},
+                         [](Status st) { ASSERT_TRUE(st); });
   bool closed = false;
   (*client)->async_close(10, [&] { closed = true; });
   run_until(io, [&] { return closed && !got.empty() && got.back() == 0xEE; });
@@ -141,8 +142,9 @@ TEST(Link, BluetoothWithoutBluetoothIsAClearErrorNotACrash) {
 TEST(Link, FaultyLinkSplitsWritesAndDropsOnCue) {
   boost::asio::io_context io;
   Clock clock(50);
-  auto links = make_memory_pair(io.get_executor(), io.get_executor(), clock);  // no structured binding:
-  auto& a = links.first;                                                       // clang 14 cannot capture one
+  auto links =
+      make_memory_pair(io.get_executor(), io.get_executor(), clock);  // no structured binding:
+  auto& a = links.first;                                              // clang 14 cannot capture one
   auto& b = links.second;
   LinkFaults faults;
   faults.split_max = 3;
@@ -154,7 +156,10 @@ TEST(Link, FaultyLinkSplitsWritesAndDropsOnCue) {
   bool ended = false;
   std::function<void()> read_more = [&] {
     b->async_read_some(buffer, [&](Result<std::size_t> r) {
-      if (!r) { ended = true; return; }
+      if (!r) {
+        ended = true;
+        return;
+      }
       ++reads;
       got.insert(got.end(), buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(*r));
       read_more();
@@ -163,7 +168,8 @@ TEST(Link, FaultyLinkSplitsWritesAndDropsOnCue) {
   read_more();
   std::vector<Status> results;
   for (int i = 0; i < 3; ++i) {
-    faulty->async_write(Bytes(10, static_cast<std::uint8_t>(i)), [&](Status st) { results.push_back(st); });
+    faulty->async_write(Bytes(10, static_cast<std::uint8_t>(i)),
+                        [&](Status st) { results.push_back(st); });
   }
   run_until(io, [&] { return results.size() == 3 && ended; });
   ASSERT_EQ(results.size(), 3u);

@@ -1,5 +1,7 @@
 // Modified UTF-8: byte-identical to the JDK for every row of mutf8-packet-vectors.tsv, strict
 // on malformed input.
+#include "wire/mutf8.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -7,7 +9,6 @@
 #include <sstream>
 
 #include "wire/message_codec.h"
-#include "wire/mutf8.h"
 #include "wire/packet.h"
 
 namespace teamd::nxt {

@@ -1,8 +1,8 @@
 // The outbound queue: order, the in-flight byte window, resends after a new link, one
 // completion per id.
-#include <gtest/gtest.h>
-
 #include "session/outbound_queue.h"
+
+#include <gtest/gtest.h>
 
 namespace teamd::nxt {
 namespace {

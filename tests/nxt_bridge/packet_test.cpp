@@ -1,11 +1,12 @@
 // PACKET framing: chunking like the robot and the PC, split and joined packets, the sticky
 // end of stream, oversize headers.
+#include "wire/packet.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "wire/message_codec.h"
-#include "wire/packet.h"
 
 namespace teamd::nxt {
 namespace {
@@ -61,8 +62,8 @@ TEST(Packet, SplitAndJoinedPacketsDecodeToTheSameMessages) {
 
 TEST(Packet, AMessageMaySpanPacketsAndAPacketMayHoldSeveralMessages) {
   // writeUTF("a1") split over two packets, then one packet carrying "end" and "done".
-  const Bytes link{0x01, 0x00, 0x00, 0x03, 0x00, 0x02, 0x61, 0x31,
-                   0x0B, 0x00, 0x00, 0x03, 'e', 'n', 'd', 0x00, 0x04, 'd', 'o', 'n', 'e'};
+  const Bytes link{0x01, 0x00, 0x00, 0x03, 0x00, 0x02, 0x61, 0x31, 0x0B, 0x00, 0x00,
+                   0x03, 'e',  'n',  'd',  0x00, 0x04, 'd',  'o',  'n',  'e'};
   MessageDecoder decoder;
   std::vector<std::string> got;
   ASSERT_TRUE(decoder.feed(link, got));

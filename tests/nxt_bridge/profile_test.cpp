@@ -87,8 +87,8 @@ TEST(TeamdProfile, MalformedRobotMessagesAreRejectedWithTheirBytes) {
 }
 
 TEST(TeamdProfile, MalformedPcMessagesAreRejected) {
-  for (std::string text : {"CMD 1", "CMD x BEEP", "CMD 1 GOTO 1", "CMD 1 BEEP 2",
-                           "CMD 1 ATTEND -5", "CMD 1 FLY", "HELLO", "PING", "PING a", "hello"}) {
+  for (std::string text : {"CMD 1", "CMD x BEEP", "CMD 1 GOTO 1", "CMD 1 BEEP 2", "CMD 1 ATTEND -5",
+                           "CMD 1 FLY", "HELLO", "PING", "PING a", "hello"}) {
     EXPECT_FALSE(parse_pc_message(text)) << text;
   }
 }
@@ -130,7 +130,8 @@ TEST(TextFields, DecimalsAreStrictAndPrintLikeTheRobots) {
 TEST(ProtocolDoc, ByteExamplesAreWhatTheEncoderProduces) {
   // The table in docs/nxt-protocol.md.
   const std::vector<std::pair<std::string, std::string>> rows = {
-      {format_pc_message(PcHello{"5f3a9c01", 1}), "12 00 00 10 48 45 4C 4C 4F 20 35 66 33 61 39 63 30 31 20 31"},
+      {format_pc_message(PcHello{"5f3a9c01", 1}),
+       "12 00 00 10 48 45 4C 4C 4F 20 35 66 33 61 39 63 30 31 20 31"},
       {format_robot_message(Hello{"Rescuer", "rescuer", 1, 42}),
        "1C 00 00 1A 48 45 4C 4C 4F 20 52 65 73 63 75 65 72 20 72 65 73 63 75 65 72 20 31 20 34 32"},
       {format_pc_message(PcCommand{7, Command::go_to(170, 30.5)}),
@@ -139,12 +140,14 @@ TEST(ProtocolDoc, ByteExamplesAreWhatTheEncoderProduces) {
        "13 00 00 11 43 4D 44 20 39 20 41 54 54 45 4E 44 20 38 30 30 30"},
       {format_robot_message(Ack{7}), "07 00 00 05 41 43 4B 20 37"},
       {format_robot_message(Done{7}), "08 00 00 06 44 4F 4E 45 20 37"},
-      {format_robot_message(Fail{8, "stopped"}), "10 00 00 0E 46 41 49 4C 20 38 20 73 74 6F 70 70 65 64"},
+      {format_robot_message(Fail{8, "stopped"}),
+       "10 00 00 0E 46 41 49 4C 20 38 20 73 74 6F 70 70 65 64"},
       {format_robot_message(Found{1, 57, 123, "Red"}),
        "14 00 00 12 46 4F 55 4E 44 20 31 20 35 37 20 31 32 33 20 52 65 64"},
       {format_pc_message(Ping{3}), "08 00 00 06 50 49 4E 47 20 33"},
       {format_robot_message(Pong{3}), "08 00 00 06 50 4F 4E 47 20 33"},
-      {format_legacy_found(Found{1, 57, 123, "Red"}), "0E 00 00 0C 31 3B 35 37 3B 31 32 33 3B 52 65 64"},
+      {format_legacy_found(Found{1, 57, 123, "Red"}),
+       "0E 00 00 0C 31 3B 35 37 3B 31 32 33 3B 52 65 64"},
       {std::string(legacy_end), "05 00 00 03 65 6E 64"},
       {std::string(legacy_done), "06 00 00 04 64 6F 6E 65"},
   };

@@ -84,8 +84,8 @@ TEST(Resilience, AThousandCommandsThroughRandomLinkDropsRunExactlyOnceEach) {
   session.start();
   std::vector<CommandId> ids;
   for (int i = 0; i < 1000; ++i) {
-    ids.push_back(session.command(i % 10 == 0 ? Command::simple(CommandKind::beep) : Command::attend(10),
-                                  rec.outcome()));
+    ids.push_back(session.command(
+        i % 10 == 0 ? Command::simple(CommandKind::beep) : Command::attend(10), rec.outcome()));
   }
   ASSERT_TRUE(wait_until([&] { return rec.outcome_count() == 1000; }, 9000))
       << rec.outcome_count() << " of 1000 completed";
@@ -133,7 +133,8 @@ TEST_P(BadRobotInput, IsLoggedWithHexTheLinkIsResetAndTheSessionGoesOn) {
   rec.attach(session);
   session.start();
   ASSERT_TRUE(wait_until([&] { return session.stats().connects >= GetParam().connects; }))
-      << "the session reconnects after the bad input\n" << log.text();
+      << "the session reconnects after the bad input\n"
+      << log.text();
   // The MAS goes on: a command still completes.
   const auto beep = session.command(Command::simple(CommandKind::beep), rec.outcome());
   ASSERT_TRUE(wait_until([&] { return rec.outcome_of(beep).has_value(); }));
@@ -141,7 +142,8 @@ TEST_P(BadRobotInput, IsLoggedWithHexTheLinkIsResetAndTheSessionGoesOn) {
   const std::string text = log.text();
   EXPECT_NE(text.find("nxt Doctor2"), std::string::npos) << text;
   EXPECT_NE(text.find(GetParam().expect_in_log), std::string::npos) << text;
-  EXPECT_GE(rec.link_count(LinkState::disconnected) + rec.link_count(LinkState::connect_failed), 1u);
+  EXPECT_GE(rec.link_count(LinkState::disconnected) + rec.link_count(LinkState::connect_failed),
+            1u);
   std::atomic<bool> stopped = false;
   session.stop([&] { stopped = true; });
   wait_until([&] { return stopped.load(); }, 2000);
@@ -150,15 +152,17 @@ TEST_P(BadRobotInput, IsLoggedWithHexTheLinkIsResetAndTheSessionGoesOn) {
 
 INSTANTIATE_TEST_SUITE_P(
     Faults, BadRobotInput,
-    ::testing::Values(BadInputCase{"corrupt_at=2", "invalid_byte"},
-                      BadInputCase{"garbage_at=2", "[bytes: 00 03 FF FE 80]"},
-                      BadInputCase{"oversize_at=2", "oversize_packet: packet of 4000 bytes (limit 254) [bytes: A0 0F 41"},
-                      BadInputCase{"unknown_at=2", "unknown_message: 'FLY 1' [bytes: 46 4C 59 20 31]"},
-                      BadInputCase{"truncate_at=2", "truncated"},
-                      BadInputCase{"eos_at=2", "ended the stream (00 00)"},
-                      BadInputCase{"stall_after_msgs=2:6000", "heartbeat timeout"},
-                      BadInputCase{"drop_after_msgs=2", "link lost"},
-                      BadInputCase{"refuse_s=3", "connection attempt 1 failed", 1}),
+    ::testing::Values(
+        BadInputCase{"corrupt_at=2", "invalid_byte"},
+        BadInputCase{"garbage_at=2", "[bytes: 00 03 FF FE 80]"},
+        BadInputCase{"oversize_at=2",
+                     "oversize_packet: packet of 4000 bytes (limit 254) [bytes: A0 0F 41"},
+        BadInputCase{"unknown_at=2", "unknown_message: 'FLY 1' [bytes: 46 4C 59 20 31]"},
+        BadInputCase{"truncate_at=2", "truncated"},
+        BadInputCase{"eos_at=2", "ended the stream (00 00)"},
+        BadInputCase{"stall_after_msgs=2:6000", "heartbeat timeout"},
+        BadInputCase{"drop_after_msgs=2", "link lost"},
+        BadInputCase{"refuse_s=3", "connection attempt 1 failed", 1}),
     [](const auto& info) {
       std::string name = info.param.fault;
       return name.substr(0, name.find('='));
@@ -186,7 +190,8 @@ TEST(Resilience, ABluetoothRobotOnAMachineWithoutBluetoothFailsClearlyAndOthersC
   tcp_rec.attach(tcp_session);
   bt_session.start();
   tcp_session.start();
-  const auto lost = bt_session.command(Command::simple(CommandKind::start_search), bt_rec.outcome());
+  const auto lost =
+      bt_session.command(Command::simple(CommandKind::start_search), bt_rec.outcome());
   const auto go = tcp_session.command(Command::go_to(40, 100), tcp_rec.outcome());
   ASSERT_TRUE(wait_until([&] { return bt_rec.link_count(LinkState::gave_up) == 1; }));
   ASSERT_TRUE(wait_until([&] { return tcp_rec.outcome_of(go).has_value(); }));

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "fake/fake_nxt.h"
-#include "session/robot_session.h"
 #include "sanitizer_pace.h"
+#include "session/robot_session.h"
 #include "test_loop.h"
 
 namespace teamd::nxt {
@@ -62,10 +62,12 @@ class TeamdOverLinks : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TeamdOverLinks, TheRescuerReportsEveryEventKindAndItsSearchCompletes) {
   Rig rig(60);
-  rig.start(robot(RobotRole::rescuer, "Rescuer", ProfileKind::teamd), GetParam(), ProfileKind::teamd);
+  rig.start(robot(RobotRole::rescuer, "Rescuer", ProfileKind::teamd), GetParam(),
+            ProfileKind::teamd);
   ASSERT_TRUE(wait_until([&] { return rig.rec.link_count(LinkState::connected) == 1; }));
   EXPECT_EQ(rig.rec.count<Hello>(), 1u);
-  const auto search = rig.session->command(Command::simple(CommandKind::start_search), rig.rec.outcome());
+  const auto search =
+      rig.session->command(Command::simple(CommandKind::start_search), rig.rec.outcome());
   ASSERT_TRUE(wait_until([&] { return rig.rec.outcome_of(search).has_value(); }));
   EXPECT_TRUE(rig.rec.outcome_of(search)->ok);
   EXPECT_EQ(rig.rec.count<Found>(), 4u);
@@ -94,11 +96,13 @@ TEST_P(TeamdOverLinks, TheRescuerReportsEveryEventKindAndItsSearchCompletes) {
 
 TEST_P(TeamdOverLinks, TheDoctorGoesAttendsBeepsAndStops) {
   Rig rig(60);
-  rig.start(robot(RobotRole::doctor, "Doctor1", ProfileKind::teamd), GetParam(), ProfileKind::teamd);
+  rig.start(robot(RobotRole::doctor, "Doctor1", ProfileKind::teamd), GetParam(),
+            ProfileKind::teamd);
   const auto go = rig.session->command(Command::go_to(60, 100), rig.rec.outcome());
   const auto attend = rig.session->command(Command::attend(2000), rig.rec.outcome());
   const auto beep = rig.session->command(Command::simple(CommandKind::beep), rig.rec.outcome());
-  const auto search = rig.session->command(Command::simple(CommandKind::start_search), rig.rec.outcome());
+  const auto search =
+      rig.session->command(Command::simple(CommandKind::start_search), rig.rec.outcome());
   ASSERT_TRUE(wait_until([&] { return rig.rec.outcome_count() == 4; }));
   EXPECT_TRUE(rig.rec.outcome_of(go)->ok);
   EXPECT_TRUE(rig.rec.outcome_of(attend)->ok);
@@ -123,12 +127,16 @@ TEST_P(TeamdOverLinks, TheDoctorGoesAttendsBeepsAndStops) {
 
 INSTANTIATE_TEST_SUITE_P(Links, TeamdOverLinks,
                          ::testing::Values("tcp://127.0.0.1:0", "mem://session-test"),
-                         [](const auto& info) { return info.param.starts_with("tcp") ? "Tcp" : "InProcess"; });
+                         [](const auto& info) {
+                           return info.param.starts_with("tcp") ? "Tcp" : "InProcess";
+                         });
 
 TEST(LegacyProfile, ARescuerStillRunningThe2012ProgramReportsRedAndNavyThenEnd) {
   Rig rig(60);
-  rig.start(robot(RobotRole::rescuer, "Rescuer", ProfileKind::legacy), "tcp://127.0.0.1:0", ProfileKind::legacy);
-  const auto search = rig.session->command(Command::simple(CommandKind::start_search), rig.rec.outcome());
+  rig.start(robot(RobotRole::rescuer, "Rescuer", ProfileKind::legacy), "tcp://127.0.0.1:0",
+            ProfileKind::legacy);
+  const auto search =
+      rig.session->command(Command::simple(CommandKind::start_search), rig.rec.outcome());
   ASSERT_TRUE(wait_until([&] { return rig.rec.count<SearchEnd>() == 1; }));
   EXPECT_TRUE(rig.rec.outcome_of(search)->ok) << "legacy rescuers tour by themselves";
   EXPECT_EQ(rig.rec.count<Found>(), 3u) << "2 Red + 1 Navy; the 2012 robot ignores Green";
@@ -143,7 +151,8 @@ TEST(LegacyProfile, ARescuerStillRunningThe2012ProgramReportsRedAndNavyThenEnd) 
 
 TEST(LegacyProfile, ADoctorsDoneCompletesTheOldestGotoAndMissingCommandsFailClearly) {
   Rig rig(100);
-  rig.start(robot(RobotRole::doctor, "Doctor1", ProfileKind::legacy), "tcp://127.0.0.1:0", ProfileKind::legacy);
+  rig.start(robot(RobotRole::doctor, "Doctor1", ProfileKind::legacy), "tcp://127.0.0.1:0",
+            ProfileKind::legacy);
   const auto a = rig.session->command(Command::go_to(60, 100, 1, "Red"), rig.rec.outcome());
   const auto attend = rig.session->command(Command::attend(8000), rig.rec.outcome());
   const auto b = rig.session->command(Command::go_to(60, 60, 2, "Navy"), rig.rec.outcome());

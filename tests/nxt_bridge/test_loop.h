@@ -34,7 +34,8 @@ class Loop {
 template <class Pred>
 bool wait_until(Pred pred, int limit_ms = 8000) {
   // A sanitizer build runs slower, and tests pace their clocks down by as much.
-  const auto limit = std::chrono::milliseconds(limit_ms) * static_cast<int>(teamd::testing::sanitizer_slowdown);
+  const auto limit =
+      std::chrono::milliseconds(limit_ms) * static_cast<int>(teamd::testing::sanitizer_slowdown);
   const auto end = std::chrono::steady_clock::now() + limit;
   while (std::chrono::steady_clock::now() < end) {
     if (pred()) return true;

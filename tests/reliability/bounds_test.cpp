@@ -6,9 +6,9 @@
 
 #include <chrono>
 
-#include "measures.h"
 #include "agent/agent.h"
 #include "mas_fixture.h"
+#include "measures.h"
 #include "sanitizer_pace.h"
 #include "stdlib/stdlib.h"
 
@@ -44,8 +44,9 @@ TEST(RuleRecursion, growing_recursion_is_bounded_by_query_size_with_default_limi
   // QueryLimits::max_size this ran 50M steps and took gigabytes.
   const auto start = WallClock::now();
   const MasRun run = run_agents(
-      {{"bob", "q(N) :- q(N + 1).\n!t.\n+!t <- ?q(0).\n"
-               "-!t[error_msg(M), code_line(L)] <- .print(\"t failed at line \", L, \": \", M).\n"},
+      {{"bob",
+        "q(N) :- q(N + 1).\n!t.\n+!t <- ?q(0).\n"
+        "-!t[error_msg(M), code_line(L)] <- .print(\"t failed at line \", L, \": \", M).\n"},
        {"alice", ticker}});
   EXPECT_EQ(run.status, 0) << run.text();
   EXPECT_LT(seconds_since(start), 60);
@@ -61,8 +62,9 @@ TEST(RuleRecursion, branching_recursion_is_bounded_with_default_limits) {
 #endif
   // p :- p & p grows the goal list; r :- r. r. grows the choice points.
   const MasRun run = run_agents(
-      {{"bob", "p :- p & p.\nr :- r.\nr.\n!t.\n!u.\n+!t <- ?p.\n+!u <- .findall(x, r, L); .print(never).\n"
-               "-!t[error_msg(M)] <- .print(\"t: \", M).\n-!u[error_msg(M)] <- .print(\"u: \", M).\n"}});
+      {{"bob",
+        "p :- p & p.\nr :- r.\nr.\n!t.\n!u.\n+!t <- ?p.\n+!u <- .findall(x, r, L); .print(never).\n"
+        "-!t[error_msg(M)] <- .print(\"t: \", M).\n-!u[error_msg(M)] <- .print(\"u: \", M).\n"}});
   EXPECT_EQ(run.status, 0) << run.text();
   EXPECT_TRUE(run.has("t: query exceeded")) << run.text();
   EXPECT_TRUE(run.has("u: ")) << run.text();
@@ -71,10 +73,11 @@ TEST(RuleRecursion, branching_recursion_is_bounded_with_default_limits) {
 
 TEST(HugeData, a_list_of_a_million_elements_built_by_a_recursive_plan) {
   const MasRun run = run_agents(
-      {{"bob", "!build(1000000, []).\n"
-               "+!build(0, L) <- .length(L, N); .print(length, N); L = [F|_]; .print(first, F);\n"
-               "  .nth(999999, L, Last); .print(last, Last).\n"
-               "+!build(N, L) <- !build(N - 1, [N|L]).\n"}},
+      {{"bob",
+        "!build(1000000, []).\n"
+        "+!build(0, L) <- .length(L, N); .print(length, N); L = [F|_]; .print(first, F);\n"
+        "  .nth(999999, L, Last); .print(last, Last).\n"
+        "+!build(N, L) <- !build(N - 1, [N|L]).\n"}},
       test_options({}, 300));
   EXPECT_EQ(run.status, 0) << run.text();
   EXPECT_TRUE(run.has("length1000000")) << run.text();
@@ -85,13 +88,14 @@ TEST(HugeData, a_list_of_a_million_elements_built_by_a_recursive_plan) {
 TEST(HugeData, a_term_nested_a_million_deep) {
   // f(f(f(...))) built one level per goal: unifying, printing and destroying it must not
   // overflow the C++ stack.
-  const MasRun run = run_agents(
-      {{"bob", "!deep(1000000, a).\n"
-               "+!deep(0, T) <- T = f(X); .print(built); +t(T); ?t(U); .print(stored);\n"
-               "  .term2string(T, S); .length(S, Len); .print(chars, Len).\n"
-               "+!deep(N, T) <- !deep(N - 1, f(T)).\n"
-               "-!deep(_, _)[error_msg(M)] <- .print(\"deep failed: \", M).\n"}},
-      test_options({}, 300));
+  const MasRun run =
+      run_agents({{"bob",
+                   "!deep(1000000, a).\n"
+                   "+!deep(0, T) <- T = f(X); .print(built); +t(T); ?t(U); .print(stored);\n"
+                   "  .term2string(T, S); .length(S, Len); .print(chars, Len).\n"
+                   "+!deep(N, T) <- !deep(N - 1, f(T)).\n"
+                   "-!deep(_, _)[error_msg(M)] <- .print(\"deep failed: \", M).\n"}},
+                 test_options({}, 300));
   EXPECT_EQ(run.status, 0) << run.text();
   EXPECT_TRUE(run.has("built")) << run.text();
   EXPECT_TRUE(run.has("stored")) << run.text();
@@ -101,9 +105,9 @@ TEST(HugeData, a_term_nested_a_million_deep) {
 TEST(RunawayLoop, while_true_fails_after_max_loop_iterations_and_others_keep_running) {
   AgentSettings settings;
   settings.max_loop_iterations = 10'000;
-  const MasRun run = run_agents(
-      {{"bob", std::string("!spin.\n+!spin <- while (true) { X = 1 }.\n") + ticker}},
-      test_options(settings));
+  const MasRun run =
+      run_agents({{"bob", std::string("!spin.\n+!spin <- while (true) { X = 1 }.\n") + ticker}},
+                 test_options(settings));
   EXPECT_EQ(run.status, 6) << run.text();  // a budget dropped an intention, unhandled
   const long error = run.find("while loop at bob.asl:2:11 exceeded 10000 iterations");
   EXPECT_GE(error, 0) << run.text();
@@ -114,11 +118,13 @@ TEST(RunawayLoop, while_true_fails_after_max_loop_iterations_and_others_keep_run
 TEST(RunawayLoop, for_over_a_huge_range_fails_after_max_loop_iterations) {
   AgentSettings settings;
   settings.max_loop_iterations = 1'000;
-  const MasRun run = run_agents(
-      {{"bob", "!go.\n+!go <- for (.range(I, 1, 1000000000)) { Y = I }; .print(never).\n"
-               "-!go[error(E), error_msg(M)] <- .print(E, \": \", M).\n"}},
-      test_options(settings));
-  EXPECT_TRUE(run.has("loop_limit: for loop at bob.asl:2:9 exceeded 1000 iterations")) << run.text();
+  const MasRun run =
+      run_agents({{"bob",
+                   "!go.\n+!go <- for (.range(I, 1, 1000000000)) { Y = I }; .print(never).\n"
+                   "-!go[error(E), error_msg(M)] <- .print(E, \": \", M).\n"}},
+                 test_options(settings));
+  EXPECT_TRUE(run.has("loop_limit: for loop at bob.asl:2:9 exceeded 1000 iterations"))
+      << run.text();
   EXPECT_FALSE(run.has("never"));
 }
 
@@ -133,7 +139,8 @@ TEST(RunawayLoop, the_limit_is_an_agent_option_in_mas2j) {
   std::string error;
   dir.write("q.mas2j", "MAS q { agents: bob [max_loop_iterations=\"lots\"]; }\n");
   run_project((dir.path() / "q.mas2j").string(), test_options(), &error);
-  EXPECT_NE(error.find("option max_loop_iterations needs a positive integer"), std::string::npos) << error;
+  EXPECT_NE(error.find("option max_loop_iterations needs a positive integer"), std::string::npos)
+      << error;
 }
 
 TEST(Mailbox, a_full_mailbox_fails_the_senders_step_and_nothing_is_dropped) {
@@ -141,11 +148,12 @@ TEST(Mailbox, a_full_mailbox_fails_the_senders_step_and_nothing_is_dropped) {
   settings.max_mailbox = 5;
   RuntimeOptions options = test_options(settings);
   options.threads = 1;  // the sender's turn runs before the receiver reads its mail
-  const MasRun run = run_agents(
-      {{"alice", "!flood.\n+!flood <- for (.range(I, 1, 20)) { .send(bob, tell, n(I)) }.\n"
-                 "-!flood[error(E), error_msg(M)] <- .print(E, \": \", M).\n"},
-       {"bob", "+n(I) <- .print(got, I).\n"}},
-      options);
+  const MasRun run =
+      run_agents({{"alice",
+                   "!flood.\n+!flood <- for (.range(I, 1, 20)) { .send(bob, tell, n(I)) }.\n"
+                   "-!flood[error(E), error_msg(M)] <- .print(E, \": \", M).\n"},
+                  {"bob", "+n(I) <- .print(got, I).\n"}},
+                 options);
   EXPECT_EQ(run.status, 0) << run.text();
   EXPECT_TRUE(run.has("[alice] mailbox_full: the mailbox of bob is full")) << run.text();
   int got = 0;
@@ -158,11 +166,12 @@ TEST(Mailbox, broadcast_to_a_full_mailbox_fails_too) {
   settings.max_mailbox = 3;
   RuntimeOptions options = test_options(settings);
   options.threads = 1;
-  const MasRun run = run_agents(
-      {{"alice", "!flood.\n+!flood <- for (.range(I, 1, 10)) { .broadcast(tell, n(I)) }.\n"
-                 "-!flood[error(E), error_msg(M)] <- .print(E, \": \", M).\n"},
-       {"bob", "+n(I) <- .print(got, I).\n"}},
-      options);
+  const MasRun run =
+      run_agents({{"alice",
+                   "!flood.\n+!flood <- for (.range(I, 1, 10)) { .broadcast(tell, n(I)) }.\n"
+                   "-!flood[error(E), error_msg(M)] <- .print(E, \": \", M).\n"},
+                  {"bob", "+n(I) <- .print(got, I).\n"}},
+                 options);
   EXPECT_TRUE(run.has("[alice] mailbox_full: the mailbox of bob is full")) << run.text();
   int got = 0;
   for (const std::string& l : run.lines) got += l.find("[bob] got") == 0;
@@ -173,9 +182,10 @@ TEST(MessageSize, content_over_max_message_bytes_fails_the_send) {
   AgentSettings settings;
   settings.max_message_bytes = 10'000;
   const MasRun run = run_agents(
-      {{"alice", "!go.\n+!go <- .findall(X, .range(X, 1, 100), Small); .send(bob, tell, l(Small));\n"
-                 "  .findall(X, .range(X, 1, 10000), Big); .send(bob, tell, l(Big)); .print(never).\n"
-                 "-!go[error(E), error_msg(M)] <- .print(E, \": \", M).\n"},
+      {{"alice",
+        "!go.\n+!go <- .findall(X, .range(X, 1, 100), Small); .send(bob, tell, l(Small));\n"
+        "  .findall(X, .range(X, 1, 10000), Big); .send(bob, tell, l(Big)); .print(never).\n"
+        "-!go[error(E), error_msg(M)] <- .print(E, \": \", M).\n"},
        {"bob", "+l(L) <- .length(L, N); .print(got, N).\n"}},
       test_options(settings));
   EXPECT_TRUE(run.has("[bob] got100")) << run.text();
@@ -195,7 +205,8 @@ class NullHost final : public AgentHost {
   void after(Agent&, double, std::function<void(Agent&)>) override {}
   void execute_action(Agent&, const Term&, ActionCallback done) override { done({}); }
   void stop_mas(int) override {}
-  Expected<std::string> create_agent(const std::string&, const std::string&, const Agent&) override {
+  Expected<std::string> create_agent(const std::string&, const std::string&,
+                                     const Agent&) override {
     return Error{"no"};
   }
   bool kill_agent(const std::string&) override { return false; }

@@ -16,7 +16,7 @@ namespace {
 TEST(RuntimeErrors, each_is_reported_with_its_line_and_the_mas_goes_on) {
   MissionDir dir;
   dir.write("bad.asl",
-            "!constraint.\n"                                // line 1
+            "!constraint.\n"  // line 1
             "!test_goal.\n"
             "!index.\n"
             "!receiver.\n"
@@ -46,7 +46,8 @@ TEST(RuntimeErrors, each_is_reported_with_its_line_and_the_mas_goes_on) {
   EXPECT_NE(out.find("[bad] handled "), std::string::npos) << describe(teamd);
   EXPECT_NE(out.find(" at line 12"), std::string::npos) << describe(teamd);
   // Each unhandled error names the goal and the source line of the failed step.
-  EXPECT_NE(out.find("[bad] Found a goal for which there is no relevant plan: +!no_plan_for_this"), std::string::npos)
+  EXPECT_NE(out.find("[bad] Found a goal for which there is no relevant plan: +!no_plan_for_this"),
+            std::string::npos)
       << describe(teamd);
   for (const char* goal : {"constraint", "test_goal", "index", "receiver"}) {
     const std::string reported = std::string("[bad] No failure event was generated for +!") + goal;

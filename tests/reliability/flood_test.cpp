@@ -3,9 +3,8 @@
 // takes them, while two other agents play a thousand rounds of ping-pong and then stop the
 // MAS. The rounds finish (status 0, not --max-time's 124), the flooded agent still sees its
 // robot, teamd's memory stays bounded, and the link is closed politely at the end.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -76,7 +75,8 @@ class FloodingRobot {
     // A batch of 200 POSE messages with changing values, written again and again.
     std::vector<std::uint8_t> batch;
     for (int i = 0; i < 200; ++i)
-      nxt::encode_message("POSE " + std::to_string(i) + " " + std::to_string(200 - i) + " 90", nxt::robot_max_payload, batch);
+      nxt::encode_message("POSE " + std::to_string(i) + " " + std::to_string(200 - i) + " 90",
+                          nxt::robot_max_payload, batch);
     nxt::MessageDecoder from_pc;
     std::size_t written = 0;
     while (!quit_) {
@@ -98,7 +98,8 @@ class FloodingRobot {
           break;
         }
       } else if (p.revents & POLLOUT) {
-        const ssize_t n = ::send(link.get(), out.data() + written, out.size() - written, MSG_NOSIGNAL);
+        const ssize_t n =
+            ::send(link.get(), out.data() + written, out.size() - written, MSG_NOSIGNAL);
         if (n <= 0) break;
         written += static_cast<std::size_t>(n);
       } else if (p.revents & (POLLERR | POLLHUP)) {
@@ -113,7 +114,6 @@ class FloodingRobot {
   std::atomic<bool> quit_{false}, connected_{false}, polite_close_{false};
   std::atomic<long> sent_{0};
 };
-
 
 TEST(Flood, a_robot_flooding_its_link_does_not_starve_the_other_agents) {
   FloodingRobot robot;
@@ -133,11 +133,12 @@ TEST(Flood, a_robot_flooding_its_link_does_not_starve_the_other_agents) {
             "    .print(\"rounds done; the flooded agent took \", S, \" poses\"); .stopMAS.\n"
             "+!round(N) <- .send(pong, achieve, ping(N)).\n");
   dir.write("pong.asl", "+!ping(N)[source(S)] <- .send(S, achieve, round(N + 1)).\n");
-  const std::string mas2j = dir.write(
-      "flood.mas2j",
-      "MAS flood {\n  agents:\n"
-      "    flooded flooded.asl [nxt=\"" + robot.url() + "\", nxt_name=\"Flooder\", nxt_role=\"doctor\"];\n"
-      "    ping ping.asl;\n    pong pong.asl;\n}\n");
+  const std::string mas2j = dir.write("flood.mas2j",
+                                      "MAS flood {\n  agents:\n"
+                                      "    flooded flooded.asl [nxt=\"" +
+                                          robot.url() +
+                                          "\", nxt_name=\"Flooder\", nxt_role=\"doctor\"];\n"
+                                          "    ping ping.asl;\n    pong pong.asl;\n}\n");
   ChildProcess teamd(teamd_args({mas2j, "--threads", "2", "--max-time", "60"}));
   ASSERT_TRUE(teamd.wait_for("[flooded] connected Flooder", 20000)) << describe(teamd);
   long peak_kib = 0;
@@ -153,7 +154,8 @@ TEST(Flood, a_robot_flooding_its_link_does_not_starve_the_other_agents) {
   // only what teamd reads) and closed the link the LeJOS way when the MAS stopped.
   EXPECT_GT(robot.messages_sent(), 20000) << describe(teamd);
   EXPECT_TRUE(robot.saw_polite_close()) << describe(teamd);
-  EXPECT_LT(peak_kib, 512 * 1024) << "teamd's memory grew to " << peak_kib << " KiB under the flood";
+  EXPECT_LT(peak_kib, 512 * 1024) << "teamd's memory grew to " << peak_kib
+                                  << " KiB under the flood";
   std::printf("flood: %ld POSE messages sent, %s taken by the agent, teamd peak RSS %ld KiB\n",
               robot.messages_sent(), took->c_str(), peak_kib);
 }

@@ -24,13 +24,15 @@ struct IntentionBudgetRun {
     return t;
   }
   bool has(std::string_view s) const {
-    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(s) != std::string::npos; });
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(s) != std::string::npos; });
   }
 };
 
-// Runs `source` as agent bob with `settings` and `messages` posted to it, a cycle at a time, noting the most intentions
-// it ever had at once.
-IntentionBudgetRun run_counting_intentions(std::string_view source, AgentSettings settings, std::size_t cycles = 5000,
+// Runs `source` as agent bob with `settings` and `messages` posted to it, a cycle at a time, noting
+// the most intentions it ever had at once.
+IntentionBudgetRun run_counting_intentions(std::string_view source, AgentSettings settings,
+                                           std::size_t cycles = 5000,
                                            std::vector<Message> messages = {}) {
   IntentionBudgetRun run;
   ParseResult<AgentProgram> parsed = parse_agent_text(source, "budget.asl");
@@ -80,7 +82,8 @@ TEST(IntentionBudget, achieve_messages_stop_at_max_intentions) {
     m.content = Term::structure(intern("w"), {Term::number(i)});
     messages.push_back(std::move(m));
   }
-  const auto run = run_counting_intentions("+!w(I) <- .wait({+never}).\n", settings, 5000, messages);
+  const auto run =
+      run_counting_intentions("+!w(I) <- .wait({+never}).\n", settings, 5000, messages);
   EXPECT_LE(run.most_intentions, 20u) << run.text();
   EXPECT_GE(run.most_intentions, 19u) << run.text();
   EXPECT_TRUE(run.has("more than 20 intentions (max_intentions)")) << run.text();

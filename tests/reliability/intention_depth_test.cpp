@@ -13,14 +13,17 @@ namespace {
 TEST(IntentionDepth, a_failure_plan_handles_intention_too_deep_and_the_intention_goes_on) {
   AgentSettings settings;
   settings.max_intention_depth = 1000;
-  const MasRun run = run_agents(
-      {{"deep", "!start.\n"
-                "+!start <- !down(0); .print(\"after down\").\n"
-                "+!down(N) <- !down(N + 1); X = N.\n"  // not a tail call: each level stays
-                "-!down(N)[error(E), error_msg(M)] <- .print(\"handled at \", N, \": \", E, \": \", M).\n"}},
-      test_options(settings, 20));
+  const MasRun run =
+      run_agents({{"deep",
+                   "!start.\n"
+                   "+!start <- !down(0); .print(\"after down\").\n"
+                   "+!down(N) <- !down(N + 1); X = N.\n"  // not a tail call: each level stays
+                   "-!down(N)[error(E), error_msg(M)] <- .print(\"handled at \", N, \": \", E, \": "
+                   "\", M).\n"}},
+                 test_options(settings, 20));
   EXPECT_EQ(run.status, 0) << run.text();
-  EXPECT_TRUE(run.has("handled at 998: intention_too_deep: more than 1000 nested goals in one intention"))
+  EXPECT_TRUE(
+      run.has("handled at 998: intention_too_deep: more than 1000 nested goals in one intention"))
       << run.text();
   EXPECT_TRUE(run.has("after down")) << run.text();
   EXPECT_EQ(run.lines.size(), 2u) << run.text();
@@ -29,14 +32,14 @@ TEST(IntentionDepth, a_failure_plan_handles_intention_too_deep_and_the_intention
 TEST(IntentionDepth, a_failure_plan_that_recurses_itself_ends_too) {
   AgentSettings settings;
   settings.max_intention_depth = 200;
-  const MasRun run = run_agents(
-      {{"deep", "!start.\n"
-                "+!start <- !down(0); .print(\"after down\").\n"
-                "+!down(N) <- !down(N + 1); X = N.\n"
-                "-!down(N) <- !again(N).\n"
-                "+!again(N) <- !again(N + 1); Y = N.\n"
-                "-!start[error(E)] <- .print(\"start failed: \", E).\n"}},
-      test_options(settings, 20));
+  const MasRun run = run_agents({{"deep",
+                                  "!start.\n"
+                                  "+!start <- !down(0); .print(\"after down\").\n"
+                                  "+!down(N) <- !down(N + 1); X = N.\n"
+                                  "-!down(N) <- !again(N).\n"
+                                  "+!again(N) <- !again(N + 1); Y = N.\n"
+                                  "-!start[error(E)] <- .print(\"start failed: \", E).\n"}},
+                                test_options(settings, 20));
   EXPECT_EQ(run.status, 0) << run.text();
   // Every failure plan hits the limit in turn, down to the bottom; then !start's handles it.
   EXPECT_TRUE(run.has("start failed: intention_too_deep")) << run.text();

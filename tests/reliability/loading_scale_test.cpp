@@ -9,8 +9,8 @@
 #include <mutex>
 #include <string>
 
-#include "measures.h"
 #include "mas_fixture.h"
+#include "measures.h"
 #include "sanitizer_pace.h"
 
 namespace teamd::reliability {
@@ -60,8 +60,10 @@ Loaded load_and_run(const std::string& name, const std::string& source) {
 bool near_linear(double small_cpu, double large_cpu) { return large_cpu < 10 * small_cpu + 0.5; }
 
 std::string plans_source(int n) {
-  std::string source = "!go.\n+!go <- .relevant_plans({+!p(_)}, L); .length(L, N); .print(N, \" plans\").\n";
-  for (int i = 1; i <= n; ++i) source += "+!p(" + std::to_string(i) + ") <- .print(" + std::to_string(i) + ").\n";
+  std::string source =
+      "!go.\n+!go <- .relevant_plans({+!p(_)}, L); .length(L, N); .print(N, \" plans\").\n";
+  for (int i = 1; i <= n; ++i)
+    source += "+!p(" + std::to_string(i) + ") <- .print(" + std::to_string(i) + ").\n";
   return source;
 }
 
@@ -71,14 +73,19 @@ TEST(LoadingScale, two_hundred_thousand_plans_load_in_near_linear_time) {
   EXPECT_EQ(l.run.status, 0) << l.run.text();
   EXPECT_TRUE(small.run.has("50000 plans")) << small.run.text();
   EXPECT_TRUE(l.run.has("200000 plans")) << l.run.text();
-  EXPECT_TRUE(near_linear(small.cpu, l.cpu)) << small.cpu << " s for 50,000, " << l.cpu << " s for 200,000";
-  std::printf("plans parsed and loaded: 50,000 in %.2f s, 200,000 in %.2f s of CPU\n", small.cpu, l.cpu);
+  EXPECT_TRUE(near_linear(small.cpu, l.cpu))
+      << small.cpu << " s for 50,000, " << l.cpu << " s for 200,000";
+  std::printf("plans parsed and loaded: 50,000 in %.2f s, 200,000 in %.2f s of CPU\n", small.cpu,
+              l.cpu);
 }
 
 std::string beliefs_source(int n) {
-  std::string source = "!go.\n+!go <- .count(b(_, _), N); .print(N, \" beliefs\"); !more(0).\n"
-                       "+!more(I) : I < " + std::to_string(n) + " <- +c(0, I); !more(I + 1).\n"
-                       "+!more(_) <- .count(c(0, _), N); .print(N, \" added\").\n";
+  std::string source =
+      "!go.\n+!go <- .count(b(_, _), N); .print(N, \" beliefs\"); !more(0).\n"
+      "+!more(I) : I < " +
+      std::to_string(n) +
+      " <- +c(0, I); !more(I + 1).\n"
+      "+!more(_) <- .count(c(0, _), N); .print(N, \" added\").\n";
   for (int i = 0; i < n; ++i) source += "b(0, " + std::to_string(i) + ").\n";
   return source;
 }
@@ -89,13 +96,16 @@ TEST(LoadingScale, forty_thousand_beliefs_sharing_a_first_argument_load_in_near_
   EXPECT_EQ(l.run.status, 0) << l.run.text();
   EXPECT_TRUE(l.run.has("40000 beliefs")) << l.run.text();
   EXPECT_TRUE(l.run.has("40000 added")) << l.run.text();  // +c(0, I) at run time: front inserts
-  EXPECT_TRUE(near_linear(small.cpu, l.cpu)) << small.cpu << " s for 10,000, " << l.cpu << " s for 40,000";
-  std::printf("initial beliefs b(0, I) loaded: 10,000 in %.2f s, 40,000 in %.2f s of CPU\n", small.cpu, l.cpu);
+  EXPECT_TRUE(near_linear(small.cpu, l.cpu))
+      << small.cpu << " s for 10,000, " << l.cpu << " s for 40,000";
+  std::printf("initial beliefs b(0, I) loaded: 10,000 in %.2f s, 40,000 in %.2f s of CPU\n",
+              small.cpu, l.cpu);
 }
 
 TEST(LoadingScale, a_tellhow_flood_is_not_quadratic) {
   const std::string sender =
-      "!go.\n+!go <- for (.range(I, 1, 20000)) { .concat(\"+!q(\", I, \") <- .print(\", I, \").\", P);"
+      "!go.\n+!go <- for (.range(I, 1, 20000)) { .concat(\"+!q(\", I, \") <- .print(\", I, \").\", "
+      "P);"
       " .send(receiver, tellHow, P) }; .send(receiver, tellHow, \"+!q(1) <- .print(1).\");"
       " .send(receiver, achieve, count).\n";
   const std::string receiver =

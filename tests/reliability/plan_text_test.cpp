@@ -1,8 +1,9 @@
 // Plans sent as text (askHow answers, .relevant_plans) must parse again at the receiver:
 // the bugs fuzz_asl and fuzz_message found, as plain tests.
+#include "agent/plan_text.h"
+
 #include <gtest/gtest.h>
 
-#include "agent/plan_text.h"
 #include "syntax/parse.h"
 
 namespace teamd {

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <atomic>
@@ -55,7 +54,8 @@ class MissionDir {
   MissionDir() {
     namespace fs = std::filesystem;
     static std::atomic<int> n{0};
-    dir_ = fs::temp_directory_path() / ("teamd-mission-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
+    dir_ = fs::temp_directory_path() /
+           ("teamd-mission-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
     fs::create_directories(dir_);
     for (const auto& e : fs::directory_iterator(fs::path(TEAMD_SOURCE_DIR) / "agents"))
       if (e.path().extension() == ".asl") fs::copy_file(e.path(), dir_ / e.path().filename());
@@ -68,13 +68,16 @@ class MissionDir {
   MissionDir& operator=(const MissionDir&) = delete;
 
   // rescue.mas2j with bt://ADDR replaced by the URLs, in the order rescuer, doctor1, doctor2.
-  std::string rescue_over_tcp(const std::string& rescuer, const std::string& doctor1, const std::string& doctor2) {
+  std::string rescue_over_tcp(const std::string& rescuer, const std::string& doctor1,
+                              const std::string& doctor2) {
     std::ifstream in(std::filesystem::path(TEAMD_SOURCE_DIR) / "agents" / "rescue.mas2j");
     std::stringstream s;
     s << in.rdbuf();
     std::string text = s.str();
-    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-             {"bt://00:16:53:12:AD:91", rescuer}, {"bt://00:16:53:0F:95:41", doctor1}, {"bt://00:16:53:11:13:F7", doctor2}}) {
+    for (const auto& [from, to] :
+         std::vector<std::pair<std::string, std::string>>{{"bt://00:16:53:12:AD:91", rescuer},
+                                                          {"bt://00:16:53:0F:95:41", doctor1},
+                                                          {"bt://00:16:53:11:13:F7", doctor2}}) {
       const auto at = text.find(from);
       EXPECT_NE(at, std::string::npos) << from << " is no longer in agents/rescue.mas2j";
       if (at != std::string::npos) text.replace(at, from.size(), to);

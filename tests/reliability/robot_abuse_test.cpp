@@ -3,9 +3,8 @@
 // queue is bounded (max_queued_write_bytes), teamd names the robot and resets the link, its
 // memory stays small. A robot that floods FOUND reports with new keys: at most nxt_max_found
 // distinct keys become percepts, with one warning naming the robot.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -18,8 +17,8 @@
 #include <thread>
 
 #include "measures.h"
-#include "sanitizer_pace.h"
 #include "process_fixture.h"
+#include "sanitizer_pace.h"
 #include "wire/message_codec.h"
 
 namespace teamd::reliability {
@@ -30,7 +29,8 @@ namespace {
 // reads what the PC sends only when `reads`.
 class AbusiveRobot {
  public:
-  AbusiveRobot(bool reads, std::function<std::string(long)> next) : reads_(reads), next_(std::move(next)) {
+  AbusiveRobot(bool reads, std::function<std::string(long)> next)
+      : reads_(reads), next_(std::move(next)) {
     fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in a{};
     a.sin_family = AF_INET;
@@ -73,7 +73,8 @@ class AbusiveRobot {
       if (written == out.size()) {
         out.clear();
         written = 0;
-        for (int i = 0; i < 100; ++i) nxt::encode_message(next_(sent_++), nxt::robot_max_payload, out);
+        for (int i = 0; i < 100; ++i)
+          nxt::encode_message(next_(sent_++), nxt::robot_max_payload, out);
       }
       pollfd p{link, static_cast<short>(POLLOUT | (reads_ ? POLLIN : 0)), 0};
       if (::poll(&p, 1, 100) < 0) return;
@@ -99,18 +100,18 @@ class AbusiveRobot {
   std::atomic<long> connections_{0}, sent_{0};
 };
 
-
 TEST(RobotAbuse, a_robot_flooding_pings_and_never_reading_cannot_grow_the_write_queue) {
   AbusiveRobot robot(false, [](long i) { return "PING " + std::to_string(i % 1000000); });
   ASSERT_FALSE(robot.url().empty());
   MissionDir dir;
   dir.write("abused.asl", "+nxt_connected(R) <- .print(\"connected \", R).\n");
   dir.write("timer.asl", "!go.\n+!go <- .wait(8000); .print(\"done\"); .stopMAS.\n");
-  const std::string mas2j = dir.write(
-      "abuse.mas2j",
-      "MAS abuse {\n  agents:\n"
-      "    abused abused.asl [nxt=\"" + robot.url() + "\", nxt_name=\"Abuser\", nxt_role=\"doctor\"];\n"
-      "    timer timer.asl;\n}\n");
+  const std::string mas2j = dir.write("abuse.mas2j",
+                                      "MAS abuse {\n  agents:\n"
+                                      "    abused abused.asl [nxt=\"" +
+                                          robot.url() +
+                                          "\", nxt_name=\"Abuser\", nxt_role=\"doctor\"];\n"
+                                          "    timer timer.asl;\n}\n");
   ChildProcess teamd(teamd_args({mas2j, "--threads", "2", "--max-time", "40"}));
   long peak_kib = 0;
   std::optional<int> status;
@@ -125,7 +126,8 @@ TEST(RobotAbuse, a_robot_flooding_pings_and_never_reading_cannot_grow_the_write_
                      teamd.err().find("nxt Abuser: link lost") != std::string::npos;
   EXPECT_TRUE(ended) << describe(teamd);
 #else
-  EXPECT_NE(teamd.err().find("robot Abuser (" + robot.url() + "): write queue full"), std::string::npos)
+  EXPECT_NE(teamd.err().find("robot Abuser (" + robot.url() + "): write queue full"),
+            std::string::npos)
       << describe(teamd);
 #endif
   EXPECT_GT(robot.sent(), 100000) << describe(teamd);
@@ -140,25 +142,29 @@ TEST(RobotAbuse, a_robot_flooding_pings_and_never_reading_cannot_grow_the_write_
 }
 
 TEST(RobotAbuse, a_robot_flooding_found_reports_makes_at_most_nxt_max_found_percepts) {
-  AbusiveRobot robot(true, [](long i) { return "FOUND " + std::to_string(i % 999999 + 1) + " 10 20 Red"; });
+  AbusiveRobot robot(
+      true, [](long i) { return "FOUND " + std::to_string(i % 999999 + 1) + " 10 20 Red"; });
   ASSERT_FALSE(robot.url().empty());
   MissionDir dir;
-  dir.write("abused.asl",
-            "!count.\n"
-            "+!count <- .wait(4000); .count(found(_, _, _, _), N); .print(\"found \", N); .stopMAS.\n");
-  const std::string mas2j = dir.write(
-      "abuse.mas2j",
-      "MAS abuse {\n  agents:\n"
-      "    abused abused.asl [nxt=\"" + robot.url() + "\", nxt_name=\"Abuser\", nxt_role=\"rescuer\", "
-      "nxt_max_found=50];\n}\n");
+  dir.write(
+      "abused.asl",
+      "!count.\n"
+      "+!count <- .wait(4000); .count(found(_, _, _, _), N); .print(\"found \", N); .stopMAS.\n");
+  const std::string mas2j = dir.write("abuse.mas2j",
+                                      "MAS abuse {\n  agents:\n"
+                                      "    abused abused.asl [nxt=\"" +
+                                          robot.url() +
+                                          "\", nxt_name=\"Abuser\", nxt_role=\"rescuer\", "
+                                          "nxt_max_found=50];\n}\n");
   ChildProcess teamd(teamd_args({mas2j, "--threads", "2", "--max-time", "40"}));
   const auto status = teamd.wait_exit(40000);
   wait_for_end_of_output(teamd);
   ASSERT_TRUE(status) << describe(teamd);
   EXPECT_EQ(*status, 0) << describe(teamd);
   EXPECT_TRUE(teamd.out().find("[abused] found 50\n") != std::string::npos) << describe(teamd);
-  EXPECT_NE(teamd.err().find("teamd: agent abused: robot Abuser reported more than 50 distinct FOUND keys "
-                             "(nxt_max_found); new keys are ignored from now on"),
+  EXPECT_NE(teamd.err().find(
+                "teamd: agent abused: robot Abuser reported more than 50 distinct FOUND keys "
+                "(nxt_max_found); new keys are ignored from now on"),
             std::string::npos)
       << describe(teamd);
   EXPECT_GT(robot.sent(), 1000) << describe(teamd);

@@ -1,8 +1,8 @@
 // Security: teamd opens no listening socket unless asked; plans from other agents only from
 // trusted sources when an agent says so; .create_agent reads only inside the project folder
 // and the library paths, whatever a message asks.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,7 +32,8 @@ std::set<std::string> listening_inodes() {
     while (std::getline(in, line)) {
       std::istringstream fields(line);
       std::string sl, local, remote, state, queues, timer, retransmits, uid, timeout, inode;
-      fields >> sl >> local >> remote >> state >> queues >> timer >> retransmits >> uid >> timeout >> inode;
+      fields >> sl >> local >> remote >> state >> queues >> timer >> retransmits >> uid >>
+          timeout >> inode;
       if (!tcp || state == "0A") inodes.insert(inode);
     }
   }
@@ -75,7 +76,8 @@ TEST(Listening, teamd_running_a_mas_listens_on_no_port) {
   if (pid == 0) {
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, 1);
-    ::execl(TEAMD_BINARY, TEAMD_BINARY, project.c_str(), "--max-time", "30", static_cast<char*>(nullptr));
+    ::execl(TEAMD_BINARY, TEAMD_BINARY, project.c_str(), "--max-time", "30",
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -102,13 +104,14 @@ TEST(PlanTrust, plans_from_option_limits_tellHow_to_trusted_sources) {
   ProjectDir dir("trust");
   dir.write("boss.asl", boss);
   dir.write("worker.asl", worker);
-  const std::string project = dir.write(
-      "p.mas2j",
-      "MAS p { agents: boss; w1 worker.asl [plans_from=\"none\"];\n"
-      "  w2 worker.asl [trusted_plan_sources=\"boss, w1\"]; w3 worker.asl; }\n");
+  const std::string project =
+      dir.write("p.mas2j",
+                "MAS p { agents: boss; w1 worker.asl [plans_from=\"none\"];\n"
+                "  w2 worker.asl [trusted_plan_sources=\"boss, w1\"]; w3 worker.asl; }\n");
   const MasRun run = run_project(project);
   EXPECT_EQ(run.status, 0) << run.text();
-  EXPECT_TRUE(run.has("[w1] refused plans from boss (tellHow): not a trusted plan source")) << run.text();
+  EXPECT_TRUE(run.has("[w1] refused plans from boss (tellHow): not a trusted plan source"))
+      << run.text();
   EXPECT_TRUE(run.has("[w1] cannot_hi")) << run.text();
   EXPECT_TRUE(run.has("[w2] learned_hi")) << run.text();
   EXPECT_TRUE(run.has("[w3] learned_hi")) << run.text();
@@ -117,14 +120,17 @@ TEST(PlanTrust, plans_from_option_limits_tellHow_to_trusted_sources) {
 
 TEST(PlanTrust, untrusted_senders_plans_are_refused_also_through_add_plan) {
   ProjectDir dir("trust-add-plan");
-  dir.write("boss.asl", "!go.\n+!go <- .send(w, achieve, learn(\"+!hi <- .print(learned_hi).\")).\n");
+  dir.write("boss.asl",
+            "!go.\n+!go <- .send(w, achieve, learn(\"+!hi <- .print(learned_hi).\")).\n");
   // A worker that stores plans it is sent, under the sender's name.
   dir.write("w.asl",
             "+!learn(P)[source(A)] <- .add_plan(P, A); !hi.\n"
             "-!learn(_)[error(E), error_msg(M)] <- .print(E, \": \", M).\n");
-  const std::string project = dir.write("p.mas2j", "MAS p { agents: boss; w [plans_from=\"none\"]; }\n");
+  const std::string project =
+      dir.write("p.mas2j", "MAS p { agents: boss; w [plans_from=\"none\"]; }\n");
   const MasRun run = run_project(project);
-  EXPECT_TRUE(run.has("[w] refused plans from boss (.add_plan): not a trusted plan source")) << run.text();
+  EXPECT_TRUE(run.has("[w] refused plans from boss (.add_plan): not a trusted plan source"))
+      << run.text();
   EXPECT_TRUE(run.has("[w] plan_refused: plans from boss are not trusted")) << run.text();
   EXPECT_FALSE(run.has("learned_hi")) << run.text();
 }
@@ -132,8 +138,9 @@ TEST(PlanTrust, untrusted_senders_plans_are_refused_also_through_add_plan) {
 TEST(PlanTrust, askHow_answers_are_plans_from_the_answerer) {
   ProjectDir dir("trust-askhow");
   dir.write("teacher.asl", "+!hi <- .print(learned_hi).\n");
-  dir.write("pupil.asl", "!go.\n+!go <- .send(teacher, askHow, \"+!hi\"); .wait(200); !hi.\n"
-                         "-!go <- .print(cannot_hi).\n");
+  dir.write("pupil.asl",
+            "!go.\n+!go <- .send(teacher, askHow, \"+!hi\"); .wait(200); !hi.\n"
+            "-!go <- .print(cannot_hi).\n");
   dir.write("p.mas2j", "MAS p { agents: teacher; pupil [plans_from=\"none\"]; }\n");
   dir.write("q.mas2j", "MAS q { agents: teacher; pupil [plans_from=\"teacher\"]; }\n");
   const MasRun refused = run_project((dir.path() / "p.mas2j").string());
@@ -145,17 +152,19 @@ TEST(PlanTrust, askHow_answers_are_plans_from_the_answerer) {
 
 TEST(FileAccess, create_agent_reads_only_inside_the_project_and_library_paths) {
   ProjectDir outside("outside");
-  const std::string stranger = outside.write("stranger.asl", "!s.\n+!s <- .print(stranger_runs).\n");
+  const std::string stranger =
+      outside.write("stranger.asl", "!s.\n+!s <- .print(stranger_runs).\n");
   ProjectDir dir("create-agent");
   dir.write("sub/friend.asl", "!s.\n+!s <- .print(friend_runs).\n");
   // `factory` creates whatever agent source a message names.
   dir.write("factory.asl",
             "+!make(F)[source(A)] <- .create_agent(made, F).\n"
             "-!make(F)[error_msg(M)] <- .print(\"refused \", F); .print(M).\n");
-  dir.write("evil.asl", std::string("!go.\n+!go <- .send(factory, achieve, make(\"/etc/passwd\"));\n") +
-                            "  .send(factory, achieve, make(\"../" + outside.path().filename().string() +
-                            "/stranger.asl\"));\n  .send(factory, achieve, make(\"" + stranger + "\"));\n" +
-                            "  .send(factory, achieve, make(\"sub/friend.asl\")).\n");
+  dir.write("evil.asl",
+            std::string("!go.\n+!go <- .send(factory, achieve, make(\"/etc/passwd\"));\n") +
+                "  .send(factory, achieve, make(\"../" + outside.path().filename().string() +
+                "/stranger.asl\"));\n  .send(factory, achieve, make(\"" + stranger + "\"));\n" +
+                "  .send(factory, achieve, make(\"sub/friend.asl\")).\n");
   const std::string project = dir.write("p.mas2j", "MAS p { agents: factory; evil; }\n");
   const MasRun run = run_project(project);
   EXPECT_TRUE(run.has("refused /etc/passwd")) << run.text();
@@ -170,10 +179,12 @@ TEST(FileAccess, create_agent_reads_only_inside_the_project_and_library_paths) {
 // absolute path (or ../) was read, and its first line landed in the error message.
 TEST(FileAccess, create_agent_includes_obey_the_folder_restriction_and_echo_nothing) {
   ProjectDir outside("outside-include");
-  const std::string secret = outside.write("secret.asl", "SECRET_FIRST_LINE 42 ;;\n!s.\n+!s <- .print(secret_runs).\n");
+  const std::string secret =
+      outside.write("secret.asl", "SECRET_FIRST_LINE 42 ;;\n!s.\n+!s <- .print(secret_runs).\n");
   ProjectDir dir("create-agent-include");
   dir.write("absolute.asl", "{ include(\"" + secret + "\") }\n");
-  dir.write("relative.asl", "{ include(\"../" + outside.path().filename().string() + "/secret.asl\") }\n");
+  dir.write("relative.asl",
+            "{ include(\"../" + outside.path().filename().string() + "/secret.asl\") }\n");
   dir.write("factory.asl",
             "!go.\n"
             "+!go <- !make(\"absolute.asl\"); !make(\"relative.asl\").\n"
@@ -183,7 +194,8 @@ TEST(FileAccess, create_agent_includes_obey_the_folder_restriction_and_echo_noth
   const MasRun run = run_project(project);
   EXPECT_TRUE(run.has("refused absolute.asl: ")) << run.text();
   EXPECT_TRUE(run.has("refused relative.asl: ")) << run.text();
-  EXPECT_TRUE(run.has("secret.asl': it is outside the project folder and the library paths")) << run.text();
+  EXPECT_TRUE(run.has("secret.asl': it is outside the project folder and the library paths"))
+      << run.text();
   EXPECT_FALSE(run.has("SECRET_FIRST_LINE")) << "the outside file was read: " << run.text();
   EXPECT_FALSE(run.has("secret_runs")) << run.text();
 }

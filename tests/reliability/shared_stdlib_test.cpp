@@ -30,7 +30,8 @@ TEST(SharedStdlib, RegexAndStringActionsFromManyAgentsOnTwoWorkersAgree) {
   const MasRun run = run_agents(agents);
   EXPECT_EQ(run.status, 0);
   ASSERT_EQ(run.lines.size(), agents.size()) << run.text();
-  for (const std::string& line : run.lines) EXPECT_NE(line.find("tok-#-d+#! 30"), std::string::npos) << line;
+  for (const std::string& line : run.lines)
+    EXPECT_NE(line.find("tok-#-d+#! 30"), std::string::npos) << line;
 }
 
 }  // namespace

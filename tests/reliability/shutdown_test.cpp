@@ -3,7 +3,6 @@
 // link the LeJOS way (flush, 00 00: each fake logs "end of stream from the PC"), leaves the
 // output whole and exits with 130 or 143 within 2 seconds; each robot is halted first.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <chrono>
@@ -22,7 +21,8 @@ struct SignalCase {
 
 class ShutdownDuringAMission : public ::testing::TestWithParam<SignalCase> {};
 
-TEST_P(ShutdownDuringAMission, closes_every_robot_link_politely_flushes_and_exits_within_two_seconds) {
+TEST_P(ShutdownDuringAMission,
+       closes_every_robot_link_politely_flushes_and_exits_within_two_seconds) {
   if (std::string(FAKE_NXT_BINARY).empty()) GTEST_SKIP() << "no fake-nxt binary";
   FakeNxtProcess rescuer("rescuer", "Rescuer", "10"), doctor1("doctor", "Doctor1", "10"),
       doctor2("doctor", "Doctor2", "10");
@@ -46,7 +46,8 @@ TEST_P(ShutdownDuringAMission, closes_every_robot_link_politely_flushes_and_exit
   ASSERT_TRUE(status) << "teamd still running 10 s after the signal\n" << describe(teamd);
   EXPECT_EQ(*status, GetParam().status) << describe(teamd);
   EXPECT_LT(took, std::chrono::milliseconds(2000))
-      << std::chrono::duration_cast<std::chrono::milliseconds>(took).count() << " ms\n" << describe(teamd);
+      << std::chrono::duration_cast<std::chrono::milliseconds>(took).count() << " ms\n"
+      << describe(teamd);
 
   // Each robot saw the polite close (00 00), not a reset or an end of file.
   for (auto* fake : {&rescuer, &doctor1, &doctor2}) {
@@ -65,7 +66,8 @@ TEST_P(ShutdownDuringAMission, closes_every_robot_link_politely_flushes_and_exit
   EXPECT_TRUE(err.empty() || err.back() == '\n') << describe(teamd);
   // Each connected robot was logged: the log lines written before the signal are there.
   for (const char* robot : {"Rescuer", "Doctor1", "Doctor2"})
-    EXPECT_NE(err.find(std::string("nxt ") + robot + ": connected (tcp://127.0.0.1:"), std::string::npos)
+    EXPECT_NE(err.find(std::string("nxt ") + robot + ": connected (tcp://127.0.0.1:"),
+              std::string::npos)
         << describe(teamd);
   // Issue 14: every robot was told to stop its motors (HALT) before its link closed; the
   // driving doctor and the touring rescuer went on by themselves before.
@@ -73,12 +75,14 @@ TEST_P(ShutdownDuringAMission, closes_every_robot_link_politely_flushes_and_exit
     fake->child.kill(SIGTERM);
     ASSERT_TRUE(fake->child.wait_exit(5000)) << describe(fake->child, "fake-nxt");
     wait_for_end_of_output(fake->child);
-    EXPECT_NE(fake->child.out().find(" halts=1 "), std::string::npos) << describe(fake->child, "fake-nxt");
+    EXPECT_NE(fake->child.out().find(" halts=1 "), std::string::npos)
+        << describe(fake->child, "fake-nxt");
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, ShutdownDuringAMission,
-                         ::testing::Values(SignalCase{SIGINT, 130, "SIGINT"}, SignalCase{SIGTERM, 143, "SIGTERM"}),
+                         ::testing::Values(SignalCase{SIGINT, 130, "SIGINT"},
+                                           SignalCase{SIGTERM, 143, "SIGTERM"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -22,11 +22,14 @@ std::string errors_of(const std::string& text) {
 TEST(SourceText, invalid_utf8_in_a_string_literal_is_an_error_with_its_position) {
   for (const std::string bad : {"\xFF\xFE", "\xC0\xAF", "\xED\xA0\x80", "\xE2\x82"}) {
     const std::string errors = errors_of("!g.\n+!g <- .print(\"ab" + bad + "\").\n");
-    EXPECT_NE(errors.find("u.asl:2:18: error: invalid UTF-8 byte sequence in a string"), std::string::npos)
+    EXPECT_NE(errors.find("u.asl:2:18: error: invalid UTF-8 byte sequence in a string"),
+              std::string::npos)
         << errors;
   }
   const std::string atom = errors_of("!g.\n+!g <- X = 'a\xC0\xAF'.\n");
-  EXPECT_NE(atom.find("u.asl:2:14: error: invalid UTF-8 byte sequence in a quoted atom"), std::string::npos) << atom;
+  EXPECT_NE(atom.find("u.asl:2:14: error: invalid UTF-8 byte sequence in a quoted atom"),
+            std::string::npos)
+      << atom;
 }
 
 TEST(SourceText, valid_utf8_in_strings_is_kept) {

@@ -29,7 +29,9 @@ std::string show(const std::optional<std::vector<teamwork::Offer>>& team) {
 }
 
 TEST(TeamworkMissing, IsASortedSetDifference) {
-  EXPECT_EQ(to_string(Term::list(teamwork::missing(atoms({"r3", "r1", "r2", "r1"}), atoms({"r2"})))), "[r1,r3]");
+  EXPECT_EQ(
+      to_string(Term::list(teamwork::missing(atoms({"r3", "r1", "r2", "r1"}), atoms({"r2"})))),
+      "[r1,r3]");
   EXPECT_EQ(to_string(Term::list(teamwork::missing(atoms({"r1"}), atoms({"r1", "r2"})))), "[]");
   EXPECT_EQ(to_string(Term::list(teamwork::missing({}, atoms({"r1"})))), "[]");
 }
@@ -42,8 +44,10 @@ TEST(TeamworkCover, TwoVolunteersForOneRequirementChoosesTheFirstByName) {
 }
 
 TEST(TeamworkCover, PrefersFewerMembers) {
-  std::vector<teamwork::Offer> offers{
-      {a("a"), atoms({"r1"})}, {a("b"), atoms({"r2"})}, {a("c"), atoms({"r3"})}, {a("z"), atoms({"r1", "r2", "r3"})}};
+  std::vector<teamwork::Offer> offers{{a("a"), atoms({"r1"})},
+                                      {a("b"), atoms({"r2"})},
+                                      {a("c"), atoms({"r3"})},
+                                      {a("z"), atoms({"r1", "r2", "r3"})}};
   EXPECT_EQ(show(teamwork::cover(atoms({"r1", "r2", "r3"}), offers)), "[[z,[r1,r2,r3]]]");
 }
 
@@ -51,7 +55,8 @@ TEST(TeamworkCover, AssignsOnlyMissingRequirementsAndMergesOffers) {
   std::vector<teamwork::Offer> offers{{a("e"), atoms({"r4", "r1"})}, {a("d"), atoms({"r2"})},
                                       {a("c"), atoms({"r3", "r2"})}, {a("b"), atoms({"r1", "r5"})},
                                       {a("a"), atoms({"r4"})},       {a("e"), atoms({"r3"})}};
-  EXPECT_EQ(show(teamwork::cover(atoms({"r1", "r2", "r3", "r4"}), offers)), "[[c,[r2,r3]],[e,[r1,r3,r4]]]");
+  EXPECT_EQ(show(teamwork::cover(atoms({"r1", "r2", "r3", "r4"}), offers)),
+            "[[c,[r2,r3]],[e,[r1,r3,r4]]]");
 }
 
 TEST(TeamworkCover, NoCover) {
@@ -74,25 +79,33 @@ TEST(TeamworkCover, ManyVolunteersAreCoveredGreedily) {
 }
 
 // An agent compares the internal actions with the library's AgentSpeak fallbacks.
-Term counted_need(const char* name, double k) { return Term::structure(intern("count"), {a(name), Term::number(k)}); }
+Term counted_need(const char* name, double k) {
+  return Term::structure(intern("count"), {a(name), Term::number(k)});
+}
 
 // count(R, K): K distinct members providing R; an agent's own R counts as one.
 TEST(TeamworkCover, CountedRequirementsNeedThatManyDistinctMembers) {
-  std::vector<teamwork::Offer> offers{{a("c"), atoms({"arm"})}, {a("a"), atoms({"arm"})}, {a("b"), atoms({"arm", "eye"})}};
+  std::vector<teamwork::Offer> offers{
+      {a("c"), atoms({"arm"})}, {a("a"), atoms({"arm"})}, {a("b"), atoms({"arm", "eye"})}};
   EXPECT_EQ(show(teamwork::cover({counted_need("arm", 2)}, offers)), "[[a,[arm]],[b,[arm]]]");
-  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 2), a("eye")}, offers)), "[[a,[arm]],[b,[arm,eye]]]");
+  EXPECT_EQ(show(teamwork::cover({counted_need("arm", 2), a("eye")}, offers)),
+            "[[a,[arm]],[b,[arm,eye]]]");
   EXPECT_EQ(show(teamwork::cover({counted_need("arm", 4)}, offers)), "none");
   EXPECT_EQ(show(teamwork::cover({counted_need("arm", 3)}, offers, teamwork::CoverPolicy::all)),
             "[[a,[arm]],[b,[arm]],[c,[arm]]]");
   std::vector<teamwork::Offer> same{{a("a"), atoms({"arm"})}, {a("a"), atoms({"arm"})}};
   EXPECT_EQ(show(teamwork::cover({counted_need("arm", 2)}, same)), "none");
-  EXPECT_EQ(to_string(Term::list(teamwork::missing({counted_need("arm", 2), a("eye")}, atoms({"arm"})))), "[arm,eye]");
-  EXPECT_EQ(to_string(Term::list(teamwork::missing({a("eye"), counted_need("arm", 3)}, {}))), "[count(arm,3),eye]");
+  EXPECT_EQ(
+      to_string(Term::list(teamwork::missing({counted_need("arm", 2), a("eye")}, atoms({"arm"})))),
+      "[arm,eye]");
+  EXPECT_EQ(to_string(Term::list(teamwork::missing({a("eye"), counted_need("arm", 3)}, {}))),
+            "[count(arm,3),eye]");
 }
 
 TEST(TeamworkCover, CountedRequirementsAreCoveredGreedilyToo) {
   std::vector<teamwork::Offer> offers;
-  for (int i = 0; i < 30; ++i) offers.push_back({a(("v" + std::to_string(10 + i)).c_str()), atoms({"arm"})});
+  for (int i = 0; i < 30; ++i)
+    offers.push_back({a(("v" + std::to_string(10 + i)).c_str()), atoms({"arm"})});
   auto team = teamwork::cover({counted_need("arm", 3)}, offers);
   ASSERT_TRUE(team);
   EXPECT_EQ(team->size(), 3u);
@@ -109,7 +122,8 @@ TEST(TeamworkCover, InternalActionsAgreeWithTheAgentSpeakFallbacks) {
   register_teamwork_actions(runtime.internal_actions());
   ParseOptions parse;
   parse.library_paths = options.library_paths;
-  const std::string file = std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/equivalence/compare.asl";
+  const std::string file =
+      std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/equivalence/compare.asl";
   auto program = parse_agent_file(file, parse);
   ASSERT_TRUE(program.ok());
   ASSERT_TRUE(runtime.add_agent("compare", *program.value, "file:compare.asl"));
@@ -119,7 +133,8 @@ TEST(TeamworkCover, InternalActionsAgreeWithTheAgentSpeakFallbacks) {
   EXPECT_EQ(all.find("differ"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] cover 1 same [[doctor1,[r2]]]"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] cover 4 same none"), std::string::npos) << all;
-  EXPECT_NE(all.find("[compare] cover 6 same [[c,[r2,r3]],[e,[r1,r3,r4]]]"), std::string::npos) << all;
+  EXPECT_NE(all.find("[compare] cover 6 same [[c,[r2,r3]],[e,[r1,r3,r4]]]"), std::string::npos)
+      << all;
   EXPECT_NE(all.find("[compare] cover 9 same [[b,[r1]],[c,[r2]]]"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] cover 10 same [[a,[r1,r2]]]"), std::string::npos) << all;
   EXPECT_NE(all.find("[compare] cover 11 same [[c,[r1]]]"), std::string::npos) << all;
@@ -140,7 +155,8 @@ std::string probe(bool registered) {
   if (registered) register_teamwork_actions(runtime.internal_actions());
   ParseOptions parse;
   parse.library_paths = options.library_paths;
-  const std::string file = std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/equivalence/probe.asl";
+  const std::string file =
+      std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/equivalence/probe.asl";
   auto program = parse_agent_file(file, parse);
   if (!program.ok()) return "parse error";
   if (!runtime.add_agent("probe", *program.value, "file:probe.asl")) return "add error";

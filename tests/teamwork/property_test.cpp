@@ -29,10 +29,10 @@ struct FaultRun {
 };
 
 FaultRun teamd(const std::string& project, double speed, const std::string& faults) {
-  const std::string cmd = std::string(TEAMD_BINARY) + " --threads 2 --speed " +
-                          teamd::testing::paced_speed_arg(speed) + " --max-time 60 --message-faults " + faults + " " +
-                          std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/property/" + project +
-                          ".mas2j 2>&1";
+  const std::string cmd =
+      std::string(TEAMD_BINARY) + " --threads 2 --speed " + teamd::testing::paced_speed_arg(speed) +
+      " --max-time 60 --message-faults " + faults + " " + std::string(TEAMD_SOURCE_DIR) +
+      "/tests/teamwork/projects/property/" + project + ".mas2j 2>&1";
   FaultRun run;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return run;
@@ -47,7 +47,8 @@ FaultRun teamd(const std::string& project, double speed, const std::string& faul
 // The faults really happened (the test cannot pass because they did not).
 void expect_faults_happened(const FaultRun& r, bool duplicates) {
   std::smatch m;
-  const std::regex counts(R"((\d+) messages, (\d+) delayed, (\d+) overtaken, (\d+) duplicated, (\d+) dropped)");
+  const std::regex counts(
+      R"((\d+) messages, (\d+) delayed, (\d+) overtaken, (\d+) duplicated, (\d+) dropped)");
   ASSERT_TRUE(std::regex_search(r.out, m, counts)) << r.out;
   EXPECT_GT(std::stoi(m[1]), 50) << r.out;
   EXPECT_GT(std::stoi(m[2]), 50) << r.out;
@@ -80,7 +81,8 @@ const std::vector<std::string> kMixes = {
 TEST(TeamworkUnderFaults, EveryItemOnceNoStallNoFalseLoss) {
   for (std::size_t mix = 0; mix < kMixes.size(); ++mix) {
     for (int seed = 1; seed <= 2; ++seed) {
-      const std::string faults = kMixes[mix] + ",seed=" + std::to_string(seed * 7 + static_cast<int>(mix));
+      const std::string faults =
+          kMixes[mix] + ",seed=" + std::to_string(seed * 7 + static_cast<int>(mix));
       SCOPED_TRACE(faults);
       FaultRun r = teamd("chain", 200, faults);
       EXPECT_EQ(r.status, 0) << r.out;

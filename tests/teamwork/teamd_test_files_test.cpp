@@ -1,8 +1,8 @@
 // The teamwork library's tests written in `teamd test` form (tests/teamwork/asl: cover and
-// missing; tests/teamwork/projects/boxes: counts and item deadlines; heavy: synchronised joint performs; the rescue's formation,
-// recognition and scenarios with faults at mission times and message faults; the three-role
-// chain's and the minesweepers' scenarios), run through
-// the real binary: every test passes.
+// missing; tests/teamwork/projects/boxes: counts and item deadlines; heavy: synchronised joint
+// performs; the rescue's formation, recognition and scenarios with faults at mission times and
+// message faults; the three-role chain's and the minesweepers' scenarios), run through the real
+// binary: every test passes.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -30,13 +30,15 @@ bool has_teamd_totals(const std::string& out, const std::string& totals) {
 }
 
 TEST(TeamworkTeamdTests, CoverMissingCountsAndItemDeadlines) {
-  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/asl"), teamwork_source("tests/teamwork/projects/boxes")});
+  auto r = teamwork_teamd_test(
+      {teamwork_source("tests/teamwork/asl"), teamwork_source("tests/teamwork/projects/boxes")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "16 passed, 0 failed")) << r.out;
 }
 
 TEST(TeamworkTeamdTests, RescueScenariosWithFaultsAtMissionTimes) {
-  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/scenario_test.asl")});
+  auto r =
+      teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/scenario_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "8 passed, 0 failed")) << r.out;
 }
@@ -51,7 +53,8 @@ TEST(TeamworkTeamdTests, SynchronisedJointPerforms) {
 
 // The three-role team of the property tests: message faults, a fixer lost, the checker lost.
 TEST(TeamworkTeamdTests, ChainScenarios) {
-  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_test.asl")});
+  auto r =
+      teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
 }
@@ -59,13 +62,15 @@ TEST(TeamworkTeamdTests, ChainScenarios) {
 // Scenarios of the projects themselves (@[test, mas2j(...)]): chain.mas2j as `teamd chain.mas2j`
 // runs it, with faults at mission times; agents/rescue.mas2j on fake NXTs, a doctor lost.
 TEST(TeamworkTeamdTests, ChainProjectScenarios) {
-  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/property/chain_project_test.asl")});
+  auto r = teamwork_teamd_test(
+      {teamwork_source("tests/teamwork/projects/property/chain_project_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "4 passed, 0 failed")) << r.out;
 }
 
 TEST(TeamworkTeamdTests, RescueProjectScenariosOnFakeNxts) {
-  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/rescue_project_test.asl")});
+  auto r = teamwork_teamd_test(
+      {teamwork_source("tests/teamwork/projects/rescue/rescue_project_test.asl")});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "2 passed, 0 failed")) << r.out;
 }
@@ -86,9 +91,10 @@ TEST(TeamworkTeamdTests, MinesweepersScenarios) {
 
 // --message-faults for every test of the run: formation and recognition still pass.
 TEST(TeamworkTeamdTests, RescueFormationUnderMessageFaults) {
-  auto r = teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/formation_test.asl"),
-                                teamwork_source("tests/teamwork/projects/rescue/alone_test.asl"), "--message-faults",
-                                "delay=0-40,reorder=0.2,dup=0.1,seed=4"});
+  auto r =
+      teamwork_teamd_test({teamwork_source("tests/teamwork/projects/rescue/formation_test.asl"),
+                           teamwork_source("tests/teamwork/projects/rescue/alone_test.asl"),
+                           "--message-faults", "delay=0-40,reorder=0.2,dup=0.1,seed=4"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(has_teamd_totals(r.out, "3 passed, 0 failed")) << r.out;
 }
@@ -96,12 +102,14 @@ TEST(TeamworkTeamdTests, RescueFormationUnderMessageFaults) {
 // A test's message_faults annotation is read: a bad one fails that test, not the others.
 TEST(TeamworkTeamdTests, ABadMessageFaultsAnnotationFailsItsTest) {
   testing::TempDir dir;
-  const std::string file = dir.write("faults.asl",
-                                     "@[test, message_faults(\"delay=oops\")] +!test_bad <- true.\n"
-                                     "@[test, message_faults(\"delay=0-5\")] +!test_good <- true.\n");
+  const std::string file =
+      dir.write("faults.asl",
+                "@[test, message_faults(\"delay=oops\")] +!test_bad <- true.\n"
+                "@[test, message_faults(\"delay=0-5\")] +!test_good <- true.\n");
   auto r = teamwork_teamd_test({file});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("FAIL [^\n]*test_bad: message_faults: "))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("FAIL [^\n]*test_bad: message_faults: ")))
+      << r.out;
   EXPECT_TRUE(has_teamd_totals(r.out, "1 passed, 1 failed")) << r.out;
   auto bad = teamwork_teamd_test({file, "--message-faults", "drop=2"});
   EXPECT_EQ(bad.exit_code, 2) << bad.out << bad.err;

@@ -53,18 +53,23 @@ Outcome teamd(const std::string& project, double speed = 10) {
   return run;
 }
 
-Outcome rescue(const std::string& name) { return teamd("tests/teamwork/projects/rescue/" + name + ".mas2j"); }
+Outcome rescue(const std::string& name) {
+  return teamd("tests/teamwork/projects/rescue/" + name + ".mas2j");
+}
 
 // ---------------------------------------------------------------- recognition
 
 TEST(Recognition, NothingMissingPerformsAlone) {
   Outcome r = rescue("alone");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(r.has("[medic] teamwork: recognition: rescue with plan p requires [r1,r2], missing []")) << r.out;
+  EXPECT_TRUE(
+      r.has("[medic] teamwork: recognition: rescue with plan p requires [r1,r2], missing []"))
+      << r.out;
   EXPECT_TRUE(r.has("[medic] teamwork: performing rescue alone with plan p")) << r.out;
   EXPECT_FALSE(r.has("call for proposals")) << r.out;
   EXPECT_FALSE(r.has("[doctor1]")) << r.out;
-  EXPECT_TRUE(r.has("[medic] mission accomplished: [(injured(1)-medic),(injured(2)-medic),(injured(3)-medic)]"))
+  EXPECT_TRUE(r.has(
+      "[medic] mission accomplished: [(injured(1)-medic),(injured(2)-medic),(injured(3)-medic)]"))
       << r.out;
 }
 
@@ -86,7 +91,9 @@ TEST(Formation, TwoVolunteersForOneRequirementOneIsChosenDeterministically) {
     EXPECT_EQ(r.status, 0) << r.out;
     EXPECT_TRUE(r.has("[doctor1] teamwork: volunteering")) << r.out;
     EXPECT_TRUE(r.has("[doctor2] teamwork: volunteering")) << r.out;
-    EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor1,[r2]]]")) << r.out;
+    EXPECT_TRUE(
+        r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor1,[r2]]]"))
+        << r.out;
     EXPECT_FALSE(r.has("[doctor2] attended")) << r.out;
     EXPECT_EQ(r.count("[doctor1] attended"), 3) << r.out;
   }
@@ -96,7 +103,9 @@ TEST(Formation, AVolunteerThatDoesNotKnowThePlanIsIgnored) {
   Outcome r = rescue("formation_ignorant");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_FALSE(r.has("[bdoctor] teamwork: volunteering")) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;
+  EXPECT_TRUE(
+      r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor2,[r2]]]"))
+      << r.out;
   EXPECT_EQ(r.count("[doctor2] attended"), 3) << r.out;
 }
 
@@ -104,15 +113,21 @@ TEST(Formation, FirstPlanNobodyCanCoverSecondPlanSucceeds) {
   Outcome r = rescue("alternative");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(r.has("[rescuer] teamwork: no team covers [r9] for rescue with plan p_air")) << r.out;
-  EXPECT_TRUE(r.has("plan p_air for rescue did not work (no_team_cover([r9])): trying the next plan")) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor1,[r2]]]")) << r.out;
+  EXPECT_TRUE(
+      r.has("plan p_air for rescue did not work (no_team_cover([r9])): trying the next plan"))
+      << r.out;
+  EXPECT_TRUE(
+      r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor1,[r2]]]"))
+      << r.out;
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
 }
 
 TEST(Formation, CheapestPolicyTakesTheLowestBid) {
   Outcome r = rescue("bids_cheapest");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;
+  EXPECT_TRUE(
+      r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor2,[r2]]]"))
+      << r.out;
   EXPECT_EQ(r.count("[doctor2] attended"), 3) << r.out;
 }
 
@@ -121,7 +136,9 @@ TEST(Formation, EveryoneAnsweredFormationDoesNotWaitForTheDeadline) {
   // refuse), the team is formed at once; the whole run is far shorter than the deadline.
   Outcome r = rescue("formation_quick");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor1,[r2]]]")) << r.out;
+  EXPECT_TRUE(
+      r.has("[rescuer] teamwork: team for rescue with plan p: [[rescuer,[r1]],[doctor1,[r2]]]"))
+      << r.out;
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
 }
 
@@ -129,8 +146,10 @@ TEST(Execution, EachItemGoesToTheClaimantWithTheLowestBid) {
   for (int i = 0; i < 2; ++i) {
     Outcome r = rescue("claims_by_bid");
     EXPECT_EQ(r.status, 0) << r.out;
-    EXPECT_TRUE(r.has("[rescuer] mission accomplished: "
-                      "[(injured(1)-doctor1),(injured(2)-doctor2),(injured(3)-doctor1)]")) << r.out;
+    EXPECT_TRUE(
+        r.has("[rescuer] mission accomplished: "
+              "[(injured(1)-doctor1),(injured(2)-doctor2),(injured(3)-doctor1)]"))
+        << r.out;
   }
 }
 
@@ -185,7 +204,8 @@ TEST(Execution, AMemberRunsIndependentActionsAtOnce) {
   EXPECT_EQ(r.status, 0) << r.out;
   // injured(1) is discharged while the search for injured(2) is still going on.
   ASSERT_GE(r.line("[rescuer] discharged injured(1)"), 0) << r.out;
-  EXPECT_LT(r.line("[rescuer] discharged injured(1)"), r.line("[rescuer] found injured(2)")) << r.out;
+  EXPECT_LT(r.line("[rescuer] discharged injured(1)"), r.line("[rescuer] found injured(2)"))
+      << r.out;
   EXPECT_EQ(max_overlap(r), 2) << r.out;
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
 }
@@ -194,7 +214,8 @@ TEST(Execution, ActionsSharingAnExclusiveRequirementTakeTurns) {
   Outcome r = rescue("lanes_exclusive");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(max_overlap(r), 1) << r.out;
-  EXPECT_GT(r.line("[rescuer] discharged injured(1)"), r.line("[rescuer] found injured(2)")) << r.out;
+  EXPECT_GT(r.line("[rescuer] discharged injured(1)"), r.line("[rescuer] found injured(2)"))
+      << r.out;
   for (int k = 1; k <= 3; ++k)
     EXPECT_EQ(r.count("[rescuer] discharged injured(" + std::to_string(k) + ")"), 1) << r.out;
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
@@ -204,9 +225,11 @@ TEST(AlternativePlans, APlanThatFailsGivesWayToTheNext) {
   Outcome r = rescue("plan_failed");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.count("[doctor1] s2 on site(1) failed"), 2) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: plan p_shaky for rescue failed (attempts(s2,site(1),2))")) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] teamwork: plan p_shaky for rescue failed (attempts(s2,site(1),2))"))
+      << r.out;
   EXPECT_LT(r.line("plan p_shaky for rescue did not work (plan_failed)"),
-            r.line("[rescuer] teamwork: team for rescue with plan p:")) << r.out;
+            r.line("[rescuer] teamwork: team for rescue with plan p:"))
+      << r.out;
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
 }
 
@@ -219,18 +242,27 @@ TEST(Repair, LostMemberStillCoveredTheTeamGoesOn) {
   EXPECT_TRUE(r.has("[rescuer] teamwork: a2 on injured(2) returns to the pool")) << r.out;
   EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue still covers [r1,r2]: going on")) << r.out;
   EXPECT_EQ(r.count("call for proposals"), 1) << r.out;  // no formation again
-  EXPECT_TRUE(r.has("[rescuer] mission accomplished: [(injured(1)-doctor1),(injured(2)-doctor1),(injured(3)-doctor1)]"))
+  EXPECT_TRUE(
+      r.has("[rescuer] mission accomplished: "
+            "[(injured(1)-doctor1),(injured(2)-doctor1),(injured(3)-doctor1)]"))
       << r.out;
 }
 
 TEST(Repair, LostMemberNotCoveredFormationRunsAgain) {
   Outcome r = rescue("repair_reform");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(r.has("[doctor1] teamwork: leaving the team for rescue (body_down(link_lost))")) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue no longer covers [r2]: forming again")) << r.out;
-  EXPECT_EQ(r.count("[doctor1] teamwork: volunteering"), 1) << r.out;  // not while its robot is down
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue repaired: [[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] mission accomplished: [(injured(1)-doctor2),(injured(2)-doctor2),(injured(3)-doctor2)]"))
+  EXPECT_TRUE(r.has("[doctor1] teamwork: leaving the team for rescue (body_down(link_lost))"))
+      << r.out;
+  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue no longer covers [r2]: forming again"))
+      << r.out;
+  EXPECT_EQ(r.count("[doctor1] teamwork: volunteering"), 1)
+      << r.out;  // not while its robot is down
+  EXPECT_TRUE(
+      r.has("[rescuer] teamwork: team for rescue repaired: [[rescuer,[r1]],[doctor2,[r2]]]"))
+      << r.out;
+  EXPECT_TRUE(
+      r.has("[rescuer] mission accomplished: "
+            "[(injured(1)-doctor2),(injured(2)-doctor2),(injured(3)-doctor2)]"))
       << r.out;
 }
 
@@ -248,15 +280,20 @@ TEST(Repair, MemberLostBeliefDismissesTheMember) {
   EXPECT_TRUE(r.has("[rescuer] teamwork: member doctor1 lost (lost)")) << r.out;
   EXPECT_TRUE(r.has("[doctor1] teamwork: dismissed from the team for rescue (lost)")) << r.out;
   EXPECT_EQ(r.count("[doctor2] attended"), 3) << r.out;
-  EXPECT_TRUE(r.has("[doctor1] teamwork: task rescue ended: achieved")) << r.out;  // ex-members told too
+  EXPECT_TRUE(r.has("[doctor1] teamwork: task rescue ended: achieved"))
+      << r.out;  // ex-members told too
 }
 
 TEST(Repair, AMemberWhoseRobotComesBackRejoins) {
   Outcome r = rescue("repair_rejoin");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue still covers [r1,r2]: going on with "
-                    "[[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;
-  EXPECT_LT(r.line("[doctor1] teamwork: offering to rejoin"), r.line("[rescuer] teamwork: doctor1 rejoins")) << r.out;
+  EXPECT_TRUE(
+      r.has("[rescuer] teamwork: team for rescue still covers [r1,r2]: going on with "
+            "[[rescuer,[r1]],[doctor2,[r2]]]"))
+      << r.out;
+  EXPECT_LT(r.line("[doctor1] teamwork: offering to rejoin"),
+            r.line("[rescuer] teamwork: doctor1 rejoins"))
+      << r.out;
   EXPECT_TRUE(r.has("[doctor1] teamwork: task rescue ended: achieved")) << r.out;
   EXPECT_TRUE(r.has("[rescuer] mission accomplished")) << r.out;
   for (int k = 1; k <= 3; ++k)
@@ -266,7 +303,8 @@ TEST(Repair, AMemberWhoseRobotComesBackRejoins) {
 TEST(Repair, ALinkBackWithinTheGraceIsNoLoss) {
   Outcome r = rescue("repair_grace");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_LT(r.line("[world] robot of doctor1 disconnected"), r.line("[world] robot of doctor1 connected again"))
+  EXPECT_LT(r.line("[world] robot of doctor1 disconnected"),
+            r.line("[world] robot of doctor1 connected again"))
       << r.out;
   EXPECT_FALSE(r.has("leaving the team")) << r.out;
   EXPECT_FALSE(r.has("lost")) << r.out;
@@ -277,7 +315,9 @@ TEST(Repair, ALinkBackWithinTheGraceIsNoLoss) {
 TEST(Repair, NobodyCanReplaceTheTaskIsImpossible) {
   Outcome r = rescue("repair_impossible");
   EXPECT_EQ(r.status, 3) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue repaired: [[rescuer,[r1]],[doctor2,[r2]]]")) << r.out;
+  EXPECT_TRUE(
+      r.has("[rescuer] teamwork: team for rescue repaired: [[rescuer,[r1]],[doctor2,[r2]]]"))
+      << r.out;
   EXPECT_TRUE(r.has("[rescuer] teamwork: member doctor2 lost")) << r.out;
   EXPECT_TRUE(r.has("[rescuer] teamwork: nobody can replace doctor2 for [r2]")) << r.out;
   EXPECT_TRUE(r.has("[rescuer] teamwork: task rescue impossible: telling the team")) << r.out;
@@ -288,7 +328,8 @@ TEST(Repair, NobodyCanReplaceTheTaskIsImpossible) {
 TEST(Repair, InitiatorLosesItsRobotTheTeamIsToldImpossible) {
   Outcome r = rescue("repair_initiator");
   EXPECT_EQ(r.status, 3) << r.out;
-  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue no longer covers [r1]: forming again")) << r.out;
+  EXPECT_TRUE(r.has("[rescuer] teamwork: team for rescue no longer covers [r1]: forming again"))
+      << r.out;
   EXPECT_TRUE(r.has("[doctor1] teamwork: task rescue ended: impossible")) << r.out;
   EXPECT_TRUE(r.has("[doctor2] teamwork: task rescue ended: impossible")) << r.out;
   EXPECT_TRUE(r.has("[rescuer] mission impossible: uncovered([r1])")) << r.out;
@@ -304,10 +345,13 @@ namespace {
 TEST(Minesweepers, TheTeamClearsTheField) {
   Outcome r = teamd("examples/minesweepers/minesweepers.mas2j");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(r.has("plan detonate for clear_field did not work (no_team_cover([explosive_charge]))")) << r.out;
-  EXPECT_TRUE(r.has("[sweeper] teamwork: team for clear_field with plan sweep: "
-                    "[[sweeper,[metal_detector]],[defuser1,[voltage_sensor]],[defuser2,[voltage_sensor]],"
-                    "[lifter,[robotic_arm]]]"))
+  EXPECT_TRUE(
+      r.has("plan detonate for clear_field did not work (no_team_cover([explosive_charge]))"))
+      << r.out;
+  EXPECT_TRUE(
+      r.has("[sweeper] teamwork: team for clear_field with plan sweep: "
+            "[[sweeper,[metal_detector]],[defuser1,[voltage_sensor]],[defuser2,[voltage_sensor]],"
+            "[lifter,[robotic_arm]]]"))
       << r.out;
   for (int k = 1; k <= 5; ++k) {
     const std::string m = "m" + std::to_string(k);

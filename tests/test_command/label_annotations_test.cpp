@@ -13,7 +13,8 @@ TEST(LabelAnnotations, AnUnnamedLabelKeepsItsAnnotations) {
       "!s.\n"
       "@[atomic, test] +!t <- true.\n"
       "@[test] +!u <- true.\n"
-      "+!s <- .relevant_plans({+!t}, _, [L]); .print(L); .relevant_plans({+!u}, _, [M]); .print(M).\n");
+      "+!s <- .relevant_plans({+!t}, _, [L]); .print(L); .relevant_plans({+!u}, _, [M]); "
+      ".print(M).\n");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.output(),
             "[ag] p__1[atomic,source(self),test,url(\"file:ag.asl\")]\n"

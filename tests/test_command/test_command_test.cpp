@@ -46,9 +46,13 @@ TEST(TeamdTest, EveryAssertionHoldingPasses) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const std::string f = files() + "passing.asl";
   EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_equals \\(6 assertions, [0-9]+ ms\\)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_beliefs \\(4 assertions, [0-9]+ ms\\)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_lists_and_numbers \\(7 assertions, [0-9]+ ms\\)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_fresh_agent \\(1 assertion, [0-9]+ ms\\)")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_beliefs \\(4 assertions, [0-9]+ ms\\)"))
+      << r.out;
+  EXPECT_TRUE(
+      has_line(r.out, "PASS " + f + " test_lists_and_numbers \\(7 assertions, [0-9]+ ms\\)"))
+      << r.out;
+  EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_fresh_agent \\(1 assertion, [0-9]+ ms\\)"))
+      << r.out;
   EXPECT_TRUE(has_line(r.out, "4 passed, 0 failed")) << r.out;
   EXPECT_EQ(count(r.out, "\n"), 5) << r.out;
 }
@@ -59,14 +63,22 @@ TEST(TeamdTest, FailuresNameTheLineAndTheReason) {
   const std::string f = files() + "failing.asl";
   EXPECT_TRUE(has_line(r.out, "PASS " + f + " test_passes \\(1 assertion, [0-9]+ ms\\)")) << r.out;
   // the first failed assertion ends the test: line 12, not 11 (holds) nor the .print
-  EXPECT_TRUE(has_line(r.out, "FAIL " + f + ":12 test_wrong_value: assert_equals: expected 3 but got 4")) << r.out;
+  EXPECT_TRUE(
+      has_line(r.out, "FAIL " + f + ":12 test_wrong_value: assert_equals: expected 3 but got 4"))
+      << r.out;
   EXPECT_EQ(r.err.find("not reached"), std::string::npos) << r.err;
   // an uncaught failure of the plan: the failed step's line
-  EXPECT_TRUE(has_line(r.out, "FAIL " + f + ":19 test_failing_plan: the plan failed \\(.*")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "FAIL " + f + ":22 test_no_plan: the plan failed \\(no_relevant\\): .*undefined_goal.*"))
+  EXPECT_TRUE(has_line(r.out, "FAIL " + f + ":19 test_failing_plan: the plan failed \\(.*"))
       << r.out;
-  EXPECT_TRUE(has_line(r.out, "FAIL " + f + ":25 test_forced: force_failure: told to fail")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "FAIL " + f + ":28 test_quoted: assert_equals: expected .* but got .*")) << r.out;
+  EXPECT_TRUE(has_line(
+      r.out,
+      "FAIL " + f + ":22 test_no_plan: the plan failed \\(no_relevant\\): .*undefined_goal.*"))
+      << r.out;
+  EXPECT_TRUE(has_line(r.out, "FAIL " + f + ":25 test_forced: force_failure: told to fail"))
+      << r.out;
+  EXPECT_TRUE(
+      has_line(r.out, "FAIL " + f + ":28 test_quoted: assert_equals: expected .* but got .*"))
+      << r.out;
   EXPECT_TRUE(has_line(r.out, "1 passed, 5 failed")) << r.out;
 }
 
@@ -86,14 +98,18 @@ TEST(TeamdTest, ATestThatDoesNotEndTimesOut) {
 TEST(TeamdTest, JasonStyleFilesRunWithTeamdsHarness) {
   auto r = teamd_test({files() + "jason_style.asl"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_line(r.out, "PASS .*jason_style.asl test_sum \\(1 assertion, [0-9]+ ms\\)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "PASS .*jason_style.asl test_make_rain \\(2 assertions, [0-9]+ ms\\)")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "PASS .*jason_style.asl test_sum \\(1 assertion, [0-9]+ ms\\)"))
+      << r.out;
+  EXPECT_TRUE(
+      has_line(r.out, "PASS .*jason_style.asl test_make_rain \\(2 assertions, [0-9]+ ms\\)"))
+      << r.out;
 }
 
 TEST(TeamdTest, JasonJarTestAssertIncludeIsTeamds) {
   auto r = teamd_test({files() + "jason_jar.asl"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_TRUE(has_line(r.out, "PASS .*jason_jar.asl test_jar_include \\(1 assertion, [0-9]+ ms\\)")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "PASS .*jason_jar.asl test_jar_include \\(1 assertion, [0-9]+ ms\\)"))
+      << r.out;
 }
 
 // A test_assert.asl found beside the file (Jason's own, say) is used, and its test/4
@@ -101,8 +117,11 @@ TEST(TeamdTest, JasonJarTestAssertIncludeIsTeamds) {
 TEST(TeamdTest, AFoundHarnessIsUsedAndItsFailedBeliefsCount) {
   auto r = teamd_test({files() + "jason_own/uses_jasons.asl"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_TRUE(has_line(r.out, "PASS .*uses_jasons.asl test_good \\(1 assertion, [0-9]+ ms\\)")) << r.out;
-  EXPECT_TRUE(has_line(r.out, "FAIL .*uses_jasons.asl:4 test_bad: assert_equals\\(1,2\\) failed \\(Jason's test_assert.asl\\)"))
+  EXPECT_TRUE(has_line(r.out, "PASS .*uses_jasons.asl test_good \\(1 assertion, [0-9]+ ms\\)"))
+      << r.out;
+  EXPECT_TRUE(has_line(r.out,
+                       "FAIL .*uses_jasons.asl:4 test_bad: assert_equals\\(1,2\\) failed "
+                       "\\(Jason's test_assert.asl\\)"))
       << r.out;
 }
 
@@ -126,7 +145,8 @@ TEST(TeamdTest, AFolderRunsEveryFileWithTests) {
 TEST(TeamdTest, BadInputExitsWith2) {
   auto parse = teamd_test({files() + "bad_syntax.asl"});
   EXPECT_EQ(parse.exit_code, 2) << parse.out << parse.err;
-  EXPECT_TRUE(std::regex_search(parse.err, std::regex("bad_syntax.asl:4:[0-9]+: error:"))) << parse.err;
+  EXPECT_TRUE(std::regex_search(parse.err, std::regex("bad_syntax.asl:4:[0-9]+: error:")))
+      << parse.err;
   EXPECT_TRUE(has_line(parse.out, "0 passed, 0 failed")) << parse.out;
   EXPECT_EQ(teamd_test({files() + "no_tests.asl"}).exit_code, 2);
   EXPECT_EQ(teamd_test({files() + "missing.asl"}).exit_code, 2);
@@ -148,7 +168,9 @@ TEST(TeamdTest, JUnitReportCountsAndEscapes) {
   const std::string xml = slurp(xml_path);
   ASSERT_FALSE(xml.empty());
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites ", 0), 0u) << xml;
-  EXPECT_NE(xml.find("<testsuites name=\"teamd test\" tests=\"10\" failures=\"5\" errors=\"0\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testsuites name=\"teamd test\" tests=\"10\" failures=\"5\" errors=\"0\""),
+            std::string::npos)
+      << xml;
   EXPECT_EQ(count(xml, "<testsuite "), 2) << xml;
   EXPECT_EQ(count(xml, "<testcase "), 10) << xml;
   EXPECT_EQ(count(xml, "<failure "), 5) << xml;
@@ -159,9 +181,11 @@ TEST(TeamdTest, JUnitReportCountsAndEscapes) {
   EXPECT_EQ(xml.find("<a &"), std::string::npos) << xml;
   // well-formed for an XML parser, when python3 is there to say so
   if (std::system("python3 -c 'pass' >/dev/null 2>&1") == 0) {
-    const std::string check = "python3 -c \"import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); "
-                              "sys.exit(0 if len(r.findall('.//testcase')) == 10 and len(r.findall('.//failure')) == 5 else 1)\" " +
-                              xml_path;
+    const std::string check =
+        "python3 -c \"import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); "
+        "sys.exit(0 if len(r.findall('.//testcase')) == 10 and len(r.findall('.//failure')) == 5 "
+        "else 1)\" " +
+        xml_path;
     EXPECT_EQ(std::system(check.c_str()), 0) << xml;
   }
 }
@@ -178,9 +202,10 @@ TEST(TeamdTest, JUnitReportHasAnErrorForAFileThatDoesNotLoad) {
 
 TEST(TeamdTest, JUnitReportKeepsAMessageOfSeveralLines) {
   TempDir dir;
-  const std::string file = dir.write("lines.asl",
-                                     "{ include(\"test_assert.asl\") }\n"
-                                     "@[test] +!test_lines <- .concat(\"a\", \"\\n\", \"<b>\", S); !force_failure(S).\n");
+  const std::string file = dir.write(
+      "lines.asl",
+      "{ include(\"test_assert.asl\") }\n"
+      "@[test] +!test_lines <- .concat(\"a\", \"\\n\", \"<b>\", S); !force_failure(S).\n");
   const std::string xml_path = (dir.path() / "report.xml").string();
   auto r = teamd_test({file, "--junit", xml_path});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
@@ -206,7 +231,8 @@ TEST(TeamdTest, RescueTests) {
 // .create_agent's sources are beside the test file also when it is named without a folder.
 TEST(TeamdTest, CreatedAgentsSourcesAreBesideATestFileNamedAlone) {
   const std::string dir = std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/rescue";
-  const std::string command = "cd '" + dir + "' && '" + TEAMD_BINARY + "' test alone_test.asl >/dev/null 2>&1";
+  const std::string command =
+      "cd '" + dir + "' && '" + TEAMD_BINARY + "' test alone_test.asl >/dev/null 2>&1";
   const int status = std::system(command.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
 }

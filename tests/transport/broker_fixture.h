@@ -47,8 +47,8 @@ class Broker {
   // `extra`: more configuration lines (password_file, acl_file ...); anonymous clients are
   // allowed unless it says otherwise.
   explicit Broker(std::string extra = "allow_anonymous true\n") : extra_(std::move(extra)) {
-    dir_ = std::filesystem::temp_directory_path() / ("teamd-broker-" + std::to_string(::getpid()) + "-" +
-                                                      std::to_string(counter()++));
+    dir_ = std::filesystem::temp_directory_path() /
+           ("teamd-broker-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
     std::filesystem::create_directories(dir_);
     port_ = free_loopback_port();
   }
@@ -65,7 +65,9 @@ class Broker {
     {
       std::ofstream out(conf);
       out << "# teamd's tests: loopback only, no persistence\nlistener " << port_ << " 127.0.0.1\n"
-          << "persistence false\nset_tcp_nodelay true\nlog_dest stderr\nlog_type error\nlog_type warning\n" << extra_;
+          << "persistence false\nset_tcp_nodelay true\nlog_dest stderr\nlog_type error\nlog_type "
+             "warning\n"
+          << extra_;
     }
     pid_ = ::fork();
     if (pid_ == 0) {

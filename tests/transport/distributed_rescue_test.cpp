@@ -25,13 +25,15 @@ std::string write_hosts_project(const TempDir& dir, Lab& lab, const std::string&
       << "// On the laptop: who is there once the mission runs.\n!look.\n"
          "+!look <- .wait(500); .all_names(L); .sort(L, S); .print(\"agents: \", S).\n";
   std::ofstream out(path);
-  const auto agent = [&](const char* name, const char* file, mission_testing::FakeRobot& robot, const char* role,
-                         const char* host) {
-    out << "        " << name << " " << agents << file << " [nxt=\"" << robot.url() << "\", nxt_name=\""
-        << robot.name() << "\", nxt_profile=\"teamd\", nxt_role=\"" << role << "\"] at \"" << host << "\";\n";
+  const auto agent = [&](const char* name, const char* file, mission_testing::FakeRobot& robot,
+                         const char* role, const char* host) {
+    out << "        " << name << " " << agents << file << " [nxt=\"" << robot.url()
+        << "\", nxt_name=\"" << robot.name() << "\", nxt_profile=\"teamd\", nxt_role=\"" << role
+        << "\"] at \"" << host << "\";\n";
   };
   out << "// Written by tests/transport: the rescue over four hosts and an MQTT broker.\n"
-      << "MAS rescue_hosts {\n    infrastructure: MQTT(broker(\"" << broker_url << "\"))\n    agents:\n";
+      << "MAS rescue_hosts {\n    infrastructure: MQTT(broker(\"" << broker_url
+      << "\"))\n    agents:\n";
   agent("rescuer", "rescuer.asl", lab.rescuer, "rescuer", "base");
   agent("doctor1", "doctor.asl", lab.doctor1, "doctor", "pi1");
   agent("doctor2", "doctor.asl", lab.doctor2, "doctor", "pi2");
@@ -39,10 +41,19 @@ std::string write_hosts_project(const TempDir& dir, Lab& lab, const std::string&
   return path;
 }
 
-std::unique_ptr<ChildProcess> start_host(const std::string& host, const std::string& project, const std::string& speed,
-                                         const std::string& broker = "") {
-  std::vector<std::string> argv = {mission_testing::teamd_binary(), "--threads", "1", "--speed", speed,
-                                   "--max-time", "150", "--seed", "1", "--host", host};
+std::unique_ptr<ChildProcess> start_host(const std::string& host, const std::string& project,
+                                         const std::string& speed, const std::string& broker = "") {
+  std::vector<std::string> argv = {mission_testing::teamd_binary(),
+                                   "--threads",
+                                   "1",
+                                   "--speed",
+                                   speed,
+                                   "--max-time",
+                                   "150",
+                                   "--seed",
+                                   "1",
+                                   "--host",
+                                   host};
   if (!broker.empty()) argv.insert(argv.end(), {"--broker", broker});
   argv.push_back(project);
   return std::make_unique<ChildProcess>(argv);
@@ -58,8 +69,8 @@ struct Hosts {
   }
 };
 
-Hosts start_all(const std::string& project, const std::string& speed, const std::string& proxied_host = "",
-                const std::string& proxy_url = "") {
+Hosts start_all(const std::string& project, const std::string& speed,
+                const std::string& proxied_host = "", const std::string& proxy_url = "") {
   Hosts hosts;
   for (const char* h : {"base", "pi1", "pi2", "laptop"})
     hosts.p[h] = start_host(h, project, speed, h == proxied_host ? proxy_url : "");
@@ -99,9 +110,14 @@ TEST(DistributedRescue, FourHostsFindAttendAndDischargeEveryone) {
   EXPECT_EQ(m.status, 0) << hosts.dump();
   expect_everyone_rescued_once(m);
   expect_hosts_end(hosts, {"pi1", "pi2", "laptop"}, 0);
-  EXPECT_TRUE(hosts["pi1"].out().find("[doctor1] told by the team: mission achieved") != std::string::npos) << hosts.dump();
-  EXPECT_TRUE(hosts["pi2"].out().find("[doctor2] told by the team: mission achieved") != std::string::npos) << hosts.dump();
-  EXPECT_TRUE(hosts["laptop"].out().find("[operator] agents: [doctor1,doctor2,operator,rescuer]") != std::string::npos)
+  EXPECT_TRUE(hosts["pi1"].out().find("[doctor1] told by the team: mission achieved") !=
+              std::string::npos)
+      << hosts.dump();
+  EXPECT_TRUE(hosts["pi2"].out().find("[doctor2] told by the team: mission achieved") !=
+              std::string::npos)
+      << hosts.dump();
+  EXPECT_TRUE(hosts["laptop"].out().find("[operator] agents: [doctor1,doctor2,operator,rescuer]") !=
+              std::string::npos)
       << hosts.dump();
   // Each robot connected on its own agent's host only.
   EXPECT_NE(m.err.find("nxt Rescuer:"), std::string::npos) << m.err;
@@ -119,9 +135,12 @@ TEST(DistributedRescue, ADoctorsProcessKilledTheTeamRepairsAndCompletes) {
   // The doctor that takes the first patient: killed on its way there.
   std::string victim;
   for (int i = 0; i < 1200 && victim.empty(); ++i) {
-    if (hosts["pi1"].out().find("] ASSIGNED injured 1 ") != std::string::npos) victim = "doctor1";
-    else if (hosts["pi2"].out().find("] ASSIGNED injured 1 ") != std::string::npos) victim = "doctor2";
-    else std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (hosts["pi1"].out().find("] ASSIGNED injured 1 ") != std::string::npos)
+      victim = "doctor1";
+    else if (hosts["pi2"].out().find("] ASSIGNED injured 1 ") != std::string::npos)
+      victim = "doctor2";
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   ASSERT_FALSE(victim.empty()) << hosts.dump();
   const std::string victim_host = victim == "doctor1" ? "pi1" : "pi2";

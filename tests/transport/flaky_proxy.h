@@ -84,8 +84,9 @@ class FlakyProxy {
     char buffer[16384];
     const ssize_t n = ::read(from, buffer, sizeof buffer);
     if (n <= 0) return false;
-    queue.push_back(Chunk{std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms_.load()),
-                          std::string(buffer, static_cast<std::size_t>(n))});
+    queue.push_back(
+        Chunk{std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms_.load()),
+              std::string(buffer, static_cast<std::size_t>(n))});
     return true;
   }
   static bool push(int to, std::deque<Chunk>& queue) {
@@ -134,8 +135,10 @@ class FlakyProxy {
         Pair& p = pairs_[i];
         if (1 + 2 * i + 1 >= fds.size()) break;  // accepted in this round
         bool ok = true;
-        if (fds[1 + 2 * i].revents & (POLLIN | POLLHUP | POLLERR)) ok = pull(p.client, p.to_upstream);
-        if (ok && (fds[2 + 2 * i].revents & (POLLIN | POLLHUP | POLLERR))) ok = pull(p.upstream, p.to_client);
+        if (fds[1 + 2 * i].revents & (POLLIN | POLLHUP | POLLERR))
+          ok = pull(p.client, p.to_upstream);
+        if (ok && (fds[2 + 2 * i].revents & (POLLIN | POLLHUP | POLLERR)))
+          ok = pull(p.upstream, p.to_client);
         ok = ok && push(p.upstream, p.to_upstream) && push(p.client, p.to_client);
         if (!ok) close_pair(p);
       }

@@ -4,13 +4,13 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <teamd/transport.h>
 
 #include <algorithm>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <teamd/transport.h>
 #include <thread>
 #include <vector>
 
@@ -34,7 +34,9 @@ struct Host {
     options = o;
   }
   // Before start(): one agent of this host.
-  void agent(const std::string& agent_name, const std::string& source) { sources.push_back({agent_name, source}); }
+  void agent(const std::string& agent_name, const std::string& source) {
+    sources.push_back({agent_name, source});
+  }
   void start() {
     runtime = std::make_unique<Runtime>(options);
     for (const auto& [agent_name, source] : sources) {

@@ -76,7 +76,8 @@ void expect_exactly_once_in_order(Collector& c, int n) {
   std::this_thread::sleep_for(std::chrono::milliseconds(700));  // what a repeat would take
   std::lock_guard lock(c.mutex);
   ASSERT_EQ(c.envelopes.size(), static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) EXPECT_EQ(c.envelopes[static_cast<std::size_t>(i)].content, "n(" + std::to_string(i) + ")");
+  for (int i = 0; i < n; ++i)
+    EXPECT_EQ(c.envelopes[static_cast<std::size_t>(i)].content, "n(" + std::to_string(i) + ")");
 }
 
 TEST(MqttTransport, BrokerUrls) {
@@ -100,14 +101,22 @@ TEST(MqttTransport, HostsSeeEachOtherAndEnvelopesArriveOnceInOrder) {
   Collector ca, cb;
   auto a = make_mqtt_transport(options_for(broker));
   auto b = make_mqtt_transport(options_for(broker));
-  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  {
+    auto started = a->start("a", {"alice"}, ca);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
   ASSERT_TRUE(b->start("b", {"bob", "bea"}, cb).ok());
   ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
   ASSERT_TRUE(cb.wait([&] { return cb.up["a"]; }));
   EXPECT_EQ(ca.agents["b"], (std::vector<std::string>{"bob", "bea"}));
   for (int i = 0; i < 500; ++i) ASSERT_TRUE(a->send(tell(i)).ok());
   expect_exactly_once_in_order(cb, 500);
-  EXPECT_FALSE(a->send([] { auto e = tell(0); e.to_host = "nowhere"; return e; }()).ok());
+  EXPECT_FALSE(a->send([] {
+                  auto e = tell(0);
+                  e.to_host = "nowhere";
+                  return e;
+                }())
+                   .ok());
   b->announce({"bob"});
   EXPECT_TRUE(ca.wait([&] { return ca.agents["b"] == std::vector<std::string>{"bob"}; }));
   b->stop(3);
@@ -122,7 +131,10 @@ TEST(MqttTransport, ABrokerRestartLosesNothingAndRepeatsNothing) {
   Collector ca, cb;
   auto a = make_mqtt_transport(options_for(broker));
   auto b = make_mqtt_transport(options_for(broker));
-  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  {
+    auto started = a->start("a", {"alice"}, ca);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
   ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
   ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
   std::thread sender([&] {
@@ -146,14 +158,18 @@ TEST(MqttTransport, AHostThatDiesIsGoneForTheOthersByItsWill) {
   ASSERT_TRUE(broker.start());
   Collector ca;
   auto a = make_mqtt_transport(options_for(broker));
-  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  {
+    auto started = a->start("a", {"alice"}, ca);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
   // A raw client as host b: announces itself with the same will teamd sets, then its socket
   // closes without a DISCONNECT (as when its process is killed).
   mosquitto* raw = mosquitto_new("raw-b", true, nullptr);
   const std::string will = "down 99", up = "up 99 bob";
   mosquitto_will_set(raw, "teamd/t/status/b", static_cast<int>(will.size()), will.data(), 1, true);
   ASSERT_EQ(mosquitto_connect(raw, "127.0.0.1", broker.port(), 5), MOSQ_ERR_SUCCESS);
-  mosquitto_publish(raw, nullptr, "teamd/t/status/b", static_cast<int>(up.size()), up.data(), 1, true);
+  mosquitto_publish(raw, nullptr, "teamd/t/status/b", static_cast<int>(up.size()), up.data(), 1,
+                    true);
   for (int i = 0; i < 20; ++i) mosquitto_loop(raw, 50, 1);
   ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
   ::shutdown(mosquitto_socket(raw), SHUT_RDWR);
@@ -186,15 +202,18 @@ TEST(MqttTransport, ABrokerThatRefusesTheHostEndsItsStartAtOnce) {
   auto started = a->start("a", {"alice"}, ca);
   ASSERT_FALSE(started.ok());
   EXPECT_NE(started.error().message.find("refused"), std::string::npos) << started.error().message;
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));  // not the 10 s timeout
+  EXPECT_LT(std::chrono::steady_clock::now() - t0,
+            std::chrono::seconds(5));  // not the 10 s timeout
 }
 
 TEST(MqttTransport, RuntimesOnTwoHostsTalkThroughTheBroker) {
   Broker broker;
   ASSERT_TRUE(broker.start());
-  Host a("a", make_mqtt_transport(options_for(broker))), b("b", make_mqtt_transport(options_for(broker)));
+  Host a("a", make_mqtt_transport(options_for(broker))),
+      b("b", make_mqtt_transport(options_for(broker)));
   a.agent("alice",
-          "!go.\n+!go <- .send(bob, askOne, value(X), value(V)); .print(one(V)); .send(bob, tell, bye).\n"
+          "!go.\n+!go <- .send(bob, askOne, value(X), value(V)); .print(one(V)); .send(bob, tell, "
+          "bye).\n"
           "+ok <- .stopMAS(0, 4).\n");
   b.agent("bob", "value(42).\n+bye[source(S)] <- .print(bye(S)); .send(S, tell, ok).\n");
   run_hosts({&a, &b});
@@ -211,13 +230,18 @@ TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
   const std::string d = probe.dir().string();
   std::ofstream(d + "/san.ext") << "subjectAltName=IP:127.0.0.1\n";
   const std::string make =
-      "cd " + d + " && openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.crt -days 2 -subj /CN=teamd-test-ca"
-      " && openssl req -newkey rsa:2048 -nodes -keyout server.key -out server.csr -subj /CN=127.0.0.1"
-      " && openssl x509 -req -in server.csr -CA ca.crt -CAkey ca.key -CAcreateserial -out server.crt -days 2"
+      "cd " + d +
+      " && openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.crt -days 2 -subj "
+      "/CN=teamd-test-ca"
+      " && openssl req -newkey rsa:2048 -nodes -keyout server.key -out server.csr -subj "
+      "/CN=127.0.0.1"
+      " && openssl x509 -req -in server.csr -CA ca.crt -CAkey ca.key -CAcreateserial -out "
+      "server.crt -days 2"
       " -extfile san.ext && chmod 644 server.key";  // the broker reads it as its own user
-  if (std::system((make + " >/dev/null 2>&1").c_str()) != 0) GTEST_SKIP() << "openssl could not make the certificates";
-  Broker broker("allow_anonymous true\ncafile " + d + "/ca.crt\ncertfile " + d + "/server.crt\nkeyfile " + d +
-                "/server.key\n");
+  if (std::system((make + " >/dev/null 2>&1").c_str()) != 0)
+    GTEST_SKIP() << "openssl could not make the certificates";
+  Broker broker("allow_anonymous true\ncafile " + d + "/ca.crt\ncertfile " + d +
+                "/server.crt\nkeyfile " + d + "/server.key\n");
   ASSERT_TRUE(broker.start());
   auto tls = [&] {
     MqttOptions o = options_for(broker);
@@ -231,7 +255,10 @@ TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
   EXPECT_FALSE(make_mqtt_transport(plain)->start("x", {"mallory"}, cx).ok());
   auto a = make_mqtt_transport(tls());
   auto b = make_mqtt_transport(tls());
-  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  {
+    auto started = a->start("a", {"alice"}, ca);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
   ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
   ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
   for (int i = 0; i < 50; ++i) ASSERT_TRUE(a->send(tell(i)).ok());
@@ -246,7 +273,8 @@ std::string secure_config(const Broker& broker) {
   const std::string passwd = broker.file("passwd"), acl = broker.file("acl");
   std::ofstream(passwd) << "";
   for (const char* user : {"a", "b"}) {
-    const std::string cmd = "mosquitto_passwd -b " + passwd + " " + user + " secret-" + user + " 2>/dev/null";
+    const std::string cmd =
+        "mosquitto_passwd -b " + passwd + " " + user + " secret-" + user + " 2>/dev/null";
     if (std::system(cmd.c_str()) != 0) return "";
   }
   std::ofstream(acl) << "pattern read teamd/t/status/+\n"
@@ -278,7 +306,10 @@ TEST(MqttTransport, WithTheDocumentedAclAHostSpeaksOnlyForItsOwnAgents) {
   EXPECT_FALSE(make_mqtt_transport(anon_options)->start("x", {"mallory"}, cx).ok());
   auto a = make_mqtt_transport(as("a"));
   auto b = make_mqtt_transport(as("b"));
-  { auto started = a->start("a", {"alice"}, ca); ASSERT_TRUE(started.ok()) << started.error().message; }
+  {
+    auto started = a->start("a", {"alice"}, ca);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
   ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
   ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
   ASSERT_TRUE(cb.wait([&] { return cb.up["a"]; }));

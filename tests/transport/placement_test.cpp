@@ -39,7 +39,8 @@ TEST(Placement, TheHostsInTheOrderTheyAreNamed) {
 
 TEST(Placement, AgentsWithoutAtRunOnTheHostNamedFirst) {
   const MasProject p = parsed(kProject);
-  EXPECT_EQ(names(syntax::part_on_host(p, "pi1", "pi1")), (std::vector<std::string>{"operator", "doctor1"}));
+  EXPECT_EQ(names(syntax::part_on_host(p, "pi1", "pi1")),
+            (std::vector<std::string>{"operator", "doctor1"}));
   EXPECT_EQ(names(syntax::part_on_host(p, "pi2", "pi1")), (std::vector<std::string>{"doctor2"}));
   EXPECT_EQ(names(syntax::part_on_host(p, "laptop", "pi1")), (std::vector<std::string>{}));
 }
@@ -53,10 +54,12 @@ TEST(Placement, TheEnvironmentRunsOnItsHostOnly) {
 
 TEST(Placement, TheMqttInfrastructureIsNoWarning) {
   MasProject p = parsed(kProject);
-  for (const Diagnostic& d : check_project(p, 1000)) EXPECT_EQ(d.message.find("infrastructure"), std::string::npos) << d.message;
+  for (const Diagnostic& d : check_project(p, 1000))
+    EXPECT_EQ(d.message.find("infrastructure"), std::string::npos) << d.message;
   p = parsed("MAS x { infrastructure: Jade agents: a; }\n");
   bool warned = false;
-  for (const Diagnostic& d : check_project(p, 1000)) warned = warned || d.message.find("infrastructure Jade") != std::string::npos;
+  for (const Diagnostic& d : check_project(p, 1000))
+    warned = warned || d.message.find("infrastructure Jade") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 

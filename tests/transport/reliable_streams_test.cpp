@@ -28,7 +28,7 @@ TEST(ReliableStreams, SequencedRoundTrips) {
 TEST(ReliableStreams, TheInboxDropsRepeatsAndHoldsEarlyOnes) {
   Inbox in;
   EXPECT_EQ(in.accept(from("5", 1, "one")), (std::vector<std::string>{"one"}));
-  EXPECT_TRUE(in.accept(from("5", 1, "one")).empty());  // repeated
+  EXPECT_TRUE(in.accept(from("5", 1, "one")).empty());    // repeated
   EXPECT_TRUE(in.accept(from("5", 3, "three")).empty());  // early
   EXPECT_TRUE(in.accept(from("5", 3, "three")).empty());  // early, repeated
   EXPECT_EQ(in.accept(from("5", 2, "two")), (std::vector<std::string>{"two", "three"}));

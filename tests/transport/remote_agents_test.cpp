@@ -46,10 +46,13 @@ TEST(Envelope, GarbageIsNoEnvelope) {
 TEST(RemoteAgents, TellAchieveAndAnswersCrossHostsAndStopMasEndsEveryHostWithItsStatus) {
   LocalBus bus;
   Host a("a", bus.transport()), b("b", bus.transport());
-  a.agent("alice",
-          "!go.\n+!go <- .send(bob, tell, hello(\"x y\", [1,2.5], f(z))); .send(bob, achieve, reply).\n"
-          "+hi[source(S)] <- .print(hi_from(S)); .stopMAS(0, 3).\n");
-  b.agent("bob", "+hello(A, B, C)[source(S)] <- .print(hello(A, B, S)).\n+!reply[source(S)] <- .send(S, tell, hi).\n");
+  a.agent(
+      "alice",
+      "!go.\n+!go <- .send(bob, tell, hello(\"x y\", [1,2.5], f(z))); .send(bob, achieve, reply).\n"
+      "+hi[source(S)] <- .print(hi_from(S)); .stopMAS(0, 3).\n");
+  b.agent("bob",
+          "+hello(A, B, C)[source(S)] <- .print(hello(A, B, S)).\n+!reply[source(S)] <- .send(S, "
+          "tell, hi).\n");
   run_hosts({&a, &b});
   EXPECT_EQ(a.status, 3) << a.dump();
   EXPECT_EQ(b.status, 3) << b.dump();
@@ -67,20 +70,24 @@ TEST(RemoteAgents, AskOneAndAskAllAreAnsweredFromAnotherHost) {
   run_hosts({&a, &b});
   EXPECT_EQ(a.status, 0);
   EXPECT_TRUE(a.printed("[alice] one(42)")) << a.dump();
-  EXPECT_TRUE(a.printed("[alice] all([value(42)[source(bob)],value(43)[source(bob)]])")) << a.dump();
+  EXPECT_TRUE(a.printed("[alice] all([value(42)[source(bob)],value(43)[source(bob)]])"))
+      << a.dump();
 }
 
 TEST(RemoteAgents, TellHowAndUntellCrossHosts) {
   LocalBus bus;
   Host a("a", bus.transport()), b("b", bus.transport());
-  a.agent("alice",
-          "!go.\n+!go <- .send(bob, tell, mark); .send(bob, untell, mark);\n"
-          "  .send(bob, tellHow, \"+!greet[source(S)] <- .print(greeted); .send(S, tell, done).\");\n"
-          "  .send(bob, achieve, greet).\n+done <- .stopMAS.\n");
+  a.agent(
+      "alice",
+      "!go.\n+!go <- .send(bob, tell, mark); .send(bob, untell, mark);\n"
+      "  .send(bob, tellHow, \"+!greet[source(S)] <- .print(greeted); .send(S, tell, done).\");\n"
+      "  .send(bob, achieve, greet).\n+done <- .stopMAS.\n");
   b.agent("bob", "+mark <- .print(marked).\n-mark <- .print(unmarked).\n");
   run_hosts({&a, &b});
   EXPECT_EQ(a.status, 0) << a.dump() << b.dump();
-  EXPECT_EQ(b.output(), (std::vector<std::string>{"[bob] marked", "[bob] unmarked", "[bob] greeted"})) << b.dump();
+  EXPECT_EQ(b.output(),
+            (std::vector<std::string>{"[bob] marked", "[bob] unmarked", "[bob] greeted"}))
+      << b.dump();
 }
 
 TEST(RemoteAgents, AllNamesAndBroadcastReachEveryHost) {
@@ -104,24 +111,30 @@ TEST(RemoteAgents, KillAgentOnAnotherHostMakesItGoneEverywhere) {
   Host a("a", bus.transport()), b("b", bus.transport());
   a.agent("alice",
           "!go.\n+!go <- .kill_agent(bob); .all_names(L); .sort(L, S); .print(S);\n"
-          "  .send(bob, tell, x).\n-!go[error(E)] <- .print(failed(E)); .wait(100); .send(carol, achieve, names).\n"
+          "  .send(bob, tell, x).\n-!go[error(E)] <- .print(failed(E)); .wait(100); .send(carol, "
+          "achieve, names).\n"
           "+names(L) <- .print(carol_sees(L)); .stopMAS.\n");
   b.agent("bob", "");
-  b.agent("carol", "+!names[source(S)] <- .all_names(L); .sort(L, Sorted); .send(S, tell, names(Sorted)).\n");
+  b.agent(
+      "carol",
+      "+!names[source(S)] <- .all_names(L); .sort(L, Sorted); .send(S, tell, names(Sorted)).\n");
   run_hosts({&a, &b});
   EXPECT_EQ(a.status, 0) << a.dump();
   EXPECT_TRUE(a.printed("[alice] [alice,carol]")) << a.dump();
   const auto out = a.output();
-  EXPECT_TRUE(std::any_of(out.begin(), out.end(), [](const std::string& l) { return l.find("[alice] failed(") == 0; }))
-      << a.dump();
+  EXPECT_TRUE(std::any_of(out.begin(), out.end(), [](const std::string& l) {
+    return l.find("[alice] failed(") == 0;
+  })) << a.dump();
   EXPECT_TRUE(a.printed("[alice] carol_sees([alice,carol])")) << a.dump();
 }
 
 TEST(RemoteAgents, CreateAgentAtAnotherHostStartsItThere) {
   LocalBus bus;
-  const auto dir = std::filesystem::temp_directory_path() / ("teamd-transport-create-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("teamd-transport-create-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "dave.asl") << "!hello.\n+!hello <- .print(dave_started); .send(alice, tell, up).\n";
+  std::ofstream(dir / "dave.asl")
+      << "!hello.\n+!hello <- .print(dave_started); .send(alice, tell, up).\n";
   Host a("a", bus.transport()), b("b", bus.transport());
   b.options.library_paths = {dir.string()};
   a.agent("alice", "!go.\n+!go <- teamd.create_agent_at(b, dave, \"" + (dir / "dave.asl").string() +
@@ -138,9 +151,11 @@ TEST(RemoteAgents, MessagesBetweenTwoAgentsKeepTheirOrder) {
   LocalBus bus;
   Host a("a", bus.transport()), b("b", bus.transport());
   a.agent("alice", "!go.\n+!go <- for (.range(I, 1, 300)) { .send(bob, tell, n(I)) }.\n");
-  b.agent("bob",
-          "last(0).\n+n(I)[source(alice)] : last(J) & I == J + 1 <- -+last(I); -n(I)[source(alice)];\n"
-          "  if (I == 300) { .print(in_order); .stopMAS }.\n+n(I) <- .print(out_of_order(I)); .stopMAS(0, 1).\n");
+  b.agent(
+      "bob",
+      "last(0).\n+n(I)[source(alice)] : last(J) & I == J + 1 <- -+last(I); -n(I)[source(alice)];\n"
+      "  if (I == 300) { .print(in_order); .stopMAS }.\n+n(I) <- .print(out_of_order(I)); "
+      ".stopMAS(0, 1).\n");
   run_hosts({&a, &b});
   EXPECT_EQ(b.status, 0) << b.dump();
   EXPECT_TRUE(b.printed("[bob] in_order")) << b.dump();
@@ -150,16 +165,18 @@ TEST(RemoteAgents, AHostCutOffMakesItsAgentsLostMembersForTheOthers) {
   LocalBus bus;
   Host a("a", bus.transport()), b("b", bus.transport());
   a.agent("alice", "");
-  b.agent("bob",
-          "!go.\n+!go <- .send(alice, tell, hi).\n"
-          "+member_lost(A)[source(percept)] <- .print(lost(A)); !again.\n"
-          "+!again <- .send(alice, tell, again).\n-!again <- .print(cannot_send); .stopMAS(0, 5).\n");
+  b.agent(
+      "bob",
+      "!go.\n+!go <- .send(alice, tell, hi).\n"
+      "+member_lost(A)[source(percept)] <- .print(lost(A)); !again.\n"
+      "+!again <- .send(alice, tell, again).\n-!again <- .print(cannot_send); .stopMAS(0, 5).\n");
   std::vector<std::string> names{"a", "b"};
   a.start();
   b.start();
   a.run_after(names);
   b.run_after(names);
-  for (int i = 0; i < 200 && !a.runtime->find_agent("alice"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 200 && !a.runtime->find_agent("alice"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   bus.cut("a");
   b.join();

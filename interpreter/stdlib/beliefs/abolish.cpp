@@ -19,8 +19,9 @@ void register_abolish(IaRegistry& registry) {
     if ((!literal.is_literal() || literal.is_nil()) && !literal.is_var())
       return wrong_argument("abolish", "first argument must be a literal or variable.");
     Agent& agent = call.agent();
-    const std::vector<BeliefPtr> candidates =
-        literal.is_var() || is_annotated_var(literal) ? agent.beliefs().all() : *agent.beliefs().candidates(literal);
+    const std::vector<BeliefPtr> candidates = literal.is_var() || is_annotated_var(literal)
+                                                  ? agent.beliefs().all()
+                                                  : *agent.beliefs().candidates(literal);
     Bindings& env = call.env();
     std::vector<Term> doomed;
     for (const BeliefPtr& belief : candidates) {

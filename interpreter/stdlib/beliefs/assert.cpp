@@ -12,7 +12,8 @@
 namespace teamd::stdlib {
 namespace {
 
-IaResult assert_belief(IaCall& call, std::string_view name, BeliefBase::Where where, bool add_self) {
+IaResult assert_belief(IaCall& call, std::string_view name, BeliefBase::Where where,
+                       bool add_self) {
   if (auto error = check_arity(call, name, 1, 1)) return std::move(*error);
   Term belief = resolve(call.raw_arg(0), call.offset(), call.env());
   const bool literal = belief.is_literal() && !belief.is_nil();
@@ -22,8 +23,9 @@ IaResult assert_belief(IaCall& call, std::string_view name, BeliefBase::Where wh
   if (!belief.is_ground())
     return wrong_argument(name, "first argument must be a ground literal (or rule).");
   if (add_self && !has_source(belief))
-    belief = with_annots(belief, jason_add_annot(belief.annots(),
-                                                 Term::structure(atoms::source, {Term::atom(atoms::self)})));
+    belief = with_annots(
+        belief, jason_add_annot(belief.annots(),
+                                Term::structure(atoms::source, {Term::atom(atoms::self)})));
   call.agent().add_belief(belief, where, nullptr);
   return IaResult::success();
 }

@@ -24,15 +24,16 @@ void register_belief(IaRegistry& registry) {
     auto candidates = std::make_shared<const std::vector<BeliefPtr>>(
         literal.is_var() ? agent.beliefs().all() : *agent.beliefs().candidates(literal));
     std::size_t next = 0;
-    return IaResult::solutions(generator([candidates, literal, offset, next](Bindings& env) mutable {
-      while (next < candidates->size()) {
-        const Belief& belief = *(*candidates)[next++];
-        if (belief.is_rule()) continue;
-        const std::uint32_t base = env.allocate(belief.var_count);
-        if (unify(literal, offset, belief.literal, base, env)) return true;
-      }
-      return false;
-    }));
+    return IaResult::solutions(
+        generator([candidates, literal, offset, next](Bindings& env) mutable {
+          while (next < candidates->size()) {
+            const Belief& belief = *(*candidates)[next++];
+            if (belief.is_rule()) continue;
+            const std::uint32_t base = env.allocate(belief.var_count);
+            if (unify(literal, offset, belief.literal, base, env)) return true;
+          }
+          return false;
+        }));
   });
 }
 

@@ -30,7 +30,8 @@ std::uint32_t jason_bucket(const Term& head, std::size_t table) {
   static const std::int32_t default_ns = java_string_hash("default");
   std::string functor(atom_name(head.functor()));
   if (head.negated()) functor = "~" + functor;
-  std::uint32_t t = 31u * static_cast<std::uint32_t>(head.arity()) * static_cast<std::uint32_t>(default_ns);
+  std::uint32_t t =
+      31u * static_cast<std::uint32_t>(head.arity()) * static_cast<std::uint32_t>(default_ns);
   t = 31u * t + static_cast<std::uint32_t>(java_string_hash(functor));
   const std::uint32_t spread = (t ^ (t >> 16)) & 0x7fffffffu;
   return spread & static_cast<std::uint32_t>(table - 1);
@@ -51,7 +52,8 @@ std::vector<BeliefPtr> rules_in_order(const BeliefBase& base, const Term* patter
     keys[{b->literal.functor(), b->literal.arity(), b->literal.negated()}].push_back(b);
   std::size_t table = 16;
   while (keys.size() >= table * 3 / 4) table *= 2;
-  std::vector<std::pair<std::pair<std::uint32_t, std::string>, const std::vector<BeliefPtr>*>> order;
+  std::vector<std::pair<std::pair<std::uint32_t, std::string>, const std::vector<BeliefPtr>*>>
+      order;
   for (const auto& [key, list] : keys) {
     const Term& head = list.front()->literal;
     order.push_back({{jason_bucket(head, table), std::string(atom_name(head.functor()))}, &list});
@@ -74,7 +76,8 @@ Term rule_term(const Belief& rule, std::uint32_t offset, const Bindings& env) {
 
 IaResult relevant_rules(IaCall& call) {
   if (call.arity() != 2)
-    return IaResult::error("Wrong number of arguments for internal action 'relevant_rules'", "wrong_arguments");
+    return IaResult::error("Wrong number of arguments for internal action 'relevant_rules'",
+                           "wrong_arguments");
   const Term pattern = call.arg(0);
   const bool any = pattern.is_var();
   if (!any && !pattern.is_literal()) {

@@ -28,11 +28,12 @@ void add_map_action(IaRegistry& registry, std::string_view name, std::size_t min
 IaResult each_of(IaCall& call, std::vector<Term> items) {
   const ArgRef pattern = arg_ref(call, 1);
   std::size_t next = 0;
-  return IaResult::solutions(generator([items = std::move(items), pattern, next](Bindings& env) mutable {
-    while (next < items.size())
-      if (unify_ref(env, pattern, items[next++])) return true;
-    return false;
-  }));
+  return IaResult::solutions(
+      generator([items = std::move(items), pattern, next](Bindings& env) mutable {
+        while (next < items.size())
+          if (unify_ref(env, pattern, items[next++])) return true;
+        return false;
+      }));
 }
 
 }  // namespace
@@ -56,8 +57,10 @@ void register_map_actions(IaRegistry& registry) {
     auto value = map.take(arg_value(call, 1));
     return truth(value && unify_arg(call, 2, *value));
   });
-  add_map_action(registry, "key", 2, 2, [](IaCall& call, Collection& map) { return each_of(call, map.items()); });
-  add_map_action(registry, "value", 2, 2, [](IaCall& call, Collection& map) { return each_of(call, map.values()); });
+  add_map_action(registry, "key", 2, 2,
+                 [](IaCall& call, Collection& map) { return each_of(call, map.items()); });
+  add_map_action(registry, "value", 2, 2,
+                 [](IaCall& call, Collection& map) { return each_of(call, map.values()); });
   add_map_action(registry, "clear", 1, 1, [](IaCall&, Collection& map) {
     map.clear();
     return IaResult::success();

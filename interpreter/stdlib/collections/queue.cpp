@@ -12,7 +12,8 @@ namespace {
 
 using QueueStep = IaResult (*)(IaCall& call, Collection& queue);
 
-void add_queue_action(IaRegistry& registry, std::string_view name, std::size_t arity, QueueStep step) {
+void add_queue_action(IaRegistry& registry, std::string_view name, std::size_t arity,
+                      QueueStep step) {
   std::string full = ".queue.";
   full += name;
   registry.add(full, [name, arity, step](IaCall& call) {
@@ -30,8 +31,9 @@ void register_queue_actions(IaRegistry& registry) {
     if (auto error = check_arity(call, "create", 1, 2)) return std::move(*error);
     if (!arg_value(call, 0).is_var()) return IaResult::fail();
     const bool priority = call.arity() == 2 && plain_text(arg_value(call, 1)) == "priority";
-    return truth(unify_arg(call, 0, make_collection(priority ? CollectionKind::priority_queue
-                                                             : CollectionKind::queue)));
+    return truth(unify_arg(
+        call, 0,
+        make_collection(priority ? CollectionKind::priority_queue : CollectionKind::queue)));
   });
   add_queue_action(registry, "add", 2, [](IaCall& call, Collection& queue) {
     queue.add(arg_value(call, 1));

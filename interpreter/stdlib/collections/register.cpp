@@ -11,7 +11,8 @@ std::optional<Term> collection_arg(IaCall& call, CollectionKind kind, bool creat
   const Term t = arg_value(call, 0);
   const auto same_kind = [kind](CollectionKind k) {
     const bool queue = k == CollectionKind::queue || k == CollectionKind::priority_queue;
-    return k == kind || (queue && (kind == CollectionKind::queue || kind == CollectionKind::priority_queue));
+    return k == kind ||
+           (queue && (kind == CollectionKind::queue || kind == CollectionKind::priority_queue));
   };
   if (t.is_object() && same_kind(collection_of(t).kind())) return t;
   if (t.is_var() && create) {

@@ -20,8 +20,8 @@ std::string describe(const Message& m) {
 
 IaResult receiver_not_found(const Message& m) {
   Failure f{intern("receiver_not_found"),
-            "Receiver '" + std::string(atom_name(m.receiver)) + "' does not exist! Could not send " +
-                describe(m),
+            "Receiver '" + std::string(atom_name(m.receiver)) +
+                "' does not exist! Could not send " + describe(m),
             {Term::structure(intern("agent_not_found"), {Term::atom(m.receiver)})}};
   return IaResult::fail(std::move(f));
 }
@@ -36,8 +36,12 @@ std::size_t content_size(const Term& content, std::size_t limit) {
     todo.pop_back();
     size += 16;
     switch (t.kind()) {
-      case TermKind::atom: size += atom_name(t.atom_id()).size(); break;
-      case TermKind::string: size += t.string_value().size(); break;
+      case TermKind::atom:
+        size += atom_name(t.atom_id()).size();
+        break;
+      case TermKind::string:
+        size += t.string_value().size();
+        break;
       case TermKind::structure:
         size += atom_name(t.functor()).size();
         for (const Term& a : t.args()) todo.push_back(&a);
@@ -50,7 +54,8 @@ std::size_t content_size(const Term& content, std::size_t limit) {
       case TermKind::expr:
         for (const Term& o : t.operands()) todo.push_back(&o);
         break;
-      default: break;
+      default:
+        break;
     }
   }
   return size;
@@ -59,10 +64,10 @@ std::size_t content_size(const Term& content, std::size_t limit) {
 std::optional<IaResult> too_big(const Agent& agent, const Term& content) {
   const std::size_t limit = agent.settings().max_message_bytes;
   if (content_size(content, limit) <= limit) return std::nullopt;
-  return IaResult::fail(Failure{intern("message_too_big"),
-                                "the message content is larger than " + std::to_string(limit) +
-                                    " bytes (max_message_bytes)",
-                                {}});
+  return IaResult::fail(Failure{
+      intern("message_too_big"),
+      "the message content is larger than " + std::to_string(limit) + " bytes (max_message_bytes)",
+      {}});
 }
 
 IaResult mailbox_full(const std::string& receivers) {
@@ -78,7 +83,8 @@ Expected<AtomId> receiver_name(const Term& t, const Agent& agent) {
 }
 
 IaResult send(IaCall& call) {
-  if (call.arity() < 3) return IaResult::error(".send needs at least 3 arguments", "wrong_arguments");
+  if (call.arity() < 3)
+    return IaResult::error(".send needs at least 3 arguments", "wrong_arguments");
   Agent& agent = call.agent();
   const Term to = call.arg(0);
   const Term performative = call.arg(1);
@@ -115,9 +121,8 @@ IaResult send(IaCall& call) {
     const Term timeout = call.arg(4);
     if (timeout.is_number()) {
       const std::string id = m.id;
-      agent.host().after(agent, timeout.number_value(), [id](Agent& a) {
-        a.answer_ask(id, Term::atom("timeout"));
-      });
+      agent.host().after(agent, timeout.number_value(),
+                         [id](Agent& a) { a.answer_ask(id, Term::atom("timeout")); });
     }
   }
   return IaResult::suspend();

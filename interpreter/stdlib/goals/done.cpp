@@ -26,7 +26,9 @@ std::optional<std::size_t> depth_of(const Intention& intention, const Trigger& g
 }
 
 IaResult done(IaCall& call) {
-  if (call.arity() > 1) return IaResult::error("Wrong number of arguments for internal action 'done'", "wrong_arguments");
+  if (call.arity() > 1)
+    return IaResult::error("Wrong number of arguments for internal action 'done'",
+                           "wrong_arguments");
   if (call.arity() == 1 && !call.arg(0).is_literal())
     return IaResult::error("first argument must be a literal", "wrong_arguments");
   Agent& agent = call.agent();
@@ -35,8 +37,8 @@ IaResult done(IaCall& call) {
   const IntentionPtr current = agent.find_intention(self->id);
   if (!current) return IaResult::success();
   Trigger goal = call.arity() == 1 ? Trigger{TriggerOp::add, TriggerType::achieve, call.arg(0)}
-                 : self->g_goal   ? *self->g_goal
-                                  : self->top()->trigger;
+                 : self->g_goal    ? *self->g_goal
+                                   : self->top()->trigger;
   if (self->g_goal) {
     // An e-plan: the goal is achieved in the g-intention, which goes on; the branch ends.
     if (const IntentionPtr g = self->g_intention.lock())

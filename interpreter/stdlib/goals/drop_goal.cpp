@@ -30,8 +30,9 @@ IaResult drop_all_intentions(IaCall& call) {
 
 IaResult drop_all_events(IaCall& call) {
   auto& events = call.agent().events();
-  events.erase(std::remove_if(events.begin(), events.end(), [](const Event& e) { return !e.intention; }),
-               events.end());
+  events.erase(
+      std::remove_if(events.begin(), events.end(), [](const Event& e) { return !e.intention; }),
+      events.end());
   return IaResult::success();
 }
 
@@ -42,27 +43,31 @@ IaResult drop_event(IaCall& call) {
   const Term goal = call.arg(0);
   const std::uint32_t goal_span = var_span(goal);
   auto& events = call.agent().events();
-  events.erase(std::remove_if(events.begin(), events.end(),
-                              [&](const Event& e) {
-                                if (e.trigger.op != TriggerOp::add || e.trigger.type != TriggerType::achieve)
-                                  return false;
-                                Bindings env;
-                                env.allocate(goal_span + var_span(e.trigger.literal));
-                                return unify(goal, 0, e.trigger.literal, goal_span, env);
-                              }),
-               events.end());
+  events.erase(
+      std::remove_if(events.begin(), events.end(),
+                     [&](const Event& e) {
+                       if (e.trigger.op != TriggerOp::add || e.trigger.type != TriggerType::achieve)
+                         return false;
+                       Bindings env;
+                       env.allocate(goal_span + var_span(e.trigger.literal));
+                       return unify(goal, 0, e.trigger.literal, goal_span, env);
+                     }),
+      events.end());
   return IaResult::success();
 }
 
 // Jason's drop_future_intention: the +!G events go (as .drop_event), and so does every
 // intention whose top plan has a !G or !!G step (anywhere in its outer body) unifying with G.
 IaResult drop_future_intention(IaCall& call) {
-  if (call.arity() != 1) return IaResult::error("Wrong number of arguments for internal action 'drop_future_intention'", "wrong_arguments");
+  if (call.arity() != 1)
+    return IaResult::error("Wrong number of arguments for internal action 'drop_future_intention'",
+                           "wrong_arguments");
   const Term goal = call.arg(0);
   if (!goal.is_literal())
-    return IaResult::error("Wrong argument for internal action 'drop_future_intention': first argument '" +
-                               to_string(goal) + "' must be a literal",
-                           "wrong_arguments");
+    return IaResult::error(
+        "Wrong argument for internal action 'drop_future_intention': first argument '" +
+            to_string(goal) + "' must be a literal",
+        "wrong_arguments");
   drop_event(call);
   Agent& agent = call.agent();
   std::vector<IntentionPtr> doomed;
@@ -81,8 +86,10 @@ IaResult drop_future_intention(IaCall& call) {
   }
   IntentionPtr self;
   for (const IntentionPtr& i : doomed) {
-    if (i.get() == call.intention()) self = i;
-    else agent.drop_intention(i);
+    if (i.get() == call.intention())
+      self = i;
+    else
+      agent.drop_intention(i);
   }
   if (self) agent.drop_intention(self);
   return IaResult::success();
@@ -98,7 +105,8 @@ void register_drop_goal(IaRegistry& registry) {
   registry.add(".drop_intention", [](IaCall& c) {
     if (c.arity() == 0) {
       if (c.intention())
-        if (IntentionPtr self = c.agent().find_intention(c.intention()->id)) c.agent().drop_intention(self);
+        if (IntentionPtr self = c.agent().find_intention(c.intention()->id))
+          c.agent().drop_intention(self);
       return IaResult::success();
     }
     return drop_with(c, Agent::DropMode::drop);

@@ -1,5 +1,5 @@
-// .intend(G), .desire(G), .intention(Id, State[, Stack[, current]]), .current_intention(I): what the
-// agent is committed to, as backtracking internal actions.
+// .intend(G), .desire(G), .intention(Id, State[, Stack[, current]]), .current_intention(I): what
+// the agent is committed to, as backtracking internal actions.
 #include <algorithm>
 #include <cmath>
 
@@ -52,7 +52,8 @@ std::vector<Term> intended_goals(Agent& agent, bool include_suspended) {
 IaResult intend(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".intend needs a goal", "wrong_arguments");
   if (call.arity() == 1)
-    return IaResult::solutions(std::make_unique<Candidates>(call, 0, intended_goals(call.agent(), false)));
+    return IaResult::solutions(
+        std::make_unique<Candidates>(call, 0, intended_goals(call.agent(), false)));
   // .intend(G, Id): also the id of the intention that has G.
   std::vector<Term> pairs;
   for (const auto& [id, intention] : call.agent().intentions()) {
@@ -60,11 +61,13 @@ IaResult intend(IaCall& call) {
     for (auto it = intention->stack.rbegin(); it != intention->stack.rend(); ++it) {
       const Trigger& t = (*it)->trigger;
       if (t.op == TriggerOp::add && t.type == TriggerType::achieve)
-        pairs.push_back(Term::structure(intern("i"), {t.literal, Term::number(static_cast<double>(id))}));
+        pairs.push_back(
+            Term::structure(intern("i"), {t.literal, Term::number(static_cast<double>(id))}));
     }
   }
   const Term pattern = Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1)});
-  return IaResult::solutions(std::make_unique<Candidates>(pattern, call.offset(), std::move(pairs)));
+  return IaResult::solutions(
+      std::make_unique<Candidates>(pattern, call.offset(), std::move(pairs)));
 }
 
 IaResult desire(IaCall& call) {
@@ -88,9 +91,16 @@ std::uint32_t intend_java_hash(std::string_view name) {
     const auto c = static_cast<unsigned char>(name[i]);
     std::uint32_t cp = c;
     std::size_t n = 1;
-    if (c >= 0xF0) { cp = c & 0x07u; n = 4; }
-    else if (c >= 0xE0) { cp = c & 0x0Fu; n = 3; }
-    else if (c >= 0xC0) { cp = c & 0x1Fu; n = 2; }
+    if (c >= 0xF0) {
+      cp = c & 0x07u;
+      n = 4;
+    } else if (c >= 0xE0) {
+      cp = c & 0x0Fu;
+      n = 3;
+    } else if (c >= 0xC0) {
+      cp = c & 0x1Fu;
+      n = 2;
+    }
     for (std::size_t k = 1; k < n && i + k < name.size(); ++k)
       cp = (cp << 6) | (static_cast<unsigned char>(name[i + k]) & 0x3Fu);
     i += n;
@@ -109,12 +119,14 @@ std::uint32_t intend_java_hash(std::string_view name) {
 Term intend_shift_vars(const Term& t, std::uint32_t base) {
   if (base == 0 || t.is_ground()) return t;
   switch (t.kind()) {
-    case TermKind::var: return Term::var(t.var_index() + base, t.var_name());
+    case TermKind::var:
+      return Term::var(t.var_index() + base, t.var_name());
     case TermKind::structure: {
       std::vector<Term> args;
       args.reserve(t.arity());
       for (const Term& a : t.args()) args.push_back(intend_shift_vars(a, base));
-      return Term::structure(t.functor(), std::move(args), intend_shift_vars(t.annots(), base), t.negated());
+      return Term::structure(t.functor(), std::move(args), intend_shift_vars(t.annots(), base),
+                             t.negated());
     }
     case TermKind::cons: {
       std::vector<Term> heads;
@@ -127,7 +139,8 @@ Term intend_shift_vars(const Term& t, std::uint32_t base) {
       for (const Term& o : t.operands()) operands.push_back(intend_shift_vars(o, base));
       return Term::expr(t.op(), std::move(operands), t.function());
     }
-    default: return t;
+    default:
+      return t;
   }
 }
 
@@ -140,7 +153,8 @@ Bindings intend_view(const Intention& intention, std::size_t depth) {
   if (!im.plan) return view;
   for (std::size_t d = depth + 1; d < intention.stack.size(); ++d) {
     const IntendedMeans& handler = *intention.stack[d];
-    if (!handler.handles_failure_at || *handler.handles_failure_at != depth || !handler.plan) continue;
+    if (!handler.handles_failure_at || *handler.handles_failure_at != depth || !handler.plan)
+      continue;
     const Term shown = resolve(handler.trigger.literal, handler.plan->var_count, handler.env);
     const std::uint32_t span = var_span(shown);
     const std::uint32_t offset = span ? view.allocate(span) : 0;
@@ -164,16 +178,21 @@ Term describe_intended_means(const Intention& intention, std::size_t depth, std:
   if (!im.plan) {
     const Term trigger = intend_shift_vars(trigger_to_term(im.trigger, PlanForm::term), base);
     base += var_span(trigger);
-    return Term::structure(im_functor, {Term(), trigger, body_to_term({}, PlanForm::term), Term::list({})});
+    return Term::structure(im_functor,
+                           {Term(), trigger, body_to_term({}, PlanForm::term), Term::list({})});
   }
   const Plan& plan = *im.plan;
   Term annots = plan.label.annots();
-  annots = add_annot(annots, Term::structure(intern("code_src"),
-                                             {Term::string(plan.pos.file == atoms::nil
-                                                               ? std::string("no_code")
-                                                               : jason_source_url(plan, plan.pos.file))}));
-  annots = add_annot(annots, Term::structure(intern("code_line"),
-                                             {Term::number(static_cast<double>(plan.code_line ? plan.code_line : plan.pos.line))}));
+  annots = add_annot(annots,
+                     Term::structure(intern("code_src"),
+                                     {Term::string(plan.pos.file == atoms::nil
+                                                       ? std::string("no_code")
+                                                       : jason_source_url(plan, plan.pos.file))}));
+  annots = add_annot(
+      annots,
+      Term::structure(
+          intern("code_line"),
+          {Term::number(static_cast<double>(plan.code_line ? plan.code_line : plan.pos.line))}));
   const Term label = with_annots(plan.label, annots);
   // What is left to run, as Jason's body holds it: the rest of the innermost block (an
   // if's branch, a loop's body) first, then the rest of each enclosing block.
@@ -181,12 +200,13 @@ Term describe_intended_means(const Intention& intention, std::size_t depth, std:
   for (auto c = im.cursors.rbegin(); c != im.cursors.rend(); ++c) {
     if (!c->body) continue;
     const std::size_t from = std::min(c->index, c->body->size());
-    remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from), c->body->end());
+    remaining.insert(remaining.end(), c->body->begin() + static_cast<std::ptrdiff_t>(from),
+                     c->body->end());
   }
   const Bindings view = intend_view(intention, depth);
   const std::uint32_t vars = plan.var_count;
-  const std::uint32_t event_end =
-      std::min(view.size(), im.trigger.literal.is_ground() ? vars : vars + var_span(im.trigger.literal));
+  const std::uint32_t event_end = std::min(
+      view.size(), im.trigger.literal.is_ground() ? vars : vars + var_span(im.trigger.literal));
   // The body's variables and the keys in slots past the view: free, distinct from all.
   const std::uint32_t body_base = view.size();
   std::uint32_t next_key = body_base + vars;
@@ -214,7 +234,9 @@ Term describe_intended_means(const Intention& intention, std::size_t depth, std:
   std::uint32_t capacity = 16;
   std::size_t total = entries.size();
   for (std::uint32_t e = vars; e < event_end; ++e)
-    if (view.is_bound(e) && !held[e - vars] && !view.deref(Term::var(e, atoms::anonymous), 0).term->is_var()) ++total;
+    if (view.is_bound(e) && !held[e - vars] &&
+        !view.deref(Term::var(e, atoms::anonymous), 0).term->is_var())
+      ++total;
   while (total > capacity / 4 * 3) capacity *= 2;
   for (Entry& e : entries) e.bucket = (e.bucket ^ (e.bucket >> 16)) & (capacity - 1);
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
@@ -225,16 +247,19 @@ Term describe_intended_means(const Intention& intention, std::size_t depth, std:
   for (std::uint32_t e = vars; e < event_end; ++e) {
     if (!view.is_bound(e) || held[e - vars]) continue;
     if (view.deref(Term::var(e, atoms::anonymous), 0).term->is_var()) continue;
-    pairs.push_back(Term::structure(map_functor, {Term::var(next_key++, atoms::anonymous),
-                                                  Term::var(e, atoms::anonymous)}));
+    pairs.push_back(Term::structure(
+        map_functor, {Term::var(next_key++, atoms::anonymous), Term::var(e, atoms::anonymous)}));
   }
   const Term whole = Term::structure(
-      im_functor, {label, trigger_to_term(Trigger{im.trigger.op, im.trigger.type,
-                                                  intend_shift_vars(im.trigger.literal, vars)},
-                                          PlanForm::term),
-                   intend_shift_vars(body_to_term(remaining, PlanForm::term), body_base), Term::list(pairs)});
+      im_functor,
+      {label,
+       trigger_to_term(
+           Trigger{im.trigger.op, im.trigger.type, intend_shift_vars(im.trigger.literal, vars)},
+           PlanForm::term),
+       intend_shift_vars(body_to_term(remaining, PlanForm::term), body_base), Term::list(pairs)});
   std::uint32_t free = 0;
-  const Term described = intend_shift_vars(with_unnamed_vars(resolve_keep_exprs(whole, 0, view, &free)), base);
+  const Term described =
+      intend_shift_vars(with_unnamed_vars(resolve_keep_exprs(whole, 0, view, &free)), base);
   base += free;
   return described;
 }
@@ -242,13 +267,15 @@ Term describe_intended_means(const Intention& intention, std::size_t depth, std:
 Term describe_intention(const Intention& intention) {
   std::vector<Term> stack;
   std::uint32_t base = 0;
-  for (std::size_t d = intention.stack.size(); d-- > 0;) stack.push_back(describe_intended_means(intention, d, base));
+  for (std::size_t d = intention.stack.size(); d-- > 0;)
+    stack.push_back(describe_intended_means(intention, d, base));
   return Term::structure(intern("intention"),
                          {Term::number(static_cast<double>(intention.id)), Term::list(stack)});
 }
 
 IaResult current_intention(IaCall& call) {
-  call.agent().print(".current_intention( intention(I,S) ) was replaced by .intention(I,_,S,current)");
+  call.agent().print(
+      ".current_intention( intention(I,S) ) was replaced by .intention(I,_,S,current)");
   Intention* current = call.agent().current_intention();
   if (!current || call.arity() < 1) return IaResult::fail();
   return call.unify_arg(0, describe_intention(*current)) ? IaResult::success() : IaResult::fail();
@@ -259,8 +286,10 @@ IaResult current_intention(IaCall& call) {
 // waiting[action(go(1))], suspended.
 Term intention_state(const Intention& intention) {
   static const AtomId running = intern("running"), waiting = intern("waiting"),
-                      suspended = intern("suspended"), reason = intern("reason"), action = intern("action");
-  if (intention.suspended_by_user || intention.state == IntentionState::suspended) return Term::atom(suspended);
+                      suspended = intern("suspended"), reason = intern("reason"),
+                      action = intern("action");
+  if (intention.suspended_by_user || intention.state == IntentionState::suspended)
+    return Term::atom(suspended);
   switch (intention.state) {
     case IntentionState::waiting_timer:
     case IntentionState::waiting_condition:
@@ -273,9 +302,11 @@ Term intention_state(const Intention& intention) {
       return with_annots(Term::atom(waiting), Term::list({Term::structure(key, {why})}));
     }
     case IntentionState::waiting_goal_condition:
-      return with_annots(Term::atom(waiting),
-                         Term::list({Term::structure(reason, {Term::atom("wait_goal_condition")})}));
-    default: return Term::atom(running);
+      return with_annots(
+          Term::atom(waiting),
+          Term::list({Term::structure(reason, {Term::atom("wait_goal_condition")})}));
+    default:
+      return Term::atom(running);
   }
 }
 
@@ -283,11 +314,14 @@ Term intention_state(const Intention& intention) {
 // Stack, the im(...) list of .current_intention); with `current`, only the caller's.
 IaResult intention(IaCall& call) {
   if (call.arity() < 2 || call.arity() > 4)
-    return IaResult::error("Wrong number of arguments for internal action 'intention'", "wrong_arguments");
+    return IaResult::error("Wrong number of arguments for internal action 'intention'",
+                           "wrong_arguments");
   std::vector<const Intention*> chosen;
   if (call.arity() == 4 && to_string(call.arg(3)) == "current") {
     if (!call.intention()) {
-      call.agent().print(".intention wants the current intention, but I cannot identify which is the current intention!");
+      call.agent().print(
+          ".intention wants the current intention, but I cannot identify which is the current "
+          "intention!");
       return IaResult::fail();
     }
     chosen.push_back(call.intention());
@@ -308,14 +342,16 @@ IaResult intention(IaCall& call) {
     if (call.arity() >= 3) a.stack = describe_intention(*i).arg(1);
     answers.push_back(std::move(a));
   }
-  const Term pattern = call.arity() >= 3
-                           ? Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1), call.raw_arg(2)})
-                           : Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1)});
+  const Term pattern =
+      call.arity() >= 3
+          ? Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1), call.raw_arg(2)})
+          : Term::structure(intern("i"), {call.raw_arg(0), call.raw_arg(1)});
   std::vector<Term> items;
   for (Answer& a : answers)
     items.push_back(call.arity() >= 3 ? Term::structure(intern("i"), {a.id, a.state, a.stack})
                                       : Term::structure(intern("i"), {a.id, a.state}));
-  return IaResult::solutions(std::make_unique<Candidates>(pattern, call.offset(), std::move(items)));
+  return IaResult::solutions(
+      std::make_unique<Candidates>(pattern, call.offset(), std::move(items)));
 }
 
 }  // namespace

@@ -14,15 +14,18 @@ namespace {
 IaResult signal(IaCall& call) {
   if (auto error = stdlib::check_arity(call, "signal", 1, 2)) return std::move(*error);
   auto trigger = trigger_from_term(call.arg(0));
-  if (!trigger) return stdlib::wrong_argument("signal", "first argument must be an event, e.g. {+b}");
+  if (!trigger)
+    return stdlib::wrong_argument("signal", "first argument must be an event, e.g. {+b}");
   Trigger event = *trigger;
   if (call.arity() == 2 && to_string(call.arg(1)) == "type_signal") {
     event.type = TriggerType::belief;
-    event.literal = with_annots(event.literal, add_annot(event.literal.annots(), Term::atom(intern("signal"))));
+    event.literal =
+        with_annots(event.literal, add_annot(event.literal.annots(), Term::atom(intern("signal"))));
   }
   if (!has_source(event.literal))
-    event.literal = with_annots(event.literal, add_annot(event.literal.annots(),
-                                                         Term::structure(atoms::source, {Term::atom(atoms::self)})));
+    event.literal = with_annots(
+        event.literal, add_annot(event.literal.annots(),
+                                 Term::structure(atoms::source, {Term::atom(atoms::self)})));
   call.agent().add_external_event(std::move(event));
   return IaResult::success();
 }

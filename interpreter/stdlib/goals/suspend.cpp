@@ -20,7 +20,8 @@ bool unifies_goal(const Term& goal, const Term& literal) {
 
 bool contains_goal(const Intention& intention, const Term& goal) {
   for (const auto& im : intention.stack)
-    if (im->trigger.type == TriggerType::achieve && unifies_goal(goal, im->trigger.literal)) return true;
+    if (im->trigger.type == TriggerType::achieve && unifies_goal(goal, im->trigger.literal))
+      return true;
   return false;
 }
 
@@ -39,8 +40,10 @@ bool waits(IntentionState state) {
     case IntentionState::waiting_condition:
     case IntentionState::waiting_message:
     case IntentionState::waiting_join:
-    case IntentionState::waiting_goal_condition: return true;
-    default: return false;
+    case IntentionState::waiting_goal_condition:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -109,11 +112,13 @@ IaResult resume(IaCall& call) {
   // singleton pattern of Jason's manual relies on), and G stays bound after the action.
   std::vector<std::pair<std::uint32_t, IntentionPtr>> pending;
   for (const auto& [id, intention] : agent.intentions()) {
-    if (!intention->suspended_by_user || intention->state == IntentionState::waiting_event) continue;
+    if (!intention->suspended_by_user || intention->state == IntentionState::waiting_event)
+      continue;
     IntendedMeans* top = intention->top();
     const Step* step = top ? top->current_step() : nullptr;
     const bool self = intention->state == IntentionState::suspended && step &&
-                      step->kind == StepKind::internal_action && atom_name(step->term.functor()) == ".suspend";
+                      step->kind == StepKind::internal_action &&
+                      atom_name(step->term.functor()) == ".suspend";
     const std::string key = (self ? "suspended-self-" : "suspended-") + std::to_string(id);
     std::uint32_t h = 0;
     for (const unsigned char c : key) h = 31u * h + c;
@@ -128,7 +133,8 @@ IaResult resume(IaCall& call) {
   for (const auto& [bucket, intention] : pending) {
     for (auto it = intention->stack.rbegin(); it != intention->stack.rend(); ++it) {
       const Trigger& t = (*it)->trigger;
-      if (t.op == TriggerOp::add && t.type == TriggerType::achieve && call.unify_arg(0, t.literal)) {
+      if (t.op == TriggerOp::add && t.type == TriggerType::achieve &&
+          call.unify_arg(0, t.literal)) {
         to_resume.push_back(intention);
         break;
       }
@@ -141,7 +147,8 @@ IaResult resume(IaCall& call) {
     if (top) agent.goal_state(top->trigger, "resumed", resume_reason());
     if (intention->state != IntentionState::suspended) {
       // Still in its .wait (or action): it waits on, as Jason says again.
-      if (top && waits(intention->state)) agent.goal_state(top->trigger, "waiting", wait_reason(*intention));
+      if (top && waits(intention->state))
+        agent.goal_state(top->trigger, "waiting", wait_reason(*intention));
       continue;
     }
     // A .suspend step of its own is done; a suspension from outside just ends.
@@ -194,9 +201,11 @@ IaResult suspended(IaCall& call) {
       continue;
     }
     for (const auto& im : intention->stack) {
-      if (im->trigger.type != TriggerType::achieve || !call.unify_arg(0, im->trigger.literal)) continue;
+      if (im->trigger.type != TriggerType::achieve || !call.unify_arg(0, im->trigger.literal))
+        continue;
       if (call.arity() < 2) return IaResult::success();
-      return call.unify_arg(1, why.is_nil() ? suspend_reason() : why) ? IaResult::success() : IaResult::fail();
+      return call.unify_arg(1, why.is_nil() ? suspend_reason() : why) ? IaResult::success()
+                                                                      : IaResult::fail();
     }
   }
   return IaResult::fail();

@@ -23,7 +23,8 @@ void register_concat(IaRegistry& registry) {
       std::vector<Term> lists{first};
       for (std::size_t i = 1; i < last; ++i) {
         Term l = arg_value(call, i);
-        if (!l.is_list()) return wrong_argument("concat", "arg[" + std::to_string(i) + "] is not a list");
+        if (!l.is_list())
+          return wrong_argument("concat", "arg[" + std::to_string(i) + "] is not a list");
         lists.push_back(std::move(l));
       }
       // Every list but the last is copied (without a tail); the last one ends the result.
@@ -32,16 +33,19 @@ void register_concat(IaRegistry& registry) {
       for (std::size_t i = 0; i + 1 < lists.size(); ++i)
         for (Term& t : list_items(lists[i])) items.push_back(std::move(t));
       if (items.size() > max_items)  // (the last list is shared, not counted)
-        return IaResult::error(".concat: the list would have more than " + std::to_string(max_items) +
-                                   " elements (max_list_length)", "list_too_long");
+        return IaResult::error(".concat: the list would have more than " +
+                                   std::to_string(max_items) + " elements (max_list_length)",
+                               "list_too_long");
       return truth(unify_value(call, Term::list(items, lists.back()), last));
     }
     std::string text = plain_text(first);
     const std::size_t max_bytes = call.agent().settings().max_string_bytes;
-    for (std::size_t i = 1; i < last && text.size() <= max_bytes; ++i) text += plain_text(arg_value(call, i));
+    for (std::size_t i = 1; i < last && text.size() <= max_bytes; ++i)
+      text += plain_text(arg_value(call, i));
     if (text.size() > max_bytes)  // string doubling ends here, not in std::bad_alloc
-      return IaResult::error(".concat: the string would be longer than " + std::to_string(max_bytes) +
-                                 " bytes (max_string_bytes)", "string_too_long");
+      return IaResult::error(".concat: the string would be longer than " +
+                                 std::to_string(max_bytes) + " bytes (max_string_bytes)",
+                             "string_too_long");
     const Term target = arg_value(call, last);
     if (!target.is_string() && !target.is_var())
       return truth(to_string(target) == text);  // Jason compares with its printed form

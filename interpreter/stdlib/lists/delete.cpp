@@ -50,8 +50,10 @@ void register_delete(IaRegistry& registry) {
         end = java_int(a1.number_value());
       }
       const Term source = arg_value(call, next);
-      if (source.is_string()) return truth(unify_arg(call, next + 1, delete_range_from_string(source, start, end)));
-      if (source.is_list()) return truth(unify_arg(call, next + 1, delete_range_from_list(source, start, end)));
+      if (source.is_string())
+        return truth(unify_arg(call, next + 1, delete_range_from_string(source, start, end)));
+      if (source.is_list())
+        return truth(unify_arg(call, next + 1, delete_range_from_list(source, start, end)));
     }
     if (a0.is_string()) {
       const std::string text = a1.is_string() ? std::string(a1.string_value()) : to_string(a1);

@@ -23,10 +23,12 @@ bool is_literal(std::string_view regex) {
 
 // Java's replaceAll for a pattern without metacharacters: every non-overlapping occurrence,
 // left to right (the common `.delete("ring", S, R)`), without compiling a regex.
-std::string replace_literal(std::string_view text, std::string_view literal, std::string_view format) {
+std::string replace_literal(std::string_view text, std::string_view literal,
+                            std::string_view format) {
   std::string out;
   std::size_t last = 0;
-  for (std::size_t at = text.find(literal); at != std::string_view::npos; at = text.find(literal, last)) {
+  for (std::size_t at = text.find(literal); at != std::string_view::npos;
+       at = text.find(literal, last)) {
     out.append(text, last, at - last).append(format);
     last = at + literal.size();
   }
@@ -42,8 +44,10 @@ std::optional<std::string> java_replace_all(std::string_view text, std::string_v
     const char c = replacement[i];
     if (c == '\\') {
       if (++i >= replacement.size()) return std::nullopt;  // "character to be escaped is missing"
-      if (replacement[i] == '$') format += "$$";
-      else format += replacement[i];
+      if (replacement[i] == '$')
+        format += "$$";
+      else
+        format += replacement[i];
     } else if (c == '$') {
       if (i + 1 >= replacement.size() || replacement[i + 1] < '0' || replacement[i + 1] > '9')
         return std::nullopt;  // "Illegal group reference"
@@ -52,7 +56,8 @@ std::optional<std::string> java_replace_all(std::string_view text, std::string_v
       format += c;
     }
   }
-  if (is_literal(regex) && format.find('$') == std::string::npos) return replace_literal(text, regex, format);
+  if (is_literal(regex) && format.find('$') == std::string::npos)
+    return replace_literal(text, regex, format);
   const std::lock_guard lock(regex_mutex());
   try {
     const std::regex re{std::string(regex)};

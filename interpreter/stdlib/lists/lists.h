@@ -13,8 +13,8 @@ void register_concat(IaRegistry& registry);
 void register_delete(IaRegistry& registry);
 void register_reverse(IaRegistry& registry);
 void register_sort(IaRegistry& registry);
-void register_min_max(IaRegistry& registry);          // .min .max
-void register_set_operations(IaRegistry& registry);   // .union .intersection .difference
+void register_min_max(IaRegistry& registry);         // .min .max
+void register_set_operations(IaRegistry& registry);  // .union .intersection .difference
 void register_sublist(IaRegistry& registry);
 void register_prefix(IaRegistry& registry);
 void register_suffix(IaRegistry& registry);

@@ -22,11 +22,12 @@ void register_member(IaRegistry& registry) {
       return wrong_argument("member", "second argument must be a list or a set");
     std::vector<Term> items = list.is_object() ? collection_of(list).items() : list_items(list);
     std::size_t next = 0;
-    return IaResult::solutions(generator([items = std::move(items), member, next](Bindings& env) mutable {
-      while (next < items.size())
-        if (unify_ref(env, member, items[next++])) return true;
-      return false;
-    }));
+    return IaResult::solutions(
+        generator([items = std::move(items), member, next](Bindings& env) mutable {
+          while (next < items.size())
+            if (unify_ref(env, member, items[next++])) return true;
+          return false;
+        }));
   });
 }
 

@@ -40,10 +40,12 @@ IaResult extreme(IaCall& call, std::string_view name, Better better) {
 
 void register_min_max(IaRegistry& registry) {
   registry.add(".min", [](IaCall& call) {
-    return extreme(call, "min", [](const Term& t, const Term& best) { return jason_compare(best, t) > 0; });
+    return extreme(call, "min",
+                   [](const Term& t, const Term& best) { return jason_compare(best, t) > 0; });
   });
   registry.add(".max", [](IaCall& call) {
-    return extreme(call, "max", [](const Term& t, const Term& best) { return jason_compare(best, t) < 0; });
+    return extreme(call, "max",
+                   [](const Term& t, const Term& best) { return jason_compare(best, t) < 0; });
   });
 }
 

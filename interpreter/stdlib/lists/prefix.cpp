@@ -24,7 +24,8 @@ void register_prefix(IaRegistry& registry) {
       while (length > 0) {
         const std::size_t n = length--;
         const Term candidate =
-            is_list ? Term::list(std::vector<Term>(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(n)))
+            is_list ? Term::list(std::vector<Term>(items.begin(),
+                                                   items.begin() + static_cast<std::ptrdiff_t>(n)))
                     : Term::string(from_java(text.substr(0, n)));
         if (unify_ref(env, pattern, candidate)) return true;
       }

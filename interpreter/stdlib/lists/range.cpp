@@ -15,7 +15,8 @@ void register_range(IaRegistry& registry) {
     for (std::size_t i = 1; i < call.arity(); ++i) {
       const Term t = arg_value(call, i);
       if (!t.is_number())
-        return wrong_argument("range", std::string(ordinal[i]) + " parameter ('" + to_string(t) + "') must be a number!");
+        return wrong_argument("range", std::string(ordinal[i]) + " parameter ('" + to_string(t) +
+                                           "') must be a number!");
       bounds[i - 1] = java_int(t.number_value());
     }
     const int start = bounds[0], end = bounds[1], step = bounds[2];

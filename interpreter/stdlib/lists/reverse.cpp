@@ -15,16 +15,19 @@ void register_reverse(IaRegistry& registry) {
     const Term target = arg_value(call, 1);
     if (source.is_list()) {
       if (!target.is_var() && !target.is_list())
-        return wrong_argument("reverse", "last argument '" + to_string(target) + "' must be a list or a variable.");
+        return wrong_argument(
+            "reverse", "last argument '" + to_string(target) + "' must be a list or a variable.");
       Term tail;
       std::vector<Term> items = list_items(source, &tail);
       std::reverse(items.begin(), items.end());
       return truth(unify_value(call, Term::list(items, tail), 1));
     }
     if (!target.is_var() && !target.is_string())
-      return wrong_argument("reverse", "last argument '" + to_string(target) + "' must be a string or a variable.");
+      return wrong_argument(
+          "reverse", "last argument '" + to_string(target) + "' must be a string or a variable.");
     if (!source.is_string())
-      return wrong_argument("reverse", "first argument of .reverse '" + to_string(source) + "' must be a string or a list");
+      return wrong_argument("reverse", "first argument of .reverse '" + to_string(source) +
+                                           "' must be a string or a list");
     std::u16string text = to_java(source.string_value());
     std::reverse(text.begin(), text.end());
     // StringBuilder.reverse keeps surrogate pairs in order.

@@ -22,10 +22,13 @@ IaResult set_operation(IaCall& call, std::string_view name, Op op) {
   const Term l1 = arg_value(call, 0);
   const Term l2 = arg_value(call, 1);
   const Term target = arg_value(call, 2);
-  if (!l1.is_list()) return wrong_argument(name, "first argument '" + to_string(l1) + "'is not a list.");
-  if (!l2.is_list()) return wrong_argument(name, "second argument '" + to_string(l2) + "'is not a list.");
+  if (!l1.is_list())
+    return wrong_argument(name, "first argument '" + to_string(l1) + "'is not a list.");
+  if (!l2.is_list())
+    return wrong_argument(name, "second argument '" + to_string(l2) + "'is not a list.");
   if (!target.is_var() && !target.is_list())
-    return wrong_argument(name, "last argument '" + to_string(target) + "'is not a list nor a variable.");
+    return wrong_argument(name,
+                          "last argument '" + to_string(target) + "'is not a list nor a variable.");
   return truth(unify_arg(call, 2, Term::list(op(list_items(l1), list_items(l2)))));
 }
 

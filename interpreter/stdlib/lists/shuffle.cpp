@@ -28,7 +28,8 @@ void register_shuffle(IaRegistry& registry) {
     std::vector<Term> items = list_items(list);
     JavaRandom& random = shuffle_generator();
     for (std::size_t i = items.size(); i > 1; --i)
-      std::swap(items[i - 1], items[static_cast<std::size_t>(random.next_int(static_cast<std::int32_t>(i)))]);
+      std::swap(items[i - 1],
+                items[static_cast<std::size_t>(random.next_int(static_cast<std::int32_t>(i)))]);
     return truth(unify_arg(call, 1, Term::list(items)));
   });
 }

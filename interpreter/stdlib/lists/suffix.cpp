@@ -28,7 +28,8 @@ void register_suffix(IaRegistry& registry) {
       while (start < last) {
         const std::size_t s = start++;
         const Term candidate =
-            is_list ? Term::list(std::vector<Term>(items.begin() + static_cast<std::ptrdiff_t>(s), items.end()))
+            is_list ? Term::list(std::vector<Term>(items.begin() + static_cast<std::ptrdiff_t>(s),
+                                                   items.end()))
                     : Term::string(from_java(text.substr(s)));
         if (unify_ref(env, pattern, candidate)) return true;
       }

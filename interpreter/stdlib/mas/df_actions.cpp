@@ -11,7 +11,9 @@
 namespace teamd {
 namespace {
 
-std::string service_of(const IaCall& call) { return stdlib::plain_text(stdlib::arg_value(call, 0)); }
+std::string service_of(const IaCall& call) {
+  return stdlib::plain_text(stdlib::arg_value(call, 0));
+}
 
 IaResult df_register(IaCall& call) {
   if (auto error = stdlib::check_arity(call, "df_register", 1, 2)) return std::move(*error);

@@ -12,8 +12,10 @@ namespace {
 IaResult stop_mas(IaCall& call) {
   int exit_code = 0;
   double deadline = 0;
-  if (call.arity() >= 1 && call.arg(0).is_number()) deadline = static_cast<int>(call.arg(0).number_value());
-  if (call.arity() >= 2 && call.arg(1).is_number()) exit_code = static_cast<int>(call.arg(1).number_value());
+  if (call.arity() >= 1 && call.arg(0).is_number())
+    deadline = static_cast<int>(call.arg(0).number_value());
+  if (call.arity() >= 2 && call.arg(1).is_number())
+    exit_code = static_cast<int>(call.arg(1).number_value());
   call.agent().host().stop_mas_after(exit_code, deadline);
   return IaResult::success();
 }
@@ -23,8 +25,10 @@ std::string text_of(const Term& t) {
 }
 
 IaResult create_agent(IaCall& call) {
-  if (call.arity() < 2) return IaResult::error(".create_agent needs a name and a source", "wrong_arguments");
-  auto created = call.agent().host().create_agent(text_of(call.arg(0)), text_of(call.arg(1)), call.agent());
+  if (call.arity() < 2)
+    return IaResult::error(".create_agent needs a name and a source", "wrong_arguments");
+  auto created =
+      call.agent().host().create_agent(text_of(call.arg(0)), text_of(call.arg(1)), call.agent());
   if (!created) return IaResult::error(created.error().message);
   if (call.arg_is_unbound_var(0)) call.unify_arg(0, Term::atom(*created));
   return IaResult::success();
@@ -32,7 +36,9 @@ IaResult create_agent(IaCall& call) {
 
 // .clone(Name) (Jason's clone.java): a new agent with this one's beliefs and plans.
 IaResult clone(IaCall& call) {
-  if (call.arity() != 1) return IaResult::error("Wrong number of arguments for internal action 'clone'", "wrong_arguments");
+  if (call.arity() != 1)
+    return IaResult::error("Wrong number of arguments for internal action 'clone'",
+                           "wrong_arguments");
   auto cloned = call.agent().host().clone_agent(call.agent(), text_of(call.arg(0)));
   if (!cloned) return IaResult::error(cloned.error().message);
   return IaResult::success();
@@ -40,7 +46,8 @@ IaResult clone(IaCall& call) {
 
 IaResult kill_agent(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".kill_agent needs a name", "wrong_arguments");
-  return call.agent().host().kill_agent(text_of(call.arg(0))) ? IaResult::success() : IaResult::fail();
+  return call.agent().host().kill_agent(text_of(call.arg(0))) ? IaResult::success()
+                                                              : IaResult::fail();
 }
 
 }  // namespace

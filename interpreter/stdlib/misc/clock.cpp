@@ -25,7 +25,8 @@ LocalTime local_now(const IaCall& call) {
   const auto now = std::chrono::system_clock::now() +
                    std::chrono::duration_cast<std::chrono::system_clock::duration>(
                        std::chrono::duration<double, std::milli>(shift_ms));
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
   const std::time_t seconds = static_cast<std::time_t>(ms / 1000);
   LocalTime out;
   localtime_r(&seconds, &out.tm);
@@ -41,7 +42,8 @@ void register_clock(IaRegistry& registry) {
   registry.add(".time", [](IaCall& call) {
     if (auto error = check_arity(call, "time", 3, 4)) return std::move(*error);
     const LocalTime now = local_now(call);
-    bool ok = unify_arg(call, 0, number(now.tm.tm_hour)) && unify_arg(call, 1, number(now.tm.tm_min)) &&
+    bool ok = unify_arg(call, 0, number(now.tm.tm_hour)) &&
+              unify_arg(call, 1, number(now.tm.tm_min)) &&
               unify_arg(call, 2, number(now.tm.tm_sec));
     if (call.arity() == 4) ok = ok && unify_arg(call, 3, number(now.millisecond));
     return truth(ok);

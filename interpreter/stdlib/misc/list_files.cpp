@@ -29,15 +29,20 @@ bool inside(const fs::path& root, const fs::path& wanted) {
 
 // Appends the matching files under `real` (named `shown` in the answer); false when the
 // listing grows beyond kMaxFiles or the pattern is invalid.
-bool list(const fs::path& real, const std::string& shown, const std::string& pattern, std::vector<Term>& out) {
+bool list(const fs::path& real, const std::string& shown, const std::string& pattern,
+          std::vector<Term>& out) {
   std::error_code ec;
   std::vector<fs::directory_entry> entries;
-  for (fs::directory_iterator it(real, ec), end; !ec && it != end; it.increment(ec)) entries.push_back(*it);
+  for (fs::directory_iterator it(real, ec), end; !ec && it != end; it.increment(ec))
+    entries.push_back(*it);
   std::sort(entries.begin(), entries.end(),
-            [](const fs::directory_entry& a, const fs::directory_entry& b) { return a.path().filename() < b.path().filename(); });
+            [](const fs::directory_entry& a, const fs::directory_entry& b) {
+              return a.path().filename() < b.path().filename();
+            });
   for (const fs::directory_entry& entry : entries) {
     const std::string name = entry.path().filename().string();
-    const std::string path = shown.empty() || shown.back() == '/' ? shown + name : shown + "/" + name;
+    const std::string path =
+        shown.empty() || shown.back() == '/' ? shown + name : shown + "/" + name;
     std::error_code type_ec;
     if (entry.is_regular_file(type_ec)) {
       auto matches = java_matches(name, pattern);
@@ -63,12 +68,15 @@ IaResult list_files(IaCall& call) {
   }
   std::error_code ec;
   const std::string project = call.agent().host().project_folder();
-  const fs::path root = fs::weakly_canonical(project.empty() ? fs::current_path(ec) : fs::absolute(project, ec), ec);
+  const fs::path root =
+      fs::weakly_canonical(project.empty() ? fs::current_path(ec) : fs::absolute(project, ec), ec);
   fs::path wanted(std::string(folder.string_value()));
   if (wanted.is_relative()) wanted = root / wanted;
   wanted = fs::weakly_canonical(wanted, ec);
-  // A folder that does not exist has no files (Jason; its list_files test lists /non/existing/folder).
-  if (!ec && !fs::exists(wanted, ec)) return truth(unify_value(call, Term::list({}), call.arity() - 1));
+  // A folder that does not exist has no files (Jason; its list_files test lists
+  // /non/existing/folder).
+  if (!ec && !fs::exists(wanted, ec))
+    return truth(unify_value(call, Term::list({}), call.arity() - 1));
   if (ec || !inside(root, wanted))
     return jason_exception("list_files: the folder '" + std::string(folder.string_value()) +
                            "' is outside the project folder");

@@ -15,7 +15,8 @@ void register_names(IaRegistry& registry) {
   registry.add(".all_names", [](IaCall& call) {
     if (auto error = check_arity(call, "all_names", 1, 1)) return std::move(*error);
     std::vector<Term> names;
-    for (const std::string& name : call.agent().host().agent_names()) names.push_back(Term::atom(name));
+    for (const std::string& name : call.agent().host().agent_names())
+      names.push_back(Term::atom(name));
     return truth(unify_arg(call, 0, Term::list(names)));
   });
 }

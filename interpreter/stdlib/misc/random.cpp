@@ -61,7 +61,8 @@ void register_random(IaRegistry& registry) {
       if (items.empty()) {
         value = Term::number(owner->random_unit());
       } else {
-        value = items[static_cast<std::size_t>(owner->rng().next_int(static_cast<std::int32_t>(items.size())))];
+        value = items[static_cast<std::size_t>(
+            owner->rng().next_int(static_cast<std::int32_t>(items.size())))];
       }
       unify_ref(env, target, value);
       return true;

@@ -22,7 +22,8 @@ IaResult include(IaCall& call) {
   if (!file.is_string()) return wrong_argument("include", "first argument must be a string.");
   Term ns = call.arity() > 1 ? arg_value(call, 1) : Term::atom(atoms::default_ns);
   if (!ns.is_atom() && !ns.is_var())
-    return wrong_argument("include", "second argument (the namespace) must be an atom or a variable.");
+    return wrong_argument("include",
+                          "second argument (the namespace) must be an atom or a variable.");
   const bool fresh = ns.is_var();
   if (fresh) ns = Term::atom(intern("ns" + std::to_string(syntax::next_namespace_id())));
   Agent& agent = call.agent();
@@ -33,12 +34,14 @@ IaResult include(IaCall& call) {
   ParseOptions options;
   options.warn_singletons = false;
   options.allowed_roots = {folder.string()};
-  if (ns.atom_id() != atoms::default_ns) options.module_namespace = std::string(atom_name(ns.atom_id()));
+  if (ns.atom_id() != atoms::default_ns)
+    options.module_namespace = std::string(atom_name(ns.atom_id()));
   auto parsed = parse_agent_file(path.lexically_normal().string(), options);
   if (!parsed.ok()) {
     std::string text;
     for (const Diagnostic& d : parsed.diagnostics) text += (text.empty() ? "" : "\n") + d.message;
-    return jason_exception("as2j: error including \"" + std::string(file.string_value()) + "\": " + text);
+    return jason_exception("as2j: error including \"" + std::string(file.string_value()) +
+                           "\": " + text);
   }
   const AgentProgram& program = *parsed.value;
   for (const Clause& clause : program.beliefs) {
@@ -50,12 +53,15 @@ IaResult include(IaCall& call) {
       agent.add_belief(with_source_self(clause.head), BeliefBase::Where::back, nullptr);
     }
   }
-  const std::vector<Term> annots = {Term::structure(atoms::source, {Term::atom(atoms::self)}),
-                                    Term::structure(atoms::url, {Term::string("file:" + path.string())})};
+  const std::vector<Term> annots = {
+      Term::structure(atoms::source, {Term::atom(atoms::self)}),
+      Term::structure(atoms::url, {Term::string("file:" + path.string())})};
   for (const PlanPtr& plan : program.plans)
-    if (auto added = agent.plans().add(plan, false, annots); !added) return jason_exception(added.error().message);
+    if (auto added = agent.plans().add(plan, false, annots); !added)
+      return jason_exception(added.error().message);
   for (const InitialGoal& goal : program.goals)
-    agent.add_external_event(Trigger{TriggerOp::add, TriggerType::achieve, with_source_self(goal.literal)});
+    agent.add_external_event(
+        Trigger{TriggerOp::add, TriggerType::achieve, with_source_self(goal.literal)});
   return truth(!fresh || unify_arg(call, 1, ns));
 }
 

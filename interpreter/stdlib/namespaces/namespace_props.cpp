@@ -27,8 +27,10 @@ IaResult get_prop(IaCall& call) {
   if (!ns.is_atom()) return wrong_argument("namespace_get_prop", "first argument must be an atom.");
   const BeliefBase& beliefs = call.agent().beliefs();
   if (!key.is_var()) {
-    if (!key.is_atom()) return wrong_argument("namespace_get_prop", "second argument must be an atom or variable.");
-    if (call.arity() < 3) return truth(beliefs.namespace_prop(ns.atom_id(), key.atom_id()) != nullptr);
+    if (!key.is_atom())
+      return wrong_argument("namespace_get_prop", "second argument must be an atom or variable.");
+    if (call.arity() < 3)
+      return truth(beliefs.namespace_prop(ns.atom_id(), key.atom_id()) != nullptr);
     if (const Term* value = beliefs.namespace_prop(ns.atom_id(), key.atom_id()))
       return truth(unify_arg(call, 2, *value));
     if (call.arity() == 4) return truth(unify_arg(call, 2, arg_value(call, 3)));
@@ -45,8 +47,8 @@ IaResult get_prop(IaCall& call) {
   const bool with_value = call.arity() >= 3;
   const ArgRef value_arg = with_value ? arg_ref(call, 2) : ArgRef{};
   std::size_t next = 0;
-  return IaResult::solutions(
-      generator([props = std::move(props), key_arg, value_arg, with_value, next](Bindings& env) mutable {
+  return IaResult::solutions(generator(
+      [props = std::move(props), key_arg, value_arg, with_value, next](Bindings& env) mutable {
         while (next < props.size()) {
           const Prop& prop = props[next++];
           const Bindings::Mark mark = env.mark();

@@ -6,8 +6,8 @@
 
 namespace teamd::stdlib {
 
-void register_namespace(IaRegistry& registry);       // .namespace(NS)
-void register_namespace_props(IaRegistry& registry); // .namespace_set_prop, .namespace_get_prop
-void register_include(IaRegistry& registry);         // .include(File[, NS])
+void register_namespace(IaRegistry& registry);        // .namespace(NS)
+void register_namespace_props(IaRegistry& registry);  // .namespace_set_prop, .namespace_get_prop
+void register_include(IaRegistry& registry);          // .include(File[, NS])
 
 }  // namespace teamd::stdlib

@@ -15,7 +15,7 @@ namespace teamd::stdlib {
 namespace {
 
 struct Spec {
-  int index = -1;  // explicit argument index (1-based), -1 for the next one
+  int index = -1;         // explicit argument index (1-based), -1 for the next one
   bool relative = false;  // '<': the previous argument
   std::string flags;
   int width = -1;
@@ -49,9 +49,12 @@ std::string object_text(const Term& t, bool top) {
 
 bool is_boolean(const Term& t, bool* value) {
   if (!t.is_atom()) return false;
-  if (t.atom_id() == atoms::true_) *value = true;
-  else if (t.atom_id() == atoms::false_) *value = false;
-  else return false;
+  if (t.atom_id() == atoms::true_)
+    *value = true;
+  else if (t.atom_id() == atoms::false_)
+    *value = false;
+  else
+    return false;
   return true;
 }
 
@@ -60,7 +63,8 @@ std::string pad(std::string text, const Spec& spec) {
   const std::size_t fill = static_cast<std::size_t>(spec.width) - text.size();
   if (spec.has('-')) return text + std::string(fill, ' ');
   if (spec.has('0')) {
-    std::size_t sign = (!text.empty() && (text[0] == '-' || text[0] == '+' || text[0] == ' ')) ? 1 : 0;
+    std::size_t sign =
+        (!text.empty() && (text[0] == '-' || text[0] == '+' || text[0] == ' ')) ? 1 : 0;
     return text.substr(0, sign) + std::string(fill, '0') + text.substr(sign);
   }
   return std::string(fill, ' ') + text;
@@ -126,9 +130,11 @@ std::string group_thousands(const std::string& number) {
 
 Expected<std::string> format_double(double v, const Spec& spec) {
   if (std::isnan(v) || std::isinf(v)) {
-    std::string s = std::isnan(v) ? "NaN" : (v > 0 ? (spec.has('+') ? "+Infinity" : "Infinity") : "-Infinity");
+    std::string s =
+        std::isnan(v) ? "NaN" : (v > 0 ? (spec.has('+') ? "+Infinity" : "Infinity") : "-Infinity");
     Spec no_zero = spec;
-    no_zero.flags.erase(std::remove(no_zero.flags.begin(), no_zero.flags.end(), '0'), no_zero.flags.end());
+    no_zero.flags.erase(std::remove(no_zero.flags.begin(), no_zero.flags.end(), '0'),
+                        no_zero.flags.end());
     return pad(s, no_zero);
   }
   const int precision = spec.precision < 0 ? 6 : spec.precision;
@@ -149,9 +155,12 @@ Expected<std::string> format_double(double v, const Spec& spec) {
   }
   const bool negative = std::signbit(v);
   std::string sign;
-  if (negative) sign = spec.has('(') ? "(" : "-";
-  else if (spec.has('+')) sign = "+";
-  else if (spec.has(' ')) sign = " ";
+  if (negative)
+    sign = spec.has('(') ? "(" : "-";
+  else if (spec.has('+'))
+    sign = "+";
+  else if (spec.has(' '))
+    sign = " ";
   std::string text = sign + body + (negative && spec.has('(') ? ")" : "");
   if (spec.conversion == 'E' || spec.conversion == 'G') text = upper(text);
   return pad(text, spec);
@@ -199,7 +208,8 @@ Expected<std::string> java_format(std::string_view format, std::span<const Term>
       spec.relative = true;
       ++j;
     }
-    while (j < format.size() && std::string_view("-#+ 0,(").find(format[j]) != std::string_view::npos)
+    while (j < format.size() &&
+           std::string_view("-#+ 0,(").find(format[j]) != std::string_view::npos)
       spec.flags += format[j++];
     if (j < format.size() && std::isdigit(static_cast<unsigned char>(format[j]))) {
       std::size_t w = j;
@@ -209,10 +219,13 @@ Expected<std::string> java_format(std::string_view format, std::span<const Term>
     if (j < format.size() && format[j] == '.') {
       std::size_t p = ++j;
       while (j < format.size() && std::isdigit(static_cast<unsigned char>(format[j]))) ++j;
-      if (p == j) return java_error("java.util.UnknownFormatConversionException", std::string(format.substr(i, j - i)));
+      if (p == j)
+        return java_error("java.util.UnknownFormatConversionException",
+                          std::string(format.substr(i, j - i)));
       spec.precision = std::atoi(std::string(format.substr(p, j - p)).c_str());
     }
-    if (j >= format.size()) return java_error("java.util.UnknownFormatConversionException", "Conversion = '%'");
+    if (j >= format.size())
+      return java_error("java.util.UnknownFormatConversionException", "Conversion = '%'");
     spec.conversion = format[j];
     i = j;
     const char conv = spec.conversion;
@@ -228,9 +241,12 @@ Expected<std::string> java_format(std::string_view format, std::span<const Term>
       return java_error("java.util.UnknownFormatConversionException",
                         std::string("Conversion = '") + conv + "'");
     int index;
-    if (spec.relative) index = last_arg;
-    else if (spec.index > 0) index = spec.index - 1;
-    else index = next_arg++;
+    if (spec.relative)
+      index = last_arg;
+    else if (spec.index > 0)
+      index = spec.index - 1;
+    else
+      index = next_arg++;
     if (index < 0 || index >= static_cast<int>(args.size()))
       return java_error("java.util.MissingFormatArgumentException",
                         "Format specifier '%" + std::string(1, conv) + "'");
@@ -256,7 +272,8 @@ Expected<std::string> java_format(std::string_view format, std::span<const Term>
         break;
       }
       case 'h': {
-        return java_error("java.util.UnknownFormatConversionException", "%h is not supported by teamd");
+        return java_error("java.util.UnknownFormatConversionException",
+                          "%h is not supported by teamd");
       }
       case 'e':
       case 'f':
@@ -265,7 +282,9 @@ Expected<std::string> java_format(std::string_view format, std::span<const Term>
         if (!arg.is_number())
           return java_error("java.util.IllegalFormatConversionException",
                             std::string(1, conv) + " != java.lang.String");
-        if (lower == 'a') return java_error("java.util.UnknownFormatConversionException", "%a is not supported by teamd");
+        if (lower == 'a')
+          return java_error("java.util.UnknownFormatConversionException",
+                            "%a is not supported by teamd");
         auto text = format_double(arg.number_value(), spec);
         if (!text) return text.error();
         out += *text;
@@ -273,7 +292,8 @@ Expected<std::string> java_format(std::string_view format, std::span<const Term>
       }
       default:  // c d o x: integral conversions, never valid for Jason's Double arguments
         return java_error("java.util.IllegalFormatConversionException",
-                          std::string(1, conv) + (arg.is_number() ? " != java.lang.Double" : " != java.lang.String"));
+                          std::string(1, conv) +
+                              (arg.is_number() ? " != java.lang.Double" : " != java.lang.String"));
     }
   }
   return out;

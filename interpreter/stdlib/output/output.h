@@ -8,7 +8,7 @@
 
 namespace teamd::stdlib {
 
-void register_print(IaRegistry& registry);   // .print and .println
+void register_print(IaRegistry& registry);  // .print and .println
 void register_printf(IaRegistry& registry);
 void register_puts(IaRegistry& registry);
 void register_log(IaRegistry& registry);

@@ -28,7 +28,8 @@ void register_print(IaRegistry& registry) {
   // "[agent] " prefix, and only .println ends the line.
   auto print = [](IaCall& call, bool newline) {
     if (call.agent().settings().verbose == 0) {
-      call.agent().host().output_text(call.agent(), join_for_print(call, 0) + (newline ? "\n" : ""));
+      call.agent().host().output_text(call.agent(),
+                                      join_for_print(call, 0) + (newline ? "\n" : ""));
     } else {
       call.agent().print(join_for_print(call, 0));
     }

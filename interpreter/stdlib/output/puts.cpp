@@ -56,8 +56,10 @@ bool is_name_char(char c) {
 
 // Where the next "#{Name}" reference at or after `from` starts, and its length; the same
 // leftmost matches as Jason's pattern #\{[A-Za-z0-9_]+\}.
-std::optional<std::pair<std::size_t, std::size_t>> next_reference(std::string_view s, std::size_t from) {
-  for (std::size_t at = s.find("#{", from); at != std::string_view::npos; at = s.find("#{", at + 1)) {
+std::optional<std::pair<std::size_t, std::size_t>> next_reference(std::string_view s,
+                                                                  std::size_t from) {
+  for (std::size_t at = s.find("#{", from); at != std::string_view::npos;
+       at = s.find("#{", at + 1)) {
     std::size_t end = at + 2;
     while (end < s.size() && is_name_char(s[end])) ++end;
     if (end > at + 2 && end < s.size() && s[end] == '}') return std::pair{at, end + 1 - at};
@@ -70,7 +72,8 @@ std::optional<std::pair<std::size_t, std::size_t>> next_reference(std::string_vi
 void register_puts(IaRegistry& registry) {
   registry.add(".puts", [](IaCall& call) {
     if (auto error = check_arity(call, "puts", 1, 2)) return std::move(*error);
-    if (!arg_value(call, 0).is_string()) return wrong_argument("puts", "first argument must be a string");
+    if (!arg_value(call, 0).is_string())
+      return wrong_argument("puts", "first argument must be a string");
     std::string text;
     for (std::size_t i = 0; i < call.arity(); ++i) {
       const Term t = arg_value(call, i);

@@ -40,7 +40,8 @@ std::string plan_listing(const std::vector<PlanPtr>& plans) {
     auto it = std::find(files.begin(), files.end(), file);
     if (it == files.end()) {
       files.push_back(file);
-      texts.push_back(file.empty() ? "\n\n// plans without file\n\n" : "\n\n// plans from " + file + "\n\n");
+      texts.push_back(file.empty() ? "\n\n// plans without file\n\n"
+                                   : "\n\n// plans from " + file + "\n\n");
       it = files.end() - 1;
     }
     texts[static_cast<std::size_t>(it - files.begin())] += plan_to_string(*plan) + "\n";
@@ -53,7 +54,8 @@ std::string plan_listing(const std::vector<PlanPtr>& plans) {
     const std::uint32_t h = list_plans_string_hash(files[i]);
     return (h ^ (h >> 16)) & (capacity - 1);
   };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bucket(a) < bucket(b); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return bucket(a) < bucket(b); });
   std::string out, end = "\n";
   for (const std::size_t i : order) (files[i].empty() ? end : out) += texts[i];
   return out + end;
@@ -64,17 +66,18 @@ IaResult add_plan(IaCall& call) {
   Agent& agent = call.agent();
   const Term what = call.arg(0);
   const Term source = call.arity() >= 2 ? call.arg(1) : Term::atom(atoms::self);
-  const bool at_beginning = call.arity() >= 3 && call.arg(2).is_atom() &&
-                            atom_name(call.arg(2).atom_id()) == "begin";
+  const bool at_beginning =
+      call.arity() >= 3 && call.arg(2).is_atom() && atom_name(call.arg(2).atom_id()) == "begin";
   // .add_plan(P, Agent) stores plans as coming from another agent: only from trusted ones.
-  if (source.is_atom() && source.atom_id() != atoms::self && source.atom_id() != agent.name_atom() &&
+  if (source.is_atom() && source.atom_id() != atoms::self &&
+      source.atom_id() != agent.name_atom() &&
       !agent.settings().trusts_plans_from(atom_name(source.atom_id()))) {
     agent.host().output(agent, "refused plans from " + std::string(atom_name(source.atom_id())) +
                                    " (.add_plan): not a trusted plan source");
-    return IaResult::fail(Failure{intern("plan_refused"),
-                                  "plans from " + std::string(atom_name(source.atom_id())) +
-                                      " are not trusted",
-                                  {}});
+    return IaResult::fail(
+        Failure{intern("plan_refused"),
+                "plans from " + std::string(atom_name(source.atom_id())) + " are not trusted",
+                {}});
   }
   std::vector<Term> items = what.is_list() ? list_items(what) : std::vector<Term>{what};
   for (const Term& item : items) {
@@ -100,12 +103,14 @@ IaResult remove_plan(IaCall& call) {
   const Term what = call.arg(0);
   const Term source = call.arity() >= 2 ? call.arg(1) : Term::atom(atoms::self);
   std::vector<Term> items = what.is_list() ? list_items(what) : std::vector<Term>{what};
-  for (const Term& item : items) call.agent().plans().remove(label_from_term(item), source_term(source));
+  for (const Term& item : items)
+    call.agent().plans().remove(label_from_term(item), source_term(source));
   return IaResult::success();
 }
 
 IaResult relevant_plans(IaCall& call) {
-  if (call.arity() < 2) return IaResult::error(".relevant_plans needs 2 arguments", "wrong_arguments");
+  if (call.arity() < 2)
+    return IaResult::error(".relevant_plans needs 2 arguments", "wrong_arguments");
   auto trigger = trigger_from_term(call.arg(0));
   if (!trigger) return IaResult::error(trigger.error().message, "wrong_arguments");
   std::vector<Term> plans;
@@ -142,16 +147,18 @@ IaResult plan_label(IaCall& call) {
   std::vector<PlanPtr> plans = call.agent().plans().all();
   const stdlib::ArgRef plan_ref = stdlib::arg_ref(call, 0), label_ref = stdlib::arg_ref(call, 1);
   std::size_t next = 0;
-  return IaResult::solutions(stdlib::generator([plans = std::move(plans), plan_ref, label_ref, next](Bindings& env) mutable {
-    while (next < plans.size()) {
-      const Plan& plan = *plans[next++];
-      const Bindings::Mark mark = env.mark();
-      if (stdlib::unify_ref(env, label_ref, plan.label) && stdlib::unify_ref(env, plan_ref, plan_as_term(plan)))
-        return true;
-      env.undo(mark);
-    }
-    return false;
-  }));
+  return IaResult::solutions(stdlib::generator(
+      [plans = std::move(plans), plan_ref, label_ref, next](Bindings& env) mutable {
+        while (next < plans.size()) {
+          const Plan& plan = *plans[next++];
+          const Bindings::Mark mark = env.mark();
+          if (stdlib::unify_ref(env, label_ref, plan.label) &&
+              stdlib::unify_ref(env, plan_ref, plan_as_term(plan)))
+            return true;
+          env.undo(mark);
+        }
+        return false;
+      }));
 }
 
 // .relevant_plan(Trigger, P): backtracks over the relevant plans (Jason's relevant_plan.java);
@@ -167,15 +174,16 @@ IaResult relevant_plan(IaCall& call) {
   auto trigger = trigger_from_term(trigger_arg);
   if (!trigger)
     return stdlib::wrong_argument("relevant_plan", "first argument '" + to_string(trigger_arg) +
-                                                      "' must follow the syntax of a trigger.");
+                                                       "' must follow the syntax of a trigger.");
   std::vector<PlanPtr> plans = relevant_to(call.agent(), *trigger);
   const stdlib::ArgRef plan_ref = stdlib::arg_ref(call, 1);
   std::size_t next = 0;
-  return IaResult::solutions(stdlib::generator([plans = std::move(plans), plan_ref, next](Bindings& env) mutable {
-    while (next < plans.size())
-      if (stdlib::unify_ref(env, plan_ref, plan_as_term(*plans[next++]))) return true;
-    return false;
-  }));
+  return IaResult::solutions(
+      stdlib::generator([plans = std::move(plans), plan_ref, next](Bindings& env) mutable {
+        while (next < plans.size())
+          if (stdlib::unify_ref(env, plan_ref, plan_as_term(*plans[next++]))) return true;
+        return false;
+      }));
 }
 
 // .list_plans prints every plan; .list_plans({+!g(_)}) the plans relevant for that trigger.
@@ -186,7 +194,8 @@ IaResult list_plans(IaCall& call) {
   }
   auto trigger = trigger_from_term(call.arg(0));
   if (!trigger) return IaResult::error(trigger.error().message, "wrong_arguments");
-  for (const PlanPtr& plan : relevant_to(call.agent(), *trigger)) call.agent().print(plan_to_string(*plan));
+  for (const PlanPtr& plan : relevant_to(call.agent(), *trigger))
+    call.agent().print(plan_to_string(*plan));
   return IaResult::success();
 }
 

@@ -9,7 +9,8 @@ namespace teamd::stdlib {
 void register_count(IaRegistry& registry) {
   registry.add(".count", [](IaCall& call) {
     if (auto error = check_arity(call, "count", 2, 2)) return std::move(*error);
-    if (!is_formula_arg(call, 0)) return wrong_argument("count", "first argument must be a formula");
+    if (!is_formula_arg(call, 0))
+      return wrong_argument("count", "first argument must be a formula");
     double n = 0;
     SolutionCollector collector(call);
     auto error = collector.for_each(call.raw_arg(0), [&](SolutionCollector&) { ++n; });

@@ -10,7 +10,8 @@ namespace teamd::stdlib {
 void register_eval(IaRegistry& registry) {
   registry.add(".eval", [](IaCall& call) {
     if (auto error = check_arity(call, "eval", 2, 2)) return std::move(*error);
-    if (!is_formula_arg(call, 1)) return wrong_argument("eval", "second argument must be a logical formula");
+    if (!is_formula_arg(call, 1))
+      return wrong_argument("eval", "second argument must be a logical formula");
     bool holds = false;
     {
       Bindings& env = call.env();

@@ -9,7 +9,10 @@
 namespace teamd::stdlib {
 
 SolutionCollector::SolutionCollector(const IaCall& call)
-    : call_(call), env_(call.env()), offset_(call.offset()), mark_(call.env().mark()),
+    : call_(call),
+      env_(call.env()),
+      offset_(call.offset()),
+      mark_(call.env().mark()),
       limit_(call.env().size()) {}
 
 std::optional<Error> SolutionCollector::for_each(

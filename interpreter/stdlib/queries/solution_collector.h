@@ -34,8 +34,8 @@ class SolutionCollector {
   Bindings& env_;
   std::uint32_t offset_;
   Bindings::Mark mark_;
-  std::uint32_t limit_;        // slots below it are the caller's
-  std::uint32_t fresh_ = 0;    // fresh variables handed out so far
+  std::uint32_t limit_;                                       // slots below it are the caller's
+  std::uint32_t fresh_ = 0;                                   // fresh variables handed out so far
   std::unordered_map<std::uint32_t, std::uint32_t> renamed_;  // this solution's query slots
 };
 

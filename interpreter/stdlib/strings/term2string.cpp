@@ -27,7 +27,8 @@ void register_term2string(IaRegistry& registry) {
     const Term term = arg_value(call, 0);
     const Term text = arg_value(call, 1);
     if (!term.is_var() && text.is_string()) return truth(to_string(term) == text.string_value());
-    if (!term.is_var() && text.is_var()) return truth(unify_value(call, Term::string(to_string(term)), 1));
+    if (!term.is_var() && text.is_var())
+      return truth(unify_value(call, Term::string(to_string(term)), 1));
     if (term.is_var()) return truth(unify_arg_standalone(call, 0, parse_or_atom(plain_text(text))));
     return jason_exception("invalid case of term2string");
   });

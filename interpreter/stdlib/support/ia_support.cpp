@@ -45,14 +45,16 @@ IaResult wrong_argument(std::string_view action, std::string_view reason) {
   return IaResult::error(std::move(msg), "wrong_arguments");
 }
 
-std::optional<IaResult> check_arity(const IaCall& call, std::string_view action,
-                                    std::size_t min, std::size_t max) {
+std::optional<IaResult> check_arity(const IaCall& call, std::string_view action, std::size_t min,
+                                    std::size_t max) {
   if (call.arity() >= min && call.arity() <= max) return std::nullopt;
   std::string expected;
   if (min == max)
-    expected = min == 1 ? " One argument is expected." : " " + std::to_string(min) + " arguments are expected.";
+    expected = min == 1 ? " One argument is expected."
+                        : " " + std::to_string(min) + " arguments are expected.";
   else
-    expected = " From " + std::to_string(min) + " to " + std::to_string(max) + " arguments are expected.";
+    expected =
+        " From " + std::to_string(min) + " to " + std::to_string(max) + " arguments are expected.";
   std::string msg = "The internal action '";
   msg += action;
   msg += "' has not received the required number of argument(s).";
@@ -134,7 +136,8 @@ std::string from_java(std::u16string_view s) {
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
     char32_t cp = s[i];
-    if (cp >= 0xD800 && cp < 0xDC00 && i + 1 < s.size() && s[i + 1] >= 0xDC00 && s[i + 1] < 0xE000) {
+    if (cp >= 0xD800 && cp < 0xDC00 && i + 1 < s.size() && s[i + 1] >= 0xDC00 &&
+        s[i + 1] < 0xE000) {
       cp = 0x10000 + ((cp - 0xD800) << 10) + (s[i + 1] - 0xDC00);
       ++i;
     }

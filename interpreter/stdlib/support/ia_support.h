@@ -40,8 +40,8 @@ bool unify_ref_value(Bindings& env, const Term& value, const ArgRef& arg);  // v
 // JasonException.createWrongArgument: "Wrong argument for internal action 'NAME': reason".
 IaResult wrong_argument(std::string_view action, std::string_view reason);
 // JasonException.createWrongArgumentNb, when the call's arity is outside [min, max].
-std::optional<IaResult> check_arity(const IaCall& call, std::string_view action,
-                                    std::size_t min, std::size_t max);
+std::optional<IaResult> check_arity(const IaCall& call, std::string_view action, std::size_t min,
+                                    std::size_t max);
 // A Java runtime exception inside an action (index out of range, bad cast ...): Jason
 // reports it as error(unknown) with an empty error_msg.
 IaResult java_exception();

@@ -1,8 +1,8 @@
 // .at(When, Event) (Jason's at.java): posts Event ({+!g}, {+b}, a trigger string) as an
 // external event after the time When gives: "now +N" (milliseconds), "now +N ms|s|m|h|d"
 // (or second(s), minute(s), hour(s), day(s)), on the MAS clock.
-#include <cstdint>
 #include <charconv>
+#include <cstdint>
 #include <string>
 
 #include "agent/agent.h"
@@ -42,7 +42,9 @@ std::optional<double> delay_ms(std::string when) {
   auto amount = java_int_text(when.substr(0, space));
   if (!amount) return std::nullopt;
   const std::string unit = trim(when.substr(space));
-  auto is = [&](const char* letter, const char* word) { return unit == letter || unit.rfind(word, 0) == 0; };
+  auto is = [&](const char* letter, const char* word) {
+    return unit == letter || unit.rfind(word, 0) == 0;
+  };
   double ms = *amount;
   if (is("s", "second")) ms *= 1000;
   if (is("m", "minute")) ms *= 1000.0 * 60;

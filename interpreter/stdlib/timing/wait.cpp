@@ -16,7 +16,9 @@ IaResult wait(IaCall& call) {
   Intention* intention = call.intention();
   if (!intention) return IaResult::error(".wait cannot be used in a formula");
   const Term what = call.arg(0);
-  const auto not_finite = [](const Term& t) { return t.is_number() && !std::isfinite(t.number_value()); };
+  const auto not_finite = [](const Term& t) {
+    return t.is_number() && !std::isfinite(t.number_value());
+  };
   if (not_finite(what) || (call.arity() >= 2 && not_finite(call.arg(1)))) {
     return IaResult::error(".wait: the time must be a finite number of milliseconds, got " +
                                to_string(not_finite(what) ? what : call.arg(1)),

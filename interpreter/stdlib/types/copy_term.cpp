@@ -42,7 +42,8 @@ Term rename_as_written(const Term& t, std::vector<std::uint32_t>& seen) {
   switch (t.kind()) {
     case TermKind::var: {
       for (std::size_t i = 0; i < seen.size(); ++i)
-        if (seen[i] == t.var_index()) return Term::var(static_cast<std::uint32_t>(i), atoms::anonymous);
+        if (seen[i] == t.var_index())
+          return Term::var(static_cast<std::uint32_t>(i), atoms::anonymous);
       seen.push_back(t.var_index());
       return Term::var(static_cast<std::uint32_t>(seen.size() - 1), atoms::anonymous);
     }
@@ -74,7 +75,8 @@ void register_copy_term(IaRegistry& registry) {
   registry.add(".copy_term", [](IaCall& call) {
     if (call.arity() < 2) return java_exception();
     const Term original = resolve(call.raw_arg(0), call.offset(), call.env());
-    if (!original.is_literal() && !original.is_list() && !original.is_var()) return java_exception();
+    if (!original.is_literal() && !original.is_list() && !original.is_var())
+      return java_exception();
     return truth(unify_arg_standalone(call, 1, unnamed_vars(original)));
   });
   registry.add(".rename_apart", [](IaCall& call) {
@@ -82,7 +84,8 @@ void register_copy_term(IaRegistry& registry) {
     const auto d = call.deref(0);
     Term written = *d.term;
     if (!call.raw_arg(0).is_var()) written = call.raw_arg(0);
-    if (written.is_var()) return truth(unify_arg_standalone(call, 1, Term::var(0, atoms::anonymous)));
+    if (written.is_var())
+      return truth(unify_arg_standalone(call, 1, Term::var(0, atoms::anonymous)));
     if (!written.is_literal() && !written.is_list()) return java_exception();
     std::vector<std::uint32_t> seen;
     return truth(unify_arg_standalone(call, 1, rename_as_written(written, seen)));

@@ -7,9 +7,9 @@
 #include <algorithm>
 
 #include "logic/arith.h"
-#include "terms/collection.h"
 #include "stdlib/support/ia_support.h"
 #include "stdlib/types/types.h"
+#include "terms/collection.h"
 
 namespace teamd::stdlib {
 
@@ -25,7 +25,8 @@ std::vector<AtomId> jason_types(const Term& t) {
   if (literal) types.push_back(intern("literal"));
   if (t.is_string()) types.push_back(intern("string"));
   if (t.is_list()) types.push_back(intern("list"));
-  if (t.is_object() && collection_type_name(t) != "queue") types.push_back(intern(collection_type_name(t)));
+  if (t.is_object() && collection_type_name(t) != "queue")
+    types.push_back(intern(collection_type_name(t)));
   if (structure) types.push_back(intern("structure"));
   if (t.is_object() && collection_type_name(t) == "queue") types.push_back(intern("queue"));
   if (t.is_ground()) types.push_back(intern("ground"));
@@ -37,7 +38,8 @@ namespace {
 
 void add_test(IaRegistry& registry, std::string_view name) {
   const AtomId type = intern(name);
-  std::string dotted = ".";  // not `"." + std::string(name)`: gcc 12's -Wrestrict false positive in Release
+  std::string dotted =
+      ".";  // not `"." + std::string(name)`: gcc 12's -Wrestrict false positive in Release
   dotted += name;
   registry.add(dotted, [name, type](IaCall& call) {
     if (auto error = check_arity(call, name, 1, 1)) return std::move(*error);
