@@ -55,11 +55,7 @@ std::string RemoteAgents::host_of(AtomId agent) const {
 Expected<bool> RemoteAgents::send(const Message& m) {
   const std::string to = host_of(m.receiver);
   if (to.empty()) return Error{"no agent " + std::string(atom_name(m.receiver))};
-  Envelope e;
-  e.kind = Envelope::Kind::message;
-  e.from_host = host_;
-  e.to_host = to;
-  e.sender = std::string(atom_name(m.sender));
+  Envelope e = addressed(Envelope::Kind::message, to, std::string(atom_name(m.sender)));
   e.receiver = std::string(atom_name(m.receiver));
   e.performative = std::string(atom_name(m.performative));
   e.content = to_string(m.content);
@@ -85,11 +81,7 @@ std::vector<AtomId> RemoteAgents::atoms() const {
 bool RemoteAgents::kill(const std::string& agent, const std::string& killer) {
   const std::string to = host_of(intern(agent));
   if (to.empty()) return false;
-  Envelope e;
-  e.kind = Envelope::Kind::kill_agent;
-  e.from_host = host_;
-  e.to_host = to;
-  e.sender = killer;
+  Envelope e = addressed(Envelope::Kind::kill_agent, to, killer);
   e.receiver = agent;
   if (!transport_.send(e)) return false;
   std::lock_guard lock(mutex_);  // gone for this host at once, as a local kill is
@@ -99,13 +91,20 @@ bool RemoteAgents::kill(const std::string& agent, const std::string& killer) {
   return true;
 }
 
+// An envelope of `kind` from this host to `to_host`, sent on behalf of `sender`.
+Envelope RemoteAgents::addressed(Envelope::Kind kind, const std::string& to_host,
+                                 std::string sender) const {
+  Envelope e;
+  e.kind = kind;
+  e.from_host = host_;
+  e.to_host = to_host;
+  e.sender = std::move(sender);
+  return e;
+}
+
 Expected<bool> RemoteAgents::create_at(const std::string& host, const std::string& name,
                                        const std::string& source, const std::string& creator) {
-  Envelope e;
-  e.kind = Envelope::Kind::create_agent;
-  e.from_host = host_;
-  e.to_host = host;
-  e.sender = creator;
+  Envelope e = addressed(Envelope::Kind::create_agent, host, creator);
   e.receiver = name;
   e.content = source;
   return transport_.send(e);
@@ -120,11 +119,7 @@ void RemoteAgents::stop_others(int status, double deadline_ms, const std::string
       if (h != host_) hosts.push_back(h);
   }
   for (const std::string& h : hosts) {
-    Envelope e;
-    e.kind = Envelope::Kind::stop_mas;
-    e.from_host = host_;
-    e.to_host = h;
-    e.sender = by;
+    Envelope e = addressed(Envelope::Kind::stop_mas, h, by);
     e.status = status;
     e.deadline_ms = deadline_ms;
     (void)transport_.send(e);

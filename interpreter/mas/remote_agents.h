@@ -53,6 +53,7 @@ class RemoteAgents final : public TransportEvents {
   void presence(const HostPresence& presence) override;
 
  private:
+  Envelope addressed(Envelope::Kind kind, const std::string& to_host, std::string sender) const;
   Runtime& runtime_;
   Transport& transport_;
   const std::string host_;
