@@ -6,6 +6,24 @@
 // Ways a member is noticed lost: member_lost(A) added by the application or a bridge;
 // its body down (body_down at the member itself); an explicit leave; a
 // missed heartbeat; a message that cannot be delivered.
+// member_lost(Me) at the agent itself: the others counted me lost (my host was cut off
+// long enough, docs/distributed.md) and repaired without me: I leave every team I am a
+// member of, as if dismissed (telling the initiator, should it not know); the tasks I
+// initiated end as impossible (their members counted me lost: initiator_lost).
++member_lost(M) : .my_name(M) <-
+    .findall(T, initiator(T, L) & L \== M & team(T, _, _) & not tw_left(T) & not tw_ended(T), Ts);
+    for (.member(T, Ts)) {
+        ?initiator(T, L);
+        +tw_left(T);
+        !tw_say(["counted lost by the team for ", T, ": leaving it"]);
+        !!tw_drop_cycle(T);
+        !tw_send_quietly(L, achieve, tw_leave(T, counted_lost))
+    };
+    .findall(T, tw_is_initiator(T) & not tw_ended(T), Is);
+    for (.member(T, Is)) {
+        .abolish(impossible_reason(T, _)); +impossible_reason(T, lost(M));
+        !end_task(T, impossible)
+    }.
 +member_lost(M) <-
     .findall(T, tw_member(T, M) & not task_status(T, _), Ts);
     for (.member(T, Ts)) { !tw_lost(T, M, lost) }.

@@ -1,7 +1,9 @@
 // MqttTransport: libmosquitto's threaded client (its network thread calls back here), one
 // Outbox per host sent to and one Inbox per host received from, a thread that sends again
 // what is not acknowledged. Presence: "up INC a,b" / "down INC" (the will) / "ended INC STATUS",
-// retained on teamd/MAS/status/HOST.
+// retained on teamd/MAS/status/HOST. A host counted lost that comes back with the same
+// incarnation is not taken back: it is told ("lost INC ITS_INC" on its ack topic) and joins
+// again as a new incarnation, with a new will.
 #include "mqtt_transport.h"
 
 #include <mosquitto.h>
@@ -20,16 +22,19 @@
 #include <sstream>
 #include <thread>
 
+#include "directory_wire.h"
 #include "reliable_streams.h"
 
 namespace teamd::transport {
 namespace {
 
 std::once_flag mosquitto_initialised;
-constexpr int kWillGraceMs = 300;    // a will believed after this (not when the broker went away)
-constexpr int kReannounceMs = 8000;  // after a reconnection, a host silent this long is gone
-constexpr int kTickMs = 50;          // the re-sender's tick: acknowledgements, re-sends, presence
-constexpr int kAckEvery = 64;        // acknowledged at the latest after this many (else each tick)
+constexpr int kWillGraceMs = 300;     // a will believed after this (not when the broker went away)
+constexpr int kReannounceMs = 8000;   // after a reconnection, a host silent this long is gone
+constexpr int kTickMs = 50;           // the re-sender's tick: acknowledgements, re-sends, presence
+constexpr int kAckEvery = 64;         // acknowledged at the latest after this many (else each tick)
+constexpr int kRejoinHoldMs = 1000;   // told it was lost: its agents' news dropped this long first
+constexpr int kRejoinFlushMs = 3000;  // ... and what it sent the others kept waits this at most
 
 std::vector<std::string> split_on(const std::string& text, char by) {
   std::vector<std::string> out;
@@ -146,12 +151,20 @@ class MqttTransport final : public Transport {
     if (connected_) publish_status_locked("up " + incarnation_ + " " + join_with(agents_, ','));
   }
 
+  void publish_directory(const DirectoryEntries& entries) override {
+    std::lock_guard lock(mutex_);
+    directory_ = entries;
+    if (connected_) publish_directory_locked();
+  }
+
   Expected<bool> send(const Envelope& envelope) override {
     std::lock_guard lock(mutex_);
     if (closed_) return Error{"the transport is stopped"};
     auto it = outboxes_.find(envelope.to_host);
     if (it == outboxes_.end() || !peers_up_.count(envelope.to_host))
       return Error{"host " + envelope.to_host + " is not up"};
+    // Counted lost there: what its agents say before they know it is dropped (a dead host's).
+    if (rejoining_ && lost_by_.count(envelope.to_host)) return true;
     const std::string sender = envelope.sender.empty() ? "~" + host_ : envelope.sender;
     const std::string topic = inbox_topic(options_.mas, envelope.to_host, sender);
     const std::string payload = it->second.add(host_, incarnation_, topic, encode(envelope),
@@ -194,6 +207,27 @@ class MqttTransport final : public Transport {
   int publish_status_locked(const std::string& status) {
     return publish_locked(status_topic(options_.mas, host_), status, 1, true);
   }
+  void publish_directory_locked() {
+    publish_locked(directory_topic(options_.mas, host_),
+                   encode_directory(DirectoryMessage{incarnation_, directory_}), 1, true);
+  }
+  // Another host's registrations, once its status and they are of one incarnation.
+  void deliver_directory_locked(const std::string& host) {
+    auto d = directories_.find(host);
+    auto inc = incarnation_of_.find(host);
+    if (d != directories_.end() && inc != incarnation_of_.end() &&
+        d->second.incarnation == inc->second && peers_up_.count(host))
+      events_->directory(host, d->second.entries);
+  }
+  void directory_message(const std::string& host, const std::string& payload) {
+    if (host == host_) return;
+    auto m = decode_directory(payload);
+    if (!m) return;
+    std::lock_guard lock(mutex_);
+    if (closed_) return;
+    directories_[host] = std::move(*m);
+    deliver_directory_locked(host);
+  }
 
   void connected(int rc) {
     if (rc != 0) {  // refused (credentials, ACL, protocol): no use waiting
@@ -205,6 +239,7 @@ class MqttTransport final : public Transport {
     }
     const std::string prefix = "teamd/" + options_.mas + "/";
     mosquitto_subscribe(mosq_, nullptr, (prefix + "status/+").c_str(), 1);
+    mosquitto_subscribe(mosq_, nullptr, (prefix + "df/+").c_str(), 1);
     mosquitto_subscribe(mosq_, nullptr, (prefix + "host/" + host_ + "/in/+").c_str(), 1);
     mosquitto_subscribe(mosq_, nullptr, (prefix + "host/" + host_ + "/ack/+").c_str(), 1);
     std::lock_guard lock(mutex_);
@@ -216,7 +251,12 @@ class MqttTransport final : public Transport {
             std::chrono::steady_clock::now() + std::chrono::milliseconds(kReannounceMs);
     ever_connected_ = true;
     publish_status_locked("up " + incarnation_ + " " + join_with(agents_, ','));
+    publish_directory_locked();
     resend_all_ = true;  // what the broker may not have: again, now
+    if (reincarnating_) {
+      reincarnating_ = rejoining_ = false;
+      events_->joined_again();
+    }
     changed_.notify_all();
   }
 
@@ -243,6 +283,7 @@ class MqttTransport final : public Transport {
     if (topic.rfind(prefix, 0) != 0) return;
     const std::vector<std::string> parts = split_on(topic.substr(prefix.size()), '/');
     if (parts.size() == 2 && parts[0] == "status") return status(parts[1], payload);
+    if (parts.size() == 2 && parts[0] == "df") return directory_message(parts[1], payload);
     if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "in")
       return inbox(parts[3], payload);
     if (parts.size() == 4 && parts[0] == "host" && parts[1] == host_ && parts[2] == "ack")
@@ -262,6 +303,19 @@ class MqttTransport final : public Transport {
     known = words[1];
     unconfirmed_.erase(host);
     if (words[0] == "up") {
+      if (auto lost = counted_lost_.find(host); lost != counted_lost_.end()) {
+        if (lost->second == words[1]) {  // the same process back after this host counted it lost
+          if (!told_lost_.count(host))
+            std::fprintf(stderr,
+                         "teamd: host %s is back after it was counted lost here: told so (it "
+                         "joins again as a new incarnation)\n",
+                         host.c_str());
+          tell_lost_locked(host, std::chrono::steady_clock::now());
+          return;
+        }
+        counted_lost_.erase(lost);
+        told_lost_.erase(host);
+      }
       p.up = true;
       if (words.size() > 2) p.agents = split_on(words[2], ',');
       outboxes_[host].peer(words[1]);  // a new process: what its old one missed is gone
@@ -277,15 +331,96 @@ class MqttTransport final : public Transport {
     } else {
       peers_up_.erase(host);
       pending_down_.erase(host);
+      told_lost_.erase(host);
       if (words.size() > 2) p.ended_status = std::atoi(words[2].c_str());
     }
     events_->presence(p);
+    if (p.up) deliver_directory_locked(host);
   }
 
   // Called with the lock held: `host` is gone (its will, or silent since a reconnection).
+  // Counted lost for good under its incarnation: what it had not acknowledged is dropped,
+  // what it sends from now on too; back with the same incarnation, it is told.
   void gone_locked(const std::string& host) {
-    peers_up_.erase(host);
+    const bool was_up = peers_up_.erase(host) > 0;
+    told_lost_.erase(host);
+    auto inc = incarnation_of_.find(host);
+    if (inc != incarnation_of_.end() && !inc->second.empty()) {
+      auto lost = counted_lost_.find(host);
+      const bool again = lost != counted_lost_.end() && lost->second == inc->second;
+      counted_lost_[host] = inc->second;
+      if (again && !was_up) return;  // its will again: counted lost already
+    }
+    outboxes_.erase(host);
+    acks_due_.erase(host);
     events_->presence(HostPresence{host, false, {}, -1});
+  }
+
+  // `host` came back with the incarnation this host counted lost: "lost MY_INC ITS_INC" on
+  // its ack topic (which the documented ACL lets each host write), again each retransmit
+  // period while it is up so.
+  void tell_lost_locked(const std::string& host, std::chrono::steady_clock::time_point now) {
+    auto lost = counted_lost_.find(host);
+    if (lost == counted_lost_.end()) return;
+    publish_locked(ack_topic(options_.mas, host, host_),
+                   "lost " + incarnation_ + " " + lost->second, 1, false);
+    told_lost_[host] = now + std::chrono::milliseconds(options_.retransmit_ms);
+  }
+
+  // Told by `by` that it counted this host lost: the agents are told; what is queued for
+  // `by` is dropped (it drops it); after a hold (the agents leave their teams meanwhile)
+  // and once what the others have not acknowledged is through, a new incarnation.
+  void lost_to_locked(const std::string& by, std::chrono::steady_clock::time_point now) {
+    if (!lost_by_.insert(by).second) return;
+    if (auto box = outboxes_.find(by); box != outboxes_.end()) {
+      Outbox fresh;
+      fresh.peer(box->second.peer_incarnation());
+      box->second = std::move(fresh);
+    }
+    if (rejoining_) return;
+    rejoining_ = true;
+    rejoin_at_ = now + std::chrono::milliseconds(kRejoinHoldMs);
+    rejoin_give_up_ = now + std::chrono::milliseconds(kRejoinFlushMs);
+    events_->lost_to_others(by);
+  }
+
+  bool rejoin_due_locked(std::chrono::steady_clock::time_point now) const {
+    if (!rejoining_ || reincarnating_ || now < rejoin_at_) return false;
+    if (now >= rejoin_give_up_) return true;
+    for (const auto& [h, box] : outboxes_)
+      if (peers_up_.count(h) && !lost_by_.count(h) && box.unacknowledged()) return false;
+    return true;
+  }
+
+  // On the re-sender's thread, without the lock: a new incarnation (fresh streams both
+  // ways), and a new connection so that the broker holds the new will.
+  void reincarnate() {
+    std::string will;
+    {
+      std::lock_guard lock(mutex_);
+      if (closed_) return;
+      incarnation_ = new_incarnation();
+      for (auto& [h, box] : outboxes_) {
+        Outbox fresh;
+        fresh.peer(box.peer_incarnation());
+        box = std::move(fresh);
+      }
+      inboxes_.clear();
+      acks_due_.clear();
+      lost_by_.clear();
+      reincarnating_ = true;
+      will = "down " + incarnation_;
+    }
+    mosquitto_disconnect(mosq_);  // clean: the broker forgets the old will
+    mosquitto_loop_stop(mosq_, false);
+    mosquitto_will_set(mosq_, status_topic(options_.mas, host_).c_str(),
+                       static_cast<int>(will.size()), will.data(), 1, true);
+    for (;;) {
+      if (mosquitto_reconnect_async(mosq_) == MOSQ_ERR_SUCCESS) break;
+      std::unique_lock lock(mutex_);
+      if (changed_.wait_for(lock, std::chrono::milliseconds(500), [&] { return closed_; })) break;
+    }
+    mosquitto_loop_start(mosq_);
   }
 
   // Wills past their grace, and hosts that did not announce themselves again after this
@@ -309,6 +444,8 @@ class MqttTransport final : public Transport {
       it = unconfirmed_.erase(it);
       if (peers_up_.count(host)) gone_locked(host);
     }
+    for (auto& [host, due] : told_lost_)
+      if (due <= now) tell_lost_locked(host, now);
   }
 
   void inbox(const std::string& sender, const std::string& payload) {
@@ -319,6 +456,9 @@ class MqttTransport final : public Transport {
       std::lock_guard lock(mutex_);
       if (closed_ || s->to_incarnation != incarnation_)
         return;  // for a process of this host that ended
+      if (auto lost = counted_lost_.find(s->from_host);
+          lost != counted_lost_.end() && lost->second == s->from_incarnation)
+        return;  // from a process this host counted lost: not acknowledged either
       Inbox& in = inboxes_[s->from_host];
       for (std::string& body : in.accept(*s)) {
         auto e = decode(body);
@@ -352,6 +492,12 @@ class MqttTransport final : public Transport {
 
   void ack(const std::string& from, const std::string& payload) {
     const std::vector<std::string> words = split_on(payload, ' ');
+    if (words.size() == 3 && words[0] == "lost") {  // `from` counted this host lost
+      std::lock_guard lock(mutex_);
+      if (!closed_ && words[2] == incarnation_)
+        lost_to_locked(from, std::chrono::steady_clock::now());
+      return;
+    }
     if (words.size() != 3 || words[1] != incarnation_) return;
     std::uint64_t n = 0;
     auto [ptr, ec] = std::from_chars(words[2].data(), words[2].data() + words[2].size(), n);
@@ -368,6 +514,12 @@ class MqttTransport final : public Transport {
       changed_.wait_for(lock, std::chrono::milliseconds(kTickMs));
       if (closed_ || !connected_) continue;
       const auto now = std::chrono::steady_clock::now();
+      if (rejoin_due_locked(now)) {
+        lock.unlock();
+        reincarnate();
+        lock.lock();
+        continue;
+      }
       check_presence_locked(now);
       for (auto& [h, due] : acks_due_)
         if (due.unsent > 0) publish_ack_locked(h, due);
@@ -392,6 +544,10 @@ class MqttTransport final : public Transport {
   std::condition_variable changed_;
   bool connected_ = false, ever_connected_ = false, closed_ = false, resend_all_ = false,
        refused_ = false;
+  // Counted lost by others (lost_by_): rejoining_ until the new incarnation is up.
+  bool rejoining_ = false, reincarnating_ = false;
+  std::chrono::steady_clock::time_point rejoin_at_{}, rejoin_give_up_{};
+  std::set<std::string> lost_by_;
   std::string last_problem_ = "no answer";
   std::map<std::string, Outbox> outboxes_;
   std::map<std::string, Inbox> inboxes_;
@@ -399,53 +555,16 @@ class MqttTransport final : public Transport {
   std::map<std::string, std::string> incarnation_of_;
   std::set<std::string> peers_up_;
   std::map<std::string, std::chrono::steady_clock::time_point> pending_down_, unconfirmed_;
+  DirectoryEntries directory_;                           // this host's registrations
+  std::map<std::string, DirectoryMessage> directories_;  // the others'
+  std::map<std::string, std::string> counted_lost_;      // hosts counted lost -> that incarnation
+  // Of those, the ones up again under it, told so: when to tell them again.
+  std::map<std::string, std::chrono::steady_clock::time_point> told_lost_;
   std::set<int> acknowledged_mids_;
   std::thread resender_;
 };
 
 }  // namespace
-
-Expected<BrokerAddress> parse_broker_url(const std::string& url) {
-  BrokerAddress a;
-  std::string rest = url;
-  if (rest.rfind("mqtts://", 0) == 0) {
-    a.tls = true;
-    a.port = 8883;
-    rest = rest.substr(8);
-  } else if (rest.rfind("mqtt://", 0) == 0) {
-    rest = rest.substr(7);
-  } else if (rest.rfind("tcp://", 0) == 0) {
-    rest = rest.substr(6);
-  } else if (rest.find("://") != std::string::npos) {
-    return Error{"broker " + url + ": the URL is mqtt://HOST[:PORT] or mqtts://HOST[:PORT]"};
-  }
-  if (!rest.empty() && rest.back() == '/') rest.pop_back();
-  const auto colon = rest.rfind(':');
-  if (colon != std::string::npos && rest.find(']') == std::string::npos) {
-    const std::string port = rest.substr(colon + 1);
-    int p = 0;
-    auto [ptr, ec] = std::from_chars(port.data(), port.data() + port.size(), p);
-    if (ec != std::errc() || ptr != port.data() + port.size() || p < 1 || p > 65535)
-      return Error{"broker " + url + ": bad port '" + port + "'"};
-    a.port = p;
-    rest = rest.substr(0, colon);
-  }
-  if (rest.empty()) return Error{"broker " + url + ": no host"};
-  a.host = rest;
-  return a;
-}
-
-std::string status_topic(const std::string& mas, const std::string& host) {
-  return "teamd/" + mas + "/status/" + host;
-}
-std::string inbox_topic(const std::string& mas, const std::string& to_host,
-                        const std::string& sender) {
-  return "teamd/" + mas + "/host/" + to_host + "/in/" + sender;
-}
-std::string ack_topic(const std::string& mas, const std::string& to_host,
-                      const std::string& from_host) {
-  return "teamd/" + mas + "/host/" + to_host + "/ack/" + from_host;
-}
 
 std::unique_ptr<Transport> make_mqtt_transport(MqttOptions options) {
   return std::make_unique<MqttTransport>(std::move(options));

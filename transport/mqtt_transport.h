@@ -32,6 +32,7 @@ Expected<BrokerAddress> parse_broker_url(const std::string& url);
 
 // Topic names, one place (the ACL in docs/distributed.md follows them).
 std::string status_topic(const std::string& mas, const std::string& host);
+std::string directory_topic(const std::string& mas, const std::string& host);
 std::string inbox_topic(const std::string& mas, const std::string& to_host,
                         const std::string& sender);
 std::string ack_topic(const std::string& mas, const std::string& to_host,

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace teamd {
@@ -44,6 +45,9 @@ struct HostPresence {
   int ended_status = -1;  // a host that ended by itself: its exit status; else -1
 };
 
+// A host's directory facilitator registrations (.df_register): (agent, service) pairs.
+using DirectoryEntries = std::vector<std::pair<std::string, std::string>>;
+
 // The runtime's side, called by a transport on its own thread(s).
 class TransportEvents {
  public:
@@ -51,6 +55,16 @@ class TransportEvents {
   virtual void received(const Envelope& envelope) = 0;
   // Another host came up (or announced a changed set of agents), or is gone.
   virtual void presence(const HostPresence& presence) = 0;
+  // This host was counted lost by `by_host` (cut off long enough for its will to be believed
+  // there) and is back: the others do not take it back as it was; the transport joins again
+  // as a new incarnation (streams to and from the old one end). Its agents are told.
+  virtual void lost_to_others(const std::string& by_host) { (void)by_host; }
+  // Joined again as a new incarnation after lost_to_others: its agents are there again.
+  virtual void joined_again() {}
+  // The registrations of `host` (up) as it announced them last.
+  virtual void directory(const std::string& host, const DirectoryEntries& entries) {
+    (void)host, (void)entries;
+  }
 
  protected:
   ~TransportEvents() = default;
@@ -65,6 +79,8 @@ class Transport {
                                TransportEvents& events) = 0;
   // The local agents changed (created, killed): announced again.
   virtual void announce(const std::vector<std::string>& agents) = 0;
+  // This host's directory registrations changed: announced to every host (retained).
+  virtual void publish_directory(const DirectoryEntries& entries) { (void)entries; }
   // Queues `envelope` for envelope.to_host: delivered exactly once while that host lives,
   // across reconnections. An error when the host is not up.
   virtual Expected<bool> send(const Envelope& envelope) = 0;
@@ -85,6 +101,9 @@ class LocalBus {
   std::unique_ptr<Transport> transport();
   // Makes `host` gone for the others as a dead one is (its will), without stopping it.
   void cut(const std::string& host);
+  // A host cut off comes back: it is told it was lost (lost_to_others), then it is up again
+  // for the others as a new incarnation (joined_again). What it sent while cut is dropped.
+  void rejoin(const std::string& host);
 
   struct State;
 

@@ -16,7 +16,9 @@ struct LocalBus::State {
   struct Member {
     TransportEvents* events = nullptr;
     std::vector<std::string> agents;
+    DirectoryEntries directory;
     bool up = false;
+    bool cut = false;  // LocalBus::cut: gone for the others, its sends dropped
     std::deque<std::function<void()>> queue;  // what to call on this member, in order
     std::condition_variable wake;
     std::thread worker;
@@ -70,9 +72,11 @@ class LocalTransport final : public Transport {
     state_->tell_others(host_, HostPresence{host_, true, agents, -1});
     for (auto& [name, m] : state_->members)  // the others, as retained statuses arrive
       if (name != host_ && m->up)
-        state_->post(*member_, [&events, p = HostPresence{name, true, m->agents, -1}] {
-          events.presence(p);
-        });
+        state_->post(*member_,
+                     [&events, p = HostPresence{name, true, m->agents, -1}, d = m->directory] {
+                       events.presence(p);
+                       events.directory(p.host, d);
+                     });
     return true;
   }
 
@@ -83,8 +87,20 @@ class LocalTransport final : public Transport {
     state_->tell_others(host_, HostPresence{host_, true, agents, -1});
   }
 
+  void publish_directory(const DirectoryEntries& entries) override {
+    std::lock_guard lock(state_->mutex);
+    if (!member_) return;
+    member_->directory = entries;
+    if (!member_->up) return;
+    for (auto& [name, m] : state_->members)
+      if (name != host_ && m->up)
+        state_->post(
+            *m, [events = m->events, host = host_, entries] { events->directory(host, entries); });
+  }
+
   Expected<bool> send(const Envelope& envelope) override {
     std::lock_guard lock(state_->mutex);
+    if (member_ && member_->cut) return true;  // cut off: lost on the way
     if (!member_ || !member_->up) return Error{"host " + host_ + " is not on the bus"};
     auto it = state_->members.find(envelope.to_host);
     if (it == state_->members.end() || !it->second->up)
@@ -133,7 +149,26 @@ void LocalBus::cut(const std::string& host) {
   auto it = state_->members.find(host);
   if (it == state_->members.end() || !it->second->up) return;
   it->second->up = false;
+  it->second->cut = true;
   state_->tell_others(host, HostPresence{host, false, {}, -1});
+}
+
+void LocalBus::rejoin(const std::string& host) {
+  std::lock_guard lock(state_->mutex);
+  auto it = state_->members.find(host);
+  if (it == state_->members.end() || !it->second->cut) return;
+  State::Member& m = *it->second;
+  for (auto& [name, other] : state_->members)  // every other host counted it lost
+    if (name != host && other->up)
+      state_->post(m, [events = m.events, by = name] { events->lost_to_others(by); });
+  m.cut = false;
+  m.up = true;
+  state_->tell_others(host, HostPresence{host, true, m.agents, -1});
+  for (auto& [name, other] : state_->members)
+    if (name != host && other->up)
+      state_->post(*other,
+                   [events = other->events, host, d = m.directory] { events->directory(host, d); });
+  state_->post(m, [events = m.events] { events->joined_again(); });
 }
 
 }  // namespace teamd

@@ -26,7 +26,10 @@ std::string remote_text_of(const Term& t) {
 RemoteAgents::RemoteAgents(Runtime& runtime, Transport& transport, std::string host)
     : runtime_(runtime), transport_(transport), host_(std::move(host)) {}
 
-RemoteAgents::~RemoteAgents() { stop(0); }
+RemoteAgents::~RemoteAgents() {
+  *alive_ = false;
+  stop(0);
+}
 
 Expected<bool> RemoteAgents::start() {
   return transport_.start(host_, runtime_.local_agent_names(), *this);
@@ -195,6 +198,21 @@ void RemoteAgents::presence(const HostPresence& p) {
       agents_of_.erase(p.host);
   }
   changed_.notify_all();
+  if (!p.up) {
+    {
+      std::lock_guard lock(mutex_);
+      directory_of_.erase(p.host);
+    }
+    runtime_.remote_directory(p.host, {});  // its registrations went with it
+  } else {
+    DirectoryEntries entries;
+    {
+      std::lock_guard lock(mutex_);
+      auto d = directory_of_.find(p.host);
+      if (d != directory_of_.end()) entries = d->second;
+    }
+    if (!entries.empty()) runtime_.remote_directory(p.host, std::move(entries));
+  }
   if (!gone.empty() || !back.empty()) {
     for (const std::string& local : runtime_.local_agent_names()) {
       for (const std::string& a : gone) runtime_.add_percept(local, lost_percept(a));
@@ -208,7 +226,58 @@ void RemoteAgents::presence(const HostPresence& p) {
                      : "died or cut off");
 }
 
+// The others counted this host lost and repaired without it: each local agent is told it
+// was lost itself (member_lost(Me): the teamwork library leaves its teams).
+void RemoteAgents::lost_to_others(const std::string& by_host) {
+  std::vector<std::string> told;
+  {
+    std::lock_guard lock(mutex_);
+    if (counted_lost_) return;
+    counted_lost_ = true;
+    self_lost_ = runtime_.local_agent_names();
+    told = self_lost_;
+  }
+  std::fprintf(stderr,
+               "teamd: host %s was counted lost by %s while cut off: its agents leave their "
+               "teams; it joins again as a new incarnation\n",
+               host_.c_str(), by_host.empty() ? "the others" : by_host.c_str());
+  for (const std::string& a : told) runtime_.add_percept(a, lost_percept(a));
+}
+
+void RemoteAgents::joined_again() {
+  std::vector<std::string> told;
+  {
+    std::lock_guard lock(mutex_);
+    if (!counted_lost_) return;
+    counted_lost_ = false;
+    told.swap(self_lost_);
+  }
+  for (const std::string& a : told) runtime_.remove_percept(a, lost_percept(a));
+  std::fprintf(stderr, "teamd: host %s joined again\n", host_.c_str());
+}
+
+void RemoteAgents::directory(const std::string& host, const DirectoryEntries& entries) {
+  if (host == host_) return;
+  bool up = false;
+  {
+    std::lock_guard lock(mutex_);
+    directory_of_[host] = entries;
+    up = agents_of_.count(host) > 0;
+  }
+  if (up) runtime_.remote_directory(host, entries);
+}
+
+void RemoteAgents::local_directory_changed(const DirectoryEntries& entries) {
+  if (!stopped_) transport_.publish_directory(entries);
+}
+
 // ---- the runtime's side ----
+
+void Runtime::remote_directory(const std::string& host, DirectoryFacilitator::Entries entries) {
+  for (const auto& [subscriber, provider, service] :
+       directory_.set_remote(host, std::move(entries)))
+    tell_provider(subscriber, provider, service);
+}
 
 Expected<bool> Runtime::attach_transport(Transport& transport, const std::string& host) {
   if (remote_) return Error{"a transport is attached already"};
@@ -227,6 +296,9 @@ Expected<bool> Runtime::attach_transport(Transport& transport, const std::string
         auto sent = remote_->create_at(host, name, source, call.agent_name());
         return sent ? ActionResult::success() : ActionResult::error(sent.error().message);
       }));
+  directory_.on_local_change([this, remote = remote_.get(), alive = remote_->alive()] {
+    if (*alive) remote->local_directory_changed(directory_.local());
+  });
   return remote_->start();
 }
 

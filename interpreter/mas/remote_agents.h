@@ -1,7 +1,9 @@
 // The agents of a MAS that run on other hosts, as this host's runtime sees them: which host
 // each one is on (from the transport's presence), messages and control requests to them,
 // and what arrives from them. A host gone makes its agents gone and adds member_lost(A)
-// for each to every local agent (the teamwork library repairs). Thread-safe.
+// for each to every local agent (the teamwork library repairs); this host counted lost by
+// another one adds member_lost(A) to each local agent A itself (it leaves its teams).
+// Thread-safe.
 #pragma once
 
 #include <teamd/transport.h>
@@ -9,6 +11,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -51,6 +54,13 @@ class RemoteAgents final : public TransportEvents {
 
   void received(const Envelope& envelope) override;
   void presence(const HostPresence& presence) override;
+  void lost_to_others(const std::string& by_host) override;
+  void joined_again() override;
+  void directory(const std::string& host, const DirectoryEntries& entries) override;
+  // This host's registrations changed (.df_register ...): announced to the others.
+  void local_directory_changed(const DirectoryEntries& entries);
+  // False once this is destroyed (the directory's callback may outlive it).
+  std::shared_ptr<std::atomic<bool>> alive() const { return alive_; }
 
  private:
   Envelope addressed(Envelope::Kind kind, const std::string& to_host, std::string sender) const;
@@ -62,6 +72,10 @@ class RemoteAgents final : public TransportEvents {
   std::map<std::string, std::vector<std::string>> agents_of_;  // hosts up -> their agents
   std::unordered_map<AtomId, std::string> host_of_;
   std::set<std::string> lost_;  // agents told lost (member_lost percepts added)
+  std::map<std::string, DirectoryEntries> directory_of_;  // hosts -> their registrations
+  std::shared_ptr<std::atomic<bool>> alive_ = std::make_shared<std::atomic<bool>>(true);
+  std::vector<std::string> self_lost_;  // local agents told they were lost (lost_to_others)
+  bool counted_lost_ = false;           // between lost_to_others and joined_again
   std::atomic<bool> stop_received_{false}, stopped_{false};
 };
 

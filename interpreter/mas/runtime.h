@@ -113,6 +113,9 @@ class Runtime final : public AgentHost, public EnvironmentHost {
   Expected<bool> attach_transport(Transport& transport, const std::string& host);
   RemoteAgents* remote_agents() { return remote_.get(); }
   std::vector<std::string> local_agent_names() const;
+  // Another host's directory registrations (none: it is gone); its new providers are told
+  // to this host's subscribers (mas/remote_agents.cpp).
+  void remote_directory(const std::string& host, DirectoryFacilitator::Entries entries);
   // .create_agent without a creator (a request from another host).
   Expected<std::string> create_agent(const std::string& name, const std::string& source);
 

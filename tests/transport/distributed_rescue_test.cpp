@@ -204,25 +204,15 @@ TEST(DistributedRescue, AFlakyConnectionDelayedStalledAndCutTheMissionCompletes)
   Mission m = finish(hosts["base"], 150000);
   EXPECT_EQ(m.status, 0) << hosts.dump();
   ASSERT_TRUE(m.summary()) << hosts.dump();
-  const auto summary = *m.summary();
-  EXPECT_EQ(summary[0], 4) << m.out;
-  EXPECT_EQ(summary[2], 4) << m.out;
-  for (int k = 1; k <= 4; ++k) {
-    const std::string id = "injured " + std::to_string(k) + " ";
-    EXPECT_EQ(m.count("FOUND " + id), 1) << id << m.out;
-    EXPECT_EQ(m.count("DISCHARGED " + id), 1) << id << m.out;
-    EXPECT_GE(m.count("ATTENDED " + id), 1) << id << m.out;
+  // Nothing lost, nothing twice. The cut makes pi2 gone for the others (its will): doctor2
+  // is lost and the team repairs; when pi2 comes back it is told, doctor2 leaves the team
+  // (member_lost(doctor2) at doctor2) and what it did meanwhile does not count.
+  expect_everyone_rescued_once(m);
+  if (m.has("LOST doctor2")) {
+    EXPECT_NE(hosts["pi2"].err().find("teamd: host pi2 was counted lost by"), std::string::npos)
+        << hosts.dump();
   }
-  // The cut makes pi2 gone for the others (its will): doctor2 is lost and the team repairs.
-  // doctor2 itself never stopped; a patient it was attending is given to doctor1 too, and
-  // doctor2's own ATTENDED still counts (the teamwork library keeps a lost member's
-  // outcomes): then one patient is attended twice, never anyone not at all.
-  if (summary[1] > 4) {
-    EXPECT_GE(m.line("LOST doctor2"), 0) << m.out;
-    EXPECT_EQ(summary[1], 5) << m.out;
-  } else {
-    EXPECT_EQ(summary[1], 4) << m.out;
-  }
+  EXPECT_EQ(proxy.cuts(), 1);
   EXPECT_GE(proxy.connections(), 2) << "pi2 reconnected after the cut\n" << hosts.dump();
   expect_hosts_end(hosts, {"pi1", "pi2", "laptop"}, 0);
   lab.stop();

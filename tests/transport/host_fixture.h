@@ -40,7 +40,9 @@ struct Host {
   void start() {
     runtime = std::make_unique<Runtime>(options);
     for (const auto& [agent_name, source] : sources) {
-      auto program = parse_agent_text(source, agent_name + ".asl");
+      ParseOptions parse;
+      parse.library_paths = options.library_paths;  // include("teamwork.asl") ...
+      auto program = parse_agent_text(source, agent_name + ".asl", parse);
       ASSERT_TRUE(program.ok()) << agent_name;
       ASSERT_TRUE(runtime->add_agent(agent_name, *program.value).ok()) << agent_name;
     }

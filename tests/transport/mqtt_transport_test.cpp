@@ -10,9 +10,11 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 
 #include "broker_fixture.h"
+#include "flaky_proxy.h"
 #include "host_fixture.h"
 #include "reliable_streams.h"
 
@@ -35,6 +37,16 @@ struct Collector final : TransportEvents {
     ended[p.host] = p.ended_status;
     changed.notify_all();
   }
+  void lost_to_others(const std::string& by) override {
+    std::lock_guard lock(mutex);
+    lost_by.push_back(by);
+    changed.notify_all();
+  }
+  void joined_again() override {
+    std::lock_guard lock(mutex);
+    ++joined;
+    changed.notify_all();
+  }
   template <typename Pred>
   bool wait(Pred pred, int ms = 10000) {
     std::unique_lock lock(mutex);
@@ -46,6 +58,8 @@ struct Collector final : TransportEvents {
   std::map<std::string, bool> up;
   std::map<std::string, std::vector<std::string>> agents;
   std::map<std::string, int> ended;
+  std::vector<std::string> lost_by;  // lost_to_others
+  int joined = 0;                    // joined_again
 };
 
 MqttOptions options_for(const Broker& broker, const std::string& mas = "t") {
@@ -179,6 +193,65 @@ TEST(MqttTransport, AHostThatDiesIsGoneForTheOthersByItsWill) {
   a->stop(0);
 }
 
+// A host cut off long enough to be counted lost (its will) reconnects by itself: the others
+// do not take it back as it was; they tell it, it joins again as a new incarnation, and what
+// it sent after it was counted lost never arrives (its agents' news of a team that was
+// repaired without them), what it sends once back does.
+TEST(MqttTransport, AHostCountedLostIsToldWhenItComesBackAndJoinsAgainAsNew) {
+  Broker broker;
+  ASSERT_TRUE(broker.start());
+  FlakyProxy proxy(broker.port());
+  Collector ca, cb;
+  auto a = make_mqtt_transport(options_for(broker));
+  auto through_proxy = options_for(broker);
+  through_proxy.broker = proxy.url();
+  auto b = make_mqtt_transport(through_proxy);
+  {
+    auto started = a->start("a", {"alice"}, ca);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
+  ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  ASSERT_TRUE(cb.wait([&] { return cb.up["a"]; }));
+  auto from_b = [](int i) {
+    Envelope e = tell(i);
+    e.from_host = "b";
+    e.to_host = "a";
+    e.sender = "bob";
+    e.receiver = "alice";
+    return e;
+  };
+  ASSERT_TRUE(b->send(from_b(0)).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.envelopes.size() == 1; }));
+  proxy.cut();  // the broker closes b's session: its will; b reconnects after a second or two
+  ASSERT_TRUE(ca.wait([&] { return !ca.up["b"]; }));
+  EXPECT_FALSE(a->send(tell(1)).ok());   // b is gone for a
+  ASSERT_TRUE(b->send(from_b(1)).ok());  // b does not know yet: queued, sent on reconnection
+  ASSERT_TRUE(cb.wait([&] { return !cb.lost_by.empty(); }, 15000)) << "b was never told";
+  EXPECT_EQ(cb.lost_by, (std::vector<std::string>{"a"}));
+  EXPECT_TRUE(b->send(from_b(2)).ok());  // counted lost there: dropped
+  ASSERT_TRUE(cb.wait([&] { return cb.joined == 1; }, 10000));
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  EXPECT_EQ(ca.agents["b"], (std::vector<std::string>{"bob"}));
+  ASSERT_TRUE(b->send(from_b(3)).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.envelopes.size() >= 2; }));
+  auto to_b = tell(4);
+  ASSERT_TRUE(a->send(to_b).ok());
+  ASSERT_TRUE(cb.wait([&] { return cb.envelopes.size() == 1; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // what a re-send would take
+  {
+    std::lock_guard lock(ca.mutex);
+    ASSERT_EQ(ca.envelopes.size(), 2u);
+    EXPECT_EQ(ca.envelopes[0].content, "n(0)");
+    EXPECT_EQ(ca.envelopes[1].content, "n(3)");
+  }
+  EXPECT_EQ(cb.envelopes[0].content, "n(4)");
+  EXPECT_EQ(cb.lost_by.size(), 1u);
+  EXPECT_EQ(proxy.connections(), 3);  // the first, after the cut, as the new incarnation
+  a->stop(0);
+  b->stop(0);
+}
+
 TEST(MqttTransport, AHostStartedBeforeTheBrokerConnectsWhenItComesUp) {
   Broker broker;
   Collector ca;
@@ -269,79 +342,91 @@ TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
 
 // The set-up of docs/distributed.md: users and passwords, and an ACL by which each host
 // writes its own status and acknowledgements and messages only as its own agents.
+// The ACL of docs/distributed.md, as the page gives it (for the MAS rescue).
+std::string documented_acl() {
+  std::ifstream in(std::string(TEAMD_SOURCE_DIR) + "/docs/distributed.md");
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string marker = "`/etc/mosquitto/teamd.acl` (for the MAS `rescue`):\n\n```\n";
+  const auto from = page.find(marker);
+  if (from == std::string::npos) return "";
+  const auto begin = from + marker.size();
+  return page.substr(begin, page.find("```", begin) - begin);
+}
+
 std::string secure_config(const Broker& broker) {
   const std::string passwd = broker.file("passwd"), acl = broker.file("acl");
   std::ofstream(passwd) << "";
-  for (const char* user : {"a", "b"}) {
+  for (const char* user : {"base", "pi1"}) {
     const std::string cmd =
         "mosquitto_passwd -b " + passwd + " " + user + " secret-" + user + " 2>/dev/null";
     if (std::system(cmd.c_str()) != 0) return "";
   }
-  std::ofstream(acl) << "pattern read teamd/t/status/+\n"
-                        "pattern readwrite teamd/t/status/%u\n"
-                        "pattern read teamd/t/host/%u/#\n"
-                        "pattern write teamd/t/host/+/ack/%u\n"
-                        "pattern write teamd/t/host/+/in/~%u\n"
-                        "user a\ntopic write teamd/t/host/+/in/alice\n"
-                        "user b\ntopic write teamd/t/host/+/in/bob\n";
+  const std::string rules = documented_acl();
+  if (rules.find("pattern read teamd/rescue/status/+") == std::string::npos) return "";
+  std::ofstream(acl) << rules;
   return "allow_anonymous false\npassword_file " + passwd + "\nacl_file " + acl + "\n";
 }
 
 TEST(MqttTransport, WithTheDocumentedAclAHostSpeaksOnlyForItsOwnAgents) {
   Broker probe;  // its folder holds the files the real one is configured with
   const std::string config = secure_config(probe);
-  ASSERT_FALSE(config.empty()) << "mosquitto_passwd failed";
+  ASSERT_FALSE(config.empty()) << "mosquitto_passwd failed, or no ACL in docs/distributed.md";
   Broker broker(config);
   ASSERT_TRUE(broker.start());
   auto as = [&](const std::string& user) {
-    MqttOptions o = options_for(broker);
+    MqttOptions o = options_for(broker, "rescue");
     o.username = user;
     o.password = "secret-" + user;
     o.connect_timeout_ms = 3000;
     return o;
   };
   Collector ca, cb, cx;
-  auto anon_options = options_for(broker);
+  auto anon_options = options_for(broker, "rescue");
   anon_options.connect_timeout_ms = 1500;
   EXPECT_FALSE(make_mqtt_transport(anon_options)->start("x", {"mallory"}, cx).ok());
-  auto a = make_mqtt_transport(as("a"));
-  auto b = make_mqtt_transport(as("b"));
+  auto a = make_mqtt_transport(as("base"));
+  auto b = make_mqtt_transport(as("pi1"));
   {
-    auto started = a->start("a", {"alice"}, ca);
+    auto started = a->start("base", {"rescuer"}, ca);
     ASSERT_TRUE(started.ok()) << started.error().message;
   }
-  ASSERT_TRUE(b->start("b", {"bob"}, cb).ok());
-  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
-  ASSERT_TRUE(cb.wait([&] { return cb.up["a"]; }));
-  ASSERT_TRUE(a->send(tell(1)).ok());  // as alice: allowed
+  ASSERT_TRUE(b->start("pi1", {"doctor1"}, cb).ok());
+  ASSERT_TRUE(ca.wait([&] { return ca.up["pi1"]; }));
+  ASSERT_TRUE(cb.wait([&] { return cb.up["base"]; }));
+  Envelope e = tell(1);
+  e.from_host = "base";
+  e.to_host = "pi1";
+  e.sender = "rescuer";
+  e.receiver = "doctor1";
+  ASSERT_TRUE(a->send(e).ok());  // as rescuer, base's agent: allowed
   ASSERT_TRUE(cb.wait([&] { return cb.envelopes.size() == 1; }));
   a->stop(0, 0);
   b->stop(0, 0);
-  // The broker itself: user a's client publishing as bob (b's agent) reaches no one; as
-  // alice it does.
+  // The broker itself: user base's client publishing as doctor1 (pi1's agent) reaches no
+  // one; as rescuer it does.
   struct Seen {
     std::mutex mutex;
     std::vector<std::string> topics;
   } seen;
   mosquitto* listener = mosquitto_new("listen-b", true, &seen);
-  mosquitto_username_pw_set(listener, "b", "secret-b");
+  mosquitto_username_pw_set(listener, "pi1", "secret-pi1");
   mosquitto_message_callback_set(listener, [](mosquitto*, void* self, const mosquitto_message* m) {
     auto* s2 = static_cast<Seen*>(self);
     std::lock_guard lock(s2->mutex);
     s2->topics.push_back(m->topic);
   });
   ASSERT_EQ(mosquitto_connect(listener, "127.0.0.1", broker.port(), 5), MOSQ_ERR_SUCCESS);
-  mosquitto_subscribe(listener, nullptr, "teamd/t/host/b/#", 1);
+  mosquitto_subscribe(listener, nullptr, "teamd/rescue/host/pi1/#", 1);
   mosquitto* forger = mosquitto_new("forge-a", true, nullptr);
-  mosquitto_username_pw_set(forger, "a", "secret-a");
+  mosquitto_username_pw_set(forger, "base", "secret-base");
   ASSERT_EQ(mosquitto_connect(forger, "127.0.0.1", broker.port(), 5), MOSQ_ERR_SUCCESS);
   for (int i = 0; i < 10; ++i) mosquitto_loop(listener, 20, 1), mosquitto_loop(forger, 20, 1);
-  mosquitto_publish(forger, nullptr, "teamd/t/host/b/in/bob", 6, "forged", 1, false);
-  mosquitto_publish(forger, nullptr, "teamd/t/host/b/in/alice", 4, "real", 1, false);
+  mosquitto_publish(forger, nullptr, "teamd/rescue/host/pi1/in/doctor1", 6, "forged", 1, false);
+  mosquitto_publish(forger, nullptr, "teamd/rescue/host/pi1/in/rescuer", 4, "real", 1, false);
   for (int i = 0; i < 40; ++i) mosquitto_loop(listener, 25, 1), mosquitto_loop(forger, 25, 1);
   {
     std::lock_guard lock(seen.mutex);
-    EXPECT_EQ(seen.topics, (std::vector<std::string>{"teamd/t/host/b/in/alice"}));
+    EXPECT_EQ(seen.topics, (std::vector<std::string>{"teamd/rescue/host/pi1/in/rescuer"}));
   }
   mosquitto_destroy(forger);
   mosquitto_destroy(listener);
