@@ -35,6 +35,9 @@ constexpr int kTickMs = 50;           // the re-sender's tick: acknowledgements,
 constexpr int kAckEvery = 64;         // acknowledged at the latest after this many (else each tick)
 constexpr int kRejoinHoldMs = 1000;   // told it was lost: its agents' news dropped this long first
 constexpr int kRejoinFlushMs = 3000;  // ... and what it sent the others kept waits this at most
+// Disconnected this long: the connection is made again here (libmosquitto's thread reconnects
+// by itself within 1-2 s over TCP, but its loop ends on a TLS connection that breaks).
+constexpr int kReconnectMs = 4000;
 
 std::vector<std::string> split_on(const std::string& text, char by) {
   std::vector<std::string> out;
@@ -262,6 +265,7 @@ class MqttTransport final : public Transport {
 
   void disconnected(int rc) {
     std::lock_guard lock(mutex_);
+    if (connected_) disconnected_at_ = std::chrono::steady_clock::now();
     connected_ = false;
     pending_down_.clear();  // wills sent as the broker went away say nothing about their hosts
     if (rc != 0) last_problem_ = mosquitto_strerror(rc);
@@ -411,16 +415,26 @@ class MqttTransport final : public Transport {
       reincarnating_ = true;
       will = "down " + incarnation_;
     }
-    mosquitto_disconnect(mosq_);  // clean: the broker forgets the old will
+    reconnect(&will);
+  }
+
+  // On the re-sender's thread, without the lock: libmosquitto's thread stopped (a clean
+  // disconnection when connected: the broker forgets the will), the will replaced if
+  // `will` is given, connected again by a new thread.
+  void reconnect(const std::string* will) {
+    mosquitto_disconnect(mosq_);
     mosquitto_loop_stop(mosq_, false);
-    mosquitto_will_set(mosq_, status_topic(options_.mas, host_).c_str(),
-                       static_cast<int>(will.size()), will.data(), 1, true);
+    if (will)
+      mosquitto_will_set(mosq_, status_topic(options_.mas, host_).c_str(),
+                         static_cast<int>(will->size()), will->data(), 1, true);
     for (;;) {
       if (mosquitto_reconnect_async(mosq_) == MOSQ_ERR_SUCCESS) break;
       std::unique_lock lock(mutex_);
       if (changed_.wait_for(lock, std::chrono::milliseconds(500), [&] { return closed_; })) break;
     }
     mosquitto_loop_start(mosq_);
+    std::lock_guard lock(mutex_);
+    disconnected_at_ = std::chrono::steady_clock::now();  // the next try, if need be, later
   }
 
   // Wills past their grace, and hosts that did not announce themselves again after this
@@ -512,8 +526,16 @@ class MqttTransport final : public Transport {
     std::unique_lock lock(mutex_);
     while (!closed_) {
       changed_.wait_for(lock, std::chrono::milliseconds(kTickMs));
-      if (closed_ || !connected_) continue;
+      if (closed_) continue;
       const auto now = std::chrono::steady_clock::now();
+      if (!connected_) {
+        if (ever_connected_ && now - disconnected_at_ > std::chrono::milliseconds(kReconnectMs)) {
+          lock.unlock();
+          reconnect(nullptr);
+          lock.lock();
+        }
+        continue;
+      }
       if (rejoin_due_locked(now)) {
         lock.unlock();
         reincarnate();
@@ -546,7 +568,7 @@ class MqttTransport final : public Transport {
        refused_ = false;
   // Counted lost by others (lost_by_): rejoining_ until the new incarnation is up.
   bool rejoining_ = false, reincarnating_ = false;
-  std::chrono::steady_clock::time_point rejoin_at_{}, rejoin_give_up_{};
+  std::chrono::steady_clock::time_point rejoin_at_{}, rejoin_give_up_{}, disconnected_at_{};
   std::set<std::string> lost_by_;
   std::string last_problem_ = "no answer";
   std::map<std::string, Outbox> outboxes_;

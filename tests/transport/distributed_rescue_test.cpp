@@ -208,6 +208,8 @@ TEST(DistributedRescue, AFlakyConnectionDelayedStalledAndCutTheMissionCompletes)
   // is lost and the team repairs; when pi2 comes back it is told, doctor2 leaves the team
   // (member_lost(doctor2) at doctor2) and what it did meanwhile does not count.
   expect_everyone_rescued_once(m);
+  std::printf("proxy: %d connections, pi2 %s\n", proxy.connections(),
+              m.has("LOST doctor2") ? "counted lost and told so" : "never counted lost");
   if (m.has("LOST doctor2")) {
     EXPECT_NE(hosts["pi2"].err().find("teamd: host pi2 was counted lost by"), std::string::npos)
         << hosts.dump();

@@ -81,5 +81,35 @@ TEST(LostHost, ItsAgentsLeaveTheTeamThatWasRepairedWithoutThemAndNothingCountsTw
   EXPECT_EQ(count_printed(*first, "attended injured(1)"), 0) << first->dump();
 }
 
+// The initiator's host cut off and back: its members counted it lost (initiator_lost) and
+// ended the task; told so, it ends the task as impossible too (lost(rescuer)).
+TEST(LostHost, AnInitiatorCountedLostEndsItsTaskAsImpossible) {
+  LocalBus bus;
+  Host a("a", bus.transport(), 40), b("b", bus.transport(), 40), c("c", bus.transport(), 40);
+  for (Host* h : {&a, &b, &c})
+    h->options.library_paths = {std::string(TEAMD_SOURCE_DIR) + "/teamwork",
+                                std::string(TEAMD_SOURCE_DIR) + "/tests/teamwork/projects/rescue"};
+  a.agent("rescuer", "{ include(\"rescuer_all.asl\") }\n");
+  b.agent("doctor1", kDoctor);
+  c.agent("doctor2", kDoctor);
+  std::vector<std::string> names{"a", "b", "c"};
+  for (Host* h : {&a, &b, &c}) h->start();
+  for (Host* h : {&a, &b, &c}) h->run_after(names);
+  ASSERT_TRUE(wait_printed(a, "[rescuer] found injured(1)", 10000)) << a.dump();
+  ASSERT_TRUE(wait_printed(b, "attending injured(1)", 5000) ||
+              wait_printed(c, "attending injured(1)", 100));
+  bus.cut("a");
+  EXPECT_TRUE(wait_printed(b, "[doctor1] teamwork: initiator rescuer of rescue lost", 5000))
+      << b.dump();
+  bus.rejoin("a");
+  a.join();
+  EXPECT_EQ(a.status, 3) << a.dump();
+  EXPECT_TRUE(wait_printed(a, "[rescuer] mission impossible: lost(rescuer)", 100)) << a.dump();
+  b.runtime->stop(0);
+  c.runtime->stop(0);
+  b.join();
+  c.join();
+}
+
 }  // namespace
 }  // namespace teamd::transport_testing

@@ -296,11 +296,8 @@ TEST(MqttTransport, RuntimesOnTwoHostsTalkThroughTheBroker) {
   EXPECT_TRUE(b.printed("[bob] bye(alice)")) << b.dump();
 }
 
-// TLS (mqtts://): a broker certificate signed by a test CA; a host that trusts the CA talks,
-// one in plain text is refused.
-TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
-  Broker probe;  // its folder holds the certificates
-  const std::string d = probe.dir().string();
+// A test CA and the broker's certificate for 127.0.0.1, in folder d.
+bool make_test_certificates(const std::string& d) {
   std::ofstream(d + "/san.ext") << "subjectAltName=IP:127.0.0.1\n";
   const std::string make =
       "cd " + d +
@@ -311,8 +308,15 @@ TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
       " && openssl x509 -req -in server.csr -CA ca.crt -CAkey ca.key -CAcreateserial -out "
       "server.crt -days 2"
       " -extfile san.ext && chmod 644 server.key";  // the broker reads it as its own user
-  if (std::system((make + " >/dev/null 2>&1").c_str()) != 0)
-    GTEST_SKIP() << "openssl could not make the certificates";
+  return std::system((make + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// TLS (mqtts://): a broker certificate signed by a test CA; a host that trusts the CA talks,
+// one in plain text is refused.
+TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
+  Broker probe;  // its folder holds the certificates
+  const std::string d = probe.dir().string();
+  if (!make_test_certificates(d)) GTEST_SKIP() << "openssl could not make the certificates";
   Broker broker("allow_anonymous true\ncafile " + d + "/ca.crt\ncertfile " + d +
                 "/server.crt\nkeyfile " + d + "/server.key\n");
   ASSERT_TRUE(broker.start());
@@ -336,6 +340,45 @@ TEST(MqttTransport, OverTlsWithTheBrokersCertificate) {
   ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
   for (int i = 0; i < 50; ++i) ASSERT_TRUE(a->send(tell(i)).ok());
   expect_exactly_once_in_order(cb, 50);
+  a->stop(0);
+  b->stop(0);
+}
+
+// Over TLS, a host whose connection is cut reconnects by itself too (and, counted lost,
+// is told and joins again as new).
+TEST(MqttTransport, OverTlsAHostCutOffReconnects) {
+  Broker probe;
+  const std::string d = probe.dir().string();
+  if (!make_test_certificates(d)) GTEST_SKIP() << "openssl could not make the certificates";
+  Broker broker("allow_anonymous true\ncafile " + d + "/ca.crt\ncertfile " + d +
+                "/server.crt\nkeyfile " + d + "/server.key\n");
+  ASSERT_TRUE(broker.start());
+  FlakyProxy proxy(broker.port());
+  auto tls = [&](int port) {
+    MqttOptions o = options_for(broker);
+    o.broker = "mqtts://127.0.0.1:" + std::to_string(port);
+    o.cafile = d + "/ca.crt";
+    return o;
+  };
+  Collector ca, cb;
+  auto a = make_mqtt_transport(tls(broker.port()));
+  auto b = make_mqtt_transport(tls(proxy.port()));
+  {
+    auto started = a->start("a", {"alice"}, ca);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
+  {
+    auto started = b->start("b", {"bob"}, cb);
+    ASSERT_TRUE(started.ok()) << started.error().message;
+  }
+  ASSERT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  proxy.cut();
+  ASSERT_TRUE(ca.wait([&] { return !ca.up["b"]; }));
+  EXPECT_TRUE(cb.wait([&] { return cb.joined == 1; }, 15000))
+      << proxy.connections() << " connections through the proxy";
+  EXPECT_TRUE(ca.wait([&] { return ca.up["b"]; }));
+  ASSERT_TRUE(a->send(tell(1)).ok());
+  EXPECT_TRUE(cb.wait([&] { return cb.envelopes.size() == 1; }));
   a->stop(0);
   b->stop(0);
 }

@@ -187,5 +187,29 @@ TEST(RemoteAgents, AHostCutOffMakesItsAgentsLostMembersForTheOthers) {
   EXPECT_TRUE(b.printed("[bob] cannot_send")) << b.dump();
 }
 
+// The directory facilitator across hosts: a provider registered on b is found from a; b
+// cut off, its registrations go with it.
+TEST(RemoteAgents, TheDirectoryIsSharedAndAHostGoneTakesItsProvidersWithIt) {
+  LocalBus bus;
+  Host a("a", bus.transport()), b("b", bus.transport());
+  a.agent("alice",
+          "!go.\n+!go <- .wait({+up}); .df_search(\"shop\", L1); .print(first(L1)); "
+          ".wait({+member_lost(bob)}); .df_search(\"shop\", L2); .print(then(L2)); .stopMAS.\n");
+  b.agent("bob", "!r.\n+!r <- .df_register(\"shop\"); .wait(100); .send(alice, tell, up).\n");
+  std::vector<std::string> names{"a", "b"};
+  a.start();
+  b.start();
+  a.run_after(names);
+  b.run_after(names);
+  for (int i = 0; i < 300 && !a.printed("[alice] first([bob])"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  bus.cut("b");
+  a.join();
+  b.runtime->stop(0);
+  b.join();
+  EXPECT_TRUE(a.printed("[alice] first([bob])")) << a.dump();
+  EXPECT_TRUE(a.printed("[alice] then([])")) << a.dump();
+}
+
 }  // namespace
 }  // namespace teamd::transport_testing
