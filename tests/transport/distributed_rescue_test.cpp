@@ -208,14 +208,21 @@ TEST(DistributedRescue, AFlakyConnectionDelayedStalledAndCutTheMissionCompletes)
   // is lost and the team repairs; when pi2 comes back it is told, doctor2 leaves the team
   // (member_lost(doctor2) at doctor2) and what it did meanwhile does not count.
   expect_everyone_rescued_once(m);
-  std::printf("proxy: %d connections, pi2 %s\n", proxy.connections(),
-              m.has("LOST doctor2") ? "counted lost and told so" : "never counted lost");
-  if (m.has("LOST doctor2")) {
-    EXPECT_NE(hosts["pi2"].err().find("teamd: host pi2 was counted lost by"), std::string::npos)
-        << hosts.dump();
-  }
+  // The cut closes pi2's connection: the broker sends its will at once, the others believe
+  // it 300 ms later, pi2 reconnects a second or two later: it is always counted lost.
+  EXPECT_GE(m.line("LOST doctor2"), 0) << m.out;
+  EXPECT_NE(hosts["pi2"].err().find("teamd: host pi2 was counted lost by"), std::string::npos)
+      << hosts.dump();
+  EXPECT_NE(hosts["pi2"].out().find("[doctor2] teamwork: counted lost by the team for rescue"),
+            std::string::npos)
+      << hosts.dump();
+  std::printf("proxy: %d chunks delayed, %d connections\n", proxy.delayed_chunks(),
+              proxy.connections());
+  EXPECT_GT(proxy.delayed_chunks(), 0);  // the script ran: delayed, stalled, cut
+  EXPECT_EQ(proxy.stalls(), 1);
   EXPECT_EQ(proxy.cuts(), 1);
-  EXPECT_GE(proxy.connections(), 2) << "pi2 reconnected after the cut\n" << hosts.dump();
+  // pi2's first connection, its reconnection after the cut, its new incarnation's.
+  EXPECT_GE(proxy.connections(), 3) << hosts.dump();
   expect_hosts_end(hosts, {"pi1", "pi2", "laptop"}, 0);
   lab.stop();
 }

@@ -45,10 +45,16 @@ class FlakyProxy {
   int port() const { return port_; }
   std::string url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
   void delay(int ms) { delay_ms_ = ms; }
-  void stall(bool on) { stalled_ = on; }
+  void stall(bool on) {
+    if (on && !stalled_) ++stalls_;
+    stalled_ = on;
+  }
   void cut() { cut_ = true; }
   int connections() const { return accepted_; }
   int cuts() const { return cuts_done_; }
+  int stalls() const { return stalls_; }
+  // Chunks forwarded late (read while a delay was set).
+  int delayed_chunks() const { return delayed_chunks_; }
 
  private:
   struct Chunk {
@@ -84,6 +90,7 @@ class FlakyProxy {
     char buffer[16384];
     const ssize_t n = ::read(from, buffer, sizeof buffer);
     if (n <= 0) return false;
+    if (delay_ms_ > 0) ++delayed_chunks_;
     queue.push_back(
         Chunk{std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms_.load()),
               std::string(buffer, static_cast<std::size_t>(n))});
@@ -147,7 +154,7 @@ class FlakyProxy {
   }
 
   int target_port_, port_ = 0, listener_ = -1;
-  std::atomic<int> delay_ms_{0}, accepted_{0}, cuts_done_{0};
+  std::atomic<int> delay_ms_{0}, accepted_{0}, cuts_done_{0}, stalls_{0}, delayed_chunks_{0};
   std::atomic<bool> stalled_{false}, cut_{false}, done_{false};
   std::vector<Pair> pairs_;
   std::thread thread_;
