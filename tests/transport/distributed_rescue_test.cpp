@@ -209,12 +209,10 @@ TEST(DistributedRescue, AFlakyConnectionDelayedStalledAndCutTheMissionCompletes)
   // (member_lost(doctor2) at doctor2) and what it did meanwhile does not count.
   expect_everyone_rescued_once(m);
   // The cut closes pi2's connection: the broker sends its will at once, the others believe
-  // it 300 ms later, pi2 reconnects a second or two later: it is always counted lost.
+  // it 300 ms later, pi2 reconnects a second or two later: it is always counted lost (the
+  // doctors' teamwork lines are off: teamwork_quiet).
   EXPECT_GE(m.line("LOST doctor2"), 0) << m.out;
   EXPECT_NE(hosts["pi2"].err().find("teamd: host pi2 was counted lost by"), std::string::npos)
-      << hosts.dump();
-  EXPECT_NE(hosts["pi2"].out().find("[doctor2] teamwork: counted lost by the team for rescue"),
-            std::string::npos)
       << hosts.dump();
   std::printf("proxy: %d chunks delayed, %d connections\n", proxy.delayed_chunks(),
               proxy.connections());

@@ -96,8 +96,12 @@ TEST(LostHost, AnInitiatorCountedLostEndsItsTaskAsImpossible) {
   for (Host* h : {&a, &b, &c}) h->start();
   for (Host* h : {&a, &b, &c}) h->run_after(names);
   ASSERT_TRUE(wait_printed(a, "[rescuer] found injured(1)", 10000)) << a.dump();
-  ASSERT_TRUE(wait_printed(b, "attending injured(1)", 5000) ||
-              wait_printed(c, "attending injured(1)", 100));
+  bool attending = false;  // either doctor, on its 3 s of care
+  for (int i = 0; i < 500 && !attending; ++i) {
+    attending = count_printed(b, "attending injured(1)") + count_printed(c, "attending injured(1)");
+    if (!attending) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(attending) << b.dump() << c.dump();
   bus.cut("a");
   EXPECT_TRUE(wait_printed(b, "[doctor1] teamwork: initiator rescuer of rescue lost", 5000))
       << b.dump();
