@@ -19,6 +19,7 @@ endfunction()
 
 # The tests are white-box: they link the libraries' private headers (*_internals) too.
 teamd_test_suite(interpreter_tests interpreter teamd_interpreter_internals)
+teamd_test_suite(allocation_tests allocation teamd_interpreter_internals)  # counts operator new (issue 18)
 teamd_test_suite(test_command_tests test_command teamd_interpreter_internals)  # `teamd test`
 teamd_test_suite(inspector_tests inspector teamd_inspector teamd_interpreter_internals)  # --inspect (docs/inspector.md)
 include(${CMAKE_CURRENT_SOURCE_DIR}/inspector_browser/browser.cmake)  # the inspector in chromium

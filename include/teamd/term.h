@@ -120,6 +120,12 @@ class Term {
   // to an atom term. `annots` must be a list term (or nil).
   static Term structure(AtomId functor, std::vector<Term> args, Term annots = Term(),
                         bool negated = false);
+  // The same from a braced list (`{Term::atom(a)}`: no vector allocated for it).
+  static Term structure(AtomId functor, std::initializer_list<Term> args, Term annots = Term(),
+                        bool negated = false) {
+    return structure(functor, std::span<const Term>(args.begin(), args.size()), std::move(annots),
+                     negated);
+  }
   // The same from a span of arguments (copied) or a vector whose elements are moved.
   static Term structure(AtomId functor, std::span<const Term> args, Term annots, bool negated);
   static Term structure_moving(AtomId functor, std::span<Term> args, Term annots, bool negated);

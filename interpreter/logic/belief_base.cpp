@@ -2,6 +2,7 @@
 #include "logic/belief_base.h"
 
 #include <algorithm>
+#include <boost/container/small_vector.hpp>
 #include <string>
 
 #include "logic/bindings.h"
@@ -73,7 +74,7 @@ const BeliefSnapshot& empty_snapshot() {
 
 // `annots` as a list; kept sorted as add_annot keeps them (they are unless a literal came
 // in unsorted, when add_annot's insertion order is the one to reproduce).
-Term annot_list(const std::vector<Term>& annots) {
+Term annot_list(std::span<const Term> annots) {
   for (std::size_t i = 1; i < annots.size(); ++i) {
     if (compare_terms(annots[i - 1], annots[i]) >= 0) {
       Term list;
@@ -387,8 +388,9 @@ std::optional<Term> BeliefBase::remove(const Term& literal) {
   Entry& e = it_key->second;
   const std::uint32_t pattern_vars = var_span(literal);
   BeliefPtr found;
-  std::vector<Term> kept;
-  std::vector<Term> removed;
+  // Inline: a belief's annotations are few, so removing one allocates no list buffers.
+  boost::container::small_vector<Term, 8> kept;
+  boost::container::small_vector<Term, 8> removed;
   bool keep_any_source = false;
   for (const BeliefPtr& candidate : *matching(e, first_arg_of(literal))) {
     const Belief& b = *candidate;
@@ -416,13 +418,14 @@ std::optional<Term> BeliefBase::remove(const Term& literal) {
   }
   // (The snapshot scanned is released by now: changing the key copies nothing for it.)
   if (!found) return std::nullopt;
-  Term removed_literal = with_annots(found->literal, annot_list(removed));
+  Term removed_literal = with_annots(found->literal, annot_list({removed.data(), removed.size()}));
   if (!keep_any_source) {
     erase(e, found);
   } else {
     replace(e, found,
-            std::make_shared<const Belief>(Belief{with_annots(found->literal, annot_list(kept)),
-                                                  found->body, found->var_count}));
+            std::make_shared<const Belief>(
+                Belief{with_annots(found->literal, annot_list({kept.data(), kept.size()})),
+                       found->body, found->var_count}));
   }
   return removed_literal;
 }

@@ -4,8 +4,8 @@
 // Not thread-safe: owned by one agent.
 #pragma once
 
+#include <boost/container/small_vector.hpp>
 #include <cstdint>
-#include <vector>
 
 #include "terms/term.h"
 
@@ -63,8 +63,10 @@ class Bindings {
     std::uint32_t offset = 0;
     bool bound = false;
   };
-  std::vector<Slot> slots_;
-  std::vector<std::uint32_t> trail_;
+  // Inline while small: most plans, queries and belief look-ups need a few slots, so a
+  // fresh Bindings allocates nothing (5 allocations a hop of the token ring before).
+  boost::container::small_vector<Slot, 6> slots_;
+  boost::container::small_vector<std::uint32_t, 8> trail_;
 };
 
 // Resolves `t` (in slots at `offset`) into a standalone term: bound variables replaced by

@@ -4,6 +4,7 @@
 // An explicit goal list and choice-point stack: deep recursion costs heap, not C++ stack.
 #pragma once
 
+#include <boost/container/small_vector.hpp>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -93,7 +94,8 @@ class Query {
   bool exhausted_ = false;
   Bindings::Mark start_;  // the bindings before the first solution
   GoalPtr continuation_;
-  std::vector<ChoicePoint> choices_;
+  // Inline while few: a context query over facts (`next(N)`) allocates no stack for them.
+  boost::container::small_vector<ChoicePoint, 4> choices_;
   std::optional<Error> error_;
 };
 

@@ -283,14 +283,16 @@ bool unify_loop(const Term& p, std::uint32_t po, const Term& t, std::uint32_t to
 bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& target_annots,
                   std::uint32_t to, Bindings& env) {
   auto target = env.deref(target_annots, to);
-  std::vector<std::pair<const Term*, std::uint32_t>> candidates;
+  // Inline buffers: a literal's annotations are few ([source(S)] mostly), so matching them
+  // allocates nothing (this ran on every trigger, belief and message: 6 allocations a hop).
+  boost::container::small_vector<std::pair<const Term*, std::uint32_t>, 8> candidates;
   auto c = target;
   for (; c.term->is_cons(); c = env.deref(c.term->tail(), c.offset))
     candidates.emplace_back(&c.term->head(), c.offset);
   const bool target_has_tail = c.term->is_var();
   const std::uint32_t target_tail_slot = target_has_tail ? c.offset + c.term->var_index() : 0;
-  std::vector<bool> used(candidates.size(), false);
-  std::vector<Term> added_to_target;
+  boost::container::small_vector<bool, 8> used(candidates.size(), false);
+  boost::container::small_vector<Term, 4> added_to_target;
   auto cursor = env.deref(pattern_annots, po);
   for (; cursor.term->is_cons(); cursor = env.deref(cursor.term->tail(), cursor.offset)) {
     bool matched = false;
@@ -307,14 +309,15 @@ bool unify_annots(const Term& pattern_annots, std::uint32_t po, const Term& targ
     }
   }
   if (!added_to_target.empty())
-    env.bind(target_tail_slot, Term::list(std::span<const Term>(added_to_target)), 0);
+    env.bind(target_tail_slot,
+             Term::list(std::span<const Term>(added_to_target.data(), added_to_target.size())), 0);
   if (cursor.term->is_var()) {
-    std::vector<Term> rest;
+    boost::container::small_vector<Term, 8> rest;
     for (std::size_t i = 0; i < candidates.size(); ++i)
       if (!used[i]) rest.push_back(instantiate(*candidates[i].first, candidates[i].second, env));
     Term tail = target_has_tail ? instantiate(*c.term, c.offset, env) : Term::nil();
     env.bind(cursor.offset + cursor.term->var_index(),
-             Term::list(std::span<const Term>(rest), std::move(tail)), 0);
+             Term::list(std::span<const Term>(rest.data(), rest.size()), std::move(tail)), 0);
   }
   return true;
 }

@@ -260,6 +260,25 @@ std::vector<Term> list_items(const Term& list, Term* tail) {
 }
 
 Term add_annot(const Term& annots, const Term& annot) {
+  // A proper list keeps its cells from the insertion point on (terms are immutable): only
+  // the cells before it and the new one are built, without a vector (every message's
+  // source(S) and every belief's annotations come through here).
+  boost::container::small_vector<Term, 8> before;
+  const Term* at = &annots;
+  for (; at->is_cons(); at = &at->tail()) {
+    const int order = compare_terms(at->head(), annot);
+    if (order == 0) return annots;
+    if (order > 0) break;
+    before.push_back(at->head());
+  }
+  const Term* end = at;
+  while (end->is_cons()) end = &end->tail();
+  if (end->is_nil()) {
+    Term rest = Term::cons(annot, *at);
+    if (before.empty()) return rest;
+    return Term::list(std::span<const Term>(before.data(), before.size()), std::move(rest));
+  }
+  // An open or improper tail is dropped, as the list of the items is rebuilt.
   std::vector<Term> items = list_items(annots);
   auto it = items.begin();
   for (; it != items.end(); ++it) {

@@ -1,5 +1,6 @@
 // .send(Receiver, Performative, Content [, Answer | InReplyTo [, Timeout]]) and
 // .broadcast(Performative, Content): Jason's message sending, synchronous asks included.
+#include <boost/container/small_vector.hpp>
 #include <optional>
 #include <vector>
 
@@ -30,7 +31,7 @@ IaResult receiver_not_found(const Message& m) {
 // counted without recursion and only up to `limit` + 1.
 std::size_t content_size(const Term& content, std::size_t limit) {
   std::size_t size = 0;
-  std::vector<const Term*> todo{&content};
+  boost::container::small_vector<const Term*, 16> todo{&content};
   while (!todo.empty() && size <= limit) {
     const Term& t = *todo.back();
     todo.pop_back();
