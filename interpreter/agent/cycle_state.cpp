@@ -2,6 +2,16 @@
 #include "agent/cycle_state.h"
 
 namespace teamd {
+namespace {
+
+// Recycled means hold no terms (recycle clears them), so the pool frees nothing that other
+// thread-local or static state is needed for when the thread ends.
+std::vector<std::unique_ptr<IntendedMeans>>& cycle_state_means_pool() {
+  thread_local std::vector<std::unique_ptr<IntendedMeans>> pool;
+  return pool;
+}
+
+}  // namespace
 
 IntentionPtr CycleState::new_intention() {
   auto intention = std::make_shared<Intention>();
@@ -11,15 +21,17 @@ IntentionPtr CycleState::new_intention() {
 }
 
 std::unique_ptr<IntendedMeans> CycleState::take_means() {
-  if (means_pool_.empty()) return std::make_unique<IntendedMeans>();
-  std::unique_ptr<IntendedMeans> means = std::move(means_pool_.back());
-  means_pool_.pop_back();
+  auto& pool = cycle_state_means_pool();
+  if (pool.empty()) return std::make_unique<IntendedMeans>();
+  std::unique_ptr<IntendedMeans> means = std::move(pool.back());
+  pool.pop_back();
   return means;
 }
 
 void CycleState::recycle(std::unique_ptr<IntendedMeans> means) {
   constexpr std::size_t kPoolSize = 64;
-  if (!means || means_pool_.size() >= kPoolSize) return;
+  auto& pool = cycle_state_means_pool();
+  if (!means || pool.size() >= kPoolSize) return;
   means->plan.reset();
   means->trigger = Trigger{};
   means->env.undo({});
@@ -29,7 +41,7 @@ void CycleState::recycle(std::unique_ptr<IntendedMeans> means) {
   means->return_literal.reset();
   means->handles_failure_at.reset();
   means->chosen = Term();
-  means_pool_.push_back(std::move(means));
+  pool.push_back(std::move(means));
 }
 
 }  // namespace teamd

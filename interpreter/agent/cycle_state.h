@@ -76,12 +76,11 @@ struct CycleState {
   // A new live intention with the next id.
   IntentionPtr new_intention();
   // Intended means are recycled: a finished one keeps its buffers for the next plan, so
-  // the reasoning cycle allocates nothing for them in the steady state.
+  // the reasoning cycle allocates nothing for them in the steady state. The pool is the
+  // worker thread's, shared by the agents it runs: an agent keeps no spare means (an idle
+  // agent costs nothing for it) and a ring's receiver takes the one its sender finished.
   std::unique_ptr<IntendedMeans> take_means();
   void recycle(std::unique_ptr<IntendedMeans> means);
-
- private:
-  std::vector<std::unique_ptr<IntendedMeans>> means_pool_;
 };
 
 // Only ReasoningCycle can make one: the key to Agent::cycle_state().

@@ -386,7 +386,10 @@ void ReasoningCycle::clear_intention(const IntentionPtr& intention) {
     if (done->handles_failure_at) {
       while (stack.size() > *done->handles_failure_at) stack.pop_back();
     }
-    if (stack.empty()) continue;
+    if (stack.empty()) {  // the intention's last means goes back to the pool as well
+      state_.recycle(std::move(done));
+      continue;
+    }
     IntendedMeans& caller = *stack.back();
     if (done->returns_bindings || done->handles_failure_at) {
       Term result = done->return_literal ? *done->return_literal

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <new>
 
+#include "agent/cycle_state.h"
+#include "agent/intention.h"
 #include "logic/belief_base.h"
 #include "logic/bindings.h"
 #include "logic/unify.h"
@@ -104,6 +106,19 @@ TEST_F(HotPathAllocation, RemovingATokenBeliefAllocatesOnlyTheRemovedLiteral) {
   // The removed literal (node, annotation cell) and the index bookkeeping; the old code's
   // kept/removed vectors and unification buffers took 4 more.
   EXPECT_LE(used, 3);
+}
+
+// The pool of intended means is the thread's: what one agent finished, another takes.
+TEST_F(HotPathAllocation, IntendedMeansFinishedByOneAgentServeAnother) {
+  CycleState sender;
+  CycleState receiver;
+  std::unique_ptr<IntendedMeans> means = sender.take_means();
+  IntendedMeans* address = means.get();
+  sender.recycle(std::move(means));
+  const long before = allocations();
+  std::unique_ptr<IntendedMeans> taken = receiver.take_means();
+  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(taken.get(), address);
 }
 
 }  // namespace
