@@ -16,6 +16,10 @@ macro(teamd_debian_cross debian_arch processor triplet emulator) # [emulator opt
   set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
   set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
   set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
+  # pkg-config (libmosquitto) reads the target's .pc files only: the build machine's would
+  # name its own library (-lmosquitto found for x86-64, not for the target). armel has none,
+  # so there teamd is built without the MQTT transport (one host, docs/embedded.md).
+  set(ENV{PKG_CONFIG_LIBDIR} /usr/lib/${triplet}/pkgconfig:/usr/share/pkgconfig)
   # The target's dynamic loader and libraries come from the :ARCH packages under / (libc6:ARCH):
   # no -L, which would take the cross toolchain's loader with the packages' libc, two glibc
   # builds that crash together. armel.cmake, with no :armel packages, points -L at the toolchain.
