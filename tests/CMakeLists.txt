@@ -1,3 +1,11 @@
+# A test's CTest limit: 120 s, three times that under an emulator (scripts/cross: its tests of
+# missions written for real time run them at a quarter of the speed, sanitizer_pace.h).
+if(teamd_emulator)
+  set(teamd_test_timeout 360)
+else()
+  set(teamd_test_timeout 120)
+endif()
+
 # Test executables, one per top-level folder, each globbing its test files.
 # TEAMD_BINARY and TEAMD_SOURCE_DIR let end-to-end tests run the real teamd binary.
 function(teamd_test_suite name dir)
@@ -14,7 +22,7 @@ function(teamd_test_suite name dir)
     $<$<BOOL:${teamd_emulator}>:TEAMD_UNDER_EMULATOR=1>)  # sanitizer_pace.h
   add_dependencies(${name} teamd)
   teamd_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${teamd_test_timeout})
 endfunction()
 
 # The tests are white-box: they link the libraries' private headers (*_internals) too.
@@ -43,7 +51,7 @@ if(TEAMD_TSAN)
     TEAMD_BINARY="${teamd_command}" TEAMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(runtime_tests teamd)
   teamd_warnings(runtime_tests)
-  gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${teamd_test_timeout})
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/rescue.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/command_line.cmake)

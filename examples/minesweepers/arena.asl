@@ -14,6 +14,9 @@ field(A, D, R) :- .count(state(_, armed), A) & .count(state(_, disarmed), D) & .
     .wait(300);
     -state(M, armed); +state(M, disarmed);
     .print(Robot, " disarmed ", M).
+// A defuser lost while its cut was under way leaves the mine disarmed: the one that takes the
+// item over finds it so (whether that loss is declared before or after the cut).
++?disarm(_Robot, M, already_disarmed(M)) : state(M, disarmed) <- .wait(50).
 +?disarm(_Robot, M, not_armed(M)).
 
 +?remove(_Robot, M, ok) : state(M, disarmed) <-

@@ -7,4 +7,5 @@ available_requirements([voltage_sensor]).
     ?outcome(clear_field, detect, Mine, at(X, Y));
     .print("disarming ", Mine, " at (", X, ",", Y, ")");
     .send(arena, askOne, disarm(Me, Mine, R), disarm(_, _, R));
-    if (R \== ok) { .fail(error(R)) }.
+    if (R == already_disarmed(Mine)) { .print(Mine, " was disarmed already") }
+    elif (R \== ok) { .fail(error(R)) }.

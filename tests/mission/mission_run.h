@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../nxt_bridge/child_process.h"
+#include "sanitizer_pace.h"
 
 namespace teamd::mission_testing {
 
@@ -27,14 +28,17 @@ using teamd::nxt::testing::ChildProcess;
 // Real-time budgets: the mission takes about 65 s of mission time, 3-5 s at --speed 20.
 inline constexpr int kStartMs = 10000;
 inline constexpr int kMissionMs = 90000;
-inline constexpr const char* kSpeed = "20";
-// The mission's --speed: kSpeed, or $TEAMD_SOAK_SPEED (scripts/soak --speed N). Faults and
-// timeouts are in mission time, so a slower speed keeps the mission and multiplies only the
-// real-time margins (link_grace 8 s is 400 ms of real time at 20, under a load of 20 about
-// what a handshake between two starved processes takes).
+inline constexpr double kSpeed = 20;
+// The mission's --speed: kSpeed (divided by the slowdown of an emulator or a sanitizer:
+// sanitizer_pace.h; the rescuer's robot world runs in simulation steps of mission time, the
+// agents' reasoning in real time: a slow build at 20 lets the world run ahead of the agents,
+// the search ending before the first discharge), or $TEAMD_SOAK_SPEED (scripts/soak --speed N).
+// Faults and timeouts are in mission time, so a slower speed keeps the mission and multiplies only
+// the real-time margins (link_grace 8 s is 400 ms of real time at 20, under a load of 20 about what
+// a handshake between two starved processes takes).
 inline std::string mission_speed() {
   const char* speed = std::getenv("TEAMD_SOAK_SPEED");
-  return speed && *speed ? speed : kSpeed;
+  return speed && *speed ? speed : teamd::testing::paced_speed_arg(kSpeed);
 }
 
 inline std::vector<std::string> split_lines(const std::string& text) {

@@ -57,7 +57,7 @@ FakeOptions doctor(std::string name, std::string faults = "") {
 
 TEST(Resilience, AThousandCommandsThroughRandomLinkDropsRunExactlyOnceEach) {
   Loop loop;
-  teamd::Clock clock(100);
+  teamd::Clock clock(teamd::testing::paced_speed(100));
   // Drops on both sides: the fake drops 1 % of messages it sends or receives, the bridge's
   // own link drops 0.5 % of its writes; writes leave in odd pieces.
   FakeNxt fake(loop.io, clock, doctor("Doctor1", "drop_prob=0.01,split=7"));
@@ -120,7 +120,7 @@ class BadRobotInput : public ::testing::TestWithParam<BadInputCase> {};
 TEST_P(BadRobotInput, IsLoggedWithHexTheLinkIsResetAndTheSessionGoesOn) {
   LogCapture log;
   Loop loop;
-  teamd::Clock clock(50);
+  teamd::Clock clock(teamd::testing::paced_speed(50));
   FakeNxt fake(loop.io, clock, doctor("Doctor2", GetParam().fault));
   auto url = fake.listen("tcp://127.0.0.1:0");
   ASSERT_TRUE(url);
@@ -171,7 +171,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Resilience, ABluetoothRobotOnAMachineWithoutBluetoothFailsClearlyAndOthersCarryOn) {
   LogCapture log;
   Loop loop;
-  teamd::Clock clock(100);
+  teamd::Clock clock(teamd::testing::paced_speed(100));
   Recorder bt_rec, tcp_rec;
   SessionOptions bt;
   bt.name = "Rescuer";

@@ -12,15 +12,19 @@
 #include <vector>
 
 #include "interpreter/agent_fixture.h"
+#include "sanitizer_pace.h"
 
 namespace teamd {
 namespace {
 
 using testing::run_teamd;
 
+// Each at the real-time speed of this build (sanitizer_pace.h): the scenarios' deadlines,
+// waits and .nano_time spans are mission time, the same on a slow build (an emulator, a
+// sanitizer), where only their real time grows; so does the run's real-time limit.
 testing::ProcessResult teamwork_teamd_test(std::vector<std::string> args) {
-  args.insert(args.begin(), "test");
-  return run_teamd(args, -1, SIGTERM, 240000);
+  args.insert(args.begin(), {"test", "--speed", teamd::testing::real_time_speed_arg()});
+  return run_teamd(args, -1, SIGTERM, teamd::testing::real_time_limit_ms(240000));
 }
 
 std::string teamwork_source(const char* path) { return std::string(TEAMD_SOURCE_DIR) + "/" + path; }
