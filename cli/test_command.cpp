@@ -153,7 +153,9 @@ TestCaseResult run_test(const std::string& file, const AgentProgram& base, const
   RuntimeOptions ro;
   ro.threads = 1;
   ro.speed = test.speed > 0 ? test.speed : options.speed;
-  ro.max_time_s = test.timeout_ms / 1000.0;
+  // The limit is real time, but never less than its mission time: a mission slowed below real
+  // time (--speed 0.25: a slow build's tests, tests/sanitizer_pace.h) keeps all of it.
+  ro.max_time_s = test.timeout_ms / 1000.0 / std::min(1.0, ro.speed);
   ro.library_paths = search_path();
   if (!options.verbose) {
     ro.output = [&](std::string_view line) {

@@ -53,6 +53,21 @@ TEST(TeamdTestScenario, TheProjectRunsAndItsStopMasReachesTheTest) {
   EXPECT_TRUE(scenario_has_line(r.out, "2 passed, 0 failed")) << r.out;
 }
 
+// Below --speed 1 a test's time limit is mission time: 700 mission ms at speed 0.5 take 1.4 s
+// of real time, within timeout(1000) (real time would end it at 1 s); 1300 still do not fit.
+TEST(TeamdTestScenario, ATimeoutIsMissionTimeWhenTheMissionRunsSlowerThanRealTime) {
+  TempDir dir;
+  const std::string file = dir.write("slow_test.asl",
+                                     "@[test, timeout(1000)] +!test_fits <- .wait(700).\n"
+                                     "@[test, timeout(1000)] +!test_too_long <- .wait(1300).\n");
+  auto r = scenario_teamd_test({"--speed", "0.5", file});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(scenario_has_line(r.out, "PASS [^\n]*test_fits \\(.*")) << r.out;
+  EXPECT_TRUE(scenario_has_line(r.out, "FAIL [^\n]*test_too_long: timed out after 1000 ms"))
+      << r.out;
+  EXPECT_TRUE(scenario_has_line(r.out, "1 passed, 1 failed")) << r.out;
+}
+
 TEST(TeamdTestScenario, AProjectThatDoesNotLoadFailsItsTest) {
   TempDir dir;
   const std::string test = dir.write("bad_test.asl",
