@@ -28,11 +28,18 @@ unset(ENV{DESTDIR})
 set(prefix ${stage}/usr)
 foreach(file bin/teamd bin/fake-nxt share/teamd/teamwork.asl share/teamd/testing/test_assert.asl
              include/teamd/teamd.h include/teamd/mas.h include/teamd/environment.h include/teamd/term.h
-             include/teamd/teamwork.h include/teamd/nxt_environment.h lib/libteamd_interpreter.a
-             share/man/man1/teamd.1.gz share/doc/teamd/copyright
-             lib/cmake/teamd/teamdConfig.cmake lib/cmake/teamd/teamdConfigVersion.cmake)
+             include/teamd/teamwork.h include/teamd/nxt_environment.h
+             share/man/man1/teamd.1.gz share/doc/teamd/copyright)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${file}")
+  endif()
+endforeach()
+# The library and its CMake files in lib/, or in Debian's lib/TRIPLET/ when the build is
+# configured for /usr (GNUInstallDirs: the package's Release build that CI tests, too).
+foreach(file libteamd_interpreter.a cmake/teamd/teamdConfig.cmake cmake/teamd/teamdConfigVersion.cmake)
+  file(GLOB found ${prefix}/lib/${file} ${prefix}/lib/*/${file})
+  if(NOT found)
+    message(FATAL_ERROR "not installed: lib/${file} (or lib/TRIPLET/${file})")
   endif()
 endforeach()
 
