@@ -35,6 +35,10 @@ std::uint16_t free_port() {
 // A child process, its stdout and stderr in `log`; killed (SIGKILL after SIGTERM) at the end.
 struct Child {
   Child(const std::vector<std::string>& argv, const fs::path& log) {
+    // The child truncates its log only once it runs: a previous run's log read before then
+    // named that run's DevTools port (connection refused, seen under qemu at load 13).
+    std::error_code ec;
+    fs::remove(log, ec);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
