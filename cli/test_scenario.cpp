@@ -43,7 +43,7 @@ void report_stop_mas_to(Runtime& runtime, const std::string& test_agent) {
     if (call.arity() >= 2 && call.arg(1).is_number())
       exit_code = static_cast<int>(call.arg(1).number_value());
     if (call.agent().name() == test_agent) {
-      call.agent().host().stop_mas_after(exit_code, deadline);
+      call.agent().stop_mas_after(exit_code, deadline);
       return IaResult::success();
     }
     const Term stopped = Term::structure(

@@ -271,7 +271,7 @@ IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t o
     return IaResult::error("The internal action '" + std::string(atom_name(literal.functor())) +
                            "' was not found!");
   }
-  IaCall call(agent, intention, env, offset, literal, pos);
+  IaCall call(agent.action_context(), intention, env, offset, literal, pos);
   try {
     return (*action)(call);
   } catch (const std::exception& e) {

@@ -3,7 +3,7 @@
 // an IaResult, and IaRegistry takes CppActions beside its own InternalActions.
 #include <teamd/internal_actions.h>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "agent/internal_action.h"
 
 namespace teamd {
@@ -17,7 +17,7 @@ class IaActionCall final : public ActionCall {
   bool unify_arg(std::size_t i, const Term& value) override { return call_.unify_arg(i, value); }
   const std::string& agent_name() const override { return call_.agent().name(); }
   void print(std::string_view line) override { call_.agent().print(line); }
-  const Clock& clock() const override { return call_.agent().host().clock(); }
+  const Clock& clock() const override { return call_.agent().clock(); }
 
  private:
   IaCall& call_;

@@ -1,7 +1,7 @@
 // IaResult constructors, IaCall helpers and the registry.
 #include "agent/internal_action.h"
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/unify.h"
 
 namespace teamd {
@@ -35,7 +35,7 @@ bool IaCall::unify_arg(std::size_t i, const Term& value) const {
   return unify(raw_arg(i), offset_, value, value_offset, env_);
 }
 
-QueryHost& IaCall::query_host() const { return agent_; }
+QueryHost& IaCall::query_host() const { return agent_.query_host(); }
 
 void IaRegistry::add(std::string_view name, InternalAction action) {
   actions_[intern(name)] = std::move(action);

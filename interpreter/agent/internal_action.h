@@ -19,6 +19,7 @@
 
 namespace teamd {
 
+class ActionContext;
 class Agent;
 struct Intention;
 
@@ -57,7 +58,7 @@ class IaResult {
 // One call of an internal action. Thread: the calling agent's only.
 class IaCall {
  public:
-  IaCall(Agent& agent, Intention* intention, Bindings& env, std::uint32_t offset,
+  IaCall(ActionContext& agent, Intention* intention, Bindings& env, std::uint32_t offset,
          const Term& literal, SourcePos pos)
       : agent_(agent),
         intention_(intention),
@@ -66,7 +67,8 @@ class IaCall {
         literal_(literal),
         pos_(pos) {}
 
-  Agent& agent() const { return agent_; }
+  // What the action may touch of the calling agent (agent/action_context.h).
+  ActionContext& agent() const { return agent_; }
   // The calling intention; null when the action is used in a context or rule.
   Intention* intention() const { return intention_; }
   Bindings& env() const { return env_; }
@@ -87,7 +89,7 @@ class IaCall {
   QueryHost& query_host() const;
 
  private:
-  Agent& agent_;
+  ActionContext& agent_;
   Intention* intention_;
   Bindings& env_;
   std::uint32_t offset_;

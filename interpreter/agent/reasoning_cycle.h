@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "agent/agent.h"
+#include "agent/own_source.h"
 
 namespace teamd {
 
@@ -121,10 +122,7 @@ inline bool remembers_bindings(const Plan& plan) {
   return !plan.subplans.empty() || !plan.goal_condition.is_nil();
 }
 
-// source(self), and a literal with it added unless it names a source already: what an
-// agent's own beliefs and goals carry (agent.cpp).
-Term source_self();
-Term with_source_self(const Term& literal);
+// source_self(), with_source_self(): agent/own_source.h.
 
 // Jason's failure annotations for the failed step `code` (error, error_msg, code,
 // code_src, code_line) added to `literal`.

@@ -61,9 +61,8 @@ TEST(Clock, TheAgentsSeeMissionTime) {
   options.runtime.speed = 20;
   options.setup = [](Runtime& runtime) {
     runtime.internal_actions().add("test.now", [](IaCall& call) {
-      return call.unify_arg(0, Term::number(call.agent().host().clock().now_ms()))
-                 ? IaResult::success()
-                 : IaResult::fail();
+      return call.unify_arg(0, Term::number(call.agent().clock().now_ms())) ? IaResult::success()
+                                                                            : IaResult::fail();
     });
   };
   auto run = testing::run_program(R"(

@@ -2,7 +2,7 @@
 // that Pattern unifies with (Pattern's annotations a subset of the belief's), with all
 // its annotations, each with an external -b event. A free Pattern (or _[source(a)]) matches
 // every belief.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/unify.h"
 #include "stdlib/beliefs/beliefs.h"
 #include "stdlib/support/ia_support.h"
@@ -18,7 +18,7 @@ void register_abolish(IaRegistry& registry) {
     const std::uint32_t offset = pattern.offset;
     if ((!literal.is_literal() || literal.is_nil()) && !literal.is_var())
       return wrong_argument("abolish", "first argument must be a literal or variable.");
-    Agent& agent = call.agent();
+    ActionContext& agent = call.agent();
     const std::vector<BeliefPtr> candidates = literal.is_var() || is_annotated_var(literal)
                                                   ? agent.beliefs().all()
                                                   : *agent.beliefs().candidates(literal);

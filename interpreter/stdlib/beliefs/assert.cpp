@@ -3,7 +3,7 @@
 // .asserta adds source(self) when B has no source; .assertz adds B as given (Jason's brf
 // is called directly). Rules as arguments are not supported by teamd (no rule terms);
 // Jason would also store a non-ground fact, which teamd's belief base does not hold.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/belief_base.h"
 #include "stdlib/beliefs/beliefs.h"
 #include "stdlib/support/ia_support.h"

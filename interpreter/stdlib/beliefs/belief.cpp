@@ -2,7 +2,7 @@
 // that Pattern unifies with (annotations of Pattern a subset of the fact's), in belief
 // base order; rules are skipped, except rules whose body is `true`. Unlike a plain query
 // it never runs rules and never enumerates annotation subsets.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/unify.h"
 #include "stdlib/beliefs/beliefs.h"
 #include "stdlib/support/ia_support.h"
@@ -20,7 +20,7 @@ void register_belief(IaRegistry& registry) {
     } else if (!literal.is_literal() || literal.is_nil()) {
       return java_exception();  // a cast to Literal in Jason
     }
-    Agent& agent = call.agent();
+    ActionContext& agent = call.agent();
     auto candidates = std::make_shared<const std::vector<BeliefPtr>>(
         literal.is_var() ? agent.beliefs().all() : *agent.beliefs().candidates(literal));
     std::size_t next = 0;

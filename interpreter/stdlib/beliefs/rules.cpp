@@ -7,7 +7,7 @@
 #include <string>
 #include <tuple>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/unify.h"
 #include "stdlib/beliefs/beliefs.h"
 #include "terms/rule_term.h"

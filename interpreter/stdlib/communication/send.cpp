@@ -3,7 +3,7 @@
 #include <optional>
 #include <vector>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/communication/send_family.h"
 #include "terms/term_print.h"
 
@@ -61,7 +61,7 @@ std::size_t content_size(const Term& content, std::size_t limit) {
   return size;
 }
 
-std::optional<IaResult> too_big(const Agent& agent, const Term& content) {
+std::optional<IaResult> too_big(const ActionContext& agent, const Term& content) {
   const std::size_t limit = agent.settings().max_message_bytes;
   if (content_size(content, limit) <= limit) return std::nullopt;
   return IaResult::fail(Failure{
@@ -75,7 +75,7 @@ IaResult mailbox_full(const std::string& receivers) {
       Failure{intern("mailbox_full"), "the mailbox of " + receivers + " is full", {}});
 }
 
-Expected<AtomId> receiver_name(const Term& t, const Agent& agent) {
+Expected<AtomId> receiver_name(const Term& t, const ActionContext& agent) {
   if (t.is_atom()) return t.atom_id() == atoms::self ? agent.name_atom() : t.atom_id();
   if (t.is_string()) return intern(t.string_value());
   if (t.is_structure()) return t.functor();
@@ -85,7 +85,7 @@ Expected<AtomId> receiver_name(const Term& t, const Agent& agent) {
 IaResult send(IaCall& call) {
   if (call.arity() < 3)
     return IaResult::error(".send needs at least 3 arguments", "wrong_arguments");
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   const Term to = call.arg(0);
   const Term performative = call.arg(1);
   if (!performative.is_atom())
@@ -93,7 +93,7 @@ IaResult send(IaCall& call) {
   const std::string_view perf = atom_name(performative.atom_id());
   const bool synchronous = is_ask(perf) && call.arity() >= 4;
   Message m;
-  const std::uint64_t number = agent.host().next_message_number();
+  const std::uint64_t number = agent.next_message_number();
   m.id = (synchronous ? "samid" : "mid") + std::to_string(number);
   m.performative = performative.atom_id();
   m.sender = agent.name_atom();
@@ -108,7 +108,7 @@ IaResult send(IaCall& call) {
     auto name = receiver_name(r, agent);
     if (!name) return IaResult::error(name.error().message, "wrong_arguments");
     m.receiver = *name;
-    auto sent = agent.host().send(m);
+    auto sent = agent.send(m);
     if (!sent) return receiver_not_found(m);
     if (!*sent) return mailbox_full(std::string(atom_name(m.receiver)));
   }
@@ -116,13 +116,13 @@ IaResult send(IaCall& call) {
   Intention* intention = call.intention();
   if (!intention) return IaResult::error("a synchronous ask cannot run in a formula");
   const std::uint64_t token = agent.suspend(*intention, IntentionState::waiting_message);
-  agent.register_ask(m.id, Agent::PendingAsk{intention->id, token, m.performative});
+  agent.register_ask(m.id, PendingAsk{intention->id, token, m.performative});
   if (call.arity() >= 5) {
     const Term timeout = call.arg(4);
     if (timeout.is_number()) {
       const std::string id = m.id;
-      agent.host().after(agent, timeout.number_value(),
-                         [id](Agent& a) { a.answer_ask(id, Term::atom("timeout")); });
+      agent.after(timeout.number_value(),
+                  [id](ActionContext& a) { a.answer_ask(id, Term::atom("timeout")); });
     }
   }
   return IaResult::suspend();
@@ -130,22 +130,22 @@ IaResult send(IaCall& call) {
 
 IaResult broadcast(IaCall& call) {
   if (call.arity() != 2) return IaResult::error(".broadcast needs 2 arguments", "wrong_arguments");
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   const Term performative = call.arg(0);
   if (!performative.is_atom())
     return IaResult::error("the performative must be an atom", "wrong_arguments");
   Message m;
-  m.id = "mid" + std::to_string(agent.host().next_message_number());
+  m.id = "mid" + std::to_string(agent.next_message_number());
   m.performative = performative.atom_id();
   m.sender = agent.name_atom();
   m.content = call.arg(1);
   if (auto failed = too_big(agent, m.content)) return std::move(*failed);
   // Every agent whose mailbox has room gets it; the step fails if any did not.
   std::string full;
-  for (const AtomId receiver : agent.host().agent_atoms()) {
+  for (const AtomId receiver : agent.agent_atoms()) {
     if (receiver == agent.name_atom()) continue;
     m.receiver = receiver;
-    auto sent = agent.host().send(m);
+    auto sent = agent.send(m);
     if (sent && !*sent) full += (full.empty() ? "" : ", ") + std::string(atom_name(receiver));
   }
   if (!full.empty()) return mailbox_full(full);

@@ -3,7 +3,7 @@
 // an e-plan's branch, the goal its g-intention pursued when the branch was made).
 #include <algorithm>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/unify.h"
 #include "stdlib/goals/goals.h"
 
@@ -31,7 +31,7 @@ IaResult done(IaCall& call) {
                            "wrong_arguments");
   if (call.arity() == 1 && !call.arg(0).is_literal())
     return IaResult::error("first argument must be a literal", "wrong_arguments");
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   Intention* self = call.intention();
   if (!self || !self->top()) return IaResult::success();
   const IntentionPtr current = agent.find_intention(self->id);

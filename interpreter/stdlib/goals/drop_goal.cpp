@@ -3,7 +3,7 @@
 // .drop_future_intention(G).
 #include <algorithm>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/unify.h"
 #include "stdlib/goals/goals.h"
 #include "terms/term_print.h"
@@ -11,7 +11,7 @@
 namespace teamd {
 namespace {
 
-IaResult drop_with(IaCall& call, Agent::DropMode mode) {
+IaResult drop_with(IaCall& call, DropMode mode) {
   if (call.arity() < 1) return IaResult::error("a goal is needed", "wrong_arguments");
   call.agent().drop_goal(call.arg(0), mode);
   return IaResult::success();
@@ -20,7 +20,7 @@ IaResult drop_with(IaCall& call, Agent::DropMode mode) {
 // Jason empties its queues of intentions (running, pending, waiting for actions) and the
 // events of intentions; the intention running the action is in none of them and goes on.
 IaResult drop_all_intentions(IaCall& call) {
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   std::vector<IntentionPtr> all;
   for (const auto& [id, i] : agent.intentions()) all.push_back(i);
   for (const IntentionPtr& i : all)
@@ -69,7 +69,7 @@ IaResult drop_future_intention(IaCall& call) {
             to_string(goal) + "' must be a literal",
         "wrong_arguments");
   drop_event(call);
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   std::vector<IntentionPtr> doomed;
   for (const auto& [id, intention] : agent.intentions()) {
     IntendedMeans* top = intention->top();
@@ -99,9 +99,9 @@ IaResult drop_future_intention(IaCall& call) {
 
 void register_drop_goal(IaRegistry& registry) {
   registry.add(".drop_future_intention", drop_future_intention);
-  registry.add(".succeed_goal", [](IaCall& c) { return drop_with(c, Agent::DropMode::succeed); });
-  registry.add(".fail_goal", [](IaCall& c) { return drop_with(c, Agent::DropMode::fail); });
-  registry.add(".drop_desire", [](IaCall& c) { return drop_with(c, Agent::DropMode::drop); });
+  registry.add(".succeed_goal", [](IaCall& c) { return drop_with(c, DropMode::succeed); });
+  registry.add(".fail_goal", [](IaCall& c) { return drop_with(c, DropMode::fail); });
+  registry.add(".drop_desire", [](IaCall& c) { return drop_with(c, DropMode::drop); });
   registry.add(".drop_intention", [](IaCall& c) {
     if (c.arity() == 0) {
       if (c.intention())
@@ -109,7 +109,7 @@ void register_drop_goal(IaRegistry& registry) {
           c.agent().drop_intention(self);
       return IaResult::success();
     }
-    return drop_with(c, Agent::DropMode::drop);
+    return drop_with(c, DropMode::drop);
   });
   registry.add(".drop_all_desires", [](IaCall& c) {
     drop_all_events(c);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "agent/plan_text.h"
 #include "logic/unify.h"
 #include "program/plan_as_term.h"
@@ -37,7 +37,7 @@ class Candidates final : public SolutionSource {
   std::size_t index_ = 0;
 };
 
-std::vector<Term> intended_goals(Agent& agent, bool include_suspended) {
+std::vector<Term> intended_goals(ActionContext& agent, bool include_suspended) {
   std::vector<Term> goals;
   for (const auto& [id, intention] : agent.intentions()) {
     if (!include_suspended && intention->suspended_by_user) continue;

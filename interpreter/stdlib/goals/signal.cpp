@@ -2,7 +2,7 @@
 // string) as an external event, with source(self) when it names no source; type_signal
 // makes it a signal (Jason's TEType.signal, handled by +b plans): a belief-type event
 // annotated `signal`, as a received signal message is.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "agent/plan_text.h"
 #include "stdlib/goals/goals.h"
 #include "stdlib/support/ia_support.h"

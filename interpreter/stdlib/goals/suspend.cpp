@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/unify.h"
 #include "stdlib/goals/goals.h"
 
@@ -58,7 +58,7 @@ const Term& resume_reason() {
 }
 
 IaResult suspend(IaCall& call) {
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   if (call.arity() == 0) {
     if (!call.intention()) return IaResult::fail();
     call.intention()->suspended_by_user = true;
@@ -104,7 +104,7 @@ IaResult suspend(IaCall& call) {
 
 IaResult resume(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".resume needs a goal", "wrong_arguments");
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   // Jason walks its pending intentions, a ConcurrentHashMap keyed "suspended-self-<id>" (a
   // .suspend of the intention's own) or "suspended-<id>", in that map's order, and matches
   // the goal in the caller's unifier: the bindings of one match hold for the next, so

@@ -2,7 +2,7 @@
 // appended (every argument but the last must be a list; the last a list or a variable);
 // otherwise the texts of the arguments (strings raw, other terms printed) joined into a
 // string. The result is the pattern of the final unification (un.unifies(result, last)).
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/lists/lists.h"
 #include "stdlib/support/ia_support.h"
 #include "terms/term_print.h"

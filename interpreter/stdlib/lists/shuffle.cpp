@@ -4,7 +4,7 @@
 // math.random draw after .set_random_seed as they are in Jason.
 #include <random>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/lists/lists.h"
 #include "stdlib/support/ia_support.h"
 #include "util/java_random.h"

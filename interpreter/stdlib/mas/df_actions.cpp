@@ -3,7 +3,7 @@
 // or any term (its text); the type is accepted and ignored, as Jason's local infrastructure
 // does. A subscriber is told provider(Agent, "Service")[source(df)] for every provider, now
 // and later.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/families.h"
 #include "stdlib/support/ia_support.h"
 #include "terms/term_print.h"
@@ -17,27 +17,27 @@ std::string service_of(const IaCall& call) {
 
 IaResult df_register(IaCall& call) {
   if (auto error = stdlib::check_arity(call, "df_register", 1, 2)) return std::move(*error);
-  call.agent().host().df_register(call.agent().name(), service_of(call));
+  call.agent().df_register(service_of(call));
   return IaResult::success();
 }
 
 IaResult df_deregister(IaCall& call) {
   if (auto error = stdlib::check_arity(call, "df_deregister", 1, 2)) return std::move(*error);
-  call.agent().host().df_deregister(call.agent().name(), service_of(call));
+  call.agent().df_deregister(service_of(call));
   return IaResult::success();
 }
 
 IaResult df_search(IaCall& call) {
   if (auto error = stdlib::check_arity(call, "df_search", 2, 3)) return std::move(*error);
   std::vector<Term> agents;
-  for (const std::string& name : call.agent().host().df_search(service_of(call)))
+  for (const std::string& name : call.agent().df_search(service_of(call)))
     agents.push_back(Term::atom(intern(name)));
   return stdlib::truth(stdlib::unify_arg(call, call.arity() - 1, Term::list(agents)));
 }
 
 IaResult df_subscribe(IaCall& call) {
   if (auto error = stdlib::check_arity(call, "df_subscribe", 1, 2)) return std::move(*error);
-  call.agent().host().df_subscribe(call.agent().name(), service_of(call));
+  call.agent().df_subscribe(service_of(call));
   return IaResult::success();
 }
 

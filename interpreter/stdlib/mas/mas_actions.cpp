@@ -1,6 +1,6 @@
 // .stopMAS([Deadline[, ExitValue]]), .create_agent(Name, Source), .kill_agent(Name), .clone(Name):
 // control of the multi-agent system from inside an agent.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/families.h"
 #include "terms/term_print.h"
 
@@ -16,7 +16,7 @@ IaResult stop_mas(IaCall& call) {
     deadline = static_cast<int>(call.arg(0).number_value());
   if (call.arity() >= 2 && call.arg(1).is_number())
     exit_code = static_cast<int>(call.arg(1).number_value());
-  call.agent().host().stop_mas_after(exit_code, deadline);
+  call.agent().stop_mas_after(exit_code, deadline);
   return IaResult::success();
 }
 
@@ -27,8 +27,7 @@ std::string text_of(const Term& t) {
 IaResult create_agent(IaCall& call) {
   if (call.arity() < 2)
     return IaResult::error(".create_agent needs a name and a source", "wrong_arguments");
-  auto created =
-      call.agent().host().create_agent(text_of(call.arg(0)), text_of(call.arg(1)), call.agent());
+  auto created = call.agent().create_agent(text_of(call.arg(0)), text_of(call.arg(1)));
   if (!created) return IaResult::error(created.error().message);
   if (call.arg_is_unbound_var(0)) call.unify_arg(0, Term::atom(*created));
   return IaResult::success();
@@ -39,15 +38,14 @@ IaResult clone(IaCall& call) {
   if (call.arity() != 1)
     return IaResult::error("Wrong number of arguments for internal action 'clone'",
                            "wrong_arguments");
-  auto cloned = call.agent().host().clone_agent(call.agent(), text_of(call.arg(0)));
+  auto cloned = call.agent().clone_agent(text_of(call.arg(0)));
   if (!cloned) return IaResult::error(cloned.error().message);
   return IaResult::success();
 }
 
 IaResult kill_agent(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".kill_agent needs a name", "wrong_arguments");
-  return call.agent().host().kill_agent(text_of(call.arg(0))) ? IaResult::success()
-                                                              : IaResult::fail();
+  return call.agent().kill_agent(text_of(call.arg(0))) ? IaResult::success() : IaResult::fail();
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <ctime>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/misc/misc.h"
 #include "stdlib/support/ia_support.h"
 
@@ -19,7 +19,7 @@ struct LocalTime {
 
 // Wall-clock now, shifted by how much further mission time has run than real time.
 LocalTime local_now(const IaCall& call) {
-  const Clock& clock = call.agent().host().clock();
+  const Clock& clock = call.agent().clock();
   const double mission_ms = clock.now_ms();
   const double shift_ms = mission_ms - mission_ms / clock.speed();
   const auto now = std::chrono::system_clock::now() +
@@ -57,7 +57,7 @@ void register_clock(IaRegistry& registry) {
   });
   registry.add(".nano_time", [](IaCall& call) {
     if (auto error = check_arity(call, "nano_time", 1, 1)) return std::move(*error);
-    const double ns = std::floor(call.agent().host().clock().now_ms() * 1e6);
+    const double ns = std::floor(call.agent().clock().now_ms() * 1e6);
     return truth(unify_arg(call, 0, Term::number(ns)));
   });
 }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/lists/java_regex.h"
 #include "stdlib/misc/misc.h"
 #include "stdlib/support/ia_support.h"
@@ -67,7 +67,7 @@ IaResult list_files(IaCall& call) {
     pattern = std::string(p.string_value());
   }
   std::error_code ec;
-  const std::string project = call.agent().host().project_folder();
+  const std::string project = call.agent().project_folder();
   const fs::path root =
       fs::weakly_canonical(project.empty() ? fs::current_path(ec) : fs::absolute(project, ec), ec);
   fs::path wanted(std::string(folder.string_value()));

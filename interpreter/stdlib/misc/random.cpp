@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/misc/misc.h"
 #include "stdlib/support/ia_support.h"
 
@@ -38,7 +38,7 @@ void register_random(IaRegistry& registry) {
       if (call.arity() == 2 && !arg_value(call, 1).is_number())
         return wrong_argument("random", "second argument must be a number.");
     }
-    Agent& agent = call.agent();
+    ActionContext& agent = call.agent();
     if (call.arity() == 1) return truth(unify_arg(call, 0, Term::number(agent.random_unit())));
     std::vector<Term> items;
     int max;
@@ -53,7 +53,7 @@ void register_random(IaRegistry& registry) {
       target = arg_ref(call, 0);
     }
     int drawn = 0;
-    Agent* owner = &agent;
+    ActionContext* owner = &agent;
     return IaResult::solutions(generator([items, max, target, drawn, owner](Bindings& env) mutable {
       if (!(drawn < max || max == 0) || owner->stopped()) return false;
       ++drawn;

@@ -4,8 +4,8 @@
 // A relative name is read from the project's folder; only files inside it are read.
 #include <filesystem>
 
-#include "agent/agent.h"
-#include "agent/reasoning_cycle.h"
+#include "agent/action_context.h"
+#include "agent/own_source.h"
 #include "stdlib/namespaces/namespaces.h"
 #include "stdlib/support/ia_support.h"
 #include "syntax/lower.h"
@@ -26,8 +26,8 @@ IaResult include(IaCall& call) {
                           "second argument (the namespace) must be an atom or a variable.");
   const bool fresh = ns.is_var();
   if (fresh) ns = Term::atom(intern("ns" + std::to_string(syntax::next_namespace_id())));
-  Agent& agent = call.agent();
-  const std::string project = agent.host().project_folder();
+  ActionContext& agent = call.agent();
+  const std::string project = agent.project_folder();
   const fs::path folder = project.empty() ? fs::current_path() : fs::path(project);
   fs::path path(std::string(file.string_value()));
   if (path.is_relative()) path = folder / path;

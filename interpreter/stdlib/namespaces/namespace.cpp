@@ -1,7 +1,7 @@
 // .namespace(NS) (Jason's namespace.java): true when NS is a namespace of the agent's
 // belief base (`default`, and every one a belief or rule was put in); with NS free,
 // backtracks over them.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/namespaces/namespaces.h"
 #include "stdlib/support/ia_support.h"
 

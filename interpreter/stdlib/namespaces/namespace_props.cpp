@@ -2,7 +2,7 @@
 // (Jason 3.3): properties of a namespace kept with the belief base. With Key free,
 // .namespace_get_prop backtracks over the keys (in the order Jason's hash map gives them,
 // see java_hash_order) and .namespace_get_prop(NS, Key) enumerates the keys alone.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/namespaces/namespaces.h"
 #include "stdlib/support/ia_support.h"
 #include "terms/namespace.h"

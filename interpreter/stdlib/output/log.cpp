@@ -2,7 +2,7 @@
 // the level named by the first argument's functor: severe, warning, fine, finer, finest,
 // anything else info. Jason's console shows INFO and above, so fine/finer/finest print
 // nothing. A first argument that is not a literal is a Java cast error in Jason.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/output/output.h"
 #include "stdlib/support/ia_support.h"
 

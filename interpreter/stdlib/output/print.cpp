@@ -2,7 +2,7 @@
 // arguments joined without a separator, printed as one line. Jason only differs between
 // the two when the agent's verbose option is 0 (Jason's log level WARNING): then the text goes
 // out without prefix and only .println adds a newline. Always succeeds.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/output/output.h"
 #include "stdlib/support/ia_support.h"
 #include "terms/term_print.h"
@@ -28,8 +28,7 @@ void register_print(IaRegistry& registry) {
   // "[agent] " prefix, and only .println ends the line.
   auto print = [](IaCall& call, bool newline) {
     if (call.agent().settings().verbose == 0) {
-      call.agent().host().output_text(call.agent(),
-                                      join_for_print(call, 0) + (newline ? "\n" : ""));
+      call.agent().print_text(join_for_print(call, 0) + (newline ? "\n" : ""));
     } else {
       call.agent().print(join_for_print(call, 0));
     }

@@ -1,7 +1,7 @@
 // .printf(Format, T1, ..., Tn) (Jason's printf.java): Java's String.format with the
 // arguments converted as Jason does (numbers as Double: use %.0f, not %d), printed as one
 // line. A format that Java rejects is a Java exception (error(unknown)).
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/output/java_format.h"
 #include "stdlib/output/output.h"
 #include "stdlib/support/ia_support.h"

@@ -3,7 +3,7 @@
 // unbound variable prints its name); atoms and numbers inside #{} print themselves.
 // When the last argument is an unbound variable it is unified with the text; otherwise
 // the text is printed as one line.
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "stdlib/output/output.h"
 #include "stdlib/support/ia_support.h"
 #include "terms/term_print.h"

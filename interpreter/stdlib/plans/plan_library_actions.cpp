@@ -3,7 +3,7 @@
 // .plan_label(Plan, Label), .list_plans.
 #include <algorithm>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "agent/plan_text.h"
 #include "agent/relevant_plans.h"
 #include "logic/unify.h"
@@ -63,7 +63,7 @@ std::string plan_listing(const std::vector<PlanPtr>& plans) {
 
 IaResult add_plan(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".add_plan needs a plan", "wrong_arguments");
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   const Term what = call.arg(0);
   const Term source = call.arity() >= 2 ? call.arg(1) : Term::atom(atoms::self);
   const bool at_beginning =
@@ -72,8 +72,8 @@ IaResult add_plan(IaCall& call) {
   if (source.is_atom() && source.atom_id() != atoms::self &&
       source.atom_id() != agent.name_atom() &&
       !agent.settings().trusts_plans_from(atom_name(source.atom_id()))) {
-    agent.host().output(agent, "refused plans from " + std::string(atom_name(source.atom_id())) +
-                                   " (.add_plan): not a trusted plan source");
+    agent.print("refused plans from " + std::string(atom_name(source.atom_id())) +
+                " (.add_plan): not a trusted plan source");
     return IaResult::fail(
         Failure{intern("plan_refused"),
                 "plans from " + std::string(atom_name(source.atom_id())) + " are not trusted",
@@ -94,7 +94,7 @@ IaResult add_plan(IaCall& call) {
 Term plan_as_term(const Plan& plan) { return with_unnamed_vars(plan_to_term(plan)); }
 
 // The plans whose trigger unifies with `trigger`, in library order.
-std::vector<PlanPtr> relevant_to(Agent& agent, const Trigger& trigger) {
+std::vector<PlanPtr> relevant_to(ActionContext& agent, const Trigger& trigger) {
   return relevant_plans_of(agent.plans(), trigger);
 }
 

@@ -3,7 +3,7 @@
 // those numbers.
 #include "stdlib/queries/solution_collector.h"
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "logic/arith.h"
 
 namespace teamd::stdlib {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "agent/plan_text.h"
 #include "stdlib/support/ia_support.h"
 #include "stdlib/timing/timing.h"
@@ -68,8 +68,8 @@ IaResult at(IaCall& call) {
   auto trigger = trigger_from_term(call.arg(1));
   if (!trigger) return stdlib::wrong_argument("at", "second argument must be an event, e.g. {+!g}");
   Trigger event = *trigger;
-  call.agent().host().after(call.agent(), *ms < 0 ? 0 : *ms,
-                            [event](Agent& agent) { agent.add_external_event(event); });
+  call.agent().after(*ms < 0 ? 0 : *ms,
+                     [event](ActionContext& agent) { agent.add_external_event(event); });
   return IaResult::success();
 }
 

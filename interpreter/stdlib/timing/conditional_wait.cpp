@@ -4,10 +4,10 @@
 namespace teamd {
 
 IaResult start_conditional_wait(IaCall& call, WaitCondition condition, double timeout_ms) {
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   Intention& intention = *call.intention();
   const std::uint64_t token = agent.suspend(intention, IntentionState::waiting_condition);
-  Agent::ConditionalWait wait;
+  ConditionalWait wait;
   wait.intention_id = intention.id;
   wait.token = token;
   wait.trigger = std::move(condition.trigger);
@@ -18,7 +18,7 @@ IaResult start_conditional_wait(IaCall& call, WaitCondition condition, double ti
   agent.add_conditional_wait(std::move(wait));
   if (timeout_ms >= 0) {
     const std::uint64_t id = intention.id;
-    agent.host().after(agent, timeout_ms, [id, token](Agent& a) { a.time_out_wait(id, token); });
+    agent.after(timeout_ms, [id, token](ActionContext& a) { a.time_out_wait(id, token); });
   }
   return IaResult::suspend();
 }

@@ -1,7 +1,7 @@
 // The timing family: .wait in all its forms, .at.
 #pragma once
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "agent/internal_action.h"
 
 namespace teamd {

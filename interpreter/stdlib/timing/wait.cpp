@@ -2,7 +2,7 @@
 // the intention waits without blocking the agent's other intentions.
 #include <cmath>
 
-#include "agent/agent.h"
+#include "agent/action_context.h"
 #include "agent/plan_text.h"
 #include "stdlib/timing/timing.h"
 #include "terms/term_print.h"
@@ -12,7 +12,7 @@ namespace {
 
 IaResult wait(IaCall& call) {
   if (call.arity() < 1) return IaResult::error(".wait needs an argument", "wrong_arguments");
-  Agent& agent = call.agent();
+  ActionContext& agent = call.agent();
   Intention* intention = call.intention();
   if (!intention) return IaResult::error(".wait cannot be used in a formula");
   const Term what = call.arg(0);
@@ -27,7 +27,7 @@ IaResult wait(IaCall& call) {
   if (what.is_number()) {
     const std::uint64_t token = agent.suspend(*intention, IntentionState::waiting_timer);
     const std::uint64_t id = intention->id;
-    agent.host().after(agent, what.number_value(), [id, token](Agent& a) { a.resume(id, token); });
+    agent.after(what.number_value(), [id, token](ActionContext& a) { a.resume(id, token); });
     return IaResult::suspend();
   }
   // Waiting for an event or a condition: checked after every cycle by the agent.
@@ -43,7 +43,7 @@ IaResult wait(IaCall& call) {
   } else {
     condition.formula = call.raw_arg(0);
   }
-  condition.started_ms = agent.host().clock().now_ms();
+  condition.started_ms = agent.clock().now_ms();
   condition.elapsed_arg = call.arity() >= 3;
   return start_conditional_wait(call, std::move(condition), timeout);
 }
