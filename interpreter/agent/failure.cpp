@@ -77,6 +77,72 @@ Term add_failure_annots(const Term& literal, const Failure& failure, const Term&
   return with_annots(literal, annots);
 }
 
+// The failed step's code and position (Jason's code and code_line annotations), and its
+// file as Jason names it (code_src) added to the failure unless it names one already.
+FailedStep ReasoningCycle::failed_step_of(IntendedMeans& top, Failure& failure) {
+  FailedStep failed;
+  if (const Step* step = top.current_step()) {
+    failed.code = resolve(step->term, 0, top.env);
+    failed.pos = step->pos;
+  }
+  if (failed.pos.file != atoms::nil && top.plan &&
+      !has_annot_functor(Term::list(failure.annots), atoms::code_src))
+    failure.annots.push_back(
+        annot("code_src", Term::string(jason_source_url(*top.plan, failed.pos.file))));
+  return failed;
+}
+
+// Jason's findEventForFailure: the depth of the nearest goal below the failure that has a
+// failure plan (-!g of an achieve goal, -?g of a test goal); none when no goal has one.
+std::optional<std::size_t> ReasoningCycle::failure_goal_depth(const Intention& intention) {
+  const auto& stack = intention.stack;
+  const IntendedMeans& top = *stack.back();
+  // A failure inside a -!g plan is handled below the +!g it was handling.
+  std::ptrdiff_t start = static_cast<std::ptrdiff_t>(stack.size()) - 1;
+  if (top.handles_failure_at) start = static_cast<std::ptrdiff_t>(*top.handles_failure_at) - 1;
+  const std::ptrdiff_t lowest =
+      intention.fork ? static_cast<std::ptrdiff_t>(intention.fork_depth) : 0;
+  for (std::ptrdiff_t d = start; d >= lowest; --d) {
+    const IntendedMeans& means = *stack[static_cast<std::size_t>(d)];
+    const Trigger& t = means.trigger;
+    if (means.handles_failure_at && t.op == TriggerOp::remove) {
+      // A failure deeper inside a -!g plan: also handled below that +!g (else the same -!g
+      // plan ran again, failed again, for ever: issue 14, intention_too_deep).
+      d = static_cast<std::ptrdiff_t>(*means.handles_failure_at);
+      continue;
+    }
+    if (t.op != TriggerOp::add || t.type == TriggerType::belief) continue;
+    if (!agent_.plans().has_candidates(TriggerOp::remove, t.type, t.literal) &&
+        !(agent_.plans().has_subplans() &&
+          has_scoped_plan(intention, Trigger{TriggerOp::remove, t.type, t.literal})))
+      continue;
+    return static_cast<std::size_t>(d);
+  }
+  return std::nullopt;
+}
+
+// No failure plan: Jason's warning "No failure event was generated for ..." with the
+// intention, the error itself, then the intention goes (a budget's error is reported).
+void ReasoningCycle::drop_unhandled_failure(const IntentionPtr& intention, const Failure& failure,
+                                            const FailedStep& failed) {
+  const IntendedMeans& top = *intention->stack.back();
+  Trigger reported = top.trigger;
+  reported.literal = add_failure_annots(reported.literal, failure, failed.code, failed.pos);
+  agent_.print("No failure event was generated for " +
+               shown_term(reported, reported.literal.size()) + "\n" + describe(*intention));
+  const Term& code = failed.code;
+  if (!failure.message.empty() && failure.error != intern("test_goal_failed") &&
+      failure.error != intern("constraint_failed"))
+    agent_.print((code.is_literal() && is_internal_action_name(code.functor())
+                      ? "Error in internal action '"
+                      : "Error in '") +
+                 shown_term(code, code.size()) + "'" +
+                 (top.plan ? " (" + jason_position(*top.plan, failed.pos) + ")" : std::string()) +
+                 ": " + shown(failure.message));
+  if (auto budget = budget_of(failure)) agent_.host().budget_exceeded(agent_, *budget);
+  agent_.drop_intention(intention);
+}
+
 void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failure failure) {
   auto& stack = intention->stack;
   if (stack.empty()) {
@@ -86,39 +152,12 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
   IntendedMeans& top = *stack.back();
   const Trigger failed_goal = top.trigger;  // the goal-state events below name it
   const Term reason = Term::atom(failure.error == atoms::nil ? intern("unknown") : failure.error);
-  Term code;
-  SourcePos pos;
-  if (const Step* step = top.current_step()) {
-    code = resolve(step->term, 0, top.env);
-    pos = step->pos;
-  }
-  if (pos.file != atoms::nil && top.plan &&
-      !has_annot_functor(Term::list(failure.annots), atoms::code_src))
-    failure.annots.push_back(
-        annot("code_src", Term::string(jason_source_url(*top.plan, pos.file))));
-  // A failure inside a -!g plan is handled below the +!g it was handling.
-  std::ptrdiff_t start = static_cast<std::ptrdiff_t>(stack.size()) - 1;
-  if (top.handles_failure_at) start = static_cast<std::ptrdiff_t>(*top.handles_failure_at) - 1;
-  const std::ptrdiff_t lowest =
-      intention->fork ? static_cast<std::ptrdiff_t>(intention->fork_depth) : 0;
-  for (std::ptrdiff_t d = start; d >= lowest; --d) {
-    IntendedMeans& means = *stack[static_cast<std::size_t>(d)];
-    const Trigger& t = means.trigger;
-    if (means.handles_failure_at && t.op == TriggerOp::remove) {
-      // A failure deeper inside a -!g plan: also handled below that +!g (else the same -!g
-      // plan ran again, failed again, for ever: issue 14, intention_too_deep).
-      d = static_cast<std::ptrdiff_t>(*means.handles_failure_at);
-      continue;
-    }
-    // Jason's findEventForFailure: the -!g of an achieve goal, the -?g of a test goal.
-    if (t.op != TriggerOp::add || t.type == TriggerType::belief) continue;
-    if (!agent_.plans().has_candidates(TriggerOp::remove, t.type, t.literal) &&
-        !(agent_.plans().has_subplans() &&
-          has_scoped_plan(*intention, Trigger{TriggerOp::remove, t.type, t.literal})))
-      continue;
-    Event event{
-        Trigger{TriggerOp::remove, t.type, add_failure_annots(t.literal, failure, code, pos)},
-        intention, false, static_cast<std::size_t>(d)};
+  const FailedStep failed = failed_step_of(top, failure);
+  if (const std::optional<std::size_t> d = failure_goal_depth(*intention)) {
+    const Trigger& t = stack[*d]->trigger;
+    Event event{Trigger{TriggerOp::remove, t.type,
+                        add_failure_annots(t.literal, failure, failed.code, failed.pos)},
+                intention, false, *d};
     agent_.push_event(std::move(event));
     intention->state = IntentionState::waiting_event;
     agent_.goal_state(failed_goal, "failed", reason);
@@ -139,20 +178,7 @@ void ReasoningCycle::generate_goal_deletion(const IntentionPtr& intention, Failu
     fail_fork_branch(intention, std::move(failure));
     return;
   }
-  Trigger reported = top.trigger;
-  reported.literal = add_failure_annots(reported.literal, failure, code, pos);
-  agent_.print("No failure event was generated for " +
-               shown_term(reported, reported.literal.size()) + "\n" + describe(*intention));
-  if (!failure.message.empty() && failure.error != intern("test_goal_failed") &&
-      failure.error != intern("constraint_failed"))
-    agent_.print((code.is_literal() && is_internal_action_name(code.functor())
-                      ? "Error in internal action '"
-                      : "Error in '") +
-                 shown_term(code, code.size()) + "'" +
-                 (top.plan ? " (" + jason_position(*top.plan, pos) + ")" : std::string()) + ": " +
-                 shown(failure.message));
-  if (auto budget = budget_of(failure)) agent_.host().budget_exceeded(agent_, *budget);
-  agent_.drop_intention(intention);
+  drop_unhandled_failure(intention, failure, failed);
 }
 
 // Jason's goal-state events of a goal with no plan: it failed; it goes on in a failure plan

@@ -271,18 +271,9 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
   std::unique_ptr<IntendedMeans> means = std::move(option.means);
   means->returns_bindings = event.returns_bindings;
   means->handles_failure_at = event.failure_depth;
-  const bool atomic = option.plan->atomic;
   if (!event.intention && state_.intentions.size() >= agent_.settings().max_intentions)
       [[unlikely]] {
-    // Checked again where the intention is made (issue 14): events queued while the agent
-    // was under the limit (`!!g` behind an atomic intention, achieve messages) each became
-    // one more intention, 200 of a limit of 50.
-    agent_.print("Error: event " + to_string(event.trigger) + " dropped, plan " +
-                 to_string(option.plan->label) + " (" + to_string(option.plan->pos) +
-                 ") not started: more than " + std::to_string(agent_.settings().max_intentions) +
-                 " intentions (max_intentions)");
-    agent_.host().budget_exceeded(agent_, intern("intention_limit"));
-    state_.recycle(std::move(means));
+    refuse_new_intention(event, *option.plan, std::move(means));
     return;
   }
   if (!option.plan->goal_condition.is_nil()) state_.goal_conditions = true;
@@ -294,46 +285,66 @@ void ReasoningCycle::add_intended_means(Event& event, Option option) {
     intention = state_.new_intention();
     intention->stack.push_back(std::move(means));
     agent_.requeue(intention);
-  } else {
-    if (agent_.settings().tail_recursion) try_tail_call(agent_, state_, *intention, *means, event);
-    const std::size_t limit = agent_.settings().max_intention_depth;
-    if (intention->stack.size() >= limit && event.failure_depth &&
-        *event.failure_depth < intention->stack.size()) {
-      // A -!g plan on a full intention: the goals above g failed and can never resume (they
-      // are popped when the failure plan ends), so drop them now and run the plan; pushing
-      // it on the full stack failed with intention_too_deep again, for ever (issue 14).
-      auto& stack = intention->stack;
-      while (stack.size() > *event.failure_depth + 1) {
-        state_.recycle(std::move(stack.back()));
-        stack.pop_back();
-      }
-      if (stack.size() > limit) {  // g itself is beyond the limit: nothing can run
-        agent_.print("Error: intention " + std::to_string(intention->id) + " dropped: more than " +
-                     std::to_string(limit) + " nested goals, no room for " +
-                     to_string(event.trigger));
-        agent_.drop_intention(intention);
-        return;
-      }
-      intention->stack.push_back(std::move(means));
-      agent_.requeue(intention);
-    } else if (intention->stack.size() >= limit) {
-      intention->state = IntentionState::running;
-      state_.current = intention;
-      generate_goal_deletion(
-          intention, Failure{intern("intention_too_deep"),
-                             "more than " + std::to_string(agent_.settings().max_intention_depth) +
-                                 " nested goals in one intention",
-                             {}});
-      return;
-    } else {
-      intention->stack.push_back(std::move(means));
-      agent_.requeue(intention);
-    }
+  } else if (!push_on_intention(intention, std::move(means), event)) {
+    return;
   }
-  if (atomic) {
+  if (option.plan->atomic) {
     state_.atomic = intention;
     state_.atomic_since = state_.event_sequence;
   }
+}
+
+// max_intentions reached: checked again where the intention is made (issue 14): events
+// queued while the agent was under the limit (`!!g` behind an atomic intention, achieve
+// messages) each became one more intention, 200 of a limit of 50.
+void ReasoningCycle::refuse_new_intention(const Event& event, const Plan& plan,
+                                          std::unique_ptr<IntendedMeans> means) {
+  agent_.print("Error: event " + to_string(event.trigger) + " dropped, plan " +
+               to_string(plan.label) + " (" + to_string(plan.pos) + ") not started: more than " +
+               std::to_string(agent_.settings().max_intentions) + " intentions (max_intentions)");
+  agent_.host().budget_exceeded(agent_, intern("intention_limit"));
+  state_.recycle(std::move(means));
+}
+
+// The means on top of the event's intention (a tail call replaces its caller), within
+// max_intention_depth; false when the intention failed or went instead.
+bool ReasoningCycle::push_on_intention(const IntentionPtr& intention,
+                                       std::unique_ptr<IntendedMeans> means, Event& event) {
+  if (agent_.settings().tail_recursion) try_tail_call(agent_, state_, *intention, *means, event);
+  const std::size_t limit = agent_.settings().max_intention_depth;
+  if (intention->stack.size() >= limit) {
+    if (!event.failure_depth || *event.failure_depth >= intention->stack.size()) {
+      intention->state = IntentionState::running;
+      state_.current = intention;
+      generate_goal_deletion(intention, Failure{intern("intention_too_deep"),
+                                                "more than " + std::to_string(limit) +
+                                                    " nested goals in one intention",
+                                                {}});
+      return false;
+    }
+    if (!make_room_for_failure_plan(intention, event)) return false;
+  }
+  intention->stack.push_back(std::move(means));
+  agent_.requeue(intention);
+  return true;
+}
+
+// A -!g plan on a full intention: the goals above g failed and can never resume (they are
+// popped when the failure plan ends), so they go now and the plan runs; pushing it on the
+// full stack failed with intention_too_deep again, for ever (issue 14). False when g itself
+// is beyond the limit: the intention is dropped, nothing can run.
+bool ReasoningCycle::make_room_for_failure_plan(const IntentionPtr& intention, const Event& event) {
+  auto& stack = intention->stack;
+  while (stack.size() > *event.failure_depth + 1) {
+    state_.recycle(std::move(stack.back()));
+    stack.pop_back();
+  }
+  const std::size_t limit = agent_.settings().max_intention_depth;
+  if (stack.size() <= limit) return true;
+  agent_.print("Error: intention " + std::to_string(intention->id) + " dropped: more than " +
+               std::to_string(limit) + " nested goals, no room for " + to_string(event.trigger));
+  agent_.drop_intention(intention);
+  return false;
 }
 
 IntentionPtr ReasoningCycle::select_intention() {

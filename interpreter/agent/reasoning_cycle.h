@@ -12,6 +12,12 @@
 
 namespace teamd {
 
+// The step that failed: its code and position, for the failure's annotations.
+struct FailedStep {
+  Term code;
+  SourcePos pos;
+};
+
 class ReasoningCycle {
  public:
   explicit ReasoningCycle(Agent& agent) : agent_(agent), state_(agent.cycle_state(CycleKey())) {}
@@ -83,6 +89,17 @@ class ReasoningCycle {
 
  private:
   bool selecting_ = false;  // a select__option rule is in the belief base (this selection)
+  // add_intended_means's parts: over max_intentions, on an intention already running.
+  void refuse_new_intention(const Event& event, const Plan& plan,
+                            std::unique_ptr<IntendedMeans> means);
+  bool push_on_intention(const IntentionPtr& intention, std::unique_ptr<IntendedMeans> means,
+                         Event& event);
+  bool make_room_for_failure_plan(const IntentionPtr& intention, const Event& event);
+  // generate_goal_deletion's parts (failure.cpp).
+  FailedStep failed_step_of(IntendedMeans& top, Failure& failure);
+  std::optional<std::size_t> failure_goal_depth(const Intention& intention);
+  void drop_unhandled_failure(const IntentionPtr& intention, const Failure& failure,
+                              const FailedStep& failed);
   // handle_no_option's parts for an achievement goal (failure.cpp).
   void goal_states_of_unplanned_goal(const Event& event, bool relevant);
   void fail_unplanned_goal(Event& event, bool relevant);

@@ -94,6 +94,13 @@ struct NxtEnvironment::Impl : std::enable_shared_from_this<Impl> {
   void note(Robot& r, const std::string& key, const std::string& text);
   void on_event(Robot& r, const RobotEvent& e);
   void on_link(Robot& r, const LinkEvent& e);
+  // on_link's parts by link state (under mutex_) and what follows outside the lock.
+  void link_connected(Robot& r);
+  void link_down(Robot& r, const std::string& why);
+  void link_connect_failed(Robot& r, const LinkEvent& e);
+  bool link_gave_up(Robot& r, const LinkEvent& e);
+  void after_link_change(Robot& r, const LinkEvent& e, std::vector<ActionCallback>& fail_waiters,
+                         bool give_up_exit, bool poke);
   Term body_down_percept(Robot& r, const std::string& why) const;  // with since(Ms)
   static void record_pose(Robot& r, const Pose& pose);             // robot_status.cpp; under mutex_
 

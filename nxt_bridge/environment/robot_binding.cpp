@@ -62,6 +62,90 @@ std::string lejos_colour_name(const std::string& atom_name) {
   return out;
 }
 
+namespace {
+
+// Why an nxt="..." address is refused (checked whole at load: `tcp://nonsense` or port
+// 99999 was retried for ever); none when it is good.
+std::optional<std::string> robot_address_problem(const std::string& url) {
+  if (!(url.starts_with("bt://") || url.starts_with("tcp://") || url.starts_with("mem://")))
+    return "nxt must be \"bt://ADDR[/CH]\", \"tcp://HOST:PORT\" or \"mem://NAME\", got \"" + url +
+           "\"";
+  if (auto address = parse_link_address(url); !address)
+    return "nxt: " + address.error().message;
+  else if (address->scheme == LinkAddress::Scheme::tcp && address->port == 0)
+    return "nxt: '" + url + "': port 0 (use 1..65535)";
+  return std::nullopt;
+}
+
+// What the robot is: nxt_profile and nxt_role.
+std::optional<std::string> read_robot_kind(const AgentDecl& decl, RobotBinding& b) {
+  if (auto p = option_text(decl, "nxt_profile")) {
+    auto kind = parse_profile(*p);
+    if (!kind) return "nxt_profile must be \"teamd\" or \"legacy\", got \"" + *p + "\"";
+    b.profile = *kind;
+  }
+  if (auto r = option_text(decl, "nxt_role")) {
+    auto role = parse_role(*r);
+    if (!role) return "nxt_role must be \"rescuer\" or \"doctor\", got \"" + *r + "\"";
+    b.role = *role;
+  }
+  return std::nullopt;
+}
+
+// How the link and the bridge behave: nxt_retry, nxt_give_up, nxt_max_found.
+std::optional<std::string> read_link_policy(const AgentDecl& decl, RobotBinding& b) {
+  if (auto r = option_text(decl, "nxt_retry")) {
+    if (*r == "forever") {
+      b.retry = 0;
+    } else {
+      auto n = parse_unsigned(*r, 1000000);
+      if (!n || *n == 0)
+        return "nxt_retry must be \"forever\" or a number of attempts (1 or more), got \"" + *r +
+               "\"";
+      b.retry = static_cast<std::size_t>(*n);
+    }
+  }
+  if (auto g = option_text(decl, "nxt_give_up")) {
+    if (*g != "exit" && *g != "continue")
+      return "nxt_give_up must be \"exit\" or \"continue\", got \"" + *g + "\"";
+    b.exit_on_give_up = *g == "exit";
+  }
+  if (auto m = option_text(decl, "nxt_max_found")) {
+    auto n = parse_unsigned(*m, 1000000);
+    if (!n || *n == 0)
+      return "nxt_max_found must be a number from 1 to 1000000, got \"" + *m + "\"";
+    b.max_found = static_cast<std::size_t>(*n);
+  }
+  return std::nullopt;
+}
+
+// The binding of an agent with nxt="URL" (`names`: the robot names bound so far), or why
+// there is none.
+Result<RobotBinding> robot_binding_of(const AgentDecl& decl, const std::string& url,
+                                      std::set<std::string>& names) {
+  auto fail = [&](const std::string& why) {
+    return make_error(ErrorKind::bad_address, "agent " + decl.name + ": " + why);
+  };
+  if (decl.numbered && decl.instances > 1) {
+    return fail("#" + std::to_string(decl.instances) + " agents cannot share one robot (nxt=\"" +
+                url + "\"); declare one agent per robot");
+  }
+  RobotBinding b;
+  b.agent = decl.numbered ? decl.name + "1" : decl.name;
+  b.url = url;
+  if (auto why = robot_address_problem(b.url)) return fail(*why);
+  b.name = option_text(decl, "nxt_name").value_or(b.agent);
+  if (b.name.empty() || b.name.find_first_of(" \t\n") != std::string::npos) {
+    return fail("nxt_name must be one word, got \"" + b.name + "\"");
+  }
+  if (!names.insert(b.name).second) return fail("robot name " + b.name + " is bound twice");
+  if (auto why = read_robot_kind(decl, b)) return fail(*why);
+  if (auto why = read_link_policy(decl, b)) return fail(*why);
+  return b;
+}
+
+}  // namespace
+
 Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& project) {
   std::vector<RobotBinding> out;
   std::set<std::string> names;
@@ -75,67 +159,9 @@ Result<std::vector<RobotBinding>> bindings_from_project(const MasProject& projec
       }
       continue;
     }
-    auto fail = [&](const std::string& why) {
-      return make_error(ErrorKind::bad_address, "agent " + decl.name + ": " + why);
-    };
-    if (decl.numbered && decl.instances > 1) {
-      return fail("#" + std::to_string(decl.instances) + " agents cannot share one robot (nxt=\"" +
-                  *url + "\"); declare one agent per robot");
-    }
-    RobotBinding b;
-    b.agent = decl.numbered ? decl.name + "1" : decl.name;
-    b.url = *url;
-    if (!(b.url.starts_with("bt://") || b.url.starts_with("tcp://") ||
-          b.url.starts_with("mem://"))) {
-      return fail("nxt must be \"bt://ADDR[/CH]\", \"tcp://HOST:PORT\" or \"mem://NAME\", got \"" +
-                  b.url + "\"");
-    }
-    // The whole address, at load: `tcp://nonsense` or port 99999 was retried for ever.
-    if (auto address = parse_link_address(b.url); !address) {
-      return fail("nxt: " + address.error().message);
-    } else if (address->scheme == LinkAddress::Scheme::tcp && address->port == 0) {
-      return fail("nxt: '" + b.url + "': port 0 (use 1..65535)");
-    }
-    b.name = option_text(decl, "nxt_name").value_or(b.agent);
-    if (b.name.empty() || b.name.find_first_of(" \t\n") != std::string::npos) {
-      return fail("nxt_name must be one word, got \"" + b.name + "\"");
-    }
-    if (!names.insert(b.name).second) return fail("robot name " + b.name + " is bound twice");
-    if (auto p = option_text(decl, "nxt_profile")) {
-      auto kind = parse_profile(*p);
-      if (!kind) return fail("nxt_profile must be \"teamd\" or \"legacy\", got \"" + *p + "\"");
-      b.profile = *kind;
-    }
-    if (auto r = option_text(decl, "nxt_role")) {
-      auto role = parse_role(*r);
-      if (!role) return fail("nxt_role must be \"rescuer\" or \"doctor\", got \"" + *r + "\"");
-      b.role = *role;
-    }
-    if (auto r = option_text(decl, "nxt_retry")) {
-      if (*r == "forever") {
-        b.retry = 0;
-      } else {
-        auto n = parse_unsigned(*r, 1000000);
-        if (!n || *n == 0) {
-          return fail("nxt_retry must be \"forever\" or a number of attempts (1 or more), got \"" +
-                      *r + "\"");
-        }
-        b.retry = static_cast<std::size_t>(*n);
-      }
-    }
-    if (auto g = option_text(decl, "nxt_give_up")) {
-      if (*g != "exit" && *g != "continue") {
-        return fail("nxt_give_up must be \"exit\" or \"continue\", got \"" + *g + "\"");
-      }
-      b.exit_on_give_up = *g == "exit";
-    }
-    if (auto m = option_text(decl, "nxt_max_found")) {
-      auto n = parse_unsigned(*m, 1000000);
-      if (!n || *n == 0)
-        return fail("nxt_max_found must be a number from 1 to 1000000, got \"" + *m + "\"");
-      b.max_found = static_cast<std::size_t>(*n);
-    }
-    out.push_back(std::move(b));
+    auto binding = robot_binding_of(decl, *url, names);
+    if (!binding) return binding.error();
+    out.push_back(std::move(*binding));
   }
   return out;
 }

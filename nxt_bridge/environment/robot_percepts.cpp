@@ -113,6 +113,9 @@ Term NxtEnvironment::Impl::body_down_percept(Robot& r, const std::string& why) c
                      Term::list({Term::structure(since, {Term::number(r.down_since_ms)})}));
 }
 
+// The link's news in the robot's percepts (under mutex_), then what follows outside the
+// lock: the agent told promptly, legacy waiters failed, and on giving up the MAS stopped
+// or poked.
 void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
   if (stopping_) return;
   std::vector<ActionCallback> fail_waiters;
@@ -121,61 +124,86 @@ void NxtEnvironment::Impl::on_link(Robot& r, const LinkEvent& e) {
     std::lock_guard lock(mutex_);
     switch (e.state) {
       case LinkState::connected:
-        r.state = RobotState::connected;
-        clear(r, "nxt_disconnected");
-        clear(r, "body_down");
-        r.down_since_ms = -1;  // the outage is over: the next one gets its own time
-        r.failure_reported = false;
-        r.connected_percept = true;
-        add(r, lit("nxt_connected", {str(r.b.name)}));
-        add(r, lit("body_up", {str(r.b.name)}));  // the neutral percepts (docs/teamwork.md)
+        link_connected(r);
         break;
       case LinkState::disconnected:
         r.state = RobotState::retrying;
-        if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
-        if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
-        r.connected_percept = false;
         r.failure_reported = true;
-        replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-        replace(r, "body_down", body_down_percept(r, e.reason));
+        link_down(r, e.reason);
         if (r.b.profile == ProfileKind::legacy) fail_waiters.swap(r.legacy_search_waiters);
         break;
       case LinkState::connect_failed:
-        r.state = RobotState::retrying;
-        if (!r.first_failure_logged) {
-          r.first_failure_logged = true;
-          std::fprintf(stderr,
-                       "teamd: agent %s: cannot reach robot %s at %s: %s; retrying with backoff "
-                       "(nxt_retry=%s)\n",
-                       r.b.agent.c_str(), r.b.name.c_str(), r.b.url.c_str(), e.reason.c_str(),
-                       r.b.retry ? std::to_string(r.b.retry).c_str() : "forever");
-        }
-        if (!r.failure_reported) {
-          r.failure_reported = true;
-          replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
-          replace(r, "body_down", body_down_percept(r, e.reason));
-        }
+        link_connect_failed(r, e);
         break;
-      case LinkState::gave_up: {
-        r.state = RobotState::gave_up;
-        const std::string why =
-            "gave up after " + std::to_string(r.b.retry) + " connection attempts: " + e.reason;
-        if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
-        if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
-        r.connected_percept = false;
-        replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(why)}));
-        replace(r, "body_down", body_down_percept(r, why));
+      case LinkState::gave_up:
+        give_up_exit = link_gave_up(r, e);
         fail_waiters.swap(r.legacy_search_waiters);
-        give_up_exit = r.b.exit_on_give_up;
         poke = true;
-        std::fprintf(stderr, "teamd: agent %s: robot %s (%s) unreachable, %s%s\n",
-                     r.b.agent.c_str(), r.b.name.c_str(), r.b.url.c_str(), why.c_str(),
-                     give_up_exit ? "; stopping the MAS (nxt_give_up=\"exit\")"
-                                  : "; its actions fail from now on (nxt_give_up=\"continue\")");
         break;
-      }
     }
   }
+  after_link_change(r, e, fail_waiters, give_up_exit, poke);
+}
+
+// Connected: the outage is over (the next one gets its own time); nxt_connected and the
+// neutral body_up (docs/teamwork.md) replace nxt_disconnected and body_down.
+void NxtEnvironment::Impl::link_connected(Robot& r) {
+  r.state = RobotState::connected;
+  clear(r, "nxt_disconnected");
+  clear(r, "body_down");
+  r.down_since_ms = -1;
+  r.failure_reported = false;
+  r.connected_percept = true;
+  add(r, lit("nxt_connected", {str(r.b.name)}));
+  add(r, lit("body_up", {str(r.b.name)}));
+}
+
+// Disconnected or given up: nxt_disconnected(Name, Why) and body_down replace the
+// connected percepts.
+void NxtEnvironment::Impl::link_down(Robot& r, const std::string& why) {
+  if (r.connected_percept) remove(r, lit("nxt_connected", {str(r.b.name)}));
+  if (r.connected_percept) remove(r, lit("body_up", {str(r.b.name)}));
+  r.connected_percept = false;
+  replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(why)}));
+  replace(r, "body_down", body_down_percept(r, why));
+}
+
+// A connection attempt failed: logged once, perceived once per outage; retried.
+void NxtEnvironment::Impl::link_connect_failed(Robot& r, const LinkEvent& e) {
+  r.state = RobotState::retrying;
+  if (!r.first_failure_logged) {
+    r.first_failure_logged = true;
+    std::fprintf(stderr,
+                 "teamd: agent %s: cannot reach robot %s at %s: %s; retrying with backoff "
+                 "(nxt_retry=%s)\n",
+                 r.b.agent.c_str(), r.b.name.c_str(), r.b.url.c_str(), e.reason.c_str(),
+                 r.b.retry ? std::to_string(r.b.retry).c_str() : "forever");
+  }
+  if (!r.failure_reported) {
+    r.failure_reported = true;
+    replace(r, "nxt_disconnected", lit("nxt_disconnected", {str(r.b.name), str(e.reason)}));
+    replace(r, "body_down", body_down_percept(r, e.reason));
+  }
+}
+
+// The link gave up after nxt_retry attempts: perceived and logged; whether the MAS stops
+// (nxt_give_up="exit").
+bool NxtEnvironment::Impl::link_gave_up(Robot& r, const LinkEvent& e) {
+  r.state = RobotState::gave_up;
+  const std::string why =
+      "gave up after " + std::to_string(r.b.retry) + " connection attempts: " + e.reason;
+  link_down(r, why);
+  const bool exit = r.b.exit_on_give_up;
+  std::fprintf(stderr, "teamd: agent %s: robot %s (%s) unreachable, %s%s\n", r.b.agent.c_str(),
+               r.b.name.c_str(), r.b.url.c_str(), why.c_str(),
+               exit ? "; stopping the MAS (nxt_give_up=\"exit\")"
+                    : "; its actions fail from now on (nxt_give_up=\"continue\")");
+  return exit;
+}
+
+void NxtEnvironment::Impl::after_link_change(Robot& r, const LinkEvent& e,
+                                             std::vector<ActionCallback>& fail_waiters,
+                                             bool give_up_exit, bool poke) {
   // The agent times a grace on these: a change it took late would look like a longer outage.
   if (!stopping_) host_->deliver_promptly(r.b.agent);
   for (auto& w : fail_waiters) {
