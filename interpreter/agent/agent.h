@@ -1,10 +1,10 @@
 // A BDI agent: belief base, plan library and circumstance (events, intentions, mailbox:
 // agent/cycle_state.h), run by Jason's reasoning cycle (reasoning_cycle.cpp), the one
 // other writer of that state (it gets it by reference, CycleKey). Its surface by user: the
-// runtime (mas/) makes, loads, runs and feeds it; internal actions and the cycle use the
-// services; environments see none of it (they have the runtime's percept API,
-// <teamd/environment.h>). All methods run on the agent's own thread except post_message()
-// and post_task(), which are thread-safe.
+// runtime (mas/) makes, loads, runs, feeds and inspects it; internal actions see only
+// ActionContext (agent/action_context.h); the cycle has CycleState and the services;
+// environments see none of it (the runtime's percept API, <teamd/environment.h>). All
+// methods run on the agent's own thread except post_message() and post_task().
 #pragma once
 
 #include <atomic>
@@ -35,6 +35,7 @@ namespace teamd {
 
 class Agent final : public QueryHost, public ArithContext {
  public:
+  // ======== the runtime (mas/): makes, loads, runs, feeds and inspects it ========
   Agent(std::string name, AgentHost& host, const IaRegistry& actions, AgentSettings settings = {});
   ~Agent() override;
   Agent(const Agent&) = delete;
@@ -60,7 +61,6 @@ class Agent final : public QueryHost, public ArithContext {
   PlanLibrary& plans() { return plans_; }
   const IaRegistry& actions() const { return actions_; }
 
-  // ---- running (the runtime) ----
   // One reasoning cycle: sense, deliberate, act.
   void reasoning_cycle();
   // Runs cycles while there is work, at most `budget`; returns how many ran.
@@ -72,8 +72,7 @@ class Agent final : public QueryHost, public ArithContext {
   bool stopped() const { return stopped_; }
   void stop() { stopped_ = true; }
 
-  // ---- from other threads ----
-  // Thread-safe. Returns false when the mailbox is full (the sender's step fails).
+  // From other threads. Thread-safe; false when the mailbox is full (the sender's step fails).
   bool post_message(Message message);
   // Thread-safe: runs `task` on the agent's thread at the start of its next cycle.
   void post_task(std::function<void(Agent&)> task);
@@ -86,39 +85,28 @@ class Agent final : public QueryHost, public ArithContext {
     return state_.queued_messages.load(std::memory_order_relaxed);
   }
 
-  // ---- what internal actions see of it (agent/action_context.h) ----
+  // Percepts (mas/percept_queues.cpp) and the runtime's events: a belief added or removed
+  // with its event (external when `intention` is null; whether anything changed), an
+  // external event (a new intention when handled).
+  bool add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention);
+  bool remove_belief(const Term& literal, const IntentionPtr& intention);
+  void add_external_event(Trigger trigger);
+  // What the inspector, the stall report and percept back-pressure read.
+  LazyDeque<Event>& events() { return state_.events; }
+  const std::map<std::uint64_t, IntentionPtr>& intentions() const { return state_.intentions; }
+
+  // ======== internal actions: agent/action_context.h, their whole view of it ========
   ActionContext& action_context() { return action_context_; }
 
-  // ---- the reasoning cycle's state, for ReasoningCycle only ----
+  // ======== the reasoning cycle (ReasoningCycle only: CycleKey) ========
   CycleState& cycle_state(CycleKey) { return state_; }
 
-  // ---- services for internal actions and the cycle ----
+  // ======== services of the cycle (agent/*.cpp), also in ActionContext ========
   void print(std::string_view line);
   Intention* current_intention() { return state_.current.get(); }
   IntentionPtr find_intention(std::uint64_t id) { return state_.find_intention(id); }
-  const std::map<std::uint64_t, IntentionPtr>& intentions() const { return state_.intentions; }
-  LazyDeque<Event>& events() { return state_.events; }
-  // Events put aside by .suspend(G) until .resume(G) (Jason's pending events).
-  std::vector<Event>& suspended_events() { return state_.suspended_events; }
-  JavaRandom& rng();  // .random and math.random: java.util.Random's sequence
-
   // Queues an event (every event goes through here).
   void push_event(Event event);
-  std::uint64_t event_sequence() const { return state_.event_sequence; }
-
-  using ConditionalWait = teamd::ConditionalWait;  // agent/cycle_state.h
-  void add_conditional_wait(ConditionalWait wait) {
-    state_.conditional_waits.push_back(std::move(wait));
-  }
-  // Ends a conditional wait on timeout: fails it (or resumes, with an Elapsed argument).
-  void time_out_wait(std::uint64_t intention_id, std::uint64_t token);
-
-  // Adds an external event (a new intention when handled).
-  void add_external_event(Trigger trigger);
-  // Adds a belief with its event (external when `intention` is null). Returns whether
-  // anything changed.
-  bool add_belief(const Term& literal, BeliefBase::Where where, const IntentionPtr& intention);
-  bool remove_belief(const Term& literal, const IntentionPtr& intention);
 
   // Suspends the current intention (the caller's step stays current) and returns a
   // token for resume()/fail_suspended(). `reason`: of its ^!g[state(waiting|suspended)] event.
@@ -132,27 +120,20 @@ class Agent final : public QueryHost, public ArithContext {
   // Puts a running-but-not-queued intention (e.g. after its event is handled) back in the queue.
   void requeue(const IntentionPtr& intention);
 
-  // Synchronous asks waiting for their answer, by message id.
-  using PendingAsk = teamd::PendingAsk;  // agent/cycle_state.h
-  void register_ask(const std::string& message_id, PendingAsk ask) {
-    state_.pending_asks[message_id] = ask;
-  }
+  using ConditionalWait = teamd::ConditionalWait;  // agent/cycle_state.h
+  using PendingAsk = teamd::PendingAsk;            // agent/cycle_state.h
   // Ends a pending ask with `answer` (e.g. on timeout); false when it was not pending.
   bool answer_ask(const std::string& message_id, const Term& answer);
 
   // Goal management (.succeed_goal, .fail_goal, .drop_desire ...). Returns how many
-  // goals matched.
+  // goals matched. `fail_annots` (a list) are added to the literal of the failure event
+  // (DropMode::fail).
   using DropMode = teamd::DropMode;  // agent/action_context.h
-  // `fail_annots` (a list) are added to the literal of the failure event (DropMode::fail).
   int drop_goal(const Term& goal, DropMode mode, const Term& fail_annots = Term());
   void drop_intention(const IntentionPtr& intention);
   // Jason's succeed_goal for the intended means at `depth` of `intention` (a goal condition
   // that holds, `.done`): it and those above it go, the intention goes on after the goal.
   void succeed_means(const IntentionPtr& intention, std::size_t depth);
-  void fail_intention(const IntentionPtr& intention, Failure failure);
-
-  // Generates the failure event of the intention's current step (Jason's goal deletion).
-  void fail_step(const IntentionPtr& intention, Failure failure);
 
   // Jason's goal-state events: `^!g[state(S)[reason(R)]]` for an achievement goal `g` that
   // becomes pending, executing, waiting, achieved, failed, dropped or finished, queued at
@@ -166,7 +147,7 @@ class Agent final : public QueryHost, public ArithContext {
   // the intention still pursues it after Ms milliseconds.
   void schedule_hard_deadline(const IntentionPtr& intention, const Term& goal);
 
-  // ---- QueryHost / ArithContext ----
+  // ======== the solver's (QueryHost / ArithContext) ========
   const BeliefBase& belief_base() const override { return beliefs_; }
   Expected<std::unique_ptr<SolutionSource>> formula_action(const Term& literal,
                                                            std::uint32_t offset,
@@ -177,6 +158,25 @@ class Agent final : public QueryHost, public ArithContext {
   Expected<double> user_function(AtomId name, const std::vector<Term>& args) override;
 
  private:
+  // For internal actions only, through their view (ActionContext, its one friend: it
+  // forwards these and nothing else of Agent's private part).
+  friend class ActionContext;
+  JavaRandom& rng();  // .random and math.random: java.util.Random's sequence
+  // Events put aside by .suspend(G) until .resume(G) (Jason's pending events).
+  std::vector<Event>& suspended_events() { return state_.suspended_events; }
+  std::uint64_t event_sequence() const { return state_.event_sequence; }
+  void add_conditional_wait(ConditionalWait wait) {
+    state_.conditional_waits.push_back(std::move(wait));
+  }
+  // Ends a conditional wait on timeout: fails it (or resumes, with an Elapsed argument).
+  void time_out_wait(std::uint64_t intention_id, std::uint64_t token);
+  // Synchronous asks waiting for their answer, by message id.
+  void register_ask(const std::string& message_id, PendingAsk ask) {
+    state_.pending_asks[message_id] = ask;
+  }
+
+  // Generates the failure event of the intention's current step (Jason's goal deletion).
+  void fail_step(const IntentionPtr& intention, Failure failure);
   void queue_goal_state(const Trigger& goal, std::string_view state, const Term& reason);
   // drop_goal's parts by where the goal is and what is done to it (goal_management.cpp).
   int drop_goal_in_events(const Term& goal, DropMode mode, const Term& failed_goal);

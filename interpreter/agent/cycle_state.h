@@ -1,7 +1,7 @@
 // What the reasoning cycle owns of an agent (Jason's circumstance: events, intentions,
 // mailbox, pending asks and waits, the intended-means pool) and the inbox other threads
 // post to. Agent holds one and hands it by reference to ReasoningCycle only (CycleKey);
-// internal actions see it through Agent's read accessors. The agent's thread only, but
+// internal actions see parts of it through ActionContext. The agent's thread only, but
 // for the inbox fields (guarded by inbox_mutex, counted by the atomics).
 #pragma once
 

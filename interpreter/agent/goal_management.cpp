@@ -65,10 +65,6 @@ void Agent::succeed_means(const IntentionPtr& intention, std::size_t depth) {
   if (intention->state == IntentionState::running) requeue(intention);
 }
 
-void Agent::fail_intention(const IntentionPtr& intention, Failure failure) {
-  fail_step(intention, std::move(failure));
-}
-
 // Jason's GoalListenerForMetaEvents: the goal's literal with state(S)[reason(R)] added.
 void Agent::queue_goal_state(const Trigger& goal, std::string_view state, const Term& reason) {
   if (goal.type == TriggerType::belief || goal.op == TriggerOp::goal_state) return;
