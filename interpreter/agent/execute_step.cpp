@@ -7,6 +7,7 @@
 #include "logic/arith.h"
 #include "logic/unify.h"
 #include "program/plan_as_term.h"
+#include "terms/annotated_var.h"
 #include "terms/plan_term.h"
 #include "terms/rule_term.h"
 #include "terms/term_print.h"
@@ -57,6 +58,12 @@ Failure loop_limit_failure(const Step& step, std::size_t limit) {
   return failure("loop_limit", std::string(step.kind == StepKind::while_ ? "while" : "for") +
                                    " loop at " + to_string(step.pos) + " exceeded " +
                                    std::to_string(limit) + " iterations (max_loop_iterations)");
+}
+
+// Jason's SourceInfo of a step, "file:a.asl:8", as its error messages begin.
+std::string step_position_text(const IntendedMeans& means, const Step& step) {
+  if (means.plan) return jason_position(*means.plan, step.pos);
+  return std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
 }
 
 }  // namespace
@@ -159,8 +166,7 @@ bool ReasoningCycle::run_variable_step(const IntentionPtr& intention, IntendedMe
   const auto bound = means.env.deref(step.term, 0);
   const Term value = *bound.term;
   const std::uint32_t offset = bound.offset;
-  const std::string where =
-      std::string(atom_name(step.pos.file)) + ":" + std::to_string(step.pos.line);
+  const std::string where = step_position_text(means, step);
   if (value.is_var()) {
     generate_goal_deletion(
         intention, failure("body_var_without_value",
@@ -291,6 +297,15 @@ bool ReasoningCycle::run_achieve_new_focus(const IntentionPtr& intention, Intend
 
 bool ReasoningCycle::run_test(const IntentionPtr& intention, IntendedMeans& means,
                               const Step& step) {
+  // ?E and ?~E of a free E: Jason's "must be ground" (as a formula elsewhere, .findall or
+  // if, the same variable stands for any belief).
+  const Term& var = is_annotated_var(step.term) ? step.term.arg(0) : step.term;
+  if (var.is_var() && means.env.deref(var, 0).term->is_var()) [[unlikely]] {
+    generate_goal_deletion(intention, failure("body_var_without_value",
+                                              step_position_text(means, step) + ": Variable '" +
+                                                  to_string(step.term) + "' must be ground."));
+    return false;
+  }
   Query query(agent_, means.env, step.term, 0, agent_.settings().query_limits);
   if (query.next()) {
     means.advance();

@@ -19,6 +19,22 @@ TEST(VariableSteps, ABoundVariableRunsItsInternalAction) {
   EXPECT_EQ(run.lines_of("ag"), (Lines{"hello", "ab"}));
 }
 
+// A test goal of a free variable fails as Jason's does; bound, it is the query of its value.
+TEST(VariableSteps, ATestGoalOfAFreeVariableMustBeGround) {
+  auto run = run_program(R"(
+    ~p(1). q(3).
+    !t1.
+    +!t1 <- ?E; .print(E).
+    -!t1[error(E), error_msg(M)] <- .print(E, " ", M); !t2.
+    +!t2 <- ?~N; .print(N).
+    -!t2[error(E), error_msg(M)] <- .print(E, " ", M); !t3.
+    +!t3 <- N = p(1); ?~N; .print(N).
+  )");
+  EXPECT_EQ(run.lines_of("ag"),
+            (Lines{"body_var_without_value file:ag.asl:4: Variable 'E' must be ground.",
+                   "body_var_without_value file:ag.asl:6: Variable '~N' must be ground.", "p(1)"}));
+}
+
 TEST(VariableSteps, AnUnboundOrNonLiteralVariableFailsTheGoal) {
   auto run = run_program(R"(
     !u. !w.
@@ -29,8 +45,8 @@ TEST(VariableSteps, AnUnboundOrNonLiteralVariableFailsTheGoal) {
   )");
   EXPECT_EQ(
       run.lines_of("ag"),
-      (Lines{"body_var_without_value ag.asl:3: Variable 'C' must be ground.",
-             "body_var_not_literal ag.asl:5: Variable 'D' must be a Literal and not '3' to be "
+      (Lines{"body_var_without_value file:ag.asl:3: Variable 'C' must be ground.",
+             "body_var_not_literal file:ag.asl:5: Variable 'D' must be a Literal and not '3' to be "
              "used in 'D'."}));
 }
 
