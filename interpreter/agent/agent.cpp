@@ -151,7 +151,8 @@ std::size_t Agent::run(std::size_t budget) {
 
 bool Agent::has_work() {
   return state_.inbox_size.load(std::memory_order_acquire) > 0 || !state_.mailbox.empty() ||
-         !state_.events.empty() || !state_.running.empty() || !state_.goal_state_events.empty();
+         !state_.events.empty() || !state_.running.empty() || !state_.goal_state_events.empty() ||
+         !state_.deferred_messages.empty();
 }
 
 bool Agent::post_message(Message message) {

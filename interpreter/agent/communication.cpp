@@ -2,13 +2,28 @@
 // natively), and the answers to synchronous asks.
 #include "agent/communication.h"
 
+#include <algorithm>
+
 #include "agent/reasoning_cycle.h"
 #include "logic/unify.h"
 #include "terms/plan_term.h"
 #include "terms/term_print.h"
 
 namespace teamd {
-namespace {}  // namespace
+namespace {
+
+// Jason takes one message a cycle and, but for a tell, achieve or signal of a literal (its
+// shortcut past the kqml plans), queues it as a +!kqml_received event behind the events
+// already there, its plan chosen when that event is selected: teamd's native handling of
+// these waits for the same turn (a plan added meanwhile, e.g. by a goal achieved first,
+// then answers it, as in Jason).
+bool comm_waits_for_earlier_events(std::string_view performative) {
+  return performative == "askOne" || performative == "askAll" || performative == "tellHow" ||
+         performative == "untellHow" || performative == "askHow" || performative == "untell" ||
+         performative == "unachieve";
+}
+
+}  // namespace
 
 Term add_nested_source(const Term& literal, AtomId sender) {
   if (literal.is_list()) {
@@ -94,7 +109,26 @@ void ReasoningCycle::process_message() {
     }
     if (m.in_reply_to.rfind("samid", 0) == 0) return;  // a late answer to a timed-out ask
   }
+  if (comm_waits_for_earlier_events(performative) &&
+      (!state_.deferred_messages.empty() || !state_.events.empty())) {
+    state_.deferred_messages.push_back({state_.event_sequence, std::move(m)});
+    return;
+  }
   handle_performative(agent_, m);
+}
+
+void ReasoningCycle::process_deferred_messages() {
+  auto& deferred = state_.deferred_messages;
+  while (!deferred.empty()) {
+    const std::uint64_t behind = deferred.front().behind;
+    const auto& events = state_.events;
+    if (std::any_of(events.begin(), events.end(),
+                    [behind](const Event& e) { return e.sequence <= behind; }))
+      return;
+    const Message m = std::move(deferred.front().message);
+    deferred.erase(deferred.begin());
+    handle_performative(agent_, m);
+  }
 }
 
 }  // namespace teamd

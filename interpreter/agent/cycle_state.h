@@ -59,6 +59,14 @@ struct CycleState {
   std::uint64_t last_intention_id = 0;  // per agent (Jason's are global but never printed)
   std::uint64_t cycles_run = 0;
   bool kqml_overridden = false;  // the agent has its own +!kqml_received plans
+  // Messages Jason would handle as a +!kqml_received event queued behind the events there
+  // when it took them (askOne, tellHow ...): each waits until the events up to `behind`
+  // have been selected (communication.cpp).
+  struct DeferredMessage {
+    std::uint64_t behind = 0;  // the event sequence when the message was taken
+    Message message;
+  };
+  std::vector<DeferredMessage> deferred_messages;
   bool sleeping = false;         // +jag_sleeping was posted, no +jag_awaking yet
   bool goal_conditions = false;  // an intended means may have a goal condition (<:)
 

@@ -18,6 +18,8 @@ void ReasoningCycle::run_once() {
   // beginning of the cycle) go first, behind those already queued.
   if (!state_.goal_state_events.empty()) [[unlikely]]
     queue_goal_state_events();
+  if (!state_.deferred_messages.empty()) [[unlikely]]
+    process_deferred_messages();
   process_message();
   // .wait(+Event) sees the events sense added (a told belief, a percept) before
   // deliberation takes them: an irrelevant belief event is gone by the end of the cycle.

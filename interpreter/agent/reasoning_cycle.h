@@ -32,6 +32,8 @@ class ReasoningCycle {
   void check_mail();
   // ProcMsg: handles at most one message per cycle.
   void process_message();
+  // The deferred messages whose turn has come (CycleState::deferred_messages).
+  void process_deferred_messages();
   // .wait(+Event) and .wait(Formula) met since the last check resume their intentions
   // (wait_conditions.cpp).
   void check_conditional_waits();
