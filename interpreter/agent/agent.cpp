@@ -151,7 +151,8 @@ std::size_t Agent::run(std::size_t budget) {
 
 bool Agent::has_work() {
   return state_.inbox_size.load(std::memory_order_acquire) > 0 || !state_.mailbox.empty() ||
-         !state_.events.empty() || !state_.running.empty() || !state_.goal_state_events.empty();
+         !state_.events.empty() || !state_.running.empty() || !state_.goal_state_events.empty() ||
+         !state_.deferred_messages.empty();
 }
 
 bool Agent::post_message(Message message) {
@@ -271,7 +272,7 @@ IaResult call_internal_action(Agent& agent, const Term& literal, std::uint32_t o
     return IaResult::error("The internal action '" + std::string(atom_name(literal.functor())) +
                            "' was not found!");
   }
-  IaCall call(agent, intention, env, offset, literal, pos);
+  IaCall call(agent.action_context(), intention, env, offset, literal, pos);
   try {
     return (*action)(call);
   } catch (const std::exception& e) {

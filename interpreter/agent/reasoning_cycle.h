@@ -8,8 +8,15 @@
 #include <optional>
 
 #include "agent/agent.h"
+#include "agent/own_source.h"
 
 namespace teamd {
+
+// The step that failed: its code and position, for the failure's annotations.
+struct FailedStep {
+  Term code;
+  SourcePos pos;
+};
 
 class ReasoningCycle {
  public:
@@ -25,6 +32,8 @@ class ReasoningCycle {
   void check_mail();
   // ProcMsg: handles at most one message per cycle.
   void process_message();
+  // The deferred messages whose turn has come (CycleState::deferred_messages).
+  void process_deferred_messages();
   // .wait(+Event) and .wait(Formula) met since the last check resume their intentions
   // (wait_conditions.cpp).
   void check_conditional_waits();
@@ -82,6 +91,17 @@ class ReasoningCycle {
 
  private:
   bool selecting_ = false;  // a select__option rule is in the belief base (this selection)
+  // add_intended_means's parts: over max_intentions, on an intention already running.
+  void refuse_new_intention(const Event& event, const Plan& plan,
+                            std::unique_ptr<IntendedMeans> means);
+  bool push_on_intention(const IntentionPtr& intention, std::unique_ptr<IntendedMeans> means,
+                         Event& event);
+  bool make_room_for_failure_plan(const IntentionPtr& intention, const Event& event);
+  // generate_goal_deletion's parts (failure.cpp).
+  FailedStep failed_step_of(IntendedMeans& top, Failure& failure);
+  std::optional<std::size_t> failure_goal_depth(const Intention& intention);
+  void drop_unhandled_failure(const IntentionPtr& intention, const Failure& failure,
+                              const FailedStep& failed);
   // handle_no_option's parts for an achievement goal (failure.cpp).
   void goal_states_of_unplanned_goal(const Event& event, bool relevant);
   void fail_unplanned_goal(Event& event, bool relevant);
@@ -121,10 +141,7 @@ inline bool remembers_bindings(const Plan& plan) {
   return !plan.subplans.empty() || !plan.goal_condition.is_nil();
 }
 
-// source(self), and a literal with it added unless it names a source already: what an
-// agent's own beliefs and goals carry (agent.cpp).
-Term source_self();
-Term with_source_self(const Term& literal);
+// source_self(), with_source_self(): agent/own_source.h.
 
 // Jason's failure annotations for the failed step `code` (error, error_msg, code,
 // code_src, code_line) added to `literal`.
