@@ -10,6 +10,7 @@
 
 #include "agent/cycle_state.h"
 #include "agent/intention.h"
+#include "agent/lazy_deque.h"
 #include "logic/belief_base.h"
 #include "logic/bindings.h"
 #include "logic/unify.h"
@@ -119,6 +120,29 @@ TEST_F(HotPathAllocation, IntendedMeansFinishedByOneAgentServeAnother) {
   std::unique_ptr<IntendedMeans> taken = receiver.take_means();
   EXPECT_EQ(allocations() - before, 0);
   EXPECT_EQ(taken.get(), address);
+}
+
+// An agent's queues (events, intentions, mailbox): none holds a heap block before its
+// first push; drained, each keeps only a small one, so that an idle agent that handled a
+// message stays small and the next message allocates no queue (issue 18: a libstdc++
+// deque kept ~580 bytes a queue).
+TEST_F(HotPathAllocation, AnAgentQueueStartsWithoutABlockAndKeepsOnlyASmallOneDrained) {
+  LazyDeque<Event> events;
+  EXPECT_EQ(events.capacity(), 0u);
+  const Event e{Trigger{TriggerOp::add, TriggerType::belief, Term::atom("b")}};
+  events.push_back(e);
+  events.pop_front();
+  EXPECT_TRUE(events.empty());
+  EXPECT_LE(events.capacity() * sizeof(Event), LazyDeque<Event>::kept_bytes);
+  const long before = allocations();
+  for (int i = 0; i < 100; ++i) {  // one event in flight at a time: no queue allocation
+    events.push_back(Event{Trigger{TriggerOp::add, TriggerType::belief, Term()}});
+    events.pop_front();
+  }
+  EXPECT_EQ(allocations() - before, 0);
+  for (int i = 0; i < 1000; ++i) events.push_back(e);
+  while (!events.empty()) events.pop_front();
+  EXPECT_LE(events.capacity() * sizeof(Event), LazyDeque<Event>::kept_bytes);
 }
 
 }  // namespace
