@@ -33,6 +33,8 @@ std::string member_program(bool busy) {
       "+!finish <- .wait(11000); .print(\"done\"); .stopMAS.\n";
   if (busy) {
     // One step that takes 3 s of real time: the worker thread runs nothing else meanwhile.
+    // A fast engine gets through the default 50,000,000 resolution steps in less than that
+    // (then the budget, not the clock, ends the spin): the agent's own budget is raised.
     text +=
         "spin_until(U) :- .range(_, 1, 1000000000) & .nano_time(T) & T >= U.\n"
         "+nxt_disconnected(_, _) : not busy_once <-\n"
@@ -58,8 +60,8 @@ TEST(FalseLoss, ALinkBackAndDownAgainWhileItsAgentIsBusyIsNoLoss) {
   std::ofstream(dir.file("ticker.asl")) << "!tick.\n+!tick <- !tick.\n";
   const std::string project = dir.file("flap.mas2j");
   std::ofstream(project) << "MAS flap {\n    agents:\n"
-                         << "        flappy flappy.asl [nxt=\"" << flapper.url()
-                         << "\", nxt_name=\"Flapper\", nxt_role=\"doctor\"];\n"
+                         << "        flappy flappy.asl [max_query_steps=1000000000, nxt=\""
+                         << flapper.url() << "\", nxt_name=\"Flapper\", nxt_role=\"doctor\"];\n"
                          << "        goner goner.asl [nxt=\"" << goner.url()
                          << "\", nxt_name=\"Goner\", nxt_role=\"doctor\"];\n"
                          << "        ticker ticker.asl;\n}\n";
