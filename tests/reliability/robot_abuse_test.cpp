@@ -105,7 +105,12 @@ TEST(RobotAbuse, a_robot_flooding_pings_and_never_reading_cannot_grow_the_write_
   ASSERT_FALSE(robot.url().empty());
   MissionDir dir;
   dir.write("abused.asl", "+nxt_connected(R) <- .print(\"connected \", R).\n");
-  dir.write("timer.asl", "!go.\n+!go <- .wait(8000); .print(\"done\"); .stopMAS.\n");
+  // Under ASan teamd answers the flood more slowly: in 8 s its PONGs (about 2 MB) could all fit
+  // in the sockets' kernel buffers and the queue never filled (CI, 194,400 PINGs). The flood
+  // lasts as much longer as the build is slower.
+  const int flood_ms = static_cast<int>(8000 * std::min(2.0, teamd::testing::sanitizer_slowdown));
+  dir.write("timer.asl",
+            "!go.\n+!go <- .wait(" + std::to_string(flood_ms) + "); .print(\"done\"); .stopMAS.\n");
   const std::string mas2j = dir.write("abuse.mas2j",
                                       "MAS abuse {\n  agents:\n"
                                       "    abused abused.asl [nxt=\"" +
