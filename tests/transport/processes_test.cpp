@@ -32,6 +32,24 @@ bool has_line(const std::string& out, const std::string& line) {
   return ("\n" + out).find("\n" + line + "\n") != std::string::npos;
 }
 
+// Hosts a and b of the project run to the end (a within 40 s, then b within 20 s), each
+// expected to end with status 0; `both` is their output for the failure messages.
+struct TwoHostRun {
+  std::unique_ptr<ChildProcess> a, b;
+  std::string both;
+};
+TwoHostRun run_hosts_a_and_b(const std::string& project) {
+  TwoHostRun run{start_host_process("a", project), start_host_process("b", project), {}};
+  auto sa = run.a->wait_exit(40000);
+  auto sb = run.b->wait_exit(20000);
+  mission_testing::drain(*run.a);
+  mission_testing::drain(*run.b);
+  run.both = run.a->out() + run.a->err() + "----\n" + run.b->out() + run.b->err();
+  EXPECT_TRUE(sa && *sa == 0) << run.both;
+  EXPECT_TRUE(sb && *sb == 0) << run.both;
+  return run;
+}
+
 TEST(TwoProcesses, AnAgentCreatedOnTheOtherHostStartsThereGetsMessagesAndIsNamedOnBoth) {
   Broker broker;
   ASSERT_TRUE(broker.start());
@@ -47,15 +65,9 @@ TEST(TwoProcesses, AnAgentCreatedOnTheOtherHostStartsThereGetsMessagesAndIsNamed
       "    .send(dave, askOne, value(_), value(V)); .print(\"dave says \", V); .send(dave, tell, "
       "bye).\n+done[source(dave)] <- .stopMAS.\n",
       "// b's own agent\n");
-  auto a = start_host_process("a", project);
-  auto b = start_host_process("b", project);
-  auto sa = a->wait_exit(40000);
-  auto sb = b->wait_exit(20000);
-  mission_testing::drain(*a);
-  mission_testing::drain(*b);
-  const std::string both = a->out() + a->err() + "----\n" + b->out() + b->err();
-  EXPECT_TRUE(sa && *sa == 0) << both;
-  EXPECT_TRUE(sb && *sb == 0) << both;
+  const TwoHostRun run = run_hosts_a_and_b(project);
+  const auto &a = run.a, &b = run.b;
+  const std::string& both = run.both;
   EXPECT_TRUE(has_line(b->out(), "[dave] started")) << both;
   EXPECT_TRUE(has_line(a->out(), "[alice] a sees [alice,bob,dave]")) << both;
   EXPECT_TRUE(has_line(a->out(), "[alice] dave says 7")) << both;
@@ -77,15 +89,9 @@ TEST(TwoProcesses, TheDirectoryFacilitatorIsSharedByTheHosts) {
       "!reg.\n+!reg <- .wait(500); .df_register(\"shop\"); .df_search(\"shop\", L); "
       ".print(\"here \", L).\n"
       "+!sell[source(A)] <- .send(A, tell, sold).\n");
-  auto a = start_host_process("a", project);
-  auto b = start_host_process("b", project);
-  auto sa = a->wait_exit(40000);
-  auto sb = b->wait_exit(20000);
-  mission_testing::drain(*a);
-  mission_testing::drain(*b);
-  const std::string both = a->out() + a->err() + "----\n" + b->out() + b->err();
-  EXPECT_TRUE(sa && *sa == 0) << both;
-  EXPECT_TRUE(sb && *sb == 0) << both;
+  const TwoHostRun run = run_hosts_a_and_b(project);
+  const auto &a = run.a, &b = run.b;
+  const std::string& both = run.both;
   EXPECT_TRUE(has_line(b->out(), "[bob] here [bob]")) << both;
   EXPECT_TRUE(has_line(a->out(), "[alice] providers [bob]")) << both;
   EXPECT_TRUE(has_line(a->out(), "[alice] sold by bob")) << both;
